@@ -1,0 +1,308 @@
+#include "model/kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rdopt::model {
+
+namespace {
+
+// R <- R * Rx(q), R * Ry(q), R * Rz(q), given c = cos q and s = sin q. Only the
+// two columns that change are touched.
+inline void rotate_x(Eigen::Matrix3d& R, double c, double s) {
+  const Eigen::Vector3d c1 = R.col(1), c2 = R.col(2);
+  R.col(1) = c * c1 + s * c2;
+  R.col(2) = c * c2 - s * c1;
+}
+inline void rotate_y(Eigen::Matrix3d& R, double c, double s) {
+  const Eigen::Vector3d c0 = R.col(0), c2 = R.col(2);
+  R.col(0) = c * c0 - s * c2;
+  R.col(2) = s * c0 + c * c2;
+}
+inline void rotate_z(Eigen::Matrix3d& R, double c, double s) {
+  const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
+  R.col(0) = c * c0 + s * c1;
+  R.col(1) = c * c1 - s * c0;
+}
+
+// Revolute joint about local axis k (0 = x, 1 = y, 2 = z) at the current frame.
+template <bool kJacobian>
+inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, int k, double q, int j,
+                     KinematicsData& d) {
+  if constexpr (kJacobian) {
+    d.axis_W.col(j) = R.col(k);
+    d.point_W.col(j) = p;
+  }
+  const double c = std::cos(q), s = std::sin(q);
+  if (k == 0) {
+    rotate_x(R, c, s);
+  } else if (k == 1) {
+    rotate_y(R, c, s);
+  } else {
+    rotate_z(R, c, s);
+  }
+}
+
+template <bool kJacobian>
+void chain_kinematics(const Chain& chain, const double* L, const double* q, KinematicsData& d) {
+  const double sgn = chain.sign();
+  Eigen::Matrix3d R = chain.X_WB().linear();
+  Eigen::Vector3d p = chain.X_WB().translation();
+  const auto& types = chain.types();
+  const int n = chain.num_modules();
+  int j = 0;
+  for (int m = 0; m < n; ++m) {
+    const double l = L[m];
+    const Eigen::Vector3d z0 = sgn * R.col(2);  // link direction at the module's base
+    switch (types[m]) {
+      case ModuleType::kRoll:
+      case ModuleType::kPitch:
+      case ModuleType::kYaw: {
+        const int k = types[m] == ModuleType::kRoll ? 0 : types[m] == ModuleType::kPitch ? 1 : 2;
+        p += (0.5 * l) * z0;
+        revolute<kJacobian>(R, p, k, q[j], j, d);
+        const Eigen::Vector3d z1 = sgn * R.col(2);
+        p += (0.5 * l) * z1;
+        if constexpr (kJacobian) d.dp_WE_dL.col(m) = 0.5 * (z0 + z1);
+        j += 1;
+        break;
+      }
+      case ModuleType::kTwoAxis: {
+        p += (0.5 * l) * z0;
+        revolute<kJacobian>(R, p, 0, q[j], j, d);
+        revolute<kJacobian>(R, p, 1, q[j + 1], j + 1, d);
+        const Eigen::Vector3d z1 = sgn * R.col(2);
+        p += (0.5 * l) * z1;
+        if constexpr (kJacobian) d.dp_WE_dL.col(m) = 0.5 * (z0 + z1);
+        j += 2;
+        break;
+      }
+      case ModuleType::kSlide: {
+        if constexpr (kJacobian) {
+          d.axis_W.col(j) = z0;
+          d.point_W.col(j) = p + l * z0;
+          d.dp_WE_dL.col(m) = z0;
+        }
+        p += (l + q[j]) * z0;
+        j += 1;
+        break;
+      }
+      case ModuleType::kFixed: {
+        p += l * z0;
+        if constexpr (kJacobian) d.dp_WE_dL.col(m) = z0;
+        break;
+      }
+    }
+  }
+  d.R_WE = R;
+  d.p_WE = p;
+  if constexpr (kJacobian) {
+    for (int k = 0; k < chain.num_joints(); ++k) {
+      const Eigen::Vector3d a = d.axis_W.col(k);
+      if (types[chain.joint_module(k)] == ModuleType::kSlide) {
+        d.J_WE.col(k).head<3>() = a;
+        d.J_WE.col(k).tail<3>().setZero();
+      } else {
+        d.J_WE.col(k).head<3>() = a.cross(p - d.point_W.col(k));
+        d.J_WE.col(k).tail<3>() = a;
+      }
+    }
+  }
+}
+
+void check_sizes(const Chain& chain, std::span<const double> lengths,
+                 const Eigen::Ref<const Eigen::VectorXd>& q, const KinematicsData& d) {
+  if (static_cast<int>(lengths.size()) != chain.num_modules() || q.size() != chain.num_joints() ||
+      d.J_WE.cols() != chain.num_joints() || d.dp_WE_dL.cols() != chain.num_modules()) {
+    throw std::invalid_argument("kinematics: sizes of lengths, q or workspace do not match the chain");
+  }
+}
+
+void pose_error_into(const Eigen::Isometry3d& X_WT, KinematicsData& d) {
+  d.e.head<3>() = X_WT.translation() - d.p_WE;
+  d.e.tail<3>() = log_so3(X_WT.linear() * d.R_WE.transpose());
+}
+
+}  // namespace
+
+KinematicsData::KinematicsData(const Chain& chain)
+    : R_WE(Eigen::Matrix3d::Identity()),
+      p_WE(Eigen::Vector3d::Zero()),
+      J_WE(Matrix6Xd::Zero(6, chain.num_joints())),
+      dp_WE_dL(Eigen::Matrix3Xd::Zero(3, chain.num_modules())),
+      axis_W(Eigen::Matrix3Xd::Zero(3, chain.num_joints())),
+      point_W(Eigen::Matrix3Xd::Zero(3, chain.num_joints())),
+      e(Vector6d::Zero()),
+      de_dq(Matrix6Xd::Zero(6, chain.num_joints())),
+      de_dL(Matrix6Xd::Zero(6, chain.num_modules())) {}
+
+void forward_kinematics(const Chain& chain, std::span<const double> lengths,
+                        const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
+  check_sizes(chain, lengths, q, data);
+  chain_kinematics<false>(chain, lengths.data(), q.data(), data);
+}
+void forward_kinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        KinematicsData& data) {
+  forward_kinematics(chain, chain.lengths(), q, data);
+}
+
+void compute_jacobians(const Chain& chain, std::span<const double> lengths,
+                       const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
+  check_sizes(chain, lengths, q, data);
+  chain_kinematics<true>(chain, lengths.data(), q.data(), data);
+}
+void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       KinematicsData& data) {
+  compute_jacobians(chain, chain.lengths(), q, data);
+}
+
+void compute_pose_error(const Chain& chain, std::span<const double> lengths,
+                        const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+  forward_kinematics(chain, lengths, q, data);
+  pose_error_into(X_WT, data);
+}
+void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+  compute_pose_error(chain, chain.lengths(), q, X_WT, data);
+}
+
+void compute_pose_error_derivatives(const Chain& chain, std::span<const double> lengths,
+                                    const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+  compute_jacobians(chain, lengths, q, data);
+  pose_error_into(X_WT, data);
+  // de_rot/dq = -Jr^-1(r) J_w with Jr^-1 = (1 - c th^2) I + 1/2 [r]x + c r r^T.
+  const Eigen::Vector3d r = data.e.tail<3>();
+  const Eigen::Matrix3d Jr_inv = so3_right_jacobian_inverse(r);
+  data.de_dq.topRows<3>() = -data.J_WE.topRows<3>();
+  data.de_dq.bottomRows<3>().noalias() = -Jr_inv * data.J_WE.bottomRows<3>();
+  data.de_dL.topRows<3>() = -data.dp_WE_dL;
+  data.de_dL.bottomRows<3>().setZero();
+}
+void compute_pose_error_derivatives(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+  compute_pose_error_derivatives(chain, chain.lengths(), q, X_WT, data);
+}
+
+Eigen::Isometry3d end_effector_pose(const Chain& chain,
+                                    const Eigen::Ref<const Eigen::VectorXd>& q) {
+  KinematicsData d(chain);
+  forward_kinematics(chain, q, d);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = d.R_WE;
+  X.translation() = d.p_WE;
+  return X;
+}
+
+Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE,
+                    const Eigen::Vector3d& p_WE) {
+  Vector6d e;
+  e.head<3>() = X_WT.translation() - p_WE;
+  e.tail<3>() = log_so3(X_WT.linear() * R_WE.transpose());
+  return e;
+}
+
+PoseErrorNorms norms(const Vector6d& e) {
+  return {e.head<3>().norm(), e.tail<3>().norm(), e.norm()};
+}
+
+Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
+  // Through the unit quaternion (Eigen uses Shepperd's method, stable at every
+  // angle): theta = 2 atan2(|v|, |w|), axis v/|v| with the sign of w.
+  const Eigen::Quaterniond quat(R);
+  double w = quat.w();
+  Eigen::Vector3d v = quat.vec();
+  if (w < 0) {
+    w = -w;
+    v = -v;
+  }
+  const double sin_half = v.norm();
+  if (sin_half < 1e-12) return 2.0 * v / w;  // theta/sin(theta/2) -> 2 as theta -> 0
+  const double theta = 2.0 * std::atan2(sin_half, w);
+  return (theta / sin_half) * v;
+}
+
+Eigen::Matrix3d so3_right_jacobian_inverse(const Eigen::Vector3d& r) {
+  // Jr^-1 = I + 1/2 [r]x + c [r]x^2 with c = (1 - (th/2) cot(th/2)) / th^2;
+  // [r]x^2 = r r^T - th^2 I. cot(th/2) stays finite up to th = pi.
+  const double th2 = r.squaredNorm();
+  double c;
+  if (th2 < 1e-8) {
+    c = 1.0 / 12.0 + th2 / 720.0;
+  } else {
+    const double th = std::sqrt(th2);
+    const double half = 0.5 * th;
+    c = (1.0 - half * std::cos(half) / std::sin(half)) / th2;
+  }
+  Eigen::Matrix3d K;
+  K << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  Eigen::Matrix3d J = (1.0 - c * th2) * Eigen::Matrix3d::Identity() + 0.5 * K;
+  J.noalias() += c * r * r.transpose();
+  return J;
+}
+
+std::vector<ModuleFrames> module_frames(const Chain& chain,
+                                        const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (q.size() != chain.num_joints()) {
+    throw std::invalid_argument("module_frames: q has " + std::to_string(q.size()) +
+                                " entries, the chain has " + std::to_string(chain.num_joints()) +
+                                " joints");
+  }
+  const double sgn = chain.sign();
+  auto make = [](const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = R;
+    X.translation() = p;
+    return X;
+  };
+  Eigen::Matrix3d R = chain.X_WB().linear();
+  Eigen::Vector3d p = chain.X_WB().translation();
+  std::vector<ModuleFrames> out;
+  out.reserve(chain.num_modules());
+  int j = 0;
+  for (int m = 0; m < chain.num_modules(); ++m) {
+    const double l = chain.lengths()[m];
+    ModuleFrames f;
+    f.proximal = make(R, p);
+    const ModuleType t = chain.types()[m];
+    auto z = [&] { return Eigen::Vector3d(sgn * R.col(2)); };
+    switch (t) {
+      case ModuleType::kRoll:
+      case ModuleType::kPitch:
+      case ModuleType::kYaw:
+      case ModuleType::kTwoAxis: {
+        p += 0.5 * l * z();
+        if (t == ModuleType::kRoll || t == ModuleType::kTwoAxis) {
+          rotate_x(R, std::cos(q[j]), std::sin(q[j]));
+          ++j;
+        }
+        if (t == ModuleType::kPitch || t == ModuleType::kTwoAxis) {
+          rotate_y(R, std::cos(q[j]), std::sin(q[j]));
+          ++j;
+        }
+        if (t == ModuleType::kYaw) {
+          rotate_z(R, std::cos(q[j]), std::sin(q[j]));
+          ++j;
+        }
+        f.joint = make(R, p);
+        p += 0.5 * l * z();
+        break;
+      }
+      case ModuleType::kSlide:
+        f.joint = make(R, p + l * z());
+        p += (l + q[j]) * z();
+        ++j;
+        break;
+      case ModuleType::kFixed:
+        f.joint = make(R, p + 0.5 * l * z());
+        p += l * z();
+        break;
+    }
+    f.distal = make(R, p);
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace rdopt::model

@@ -1,0 +1,50 @@
+// A task: the poses the end effector must reach, the root frame, the chain axis,
+// the number of modules and the hypervolume reference point (SPEC.md).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/chain.hpp"
+
+namespace rdopt::problems {
+
+struct Target {
+  std::string name;       ///< "1", "2", ... unless the file names it
+  Eigen::Isometry3d X_WT; ///< pose of the target frame T in the world
+};
+
+struct Problem {
+  std::string name;
+  std::string description;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  model::ChainAxis axis = model::ChainAxis::kPlusZ;
+  int num_modules = 6;
+  std::vector<Target> targets;
+  /// (E_task, E_design) reference point of the hypervolume.
+  std::array<double, 2> reference_point = {6.0, 8.0};
+  std::string source;  ///< file it was read from
+
+  /// The chain of a design on this problem's root and axis (validates the
+  /// design, including its module count; throws std::invalid_argument).
+  model::Chain make_chain(const model::Design& design) const;
+  std::vector<Eigen::Isometry3d> target_poses() const;
+};
+
+/// A bad problem file. what() is "file:line: what is wrong".
+class ProblemError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a problem file (format: problems/README.md). Throws ProblemError.
+Problem load_problem(const std::filesystem::path& file);
+/// Parses problem text; `source` names it in error messages.
+Problem parse_problem(std::string_view yaml, const std::string& source);
+
+}  // namespace rdopt::problems

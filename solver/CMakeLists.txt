@@ -1,0 +1,9 @@
+# rdopt::solver - IK, the joint NLP, the genetic search, the black-box baseline,
+# Pareto archive and hypervolume. Ceres and Ipopt stay inside the .cpp files.
+find_package(Ceres REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(rdopt_solver ik.cpp ik_ceres.cpp)
+add_library(rdopt::solver ALIAS rdopt_solver)
+target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres)
+set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

@@ -1,0 +1,43 @@
+// Seeded random numbers for every random component of rdopt. splitmix64
+// (Steele, Lea, Flood 2014): tiny, fast, and the same stream with every
+// compiler and standard library (std::uniform_real_distribution is not).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace rdopt::solver {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1), 53 random bits.
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  /// Uniform in [0, n).
+  std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : next() % n; }
+  /// A point uniform in the box [lower, upper].
+  Eigen::VectorXd uniform(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+    Eigen::VectorXd x(lower.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = uniform(lower[i], upper[i]);
+    return x;
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// Combines two integers into one well-mixed seed.
+inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
+  Rng r(a * 0x9E3779B97F4A7C15ULL + b);
+  r.next();
+  return r.next() ^ b;
+}
+
+}  // namespace rdopt::solver

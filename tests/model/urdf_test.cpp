@@ -1,0 +1,122 @@
+// The exported URDF parsed back with urdfdom: its joints' origins and axes,
+// composed independently here, give rdopt's forward kinematics.
+#include "model/urdf.hpp"
+
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "model/kinematics.hpp"
+#include "test_util.hpp"
+
+namespace rdopt::model {
+namespace {
+
+Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .toRotationMatrix();
+  return X;
+}
+
+// Walks the single chain from the root link to ee_link; the moving joints take
+// q in the order they are met.
+struct ParsedChain {
+  std::vector<urdf::JointConstSharedPtr> joints;  // every joint, root to tip
+  int moving = 0;
+};
+
+ParsedChain walk(const urdf::ModelInterface& model) {
+  ParsedChain out;
+  urdf::LinkConstSharedPtr link = model.getRoot();
+  EXPECT_EQ(link->name, "base_link");
+  while (!link->child_joints.empty()) {
+    EXPECT_EQ(link->child_joints.size(), 1u) << "a serial chain branches at " << link->name;
+    const urdf::JointConstSharedPtr j = link->child_joints.front();
+    out.joints.push_back(j);
+    if (j->type != urdf::Joint::FIXED) ++out.moving;
+    link = model.getLink(j->child_link_name);
+  }
+  EXPECT_EQ(link->name, "ee_link");
+  return out;
+}
+
+Eigen::Isometry3d urdf_fk(const ParsedChain& chain, const Eigen::VectorXd& q) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  int k = 0;
+  for (const auto& j : chain.joints) {
+    X = X * to_eigen(j->parent_to_joint_origin_transform);
+    const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+    if (j->type == urdf::Joint::REVOLUTE) {
+      X = X * Eigen::AngleAxisd(q[k++], axis);
+    } else if (j->type == urdf::Joint::PRISMATIC) {
+      X = X * Eigen::Translation3d(q[k++] * axis);
+    }
+  }
+  return X;
+}
+
+TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> type(0, 5);
+  for (int trial = 0; trial < 60; ++trial) {
+    Structure types;
+    if (trial < 12) {
+      types = {kAllModuleTypes[trial % 6], kAllModuleTypes[(trial + 3) % 6]};  // every type
+    } else {
+      for (int m = 0; m < 6; ++m) types.push_back(kAllModuleTypes[type(rng)]);
+    }
+    const ChainAxis axis = trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ;
+    const Chain chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
+    const std::string xml = to_urdf(chain);
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    ASSERT_TRUE(model) << xml;
+    const ParsedChain parsed = walk(*model);
+    ASSERT_EQ(parsed.moving, chain.num_joints()) << format_structure(types);
+    for (int s = 0; s < 5; ++s) {
+      const Eigen::VectorXd q = testing::random_q(rng, chain);
+      const Eigen::Isometry3d expected = end_effector_pose(chain, q);
+      const Eigen::Isometry3d X = urdf_fk(parsed, q);
+      EXPECT_LT((X.translation() - expected.translation()).norm(), 1e-12) << format_structure(types);
+      EXPECT_LT((X.linear() - expected.linear()).norm(), 1e-12) << format_structure(types);
+    }
+  }
+}
+
+TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
+  const Chain chain(make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}),
+                    Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain));
+  ASSERT_TRUE(model);
+  const auto j1 = model->getJoint("m1_joint1");
+  const auto j2 = model->getJoint("m1_joint2");
+  const auto slide = model->getJoint("m2_joint");
+  const auto yaw = model->getJoint("m5_joint");
+  ASSERT_TRUE(j1 && j2 && slide && yaw);
+  EXPECT_EQ(j1->type, urdf::Joint::REVOLUTE);
+  EXPECT_DOUBLE_EQ(j1->limits->lower, -0.75 * M_PI);
+  EXPECT_DOUBLE_EQ(j2->limits->upper, 0.75 * M_PI);
+  EXPECT_EQ(slide->type, urdf::Joint::PRISMATIC);
+  EXPECT_DOUBLE_EQ(slide->limits->lower, 0.0);
+  EXPECT_DOUBLE_EQ(slide->limits->upper, 0.3);
+  EXPECT_DOUBLE_EQ(slide->axis.z, -1.0);  // the chain grows along -z
+  EXPECT_DOUBLE_EQ(yaw->limits->upper, 2 * M_PI);
+  EXPECT_TRUE(model->getJoint("m3_to_m4"));
+  // The cross link of O is massless; every link with geometry has an inertial.
+  EXPECT_FALSE(model->getLink("m1_cross")->inertial);
+  for (const char* name : {"m1_proximal", "m1_distal", "m2_base", "m2_slider", "m4_link"}) {
+    const auto link = model->getLink(name);
+    ASSERT_TRUE(link) << name;
+    ASSERT_TRUE(link->inertial) << name;
+    EXPECT_GT(link->inertial->mass, 0.0);
+    ASSERT_TRUE(link->visual);
+    const auto* cyl = dynamic_cast<const urdf::Cylinder*>(link->visual->geometry.get());
+    ASSERT_NE(cyl, nullptr);
+    EXPECT_DOUBLE_EQ(cyl->radius, std::string(name) == "m2_slider" ? 0.7 * 0.015 : 0.015);
+  }
+  const auto* f = dynamic_cast<const urdf::Cylinder*>(model->getLink("m4_link")->visual->geometry.get());
+  EXPECT_DOUBLE_EQ(f->length, 0.05);
+}
+
+}  // namespace
+}  // namespace rdopt::model

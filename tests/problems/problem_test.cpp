@@ -1,0 +1,172 @@
+#include "problems/problem.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rdopt::problems {
+namespace {
+
+const std::string kDir = std::string(RDOPT_SOURCE_DIR) + "/problems/";
+
+// SPEC.md's numbers, typed from its tables.
+TEST(Problems, ArmMatchesTheSpec) {
+  const Problem p = load_problem(kDir + "arm.yaml");
+  EXPECT_EQ(p.name, "arm");
+  EXPECT_EQ(p.axis, model::ChainAxis::kMinusZ);
+  EXPECT_EQ(p.num_modules, 6);
+  EXPECT_EQ(p.reference_point[0], 6.0);
+  EXPECT_EQ(p.reference_point[1], 8.0);
+  EXPECT_TRUE(p.X_WB.isApprox(Eigen::Isometry3d::Identity()));
+  const double pos[7][3] = {{0.3, 0.2, 0.0},  {0.3, -0.2, 0.0}, {0.6, 0.0, 0.0},
+                            {0.3, 0.2, -0.3}, {0.3, 0.0, -0.3}, {0.3, -0.2, -0.3},
+                            {0.0, 0.0, -0.6}};
+  ASSERT_EQ(p.targets.size(), 7u);
+  Eigen::Matrix3d forward;  // frame x = world up, frame z = world -x
+  forward << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(p.targets[i].X_WT.translation(), Eigen::Vector3d(pos[i][0], pos[i][1], pos[i][2]));
+    const Eigen::Matrix3d R = i < 6 ? forward : Eigen::Matrix3d::Identity();
+    EXPECT_LT((p.targets[i].X_WT.linear() - R).norm(), 1e-15) << i;
+  }
+}
+
+TEST(Problems, LegMatchesTheSpec) {
+  const Problem p = load_problem(kDir + "leg.yaml");
+  EXPECT_EQ(p.axis, model::ChainAxis::kMinusZ);
+  const double pos[8][3] = {{0.0, 0.0, -0.5}, {0.1, 0.0, -0.5},  {-0.1, 0.0, -0.5},
+                            {0.0, 0.1, -0.5}, {0.0, 0.0, -0.8},  {0.2, 0.0, -0.8},
+                            {-0.2, 0.0, -0.8}, {0.0, 0.2, -0.8}};
+  ASSERT_EQ(p.targets.size(), 8u);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(p.targets[i].X_WT.translation(), Eigen::Vector3d(pos[i][0], pos[i][1], pos[i][2]));
+    EXPECT_TRUE(p.targets[i].X_WT.linear().isIdentity(1e-15));
+  }
+}
+
+TEST(Problems, WideMatchesTheSpec) {
+  const Problem p = load_problem(kDir + "wide.yaml");
+  EXPECT_EQ(p.axis, model::ChainAxis::kPlusZ);
+  ASSERT_EQ(p.targets.size(), 9u);
+  EXPECT_EQ(p.targets[0].X_WT.translation(), Eigen::Vector3d(0, 0, 0.5));
+  EXPECT_TRUE(p.targets[0].X_WT.linear().isIdentity(1e-15));
+  int on_plane = 0;
+  for (double r : {0.3, 0.5}) {
+    for (double a : {0.0, M_PI / 2, M_PI, -M_PI / 2}) {
+      const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0);
+      bool found = false;
+      for (const Target& t : p.targets) {
+        if ((t.X_WT.translation() - r * radial).norm() > 1e-15) continue;
+        found = true;
+        EXPECT_LT((t.X_WT.linear().col(2) - radial).norm(), 1e-15);  // z radially outward
+        EXPECT_LT((t.X_WT.linear().col(0) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-15);  // x down
+      }
+      EXPECT_TRUE(found) << r << " " << a;
+      on_plane += found;
+    }
+  }
+  EXPECT_EQ(on_plane, 8);
+}
+
+const char* kGood = R"(name: t
+root:
+  position: [0, 0, 0]
+  rpy: [0, 0, 0]
+chain_axis: +z
+modules: 3
+targets:
+  - position: [0.1, 0.0, 0.3]
+    rpy: [0, pi/2, -3*pi/4]
+  - position: [0.1, 0.0, 0.3]
+    quaternion: [0.7071068, 0, 0.7071068, 0]
+)";
+
+TEST(Problems, ParsesPiExpressionsAndQuaternions) {
+  const Problem p = parse_problem(kGood, "good.yaml");
+  EXPECT_EQ(p.num_modules, 3);
+  EXPECT_EQ(p.reference_point[0], 6.0);  // the default
+  const Eigen::Matrix3d R0 = p.targets[0].X_WT.linear();
+  EXPECT_NEAR(R0(2, 0), -1.0, 1e-15);  // pitch pi/2 sends x to -z
+  const Eigen::Matrix3d R1 = p.targets[1].X_WT.linear();
+  EXPECT_LT((R1 - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix()).norm(),
+            1e-6);
+  EXPECT_EQ(p.targets[1].name, "2");
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_problem(text, "bad.yaml");
+  } catch (const ProblemError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+// Each bad file gets "file:line: what is wrong" with the line of the culprit.
+TEST(Problems, RejectsBadFilesWithFileLineAndReason) {
+  struct Case {
+    std::string text;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {replace(kGood, "modules: 3", "modules: 3\ncolour: red"), "bad.yaml:7: unknown key 'colour'"},
+      {replace(kGood, "chain_axis: +z\n", ""), "bad.yaml:1: missing field 'chain_axis'"},
+      {replace(kGood, "  - position: [0.1, 0.0, 0.3]\n    rpy", "  - rpy"),
+       "bad.yaml:8: missing field 'position' in target 1"},
+      {replace(kGood, "    rpy: [0, pi/2, -3*pi/4]\n", ""),
+       "bad.yaml:8: missing field 'rpy' or 'quaternion' in target 1"},
+      {replace(kGood, "[0.1, 0.0, 0.3]\n    rpy", "[0.1, .nan, 0.3]\n    rpy"),
+       "bad.yaml:8: target 1 position[1] is not finite: .nan"},
+      {replace(kGood, "rpy: [0, 0, 0]", "rpy: [0, .inf, 0]"), "bad.yaml:4: root rpy[1] is not finite"},
+      {replace(kGood, "[0.7071068, 0, 0.7071068, 0]", "[1, 0, 0.5, 0]"),
+       "bad.yaml:11: target 2 quaternion has norm 1.11803"},
+      {replace(kGood, "chain_axis: +z", "chain_axis: x"), "bad.yaml:5: chain_axis must be +z or -z, got 'x'"},
+      {replace(kGood, "modules: 3", "modules: -2"), "bad.yaml:6: modules must be a whole number"},
+      {replace(kGood, "modules: 3", "modules: 2.5"), "bad.yaml:6: modules must be a whole number"},
+      {replace(kGood, "[0.1, 0.0, 0.3]\n    rpy", "[0.1, zero, 0.3]\n    rpy"),
+       "bad.yaml:8: target 1 position[1] is not a number: 'zero'"},
+      {replace(kGood, "[0.1, 0.0, 0.3]\n    rpy", "[0.1, 0.3]\n    rpy"),
+       "bad.yaml:8: target 1 position must be a list of 3 numbers"},
+      {std::string(kGood).substr(0, std::string(kGood).find("targets:")) + "targets: []\n",
+       "bad.yaml:7: targets is empty"},
+      {replace(kGood, "modules: 3", "modules: 3\nmodules: 4"), "bad.yaml:7: duplicate key 'modules'"},
+      {replace(kGood, "    rpy: [0, pi/2, -3*pi/4]", "    rpy: [0, 0, 0]\n    quaternion: [1, 0, 0, 0]"),
+       "bad.yaml:10: target 1 gives both rpy and quaternion"},
+      {replace(kGood, "targets:", "targets: [unclosed"), "bad.yaml:"},
+      {"", "bad.yaml:1: empty problem file"},
+      {replace(kGood, "modules: 3", "modules: 3\nreference_point: [6, -1]"),
+       "bad.yaml:7: reference_point must be positive"},
+      {replace(kGood, "root:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]", "root: [0, 0, 0]"),
+       "bad.yaml:2: root must be a mapping"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = error_of(c.text);
+    EXPECT_EQ(e.rfind(c.expected, 0), 0u) << "got: " << e << "\nexpected: " << c.expected;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;  // one line
+  }
+}
+
+TEST(Problems, ReportsAMissingFile) {
+  try {
+    load_problem("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const ProblemError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml:1: cannot open the problem file");
+  }
+}
+
+TEST(Problems, MakeChainChecksTheModuleCount) {
+  const Problem p = load_problem(kDir + "arm.yaml");
+  EXPECT_THROW(p.make_chain(model::make_design("P F", {0.2, 0.1})), std::invalid_argument);
+  const model::Chain c = p.make_chain(model::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}));
+  EXPECT_EQ(c.axis(), model::ChainAxis::kMinusZ);
+}
+
+}  // namespace
+}  // namespace rdopt::problems
