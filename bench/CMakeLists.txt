@@ -1,1 +1,8 @@
+find_package(benchmark REQUIRED)
 
+add_executable(ik_protocol ik_protocol.cpp)
+target_link_libraries(ik_protocol PRIVATE rdopt::solver)
+
+add_executable(kinematics_bench kinematics_bench.cpp)
+target_link_libraries(kinematics_bench PRIVATE rdopt::solver benchmark::benchmark)
+target_compile_definitions(kinematics_bench PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,12 @@
+// The subcommands of rdopt; each registers itself on the app and runs from
+// its callback.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rdopt::cli {
+
+void add_eval_command(CLI::App& app);
+void add_urdf_command(CLI::App& app);
+
+}  // namespace rdopt::cli

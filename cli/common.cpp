@@ -1,0 +1,89 @@
+#include "cli/common.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace rdopt::cli {
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::string item;
+  std::istringstream in(text);
+  auto flush = [&] {
+    if (item.empty()) return;
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size()) throw UserError(option + ": '" + item + "' is not a number");
+    if (!std::isfinite(v)) throw UserError(option + ": '" + item + "' is not finite");
+    out.push_back(v);
+    item.clear();
+  };
+  for (char c : text) {
+    if (c == ',' || c == ' ' || c == '\t') {
+      flush();
+    } else {
+      item += c;
+    }
+  }
+  flush();
+  if (out.empty()) throw UserError(option + ": no numbers given");
+  return out;
+}
+
+problems::Problem load_problem_or_fail(const std::string& path) {
+  try {
+    return problems::load_problem(path);
+  } catch (const problems::ProblemError& e) {
+    throw UserError(e.what());
+  }
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp =
+      path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    throw UserError("cannot write " + path.string() + ": " + std::strerror(errno));
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
+                  std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
+  const int err = errno;
+  if (std::fclose(f) != 0 || !ok) {
+    std::filesystem::remove(tmp);
+    throw UserError("cannot write " + path.string() + ": " + std::strerror(ok ? errno : err));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw UserError("cannot write " + path.string() + ": " + ec.message());
+  }
+}
+
+std::string fixed(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string format_vector(const Eigen::VectorXd& v, int digits) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i > 0) s += ", ";
+    s += fixed(v[i], digits);
+  }
+  return s + "]";
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,36 @@
+// What every rdopt subcommand shares: user errors, argument parsing, atomic
+// file output, table formatting.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/chain.hpp"
+#include "problems/problem.hpp"
+
+namespace rdopt::cli {
+
+/// A mistake of the user's: printed as one line, exit code 2.
+class UserError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// "0.1,0.05,0.2" or "0.1 0.05 0.2" -> numbers; throws UserError naming `option`.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+
+/// Loads a problem; ProblemError becomes a UserError with the same "file:line: ..." text.
+problems::Problem load_problem_or_fail(const std::string& path);
+
+/// Writes `text` to `path` through a temporary file in the same directory and
+/// a rename, so readers never see a partial file. Throws UserError.
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+/// Fixed-point with `digits` decimals.
+std::string fixed(double x, int digits);
+/// "[0.1, -0.2]" with `digits` decimals.
+std::string format_vector(const Eigen::VectorXd& v, int digits);
+
+}  // namespace rdopt::cli

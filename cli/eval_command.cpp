@@ -1,0 +1,91 @@
+// rdopt eval: E_task and E_design of one design on a problem, with the IK
+// solution of every target.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "solver/pareto.hpp"
+#include "solver/result.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+struct EvalArgs {
+  std::string problem;
+  std::string modules;
+  std::string lengths;
+  std::string json;
+  std::uint64_t seed = 0;
+  int starts = solver::IkOptions{}.max_starts;
+};
+
+void run_eval(const EvalArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  model::Design design;
+  try {
+    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"),
+                                problem.num_modules);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  if (a.starts < 1) throw UserError("--starts must be at least 1");
+  solver::IkOptions ik;
+  ik.seed = a.seed;
+  ik.max_starts = a.starts;
+  const auto t0 = std::chrono::steady_clock::now();
+  solver::DesignResult r = solver::evaluate_design(problem, design, ik);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::printf("problem   %s (%s), %zu targets, chain axis %s\n", problem.name.c_str(),
+              problem.source.c_str(), problem.targets.size(), model::to_string(problem.axis).c_str());
+  std::printf("design    %s  lengths", model::format_structure(design.types).c_str());
+  for (double l : design.lengths) std::printf(" %s", fixed(l, 3).c_str());
+  std::printf("\n\n%-7s %9s %9s %9s  %s\n", "target", "error", "pos [m]", "ang [rad]", "q");
+  for (std::size_t i = 0; i < r.targets.size(); ++i) {
+    const solver::TargetResult& t = r.targets[i];
+    std::printf("%-7s %9.6f %9.6f %9.6f  %s\n", problem.targets[i].name.c_str(), t.error,
+                t.position_error, t.angle_error, format_vector(t.q, 4).c_str());
+  }
+  std::printf("\nE_task    %.6f\n", r.e_task);
+  std::printf("E_design  %.6f  (E_joint %d + E_length %.6f)\n", r.e_design,
+              model::joint_count(design.types), model::total_length(design));
+  std::printf("IK        %d starts per target at most, seed %llu, %.2f ms\n", a.starts,
+              static_cast<unsigned long long>(a.seed), seconds * 1e3);
+
+  if (!a.json.empty()) {
+    solver::RunResult run;
+    run.problem = problem.name;
+    run.method = "eval";
+    run.seed = a.seed;
+    run.wall_time_s = seconds;
+    run.evaluations = 1;
+    run.reference_point = problem.reference_point;
+    run.hypervolume = solver::hypervolume({{r.e_task, r.e_design}}, problem.reference_point);
+    run.designs.push_back(std::move(r));
+    write_file_atomic(a.json, solver::to_json(run));
+    std::printf("wrote     %s\n", a.json.c_str());
+  }
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate one design on a problem: IK of every target, E_task, E_design");
+  cmd->add_option("--problem", args->problem, "Problem file (YAML, see problems/README.md)")->required();
+  cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();
+  cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
+  cmd->add_option("--json", args->json, "Also write the result in SPEC.md's JSON layout to this file");
+  cmd->add_option("--seed", args->seed, "Seed of the IK's random restarts")->capture_default_str();
+  cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
+  cmd->footer(
+      "Example:\n"
+      "  rdopt eval --problem problems/arm.yaml --modules \"P F O F O F\" \\\n"
+      "             --lengths 0.1,0.05,0.2,0.1,0.15,0.045 --json arm-a.json\n");
+  cmd->callback([args] { run_eval(*args); });
+}
+
+}  // namespace rdopt::cli

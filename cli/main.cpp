@@ -1,0 +1,59 @@
+// rdopt: designs serial robots from joint modules for a set of target poses.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+
+namespace {
+
+// One line, exit code 2, for every mistake of the user's.
+int fail(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n') c = ' ';
+  }
+  std::fprintf(stderr, "rdopt: error: %s\n", line.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "rdopt - robot design optimisation with rotational and prismatic joint modules.\n"
+      "Finds serial robots built from R P Y O S F modules that trade task error (E_task)\n"
+      "against design cost (E_design = DOF + total length)."};
+  app.name("rdopt");
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rdopt 0.1.0");
+  app.footer(
+      "Examples:\n"
+      "  rdopt eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045\n"
+      "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.urdf\n"
+      "Run 'rdopt SUBCOMMAND --help' for a subcommand's options.\n");
+  rdopt::cli::add_eval_command(app);
+  rdopt::cli::add_urdf_command(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) return fail("unknown subcommand '" + std::string(argv[1]) + "' (expected one of: " + known + ")");
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what() + std::string("; see 'rdopt --help'"));
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  return 0;
+}

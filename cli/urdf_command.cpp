@@ -1,0 +1,70 @@
+// rdopt urdf: the URDF of a design.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "model/urdf.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+struct UrdfArgs {
+  std::string modules;
+  std::string lengths;
+  std::string problem;
+  std::string axis = "+z";
+  std::string output;
+  std::string name = "rdopt_robot";
+};
+
+void run_urdf(const UrdfArgs& a) {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  model::ChainAxis axis;
+  std::optional<int> count;
+  try {
+    axis = model::parse_chain_axis(a.axis);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(std::string("--axis: ") + e.what());
+  }
+  if (!a.problem.empty()) {
+    const problems::Problem p = load_problem_or_fail(a.problem);
+    X_WB = p.X_WB;
+    axis = p.axis;
+    count = p.num_modules;
+  }
+  model::Design design;
+  try {
+    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"), count);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  model::UrdfOptions o;
+  o.robot_name = a.name;
+  const std::string xml = model::to_urdf(model::Chain(design, X_WB, axis), o);
+  write_file_atomic(a.output, xml);
+  std::printf("wrote %s: %s, %d joints, chain axis %s\n", a.output.c_str(),
+              model::format_structure(design.types).c_str(), model::joint_count(design.types),
+              model::to_string(axis).c_str());
+}
+
+}  // namespace
+
+void add_urdf_command(CLI::App& app) {
+  auto args = std::make_shared<UrdfArgs>();
+  CLI::App* cmd = app.add_subcommand("urdf", "Write the URDF of a design");
+  cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();
+  cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
+  cmd->add_option("--problem", args->problem, "Take the root pose, chain axis and module count from this problem");
+  cmd->add_option("--axis", args->axis, "Chain axis +z or -z (without --problem)")->capture_default_str();
+  cmd->add_option("--name", args->name, "Robot name in the URDF")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output file")->required();
+  cmd->footer(
+      "Example:\n"
+      "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" \\\n"
+      "             --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.urdf\n");
+  cmd->callback([args] { run_urdf(*args); });
+}
+
+}  // namespace rdopt::cli

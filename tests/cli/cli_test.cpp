@@ -1,0 +1,158 @@
+// The rdopt binary end to end: output, files, and one-line errors with exit 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "problems/problem.hpp"
+#include "solver/result.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs rdopt with `args` (shell syntax) from the source directory.
+CommandRun rdopt(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / ("rdopt_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cmd = std::string("cd ") + RDOPT_SOURCE_DIR + " && " + RDOPT_BINARY + " " + args +
+                          " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("rdopt_cli_files_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+const std::string kArmA =
+    "--problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045";
+
+TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
+  const fs::path json = scratch("arm-a.json");
+  fs::remove(json);
+  const CommandRun r = rdopt("eval " + kArmA + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("E_task"), std::string::npos);
+  EXPECT_NE(r.out.find("E_design  5.645000"), std::string::npos) << r.out;
+  const rdopt::solver::RunResult run = rdopt::solver::run_result_from_json(slurp(json));
+  ASSERT_EQ(run.designs.size(), 1u);
+  const auto& d = run.designs[0];
+  EXPECT_EQ(run.problem, "arm");
+  EXPECT_EQ(d.targets.size(), 7u);
+  // Recompute every error by FK from the reported joint vectors.
+  const auto problem = rdopt::problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  std::vector<Eigen::VectorXd> q;
+  for (const auto& t : d.targets) q.push_back(t.q);
+  const auto again = rdopt::solver::recompute(problem, d.design, q);
+  EXPECT_NEAR(again.e_task, d.e_task, 1e-12);
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_NEAR(again.targets[i].error, d.targets[i].error, 1e-12);
+  EXPECT_NEAR(d.e_design, 5.645, 1e-12);
+  // The table shows the same E_task.
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "E_task    %.6f", d.e_task);
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+}
+
+TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
+  const fs::path urdf = scratch("robot.urdf");
+  fs::remove(urdf);
+  const CommandRun r = rdopt("urdf " + kArmA + " -o " + urdf.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(urdf));
+  const int status = std::system(("check_urdf " + urdf.string() + " >/dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "check_urdf rejected " << urdf;
+}
+
+TEST(Cli, HelpShowsARealExampleForEveryCommand) {
+  for (const char* args : {"--help", "eval --help", "urdf --help"}) {
+    const CommandRun r = rdopt(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.out.find("rdopt "), std::string::npos) << args;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << args;
+  }
+}
+
+TEST(Cli, BadInputGetsOneLineAndExitCode2) {
+  const fs::path bad = scratch("bad.yaml");
+  std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "subcommand"},
+      {"frobnicate", "frobnicate"},
+      {"eval --modules \"P F\" --lengths 0.1,0.1", "--problem"},
+      {"eval --problem " + bad.string() + " --modules \"P F O F O F\" --lengths 0.1,0.1,0.1,0.1,0.1,0.1",
+       bad.string() + ":3: unknown key 'colour'"},
+      {"eval --problem problems/nope.yaml --modules P --lengths 0.1", "problems/nope.yaml:1: cannot open"},
+      {"eval --problem problems/arm.yaml --modules \"P F X F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045",
+       "unknown module type 'X'"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O\" --lengths 0.1,0.05,0.2,0.1,0.15",
+       "problem asks for 6"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15",
+       "6 modules but 5 lengths"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.7,0.1,0.15,0.045",
+       "length 3 (O) = 0.7 is outside [0.1, 0.5]"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,abc,0.2,0.1,0.15,0.045",
+       "--lengths: 'abc' is not a number"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,nan,0.2,0.1,0.15,0.045",
+       "not finite"},
+      {"eval " + kArmA + " --json /nonexistent/dir/x.json", "cannot write /nonexistent/dir/x.json"},
+      {"eval " + kArmA + " --starts 0", "--starts must be at least 1"},
+      {"urdf --modules \"P F\" --lengths 0.1,0.1 --axis y -o x.urdf", "--axis"},
+      {"urdf --modules \"P F\" --lengths 0.1,0.1 -o /nonexistent/dir/x.urdf", "cannot write"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CommandRun r = rdopt(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("rdopt: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists("/nonexistent/dir/x.json"));
+}
+
+// The write fails at the final rename (the target is a directory): the
+// temporary file must be gone and nothing else written beside it.
+TEST(Cli, AFailedWriteLeavesNoPartialFile) {
+  const fs::path dir = scratch("failing");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "front.json" / "occupied");
+  const CommandRun r = rdopt("eval " + kArmA + " --json " + (dir / "front.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++entries;
+    EXPECT_EQ(e.path().filename(), "front.json");
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+}  // namespace
