@@ -74,7 +74,9 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
 std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
+  std::string s = buf;
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no "-0.000"
+  return s;
 }
 
 std::string format_vector(const Eigen::VectorXd& v, int digits) {
