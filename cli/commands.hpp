@@ -8,5 +8,7 @@ namespace rdopt::cli {
 
 void add_eval_command(CLI::App& app);
 void add_urdf_command(CLI::App& app);
+void add_solve_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
 
 }  // namespace rdopt::cli

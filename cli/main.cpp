@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
       "Run 'rdopt SUBCOMMAND --help' for a subcommand's options.\n");
   rdopt::cli::add_eval_command(app);
   rdopt::cli::add_urdf_command(app);
+  rdopt::cli::add_solve_command(app);
+  rdopt::cli::add_verify_command(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -4,7 +4,8 @@ find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(rdopt_solver ik.cpp ik_ceres.cpp pareto.cpp result.cpp)
+add_library(rdopt_solver
+  ik.cpp ik_ceres.cpp pareto.cpp result.cpp nsga2.cpp parallel.cpp search.cpp blackbox.cpp verify.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

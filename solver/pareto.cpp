@@ -1,6 +1,8 @@
 #include "solver/pareto.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <numeric>
 
 namespace rdopt::solver {
 
@@ -22,6 +24,70 @@ double hypervolume(const std::vector<Point2>& points, const Point2& reference) {
     }
   }
   return volume;
+}
+
+std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point2>& points) {
+  const std::size_t n = points.size();
+  std::vector<int> dominated_by(n, 0);
+  std::vector<std::vector<std::size_t>> dominates_list(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (dominates(points[i], points[j])) {
+        dominates_list[i].push_back(j);
+        ++dominated_by[j];
+      } else if (dominates(points[j], points[i])) {
+        dominates_list[j].push_back(i);
+        ++dominated_by[i];
+      }
+    }
+  }
+  std::vector<std::vector<std::size_t>> fronts;
+  std::vector<std::size_t> current;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dominated_by[i] == 0) current.push_back(i);
+  }
+  while (!current.empty()) {
+    std::vector<std::size_t> next;
+    for (std::size_t i : current) {
+      for (std::size_t j : dominates_list[i]) {
+        if (--dominated_by[j] == 0) next.push_back(j);
+      }
+    }
+    std::sort(next.begin(), next.end());
+    fronts.push_back(std::move(current));
+    current = std::move(next);
+  }
+  return fronts;
+}
+
+std::vector<double> crowding_distance(const std::vector<Point2>& points,
+                                      const std::vector<std::size_t>& front) {
+  const std::size_t n = front.size();
+  std::vector<double> distance(n, 0.0);
+  if (n == 0) return distance;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> order(n);
+  for (int k = 0; k < 2; ++k) {
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return points[front[a]][k] < points[front[b]][k];
+    });
+    const double lo = points[front[order.front()]][k];
+    const double hi = points[front[order.back()]][k];
+    if (lo == hi) continue;
+    const double width = hi - lo;
+    auto value = [&](std::ptrdiff_t r) {
+      if (r < 0) return -kInf;
+      if (r >= static_cast<std::ptrdiff_t>(n)) return kInf;
+      return points[front[order[r]]][k];
+    };
+    for (std::size_t r = 0; r < n; ++r) {
+      const double below = value(static_cast<std::ptrdiff_t>(r) - 1);
+      const double above = value(static_cast<std::ptrdiff_t>(r) + 1);
+      distance[order[r]] += (below == above ? 0.0 : above - below) / width;
+    }
+  }
+  return distance;
 }
 
 }  // namespace rdopt::solver

@@ -155,4 +155,71 @@ TEST(Cli, AFailedWriteLeavesNoPartialFile) {
   EXPECT_EQ(entries, 1);
 }
 
+TEST(Cli, SolveBlackboxWritesAVerifiableRunAndRefusesToOverwriteIt) {
+  const fs::path out = scratch("bb-run");
+  fs::remove_all(out);
+  const CommandRun r = rdopt("solve --method blackbox --problem problems/arm.yaml --trials 200 --seed 2 --workers 2 --out " +
+                             out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("trials       200"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("representatives"), std::string::npos) << r.out;
+  for (const char* f : {"front.json", "trials.csv", "history.csv"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(lines(slurp(out / "trials.csv")), 201);  // header + one row per trial
+  EXPECT_EQ(lines(slurp(out / "history.csv")), 5);  // header + 4 generations
+  const CommandRun v = rdopt("verify " + (out / "front.json").string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_NE(v.out.find("verified"), std::string::npos);
+  // A second run into the same folder is refused and touches nothing.
+  const std::string before = slurp(out / "front.json");
+  const CommandRun again = rdopt("solve --method blackbox --problem problems/arm.yaml --trials 50 --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(out / "front.json"), before);
+}
+
+TEST(Cli, VerifyRejectsATamperedFront) {
+  const fs::path json = scratch("tamper.json");
+  ASSERT_EQ(rdopt("eval " + kArmA + " --json " + json.string()).code, 0);
+  nlohmann::json j = nlohmann::json::parse(slurp(json));
+  // Target 5 is reached exactly, so a small change of q moves its error at first order.
+  j["designs"][0]["targets"][4]["q"][0] = j["designs"][0]["targets"][4]["q"][0].get<double>() + 1e-6;
+  std::ofstream(json) << j.dump();
+  const CommandRun v = rdopt("verify " + json.string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(v.code, 1);
+  EXPECT_NE(v.out.find("target 5: error"), std::string::npos) << v.out;
+  j["designs"][0]["lengths"][2] = 0.9;
+  std::ofstream(json) << j.dump();
+  EXPECT_EQ(rdopt("verify " + json.string() + " --problem problems/arm.yaml").code, 1);
+  std::ofstream(json) << "{\"problem\": 3}";
+  const CommandRun bad = rdopt("verify " + json.string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+}
+
+TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
+  const fs::path file = scratch("a-file");
+  std::ofstream(file) << "x";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--method annealing --trials 10", "unknown method 'annealing'"},
+      {"--trials 0", "--trials must be positive"},
+      {"--trials -3", "--trials must be positive"},
+      {"--time 0", "--time must be positive"},
+      {"--time -2", "--time must be positive"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const fs::path out = scratch("never");
+    const CommandRun r = rdopt("solve --problem problems/arm.yaml --out " + out.string() + " " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const CommandRun r = rdopt("solve --problem problems/arm.yaml --trials 10 --out " + file.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+  const CommandRun r2 = rdopt("solve --problem problems/arm.yaml --trials 10 --out /proc/rdopt-cannot-exist");
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_EQ(lines(r2.err), 1) << r2.err;
+}
+
 }  // namespace

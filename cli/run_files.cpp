@@ -1,0 +1,63 @@
+#include "cli/run_files.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "cli/common.hpp"
+#include "model/format.hpp"
+
+namespace rdopt::cli {
+
+namespace fs = std::filesystem;
+
+void prepare_run_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw UserError("--out " + dir.string() + " exists and is not a folder");
+  }
+  for (const char* f : {"front.json", "trials.csv", "history.csv", "structures.csv", "run.sqlite"}) {
+    if (fs::exists(dir / f, ec)) {
+      throw UserError("--out " + dir.string() + " already holds a run (" + f +
+                      "); choose another folder");
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw UserError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw UserError("--out " + dir.string() + ": the folder is not writable");
+  }
+}
+
+std::string trials_csv(const std::vector<solver::TrialRecord>& trials) {
+  std::string s = "trial,generation,modules";
+  const std::size_t n = trials.empty() ? 0 : trials.front().design.lengths.size();
+  for (std::size_t i = 1; i <= n; ++i) s += ",L" + std::to_string(i);
+  s += ",e_task,e_design,elapsed_s,cached\n";
+  for (const auto& t : trials) {
+    s += std::to_string(t.number) + "," + std::to_string(t.generation) + "," +
+         model::format_structure(t.design.types);
+    for (double l : t.design.lengths) s += "," + model::format_number(l);
+    s += "," + model::format_number(t.e_task) + "," + model::format_number(t.e_design) + "," +
+         fixed(t.elapsed_s, 6) + "," + (t.cached ? "1" : "0") + "\n";
+  }
+  return s;
+}
+
+std::string history_csv(const std::vector<solver::HistoryPoint>& history) {
+  std::string s = "elapsed_s,trials,evaluations,hypervolume\n";
+  for (const auto& h : history) {
+    s += fixed(h.elapsed_s, 6) + "," + std::to_string(h.trials) + "," + std::to_string(h.evaluations) +
+         "," + model::format_number(h.hypervolume) + "\n";
+  }
+  return s;
+}
+
+void write_run_files(const fs::path& dir, const solver::RunResult& front,
+                     const solver::SearchResult& search) {
+  write_file_atomic(dir / "trials.csv", trials_csv(search.trials));
+  write_file_atomic(dir / "history.csv", history_csv(search.history));
+  write_file_atomic(dir / "front.json", solver::to_json(front));
+}
+
+}  // namespace rdopt::cli

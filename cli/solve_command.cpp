@@ -1,0 +1,145 @@
+// rdopt solve: a Pareto front for a problem, written into a run folder.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/run_files.hpp"
+#include "solver/blackbox.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+struct SolveArgs {
+  std::string method = "blackbox";
+  std::string problem;
+  std::string out;
+  long long trials = 0;  // 0: not given
+  double time = 0;       // 0: not given
+  bool trials_given = false, time_given = false;
+  std::uint64_t seed = 1;
+  int workers = 0;
+  int starts = solver::IkOptions{}.max_starts;
+};
+
+int default_workers() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
+                   const solver::RunResult& front, int workers) {
+  std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers\n", a.method.c_str(),
+              problem.name.c_str(), problem.source.c_str(), static_cast<unsigned long long>(a.seed),
+              workers);
+  const double rate = s.wall_time_s > 0 ? static_cast<double>(s.trials.size()) / s.wall_time_s : 0;
+  std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
+              s.trials.size(), s.evaluations, s.wall_time_s, rate,
+              s.stopped_early ? " (interrupted)" : "");
+  std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n",
+              s.sampling_time_s, s.evaluation_time_s,
+              s.wall_time_s > 0 ? 100.0 * s.evaluation_time_s / s.wall_time_s : 0.0);
+  std::size_t inside = 0;
+  for (const auto& d : front.designs) {
+    inside += d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1];
+  }
+  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f (reference point %g, %g)\n\n",
+              front.designs.size(), inside, front.hypervolume, front.reference_point[0],
+              front.reference_point[1]);
+  std::printf("representatives: the best E_task per (DOF, prismatic or not) family on the front\n");
+  std::printf("  %-3s %-8s %-8s %-4s %-12s %s\n", "", "E_task", "E_design", "DOF", "modules", "lengths [m]");
+  const auto reps = solver::representatives(front);
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const auto& d = front.designs[reps[k]];
+    std::string lengths;
+    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    std::printf("  %-3s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(),
+                d.e_task, d.e_design, model::joint_count(d.design.types),
+                model::format_structure(d.design.types).c_str(), lengths.c_str());
+  }
+}
+
+void run_solve(const SolveArgs& a) {
+  if (a.method != "blackbox") {
+    throw UserError("--method: unknown method '" + a.method + "' (expected: blackbox)");
+  }
+  if (a.trials_given && a.trials <= 0) {
+    throw UserError("--trials must be positive, got " + std::to_string(a.trials));
+  }
+  if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  if (a.workers < 0) throw UserError("--workers must be at least 1");
+  if (a.starts < 1) throw UserError("--starts must be at least 1");
+  prepare_run_folder(a.out);
+
+  const int workers = a.workers > 0 ? a.workers : default_workers();
+  solver::BlackBoxOptions o;
+  o.max_trials = a.trials > 0 ? a.trials : (a.time > 0 ? 0 : 70000);
+  if (a.time > 0) o.time_budget = std::chrono::duration<double>(a.time);
+  o.workers = workers;
+  o.seed = a.seed;
+  o.ik.max_starts = a.starts;
+
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  double last_print = -1, last_snapshot = 0;
+  g_interrupted = false;
+  std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+  o.on_generation = [&](const solver::SearchProgress& p) {
+    if (tty && p.elapsed_s - last_print >= 0.2) {
+      last_print = p.elapsed_s;
+      std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
+      std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
+      std::fprintf(stderr, "\r  %6.1f%s  trials %s  front %zu  HV %.4f   ", p.elapsed_s, budget.c_str(),
+                   count.c_str(), p.front_size, p.hypervolume);
+    }
+    if (p.elapsed_s - last_snapshot >= 10.0) {  // a killed run keeps its last snapshot
+      last_snapshot = p.elapsed_s;
+      write_run_files(a.out, p.state->to_run_result(problem, a.method, a.seed), *p.state);
+    }
+    return !g_interrupted.load();
+  };
+  const solver::SearchResult s = solver::run_blackbox(problem, o);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (tty) std::fprintf(stderr, "\r%80s\r", "");
+  const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
+  write_run_files(a.out, front, s);
+  print_summary(problem, a, s, front, workers);
+  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv}\n", a.out.c_str());
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* cmd = app.add_subcommand("solve", "Find the Pareto front of a problem and write it into a run folder");
+  cmd->add_option("--method", args->method, "Search method: blackbox (the paper's NSGA-II)")->capture_default_str();
+  cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
+  cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)")->required();
+  CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
+  CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds");
+  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_option("--workers", args->workers, "Worker threads (default: the number of cores)");
+  cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
+  cmd->footer(
+      "Example:\n"
+      "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
+      "              --out runs/arm-bb\n");
+  cmd->callback([args, trials, time] {
+    args->trials_given = trials->count() > 0;
+    args->time_given = time->count() > 0;
+    run_solve(*args);
+  });
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,78 @@
+// rdopt verify: recomputes a result file's errors by FK and checks them.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "solver/verify.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+struct VerifyArgs {
+  std::string file;
+  std::string problem;
+  double tolerance = 1e-9;
+};
+
+class VerifyFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void run_verify(const VerifyArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  std::ifstream in(a.file, std::ios::binary);
+  if (!in) throw UserError(a.file + ": cannot open the result file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  solver::RunResult run;
+  try {
+    run = solver::run_result_from_json(ss.str());
+  } catch (const std::invalid_argument& e) {
+    throw UserError(a.file + ": " + e.what());
+  }
+  if (run.problem != problem.name) {
+    std::printf("note: %s is for problem '%s', checking against '%s'\n", a.file.c_str(),
+                run.problem.c_str(), problem.name.c_str());
+  }
+  const solver::VerifyReport rep = solver::verify(run, problem, a.tolerance);
+  if (rep.ok()) {
+    std::printf("verified %s: %zu designs (%zu pareto), %zu targets each; errors, e_task, e_design, "
+                "bounds, joint limits and hypervolume agree to %g (largest error difference %.3g)\n",
+                a.file.c_str(), rep.designs, rep.pareto_designs, problem.targets.size(), a.tolerance,
+                rep.max_error_difference);
+    return;
+  }
+  const std::size_t shown = std::min<std::size_t>(rep.problems.size(), 20);
+  for (std::size_t i = 0; i < shown; ++i) std::printf("%s\n", rep.problems[i].c_str());
+  if (shown < rep.problems.size()) std::printf("... and %zu more\n", rep.problems.size() - shown);
+  throw VerifyFailed("");
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Recompute every error of a result file by FK and check it (exit 0: verified, 1: not)");
+  cmd->add_option("file", args->file, "Result file (front.json or eval --json output)")->required();
+  cmd->add_option("--problem", args->problem, "Problem file the result is for")->required();
+  cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")->capture_default_str();
+  cmd->footer(
+      "Example:\n"
+      "  rdopt verify runs/arm-bb/front.json --problem problems/arm.yaml\n");
+  cmd->callback([args] {
+    try {
+      run_verify(*args);
+    } catch (const VerifyFailed&) {
+      std::fflush(stdout);
+      std::exit(1);
+    }
+  });
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,160 @@
+#include "solver/blackbox.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "solver/parallel.hpp"
+
+namespace rdopt::solver {
+
+using Clock = std::chrono::steady_clock;
+
+model::Design decode_genome(const Genome& genome) {
+  model::Design d;
+  for (std::size_t i = 0; i < genome.categorical.size(); ++i) {
+    const model::ModuleType t = model::kAllModuleTypes.at(genome.categorical[i]);
+    const model::Interval b = model::length_bounds(t);
+    d.types.push_back(t);
+    d.lengths.push_back(b.lower + (b.upper - b.lower) * genome.real.at(i));
+  }
+  return d;
+}
+
+Genome encode_design(const model::Design& design) {
+  Genome g;
+  for (std::size_t i = 0; i < design.types.size(); ++i) {
+    const auto it = std::find(model::kAllModuleTypes.begin(), model::kAllModuleTypes.end(), design.types[i]);
+    g.categorical.push_back(static_cast<int>(it - model::kAllModuleTypes.begin()));
+    const model::Interval b = model::length_bounds(design.types[i]);
+    g.real.push_back((design.lengths[i] - b.lower) / (b.upper - b.lower));
+  }
+  return g;
+}
+
+RunResult SearchResult::to_run_result(const problems::Problem& problem, const std::string& method,
+                                      std::uint64_t seed) const {
+  RunResult r;
+  r.problem = problem.name;
+  r.method = method;
+  r.seed = seed;
+  r.wall_time_s = wall_time_s;
+  r.evaluations = evaluations;
+  r.reference_point = problem.reference_point;
+  r.hypervolume = archive.hypervolume(problem.reference_point);
+  for (const auto& e : archive.entries()) r.designs.push_back(e.value);
+  std::sort(r.designs.begin(), r.designs.end(), [](const DesignResult& a, const DesignResult& b) {
+    return a.e_task < b.e_task || (a.e_task == b.e_task && a.e_design < b.e_design);
+  });
+  for (auto& d : r.designs) d.pareto = true;
+  return r;
+}
+
+namespace {
+
+std::string genome_key(const Genome& g) {
+  std::string key(g.categorical.size() * sizeof(int) + g.real.size() * sizeof(double), '\0');
+  std::memcpy(key.data(), g.categorical.data(), g.categorical.size() * sizeof(int));
+  std::memcpy(key.data() + g.categorical.size() * sizeof(int), g.real.data(), g.real.size() * sizeof(double));
+  return key;
+}
+
+}  // namespace
+
+SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options) {
+  if (options.max_trials <= 0 && !options.time_budget) {
+    throw std::invalid_argument("black-box search needs a trial or a time budget");
+  }
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  Nsga2Options nsga = options.nsga2;
+  nsga.seed = mix_seed(options.seed, 0x4e534741);  // "NSGA"
+  IkOptions ik = options.ik;
+  ik.seed = mix_seed(options.seed, 0x494b);  // "IK"
+  Nsga2 sampler(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
+                problem.num_modules, nsga);
+  const auto targets = problem.target_poses();
+  WorkerPool pool(options.workers);
+
+  SearchResult out;
+  out.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik));
+  std::unordered_map<std::string, Point2> cache;
+  const double budget_s = options.time_budget ? options.time_budget->count() : 0.0;
+  long long trials = 0;
+  while (true) {
+    if (options.max_trials > 0 && trials >= options.max_trials) break;
+    if (options.time_budget && elapsed() >= budget_s) break;
+
+    const auto t_sample = Clock::now();
+    std::vector<Genome> genomes = sampler.ask();
+    if (options.max_trials > 0 && trials + static_cast<long long>(genomes.size()) > options.max_trials) {
+      genomes.resize(static_cast<std::size_t>(options.max_trials - trials));
+    }
+    // Distinct genomes not seen before are evaluated; the rest come from the cache.
+    std::vector<std::size_t> fresh;
+    std::unordered_map<std::string, std::size_t> first_in_batch;
+    std::vector<std::string> keys;
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      keys.push_back(genome_key(genomes[i]));
+      if (cache.count(keys[i]) == 0 && first_in_batch.emplace(keys[i], i).second) fresh.push_back(i);
+    }
+    out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_sample).count();
+
+    const auto t_eval = Clock::now();
+    std::vector<DesignResult> results(fresh.size());
+    std::vector<double> done_at(fresh.size());
+    pool.run(fresh.size(), [&](std::size_t k, int) {
+      results[k] = evaluate_design(problem, decode_genome(genomes[fresh[k]]), ik);
+      done_at[k] = elapsed();
+    });
+    out.evaluation_time_s += std::chrono::duration<double>(Clock::now() - t_eval).count();
+
+    const auto t_book = Clock::now();
+    std::vector<Point2> objectives(genomes.size());
+    std::unordered_map<std::size_t, std::size_t> fresh_slot;
+    for (std::size_t k = 0; k < fresh.size(); ++k) fresh_slot[fresh[k]] = k;
+    const double batch_done = elapsed();
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      TrialRecord rec;
+      rec.number = trials + static_cast<long long>(i);
+      rec.generation = sampler.generation();
+      rec.design = decode_genome(genomes[i]);
+      if (auto it = fresh_slot.find(i); it != fresh_slot.end()) {
+        const DesignResult& r = results[it->second];
+        objectives[i] = {r.e_task, r.e_design};
+        cache.emplace(keys[i], objectives[i]);
+        out.archive.offer(objectives[i], r);
+        rec.elapsed_s = done_at[it->second];
+      } else {
+        objectives[i] = cache.at(keys[i]);
+        rec.cached = true;
+        rec.elapsed_s = batch_done;
+      }
+      rec.e_task = objectives[i][0];
+      rec.e_design = objectives[i][1];
+      out.trials.push_back(std::move(rec));
+    }
+    sampler.tell(objectives);
+    trials += static_cast<long long>(genomes.size());
+    out.evaluations += static_cast<long long>(fresh.size());
+    const double hv = out.archive.hypervolume(problem.reference_point);
+    out.history.push_back({elapsed(), trials, out.evaluations, hv});
+    out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_book).count();
+
+    if (options.on_generation) {
+      out.wall_time_s = elapsed();
+      const SearchProgress p{out.wall_time_s, budget_s, trials, options.max_trials, out.evaluations,
+                             out.archive.size(), hv, &out};
+      if (!options.on_generation(p)) {
+        out.stopped_early = true;
+        break;
+      }
+    }
+  }
+  out.wall_time_s = elapsed();
+  return out;
+}
+
+}  // namespace rdopt::solver

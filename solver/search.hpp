@@ -1,0 +1,77 @@
+// What every design search (the black-box baseline, the hybrid) reports: the
+// trials, the hypervolume history and the Pareto archive of the designs found.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "model/design.hpp"
+#include "solver/pareto.hpp"
+#include "solver/result.hpp"
+
+namespace rdopt::solver {
+
+/// Tolerance of front archives: E_task values closer than the IK tolerance
+/// times the number of targets are ties (below the solver's precision).
+Point2 task_tolerance(const problems::Problem& problem, const IkOptions& ik);
+
+/// The representative designs of a front, as the paper picks them: one per
+/// family (DOF count, has a prismatic joint), the one with the best E_task,
+/// among the designs inside the reference box. Indices into run.designs,
+/// ordered by E_design descending (label (A) first).
+std::vector<std::size_t> representatives(const RunResult& run);
+
+/// "A", "B", ..., "Z", "AA", ...
+std::string representative_label(std::size_t k);
+
+struct TrialRecord {
+  long long number = 0;
+  int generation = 0;
+  model::Design design;
+  double e_task = 0;
+  double e_design = 0;
+  double elapsed_s = 0;  ///< since the start of the run, when its result was known
+  bool cached = false;   ///< a duplicate of an earlier trial: not evaluated again
+};
+
+struct HistoryPoint {
+  double elapsed_s = 0;
+  long long trials = 0;
+  long long evaluations = 0;
+  double hypervolume = 0;
+};
+
+struct SearchResult;
+
+struct SearchProgress {
+  double elapsed_s = 0;
+  double budget_s = 0;  ///< 0 without a time budget
+  long long trials = 0;
+  long long max_trials = 0;  ///< 0 without a trial budget
+  long long evaluations = 0;
+  std::size_t front_size = 0;
+  double hypervolume = 0;
+  const SearchResult* state = nullptr;  ///< everything so far (valid during the call)
+};
+
+/// Called after every generation; return false to stop the search there.
+using ProgressCallback = std::function<bool(const SearchProgress&)>;
+
+struct SearchResult {
+  ParetoArchive<DesignResult> archive;
+  std::vector<TrialRecord> trials;
+  std::vector<HistoryPoint> history;
+  long long evaluations = 0;  ///< distinct designs evaluated
+  double wall_time_s = 0;
+  double sampling_time_s = 0;    ///< the search's own bookkeeping
+  double evaluation_time_s = 0;  ///< wall time spent evaluating designs
+  bool stopped_early = false;    ///< the callback asked to stop
+
+  /// The archive as a RunResult (designs sorted by E_task, all pareto = true).
+  RunResult to_run_result(const problems::Problem& problem, const std::string& method,
+                          std::uint64_t seed) const;
+};
+
+}  // namespace rdopt::solver
