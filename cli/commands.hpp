@@ -10,5 +10,6 @@ void add_eval_command(CLI::App& app);
 void add_urdf_command(CLI::App& app);
 void add_solve_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
+void add_design_command(CLI::App& app);
 
 }  // namespace rdopt::cli

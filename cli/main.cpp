@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   rdopt::cli::add_urdf_command(app);
   rdopt::cli::add_solve_command(app);
   rdopt::cli::add_verify_command(app);
+  rdopt::cli::add_design_command(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -3,9 +3,12 @@
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Ipopt's flags from pkg-config (ipopt.pc carries -DHAVE_CSTDDEF).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rdopt_solver
-  ik.cpp ik_ceres.cpp pareto.cpp result.cpp nsga2.cpp parallel.cpp search.cpp blackbox.cpp verify.cpp)
+  ik.cpp ik_ceres.cpp pareto.cpp result.cpp nsga2.cpp parallel.cpp search.cpp blackbox.cpp verify.cpp
+  structure.cpp joint_nlp.cpp structure_front.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
-target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json)
+target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

@@ -181,7 +181,7 @@ IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eig
     if (best.converged || best.starts >= options_.max_starts) return false;
     return !options_.time_budget || Clock::now() - start_time < *options_.time_budget;
   };
-  run(Eigen::VectorXd::Zero(n));
+  if (options_.start_from_zero) run(Eigen::VectorXd::Zero(n));
   for (const auto& s : seeds) {
     if (!budget_left()) break;
     if (s.size() == n) run(s);

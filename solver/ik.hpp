@@ -7,7 +7,8 @@
 //    a preallocated workspace: no allocation per iteration.
 //  - kCeres: the same problem in ceres::Problem (DENSE_QR, box bounds), kept as
 //    the reference the fast solver is tested and benchmarked against.
-// The multi-start policy (solve_pose): q = 0 first, then the caller's seeds
+// The multi-start policy (solve_pose): q = 0 first (unless start_from_zero is
+// off), then the caller's seeds
 // (e.g. the solutions found for the task's other targets), then seeded random
 // starts uniform in the limits, until ||e|| < tolerance or the budget
 // (max_starts, and an optional wall-clock deadline) is spent.
@@ -45,6 +46,9 @@ struct IkOptions {
   std::optional<std::chrono::nanoseconds> time_budget = std::nullopt;
   /// Seed of the random starts (each pose draws from its own stream).
   std::uint64_t seed = 0;
+  /// Start from q = 0 before the seeds (off: the seeds first, for refining a
+  /// known good solution).
+  bool start_from_zero = true;
 };
 
 enum class IkStatus {

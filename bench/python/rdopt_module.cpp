@@ -1,0 +1,105 @@
+// The Python module `rdopt`: rdopt's own evaluator and front archive for
+// Python drivers such as the Optuna peer (bench/optuna_peer.py).
+//
+//   import rdopt
+//   p = rdopt.load_problem("problems/arm.yaml")
+//   r = rdopt.evaluate(p, "P F O F O F", [0.1, 0.05, 0.2, 0.1, 0.15, 0.045])
+//   r.e_task, r.e_design, r.targets[0].q
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "model/module.hpp"
+#include "solver/pareto.hpp"
+#include "solver/random.hpp"
+#include "solver/result.hpp"
+#include "solver/search.hpp"
+
+namespace py = pybind11;
+using namespace rdopt;
+
+namespace {
+
+// A front in SPEC's layout, filled by a Python driver.
+class FrontArchive {
+ public:
+  FrontArchive(const problems::Problem& problem, double ik_tolerance)
+      : problem_(problem), archive_(solver::task_tolerance(problem, {.tolerance = ik_tolerance})) {}
+  bool offer(const solver::DesignResult& r) { return archive_.offer({r.e_task, r.e_design}, r); }
+  double hypervolume() const { return archive_.hypervolume(problem_.reference_point); }
+  std::size_t size() const { return archive_.size(); }
+  std::string to_json(const std::string& method, std::uint64_t seed, double wall_time_s,
+                      long long evaluations) const {
+    solver::SearchResult s;
+    s.archive = archive_;
+    s.wall_time_s = wall_time_s;
+    s.evaluations = evaluations;
+    return solver::to_json(s.to_run_result(problem_, method, seed));
+  }
+
+ private:
+  problems::Problem problem_;
+  solver::ParetoArchive<solver::DesignResult> archive_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(rdopt, m) {
+  m.doc() = "rdopt's evaluator for Python drivers (the Optuna peer)";
+
+  py::register_exception<problems::ProblemError>(m, "ProblemError", PyExc_ValueError);
+
+  py::class_<problems::Problem>(m, "Problem")
+      .def_readonly("name", &problems::Problem::name)
+      .def_readonly("num_modules", &problems::Problem::num_modules)
+      .def_readonly("reference_point", &problems::Problem::reference_point)
+      .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); });
+
+  py::class_<solver::TargetResult>(m, "TargetResult")
+      .def_property_readonly("q", [](const solver::TargetResult& t) {
+        return std::vector<double>(t.q.data(), t.q.data() + t.q.size());
+      })
+      .def_readonly("error", &solver::TargetResult::error)
+      .def_readonly("position_error", &solver::TargetResult::position_error)
+      .def_readonly("angle_error", &solver::TargetResult::angle_error);
+
+  py::class_<solver::DesignResult>(m, "DesignResult")
+      .def_property_readonly("modules", [](const solver::DesignResult& d) { return model::format_structure(d.design.types); })
+      .def_property_readonly("lengths", [](const solver::DesignResult& d) { return d.design.lengths; })
+      .def_readonly("e_task", &solver::DesignResult::e_task)
+      .def_readonly("e_design", &solver::DesignResult::e_design)
+      .def_readonly("targets", &solver::DesignResult::targets);
+
+  m.def("load_problem", [](const std::string& path) { return problems::load_problem(path); },
+        py::arg("path"), "Loads a problem file (raises ProblemError: 'file:line: what is wrong').");
+
+  m.def(
+      "evaluate",
+      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
+         std::uint64_t seed, int starts) {
+        const model::Design d = model::make_design(modules, std::move(lengths), p.num_modules);
+        py::gil_scoped_release release;
+        return solver::evaluate_design(p, d, {.max_starts = starts, .seed = seed});
+      },
+      py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("seed") = 0,
+      py::arg("starts") = solver::IkOptions{}.max_starts,
+      "IK of every target (rdopt's default policy): a DesignResult with e_task, e_design, targets.");
+
+  m.def("length_bounds", [](const std::string& letter) {
+    const auto t = letter.size() == 1 ? model::module_type_from_letter(letter[0]) : std::nullopt;
+    if (!t) throw py::value_error("unknown module type '" + letter + "'");
+    const model::Interval b = model::length_bounds(*t);
+    return std::make_pair(b.lower, b.upper);
+  });
+  m.def("mix_seed", &solver::mix_seed, "Seed derivation used by rdopt's searches.");
+  m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, 0x494b); },
+        "The IK seed rdopt's black-box search derives from its run seed.");
+  m.def("hypervolume", &solver::hypervolume, py::arg("points"), py::arg("reference"));
+
+  py::class_<FrontArchive>(m, "FrontArchive")
+      .def(py::init<const problems::Problem&, double>(), py::arg("problem"), py::arg("ik_tolerance") = 1e-6)
+      .def("offer", &FrontArchive::offer)
+      .def("hypervolume", &FrontArchive::hypervolume)
+      .def("__len__", &FrontArchive::size)
+      .def("to_json", &FrontArchive::to_json, py::arg("method"), py::arg("seed"), py::arg("wall_time_s"),
+           py::arg("evaluations"), "front.json text in SPEC's layout");
+}

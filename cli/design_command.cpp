@@ -1,0 +1,114 @@
+// rdopt design: the single design instance - one structure's front (its
+// optimal lengths and joint vectors for each total length), or one point.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "solver/pareto.hpp"
+#include "solver/structure_front.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+struct DesignArgs {
+  std::string problem;
+  std::string modules;
+  double length_sum = 0;
+  bool length_sum_given = false;
+  std::string json;
+  std::uint64_t seed = 0;
+  solver::InnerOptions inner;
+};
+
+void run_design(const DesignArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  model::Structure types;
+  try {
+    types = model::parse_structure(a.modules);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  if (static_cast<int>(types.size()) != problem.num_modules) {
+    throw UserError("--modules has " + std::to_string(types.size()) + " modules, the problem asks for " +
+                    std::to_string(problem.num_modules));
+  }
+  const solver::CanonicalStructure s = solver::canonicalize(types);
+  double lo = 0, hi = 0;
+  for (const auto& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
+  if (a.length_sum_given && !(a.length_sum >= lo - 1e-12)) {
+    throw UserError("--length-sum " + fixed(a.length_sum, 4) + " is below the structure's shortest total length " +
+                    fixed(lo, 4));
+  }
+  solver::InnerOptions o = a.inner;
+  o.seed = a.seed;
+  const solver::StructureFront f = a.length_sum_given
+                                       ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
+                                       : solver::solve_structure(problem, s, o);
+  std::printf("problem    %s (%s), %zu targets\n", problem.name.c_str(), problem.source.c_str(),
+              problem.targets.size());
+  std::printf("structure  %s", model::format_structure(types).c_str());
+  if (s.key() != model::format_structure(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
+  std::printf(", %d DOF, total length in [%s, %s] m\n", model::joint_count(s.types), fixed(lo, 3).c_str(),
+              fixed(hi, 3).c_str());
+  std::printf("solve      %zu points, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
+              "%.1f ms in all%s\n\n",
+              f.points.size(), f.nlp_solves, f.nlp_iterations, f.nlp_time_s * 1e3, f.ik_time_s * 1e3,
+              f.wall_time_s * 1e3, f.timed_out ? ", time limit" : "");
+  std::printf("  %-9s %-9s %-9s  %s\n", "E_length", "E_task", "E_design", "lengths [m]");
+  for (const auto& p : f.points) {
+    std::string lengths;
+    for (double l : p.design.lengths) lengths += fixed(l, 4) + " ";
+    std::printf("  %-9.4f %-9.6f %-9.4f  %s\n", model::total_length(p.design), p.e_task, p.e_design,
+                lengths.c_str());
+  }
+  if (!a.json.empty()) {
+    solver::RunResult run;
+    run.problem = problem.name;
+    run.method = "design";
+    run.seed = a.seed;
+    run.wall_time_s = f.wall_time_s;
+    run.evaluations = f.nlp_solves;
+    run.reference_point = problem.reference_point;
+    run.designs = f.points;
+    std::vector<solver::Point2> pts;
+    for (const auto& p : f.points) pts.push_back({p.e_task, p.e_design});
+    run.hypervolume = solver::hypervolume(pts, problem.reference_point);
+    write_file_atomic(a.json, solver::to_json(run));
+    std::printf("\nwrote      %s\n", a.json.c_str());
+  }
+}
+
+}  // namespace
+
+void add_design_command(CLI::App& app) {
+  auto args = std::make_shared<DesignArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "design", "Solve one structure: its optimal lengths and joint vectors along its front (or at one total length)");
+  cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
+  cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"Y P F F S F\"")->required();
+  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)");
+  cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
+  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->capture_default_str();
+  cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")
+      ->capture_default_str();
+  cmd->add_option("--refine-points", args->inner.refine_points, "Points of the adaptive second sweep batch")
+      ->capture_default_str();
+  cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->capture_default_str();
+  cmd->add_option("--nlp-iterations", args->inner.nlp_max_iterations, "Ipopt's max_iter per solve")
+      ->capture_default_str();
+  cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")
+      ->capture_default_str();
+  cmd->footer(
+      "Examples:\n"
+      "  rdopt design --problem problems/wide.yaml --modules \"Y P F F S F\"\n"
+      "  rdopt design --problem problems/wide.yaml --modules \"Y P F F S F\" --length-sum 0.358\n");
+  cmd->callback([args, ls] {
+    args->length_sum_given = ls->count() > 0;
+    run_design(*args);
+  });
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,39 @@
+// Structures (the N module types of a design) up to kinematic equivalence.
+//
+// Y (a turn about the link), S (a slide along it) and F (a fixed link) all act
+// along the local z axis, so inside a maximal run of Y, S and F modules they
+// commute: any order gives the same reachable poses with the same lengths. The
+// canonical form orders every such run S, then Y, then F. Two Y (or two S) in
+// one run are redundant: Rz(a) Rz(b) = Rz(a + b), so one of them is replaced by
+// an F of the same length (one DOF fewer, the same reach; for S S the extension
+// range becomes that of one S, as in the paper's convention). Consecutive F are
+// merged into one length variable of the inner solve with bounds [0.01 k, 0.5 k]
+// (k = run length); reported designs split it equally back over the k modules.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/chain.hpp"
+
+namespace rdopt::solver {
+
+struct CanonicalStructure {
+  model::Structure types;   ///< N modules, canonical order; reported designs use these
+  bool redundant = false;   ///< the genome had redundant joints (replaced by F)
+  /// The inner solve's chain: F runs merged into one module each.
+  model::Structure reduced;
+  std::vector<model::Interval> reduced_bounds;  ///< length bounds per reduced module
+  std::vector<int> run_length;                  ///< original modules per reduced module
+  std::string key() const { return model::format_structure(types); }
+};
+
+/// The canonical form of a genome (any N module types).
+CanonicalStructure canonicalize(const model::Structure& genome);
+
+/// Lengths of the N canonical modules from the reduced chain's lengths.
+std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced);
+/// Reduced-chain lengths of a design with the canonical types (F runs summed).
+std::vector<double> reduce_lengths(const CanonicalStructure& s, const std::vector<double>& lengths);
+
+}  // namespace rdopt::solver

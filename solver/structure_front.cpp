@@ -1,0 +1,411 @@
+#include "solver/structure_front.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "solver/joint_nlp.hpp"
+#include "solver/pareto.hpp"
+
+namespace rdopt::solver {
+
+using Clock = std::chrono::steady_clock;
+using model::ModuleType;
+
+namespace {
+
+// A chain of the reduced structure with valid lengths (its lengths are not
+// used: the NLP passes its own).
+model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure& s) {
+  model::Design d{s.reduced, {}};
+  for (ModuleType t : s.reduced) d.lengths.push_back(model::length_bounds(t).lower);
+  return model::Chain(d, p.X_WB, p.axis);
+}
+
+class InnerSolver {
+ public:
+  InnerSolver(const problems::Problem& problem, const CanonicalStructure& s, const InnerOptions& o)
+      : problem_(problem), s_(s), o_(o), chain_(reduced_chain(problem, s)), targets_(problem.target_poses()),
+        rng_(mix_seed(o.seed, std::hash<std::string>{}(s.key()))), start_(Clock::now()) {
+    jp_.chain = &chain_;
+    jp_.targets = targets_;
+    jp_.length_bounds = s.reduced_bounds;
+    if (o.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*o.time_budget);
+    out_.structure = s;
+    reach_tol_ = o.ik.tolerance * static_cast<double>(targets_.size());
+  }
+
+  struct State {
+    std::vector<double> L;  // reduced lengths
+    std::vector<Eigen::VectorXd> q;
+    std::vector<double> errors;
+    double e_task = std::numeric_limits<double>::infinity();
+  };
+
+  bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
+  double lower_sum() const {
+    double s = 0;
+    for (const auto& b : s_.reduced_bounds) s += b.lower;
+    return s;
+  }
+
+  // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).
+  State refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
+               std::uint64_t stream) {
+    const auto t0 = Clock::now();
+    State st = refine_impl(L, seeds, stream);
+    out_.ik_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    return st;
+  }
+
+  State refine_impl(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
+                    std::uint64_t stream) {
+    const model::Design d{s_.types, expand_lengths(s_, L)};
+    const model::Chain chain = problem_.make_chain(d);
+    IkOptions ik = o_.ik;
+    ik.seed = mix_seed(rng_seed(), stream);
+    ik.start_from_zero = false;
+    IkSolver solver(chain, ik);
+    State st;
+    st.L = L;
+    st.e_task = 0;
+    std::vector<Eigen::VectorXd> found;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      std::vector<Eigen::VectorXd> cand = seeds[t];
+      cand.push_back(Eigen::VectorXd::Zero(chain.num_joints()));
+      cand.insert(cand.end(), found.begin(), found.end());
+      const IkResult r = solver.solve_pose(targets_[t], cand, t);
+      st.q.push_back(r.q);
+      st.errors.push_back(r.error);
+      st.e_task += r.error;
+      found.push_back(r.q);
+    }
+    return st;
+  }
+
+  std::uint64_t rng_seed() const { return mix_seed(o_.seed, std::hash<std::string>{}(s_.key())); }
+
+  static std::vector<std::vector<Eigen::VectorXd>> seeds_of(const std::vector<const State*>& states,
+                                                            std::size_t targets) {
+    std::vector<std::vector<Eigen::VectorXd>> out(targets);
+    for (const State* s : states) {
+      if (s == nullptr || s->q.size() != targets) continue;
+      for (std::size_t t = 0; t < targets; ++t) out[t].push_back(s->q[t]);
+    }
+    return out;
+  }
+
+  // Least squares at budgets eps[k] from states from[k], all in one batched
+  // NLP per round; every round is refined pose by pose, and the reweighted
+  // rounds (IRLS) move towards the sum of norms.
+  std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream) {
+    const std::size_t K = cur.size();
+    for (int round = 0; round <= o_.reweight_rounds; ++round) {
+      if (out_of_time()) break;
+      std::vector<JointStart> starts;
+      std::vector<std::size_t> open;
+      for (std::size_t k = 0; k < K; ++k) {
+        if (round > 0 && cur[k].e_task < reach_tol_) continue;  // nothing left to reweight
+        // At the shortest total length the lengths are fixed (L = L_min): the
+        // box has no interior for Ipopt, and the poses are IK's alone.
+        if (eps[k] <= lower_sum() + 1e-9) continue;
+        JointStart js{cur[k].L, cur[k].q, eps[k], {}};
+        if (round > 0) {
+          for (double e : cur[k].errors) js.weights.push_back(1.0 / std::max(e, o_.reweight_delta));
+        }
+        starts.push_back(std::move(js));
+        open.push_back(k);
+      }
+      if (open.empty()) break;
+      JointNlpOptions no;
+      no.objective = JointObjective::kLeastSquares;
+      no.max_iterations = o_.nlp_max_iterations;
+      no.deadline = deadline_;
+      no.warm_start = true;
+      no.objective_target = 1e-12 * static_cast<double>(targets_.size());
+      no.tolerance = o_.nlp_tolerance;
+      const auto t0 = Clock::now();
+      const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
+      out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++out_.nlp_solves;
+      out_.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
+      for (std::size_t i = 0; i < open.size(); ++i) {
+        const std::size_t k = open[i];
+        State js_state;
+        js_state.L = sol[i].lengths;
+        js_state.q = sol[i].q;
+        State next = refine(sol[i].lengths, seeds_of({&js_state, &cur[k]}, targets_.size()),
+                            stream * 4096 + k * 16 + round);
+        // Keep the better of the start (if it fits the budget) and the new point.
+        const bool start_fits = sum(cur[k].L) <= eps[k] + 1e-12;
+        if (!start_fits || next.e_task < cur[k].e_task ||
+            (next.e_task == cur[k].e_task && sum(next.L) < sum(cur[k].L))) {
+          cur[k] = std::move(next);
+        }
+      }
+    }
+    return cur;
+  }
+
+  State solve_ls(const State& from, double eps, std::uint64_t stream) {
+    return solve_ls(std::vector<State>{from}, {eps}, stream).front();
+  }
+
+  // The start of a sweep point: `from` shrunk to the budget, its joints
+  // re-solved by IK at the new lengths.
+  State shrunk(const State& from, double eps, std::uint64_t stream) {
+    double lo = 0, total = 0;
+    for (std::size_t m = 0; m < from.L.size(); ++m) lo += s_.reduced_bounds[m].lower, total += from.L[m];
+    std::vector<double> L = from.L;
+    if (total > eps) {
+      const double a = eps > lo ? (eps - lo) / (total - lo) : 0.0;
+      for (std::size_t m = 0; m < L.size(); ++m) {
+        L[m] = s_.reduced_bounds[m].lower + a * (from.L[m] - s_.reduced_bounds[m].lower);
+      }
+    }
+    return refine(L, seeds_of({&from}, targets_.size()), stream);
+  }
+
+  static double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+  // Minimal total length at which every target is reached, from a state that reaches them.
+  std::optional<State> exact_reach(const State& from) {
+    // With fewer joint variables than pose dimensions the equalities e_t = 0
+    // outnumber the unknowns; the adaptive sweep finds that end instead.
+    if (out_of_time() || chain_.num_joints() < 6) return std::nullopt;
+    JointNlpOptions no;
+    no.objective = JointObjective::kExactReach;
+    no.max_iterations = 3 * o_.nlp_max_iterations;
+    no.tolerance = 1e-10;
+    no.deadline = deadline_;
+    no.warm_start = true;
+    const auto t0 = Clock::now();
+    const JointSolution js = solve_joint_nlp(jp_, from.L, from.q, no);
+    out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++out_.nlp_solves;
+    out_.nlp_iterations += js.iterations;
+    State js_state;
+    js_state.L = js.lengths;
+    js_state.q = js.q;
+    State r = refine(js.lengths, seeds_of({&js_state, &from}, targets_.size()), 7777);
+    if (r.e_task < reach_tol_ && sum(r.L) < sum(from.L)) return r;
+    return std::nullopt;
+  }
+
+  State initial(const std::vector<WarmStart>& warm) {
+    std::vector<std::vector<double>> candidates;
+    std::vector<const WarmStart*> warm_of;
+    for (const WarmStart& w : warm) {
+      if (w.lengths.size() != s_.types.size()) continue;
+      std::vector<double> L = reduce_lengths(s_, w.lengths);
+      for (std::size_t m = 0; m < L.size(); ++m) {
+        L[m] = std::clamp(L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
+      }
+      candidates.push_back(L);
+      warm_of.push_back(&w);
+    }
+    // Scaled to the farthest target: the total length about 1.15 times its distance.
+    double reach = 0;
+    for (const auto& X : targets_) reach = std::max(reach, (X.translation() - problem_.X_WB.translation()).norm());
+    double lo = 0, span = 0;
+    for (const auto& b : s_.reduced_bounds) lo += b.lower, span += b.upper - b.lower;
+    const double a = std::clamp((1.15 * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
+    std::vector<double> scaled;
+    for (const auto& b : s_.reduced_bounds) scaled.push_back(b.lower + a * (b.upper - b.lower));
+    candidates.push_back(scaled);
+    warm_of.push_back(nullptr);
+    for (int k = 0; k < o_.random_candidates; ++k) {
+      std::vector<double> L;
+      const double scale = rng_.uniform(0.3, 1.0);
+      for (const auto& b : s_.reduced_bounds) L.push_back(b.lower + scale * rng_.uniform() * (b.upper - b.lower));
+      candidates.push_back(L);
+      warm_of.push_back(nullptr);
+    }
+    State best;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      std::vector<std::vector<Eigen::VectorXd>> seeds(targets_.size());
+      if (warm_of[c] != nullptr && warm_of[c]->q.size() == targets_.size()) {
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+          if (warm_of[c]->q[t].size() == chain_.num_joints()) seeds[t].push_back(warm_of[c]->q[t]);
+        }
+      }
+      State st = refine(candidates[c], seeds, 1000 + c);
+      if (st.e_task < best.e_task) best = std::move(st);
+      if (out_of_time()) break;
+    }
+    return best;
+  }
+
+  // The adaptive batch: new budgets inside the intervals between sweep points
+  // where the staircase leaves the most hypervolume unclaimed,
+  // (E_task(left) - E_task(right)) * (eps_right - eps_left); an interval that
+  // gets k points is split evenly. Each starts from its interval's right end.
+  void refine_sweep(std::vector<State> points) {
+    std::sort(points.begin(), points.end(), [](const State& a, const State& b) { return sum(a.L) < sum(b.L); });
+    struct Gap {
+      std::size_t right;
+      double score;
+      int points = 0;
+    };
+    std::vector<Gap> gaps;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const double de = points[i].e_task - points[i + 1].e_task;
+      const double dl = sum(points[i + 1].L) - sum(points[i].L);
+      if (de > 0 && dl > 1e-6) gaps.push_back({i + 1, de * dl});
+    }
+    if (gaps.empty()) return;
+    for (int k = 0; k < o_.refine_points; ++k) {
+      // Greedy: the gap whose per-point share of its score is largest.
+      auto best = std::max_element(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) {
+        return a.score / (a.points + 1) < b.score / (b.points + 1);
+      });
+      ++best->points;
+    }
+    std::vector<State> starts;
+    std::vector<double> eps;
+    for (const Gap& g : gaps) {
+      const double lo = sum(points[g.right - 1].L), hi = sum(points[g.right].L);
+      for (int k = 1; k <= g.points; ++k) {
+        eps.push_back(lo + (hi - lo) * k / (g.points + 1));
+        starts.push_back(shrunk(points[g.right], eps.back(), 300 + eps.size()));
+      }
+    }
+    for (const State& st : solve_ls(std::move(starts), eps, 5)) add(st);
+  }
+
+  void add(const State& st) {
+    const model::Design d{s_.types, expand_lengths(s_, st.L)};
+    DesignResult r = recompute(problem_, d, st.q);
+    all_.push_back(std::move(r));
+    if (all_.back().e_task < reach_tol_) out_.reaches_all = true;
+  }
+
+  StructureFront finish() {
+    ParetoArchive<DesignResult> own({reach_tol_, 0.0});
+    for (const DesignResult& r : all_) own.offer({r.e_task, r.e_design}, r);
+    for (const auto& e : own.entries()) out_.points.push_back(e.value);
+    std::sort(out_.points.begin(), out_.points.end(),
+              [](const DesignResult& a, const DesignResult& b) { return a.e_design < b.e_design; });
+    out_.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    out_.timed_out = out_of_time();
+    return std::move(out_);
+  }
+
+  StructureFront run(const std::vector<WarmStart>& warm) {
+    const State init = initial(warm);
+    const State top = solve_ls(init, std::numeric_limits<double>::infinity(), 1);
+    add(top);
+    State end = top;
+    if (top.e_task < reach_tol_) {
+      if (auto r = exact_reach(top)) {
+        end = *r;
+        add(end);
+      }
+    }
+    const double eps_hi = sum(end.L), eps_lo = lower_sum();
+    const int K = o_.sweep_points;
+    if (eps_hi > eps_lo + 1e-9 && !out_of_time()) {
+      std::vector<State> starts;
+      std::vector<double> eps;
+      for (int k = 0; k < K; ++k) {
+        eps.push_back(eps_lo + (eps_hi - eps_lo) * k / K);
+        starts.push_back(shrunk(end, eps.back(), 200 + k));
+      }
+      std::vector<State> first = solve_ls(std::move(starts), eps, 3);
+      std::vector<State> points = first;
+      points.push_back(end);
+      for (const State& st : first) add(st);
+      if (o_.refine_points > 0 && !out_of_time()) refine_sweep(points);
+    }
+    return finish();
+  }
+
+  StructureFront run_at(double length_sum, const std::vector<WarmStart>& warm) {
+    const State init = initial(warm);
+    const State top = solve_ls(init, std::numeric_limits<double>::infinity(), 1);
+    if (sum(top.L) <= length_sum + 1e-12) {
+      add(top);
+      if (top.e_task < reach_tol_) {
+        if (auto r = exact_reach(top)) add(*r);
+      }
+    } else {
+      add(solve_ls(top, length_sum, 2));
+    }
+    return finish();
+  }
+
+ private:
+  const problems::Problem& problem_;
+  const CanonicalStructure& s_;
+  InnerOptions o_;
+  model::Chain chain_;
+  std::vector<Eigen::Isometry3d> targets_;
+  JointProblem jp_;
+  Rng rng_;
+  Clock::time_point start_;
+  std::optional<Clock::time_point> deadline_;
+  double reach_tol_ = 0;
+  StructureFront out_;
+  std::vector<DesignResult> all_;
+};
+
+}  // namespace
+
+StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
+                               const InnerOptions& options, const std::vector<WarmStart>& warm) {
+  return InnerSolver(problem, structure, options).run(warm);
+}
+
+StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
+                                         double length_sum, const InnerOptions& options,
+                                         const std::vector<WarmStart>& warm) {
+  return InnerSolver(problem, structure, options).run_at(length_sum, warm);
+}
+
+WarmStart map_solution(const model::Structure& from, const std::vector<double>& lengths,
+                       const std::vector<Eigen::VectorXd>& q, const model::Structure& to) {
+  WarmStart w;
+  const std::size_t n = std::min(from.size(), to.size());
+  for (std::size_t m = 0; m < to.size(); ++m) {
+    const model::Interval b = model::length_bounds(to[m]);
+    w.lengths.push_back(std::clamp(m < lengths.size() ? lengths[m] : b.lower, b.lower, b.upper));
+  }
+  // Joint offsets of each module in both structures.
+  auto offsets = [](const model::Structure& s) {
+    std::vector<int> off;
+    int j = 0;
+    for (ModuleType t : s) off.push_back(j), j += model::dof(t);
+    return std::make_pair(off, j);
+  };
+  const auto [from_off, from_n] = offsets(from);
+  const auto [to_off, to_n] = offsets(to);
+  for (const Eigen::VectorXd& qf : q) {
+    Eigen::VectorXd qt = Eigen::VectorXd::Zero(to_n);
+    if (qf.size() == from_n) {
+      for (std::size_t m = 0; m < n; ++m) {
+        const ModuleType a = from[m], b = to[m];
+        const double* src = qf.data() + from_off[m];
+        double* dst = qt.data() + to_off[m];
+        if (a == b) {
+          for (int k = 0; k < model::dof(a); ++k) dst[k] = src[k];
+        } else if (b == ModuleType::kTwoAxis && (a == ModuleType::kRoll || a == ModuleType::kPitch)) {
+          dst[a == ModuleType::kRoll ? 0 : 1] = src[0];
+        } else if (a == ModuleType::kTwoAxis && (b == ModuleType::kRoll || b == ModuleType::kPitch)) {
+          dst[0] = src[b == ModuleType::kRoll ? 0 : 1];
+        } else if (model::is_revolute(a) && model::is_revolute(b) && model::dof(a) == 1 && model::dof(b) == 1) {
+          dst[0] = src[0];
+        }
+        // Clamp into the target type's limits.
+        for (int k = 0; k < model::dof(b); ++k) {
+          const model::Interval lim = model::joint_bounds(b, w.lengths[m]);
+          dst[k] = std::clamp(dst[k], lim.lower, lim.upper);
+        }
+      }
+    }
+    w.q.push_back(std::move(qt));
+  }
+  return w;
+}
+
+}  // namespace rdopt::solver

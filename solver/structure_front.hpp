@@ -1,0 +1,79 @@
+// The inner solve of the hybrid: the front of one structure, E_task as a
+// function of E_length, by an epsilon-constraint sweep sum L <= eps of the
+// joint NLP (joint_nlp.hpp), warm-started along the sweep from the long end
+// down to the minimal-length end.
+//
+//  1. initial lengths: a relative's solution (warm start), one scaled to the
+//     targets' distance from the root, and seeded random ones; for each, the
+//     joint vectors by multi-start per-pose IK; the best is kept;
+//  2. the unconstrained solve (eps = infinity): least squares, then
+//     reweighted rounds towards the sum of norms (IRLS);
+//  3. if every target is reached: the exact-reach end, min sum L s.t. e_t = 0;
+//  4. the sweep: eps from that length down to the sum of the lower bounds;
+//  5. every point is refined pose by pose at its final lengths (multi-start IK
+//     seeded with the NLP's joints), and reports the true E_task = sum ||e_t||.
+// Only Ipopt's calls make this single-threaded per process.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/ik.hpp"
+#include "solver/result.hpp"
+#include "solver/structure.hpp"
+
+namespace rdopt::solver {
+
+struct InnerOptions {
+  int sweep_points = 8;          ///< epsilon values below the long end (first batch)
+  int refine_points = 6;         ///< points of the adaptive second batch (0: none)
+  int reweight_rounds = 1;       ///< IRLS rounds after the first least-squares solve
+  double reweight_delta = 1e-3;  ///< weights 1 / max(||e_t||, delta)
+  int random_candidates = 3;     ///< random initial length vectors besides the scaled one
+  int nlp_max_iterations = 100;
+  /// Ipopt's tol for the sweep: the per-pose refinement makes E_task exact at
+  /// the NLP's lengths, so lengths need first-order accuracy only.
+  double nlp_tolerance = 1e-6;
+  IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
+  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+  std::uint64_t seed = 0;
+};
+
+/// A solution to start from (a relative structure's point, mapped onto this
+/// structure: canonical module order, N lengths, one joint vector per target).
+struct WarmStart {
+  std::vector<double> lengths;
+  std::vector<Eigen::VectorXd> q;
+};
+
+struct StructureFront {
+  CanonicalStructure structure;
+  std::vector<DesignResult> points;  ///< non-dominated among themselves, by E_design ascending
+  bool reaches_all = false;          ///< some point has E_task below the task tolerance
+  int nlp_solves = 0;
+  int nlp_iterations = 0;
+  double nlp_time_s = 0;  ///< in Ipopt
+  double ik_time_s = 0;   ///< in the per-pose refinement
+  double wall_time_s = 0;
+  bool timed_out = false;
+};
+
+/// The structure's front over E_length.
+StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
+                               const InnerOptions& options = {}, const std::vector<WarmStart>& warm = {});
+
+/// One point: the best design of the structure with sum L <= length_sum.
+StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
+                                         double length_sum, const InnerOptions& options = {},
+                                         const std::vector<WarmStart>& warm = {});
+
+/// Maps a solution of another structure onto `to` (same module count): lengths
+/// per module clamped into the new bounds, joint values carried over where the
+/// module types allow (R, P into O and back, angles between revolute types,
+/// extensions between S), zero elsewhere.
+WarmStart map_solution(const model::Structure& from, const std::vector<double>& lengths,
+                       const std::vector<Eigen::VectorXd>& q, const model::Structure& to);
+
+}  // namespace rdopt::solver
