@@ -99,6 +99,12 @@ void add_design_command(CLI::App& app) {
   cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->capture_default_str();
   cmd->add_option("--nlp-iterations", args->inner.nlp_max_iterations, "Ipopt's max_iter per solve")
       ->capture_default_str();
+  cmd->add_option("--top-starts", args->inner.top_starts, "Initial candidates solved at unlimited length")
+      ->capture_default_str();
+  cmd->add_option("--branch-rounds", args->inner.branch_rounds, "Branch-switching rounds where targets are missed")
+      ->capture_default_str();
+  cmd->add_option("--branch-alternatives", args->inner.branch_alternatives, "IK branches tried per target")
+      ->capture_default_str();
   cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")
       ->capture_default_str();
   cmd->footer(

@@ -53,10 +53,25 @@ std::string history_csv(const std::vector<solver::HistoryPoint>& history) {
   return s;
 }
 
+std::string structures_csv(const std::vector<solver::StructureRecord>& structures) {
+  std::string s =
+      "structure,generation,genome,canonical,dof,points,best_e_task,min_e_design,contribution,nlp_solves,"
+      "solve_ms,elapsed_s,timed_out\n";
+  for (const auto& r : structures) {
+    s += std::to_string(r.number) + "," + std::to_string(r.generation) + "," + r.genome + "," + r.canonical + "," +
+         std::to_string(r.dof) + "," + std::to_string(r.points) + "," + model::format_number(r.best_e_task) + "," +
+         model::format_number(r.min_e_design) + "," + model::format_number(r.contribution) + "," +
+         std::to_string(r.nlp_solves) + "," + fixed(r.solve_s * 1e3, 2) + "," + fixed(r.elapsed_s, 3) + "," +
+         (r.timed_out ? "1" : "0") + "\n";
+  }
+  return s;
+}
+
 void write_run_files(const fs::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search) {
   write_file_atomic(dir / "trials.csv", trials_csv(search.trials));
   write_file_atomic(dir / "history.csv", history_csv(search.history));
+  if (!search.structures.empty()) write_file_atomic(dir / "structures.csv", structures_csv(search.structures));
   write_file_atomic(dir / "front.json", solver::to_json(front));
 }
 

@@ -16,8 +16,10 @@ void prepare_run_folder(const std::filesystem::path& dir);
 
 std::string trials_csv(const std::vector<solver::TrialRecord>& trials);
 std::string history_csv(const std::vector<solver::HistoryPoint>& history);
+std::string structures_csv(const std::vector<solver::StructureRecord>& structures);
 
-/// Writes front.json, trials.csv and history.csv atomically.
+/// Writes front.json, trials.csv, history.csv (and structures.csv when the
+/// search solved structures) atomically.
 void write_run_files(const std::filesystem::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search);
 

@@ -11,6 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/run_files.hpp"
 #include "solver/blackbox.hpp"
+#include "solver/hybrid.hpp"
 
 namespace rdopt::cli {
 
@@ -20,12 +21,13 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct SolveArgs {
-  std::string method = "blackbox";
+  std::string method = "hybrid";
   std::string problem;
   std::string out;
-  long long trials = 0;  // 0: not given
-  double time = 0;       // 0: not given
-  bool trials_given = false, time_given = false;
+  long long trials = 0;      // 0: not given
+  long long structures = 0;  // 0: not given
+  double time = 0;           // 0: not given
+  bool trials_given = false, time_given = false, structures_given = false;
   std::uint64_t seed = 1;
   int workers = 0;
   int starts = solver::IkOptions{}.max_starts;
@@ -42,9 +44,14 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
               problem.name.c_str(), problem.source.c_str(), static_cast<unsigned long long>(a.seed),
               workers);
   const double rate = s.wall_time_s > 0 ? static_cast<double>(s.trials.size()) / s.wall_time_s : 0;
-  std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
-              s.trials.size(), s.evaluations, s.wall_time_s, rate,
-              s.stopped_early ? " (interrupted)" : "");
+  if (s.structures.empty()) {
+    std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
+                s.trials.size(), s.evaluations, s.wall_time_s, rate, s.stopped_early ? " (interrupted)" : "");
+  } else {
+    std::printf("structures   %lld solved (%zu front points) in %.1f s, %.1f structures/s%s\n", s.evaluations,
+                s.trials.size(), s.wall_time_s, s.wall_time_s > 0 ? s.evaluations / s.wall_time_s : 0.0,
+                s.stopped_early ? " (interrupted)" : "");
+  }
   std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n",
               s.sampling_time_s, s.evaluation_time_s,
               s.wall_time_s > 0 ? 100.0 * s.evaluation_time_s / s.wall_time_s : 0.0);
@@ -69,12 +76,17 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
 }
 
 void run_solve(const SolveArgs& a) {
-  if (a.method != "blackbox") {
-    throw UserError("--method: unknown method '" + a.method + "' (expected: blackbox)");
+  if (a.method != "blackbox" && a.method != "hybrid") {
+    throw UserError("--method: unknown method '" + a.method + "' (expected: hybrid, blackbox)");
   }
   if (a.trials_given && a.trials <= 0) {
     throw UserError("--trials must be positive, got " + std::to_string(a.trials));
   }
+  if (a.structures_given && a.structures <= 0) {
+    throw UserError("--structures must be positive, got " + std::to_string(a.structures));
+  }
+  if (a.method == "hybrid" && a.trials_given) throw UserError("--trials is the blackbox budget; hybrid takes --structures or --time");
+  if (a.method == "blackbox" && a.structures_given) throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
   if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
   const problems::Problem problem = load_problem_or_fail(a.problem);
   if (a.workers < 0) throw UserError("--workers must be at least 1");
@@ -82,25 +94,19 @@ void run_solve(const SolveArgs& a) {
   prepare_run_folder(a.out);
 
   const int workers = a.workers > 0 ? a.workers : default_workers();
-  solver::BlackBoxOptions o;
-  o.max_trials = a.trials > 0 ? a.trials : (a.time > 0 ? 0 : 70000);
-  if (a.time > 0) o.time_budget = std::chrono::duration<double>(a.time);
-  o.workers = workers;
-  o.seed = a.seed;
-  o.ik.max_starts = a.starts;
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   double last_print = -1, last_snapshot = 0;
   g_interrupted = false;
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
-  o.on_generation = [&](const solver::SearchProgress& p) {
+  solver::ProgressCallback on_generation = [&](const solver::SearchProgress& p) {
     if (tty && p.elapsed_s - last_print >= 0.2) {
       last_print = p.elapsed_s;
       std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
       std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
-      std::fprintf(stderr, "\r  %6.1f%s  trials %s  front %zu  HV %.4f   ", p.elapsed_s, budget.c_str(),
-                   count.c_str(), p.front_size, p.hypervolume);
+      std::fprintf(stderr, "\r  %6.1f%s  %s %s  front %zu  HV %.4f   ", p.elapsed_s, budget.c_str(),
+                   a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
     }
     if (p.elapsed_s - last_snapshot >= 10.0) {  // a killed run keeps its last snapshot
       last_snapshot = p.elapsed_s;
@@ -108,14 +114,34 @@ void run_solve(const SolveArgs& a) {
     }
     return !g_interrupted.load();
   };
-  const solver::SearchResult s = solver::run_blackbox(problem, o);
+  solver::SearchResult s;
+  if (a.method == "blackbox") {
+    solver::BlackBoxOptions o;
+    o.max_trials = a.trials > 0 ? a.trials : (a.time > 0 ? 0 : 70000);
+    if (a.time > 0) o.time_budget = std::chrono::duration<double>(a.time);
+    o.workers = workers;
+    o.seed = a.seed;
+    o.ik.max_starts = a.starts;
+    o.on_generation = on_generation;
+    s = solver::run_blackbox(problem, o);
+  } else {
+    solver::HybridOptions o;
+    o.max_structures = a.structures;
+    if (a.time > 0 || a.structures == 0) o.time_budget = std::chrono::duration<double>(a.time > 0 ? a.time : 60.0);
+    o.workers = workers;
+    o.seed = a.seed;
+    o.inner.ik.max_starts = std::min(a.starts, o.inner.ik.max_starts);
+    o.on_generation = on_generation;
+    s = solver::run_hybrid(problem, o);
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\r%80s\r", "");
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_run_files(a.out, front, s);
   print_summary(problem, a, s, front, workers);
-  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv}\n", a.out.c_str());
+  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s}\n", a.out.c_str(),
+              s.structures.empty() ? "" : ",structures.csv");
 }
 
 }  // namespace
@@ -123,21 +149,27 @@ void run_solve(const SolveArgs& a) {
 void add_solve_command(CLI::App& app) {
   auto args = std::make_shared<SolveArgs>();
   CLI::App* cmd = app.add_subcommand("solve", "Find the Pareto front of a problem and write it into a run folder");
-  cmd->add_option("--method", args->method, "Search method: blackbox (the paper's NSGA-II)")->capture_default_str();
+  cmd->add_option("--method", args->method,
+                  "Search method: hybrid (genetic search over structures, Ipopt inner solves) or blackbox "
+                  "(the paper's NSGA-II)")
+      ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)")->required();
   CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
-  CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds");
+  CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
+  CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
   cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
   cmd->add_option("--workers", args->workers, "Worker threads (default: the number of cores)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
   cmd->footer(
-      "Example:\n"
+      "Examples:\n"
+      "  rdopt solve --problem problems/arm.yaml --time 60 --out runs/arm\n"
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
       "              --out runs/arm-bb\n");
-  cmd->callback([args, trials, time] {
+  cmd->callback([args, trials, time, structures] {
     args->trials_given = trials->count() > 0;
     args->time_given = time->count() > 0;
+    args->structures_given = structures->count() > 0;
     run_solve(*args);
   });
 }

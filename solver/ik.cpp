@@ -191,6 +191,29 @@ IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eig
   return best;
 }
 
+std::vector<IkLocalResult> IkSolver::local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+                                                  double separation) {
+  std::vector<IkLocalResult> found;
+  Rng rng(mix_seed(options_.seed, stream ^ 0x4252414e4348ULL));  // "BRANCH"
+  for (int k = 0; k <= starts; ++k) {
+    const Eigen::VectorXd q0 =
+        k == 0 ? Eigen::VectorXd::Zero(chain_.num_joints()) : rng.uniform(chain_.q_lower(), chain_.q_upper());
+    IkLocalResult r = solve_local(X_WT, q0);
+    bool duplicate = false;
+    for (IkLocalResult& f : found) {
+      if ((f.q - r.q).lpNorm<Eigen::Infinity>() < separation) {
+        duplicate = true;
+        if (r.error < f.error) f = r;
+        break;
+      }
+    }
+    if (!duplicate) found.push_back(std::move(r));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const IkLocalResult& a, const IkLocalResult& b) { return a.error < b.error; });
+  return found;
+}
+
 TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> targets) {
   TaskSolution out;
   out.q.reserve(targets.size());

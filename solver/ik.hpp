@@ -86,6 +86,12 @@ class IkSolver {
   /// One local solve from q0 (clamped into the limits first).
   IkLocalResult solve_local(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0);
 
+  /// Distinct local optima (joint vectors more than `separation` apart,
+  /// best first) from q = 0 and `starts` random starts: the IK branches of a
+  /// pose, for searches that must choose between them.
+  std::vector<IkLocalResult> local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+                                          double separation = 0.1);
+
   /// The multi-start policy. `stream` selects the random stream (use the
   /// target's index) so results do not depend on the order poses are solved in.
   IkResult solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds = {},

@@ -36,6 +36,23 @@ struct TrialRecord {
   bool cached = false;   ///< a duplicate of an earlier trial: not evaluated again
 };
 
+/// One structure the hybrid solved (its inner front).
+struct StructureRecord {
+  long long number = 0;
+  int generation = 0;
+  std::string genome;     ///< the module types as bred
+  std::string canonical;  ///< the equivalent structure actually solved
+  int dof = 0;
+  std::size_t points = 0;
+  double best_e_task = 0;
+  double min_e_design = 0;
+  double contribution = 0;  ///< exclusive hypervolume in the final front
+  int nlp_solves = 0;
+  double solve_s = 0;       ///< the inner solve's own wall time
+  double elapsed_s = 0;     ///< since the start of the run, when it was known
+  bool timed_out = false;
+};
+
 struct HistoryPoint {
   double elapsed_s = 0;
   long long trials = 0;
@@ -61,7 +78,8 @@ using ProgressCallback = std::function<bool(const SearchProgress&)>;
 
 struct SearchResult {
   ParetoArchive<DesignResult> archive;
-  std::vector<TrialRecord> trials;
+  std::vector<TrialRecord> trials;  ///< black box: every trial; hybrid: every point of every structure
+  std::vector<StructureRecord> structures;  ///< hybrid only
   std::vector<HistoryPoint> history;
   long long evaluations = 0;  ///< distinct designs evaluated
   double wall_time_s = 0;

@@ -18,6 +18,7 @@ CanonicalStructure canonicalize(const model::Structure& genome) {
   CanonicalStructure c;
   c.types = genome;
   auto& t = c.types;
+  for (std::size_t i = 0; i < t.size(); ++i) c.source.push_back(static_cast<int>(i));
   for (std::size_t i = 0; i < t.size();) {
     if (!along_axis(t[i])) {
       ++i;
@@ -31,8 +32,11 @@ CanonicalStructure canonicalize(const model::Structure& genome) {
       if (t[k] == ModuleType::kYaw && ++yaws > 1) t[k] = ModuleType::kFixed, c.redundant = true;
       if (t[k] == ModuleType::kSlide && ++slides > 1) t[k] = ModuleType::kFixed, c.redundant = true;
     }
-    std::stable_sort(t.begin() + static_cast<std::ptrdiff_t>(i), t.begin() + static_cast<std::ptrdiff_t>(j),
-                     [](ModuleType a, ModuleType b) { return run_order(a) < run_order(b); });
+    std::vector<std::pair<ModuleType, int>> run;
+    for (std::size_t k = i; k < j; ++k) run.emplace_back(t[k], c.source[k]);
+    std::stable_sort(run.begin(), run.end(),
+                     [](const auto& a, const auto& b) { return run_order(a.first) < run_order(b.first); });
+    for (std::size_t k = i; k < j; ++k) t[k] = run[k - i].first, c.source[k] = run[k - i].second;
     i = j;
   }
   for (std::size_t i = 0; i < t.size(); ++i) {

@@ -21,6 +21,7 @@ namespace rdopt::solver {
 struct CanonicalStructure {
   model::Structure types;   ///< N modules, canonical order; reported designs use these
   bool redundant = false;   ///< the genome had redundant joints (replaced by F)
+  std::vector<int> source;  ///< genome module each canonical module came from
   /// The inner solve's chain: F runs merged into one module each.
   model::Structure reduced;
   std::vector<model::Interval> reduced_bounds;  ///< length bounds per reduced module

@@ -99,7 +99,8 @@ class InnerSolver {
   // Least squares at budgets eps[k] from states from[k], all in one batched
   // NLP per round; every round is refined pose by pose, and the reweighted
   // rounds (IRLS) move towards the sum of norms.
-  std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream) {
+  std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream,
+                              double tolerance) {
     const std::size_t K = cur.size();
     for (int round = 0; round <= o_.reweight_rounds; ++round) {
       if (out_of_time()) break;
@@ -124,7 +125,7 @@ class InnerSolver {
       no.deadline = deadline_;
       no.warm_start = true;
       no.objective_target = 1e-12 * static_cast<double>(targets_.size());
-      no.tolerance = o_.nlp_tolerance;
+      no.tolerance = tolerance;
       const auto t0 = Clock::now();
       const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
       out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -148,9 +149,7 @@ class InnerSolver {
     return cur;
   }
 
-  State solve_ls(const State& from, double eps, std::uint64_t stream) {
-    return solve_ls(std::vector<State>{from}, {eps}, stream).front();
-  }
+
 
   // The start of a sweep point: `from` shrunk to the budget, its joints
   // re-solved by IK at the new lengths.
@@ -193,7 +192,10 @@ class InnerSolver {
     return std::nullopt;
   }
 
-  State initial(const std::vector<WarmStart>& warm) {
+  // Initial states: a relative's solution (warm start), lengths scaled to the
+  // targets' distance at three scales, and seeded random ones; each with its
+  // joints by multi-start IK. Returned best first (by E_task).
+  std::vector<State> initial(const std::vector<WarmStart>& warm) {
     std::vector<std::vector<double>> candidates;
     std::vector<const WarmStart*> warm_of;
     for (const WarmStart& w : warm) {
@@ -205,16 +207,17 @@ class InnerSolver {
       candidates.push_back(L);
       warm_of.push_back(&w);
     }
-    // Scaled to the farthest target: the total length about 1.15 times its distance.
     double reach = 0;
     for (const auto& X : targets_) reach = std::max(reach, (X.translation() - problem_.X_WB.translation()).norm());
     double lo = 0, span = 0;
     for (const auto& b : s_.reduced_bounds) lo += b.lower, span += b.upper - b.lower;
-    const double a = std::clamp((1.15 * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
-    std::vector<double> scaled;
-    for (const auto& b : s_.reduced_bounds) scaled.push_back(b.lower + a * (b.upper - b.lower));
-    candidates.push_back(scaled);
-    warm_of.push_back(nullptr);
+    for (double scale : {1.15, 0.8, 1.5}) {
+      const double a = std::clamp((scale * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
+      std::vector<double> L;
+      for (const auto& b : s_.reduced_bounds) L.push_back(b.lower + a * (b.upper - b.lower));
+      candidates.push_back(L);
+      warm_of.push_back(nullptr);
+    }
     for (int k = 0; k < o_.random_candidates; ++k) {
       std::vector<double> L;
       const double scale = rng_.uniform(0.3, 1.0);
@@ -222,7 +225,7 @@ class InnerSolver {
       candidates.push_back(L);
       warm_of.push_back(nullptr);
     }
-    State best;
+    std::vector<State> states;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
       std::vector<std::vector<Eigen::VectorXd>> seeds(targets_.size());
       if (warm_of[c] != nullptr && warm_of[c]->q.size() == targets_.size()) {
@@ -230,11 +233,71 @@ class InnerSolver {
           if (warm_of[c]->q[t].size() == chain_.num_joints()) seeds[t].push_back(warm_of[c]->q[t]);
         }
       }
-      State st = refine(candidates[c], seeds, 1000 + c);
-      if (st.e_task < best.e_task) best = std::move(st);
+      states.push_back(refine(candidates[c], seeds, 1000 + c));
       if (out_of_time()) break;
     }
-    return best;
+    std::stable_sort(states.begin(), states.end(), [](const State& a, const State& b) { return a.e_task < b.e_task; });
+    return states;
+  }
+
+  // At a local minimum that misses targets, the worst targets' other IK
+  // branches (at the current lengths) are swapped in one at a time, all the
+  // alternatives re-solved in one batch; the best replaces the state while it
+  // improves.
+  State switch_branches(State cur, double eps) {
+    const double threshold = o_.branch_threshold * static_cast<double>(targets_.size());
+    for (int round = 0; round < o_.branch_rounds && cur.e_task >= reach_tol_ && cur.e_task < threshold &&
+                        !out_of_time();
+         ++round) {
+      const model::Chain chain = problem_.make_chain(model::Design{s_.types, expand_lengths(s_, cur.L)});
+      IkOptions ik = o_.ik;
+      ik.seed = mix_seed(rng_seed(), 5000 + round);
+      IkSolver solver(chain, ik);
+      std::vector<std::size_t> order(targets_.size());
+      for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cur.errors[a] > cur.errors[b]; });
+      std::vector<State> starts;
+      const std::size_t tried = o_.branch_targets > 0 ? static_cast<std::size_t>(o_.branch_targets) : order.size();
+      for (std::size_t i = 0; i < order.size() && i < tried; ++i) {
+        const std::size_t t = order[i];
+        if (cur.errors[t] < o_.ik.tolerance) break;
+        int taken = 0;
+        for (const IkLocalResult& alt : solver.local_optima(targets_[t], 4 * o_.ik.max_starts, t)) {
+          if (taken >= o_.branch_alternatives) break;
+          if ((alt.q - cur.q[t]).lpNorm<Eigen::Infinity>() < 0.1) continue;
+          State s = cur;
+          s.e_task += alt.error - s.errors[t];
+          s.errors[t] = alt.error;
+          s.q[t] = alt.q;
+          starts.push_back(std::move(s));
+          ++taken;
+        }
+      }
+      if (starts.empty()) break;
+      const std::vector<double> budgets(starts.size(), eps);
+      std::vector<State> solved = solve_ls(std::move(starts), budgets, 6000 + round, o_.top_tolerance);
+      const auto best = std::min_element(solved.begin(), solved.end(),
+                                         [](const State& a, const State& b) { return a.e_task < b.e_task; });
+      for (const State& st : solved) add(st);
+      if (!(best->e_task < cur.e_task - 1e-12)) break;
+      cur = *best;
+    }
+    return cur;
+  }
+
+  // The unconstrained solves (eps = infinity) of the best initial states, in
+  // one batch; every result is a point of the front. Returns the best, after
+  // branch switching if it misses targets.
+  State top(const std::vector<WarmStart>& warm) {
+    std::vector<State> init = initial(warm);
+    init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
+    const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
+    std::vector<State> tops = solve_ls(std::move(init), eps, 1, o_.top_tolerance);
+    for (const State& t : tops) add(t);
+    const State best = *std::min_element(tops.begin(), tops.end(), [](const State& a, const State& b) {
+      return a.e_task < b.e_task || (a.e_task == b.e_task && sum(a.L) < sum(b.L));
+    });
+    return switch_branches(best, std::numeric_limits<double>::infinity());
   }
 
   // The adaptive batch: new budgets inside the intervals between sweep points
@@ -271,7 +334,7 @@ class InnerSolver {
         starts.push_back(shrunk(points[g.right], eps.back(), 300 + eps.size()));
       }
     }
-    for (const State& st : solve_ls(std::move(starts), eps, 5)) add(st);
+    for (const State& st : solve_ls(std::move(starts), eps, 5, o_.nlp_tolerance)) add(st);
   }
 
   void add(const State& st) {
@@ -293,12 +356,10 @@ class InnerSolver {
   }
 
   StructureFront run(const std::vector<WarmStart>& warm) {
-    const State init = initial(warm);
-    const State top = solve_ls(init, std::numeric_limits<double>::infinity(), 1);
-    add(top);
-    State end = top;
-    if (top.e_task < reach_tol_) {
-      if (auto r = exact_reach(top)) {
+    const State best = top(warm);
+    State end = best;
+    if (best.e_task < reach_tol_) {
+      if (auto r = exact_reach(best)) {
         end = *r;
         add(end);
       }
@@ -312,7 +373,7 @@ class InnerSolver {
         eps.push_back(eps_lo + (eps_hi - eps_lo) * k / K);
         starts.push_back(shrunk(end, eps.back(), 200 + k));
       }
-      std::vector<State> first = solve_ls(std::move(starts), eps, 3);
+      std::vector<State> first = solve_ls(std::move(starts), eps, 3, o_.nlp_tolerance);
       std::vector<State> points = first;
       points.push_back(end);
       for (const State& st : first) add(st);
@@ -322,16 +383,10 @@ class InnerSolver {
   }
 
   StructureFront run_at(double length_sum, const std::vector<WarmStart>& warm) {
-    const State init = initial(warm);
-    const State top = solve_ls(init, std::numeric_limits<double>::infinity(), 1);
-    if (sum(top.L) <= length_sum + 1e-12) {
-      add(top);
-      if (top.e_task < reach_tol_) {
-        if (auto r = exact_reach(top)) add(*r);
-      }
-    } else {
-      add(solve_ls(top, length_sum, 2));
-    }
+    std::vector<State> init = initial(warm);
+    init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
+    const std::vector<double> eps(init.size(), length_sum);
+    for (const State& st : solve_ls(std::move(init), eps, 2, o_.nlp_tolerance)) add(st);
     return finish();
   }
 

@@ -6,8 +6,11 @@
 //  1. initial lengths: a relative's solution (warm start), one scaled to the
 //     targets' distance from the root, and seeded random ones; for each, the
 //     joint vectors by multi-start per-pose IK; the best is kept;
-//  2. the unconstrained solve (eps = infinity): least squares, then
-//     reweighted rounds towards the sum of norms (IRLS);
+//  2. the unconstrained solve (eps = infinity) of the best few, batched:
+//     least squares, then reweighted rounds towards the sum of norms (IRLS);
+//     where targets are missed, branch switching: the local minima of the
+//     joint problem are mostly a wrong IK branch at one target, so the worst
+//     targets' other branches are swapped in and re-solved;
 //  3. if every target is reached: the exact-reach end, min sum L s.t. e_t = 0;
 //  4. the sweep: eps from that length down to the sum of the lower bounds;
 //  5. every point is refined pose by pose at its final lengths (multi-start IK
@@ -31,11 +34,25 @@ struct InnerOptions {
   int refine_points = 6;         ///< points of the adaptive second batch (0: none)
   int reweight_rounds = 1;       ///< IRLS rounds after the first least-squares solve
   double reweight_delta = 1e-3;  ///< weights 1 / max(||e_t||, delta)
-  int random_candidates = 3;     ///< random initial length vectors besides the scaled one
+  int random_candidates = 4;     ///< random initial length vectors besides the scaled ones
+  int top_starts = 3;            ///< best initial candidates solved (batched) at eps = infinity
+  /// Branch switching at the unconstrained end when a target is missed: the
+  /// worst targets' other IK branches (distinct local optima at the current
+  /// lengths) are swapped in one at a time and re-solved in one batch.
+  int branch_rounds = 2;
+  int branch_targets = 0;        ///< worst targets tried per round (0: all)
+  int branch_alternatives = 3;   ///< branches tried per target
+  /// Only near misses switch branches: E_task below this times the number of
+  /// targets (a structure far from reaching them has no wrong branch to fix).
+  double branch_threshold = 0.01;
   int nlp_max_iterations = 100;
   /// Ipopt's tol for the sweep: the per-pose refinement makes E_task exact at
   /// the NLP's lengths, so lengths need first-order accuracy only.
   double nlp_tolerance = 1e-6;
+  /// Ipopt's tol for the unconstrained solves: a structure with fewer joints
+  /// than pose dimensions reaches its targets only on a thin set of lengths,
+  /// which a loose tolerance stops short of.
+  double top_tolerance = 1e-10;
   IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
   std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
   std::uint64_t seed = 0;

@@ -1,0 +1,45 @@
+// rdopt's gradient-hybrid search: a genetic search over structures (the N
+// module types) whose every evaluation is the structure's whole front from the
+// inner solve (structure_front.hpp: batched Ipopt joint NLP over lengths and
+// all poses, refined pose by pose).
+//
+//  - structures are canonicalised (structure.hpp) and memoised: each
+//    equivalence class is solved once;
+//  - fitness: a structure's exclusive contribution to the global front's
+//    hypervolume; structures off the front rank by how far their points are
+//    from it (additive epsilon);
+//  - children: binary tournaments, uniform crossover of module types, then
+//    mutation (change a type, swap neighbours, turn a joint into F or an F
+//    into a joint); the best `population` structures survive (elitism);
+//  - a child starts from the solution of its nearest evaluated relative
+//    (fewest differing modules), mapped onto its modules;
+//  - a generation's structures are solved in parallel in worker processes
+//    (Ipopt is not thread-safe) and taken in order: the front depends on the
+//    seed, not on the number of workers (given a structure budget).
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "problems/problem.hpp"
+#include "solver/search.hpp"
+#include "solver/structure_front.hpp"
+
+namespace rdopt::solver {
+
+struct HybridOptions {
+  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+  long long max_structures = 0;  ///< 0: no structure budget
+  int workers = 2;
+  std::uint64_t seed = 1;
+  int population = 24;            ///< structures kept as parents
+  int batch = 0;                  ///< structures per generation (0: 4 per worker, at least 8)
+  double crossover_prob = 0.5;
+  InnerOptions inner = {.time_budget = std::chrono::duration<double>(5.0)};
+  ProgressCallback on_generation = nullptr;
+};
+
+/// Runs the search. Throws std::invalid_argument for a budget-less run.
+SearchResult run_hybrid(const problems::Problem& problem, const HybridOptions& options);
+
+}  // namespace rdopt::solver

@@ -1,0 +1,78 @@
+// Worker processes for work that must not share a process (Ipopt 3.11 with
+// sequential MUMPS is not thread-safe). The pool forks its workers when it is
+// built - build it before starting any thread - and each worker runs `work`
+// on the byte strings it is sent. Results come back in job order, so they do
+// not depend on which worker ran which job.
+#pragma once
+
+#include <sys/types.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rdopt::solver {
+
+class ProcessPool {
+ public:
+  using Work = std::function<std::string(const std::string& job)>;
+
+  /// workers >= 2 forks that many processes; 1 runs the jobs in this process.
+  ProcessPool(int workers, Work work);
+  ~ProcessPool();
+  ProcessPool(const ProcessPool&) = delete;
+  ProcessPool& operator=(const ProcessPool&) = delete;
+
+  int size() const { return workers_; }
+  /// Runs every job, at most one per worker at a time; throws
+  /// std::runtime_error if a worker dies or fails.
+  std::vector<std::string> run(const std::vector<std::string>& jobs);
+
+ private:
+  struct Worker {
+    pid_t pid = -1;
+    int to_child = -1;
+    int from_child = -1;
+  };
+  int workers_;
+  Work work_;
+  std::vector<Worker> children_;
+};
+
+/// Appends and reads little binary records (native byte order: the pool's
+/// processes are forks of one program).
+class ByteWriter {
+ public:
+  void i64(long long v) { raw(&v, sizeof v); }
+  void f64(double v) { raw(&v, sizeof v); }
+  void str(const std::string& s) {
+    i64(static_cast<long long>(s.size()));
+    out_ += s;
+  }
+  void f64s(const double* v, std::size_t n) {
+    i64(static_cast<long long>(n));
+    raw(v, n * sizeof(double));
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  void raw(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+  std::string out_;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(const std::string& in) : in_(in) {}
+  long long i64() { return get<long long>(); }
+  double f64() { return get<double>(); }
+  std::string str();
+  std::vector<double> f64s();
+
+ private:
+  template <typename T>
+  T get();
+  const std::string& in_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace rdopt::solver

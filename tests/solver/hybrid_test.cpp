@@ -1,0 +1,181 @@
+#include "solver/hybrid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "model/kinematics.hpp"
+#include "solver/joint_nlp.hpp"
+#include "solver/verify.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+// A problem whose targets are FK of design D at random joint values: D's
+// structure reaches them all with D's total length (an upper bound on the
+// shortest one).
+problems::Problem catalog_problem(const model::Chain& D, int targets, std::uint64_t seed) {
+  problems::Problem p;
+  p.name = "catalog";
+  p.X_WB = D.X_WB();
+  p.axis = D.axis();
+  p.num_modules = D.num_modules();
+  Rng rng(seed);
+  for (int t = 0; t < targets; ++t) {
+    p.targets.push_back({std::to_string(t + 1), model::end_effector_pose(D, rng.uniform(D.q_lower(), D.q_upper()))});
+  }
+  return p;
+}
+
+struct CatalogDesign {
+  const char* modules;
+  std::vector<double> lengths;
+  model::ChainAxis axis;
+};
+
+TEST(InnerSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
+  const std::vector<CatalogDesign> catalog = {
+      {"P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}, model::ChainAxis::kMinusZ},
+      {"Y P S P F P", {0.1, 0.2, 0.2, 0.2, 0.05, 0.1}, model::ChainAxis::kPlusZ},
+      {"O F F O F O", {0.2, 0.1, 0.1, 0.2, 0.1, 0.12}, model::ChainAxis::kMinusZ},
+      {"R P Y O S F", {0.1, 0.2, 0.1, 0.2, 0.2, 0.05}, model::ChainAxis::kMinusZ},
+  };
+  for (const CatalogDesign& c : catalog) {
+    SCOPED_TRACE(c.modules);
+    const model::Chain D(model::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
+    const problems::Problem p = catalog_problem(D, 5, 11);
+    const StructureFront f = solve_structure(p, canonicalize(D.types()), {.seed = 2});
+    double best_length = 1e9;
+    for (const DesignResult& r : f.points) {
+      if (r.e_task < 1e-6) best_length = std::min(best_length, model::total_length(r.design));
+    }
+    EXPECT_LE(best_length, model::total_length(D.design()) + 1e-9);
+    if (!f.reaches_all) {
+      for (const DesignResult& r : f.points) std::printf("  %.6f %.4f\n", r.e_task, model::total_length(r.design));
+    }
+    EXPECT_TRUE(f.reaches_all);
+    // Every reported point is its own design's true error.
+    for (const DesignResult& r : f.points) {
+      std::vector<Eigen::VectorXd> q;
+      for (const auto& t : r.targets) q.push_back(t.q);
+      EXPECT_NEAR(recompute(p, r.design, q).e_task, r.e_task, 1e-12);
+    }
+  }
+}
+
+TEST(InnerSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
+  const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  const StructureFront f = solve_structure(arm, canonicalize(model::parse_structure("O S P F Y F")), {.seed = 1});
+  ASSERT_GE(f.points.size(), 6u);
+  for (std::size_t i = 1; i < f.points.size(); ++i) {
+    EXPECT_GT(f.points[i].e_design, f.points[i - 1].e_design);
+    EXPECT_LT(f.points[i].e_task, f.points[i - 1].e_task);  // non-dominated among themselves
+  }
+  EXPECT_NEAR(model::total_length(f.points.front().design), 0.1 + 0.1 + 0.1 + 0.01 + 0.01 + 0.01, 1e-9);
+  const StructureFront one = solve_structure_at_length(arm, canonicalize(model::parse_structure("O S P F Y F")), 0.45);
+  ASSERT_FALSE(one.points.empty());
+  for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-9);
+}
+
+TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
+  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+                       Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+  const problems::Problem p = catalog_problem(D, 4, 5);
+  const CanonicalStructure s = canonicalize(D.types());
+  model::Design rd{s.reduced, {}};
+  for (auto t : s.reduced) rd.lengths.push_back(model::length_bounds(t).lower);
+  const model::Chain chain(rd, p.X_WB, p.axis);
+  const auto targets = p.target_poses();
+  const JointProblem jp{&chain, targets, s.reduced_bounds};
+  // Start from D's lengths and the joint values near the truth: the NLP must reach zero.
+  const TaskSolution ik = solve_task(D, targets, {.seed = 1});
+  const std::vector<double> L = reduce_lengths(s, D.lengths());
+  JointNlpOptions o;
+  const JointSolution alone = solve_joint_nlp(jp, L, ik.q, o);
+  EXPECT_LT(alone.objective, 1e-12);
+  const std::vector<JointSolution> both =
+      solve_joint_nlp_batch(jp, {JointStart{L, ik.q, o.length_budget, {}}, JointStart{L, ik.q, 0.5, {}}}, o);
+  ASSERT_EQ(both.size(), 2u);
+  double sum = 0;
+  for (double l : both[1].lengths) sum += l;
+  EXPECT_LE(sum, 0.5 + 1e-6);  // the budget holds
+  for (std::size_t m = 0; m < L.size(); ++m) EXPECT_NEAR(both[0].lengths[m], alone.lengths[m], 1e-3);
+}
+
+// Two modules: every canonical structure on a brute-force grid of lengths
+// (with multi-start IK) gives a front the hybrid must match or beat.
+TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
+  problems::Problem p;
+  p.name = "two";
+  p.axis = model::ChainAxis::kPlusZ;
+  p.num_modules = 2;
+  auto target = [](double x, double y, double z, double pitch) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() << x, y, z;
+    X.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    return problems::Target{"", X};
+  };
+  p.targets = {target(0.15, 0, 0.2, 0.8), target(0, 0.1, 0.3, 0.0), target(-0.2, 0, 0.1, -1.2)};
+  std::set<std::string> canonical;
+  std::vector<Point2> brute;
+  for (auto a : model::kAllModuleTypes) {
+    for (auto b : model::kAllModuleTypes) {
+      const CanonicalStructure s = canonicalize({a, b});
+      if (!canonical.insert(s.key()).second) continue;
+      const int steps = 10;
+      for (int i = 0; i <= steps; ++i) {
+        for (int j = 0; j <= steps; ++j) {
+          const model::Interval ba = model::length_bounds(s.types[0]), bb = model::length_bounds(s.types[1]);
+          const model::Design d{s.types, {ba.lower + (ba.upper - ba.lower) * i / steps * 0.6,
+                                          bb.lower + (bb.upper - bb.lower) * j / steps * 0.6}};
+          const DesignResult r = evaluate_design(p, d, {.max_starts = 20});
+          brute.push_back({r.e_task, r.e_design});
+        }
+      }
+    }
+  }
+  const double hv_brute = hypervolume(brute, p.reference_point);
+  const SearchResult h = run_hybrid(p, {.max_structures = static_cast<long long>(canonical.size()), .workers = 2, .seed = 3});
+  EXPECT_EQ(h.structures.size(), canonical.size());
+  const double hv_hybrid = h.archive.hypervolume(p.reference_point);
+  EXPECT_GE(hv_hybrid, hv_brute - 1e-3) << "hybrid " << hv_hybrid << " brute force " << hv_brute;
+  // Every brute-force front point is matched within 0.01 in both objectives.
+  ParetoArchive<int> bf;
+  for (const Point2& q : brute) bf.offer(q, 0);
+  for (const auto& e : bf.entries()) {
+    bool matched = false;
+    for (const Point2& f : h.archive.points()) matched = matched || (f[0] <= e.point[0] + 0.01 && f[1] <= e.point[1] + 0.01);
+    EXPECT_TRUE(matched) << e.point[0] << ", " << e.point[1];
+  }
+  const VerifyReport rep = verify(h.to_run_result(p, "hybrid", 3), p);
+  EXPECT_TRUE(rep.ok()) << (rep.ok() ? "" : rep.problems.front());
+}
+
+TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
+  const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  auto run = [&](int workers, std::uint64_t seed) {
+    RunResult r = run_hybrid(arm, {.max_structures = 12, .workers = workers, .seed = seed}).to_run_result(arm, "hybrid", seed);
+    r.wall_time_s = 0;
+    return to_json(r);
+  };
+  const std::string a = run(1, 4);
+  EXPECT_EQ(a, run(2, 4));
+  EXPECT_NE(a, run(2, 5));
+}
+
+TEST(MapSolution, CarriesLengthsAndJointsAcrossTypes) {
+  using model::parse_structure;
+  Eigen::VectorXd q(4);
+  q << 0.5, 0.1, -0.2, 0.3;  // P: 0.5, S: 0.1, O: (-0.2, 0.3)
+  const WarmStart w = map_solution(parse_structure("P S O F"), {0.2, 0.3, 0.2, 0.05}, {q}, parse_structure("O S P F"));
+  ASSERT_EQ(w.q.size(), 1u);
+  ASSERT_EQ(w.q[0].size(), 4);
+  EXPECT_DOUBLE_EQ(w.q[0][0], 0.0);  // P -> O: the pitch goes to O's second axis
+  EXPECT_DOUBLE_EQ(w.q[0][1], 0.5);
+  EXPECT_DOUBLE_EQ(w.q[0][2], 0.1);  // S -> S
+  EXPECT_DOUBLE_EQ(w.q[0][3], 0.3);  // O -> P: O's pitch
+  EXPECT_EQ(w.lengths, (std::vector<double>{0.2, 0.3, 0.2, 0.05}));
+}
+
+}  // namespace
+}  // namespace rdopt::solver
