@@ -22,13 +22,15 @@ namespace {
 
 struct StructureJob {
   std::string canonical;
-  std::vector<WarmStart> warm;
+  std::vector<WarmStart> warm;       // whole front: warm starts; points: one per length
+  std::vector<double> length_sums;   // empty: the whole front; else these points only
   InnerOptions inner;
 };
 
 std::string encode(const StructureJob& j) {
   ByteWriter w;
   w.str(j.canonical);
+  w.f64s(j.length_sums.data(), j.length_sums.size());
   w.i64(static_cast<long long>(j.warm.size()));
   for (const WarmStart& ws : j.warm) {
     w.f64s(ws.lengths.data(), ws.lengths.size());
@@ -60,6 +62,7 @@ StructureJob decode_job(const std::string& bytes) {
   ByteReader r(bytes);
   StructureJob j;
   j.canonical = r.str();
+  j.length_sums = r.f64s();
   const long long nw = r.i64();
   for (long long k = 0; k < nw; ++k) {
     WarmStart ws;
@@ -162,6 +165,9 @@ class HybridSearch {
   std::string work(const std::string& bytes) const {
     const StructureJob job = decode_job(bytes);
     const CanonicalStructure s = canonicalize(model::parse_structure(job.canonical));
+    if (!job.length_sums.empty()) {
+      return encode(solve_structure_at_lengths(problem_, s, job.length_sums, job.warm, job.inner));
+    }
     return encode(solve_structure(problem_, s, job.inner, job.warm));
   }
 
@@ -171,10 +177,32 @@ class HybridSearch {
     return o_.max_structures > 0 && static_cast<long long>(evaluated_.size()) >= o_.max_structures;
   }
 
+  // A random genome with its number of joint modules uniform in 1..N (uniform
+  // types would put most at about N DOF, where fronts rarely are).
   model::Structure random_genome() {
-    model::Structure g;
-    for (int m = 0; m < problem_.num_modules; ++m) g.push_back(model::kAllModuleTypes[rng_.below(6)]);
+    const int n = problem_.num_modules;
+    model::Structure g(n, ModuleType::kFixed);
+    const int joints = 1 + static_cast<int>(rng_.below(static_cast<std::uint64_t>(n)));
+    std::vector<int> slots(n);
+    for (int m = 0; m < n; ++m) slots[m] = m;
+    for (int k = 0; k < joints; ++k) {
+      const std::size_t pick = k + rng_.below(static_cast<std::uint64_t>(n - k));
+      std::swap(slots[k], slots[pick]);
+      g[slots[k]] = model::kAllModuleTypes[rng_.below(5)];  // R P Y O S
+    }
     return g;
+  }
+
+  // The best point a structure could have, (0, DOF + sum of its shortest
+  // lengths); if the front dominates it, solving the structure cannot help.
+  bool dominated_by_bound(const CanonicalStructure& s) const {
+    double lo = 0;
+    for (const auto& b : s.reduced_bounds) lo += b.lower;
+    const Point2 bound = {0.0, model::joint_count(s.types) + lo};
+    for (const auto& e : archive_.entries()) {
+      if (dominates(e.point, bound, tol_) || ties(e.point, bound, tol_)) return true;
+    }
+    return false;
   }
 
   const Evaluated& tournament() {
@@ -232,7 +260,11 @@ class HybridSearch {
       }
       CanonicalStructure c = canonicalize(g);
       const std::string key = c.key();
-      if (memo_.count(key) != 0 || !taken.insert(key).second) continue;
+      if (memo_.count(key) != 0 || pruned_.count(key) != 0 || !taken.insert(key).second) continue;
+      if (dominated_by_bound(c)) {
+        pruned_.insert(key);
+        continue;
+      }
       out.emplace_back(std::move(g), std::move(c));
     }
     return out;
@@ -257,6 +289,71 @@ class HybridSearch {
       std::vector<Eigen::VectorXd> q;
       for (const TargetResult& t : p->targets) q.push_back(t.q);
       out.push_back(map_solution(best->structure.types, p->design.lengths, q, s.types));
+    }
+    return out;
+  }
+
+  static WarmStart warm_of(const DesignResult& p) {
+    WarmStart w;
+    w.lengths = p.design.lengths;
+    for (const TargetResult& t : p.targets) w.q.push_back(t.q);
+    return w;
+  }
+
+  // Gap filling: the largest gaps between neighbours of the global front
+  // (by the area (dE_task) x (dE_design) an intermediate point could claim),
+  // each tried with the longer neighbour's structure a little shorter and the
+  // shorter neighbour's structure a little longer, warm-started from them.
+  std::vector<StructureJob> densify_jobs(std::size_t max_jobs) {
+    std::vector<const typename decltype(archive_)::Entry*> front;
+    for (const auto& e : archive_.entries()) {
+      if (e.point[0] < problem_.reference_point[0] && e.point[1] < problem_.reference_point[1]) front.push_back(&e);
+    }
+    std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->point[1] < b->point[1]; });
+    struct Gap {
+      double score;
+      std::size_t left, right;
+    };
+    std::vector<Gap> gaps;
+    for (std::size_t i = 0; i + 1 < front.size(); ++i) {
+      const double de = front[i]->point[0] - front[i + 1]->point[0];
+      const double dd = front[i + 1]->point[1] - front[i]->point[1];
+      if (de > 0 && dd > 1e-4) gaps.push_back({de * std::min(dd, 1.0), i, i + 1});
+    }
+    std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.score > b.score; });
+    std::map<std::size_t, StructureJob> jobs;  // by structure id
+    auto propose = [&](const auto* from, double eps) {
+      const std::size_t id = from->value.second;
+      const Evaluated& e = evaluated_[id];
+      double lo = 0, hi = 0;
+      for (const auto& b : e.structure.reduced_bounds) lo += b.lower, hi += b.upper;
+      if (eps < lo + 1e-6 || eps > hi) return;
+      const long long key = std::llround(eps * 1e4);
+      if (!tried_[id].insert(key).second) return;
+      if (!jobs.count(id) && jobs.size() >= max_jobs) return;
+      StructureJob& job = jobs[id];
+      if (job.length_sums.size() >= 8) return;
+      job.canonical = e.structure.key();
+      job.length_sums.push_back(eps);
+      job.warm.push_back(warm_of(from->value.first));
+    };
+    for (const Gap& g : gaps) {
+      const auto* a = front[g.left];   // shorter, less accurate
+      const auto* b = front[g.right];  // longer, more accurate
+      const double dd = b->point[1] - a->point[1];
+      const double La = model::total_length(a->value.first.design), Lb = model::total_length(b->value.first.design);
+      propose(b, Lb - 0.5 * std::min(dd, Lb));
+      propose(a, La + 0.5 * std::min(dd, 1.0));
+      if (jobs.size() >= max_jobs && std::all_of(jobs.begin(), jobs.end(),
+                                                 [](const auto& j) { return j.second.length_sums.size() >= 8; })) {
+        break;
+      }
+    }
+    std::vector<StructureJob> out;
+    for (auto& [id, job] : jobs) {
+      job.inner = o_.inner;
+      job.inner.seed = mix_seed(o_.seed, std::hash<std::string>{}(job.canonical) + job.length_sums.size());
+      out.push_back(std::move(job));
     }
     return out;
   }
@@ -312,10 +409,13 @@ class HybridSearch {
       }
       const auto t_breed = Clock::now();
       const auto children = breed(count);
-      if (children.empty()) break;  // every structure has been solved
+      // Gap filling on the structures already found, alongside the new ones.
+      std::vector<StructureJob> fills;
+      if (generation > 0) fills = densify_jobs(std::max<std::size_t>(2, batch_ / 2));
+      if (children.empty() && fills.empty()) break;  // every structure solved, no gap left
       std::vector<std::string> jobs;
       for (const auto& [genome, s] : children) {
-        StructureJob job{s.key(), warm_starts(s), o_.inner};
+        StructureJob job{s.key(), warm_starts(s), {}, o_.inner};
         job.inner.seed = mix_seed(o_.seed, std::hash<std::string>{}(s.key()));
         if (o_.time_budget) {
           // A structure never runs past the run's budget by much.
@@ -324,6 +424,14 @@ class HybridSearch {
           job.inner.time_budget = std::chrono::duration<double>(std::min(cap, left));
         }
         jobs.push_back(encode(job));
+      }
+      for (StructureJob& f : fills) {
+        if (o_.time_budget) {
+          const double left = std::max(0.05, o_.time_budget->count() - elapsed());
+          const double cap = f.inner.time_budget ? f.inner.time_budget->count() : left;
+          f.inner.time_budget = std::chrono::duration<double>(std::min(cap, left));
+        }
+        jobs.push_back(encode(f));
       }
       out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_breed).count();
       const auto t_eval = Clock::now();
@@ -366,6 +474,24 @@ class HybridSearch {
         out.structures.push_back(rec);
         evaluated_.push_back({s, std::move(f.points), 0.0, 0.0});
       }
+      for (std::size_t k = 0; k < fills.size(); ++k) {
+        const std::size_t id = memo_.at(fills[k].canonical);
+        StructureFront f = decode_front(replies[children.size() + k], problem_, evaluated_[id].structure);
+        ++out.gap_fills;
+        for (const DesignResult& p : f.points) {
+          archive_.offer({p.e_task, p.e_design}, {p, id});
+          TrialRecord t;
+          t.number = static_cast<long long>(out.trials.size());
+          t.generation = generation;
+          t.design = p.design;
+          t.e_task = p.e_task;
+          t.e_design = p.e_design;
+          t.elapsed_s = done_at;
+          out.trials.push_back(std::move(t));
+          evaluated_[id].points.push_back(p);
+        }
+        out.structures[id].points = evaluated_[id].points.size();
+      }
       update_fitness();
       out.evaluations = static_cast<long long>(evaluated_.size());
       out.history.push_back({elapsed(), static_cast<long long>(out.trials.size()), out.evaluations,
@@ -406,6 +532,8 @@ class HybridSearch {
   std::size_t batch_;
   std::vector<Evaluated> evaluated_;
   std::unordered_map<std::string, std::size_t> memo_;
+  std::set<std::string> pruned_;  // structures whose best conceivable point is dominated
+  std::map<std::size_t, std::set<long long>> tried_;  // gap-filling lengths tried per structure (1e-4 m)
   std::vector<std::size_t> population_;
   ParetoArchive<std::pair<DesignResult, std::size_t>> archive_{tol_};
 };

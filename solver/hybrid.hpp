@@ -4,7 +4,9 @@
 // all poses, refined pose by pose).
 //
 //  - structures are canonicalised (structure.hpp) and memoised: each
-//    equivalence class is solved once;
+//    equivalence class is solved once; a structure whose best conceivable
+//    point, (0, DOF + its shortest total length), is already dominated is not
+//    solved at all;
 //  - fitness: a structure's exclusive contribution to the global front's
 //    hypervolume; structures off the front rank by how far their points are
 //    from it (additive epsilon);
@@ -13,6 +15,9 @@
 //    into a joint); the best `population` structures survive (elitism);
 //  - a child starts from the solution of its nearest evaluated relative
 //    (fewest differing modules), mapped onto its modules;
+//  - gap filling: each generation also re-solves structures already found at
+//    total lengths inside the largest gaps of the global front (a structure's
+//    front is a continuous curve the inner solve samples at a few points);
 //  - a generation's structures are solved in parallel in worker processes
 //    (Ipopt is not thread-safe) and taken in order: the front depends on the
 //    seed, not on the number of workers (given a structure budget).

@@ -81,7 +81,8 @@ struct SearchResult {
   std::vector<TrialRecord> trials;  ///< black box: every trial; hybrid: every point of every structure
   std::vector<StructureRecord> structures;  ///< hybrid only
   std::vector<HistoryPoint> history;
-  long long evaluations = 0;  ///< distinct designs evaluated
+  long long evaluations = 0;  ///< distinct designs (black box) or structures (hybrid) evaluated
+  long long gap_fills = 0;    ///< hybrid: gap-filling jobs on structures already solved
   double wall_time_s = 0;
   double sampling_time_s = 0;    ///< the search's own bookkeeping
   double evaluation_time_s = 0;  ///< wall time spent evaluating designs

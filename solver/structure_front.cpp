@@ -382,6 +382,27 @@ class InnerSolver {
     return finish();
   }
 
+  StructureFront run_points(const std::vector<double>& length_sums, const std::vector<WarmStart>& warm) {
+    std::vector<State> starts;
+    std::vector<double> eps;
+    for (std::size_t k = 0; k < length_sums.size() && k < warm.size(); ++k) {
+      const WarmStart& w = warm[k];
+      if (w.lengths.size() != s_.types.size() || w.q.size() != targets_.size()) continue;
+      State from;
+      from.L = reduce_lengths(s_, w.lengths);
+      for (std::size_t m = 0; m < from.L.size(); ++m) {
+        from.L[m] = std::clamp(from.L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
+      }
+      from.q = w.q;
+      eps.push_back(std::max(length_sums[k], lower_sum()));
+      starts.push_back(shrunk(from, eps.back(), 400 + k));
+    }
+    if (!starts.empty()) {
+      for (const State& st : solve_ls(std::move(starts), eps, 9, o_.nlp_tolerance)) add(st);
+    }
+    return finish();
+  }
+
   StructureFront run_at(double length_sum, const std::vector<WarmStart>& warm) {
     std::vector<State> init = initial(warm);
     init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
@@ -416,6 +437,12 @@ StructureFront solve_structure_at_length(const problems::Problem& problem, const
                                          double length_sum, const InnerOptions& options,
                                          const std::vector<WarmStart>& warm) {
   return InnerSolver(problem, structure, options).run_at(length_sum, warm);
+}
+
+StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
+                                          const std::vector<double>& length_sums,
+                                          const std::vector<WarmStart>& warm_per_point, const InnerOptions& options) {
+  return InnerSolver(problem, structure, options).run_points(length_sums, warm_per_point);
 }
 
 WarmStart map_solution(const model::Structure& from, const std::vector<double>& lengths,

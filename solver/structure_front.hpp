@@ -86,6 +86,14 @@ StructureFront solve_structure_at_length(const problems::Problem& problem, const
                                          double length_sum, const InnerOptions& options = {},
                                          const std::vector<WarmStart>& warm = {});
 
+/// Points at given total lengths, each started from its own warm start (a
+/// neighbouring point of the front, shrunk to the budget if longer), all
+/// solved in one batch: how the hybrid fills gaps of the global front.
+StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
+                                          const std::vector<double>& length_sums,
+                                          const std::vector<WarmStart>& warm_per_point,
+                                          const InnerOptions& options = {});
+
 /// Maps a solution of another structure onto `to` (same module count): lengths
 /// per module clamped into the new bounds, joint values carried over where the
 /// module types allow (R, P into O and back, angles between revolute types,
