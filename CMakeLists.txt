@@ -31,10 +31,10 @@ add_subdirectory(problems)
 add_subdirectory(solver)
 add_subdirectory(cli)
 
+if(RDOPT_BUILD_BENCH)
+  add_subdirectory(bench)  # before tests: they use its Python module
+endif()
 if(RDOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(RDOPT_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()

@@ -22,3 +22,7 @@ if(pybind11_FOUND)
 else()
   message(STATUS "pybind11 not found: the Python module (Optuna peer) is not built")
 endif()
+
+add_executable(structure_front_bench structure_front_bench.cpp)
+target_link_libraries(structure_front_bench PRIVATE rdopt::solver benchmark::benchmark)
+target_compile_definitions(structure_front_bench PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

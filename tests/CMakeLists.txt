@@ -27,3 +27,12 @@ target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_
                                              RDOPT_BINARY="$<TARGET_FILE:rdopt>")
 add_dependencies(cli_tests rdopt)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The Python module and the Optuna peer (bench/), with Debian's Python.
+if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
+  add_test(NAME Python.ModuleMatchesTheCliAndThePeerFrontVerifies
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/peer_test.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:rdopt>)
+  set_tests_properties(Python.ModuleMatchesTheCliAndThePeerFrontVerifies PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()

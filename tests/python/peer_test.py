@@ -1,0 +1,63 @@
+#!/usr/bin/python3
+"""The Python module against the C++ CLI, and a short Optuna peer run whose
+front `rdopt verify` accepts. Run by ctest with PYTHONPATH at the module."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import rdopt
+
+ROOT, RDOPT = sys.argv[1], sys.argv[2]
+ARM = os.path.join(ROOT, "problems", "arm.yaml")
+
+
+def check(cond, what):
+    if not cond:
+        print("FAIL:", what)
+        sys.exit(1)
+
+
+p = rdopt.load_problem(ARM)
+check(p.name == "arm" and p.num_targets == 7 and p.num_modules == 6, "problem fields")
+lengths = [0.1, 0.05, 0.2, 0.1, 0.15, 0.045]
+r = rdopt.evaluate(p, "P F O F O F", lengths, seed=0, starts=12)
+with tempfile.TemporaryDirectory() as d:
+    out = os.path.join(d, "e.json")
+    subprocess.run([RDOPT, "eval", "--problem", ARM, "--modules", "P F O F O F", "--lengths",
+                    ",".join(map(str, lengths)), "--seed", "0", "--starts", "12", "--json", out],
+                   check=True, stdout=subprocess.DEVNULL)
+    cli = json.load(open(out))["designs"][0]
+check(cli["e_task"] == r.e_task, f"module E_task {r.e_task} == CLI {cli['e_task']}")
+check(abs(r.e_design - 5.645) < 1e-12, "E_design")
+check(len(r.targets) == 7 and len(r.targets[0].q) == 5, "joint vectors")
+check(rdopt.length_bounds("Y") == (0.01, 0.5), "length bounds")
+try:
+    rdopt.load_problem(os.path.join(ROOT, "problems", "README.md"))
+    check(False, "a bad problem file raises")
+except rdopt.ProblemError as e:
+    check("README.md:" in str(e), "ProblemError names the file")
+try:
+    rdopt.evaluate(p, "P F X F O F", lengths)
+    check(False, "a bad design raises")
+except ValueError:
+    pass
+
+try:
+    import optuna  # noqa: F401
+except ImportError:
+    print("SKIP: python3-optuna is not installed; the peer run is not checked")
+    sys.exit(0)
+with tempfile.TemporaryDirectory() as d:
+    run = os.path.join(d, "peer")
+    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "bench", "optuna_peer.py"), "--problem", ARM,
+                    "--trials", "150", "--seed", "1", "--out", run], check=True, stdout=subprocess.DEVNULL,
+                   env=dict(os.environ))
+    v = subprocess.run([RDOPT, "verify", os.path.join(run, "front.json"), "--problem", ARM], capture_output=True, text=True)
+    check(v.returncode == 0, "rdopt verify accepts the peer's front: " + v.stdout + v.stderr)
+    rows = open(os.path.join(run, "trials.csv")).read().splitlines()
+    check(len(rows) == 151, "one trials.csv row per trial")
+    hist = open(os.path.join(run, "history.csv")).read().splitlines()
+    check(len(hist) == 4, "history every 50 trials")  # header + 3
+print("OK")
