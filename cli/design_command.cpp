@@ -105,6 +105,8 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--branch-alternatives", args->inner.branch_alternatives, "IK branches tried per target")
       ->capture_default_str();
+  cmd->add_option("--branch-threshold", args->inner.branch_threshold, "Branch switching below this E_task per target")
+      ->capture_default_str();
   cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")
       ->capture_default_str();
   cmd->footer(

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   rdopt::cli::add_solve_command(app);
   rdopt::cli::add_verify_command(app);
   rdopt::cli::add_design_command(app);
+  rdopt::cli::add_enumerate_command(app);
+  rdopt::cli::add_show_commands(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

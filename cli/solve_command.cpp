@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "solver/blackbox.hpp"
 #include "solver/hybrid.hpp"
@@ -96,7 +97,7 @@ void run_solve(const SolveArgs& a) {
   const int workers = a.workers > 0 ? a.workers : default_workers();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
-  double last_print = -1, last_snapshot = 0;
+  double last_print = -1, last_snapshot = 0, snapshot_interval = 10.0;
   g_interrupted = false;
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
@@ -108,9 +109,14 @@ void run_solve(const SolveArgs& a) {
       std::fprintf(stderr, "\r  %6.1f%s  %s %s  front %zu  HV %.4f   ", p.elapsed_s, budget.c_str(),
                    a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
     }
-    if (p.elapsed_s - last_snapshot >= 10.0) {  // a killed run keeps its last snapshot
-      last_snapshot = p.elapsed_s;
+    // A killed run keeps its last snapshot; snapshots take at most ~10% of
+    // the time (a long black-box run's trials.csv grows large).
+    if (p.elapsed_s - last_snapshot >= snapshot_interval) {
+      const auto t0 = std::chrono::steady_clock::now();
       write_run_files(a.out, p.state->to_run_result(problem, a.method, a.seed), *p.state);
+      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      last_snapshot = p.elapsed_s + took;
+      snapshot_interval = std::max(10.0, 10.0 * took);
     }
     return !g_interrupted.load();
   };
@@ -139,9 +145,16 @@ void run_solve(const SolveArgs& a) {
   if (tty) std::fprintf(stderr, "\r%80s\r", "");
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_run_files(a.out, front, s);
+  std::string budget = a.time > 0 ? fixed(a.time, 0) + " s" : "";
+  if (a.method == "blackbox" && (a.trials > 0 || a.time == 0)) {
+    budget += (budget.empty() ? "" : ", ") + std::to_string(a.trials > 0 ? a.trials : 70000) + " trials";
+  }
+  if (a.method == "hybrid" && a.structures > 0) budget += (budget.empty() ? "" : ", ") + std::to_string(a.structures) + " structures";
+  if (budget.empty()) budget = "60 s";
+  write_report(a.out, problem, front, s.trials, {a.method, budget, a.seed, std::nullopt});
   print_summary(problem, a, s, front, workers);
-  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s}\n", a.out.c_str(),
-              s.structures.empty() ? "" : ",structures.csv");
+  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s,report.html,front.svg,designs/,urdf/}\n",
+              a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");
 }
 
 }  // namespace

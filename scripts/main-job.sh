@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Sets up rdopt (scripts/bootstrap.sh) and runs the main job on Target-ARM:
-# evaluates the paper's design ARM (A) and writes its URDF, into runs/arm/.
+# Sets up rdopt (scripts/bootstrap.sh) and runs the main job: the Pareto front
+# of Target-ARM by the gradient-hybrid solver (60 s on all cores), checked by
+# rdopt verify, in runs/arm/ (a previous runs/arm is moved aside).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
 out=runs/arm
-mkdir -p "$out"
-build/cli/rdopt eval --problem problems/arm.yaml --modules "P F O F O F" \
-  --lengths 0.1,0.05,0.2,0.1,0.15,0.045 --json "$out/arm-a.json"
-build/cli/rdopt urdf --problem problems/arm.yaml --modules "P F O F O F" \
-  --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o "$out/arm-a.urdf"
+if [[ -e "$out" ]]; then
+  old="$out.$(date +%Y%m%d-%H%M%S)"
+  mv "$out" "$old"
+  echo "main-job: moved the previous run to $old" >&2
+fi
+build/cli/rdopt solve --problem problems/arm.yaml --time "${RDOPT_TIME:-60}" --seed "${RDOPT_SEED:-1}" --out "$out"
+build/cli/rdopt verify "$out/front.json" --problem problems/arm.yaml

@@ -37,6 +37,7 @@ RunResult SearchResult::to_run_result(const problems::Problem& problem, const st
                                       std::uint64_t seed) const {
   RunResult r;
   r.problem = problem.name;
+  r.problem_file = problem.source;
   r.method = method;
   r.seed = seed;
   r.wall_time_s = wall_time_s;

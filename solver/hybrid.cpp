@@ -9,6 +9,7 @@
 
 #include "solver/pareto.hpp"
 #include "solver/process_pool.hpp"
+#include "solver/structure_job.hpp"
 #include "solver/random.hpp"
 
 namespace rdopt::solver {
@@ -17,127 +18,6 @@ using Clock = std::chrono::steady_clock;
 using model::ModuleType;
 
 namespace {
-
-// ---- the job a worker runs: one structure's inner solve --------------------
-
-struct StructureJob {
-  std::string canonical;
-  std::vector<WarmStart> warm;       // whole front: warm starts; points: one per length
-  std::vector<double> length_sums;   // empty: the whole front; else these points only
-  InnerOptions inner;
-};
-
-std::string encode(const StructureJob& j) {
-  ByteWriter w;
-  w.str(j.canonical);
-  w.f64s(j.length_sums.data(), j.length_sums.size());
-  w.i64(static_cast<long long>(j.warm.size()));
-  for (const WarmStart& ws : j.warm) {
-    w.f64s(ws.lengths.data(), ws.lengths.size());
-    w.i64(static_cast<long long>(ws.q.size()));
-    for (const auto& q : ws.q) w.f64s(q.data(), static_cast<std::size_t>(q.size()));
-  }
-  const InnerOptions& o = j.inner;
-  w.i64(o.sweep_points);
-  w.i64(o.refine_points);
-  w.i64(o.reweight_rounds);
-  w.f64(o.reweight_delta);
-  w.i64(o.random_candidates);
-  w.i64(o.nlp_max_iterations);
-  w.f64(o.nlp_tolerance);
-  w.f64(o.top_tolerance);
-  w.i64(o.top_starts);
-  w.i64(o.branch_rounds);
-  w.i64(o.branch_targets);
-  w.i64(o.branch_alternatives);
-  w.f64(o.branch_threshold);
-  w.i64(o.ik.max_starts);
-  w.f64(o.ik.tolerance);
-  w.f64(o.time_budget ? o.time_budget->count() : -1.0);
-  w.i64(static_cast<long long>(o.seed));
-  return w.bytes();
-}
-
-StructureJob decode_job(const std::string& bytes) {
-  ByteReader r(bytes);
-  StructureJob j;
-  j.canonical = r.str();
-  j.length_sums = r.f64s();
-  const long long nw = r.i64();
-  for (long long k = 0; k < nw; ++k) {
-    WarmStart ws;
-    ws.lengths = r.f64s();
-    const long long nt = r.i64();
-    for (long long t = 0; t < nt; ++t) {
-      const std::vector<double> q = r.f64s();
-      ws.q.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
-    }
-    j.warm.push_back(std::move(ws));
-  }
-  InnerOptions& o = j.inner;
-  o.sweep_points = static_cast<int>(r.i64());
-  o.refine_points = static_cast<int>(r.i64());
-  o.reweight_rounds = static_cast<int>(r.i64());
-  o.reweight_delta = r.f64();
-  o.random_candidates = static_cast<int>(r.i64());
-  o.nlp_max_iterations = static_cast<int>(r.i64());
-  o.nlp_tolerance = r.f64();
-  o.top_tolerance = r.f64();
-  o.top_starts = static_cast<int>(r.i64());
-  o.branch_rounds = static_cast<int>(r.i64());
-  o.branch_targets = static_cast<int>(r.i64());
-  o.branch_alternatives = static_cast<int>(r.i64());
-  o.branch_threshold = r.f64();
-  o.ik.max_starts = static_cast<int>(r.i64());
-  o.ik.tolerance = r.f64();
-  const double budget = r.f64();
-  if (budget > 0) o.time_budget = std::chrono::duration<double>(budget);
-  o.seed = static_cast<std::uint64_t>(r.i64());
-  return j;
-}
-
-// The reply: every point's lengths and joint vectors, and the solve's figures.
-std::string encode(const StructureFront& f) {
-  ByteWriter w;
-  w.i64(static_cast<long long>(f.points.size()));
-  for (const DesignResult& p : f.points) {
-    w.f64s(p.design.lengths.data(), p.design.lengths.size());
-    w.i64(static_cast<long long>(p.targets.size()));
-    for (const TargetResult& t : p.targets) w.f64s(t.q.data(), static_cast<std::size_t>(t.q.size()));
-  }
-  w.i64(f.nlp_solves);
-  w.i64(f.nlp_iterations);
-  w.f64(f.nlp_time_s);
-  w.f64(f.ik_time_s);
-  w.f64(f.wall_time_s);
-  w.i64(f.timed_out ? 1 : 0);
-  return w.bytes();
-}
-
-StructureFront decode_front(const std::string& bytes, const problems::Problem& problem,
-                            const CanonicalStructure& s) {
-  ByteReader r(bytes);
-  StructureFront f;
-  f.structure = s;
-  const long long n = r.i64();
-  for (long long k = 0; k < n; ++k) {
-    model::Design d{s.types, r.f64s()};
-    std::vector<Eigen::VectorXd> q;
-    const long long nt = r.i64();
-    for (long long t = 0; t < nt; ++t) {
-      const std::vector<double> v = r.f64s();
-      q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-    }
-    f.points.push_back(recompute(problem, d, q));
-  }
-  f.nlp_solves = static_cast<int>(r.i64());
-  f.nlp_iterations = static_cast<int>(r.i64());
-  f.nlp_time_s = r.f64();
-  f.ik_time_s = r.f64();
-  f.wall_time_s = r.f64();
-  f.timed_out = r.i64() != 0;
-  return f;
-}
 
 // ---- the genetic search ----------------------------------------------------
 
@@ -162,14 +42,7 @@ class HybridSearch {
         start_(Clock::now()), tol_(task_tolerance(problem, o.inner.ik)),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
 
-  std::string work(const std::string& bytes) const {
-    const StructureJob job = decode_job(bytes);
-    const CanonicalStructure s = canonicalize(model::parse_structure(job.canonical));
-    if (!job.length_sums.empty()) {
-      return encode(solve_structure_at_lengths(problem_, s, job.length_sums, job.warm, job.inner));
-    }
-    return encode(solve_structure(problem_, s, job.inner, job.warm));
-  }
+  std::string work(const std::string& bytes) const { return run_structure_job(problem_, bytes); }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool out_of_time() const { return o_.time_budget && elapsed() >= o_.time_budget->count(); }
@@ -293,69 +166,86 @@ class HybridSearch {
     return out;
   }
 
-  static WarmStart warm_of(const DesignResult& p) {
-    WarmStart w;
-    w.lengths = p.design.lengths;
-    for (const TargetResult& t : p.targets) w.q.push_back(t.q);
-    return w;
+  // How much p must improve in both objectives to leave the region the front
+  // dominates (<= 0: it is not dominated).
+  static double epsilon_to(const Point2& p, const std::vector<Point2>& front) {
+    double eps = -std::numeric_limits<double>::infinity();
+    for (const Point2& f : front) eps = std::max(eps, std::min(p[0] - f[0], p[1] - f[1]));
+    return eps;
   }
 
-  // Gap filling: the largest gaps between neighbours of the global front
-  // (by the area (dE_task) x (dE_design) an intermediate point could claim),
-  // each tried with the longer neighbour's structure a little shorter and the
-  // shorter neighbour's structure a little longer, warm-started from them.
-  std::vector<StructureJob> densify_jobs(std::size_t max_jobs) {
-    std::vector<const typename decltype(archive_)::Entry*> front;
-    for (const auto& e : archive_.entries()) {
-      if (e.point[0] < problem_.reference_point[0] && e.point[1] < problem_.reference_point[1]) front.push_back(&e);
+  // Screens the candidates (cached per structure) and returns the `count`
+  // closest to the front, in breeding order among equals.
+  std::vector<std::pair<model::Structure, CanonicalStructure>> screen(
+      std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count, int generation,
+      SearchResult& out) {
+    if (candidates.size() <= count) return candidates;
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      if (!screened_.count(candidates[i].second.key())) todo.push_back(i);
     }
-    std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->point[1] < b->point[1]; });
-    struct Gap {
-      double score;
-      std::size_t left, right;
-    };
-    std::vector<Gap> gaps;
-    for (std::size_t i = 0; i + 1 < front.size(); ++i) {
-      const double de = front[i]->point[0] - front[i + 1]->point[0];
-      const double dd = front[i + 1]->point[1] - front[i]->point[1];
-      if (de > 0 && dd > 1e-4) gaps.push_back({de * std::min(dd, 1.0), i, i + 1});
-    }
-    std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.score > b.score; });
-    std::map<std::size_t, StructureJob> jobs;  // by structure id
-    auto propose = [&](const auto* from, double eps) {
-      const std::size_t id = from->value.second;
-      const Evaluated& e = evaluated_[id];
-      double lo = 0, hi = 0;
-      for (const auto& b : e.structure.reduced_bounds) lo += b.lower, hi += b.upper;
-      if (eps < lo + 1e-6 || eps > hi) return;
-      const long long key = std::llround(eps * 1e4);
-      if (!tried_[id].insert(key).second) return;
-      if (!jobs.count(id) && jobs.size() >= max_jobs) return;
-      StructureJob& job = jobs[id];
-      if (job.length_sums.size() >= 8) return;
-      job.canonical = e.structure.key();
-      job.length_sums.push_back(eps);
-      job.warm.push_back(warm_of(from->value.first));
-    };
-    for (const Gap& g : gaps) {
-      const auto* a = front[g.left];   // shorter, less accurate
-      const auto* b = front[g.right];  // longer, more accurate
-      const double dd = b->point[1] - a->point[1];
-      const double La = model::total_length(a->value.first.design), Lb = model::total_length(b->value.first.design);
-      propose(b, Lb - 0.5 * std::min(dd, Lb));
-      propose(a, La + 0.5 * std::min(dd, 1.0));
-      if (jobs.size() >= max_jobs && std::all_of(jobs.begin(), jobs.end(),
-                                                 [](const auto& j) { return j.second.length_sums.size() >= 8; })) {
-        break;
+    if (!todo.empty()) {
+      const std::size_t chunks = std::min(todo.size(), static_cast<std::size_t>(2 * pool_.size()));
+      std::vector<ScreenJob> sj(chunks);
+      for (std::size_t k = 0; k < todo.size(); ++k) {
+        const CanonicalStructure& s = candidates[todo[k]].second;
+        ScreenJob& j = sj[k % chunks];
+        j.canonical.push_back(s.key());
+        std::vector<std::vector<double>> L;
+        for (const WarmStart& w : warm_starts(s)) L.push_back(w.lengths);
+        L.push_back(scaled_lengths(s));
+        j.lengths.push_back(std::move(L));
+      }
+      std::vector<std::string> jobs;
+      for (ScreenJob& j : sj) {
+        j.ik = o_.inner.ik;
+        j.ik.seed = mix_seed(o_.seed, 0x5343 + static_cast<std::uint64_t>(generation));
+        jobs.push_back(encode(j));
+      }
+      const std::vector<std::string> replies = pool_.run(jobs);
+      for (std::size_t c = 0; c < chunks; ++c) {
+        const auto results = decode_screen(replies[c], problem_, sj[c]);
+        for (std::size_t i = 0; i < sj[c].canonical.size(); ++i) {
+          for (const DesignResult& r : results[i]) {
+            TrialRecord t;
+            t.number = static_cast<long long>(out.trials.size());
+            t.generation = generation;
+            t.design = r.design;
+            t.e_task = r.e_task;
+            t.e_design = r.e_design;
+            t.elapsed_s = elapsed();
+            out.trials.push_back(std::move(t));
+          }
+          screened_[sj[c].canonical[i]] = results[i];
+          ++out.screened;
+        }
       }
     }
-    std::vector<StructureJob> out;
-    for (auto& [id, job] : jobs) {
-      job.inner = o_.inner;
-      job.inner.seed = mix_seed(o_.seed, std::hash<std::string>{}(job.canonical) + job.length_sums.size());
-      out.push_back(std::move(job));
+    const std::vector<Point2> front = archive_.points();
+    std::vector<std::pair<double, std::size_t>> score;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const DesignResult& r : screened_.at(candidates[i].second.key())) {
+        best = std::min(best, epsilon_to({r.e_task, r.e_design}, front));
+      }
+      score.emplace_back(best, i);
     }
-    return out;
+    std::stable_sort(score.begin(), score.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<model::Structure, CanonicalStructure>> chosen;
+    for (std::size_t k = 0; k < count; ++k) chosen.push_back(std::move(candidates[score[k].second]));
+    return chosen;
+  }
+
+  // Lengths scaled so the total is about 1.15 times the farthest target's distance.
+  std::vector<double> scaled_lengths(const CanonicalStructure& s) const {
+    double reach = 0;
+    for (const auto& t : problem_.targets) reach = std::max(reach, (t.X_WT.translation() - problem_.X_WB.translation()).norm());
+    double lo = 0, span = 0;
+    for (ModuleType t : s.types) lo += model::length_bounds(t).lower, span += model::length_bounds(t).upper - model::length_bounds(t).lower;
+    const double a = std::clamp((1.15 * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
+    std::vector<double> L;
+    for (ModuleType t : s.types) L.push_back(model::length_bounds(t).lower + a * (model::length_bounds(t).upper - model::length_bounds(t).lower));
+    return L;
   }
 
   void update_fitness() {
@@ -402,17 +292,35 @@ class HybridSearch {
     }
     SearchResult out;
     int generation = 0;
-    while (!out_of_time() && !out_of_structures()) {
+    int final_rounds = 0;
+    while (!out_of_time()) {
+      // Past the structure budget (or with every structure solved), only gap filling.
+      const bool fill_only = out_of_structures() || exhausted_;
+      if (fill_only && final_rounds++ >= o_.final_fill_rounds) break;
       std::size_t count = generation == 0 ? std::max<std::size_t>(batch_, o_.population) : batch_;
       if (o_.max_structures > 0) {
-        count = std::min<std::size_t>(count, static_cast<std::size_t>(o_.max_structures) - evaluated_.size());
+        count = std::min<std::size_t>(count, static_cast<std::size_t>(o_.max_structures) - std::min<std::size_t>(evaluated_.size(), static_cast<std::size_t>(o_.max_structures)));
       }
+      if (fill_only) count = 0;
       const auto t_breed = Clock::now();
-      const auto children = breed(count);
+      const auto children =
+          count == 0 ? std::vector<std::pair<model::Structure, CanonicalStructure>>{}
+          : generation == 0
+              ? breed(count)
+              : screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
+      if (count > 0 && children.empty()) exhausted_ = true;
       // Gap filling on the structures already found, alongside the new ones.
       std::vector<StructureJob> fills;
-      if (generation > 0) fills = densify_jobs(std::max<std::size_t>(2, batch_ / 2));
-      if (children.empty() && fills.empty()) break;  // every structure solved, no gap left
+      if (generation > 0) {
+        std::vector<CanonicalStructure> ids;
+        for (const Evaluated& e : evaluated_) ids.push_back(e.structure);
+        fills = plan_gap_fills(archive_, problem_, ids, tried_, std::max<std::size_t>(2, batch_ / 2), o_.fill_inner,
+                               o_.seed);
+      }
+      if (children.empty() && fills.empty()) {
+        if (fill_only || exhausted_) break;  // every structure solved, no gap left
+        continue;
+      }
       std::vector<std::string> jobs;
       for (const auto& [genome, s] : children) {
         StructureJob job{s.key(), warm_starts(s), {}, o_.inner};
@@ -533,9 +441,11 @@ class HybridSearch {
   std::vector<Evaluated> evaluated_;
   std::unordered_map<std::string, std::size_t> memo_;
   std::set<std::string> pruned_;  // structures whose best conceivable point is dominated
+  bool exhausted_ = false;        // breeding finds no unsolved structure any more
+  std::map<std::string, std::vector<DesignResult>> screened_;  // IK-only designs of screened structures
   std::map<std::size_t, std::set<long long>> tried_;  // gap-filling lengths tried per structure (1e-4 m)
   std::vector<std::size_t> population_;
-  ParetoArchive<std::pair<DesignResult, std::size_t>> archive_{tol_};
+  StructureArchive archive_{tol_};
 };
 
 }  // namespace

@@ -13,6 +13,10 @@
 //  - children: binary tournaments, uniform crossover of module types, then
 //    mutation (change a type, swap neighbours, turn a joint into F or an F
 //    into a joint); the best `population` structures survive (elitism);
+//  - screening: screen_factor times more children are bred than solved; each
+//    is evaluated cheaply by per-pose IK at its relative's lengths and at
+//    lengths scaled to the targets, and only those whose screened designs are
+//    closest to the front (additive epsilon) get the inner solve;
 //  - a child starts from the solution of its nearest evaluated relative
 //    (fewest differing modules), mapped onto its modules;
 //  - gap filling: each generation also re-solves structures already found at
@@ -40,7 +44,18 @@ struct HybridOptions {
   int population = 24;            ///< structures kept as parents
   int batch = 0;                  ///< structures per generation (0: 4 per worker, at least 8)
   double crossover_prob = 0.5;
-  InnerOptions inner = {.time_budget = std::chrono::duration<double>(5.0)};
+  /// Children bred per solved structure: all are screened (per-pose IK at
+  /// their relative's lengths and at lengths scaled to the targets), the
+  /// closest to the front get the inner solve.
+  int screen_factor = 6;
+  /// Gap-filling rounds after the structure budget is spent (or every
+  /// structure is solved), while time remains.
+  int final_fill_rounds = 4;
+  /// The inner solve of a new structure: lean (gap filling densifies later).
+  InnerOptions inner = {.sweep_points = 6, .refine_points = 4, .reweight_rounds = 0,
+                        .time_budget = std::chrono::duration<double>(5.0)};
+  /// The inner solve of gap-filling points (reweighted towards the sum of norms).
+  InnerOptions fill_inner = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
   ProgressCallback on_generation = nullptr;
 };
 

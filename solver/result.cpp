@@ -85,6 +85,7 @@ std::vector<double> numbers(const json& v, const std::string& where) {
 std::string to_json(const RunResult& run) {
   json j;
   j["problem"] = run.problem;
+  if (!run.problem_file.empty()) j["problem_file"] = run.problem_file;
   j["method"] = run.method;
   j["seed"] = run.seed;
   j["wall_time_s"] = run.wall_time_s;
@@ -127,6 +128,7 @@ RunResult run_result_from_json(std::string_view text) {
     return v.get<std::string>();
   };
   r.problem = str("problem");
+  if (j.contains("problem_file") && j["problem_file"].is_string()) r.problem_file = j["problem_file"].get<std::string>();
   r.method = str("method");
   if (j.contains("seed") && j["seed"].is_number_unsigned()) r.seed = j["seed"].get<std::uint64_t>();
   if (j.contains("wall_time_s")) r.wall_time_s = number(j["wall_time_s"], "wall_time_s");

@@ -33,6 +33,7 @@ struct DesignResult {
 
 struct RunResult {
   std::string problem;
+  std::string problem_file;  ///< where the problem was read from (optional)
   std::string method;
   std::uint64_t seed = 0;
   double wall_time_s = 0;

@@ -83,6 +83,7 @@ struct SearchResult {
   std::vector<HistoryPoint> history;
   long long evaluations = 0;  ///< distinct designs (black box) or structures (hybrid) evaluated
   long long gap_fills = 0;    ///< hybrid: gap-filling jobs on structures already solved
+  long long screened = 0;     ///< hybrid: structures screened by IK only
   double wall_time_s = 0;
   double sampling_time_s = 0;    ///< the search's own bookkeeping
   double evaluation_time_s = 0;  ///< wall time spent evaluating designs

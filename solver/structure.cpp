@@ -1,6 +1,7 @@
 #include "solver/structure.hpp"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace rdopt::solver {
@@ -51,6 +52,35 @@ CanonicalStructure canonicalize(const model::Structure& genome) {
     c.run_length.push_back(1);
   }
   return c;
+}
+
+std::vector<CanonicalStructure> all_canonical_structures(int modules) {
+  if (modules < 1 || modules > 10) throw std::invalid_argument("all_canonical_structures: 1 to 10 modules");
+  std::vector<CanonicalStructure> out;
+  std::set<std::string> seen;
+  model::Structure g(static_cast<std::size_t>(modules));
+  long long total = 1;
+  for (int m = 0; m < modules; ++m) total *= 6;
+  for (long long i = 0; i < total; ++i) {
+    long long x = i;
+    for (int m = 0; m < modules; ++m, x /= 6) g[static_cast<std::size_t>(m)] = model::kAllModuleTypes[x % 6];
+    CanonicalStructure c = canonicalize(g);
+    if (c.redundant || !seen.insert(c.key()).second) continue;
+    out.push_back(std::move(c));
+  }
+  auto lower = [](const CanonicalStructure& c) {
+    double lo = 0;
+    for (const auto& b : c.reduced_bounds) lo += b.lower;
+    return lo;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const CanonicalStructure& a, const CanonicalStructure& b) {
+    const int da = model::joint_count(a.types), db = model::joint_count(b.types);
+    if (da != db) return da < db;
+    const double la = lower(a), lb = lower(b);
+    if (la != lb) return la < lb;
+    return a.key() < b.key();
+  });
+  return out;
 }
 
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced) {

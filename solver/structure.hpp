@@ -32,6 +32,10 @@ struct CanonicalStructure {
 /// The canonical form of a genome (any N module types).
 CanonicalStructure canonicalize(const model::Structure& genome);
 
+/// Every canonical structure of N modules (each kinematic class once, no
+/// redundant ones), ordered by DOF, then shortest total length, then key.
+std::vector<CanonicalStructure> all_canonical_structures(int modules);
+
 /// Lengths of the N canonical modules from the reduced chain's lengths.
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced);
 /// Reduced-chain lengths of a design with the canonical types (F runs summed).

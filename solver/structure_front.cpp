@@ -219,9 +219,14 @@ class InnerSolver {
       warm_of.push_back(nullptr);
     }
     for (int k = 0; k < o_.random_candidates; ++k) {
+      // Half uniform (scaled), half skewed to the short end (u^3): good designs
+      // often keep most modules at their shortest.
       std::vector<double> L;
       const double scale = rng_.uniform(0.3, 1.0);
-      for (const auto& b : s_.reduced_bounds) L.push_back(b.lower + scale * rng_.uniform() * (b.upper - b.lower));
+      for (const auto& b : s_.reduced_bounds) {
+        const double u = rng_.uniform();
+        L.push_back(b.lower + (k % 2 == 0 ? scale * u : u * u * u) * (b.upper - b.lower));
+      }
       candidates.push_back(L);
       warm_of.push_back(nullptr);
     }

@@ -214,10 +214,10 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
-  const CommandRun r = rdopt("solve --problem problems/arm.yaml --trials 10 --out " + file.string());
+  const CommandRun r = rdopt("solve --method blackbox --problem problems/arm.yaml --trials 10 --out " + file.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
-  const CommandRun r2 = rdopt("solve --problem problems/arm.yaml --trials 10 --out /proc/rdopt-cannot-exist");
+  const CommandRun r2 = rdopt("solve --problem problems/arm.yaml --structures 2 --out /proc/rdopt-cannot-exist");
   EXPECT_EQ(r2.code, 2);
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
 }

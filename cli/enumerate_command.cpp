@@ -1,0 +1,177 @@
+// rdopt enumerate: the reference front of a problem by solving every canonical
+// structure (thoroughly), resumable through the run's SQLite store.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/report.hpp"
+#include "cli/run_files.hpp"
+#include "cli/run_store.hpp"
+#include "solver/enumerate.hpp"
+#include "solver/hybrid.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+struct EnumerateArgs {
+  std::string problem;
+  std::string out;
+  int workers = 0;
+  std::uint64_t seed = 1;
+  bool resume = false;
+  bool fast = false;
+  int batch = 32;
+  int fill_rounds = 6;
+};
+
+std::string front_record(const solver::StructureFront& f) {
+  nlohmann::json j;
+  j["points"] = nlohmann::json::array();
+  for (const auto& p : f.points) {
+    nlohmann::json q = nlohmann::json::array();
+    for (const auto& t : p.targets) q.push_back(std::vector<double>(t.q.data(), t.q.data() + t.q.size()));
+    j["points"].push_back({{"lengths", p.design.lengths}, {"q", q}});
+  }
+  j["nlp_solves"] = f.nlp_solves;
+  j["solve_s"] = f.wall_time_s;
+  j["timed_out"] = f.timed_out;
+  return j.dump();
+}
+
+solver::StructureFront front_from_record(const problems::Problem& problem, const solver::CanonicalStructure& s,
+                                         const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  solver::StructureFront f;
+  f.structure = s;
+  for (const auto& p : j.at("points")) {
+    std::vector<Eigen::VectorXd> q;
+    for (const auto& v : p.at("q")) {
+      const std::vector<double> x = v.get<std::vector<double>>();
+      q.push_back(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
+    }
+    f.points.push_back(solver::recompute(problem, {s.types, p.at("lengths").get<std::vector<double>>()}, q));
+  }
+  f.nlp_solves = j.value("nlp_solves", 0);
+  f.wall_time_s = j.value("solve_s", 0.0);
+  f.timed_out = j.value("timed_out", false);
+  return f;
+}
+
+void run_enumerate(const EnumerateArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  namespace fs = std::filesystem;
+  const fs::path dir = a.out;
+  if (a.resume) {
+    if (!RunStore::exists(dir)) throw UserError("--resume: " + dir.string() + " holds no run (no run.sqlite)");
+  } else {
+    prepare_run_folder(dir);
+  }
+  RunStore store(dir);
+  const std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
+  if (a.resume) {
+    const auto kind = store.meta("kind");
+    if (kind && *kind != "enumerate") throw UserError("--resume: " + dir.string() + " holds a '" + *kind + "' run");
+    const auto name = store.meta("problem");
+    if (name && *name != problem.name) {
+      throw UserError("--resume: " + dir.string() + " is a run of problem '" + *name + "', not '" + problem.name + "'");
+    }
+    const auto previous = store.meta("settings");
+    if (previous && *previous != settings) {
+      throw UserError("--resume: the run was started with settings '" + *previous + "', not '" + settings + "'");
+    }
+  } else {
+    store.put("meta", {{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem}, {"settings", settings}});
+  }
+
+  solver::EnumerateOptions o;
+  o.workers = a.workers > 0 ? a.workers : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  o.seed = a.seed;
+  o.batch = a.batch;
+  o.fill_rounds = a.fill_rounds;
+  if (a.fast) o.inner = solver::HybridOptions{}.inner;
+  int fill_counter = 0;
+  for (const auto& [key, value] : store.all("records")) {
+    const std::string base = key.substr(0, key.find('#'));
+    o.done[key] = front_from_record(problem, solver::canonicalize(model::parse_structure(base)), value);
+    if (key.find('#') != std::string::npos) ++fill_counter;
+  }
+  const std::size_t resumed = o.done.size();
+  o.on_batch = [&](const std::vector<solver::StructureFront>& fronts, bool fill) {
+    std::map<std::string, std::string> rows;
+    for (const auto& f : fronts) {
+      rows[fill ? f.structure.key() + "#fill" + std::to_string(++fill_counter) : f.structure.key()] = front_record(f);
+    }
+    store.put("records", rows);  // one transaction per batch
+  };
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  double last = -1;
+  o.on_progress = [&](const solver::SearchProgress& p) {
+    if (tty && p.elapsed_s - last >= 0.5) {
+      last = p.elapsed_s;
+      std::fprintf(stderr, "\r  %7.1f s  structures %lld/%lld  front %zu  HV %.4f   ", p.elapsed_s, p.trials,
+                   p.max_trials, p.front_size, p.hypervolume);
+    }
+    return true;
+  };
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  o.stop = [] { return g_stop.load(); };
+  const solver::EnumerationResult r = solver::enumerate_structures(problem, o);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (tty) std::fprintf(stderr, "\r%90s\r", "");
+
+  const double before = std::stod(store.meta("elapsed_s").value_or("0"));
+  store.put("meta", {{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}, {"complete", r.complete ? "1" : "0"}});
+  solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
+  front.wall_time_s = before + r.search.wall_time_s;
+  write_run_files(dir, front, r.search);
+  write_report(dir, problem, front, r.search.trials, {"enumerate", "every canonical structure", a.seed, std::nullopt});
+  std::printf("rdopt enumerate: %s (%s), %s inner solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
+              a.fast ? "fast" : "thorough", o.workers);
+  std::printf("structures   %zu canonical: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
+              r.total, r.solved, resumed, r.pruned);
+  std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
+              r.complete ? "" : " - interrupted: continue with --resume");
+  std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
+  std::printf("wrote        %s/{front.json,history.csv,structures.csv,trials.csv,run.sqlite}\n", a.out.c_str());
+}
+
+}  // namespace
+
+void add_enumerate_command(CLI::App& app) {
+  auto args = std::make_shared<EnumerateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "enumerate", "Reference front: solve every canonical structure thoroughly (resumable with --resume)");
+  cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
+  cmd->add_option("--out", args->out, "Run folder (must not hold a run unless --resume)")->required();
+  cmd->add_option("--workers", args->workers, "Worker processes (default: the number of cores)");
+  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
+  cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
+  cmd->add_option("--batch", args->batch, "Structures per batch (one store transaction each)")->capture_default_str();
+  cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end")->capture_default_str();
+  cmd->footer(
+      "Examples:\n"
+      "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference\n"
+      "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference --resume\n");
+  cmd->callback([args] {
+    if (args->batch < 1) throw UserError("--batch must be at least 1");
+    if (args->fill_rounds < 0) throw UserError("--fill-rounds must not be negative");
+    run_enumerate(*args);
+  });
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,32 @@
+// What a run looks like: the front plot (every evaluated point faint, coloured
+// by when it was found; the Pareto points red; the representative designs
+// labelled, as in the paper's sampling figures) and robot pictures (a design
+// in every target pose, as in the paper's snapshot figures), both SVG.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/result.hpp"
+#include "solver/search.hpp"
+
+namespace rdopt::cli {
+
+/// The front plot. `trials` may be empty; at most `max_points` of them are
+/// drawn (evenly thinned). Representatives are labelled (A), (B), ...
+std::string front_plot_svg(const problems::Problem& problem, const std::vector<solver::TrialRecord>& trials,
+                           const solver::RunResult& front, const std::vector<std::size_t>& representatives,
+                           const std::string& title, std::size_t max_points = 20000);
+
+/// A design in every target pose: one isometric panel per target (world x
+/// forward, y left, z up), links as thick lines, joints as markers coloured by
+/// module type, the target frame (bold) and the end-effector frame (thin) as
+/// axis triads, the other targets faint, the root marked.
+std::string robot_svg(const problems::Problem& problem, const solver::DesignResult& design, const std::string& label,
+                      double panel = 190);
+
+/// Colour of a module type's joint marker (R blue, P green, Y orange, O purple, S red).
+std::string module_colour(model::ModuleType type);
+
+}  // namespace rdopt::cli

@@ -1,0 +1,141 @@
+#include "cli/report.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "cli/common.hpp"
+#include "cli/pictures.hpp"
+#include "cli/svg.hpp"
+#include "model/format.hpp"
+#include "model/urdf.hpp"
+
+namespace rdopt::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string strip_prolog(const std::string& svg) {
+  const auto at = svg.find("<svg");
+  return at == std::string::npos ? svg : svg.substr(at);
+}
+
+std::string urdf_name(std::size_t i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "d%04zu.urdf", i);
+  return buf;
+}
+
+const char* kStyle = R"(body{font-family:DejaVu Sans,Arial,sans-serif;margin:24px;color:#222;max-width:1500px}
+h1{font-size:22px;margin:0 0 6px}h2{font-size:17px;margin:26px 0 8px;border-bottom:1px solid #ddd;padding-bottom:4px}
+table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ddd;padding:3px 7px;text-align:right}
+th{background:#f3f3f3;cursor:pointer;user-select:none}th.sorted-asc:after{content:" \25B2"}th.sorted-desc:after{content:" \25BC"}
+td.l,th.l{text-align:left}table.summary td:first-child{text-align:left;color:#555}tr.rep td{background:#fff4f4}
+.note{color:#555;font-size:13px}.pics div{margin:6px 0 14px}svg{max-width:100%;height:auto}
+code{background:#f5f5f5;padding:1px 4px})";
+
+const char* kScript = R"(<script>
+(function(){
+  var t=document.getElementById('designs');
+  var ths=t.tHead.rows[0].cells;
+  for(var i=0;i<ths.length;i++)(function(c){ths[c].addEventListener('click',function(){
+    var rows=Array.prototype.slice.call(t.tBodies[0].rows);
+    var asc=!ths[c].classList.contains('sorted-asc');
+    for(var k=0;k<ths.length;k++)ths[k].classList.remove('sorted-asc','sorted-desc');
+    ths[c].classList.add(asc?'sorted-asc':'sorted-desc');
+    rows.sort(function(a,b){var x=a.cells[c].getAttribute('data-v')||a.cells[c].textContent,
+      y=b.cells[c].getAttribute('data-v')||b.cells[c].textContent,nx=parseFloat(x),ny=parseFloat(y);
+      var r=(!isNaN(nx)&&!isNaN(ny))?nx-ny:x.localeCompare(y);return asc?r:-r;});
+    rows.forEach(function(r){t.tBodies[0].appendChild(r);});
+  });})(i);
+  document.body.setAttribute('data-ready','1');
+})();
+</script>)";
+
+}  // namespace
+
+void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
+                  const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
+  const std::vector<std::size_t> reps = solver::representatives(front);
+  const std::string title = problem.name + " - " + info.method + " (" + info.budget + ", seed " +
+                            std::to_string(info.seed) + ")";
+  const std::string plot = front_plot_svg(problem, trials, front, reps, "Front of " + title);
+  write_file_atomic(dir / "front.svg", plot);
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    const std::string cmd = "rsvg-convert -o '" + (dir / "front.png").string() + ".tmp' '" +
+                            (dir / "front.svg").string() + "' && mv '" + (dir / "front.png").string() + ".tmp' '" +
+                            (dir / "front.png").string() + "'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
+  }
+  fs::create_directories(dir / "designs");
+  fs::create_directories(dir / "urdf");
+  std::vector<std::string> pictures;
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const std::string label = solver::representative_label(k);
+    pictures.push_back(robot_svg(problem, front.designs[reps[k]], "(" + label + ")"));
+    write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back());
+  }
+  // Every Pareto design inside the box gets its URDF.
+  std::vector<int> rep_of(front.designs.size(), -1);
+  for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
+  std::string rows;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < front.designs.size(); ++i) {
+    const auto& d = front.designs[i];
+    if (!(d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1])) continue;
+    ++inside;
+    model::UrdfOptions uo;
+    uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
+    write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo));
+    std::string lengths, errors;
+    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";
+    const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
+    rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
+            "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + model::format_structure(d.design.types) +
+            "</td><td>" + std::to_string(model::joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
+            "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) + "</td><td data-v=\"" +
+            model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) + "</td><td class=\"l\">" + errors +
+            "</td><td class=\"l\"><a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a></td></tr>\n";
+  }
+  std::string summary;
+  auto row = [&](const std::string& k, const std::string& v) { summary += "<tr><td>" + k + "</td><td class=\"l\">" + v + "</td></tr>\n"; };
+  row("task", Svg::escape(problem.name + (problem.description.empty() ? "" : " - " + problem.description)));
+  row("problem file", "<code>" + Svg::escape(problem.source) + "</code>");
+  row("method", Svg::escape(info.method));
+  row("budget", Svg::escape(info.budget));
+  row("seed", std::to_string(info.seed));
+  row("wall time", fixed(front.wall_time_s, 1) + " s");
+  row("evaluations", std::to_string(front.evaluations) + (info.method == "hybrid" || info.method == "enumerate" ? " structures" : " designs"));
+  row("front", std::to_string(front.designs.size()) + " designs, " + std::to_string(inside) + " inside the reference box");
+  row("hypervolume", fixed(front.hypervolume, 4) + " (reference point " + fixed(front.reference_point[0], 1) + ", " +
+                         fixed(front.reference_point[1], 1) + ")" +
+                         (info.reference_hypervolume
+                              ? ", " + fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
+                                    " % of the reference front's " + fixed(*info.reference_hypervolume, 4)
+                              : ""));
+  std::string pics;
+  for (std::size_t k = 0; k < pictures.size(); ++k) {
+    pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) +
+            "<br><a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" + solver::representative_label(k) +
+            ")</a> &middot; <a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
+  }
+  const std::string html =
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rdopt: " + Svg::escape(title) +
+      "</title><style>" + kStyle + "</style></head>\n<body>\n<h1>rdopt run: " + Svg::escape(title) + "</h1>\n" +
+      "<p class=\"note\">Designs trade the task error E_task (sum over the targets of the pose error |e| = "
+      "sqrt(|dp|^2 + angle^2), metres and radians) against the design cost E_design (degrees of freedom + total "
+      "length in metres). Both are minimised; the front holds the designs no other design beats in both.</p>\n"
+      "<table class=\"summary\">" + summary + "</table>\n<h2>Front</h2>\n" + strip_prolog(plot) +
+      "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
+      "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
+      "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" + pics +
+      "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">Click a column to sort. Lengths "
+      "in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
+      "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
+      "<th>E_design</th><th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +
+      rows + "</tbody></table>\n" + kScript + "\n</body></html>\n";
+  write_file_atomic(dir / "report.html", html);
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,82 @@
+#include "cli/run_store.hpp"
+
+#include <sqlite3.h>
+
+#include "cli/common.hpp"
+
+namespace rdopt::cli {
+
+namespace fs = std::filesystem;
+
+RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
+  if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw UserError(path_.string() + ": cannot open the run database: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+  exec("CREATE TABLE IF NOT EXISTS records(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+}
+
+RunStore::~RunStore() { sqlite3_close(db_); }
+
+bool RunStore::exists(const fs::path& dir) { return fs::exists(dir / "run.sqlite"); }
+
+void RunStore::exec(const std::string& sql) const {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw UserError(path_.string() + ": " + msg);
+  }
+}
+
+std::optional<std::string> RunStore::meta(const std::string& key) const {
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, "SELECT value FROM meta WHERE key = ?", -1, &st, nullptr);
+  sqlite3_bind_text(st, 1, key.c_str(), -1, SQLITE_TRANSIENT);
+  std::optional<std::string> v;
+  if (sqlite3_step(st) == SQLITE_ROW) v = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  sqlite3_finalize(st);
+  return v;
+}
+
+void RunStore::put(const std::string& table, const std::map<std::string, std::string>& rows) {
+  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
+  exec("BEGIN IMMEDIATE");
+  sqlite3_stmt* st = nullptr;
+  const std::string sql = "INSERT OR REPLACE INTO " + table + "(key, value) VALUES (?, ?)";
+  sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr);
+  for (const auto& [k, v] : rows) {
+    sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    if (sqlite3_step(st) != SQLITE_DONE) {
+      const std::string msg = sqlite3_errmsg(db_);
+      sqlite3_finalize(st);
+      exec("ROLLBACK");
+      throw UserError(path_.string() + ": " + msg);
+    }
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  exec("COMMIT");
+}
+
+std::map<std::string, std::string> RunStore::all(const std::string& table) const {
+  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
+  std::map<std::string, std::string> out;
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, ("SELECT key, value FROM " + table).c_str(), -1, &st, nullptr);
+  while (sqlite3_step(st) == SQLITE_ROW) {
+    out[reinterpret_cast<const char*>(sqlite3_column_text(st, 0))] =
+        std::string(static_cast<const char*>(sqlite3_column_blob(st, 1)), static_cast<std::size_t>(sqlite3_column_bytes(st, 1)));
+  }
+  sqlite3_finalize(st);
+  return out;
+}
+
+}  // namespace rdopt::cli

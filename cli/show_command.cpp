@@ -1,0 +1,172 @@
+// rdopt draw / show / export: look at designs and at finished or interrupted runs.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/pictures.hpp"
+#include "model/urdf.hpp"
+#include "solver/result.hpp"
+#include "solver/search.hpp"
+
+namespace rdopt::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw UserError(p.string() + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+solver::RunResult load_front(const fs::path& dir) {
+  const fs::path f = dir / "front.json";
+  if (!fs::exists(f)) throw UserError(dir.string() + ": no front.json (not a run folder, or nothing written yet)");
+  try {
+    return solver::run_result_from_json(slurp(f));
+  } catch (const std::invalid_argument& e) {
+    throw UserError(f.string() + ": " + e.what());
+  }
+}
+
+problems::Problem problem_of(const solver::RunResult& run, const std::string& given) {
+  if (!given.empty()) return load_problem_or_fail(given);
+  if (run.problem_file.empty()) throw UserError("the run does not name its problem file; pass --problem");
+  return load_problem_or_fail(run.problem_file);
+}
+
+struct DrawArgs {
+  std::string problem, modules, lengths, output = "robot.svg";
+  std::uint64_t seed = 0;
+};
+
+void run_draw(const DrawArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  model::Design design;
+  try {
+    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  const solver::DesignResult r = solver::evaluate_design(problem, design, {.seed = a.seed});
+  write_file_atomic(a.output, robot_svg(problem, r, "design"));
+  std::printf("wrote %s: %s in %zu target poses, E_task %.6f, E_design %.6f\n", a.output.c_str(),
+              model::format_structure(design.types).c_str(), problem.targets.size(), r.e_task, r.e_design);
+}
+
+struct ShowArgs {
+  std::string dir, problem;
+};
+
+void run_show(const ShowArgs& a) {
+  const solver::RunResult run = load_front(a.dir);
+  const fs::path dir = a.dir;
+  std::size_t inside = 0;
+  for (const auto& d : run.designs) inside += d.e_task < run.reference_point[0] && d.e_design < run.reference_point[1];
+  std::printf("run          %s\n", a.dir.c_str());
+  std::printf("problem      %s%s\n", run.problem.c_str(), run.problem_file.empty() ? "" : (" (" + run.problem_file + ")").c_str());
+  std::printf("method       %s, seed %llu\n", run.method.c_str(), static_cast<unsigned long long>(run.seed));
+  std::printf("evaluations  %lld in %.1f s\n", run.evaluations, run.wall_time_s);
+  // The last history row tells how far an interrupted run got.
+  if (fs::exists(dir / "history.csv")) {
+    std::istringstream h(slurp(dir / "history.csv"));
+    std::string line, last;
+    int rows = -1;
+    while (std::getline(h, line)) {
+      if (!line.empty()) last = line, ++rows;
+    }
+    if (rows > 0) std::printf("history      %d rows, last: %s (elapsed_s,trials,evaluations,hypervolume)\n", rows, last.c_str());
+  }
+  if (fs::exists(dir / "run.sqlite")) std::printf("store        run.sqlite present (resumable)\n");
+  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f\n\n", run.designs.size(),
+              inside, run.hypervolume);
+  const auto reps = solver::representatives(run);
+  std::printf("  %-4s %-8s %-8s %-4s %-12s %s\n", "", "E_task", "E_design", "DOF", "modules", "lengths [m]");
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const auto& d = run.designs[reps[k]];
+    std::string lengths;
+    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    std::printf("  %-4s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
+                d.e_design, model::joint_count(d.design.types), model::format_structure(d.design.types).c_str(),
+                lengths.c_str());
+  }
+  if (fs::exists(dir / "report.html")) std::printf("\nreport       %s\n", (dir / "report.html").c_str());
+}
+
+struct ExportArgs {
+  std::string dir, problem, label, output;
+  int index = -1;
+};
+
+void run_export(const ExportArgs& a) {
+  const solver::RunResult run = load_front(a.dir);
+  const problems::Problem problem = problem_of(run, a.problem);
+  std::size_t i = 0;
+  if (a.index >= 0) {
+    if (a.index >= static_cast<int>(run.designs.size())) {
+      throw UserError("--index " + std::to_string(a.index) + ": the front has " + std::to_string(run.designs.size()) + " designs");
+    }
+    i = static_cast<std::size_t>(a.index);
+  } else {
+    const auto reps = solver::representatives(run);
+    std::string known;
+    bool found = false;
+    for (std::size_t k = 0; k < reps.size(); ++k) {
+      known += (known.empty() ? "" : " ") + solver::representative_label(k);
+      if (solver::representative_label(k) == a.label) i = reps[k], found = true;
+    }
+    if (!found) throw UserError("--label " + a.label + ": the run's representatives are " + known);
+  }
+  const auto& d = run.designs[i];
+  model::UrdfOptions uo;
+  uo.robot_name = "rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label);
+  try {
+    write_file_atomic(a.output, model::to_urdf(problem.make_chain(d.design), uo));
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  std::printf("wrote %s: %s, E_task %.6f, E_design %.6f\n", a.output.c_str(), model::format_structure(d.design.types).c_str(),
+              d.e_task, d.e_design);
+}
+
+}  // namespace
+
+void add_show_commands(CLI::App& app) {
+  auto draw = std::make_shared<DrawArgs>();
+  CLI::App* c = app.add_subcommand("draw", "Draw a design in every target pose (SVG)");
+  c->add_option("--problem", draw->problem, "Problem file (YAML)")->required();
+  c->add_option("--modules", draw->modules, "Module types root to tip")->required();
+  c->add_option("--lengths", draw->lengths, "Module lengths in metres, comma separated")->required();
+  c->add_option("-o,--output", draw->output, "Output SVG")->capture_default_str();
+  c->add_option("--seed", draw->seed, "Seed of the IK restarts")->capture_default_str();
+  c->footer("Example:\n  rdopt draw --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o arm-a.svg\n");
+  c->callback([draw] { run_draw(*draw); });
+
+  auto show = std::make_shared<ShowArgs>();
+  CLI::App* s = app.add_subcommand("show", "Summary of a finished or interrupted run");
+  s->add_option("dir", show->dir, "Run folder")->required();
+  s->footer("Example:\n  rdopt show runs/arm\n");
+  s->callback([show] { run_show(*show); });
+
+  auto ex = std::make_shared<ExportArgs>();
+  CLI::App* e = app.add_subcommand("export", "Write the URDF of one of a run's designs");
+  e->add_option("dir", ex->dir, "Run folder")->required();
+  CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
+  CLI::Option* index = e->add_option("--index", ex->index, "Or the design's index in front.json");
+  label->excludes(index);
+  e->add_option("--problem", ex->problem, "Problem file (default: the one the run names)");
+  e->add_option("-o,--output", ex->output, "Output URDF")->required();
+  e->footer("Example:\n  rdopt export runs/arm --label B -o robot.urdf\n");
+  e->callback([ex, label, index] {
+    if (label->count() == 0 && index->count() == 0) throw UserError("give --label or --index");
+    run_export(*ex);
+  });
+}
+
+}  // namespace rdopt::cli

@@ -1,0 +1,211 @@
+#include "solver/enumerate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "solver/process_pool.hpp"
+#include "solver/random.hpp"
+#include "solver/structure_job.hpp"
+
+namespace rdopt::solver {
+
+using Clock = std::chrono::steady_clock;
+
+InnerOptions thorough_inner_options() {
+  InnerOptions o;
+  o.sweep_points = 10;
+  o.refine_points = 10;
+  o.reweight_rounds = 2;
+  o.random_candidates = 8;
+  o.top_starts = 5;
+  o.branch_rounds = 3;
+  o.branch_alternatives = 4;
+  o.ik.max_starts = 12;
+  o.time_budget = std::chrono::duration<double>(30.0);
+  return o;
+}
+
+namespace {
+
+double shortest(const CanonicalStructure& s) {
+  double lo = 0;
+  for (const auto& b : s.reduced_bounds) lo += b.lower;
+  return lo;
+}
+
+int hamming(const model::Structure& a, const model::Structure& b) {
+  int d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d += a[i] != b[i];
+  return d;
+}
+
+}  // namespace
+
+EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& o) {
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  ProcessPool pool(o.workers, [&problem](const std::string& job) { return run_structure_job(problem, job); });
+
+  const std::vector<CanonicalStructure> all = all_canonical_structures(problem.num_modules);
+  std::map<std::string, std::size_t> id_of;
+  for (std::size_t i = 0; i < all.size(); ++i) id_of[all[i].key()] = i;
+  const Point2 tol = task_tolerance(problem, o.inner.ik);
+  StructureArchive archive(tol);
+  EnumerationResult out;
+  out.total = all.size();
+  out.search.archive = ParetoArchive<DesignResult>(tol);
+  std::vector<std::vector<DesignResult>> points(all.size());
+  std::vector<bool> solved(all.size(), false);
+
+  auto take = [&](std::size_t id, const StructureFront& f, int batch, bool fill) {
+    for (const DesignResult& p : f.points) {
+      archive.offer({p.e_task, p.e_design}, {p, id});
+      TrialRecord t;
+      t.number = static_cast<long long>(out.search.trials.size());
+      t.generation = batch;
+      t.design = p.design;
+      t.e_task = p.e_task;
+      t.e_design = p.e_design;
+      t.elapsed_s = elapsed();
+      out.search.trials.push_back(std::move(t));
+      points[id].push_back(p);
+    }
+    if (fill) return;
+    solved[id] = true;
+    StructureRecord r;
+    r.number = static_cast<long long>(id);
+    r.generation = batch;
+    r.genome = r.canonical = all[id].key();
+    r.dof = model::joint_count(all[id].types);
+    r.points = f.points.size();
+    r.best_e_task = std::numeric_limits<double>::infinity();
+    r.min_e_design = std::numeric_limits<double>::infinity();
+    for (const DesignResult& p : f.points) {
+      r.best_e_task = std::min(r.best_e_task, p.e_task);
+      r.min_e_design = std::min(r.min_e_design, p.e_design);
+    }
+    r.nlp_solves = f.nlp_solves;
+    r.solve_s = f.wall_time_s;
+    r.elapsed_s = elapsed();
+    r.timed_out = f.timed_out;
+    out.search.structures.push_back(r);
+  };
+
+  // A resumed run: what was solved before, whole fronts then gap fills ("key#...").
+  for (const auto& [key, front] : o.done) {
+    const std::string base = key.substr(0, key.find('#'));
+    const auto it = id_of.find(base);
+    if (it == id_of.end()) continue;
+    const bool fill = key.find('#') != std::string::npos;
+    take(it->second, front, -1, fill);
+    if (!fill) ++out.resumed;
+  }
+
+  auto dominated_by_bound = [&](const CanonicalStructure& s) {
+    const Point2 bound = {0.0, model::joint_count(s.types) + shortest(s)};
+    for (const auto& e : archive.entries()) {
+      if (dominates(e.point, bound, tol) || ties(e.point, bound, tol)) return true;
+    }
+    return false;
+  };
+  auto warm_for = [&](const CanonicalStructure& s) {
+    std::vector<WarmStart> w;
+    int best = std::numeric_limits<int>::max();
+    std::size_t rel = all.size();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!solved[i] || points[i].empty()) continue;
+      const int d = hamming(all[i].types, s.types);
+      if (d < best) best = d, rel = i;
+    }
+    if (rel == all.size()) return w;
+    const auto p = std::min_element(points[rel].begin(), points[rel].end(),
+                                    [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
+    std::vector<Eigen::VectorXd> q;
+    for (const auto& t : p->targets) q.push_back(t.q);
+    w.push_back(map_solution(all[rel].types, p->design.lengths, q, s.types));
+    return w;
+  };
+  auto record_history = [&] {
+    out.search.evaluations = static_cast<long long>(out.search.structures.size());
+    out.search.history.push_back({elapsed(), static_cast<long long>(out.search.trials.size()),
+                                  out.search.evaluations, archive.hypervolume(problem.reference_point)});
+  };
+  auto stopped = [&] { return o.stop && o.stop(); };
+  auto progress = [&] {
+    if (!o.on_progress) return true;
+    out.search.wall_time_s = elapsed();
+    out.search.archive = ParetoArchive<DesignResult>(tol);
+    for (const auto& e : archive.entries()) out.search.archive.offer(e.point, e.value.first);
+    SearchProgress p{elapsed(), 0.0, static_cast<long long>(out.search.structures.size() + out.pruned),
+                     static_cast<long long>(all.size()), out.search.evaluations, archive.size(),
+                     archive.hypervolume(problem.reference_point), &out.search};
+    return o.on_progress(p);
+  };
+
+  int batch_no = 0;
+  std::size_t next = 0;
+  bool interrupted = false;
+  while (next < all.size() && !interrupted) {
+    std::vector<std::size_t> ids;
+    std::vector<std::string> jobs;
+    while (next < all.size() && ids.size() < static_cast<std::size_t>(o.batch)) {
+      const std::size_t id = next++;
+      if (solved[id]) continue;
+      if (dominated_by_bound(all[id])) {
+        ++out.pruned;
+        continue;
+      }
+      StructureJob job{all[id].key(), warm_for(all[id]), {}, o.inner};
+      job.inner.seed = mix_seed(o.seed, std::hash<std::string>{}(job.canonical));
+      ids.push_back(id);
+      jobs.push_back(encode(job));
+    }
+    if (ids.empty()) continue;
+    const std::vector<std::string> replies = pool.run(jobs);
+    std::vector<StructureFront> fronts;
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      fronts.push_back(decode_front(replies[k], problem, all[ids[k]]));
+      take(ids[k], fronts.back(), batch_no, false);
+      ++out.solved;
+    }
+    if (o.on_batch) o.on_batch(fronts, false);
+    record_history();
+    ++batch_no;
+    interrupted = stopped() || !progress();
+  }
+  bool filled = true;
+  if (!interrupted) {
+    std::map<std::size_t, std::set<long long>> tried;
+    for (int round = 0; round < o.fill_rounds; ++round) {
+      std::vector<StructureJob> fills = plan_gap_fills(archive, problem, all, tried,
+                                                       static_cast<std::size_t>(o.fill_jobs), o.inner, o.seed + round);
+      if (fills.empty()) break;
+      std::vector<std::string> jobs;
+      for (const StructureJob& f : fills) jobs.push_back(encode(f));
+      const std::vector<std::string> replies = pool.run(jobs);
+      std::vector<StructureFront> fronts;
+      for (std::size_t k = 0; k < fills.size(); ++k) {
+        const std::size_t id = id_of.at(fills[k].canonical);
+        fronts.push_back(decode_front(replies[k], problem, all[id]));
+        take(id, fronts.back(), batch_no, true);
+      }
+      if (o.on_batch) o.on_batch(fronts, true);
+      record_history();
+      ++batch_no;
+      if (stopped() || !progress()) {
+        filled = false;
+        break;
+      }
+    }
+  }
+  out.complete = !interrupted && filled;
+  out.search.archive = ParetoArchive<DesignResult>(tol);
+  for (const auto& e : archive.entries()) out.search.archive.offer(e.point, e.value.first);
+  out.search.evaluations = static_cast<long long>(out.search.structures.size());
+  out.search.wall_time_s = elapsed();
+  out.search.stopped_early = interrupted || !filled;
+  return out;
+}
+
+}  // namespace rdopt::solver

@@ -1,0 +1,51 @@
+// Reference fronts by exhaustive enumeration: every canonical structure solved
+// by a thorough inner solve (skipping those whose best conceivable point,
+// (0, DOF + shortest total length), the front already dominates - exact), then
+// gap-filling rounds on the structures of the union front until the gaps
+// between its neighbours are small. Structures are solved in batches on worker
+// processes; the caller stores each batch (resumability lives in the CLI).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/search.hpp"
+#include "solver/structure_front.hpp"
+
+namespace rdopt::solver {
+
+/// The thorough inner solve of the reference fronts: denser sweeps, more
+/// reweighting, starts and branch switching than the search's default.
+InnerOptions thorough_inner_options();
+
+struct EnumerateOptions {
+  int workers = 2;
+  int batch = 32;             ///< structures per batch
+  int fill_rounds = 6;        ///< gap-filling rounds at the end
+  int fill_jobs = 24;         ///< structures re-solved per gap-filling round
+  InnerOptions inner = thorough_inner_options();
+  std::uint64_t seed = 1;
+  /// Fronts solved before (a resumed run): not solved again.
+  std::map<std::string, StructureFront> done;
+  /// After every batch: the structures just solved (to store them).
+  std::function<void(const std::vector<StructureFront>&, bool gap_filling)> on_batch = nullptr;
+  /// Polled between batches; true stops the enumeration there.
+  std::function<bool()> stop = nullptr;
+  ProgressCallback on_progress = nullptr;
+};
+
+struct EnumerationResult {
+  SearchResult search;            ///< archive, structures (one record each), history
+  std::size_t total = 0;          ///< canonical structures
+  std::size_t solved = 0;         ///< solved in this run
+  std::size_t resumed = 0;        ///< taken from options.done
+  std::size_t pruned = 0;         ///< dominated by the bound, not solved
+  bool complete = false;          ///< every structure solved or pruned, gaps filled
+};
+
+EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& options);
+
+}  // namespace rdopt::solver

@@ -1,0 +1,61 @@
+// Internal to rdopt::solver: the job a worker process runs (one structure's
+// inner solve: its whole front, or points at given total lengths), the codec
+// of jobs and replies, and the planning of gap-filling jobs on a front.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/pareto.hpp"
+#include "solver/structure_front.hpp"
+
+namespace rdopt::solver {
+
+struct StructureJob {
+  std::string canonical;
+  std::vector<WarmStart> warm;       ///< whole front: warm starts; points: one per length
+  std::vector<double> length_sums;   ///< empty: the whole front; else these points only
+  InnerOptions inner;
+};
+
+/// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank
+/// candidate structures before spending inner solves on them.
+struct ScreenJob {
+  std::vector<std::string> canonical;                  ///< structures
+  std::vector<std::vector<std::vector<double>>> lengths;  ///< per structure: length vectors (N modules)
+  IkOptions ik;
+};
+
+std::string encode(const ScreenJob& job);
+/// The reply: per structure, per length vector, the joint vectors.
+std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
+                                                     const ScreenJob& job);
+
+std::string encode(const StructureJob& job);
+StructureJob decode_job(const std::string& bytes);
+std::string encode(const StructureFront& front);
+/// The reply of a job on structure s; every point's errors are recomputed by FK.
+StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s);
+
+/// What a worker does with a job (either kind).
+std::string run_structure_job(const problems::Problem& problem, const std::string& job);
+
+/// A front whose entries remember the structure (by id) that produced them.
+using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
+
+/// Gap filling: for the largest gaps between neighbours of the front (inside
+/// the reference box; by the area dE_task x min(dE_design, 1) an intermediate
+/// point could claim), the longer neighbour's structure a little shorter and
+/// the shorter neighbour's a little longer, warm-started from them. At most
+/// `max_jobs` jobs of at most 8 points; lengths already tried (to 1e-4 m,
+/// recorded in `tried`) are not tried again.
+std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
+                                         const std::vector<CanonicalStructure>& structure_of_id,
+                                         std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
+                                         const InnerOptions& inner, std::uint64_t seed);
+
+}  // namespace rdopt::solver
