@@ -71,6 +71,12 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   }
 }
 
+solver::IkBackend parse_ik_backend(const std::string& text) {
+  if (text == "lm") return solver::IkBackend::kLevenbergMarquardt;
+  if (text == "ceres") return solver::IkBackend::kCeres;
+  throw UserError("--ik-backend must be lm or ceres, got '" + text + "'");
+}
+
 std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);

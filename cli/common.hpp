@@ -9,6 +9,7 @@
 
 #include "model/chain.hpp"
 #include "problems/problem.hpp"
+#include "solver/ik.hpp"
 
 namespace rdopt::cli {
 
@@ -27,6 +28,9 @@ problems::Problem load_problem_or_fail(const std::string& path);
 /// Writes `text` to `path` through a temporary file in the same directory and
 /// a rename, so readers never see a partial file. Throws UserError.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+/// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
+solver::IkBackend parse_ik_backend(const std::string& text);
 
 /// Fixed-point with `digits` decimals.
 std::string fixed(double x, int digits);

@@ -20,6 +20,7 @@ struct DesignArgs {
   std::string json;
   std::uint64_t seed = 0;
   solver::InnerOptions inner;
+  std::string ik_backend = "lm";
 };
 
 void run_design(const DesignArgs& a) {
@@ -43,6 +44,7 @@ void run_design(const DesignArgs& a) {
   }
   solver::InnerOptions o = a.inner;
   o.seed = a.seed;
+  o.ik.backend = parse_ik_backend(a.ik_backend);
   const solver::StructureFront f = a.length_sum_given
                                        ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
                                        : solver::solve_structure(problem, s, o);
@@ -91,6 +93,8 @@ void add_design_command(CLI::App& app) {
   CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)");
   cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
+      ->capture_default_str();
   cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->capture_default_str();
   cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")
       ->capture_default_str();

@@ -124,7 +124,8 @@ std::string front_plot_svg(const problems::Problem& problem, const std::vector<s
   }
   // Colour key.
   if (n > 0) {
-    const double ky = top - 8, kx = left + pw - 300;
+    const double ky = top + 20, kx = left + pw - 318;
+    s.rect(kx - 44, ky - 16, 360, 22, "white", "#ccc", 1, "fill-opacity=\"0.9\"");
     for (int i = 0; i < 50; ++i) s.rect(kx + i * 3, ky - 10, 3, 8, blues(0.15 + 0.85 * i / 49.0));
     s.text(kx - 6, ky - 2, "first", 11, "#444", "end");
     s.text(kx + 156, ky - 2, "last evaluated", 11, "#444");

@@ -20,6 +20,7 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
   exec("PRAGMA synchronous=NORMAL");
   exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   exec("CREATE TABLE IF NOT EXISTS records(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+  exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL)");
 }
 
 RunStore::~RunStore() { sqlite3_close(db_); }
@@ -77,6 +78,60 @@ std::map<std::string, std::string> RunStore::all(const std::string& table) const
   }
   sqlite3_finalize(st);
   return out;
+}
+
+std::optional<std::string> RunStore::find_evaluation(const std::string& key) const {
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, "SELECT value FROM evaluations WHERE key = ?", -1, &st, nullptr);
+  sqlite3_bind_blob(st, 1, key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
+  std::optional<std::string> v;
+  if (sqlite3_step(st) == SQLITE_ROW) {
+    v = std::string(static_cast<const char*>(sqlite3_column_blob(st, 0)),
+                    static_cast<std::size_t>(sqlite3_column_bytes(st, 0)));
+  }
+  sqlite3_finalize(st);
+  return v;
+}
+
+void RunStore::store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
+                                 const std::map<std::string, std::string>& meta) {
+  exec("BEGIN IMMEDIATE");
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO evaluations(key, value) VALUES (?, ?)", -1, &st, nullptr);
+  for (const auto& [k, v] : batch) {
+    sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    if (sqlite3_step(st) != SQLITE_DONE) {
+      const std::string msg = sqlite3_errmsg(db_);
+      sqlite3_finalize(st);
+      exec("ROLLBACK");
+      throw UserError(path_.string() + ": " + msg);
+    }
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", -1, &st, nullptr);
+  for (const auto& [k, v] : meta) {
+    sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, v.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_step(st);
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  exec("COMMIT");
+}
+
+std::size_t RunStore::count_evaluations() const {
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM evaluations", -1, &st, nullptr);
+  std::size_t n = 0;
+  if (sqlite3_step(st) == SQLITE_ROW) n = static_cast<std::size_t>(sqlite3_column_int64(st, 0));
+  sqlite3_finalize(st);
+  return n;
+}
+
+void SqliteEvaluationStore::store(const std::vector<std::pair<std::string, std::string>>& batch) {
+  store_.store_evaluations(batch, {{"elapsed_s", fixed(elapsed(), 3)}});
 }
 
 }  // namespace rdopt::cli

@@ -3,10 +3,15 @@
 // most the batch in flight and can be resumed.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/evaluation_store.hpp"
 
 struct sqlite3;
 
@@ -28,10 +33,35 @@ class RunStore {
   /// Every row of a table ("meta" or "records").
   std::map<std::string, std::string> all(const std::string& table) const;
 
+  /// Binary-keyed evaluations (table "evaluations").
+  std::optional<std::string> find_evaluation(const std::string& key) const;
+  /// Stores evaluations and meta rows in one transaction.
+  void store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
+                         const std::map<std::string, std::string>& meta);
+  std::size_t count_evaluations() const;
+
  private:
   void exec(const std::string& sql) const;
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
+};
+
+/// The solver's EvaluationStore over a RunStore; every batch also records the
+/// run's elapsed time (earlier sessions plus this one) in the same transaction.
+class SqliteEvaluationStore final : public solver::EvaluationStore {
+ public:
+  SqliteEvaluationStore(RunStore& store, double elapsed_offset_s)
+      : store_(store), offset_(elapsed_offset_s), start_(std::chrono::steady_clock::now()) {}
+  std::optional<std::string> find(const std::string& key) override { return store_.find_evaluation(key); }
+  void store(const std::vector<std::pair<std::string, std::string>>& batch) override;
+  double elapsed() const {
+    return offset_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  RunStore& store_;
+  double offset_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace rdopt::cli

@@ -11,6 +11,8 @@
 #include "cli/common.hpp"
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
+#include "cli/run_store.hpp"
+#include "model/format.hpp"
 #include "solver/blackbox.hpp"
 #include "solver/hybrid.hpp"
 
@@ -32,7 +34,39 @@ struct SolveArgs {
   std::uint64_t seed = 1;
   int workers = 0;
   int starts = solver::IkOptions{}.max_starts;
+  std::string ik_backend = "lm";
+  std::string resume;  // a run folder to continue
 };
+
+// The run's settings, as stored in its run.sqlite (so --resume needs no other option).
+std::map<std::string, std::string> settings_of(const SolveArgs& a) {
+  return {{"kind", "solve"},
+          {"method", a.method},
+          {"problem_file", std::filesystem::absolute(a.problem).string()},
+          {"trials", std::to_string(a.trials)},
+          {"structures", std::to_string(a.structures)},
+          {"time", model::format_number(a.time)},
+          {"seed", std::to_string(a.seed)},
+          {"workers", std::to_string(a.workers)},
+          {"starts", std::to_string(a.starts)},
+          {"ik_backend", a.ik_backend}};
+}
+
+// Rows of an earlier session's history.csv (a resumed run keeps them).
+std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file) {
+  std::vector<solver::HistoryPoint> out;
+  std::FILE* f = std::fopen(file.c_str(), "r");
+  if (f == nullptr) return out;
+  char line[256];
+  if (std::fgets(line, sizeof line, f) != nullptr) {  // header
+    solver::HistoryPoint h;
+    while (std::fscanf(f, "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) == 4) {
+      out.push_back(h);
+    }
+  }
+  std::fclose(f);
+  return out;
+}
 
 int default_workers() {
   const unsigned n = std::thread::hardware_concurrency();
@@ -49,9 +83,13 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
                 s.trials.size(), s.evaluations, s.wall_time_s, rate, s.stopped_early ? " (interrupted)" : "");
   } else {
-    std::printf("structures   %lld solved (%zu front points) in %.1f s, %.1f structures/s%s\n", s.evaluations,
-                s.trials.size(), s.wall_time_s, s.wall_time_s > 0 ? s.evaluations / s.wall_time_s : 0.0,
+      std::printf("structures   %lld solved, %lld screened, %lld gap fills; %zu designs evaluated in %.1f s%s\n",
+                s.evaluations, s.screened, s.gap_fills, s.trials.size(), s.wall_time_s,
                 s.stopped_early ? " (interrupted)" : "");
+  }
+  if (s.from_store > 0) {
+    std::printf("resumed      %lld %s taken from run.sqlite, not computed again\n", s.from_store,
+                s.structures.empty() ? "evaluations" : "solves");
   }
   std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n",
               s.sampling_time_s, s.evaluation_time_s,
@@ -76,7 +114,39 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   }
 }
 
-void run_solve(const SolveArgs& a) {
+void run_solve(SolveArgs a) {
+  std::unique_ptr<RunStore> store;
+  double offset = 0;
+  std::vector<solver::HistoryPoint> earlier;
+  if (!a.resume.empty()) {
+    // Everything comes from the stored settings; the run replays from the
+    // start, taking every stored evaluation, and goes on from there.
+    if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
+    if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
+    store = std::make_unique<RunStore>(a.resume);
+    if (store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
+    if (store->meta("complete").value_or("0") == "1") {
+      throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume + "'");
+    }
+    auto get = [&](const char* k) { return store->meta(k).value_or(""); };
+    a.method = get("method");
+    a.problem = get("problem_file");
+    a.trials = std::stoll(get("trials"));
+    a.structures = std::stoll(get("structures"));
+    a.time = std::stod(get("time"));
+    a.seed = std::stoull(get("seed"));
+    a.workers = std::stoi(get("workers"));
+    a.starts = std::stoi(get("starts"));
+    a.ik_backend = get("ik_backend");
+    a.trials_given = a.trials > 0;
+    a.structures_given = a.structures > 0;
+    a.time_given = a.time > 0;
+    a.out = a.resume;
+    offset = std::stod(store->meta("elapsed_s").value_or("0"));
+    earlier = read_history(std::filesystem::path(a.out) / "history.csv");
+  }
+  if (a.problem.empty()) throw UserError("--problem is required");
+  if (a.out.empty()) throw UserError("--out is required");
   if (a.method != "blackbox" && a.method != "hybrid") {
     throw UserError("--method: unknown method '" + a.method + "' (expected: hybrid, blackbox)");
   }
@@ -92,7 +162,16 @@ void run_solve(const SolveArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   if (a.workers < 0) throw UserError("--workers must be at least 1");
   if (a.starts < 1) throw UserError("--starts must be at least 1");
-  prepare_run_folder(a.out);
+  parse_ik_backend(a.ik_backend);
+  if (!store) {
+    prepare_run_folder(a.out);
+    store = std::make_unique<RunStore>(a.out);
+    auto meta = settings_of(a);
+    meta["elapsed_s"] = "0";
+    meta["complete"] = "0";
+    store->put("meta", meta);
+  }
+  SqliteEvaluationStore evaluations(*store, offset);
 
   const int workers = a.workers > 0 ? a.workers : default_workers();
 
@@ -128,7 +207,10 @@ void run_solve(const SolveArgs& a) {
     o.workers = workers;
     o.seed = a.seed;
     o.ik.max_starts = a.starts;
+    o.ik.backend = parse_ik_backend(a.ik_backend);
     o.on_generation = on_generation;
+    o.store = &evaluations;
+    o.elapsed_offset_s = offset;
     s = solver::run_blackbox(problem, o);
   } else {
     solver::HybridOptions o;
@@ -137,9 +219,21 @@ void run_solve(const SolveArgs& a) {
     o.workers = workers;
     o.seed = a.seed;
     o.inner.ik.max_starts = std::min(a.starts, o.inner.ik.max_starts);
+    o.inner.ik.backend = o.fill_inner.ik.backend = parse_ik_backend(a.ik_backend);
     o.on_generation = on_generation;
+    o.store = &evaluations;
+    o.elapsed_offset_s = offset;
     s = solver::run_hybrid(problem, o);
   }
+  // A resumed run keeps its earlier history; the replayed part is not repeated.
+  if (!earlier.empty()) {
+    std::vector<solver::HistoryPoint> merged = earlier;
+    for (const auto& h : s.history) {
+      if (h.trials > earlier.back().trials) merged.push_back(h);
+    }
+    s.history = std::move(merged);
+  }
+  store->put("meta", {{"elapsed_s", fixed(evaluations.elapsed(), 3)}, {"complete", s.stopped_early ? "0" : "1"}});
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\r%80s\r", "");
@@ -166,19 +260,23 @@ void add_solve_command(CLI::App& app) {
                   "Search method: hybrid (genetic search over structures, Ipopt inner solves) or blackbox "
                   "(the paper's NSGA-II)")
       ->capture_default_str();
-  cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
-  cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)")->required();
+  cmd->add_option("--problem", args->problem, "Problem file (YAML)");
+  cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");
+  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder, with its settings");
   CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
   CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
   CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
   cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
   cmd->add_option("--workers", args->workers, "Worker threads (default: the number of cores)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
+  cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
+      ->capture_default_str();
   cmd->footer(
       "Examples:\n"
       "  rdopt solve --problem problems/arm.yaml --time 60 --out runs/arm\n"
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
-      "              --out runs/arm-bb\n");
+      "              --out runs/arm-bb\n"
+      "  rdopt solve --resume runs/arm\n");
   cmd->callback([args, trials, time, structures] {
     args->trials_given = trials->count() > 0;
     args->time_given = time->count() > 0;

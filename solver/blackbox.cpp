@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "solver/parallel.hpp"
+#include "solver/process_pool.hpp"
 
 namespace rdopt::solver {
 
@@ -54,6 +55,26 @@ RunResult SearchResult::to_run_result(const problems::Problem& problem, const st
 
 namespace {
 
+// A design's joint vectors (its errors are recomputed by FK when read back).
+std::string encode_design_result(const DesignResult& r) {
+  ByteWriter w;
+  w.i64(static_cast<long long>(r.targets.size()));
+  for (const TargetResult& t : r.targets) w.f64s(t.q.data(), static_cast<std::size_t>(t.q.size()));
+  return w.bytes();
+}
+
+DesignResult decode_design_result(const std::string& bytes, const problems::Problem& problem,
+                                  const model::Design& design) {
+  ByteReader r(bytes);
+  std::vector<Eigen::VectorXd> q;
+  const long long n = r.i64();
+  for (long long t = 0; t < n; ++t) {
+    const std::vector<double> v = r.f64s();
+    q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+  }
+  return recompute(problem, design, q);
+}
+
 std::string genome_key(const Genome& g) {
   std::string key(g.categorical.size() * sizeof(int) + g.real.size() * sizeof(double), '\0');
   std::memcpy(key.data(), g.categorical.data(), g.categorical.size() * sizeof(int));
@@ -68,7 +89,9 @@ SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOption
     throw std::invalid_argument("black-box search needs a trial or a time budget");
   }
   const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return options.elapsed_offset_s + std::chrono::duration<double>(Clock::now() - start).count();
+  };
 
   Nsga2Options nsga = options.nsga2;
   nsga.seed = mix_seed(options.seed, 0x4e534741);  // "NSGA"
@@ -106,10 +129,28 @@ SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOption
     const auto t_eval = Clock::now();
     std::vector<DesignResult> results(fresh.size());
     std::vector<double> done_at(fresh.size());
-    pool.run(fresh.size(), [&](std::size_t k, int) {
+    // Stored evaluations of a resumed run are taken, not computed again.
+    std::vector<std::size_t> compute;
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      const std::optional<std::string> stored = options.store ? options.store->find(keys[fresh[k]]) : std::nullopt;
+      if (stored) {
+        results[k] = decode_design_result(*stored, problem, decode_genome(genomes[fresh[k]]));
+        done_at[k] = elapsed();
+        ++out.from_store;
+      } else {
+        compute.push_back(k);
+      }
+    }
+    pool.run(compute.size(), [&](std::size_t c, int) {
+      const std::size_t k = compute[c];
       results[k] = evaluate_design(problem, decode_genome(genomes[fresh[k]]), ik);
       done_at[k] = elapsed();
     });
+    if (options.store && !compute.empty()) {
+      std::vector<std::pair<std::string, std::string>> batch;
+      for (std::size_t k : compute) batch.emplace_back(keys[fresh[k]], encode_design_result(results[k]));
+      options.store->store(batch);
+    }
     out.evaluation_time_s += std::chrono::duration<double>(Clock::now() - t_eval).count();
 
     const auto t_book = Clock::now();

@@ -12,6 +12,7 @@
 
 #include "problems/problem.hpp"
 #include "solver/ik.hpp"
+#include "solver/evaluation_store.hpp"
 #include "solver/nsga2.hpp"
 #include "solver/search.hpp"
 
@@ -29,6 +30,12 @@ struct BlackBoxOptions {
   /// IK policy of every trial; its seed is derived from `seed`.
   IkOptions ik = {};
   ProgressCallback on_generation = nullptr;
+  /// Evaluations kept for resuming (nullptr: none). A run resumed with the
+  /// same options takes the stored ones and reaches the same front.
+  EvaluationStore* store = nullptr;
+  /// Wall time already spent by earlier sessions of a resumed run (counts
+  /// against time_budget).
+  double elapsed_offset_s = 0;
 };
 
 /// The design a genome encodes (types by index into kAllModuleTypes).

@@ -44,7 +44,36 @@ class HybridSearch {
 
   std::string work(const std::string& bytes) const { return run_structure_job(problem_, bytes); }
 
-  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double elapsed() const {
+    return o_.elapsed_offset_s + std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+
+  // Runs jobs on the pool, taking the replies a resumed run has stored; new
+  // replies are stored in one transaction. Keys leave out the time budget (it
+  // depends on how much time was left, which a replay does not repeat).
+  std::vector<std::string> run_jobs(const std::vector<std::string>& jobs) {
+    if (o_.store == nullptr) return pool_.run(jobs);
+    std::vector<std::string> replies(jobs.size()), keys(jobs.size()), todo;
+    std::vector<std::size_t> where;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      keys[i] = job_key(jobs[i]);
+      if (auto r = o_.store->find(keys[i])) {
+        replies[i] = std::move(*r);
+        ++from_store_;
+      } else {
+        todo.push_back(jobs[i]);
+        where.push_back(i);
+      }
+    }
+    const std::vector<std::string> computed = pool_.run(todo);
+    std::vector<std::pair<std::string, std::string>> batch;
+    for (std::size_t k = 0; k < where.size(); ++k) {
+      replies[where[k]] = computed[k];
+      batch.emplace_back(keys[where[k]], computed[k]);
+    }
+    if (!batch.empty()) o_.store->store(batch);
+    return replies;
+  }
   bool out_of_time() const { return o_.time_budget && elapsed() >= o_.time_budget->count(); }
   bool out_of_structures() const {
     return o_.max_structures > 0 && static_cast<long long>(evaluated_.size()) >= o_.max_structures;
@@ -202,7 +231,7 @@ class HybridSearch {
         j.ik.seed = mix_seed(o_.seed, 0x5343 + static_cast<std::uint64_t>(generation));
         jobs.push_back(encode(j));
       }
-      const std::vector<std::string> replies = pool_.run(jobs);
+      const std::vector<std::string> replies = run_jobs(jobs);
       for (std::size_t c = 0; c < chunks; ++c) {
         const auto results = decode_screen(replies[c], problem_, sj[c]);
         for (std::size_t i = 0; i < sj[c].canonical.size(); ++i) {
@@ -343,7 +372,7 @@ class HybridSearch {
       }
       out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_breed).count();
       const auto t_eval = Clock::now();
-      const std::vector<std::string> replies = pool_.run(jobs);
+      const std::vector<std::string> replies = run_jobs(jobs);
       out.evaluation_time_s += std::chrono::duration<double>(Clock::now() - t_eval).count();
       const double done_at = elapsed();
 
@@ -425,6 +454,7 @@ class HybridSearch {
 
   // The archive and the structures' final contributions into the result.
   void sync(SearchResult& out) const {
+    out.from_store = from_store_;
     out.archive = ParetoArchive<DesignResult>(tol_);
     for (const auto& e : archive_.entries()) out.archive.offer(e.point, e.value.first);
     for (std::size_t s = 0; s < out.structures.size(); ++s) out.structures[s].contribution = evaluated_[s].contribution;
@@ -442,6 +472,7 @@ class HybridSearch {
   std::unordered_map<std::string, std::size_t> memo_;
   std::set<std::string> pruned_;  // structures whose best conceivable point is dominated
   bool exhausted_ = false;        // breeding finds no unsolved structure any more
+  long long from_store_ = 0;      // job replies taken from the store
   std::map<std::string, std::vector<DesignResult>> screened_;  // IK-only designs of screened structures
   std::map<std::size_t, std::set<long long>> tried_;  // gap-filling lengths tried per structure (1e-4 m)
   std::vector<std::size_t> population_;

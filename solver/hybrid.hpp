@@ -31,6 +31,7 @@
 #include <optional>
 
 #include "problems/problem.hpp"
+#include "solver/evaluation_store.hpp"
 #include "solver/search.hpp"
 #include "solver/structure_front.hpp"
 
@@ -57,6 +58,9 @@ struct HybridOptions {
   /// The inner solve of gap-filling points (reweighted towards the sum of norms).
   InnerOptions fill_inner = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
   ProgressCallback on_generation = nullptr;
+  /// Job replies kept for resuming (nullptr: none); see BlackBoxOptions.
+  EvaluationStore* store = nullptr;
+  double elapsed_offset_s = 0;
 };
 
 /// Runs the search. Throws std::invalid_argument for a budget-less run.

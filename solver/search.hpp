@@ -84,6 +84,7 @@ struct SearchResult {
   long long evaluations = 0;  ///< distinct designs (black box) or structures (hybrid) evaluated
   long long gap_fills = 0;    ///< hybrid: gap-filling jobs on structures already solved
   long long screened = 0;     ///< hybrid: structures screened by IK only
+  long long from_store = 0;   ///< evaluations (or jobs) a resumed run took from its store
   double wall_time_s = 0;
   double sampling_time_s = 0;    ///< the search's own bookkeeping
   double evaluation_time_s = 0;  ///< wall time spent evaluating designs

@@ -20,6 +20,7 @@ std::string encode(const ScreenJob& j) {
   w.i64(j.ik.max_starts);
   w.f64(j.ik.tolerance);
   w.i64(static_cast<long long>(j.ik.seed));
+  w.i64(static_cast<long long>(j.ik.backend));
   return w.bytes();
 }
 
@@ -38,6 +39,7 @@ std::string run_screen(const problems::Problem& problem, ByteReader& r) {
   ik.max_starts = static_cast<int>(r.i64());
   ik.tolerance = r.f64();
   ik.seed = static_cast<std::uint64_t>(r.i64());
+  ik.backend = static_cast<IkBackend>(r.i64());
   ByteWriter w;
   const auto targets = problem.target_poses();
   for (long long i = 0; i < n; ++i) {
@@ -98,6 +100,7 @@ std::string encode(const StructureJob& j) {
   w.f64(o.branch_threshold);
   w.i64(o.ik.max_starts);
   w.f64(o.ik.tolerance);
+  w.i64(static_cast<long long>(o.ik.backend));
   w.f64(o.time_budget ? o.time_budget->count() : -1.0);
   w.i64(static_cast<long long>(o.seed));
   return w.bytes();
@@ -135,6 +138,7 @@ StructureJob decode_job(const std::string& bytes) {
   o.branch_threshold = r.f64();
   o.ik.max_starts = static_cast<int>(r.i64());
   o.ik.tolerance = r.f64();
+  o.ik.backend = static_cast<IkBackend>(r.i64());
   const double budget = r.f64();
   o.time_budget = budget > 0 ? std::optional(std::chrono::duration<double>(budget)) : std::nullopt;
   o.seed = static_cast<std::uint64_t>(r.i64());
@@ -182,6 +186,16 @@ StructureFront decode_front(const std::string& bytes, const problems::Problem& p
   f.timed_out = r.i64() != 0;
   f.reaches_all = r.i64() != 0;
   return f;
+}
+
+std::string job_key(const std::string& bytes) {
+  {
+    ByteReader r(bytes);
+    if (r.str() == "screen") return bytes;  // no time budget in it
+  }
+  StructureJob job = decode_job(bytes);
+  job.inner.time_budget = std::nullopt;
+  return encode(job);
 }
 
 std::string run_structure_job(const problems::Problem& problem, const std::string& bytes) {

@@ -41,6 +41,9 @@ std::string encode(const StructureFront& front);
 /// The reply of a job on structure s; every point's errors are recomputed by FK.
 StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s);
 
+/// The key of a job for an EvaluationStore: the job without its time budget.
+std::string job_key(const std::string& job);
+
 /// What a worker does with a job (either kind).
 std::string run_structure_job(const problems::Problem& problem, const std::string& job);
 

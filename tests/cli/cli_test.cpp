@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
 
 #include <array>
 #include <cstdio>
@@ -220,6 +224,108 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   const CommandRun r2 = rdopt("solve --problem problems/arm.yaml --structures 2 --out /proc/rdopt-cannot-exist");
   EXPECT_EQ(r2.code, 2);
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
+}
+
+// The report of a real run renders in headless Chromium without script
+// errors: the sort script ran (data-ready) and the designs table is there.
+TEST(Cli, ReportRendersInHeadlessChromium) {
+  const fs::path out = scratch("report-run");
+  fs::remove_all(out);
+  const CommandRun r = rdopt("solve --problem problems/arm.yaml --structures 12 --workers 2 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"report.html", "front.svg", "designs/A.svg", "structures.csv"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const std::string html = slurp(out / "report.html");
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org"));  // no network resources, only the SVG namespace
+  EXPECT_NE(html.find("<table id=\"designs\">"), std::string::npos);
+  // Every URDF the table links to exists.
+  std::size_t at = 0, links = 0;
+  while ((at = html.find("href=\"urdf/", at)) != std::string::npos) {
+    const std::size_t end = html.find('"', at + 6);
+    EXPECT_TRUE(fs::exists(out / html.substr(at + 6, end - at - 6))) << html.substr(at + 6, end - at - 6);
+    at = end;
+    ++links;
+  }
+  EXPECT_GT(links, 0u);
+  const char* chromium = nullptr;
+  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
+    if (fs::exists(c)) chromium = c;
+  }
+  if (chromium == nullptr) GTEST_SKIP() << "Chromium is not installed (apt-get install chromium): report not rendered";
+  const fs::path profile = scratch("chromium-profile");
+  const std::string cmd = std::string(chromium) +
+                          " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
+                          "--disable-component-update --disable-sync --user-data-dir=" + profile.string() +
+                          " --enable-logging=stderr --v=0 --dump-dom file://" + fs::absolute(out / "report.html").string() +
+                          " >" + (out / "dom.html").string() + " 2>" + (out / "chromium.log").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(out / "chromium.log");
+  const std::string dom = slurp(out / "dom.html");
+  EXPECT_NE(dom.find("data-ready=\"1\""), std::string::npos) << "the page's script did not run";
+  EXPECT_NE(dom.find("<table id=\"designs\">"), std::string::npos);
+  EXPECT_NE(dom.find("<tbody>\n<tr"), std::string::npos) << "the designs table has no rows";
+  const std::string log = slurp(out / "chromium.log");
+  EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
+}
+
+}  // namespace
+
+namespace {
+
+// Starts rdopt in the background, returns its pid.
+pid_t spawn_rdopt(const std::string& args, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd = std::string("cd ") + RDOPT_SOURCE_DIR + " && exec " + RDOPT_BINARY + " " + args + " >" +
+                            log.string() + " 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::string designs_of(const fs::path& front) {
+  nlohmann::json j = nlohmann::json::parse(slurp(front));
+  return j["designs"].dump() + j["hypervolume"].dump();
+}
+
+// kill -9 mid-run, resume, and get exactly the front of an uninterrupted run.
+void kill_and_resume(const std::string& name, const std::string& args, std::uintmax_t wal_bytes) {
+  const fs::path whole = scratch(name + "-whole"), cut = scratch(name + "-cut");
+  fs::remove_all(whole);
+  fs::remove_all(cut);
+  ASSERT_EQ(rdopt(args + " --out " + whole.string()).code, 0);
+  const pid_t pid = spawn_rdopt(args + " --out " + cut.string(), scratch(name + "-cut.log"));
+  // Wait until some batches are committed (the write-ahead log grows), then kill -9.
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path wal = cut / "run.sqlite-wal";
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    std::error_code ec;
+    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= wal_bytes) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; kill it sooner";
+  ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
+  const CommandRun again = rdopt("solve --resume " + cut.string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("taken from run.sqlite"), std::string::npos) << again.out;
+  EXPECT_EQ(designs_of(cut / "front.json"), designs_of(whole / "front.json"));
+  EXPECT_EQ(rdopt("verify " + (cut / "front.json").string() + " --problem problems/arm.yaml").code, 0);
+  // A complete run is not resumed again.
+  const CommandRun done = rdopt("solve --resume " + cut.string());
+  EXPECT_EQ(done.code, 2);
+  EXPECT_NE(done.err.find("is complete"), std::string::npos) << done.err;
+}
+
+TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
+  kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
+}
+
+TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
+  kill_and_resume("hy", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2", 150000);
 }
 
 }  // namespace
