@@ -86,6 +86,10 @@ void run_enumerate(const EnumerateArgs& a) {
     if (name && *name != problem.name) {
       throw UserError("--resume: " + dir.string() + " is a run of problem '" + *name + "', not '" + problem.name + "'");
     }
+    if (store.meta("complete").value_or("0") == "1") {
+      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with 'rdopt show " +
+                      dir.string() + "'");
+    }
     const auto previous = store.meta("settings");
     if (previous && *previous != settings) {
       throw UserError("--resume: the run was started with settings '" + *previous + "', not '" + settings + "'");

@@ -13,7 +13,7 @@ packages=(
   liburdfdom-dev liburdfdom-tools libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   libsqlite3-dev pybind11-dev python3-dev python3-optuna python3-numpy
-  librsvg2-bin chromium
+  librsvg2-bin chromium python3-matplotlib
 )
 
 missing=()

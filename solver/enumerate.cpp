@@ -61,14 +61,7 @@ EnumerationResult enumerate_structures(const problems::Problem& problem, const E
   auto take = [&](std::size_t id, const StructureFront& f, int batch, bool fill) {
     for (const DesignResult& p : f.points) {
       archive.offer({p.e_task, p.e_design}, {p, id});
-      TrialRecord t;
-      t.number = static_cast<long long>(out.search.trials.size());
-      t.generation = batch;
-      t.design = p.design;
-      t.e_task = p.e_task;
-      t.e_design = p.e_design;
-      t.elapsed_s = elapsed();
-      out.search.trials.push_back(std::move(t));
+      out.search.trials.push_back(make_trial(p, out.search.trials, batch, elapsed()));
       points[id].push_back(p);
     }
     if (fill) return;

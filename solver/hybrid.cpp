@@ -235,16 +235,7 @@ class HybridSearch {
       for (std::size_t c = 0; c < chunks; ++c) {
         const auto results = decode_screen(replies[c], problem_, sj[c]);
         for (std::size_t i = 0; i < sj[c].canonical.size(); ++i) {
-          for (const DesignResult& r : results[i]) {
-            TrialRecord t;
-            t.number = static_cast<long long>(out.trials.size());
-            t.generation = generation;
-            t.design = r.design;
-            t.e_task = r.e_task;
-            t.e_design = r.e_design;
-            t.elapsed_s = elapsed();
-            out.trials.push_back(std::move(t));
-          }
+          for (const DesignResult& r : results[i]) out.trials.push_back(make_trial(r, out.trials, generation, elapsed()));
           screened_[sj[c].canonical[i]] = results[i];
           ++out.screened;
         }
@@ -399,14 +390,7 @@ class HybridSearch {
           rec.best_e_task = std::min(rec.best_e_task, p.e_task);
           rec.min_e_design = std::min(rec.min_e_design, p.e_design);
           archive_.offer({p.e_task, p.e_design}, {p, id});
-          TrialRecord t;
-          t.number = static_cast<long long>(out.trials.size());
-          t.generation = generation;
-          t.design = p.design;
-          t.e_task = p.e_task;
-          t.e_design = p.e_design;
-          t.elapsed_s = done_at;
-          out.trials.push_back(std::move(t));
+          out.trials.push_back(make_trial(p, out.trials, generation, done_at));
         }
         out.structures.push_back(rec);
         evaluated_.push_back({s, std::move(f.points), 0.0, 0.0});
@@ -417,14 +401,7 @@ class HybridSearch {
         ++out.gap_fills;
         for (const DesignResult& p : f.points) {
           archive_.offer({p.e_task, p.e_design}, {p, id});
-          TrialRecord t;
-          t.number = static_cast<long long>(out.trials.size());
-          t.generation = generation;
-          t.design = p.design;
-          t.e_task = p.e_task;
-          t.e_design = p.e_design;
-          t.elapsed_s = done_at;
-          out.trials.push_back(std::move(t));
+          out.trials.push_back(make_trial(p, out.trials, generation, done_at));
           evaluated_[id].points.push_back(p);
         }
         out.structures[id].points = evaluated_[id].points.size();

@@ -26,6 +26,7 @@ std::vector<std::size_t> representatives(const RunResult& run);
 /// "A", "B", ..., "Z", "AA", ...
 std::string representative_label(std::size_t k);
 
+
 struct TrialRecord {
   long long number = 0;
   int generation = 0;
@@ -35,6 +36,19 @@ struct TrialRecord {
   double elapsed_s = 0;  ///< since the start of the run, when its result was known
   bool cached = false;   ///< a duplicate of an earlier trial: not evaluated again
 };
+
+/// The record of an evaluated design, numbered next in `trials`.
+inline TrialRecord make_trial(const DesignResult& d, const std::vector<TrialRecord>& trials, int generation,
+                              double elapsed_s) {
+  TrialRecord t;
+  t.number = static_cast<long long>(trials.size());
+  t.generation = generation;
+  t.design = d.design;
+  t.e_task = d.e_task;
+  t.e_design = d.e_design;
+  t.elapsed_s = elapsed_s;
+  return t;
+}
 
 /// One structure the hybrid solved (its inner front).
 struct StructureRecord {

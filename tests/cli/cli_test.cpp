@@ -328,4 +328,53 @@ TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
   kill_and_resume("hy", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2", 150000);
 }
 
+
+fs::path small_problem(const std::string& name, int modules) {
+  const fs::path p = scratch(name + ".yaml");
+  std::ofstream(p) << "name: " << name << "\nchain_axis: +z\nmodules: " << modules << "\ntargets:\n"
+                   << "  - {position: [0.15, 0.0, 0.2], rpy: [0, 0.8, 0]}\n"
+                   << "  - {position: [0.0, 0.1, 0.3], rpy: [0, 0, 0]}\n"
+                   << "  - {position: [-0.2, 0.0, 0.1], rpy: [0, -1.2, 0]}\n";
+  return p;
+}
+
+TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
+  const fs::path problem = small_problem("two", 2), out = scratch("enum-two");
+  fs::remove_all(out);
+  const CommandRun r = rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("canonical"), std::string::npos) << r.out;
+  for (const char* f : {"front.json", "structures.csv", "history.csv", "report.html", "run.sqlite"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  EXPECT_EQ(rdopt("verify " + (out / "front.json").string() + " --problem " + problem.string()).code, 0);
+  const CommandRun again = rdopt("enumerate --problem " + problem.string() + " --fast --out " + out.string() + " --resume");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;
+}
+
+TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
+  const fs::path problem = small_problem("three", 3), whole = scratch("enum-whole"), cut = scratch("enum-cut");
+  fs::remove_all(whole);
+  fs::remove_all(cut);
+  const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 4 --fill-rounds 0 --out ";
+  ASSERT_EQ(rdopt(args + whole.string()).code, 0);
+  const pid_t pid = spawn_rdopt(args + cut.string(), scratch("enum-cut.log"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path wal = cut / "run.sqlite-wal";
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    std::error_code ec;
+    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= 60000) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the enumeration finished before it was killed";
+  const CommandRun resumed = rdopt(args + cut.string() + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("from the store"), std::string::npos) << resumed.out;
+  EXPECT_EQ(designs_of(cut / "front.json"), designs_of(whole / "front.json"));
+}
+
 }  // namespace
