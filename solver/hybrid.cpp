@@ -162,7 +162,10 @@ class HybridSearch {
       }
       CanonicalStructure c = canonicalize(g);
       const std::string key = c.key();
-      if (memo_.count(key) != 0 || pruned_.count(key) != 0 || !taken.insert(key).second) continue;
+      if (memo_.count(key) != 0 || pruned_.count(key) != 0 || memo_seeded_.count(key) != 0 ||
+          !taken.insert(key).second) {
+        continue;
+      }
       if (dominated_by_bound(c)) {
         pruned_.insert(key);
         continue;
@@ -323,11 +326,19 @@ class HybridSearch {
       }
       if (fill_only) count = 0;
       const auto t_breed = Clock::now();
-      const auto children =
-          count == 0 ? std::vector<std::pair<model::Structure, CanonicalStructure>>{}
-          : generation == 0
-              ? breed(count)
-              : screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
+      std::vector<std::pair<model::Structure, CanonicalStructure>> children;
+      if (generation == 0) {
+        // First every structure with at most one joint variable (15 for six
+        // modules): cheap, and their curves hold the low bands of every front.
+        for (const CanonicalStructure& c : all_canonical_structures(problem_.num_modules)) {
+          if (model::joint_count(c.types) > 1 || children.size() >= count) break;  // ordered by DOF
+          memo_seeded_.insert(c.key());
+          children.emplace_back(c.types, c);
+        }
+        for (auto& ch : breed(count - children.size())) children.push_back(std::move(ch));
+      } else if (count > 0) {
+        children = screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
+      }
       if (count > 0 && children.empty()) exhausted_ = true;
       // Gap filling on the structures already found, alongside the new ones.
       std::vector<StructureJob> fills;
@@ -449,6 +460,7 @@ class HybridSearch {
   std::unordered_map<std::string, std::size_t> memo_;
   std::set<std::string> pruned_;  // structures whose best conceivable point is dominated
   bool exhausted_ = false;        // breeding finds no unsolved structure any more
+  std::set<std::string> memo_seeded_;  // generation 0's seeded structures (not bred again)
   long long from_store_ = 0;      // job replies taken from the store
   std::map<std::string, std::vector<DesignResult>> screened_;  // IK-only designs of screened structures
   std::map<std::size_t, std::set<long long>> tried_;  // gap-filling lengths tried per structure (1e-4 m)

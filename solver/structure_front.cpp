@@ -360,7 +360,37 @@ class InnerSolver {
     return std::move(out_);
   }
 
+  // No joints: a design is its lengths alone and E_task(sum L) follows by FK;
+  // the curve is sampled densely, no NLP needed (the lengths inside the one
+  // merged run only matter through their sum).
+  StructureFront run_rigid() {
+    const double lo = lower_sum();
+    double hi = 0;
+    for (const auto& b : s_.reduced_bounds) hi += b.upper;
+    const int n = std::max(2, o_.rigid_points);
+    for (int k = 0; k < n; ++k) {
+      const double total = lo + (hi - lo) * k / (n - 1);
+      std::vector<double> L;
+      double rest = total;
+      for (const auto& b : s_.reduced_bounds) {  // fill module by module from the lower bounds
+        L.push_back(b.lower);
+        rest -= b.lower;
+      }
+      for (std::size_t m = 0; m < L.size() && rest > 0; ++m) {
+        const double add = std::min(rest, s_.reduced_bounds[m].upper - L[m]);
+        L[m] += add;
+        rest -= add;
+      }
+      State st;
+      st.L = L;
+      st.q.assign(targets_.size(), Eigen::VectorXd(0));
+      add(st);
+    }
+    return finish();
+  }
+
   StructureFront run(const std::vector<WarmStart>& warm) {
+    if (chain_.num_joints() == 0) return run_rigid();
     const State best = top(warm);
     State end = best;
     if (best.e_task < reach_tol_) {

@@ -56,6 +56,9 @@ struct InnerOptions {
   IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
   std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
   std::uint64_t seed = 0;
+  /// Structures without joints: points sampled evenly over the total length
+  /// (FK only, no NLP).
+  int rigid_points = 400;
 };
 
 /// A solution to start from (a relative structure's point, mapped onto this

@@ -249,7 +249,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
     if (eps < lo + 1e-6 || eps > hi) return;
     if (!jobs.count(id) && jobs.size() >= max_jobs) return;
     StructureJob& job = jobs[id];
-    if (job.length_sums.size() >= 8) return;
+    if (job.length_sums.size() >= 16) return;
     if (!tried[id].insert(std::llround(eps * 1e4)).second) return;
     job.canonical = s.key();
     job.length_sums.push_back(eps);
@@ -263,7 +263,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
     propose(b, Lb - 0.5 * std::min(dd, Lb));
     propose(a, La + 0.5 * std::min(dd, 1.0));
     const bool full = jobs.size() >= max_jobs &&
-                      std::all_of(jobs.begin(), jobs.end(), [](const auto& j) { return j.second.length_sums.size() >= 8; });
+                      std::all_of(jobs.begin(), jobs.end(), [](const auto& j) { return j.second.length_sums.size() >= 16; });
     if (full) break;
   }
   std::vector<StructureJob> out;

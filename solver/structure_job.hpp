@@ -54,7 +54,7 @@ using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
 /// the reference box; by the area dE_task x min(dE_design, 1) an intermediate
 /// point could claim), the longer neighbour's structure a little shorter and
 /// the shorter neighbour's a little longer, warm-started from them. At most
-/// `max_jobs` jobs of at most 8 points; lengths already tried (to 1e-4 m,
+/// `max_jobs` jobs of at most 16 points; lengths already tried (to 1e-4 m,
 /// recorded in `tried`) are not tried again.
 std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
                                          const std::vector<CanonicalStructure>& structure_of_id,
