@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace rdopt::cli {
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
@@ -92,6 +94,22 @@ std::string format_vector(const Eigen::VectorXd& v, int digits) {
     s += fixed(v[i], digits);
   }
   return s + "]";
+}
+
+std::optional<double> reference_hypervolume(const problems::Problem& problem) {
+  if (problem.reference_front.empty()) return std::nullopt;
+  std::ifstream in(problem.reference_front);
+  if (!in) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto r = j.at("reference_point").get<std::vector<double>>();
+    if (r.size() != 2 || r[0] != problem.reference_point[0] || r[1] != problem.reference_point[1]) return std::nullopt;
+    const double hv = j.at("hypervolume").get<double>();
+    if (!(hv > 0) || !std::isfinite(hv)) return std::nullopt;
+    return hv;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace rdopt::cli

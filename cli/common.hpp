@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,11 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
 
 /// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
 solver::IkBackend parse_ik_backend(const std::string& text);
+
+/// The hypervolume of the problem's reference front (its `reference_front`
+/// file), if it names one that exists, parses, and uses the same reference
+/// point; nullopt otherwise (a run is then quoted without a percentage).
+std::optional<double> reference_hypervolume(const problems::Problem& problem);
 
 /// Fixed-point with `digits` decimals.
 std::string fixed(double x, int digits);

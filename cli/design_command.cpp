@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "solver/enumerate.hpp"
 #include "solver/pareto.hpp"
 #include "solver/structure_front.hpp"
 
@@ -21,6 +22,7 @@ struct DesignArgs {
   std::uint64_t seed = 0;
   solver::InnerOptions inner;
   std::string ik_backend = "lm";
+  bool thorough = false;
 };
 
 void run_design(const DesignArgs& a) {
@@ -42,7 +44,7 @@ void run_design(const DesignArgs& a) {
     throw UserError("--length-sum " + fixed(a.length_sum, 4) + " is below the structure's shortest total length " +
                     fixed(lo, 4));
   }
-  solver::InnerOptions o = a.inner;
+  solver::InnerOptions o = a.thorough ? solver::thorough_inner_options() : a.inner;
   o.seed = a.seed;
   o.ik.backend = parse_ik_backend(a.ik_backend);
   const solver::StructureFront f = a.length_sum_given
@@ -54,9 +56,9 @@ void run_design(const DesignArgs& a) {
   if (s.key() != model::format_structure(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
   std::printf(", %d DOF, total length in [%s, %s] m\n", model::joint_count(s.types), fixed(lo, 3).c_str(),
               fixed(hi, 3).c_str());
-  std::printf("solve      %zu points, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
+  std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
               "%.1f ms in all%s\n\n",
-              f.points.size(), f.nlp_solves, f.nlp_iterations, f.nlp_time_s * 1e3, f.ik_time_s * 1e3,
+              f.points.size(), f.points.size() == 1 ? "" : "s", f.nlp_solves, f.nlp_iterations, f.nlp_time_s * 1e3, f.ik_time_s * 1e3,
               f.wall_time_s * 1e3, f.timed_out ? ", time limit" : "");
   std::printf("  %-9s %-9s %-9s  %s\n", "E_length", "E_task", "E_design", "lengths [m]");
   for (const auto& p : f.points) {
@@ -93,6 +95,9 @@ void add_design_command(CLI::App& app) {
   CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)");
   cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_flag("--thorough", args->thorough,
+                "The reference fronts' settings (rdopt enumerate): more starts and sweep points; "
+                "overrides the tuning options below");
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
   cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->capture_default_str();

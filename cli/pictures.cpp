@@ -49,7 +49,7 @@ std::string module_colour(model::ModuleType t) {
   return "#000";
 }
 
-std::string front_plot_svg(const problems::Problem& problem, const std::vector<solver::TrialRecord>& trials,
+std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<solver::TrialRecord>& trials,
                            const solver::RunResult& front, const std::vector<std::size_t>& reps,
                            const std::string& title, std::size_t max_points) {
   const double W = 900, H = 580, left = 70, right = 300, top = 44, bottom = 56;

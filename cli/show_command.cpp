@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
@@ -84,8 +85,18 @@ void run_show(const ShowArgs& a) {
     if (rows > 0) std::printf("history      %d rows, last: %s (elapsed_s,trials,evaluations,hypervolume)\n", rows, last.c_str());
   }
   if (fs::exists(dir / "run.sqlite")) std::printf("store        run.sqlite present (resumable)\n");
-  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f\n\n", run.designs.size(),
+  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f", run.designs.size(),
               inside, run.hypervolume);
+  // Quoted against the problem's reference front where the problem file still loads and names one.
+  std::optional<double> ref;
+  if (!run.problem_file.empty() && fs::exists(run.problem_file)) {
+    try {
+      ref = reference_hypervolume(problems::load_problem(run.problem_file));
+    } catch (const problems::ProblemError&) {
+    }
+  }
+  if (ref) std::printf(", %.2f %% of the reference front's %.4f", 100.0 * run.hypervolume / *ref, *ref);
+  std::printf("\n\n");
   const auto reps = solver::representatives(run);
   std::printf("  %-4s %-8s %-8s %-4s %-12s %s\n", "", "E_task", "E_design", "DOF", "modules", "lengths [m]");
   for (std::size_t k = 0; k < reps.size(); ++k) {

@@ -98,9 +98,14 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   for (const auto& d : front.designs) {
     inside += d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1];
   }
-  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f (reference point %g, %g)\n\n",
+  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f (reference point %g, %g)\n",
               front.designs.size(), inside, front.hypervolume, front.reference_point[0],
               front.reference_point[1]);
+  if (const auto ref = reference_hypervolume(problem)) {
+    std::printf("             %.2f %% of the reference front's %.4f (%s)\n", 100.0 * front.hypervolume / *ref, *ref,
+                problem.reference_front.c_str());
+  }
+  std::printf("\n");
   std::printf("representatives: the best E_task per (DOF, prismatic or not) family on the front\n");
   std::printf("  %-3s %-8s %-8s %-4s %-12s %s\n", "", "E_task", "E_design", "DOF", "modules", "lengths [m]");
   const auto reps = solver::representatives(front);
@@ -245,7 +250,7 @@ void run_solve(SolveArgs a) {
   }
   if (a.method == "hybrid" && a.structures > 0) budget += (budget.empty() ? "" : ", ") + std::to_string(a.structures) + " structures";
   if (budget.empty()) budget = "60 s";
-  write_report(a.out, problem, front, s.trials, {a.method, budget, a.seed, std::nullopt});
+  write_report(a.out, problem, front, s.trials, {a.method, budget, a.seed, reference_hypervolume(problem)});
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s,report.html,front.svg,designs/,urdf/}\n",
               a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");

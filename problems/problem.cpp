@@ -135,7 +135,7 @@ class Parser {
     if (!root.IsDefined() || root.IsNull()) fail_line(1, "empty problem file");
     check_keys(root, "the problem",
                {"name", "description", "root", "chain_axis", "modules", "reference_point",
-                "targets"});
+                "reference_front", "targets"});
     Problem p;
     p.source = source_;
     if (auto n = optional(root, "name"); n.IsDefined()) {
@@ -168,6 +168,13 @@ class Parser {
       const Eigen::Vector2d r = vector<2>(ref, "reference_point");
       if (r[0] <= 0 || r[1] <= 0) fail(ref, "reference_point must be positive");
       p.reference_point = {r[0], r[1]};
+    }
+
+    if (auto f = optional(root, "reference_front"); f.IsDefined()) {
+      if (!f.IsScalar() || f.Scalar().empty()) fail(f, "reference_front must be a file name");
+      std::filesystem::path path(f.Scalar());
+      if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+      p.reference_front = path.lexically_normal().string();
     }
 
     const YAML::Node targets = require(root, "targets", "the problem");

@@ -29,6 +29,10 @@ struct Problem {
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
   std::string source;  ///< file it was read from
+  /// The best known front of this problem (SPEC's result layout, e.g. from
+  /// `rdopt enumerate`), resolved against the problem file's folder; empty if
+  /// the file names none. Runs quote their hypervolume as a % of its.
+  std::string reference_front;
 
   /// The chain of a design on this problem's root and axis (validates the
   /// design, including its module count; throws std::invalid_argument).

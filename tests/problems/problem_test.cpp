@@ -91,6 +91,7 @@ TEST(Problems, ParsesPiExpressionsAndQuaternions) {
   EXPECT_LT((R1 - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix()).norm(),
             1e-6);
   EXPECT_EQ(p.targets[1].name, "2");
+  EXPECT_EQ(p.reference_front, "");  // none named
 }
 
 std::string error_of(const std::string& text) {
@@ -106,6 +107,15 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);
+}
+
+// reference_front is resolved against the problem file's folder.
+TEST(Problems, ResolvesTheReferenceFrontAgainstTheFile) {
+  const std::string text = replace(kGood, "modules: 3", "modules: 3\nreference_front: ../ref/x.json");
+  EXPECT_EQ(parse_problem(text, "/a/b/p.yaml").reference_front, "/a/ref/x.json");
+  EXPECT_EQ(parse_problem(replace(kGood, "modules: 3", "modules: 3\nreference_front: /abs/x.json"), "/a/p.yaml")
+                .reference_front,
+            "/abs/x.json");
 }
 
 // Each bad file gets "file:line: what is wrong" with the line of the culprit.
@@ -142,6 +152,8 @@ TEST(Problems, RejectsBadFilesWithFileLineAndReason) {
       {"", "bad.yaml:1: empty problem file"},
       {replace(kGood, "modules: 3", "modules: 3\nreference_point: [6, -1]"),
        "bad.yaml:7: reference_point must be positive"},
+      {replace(kGood, "modules: 3", "modules: 3\nreference_front: [a, b]"),
+       "bad.yaml:7: reference_front must be a file name"},
       {replace(kGood, "root:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]", "root: [0, 0, 0]"),
        "bad.yaml:2: root must be a mapping"},
   };

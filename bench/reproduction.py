@@ -1,0 +1,219 @@
+#!/usr/bin/python3
+"""The paper against rdopt, task by task, into docs/reproduction.md.
+
+  /usr/bin/python3 bench/reproduction.py                # all three tasks
+  /usr/bin/python3 bench/reproduction.py --tasks arm
+
+For each task it reads the reference front (bench/reference/<task>.json, from
+`rdopt enumerate`), re-solves every published structure (SPEC.md's table) at
+its published total length with `rdopt design --thorough --length-sum`, and
+solves each published structure's whole front to find the shortest total
+length at which it reaches its published E_task. It checks the paper's
+qualitative findings on the reference front one by one and draws the front
+with the published points over it (docs/plots/<task>-front.svg, matplotlib).
+Nothing here is typed in by hand except SPEC.md's table of published points.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RDOPT = os.path.join(ROOT, "build", "cli", "rdopt")
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from published_check import PUBLISHED  # noqa: E402
+
+JOINTS = {"R": 1, "P": 1, "Y": 1, "O": 2, "S": 1, "F": 0}
+SLACK = 0.01  # the reconstruction's slack in each objective (see published_check.py)
+EXACT = 1e-3  # E_task below this counts as reaching every target
+
+
+def dof(modules):
+    return sum(JOINTS[m] for m in modules.split())
+
+
+def design(task, modules, length_sum=None):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "d.json")
+        cmd = [RDOPT, "design", "--problem", os.path.join(ROOT, "problems", task + ".yaml"), "--modules", modules,
+               "--thorough", "--json", out]
+        if length_sum is not None:
+            cmd += ["--length-sum", repr(length_sum)]
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        return json.load(open(out))["designs"]
+
+
+def dominated_by(front, et, ed, slack=0.0):
+    """The front's best point at least as good as (et, ed) in both, within slack."""
+    good = [d for d in front if d["e_task"] <= et + slack and d["e_design"] <= ed + slack]
+    return min(good, key=lambda d: (d["e_design"], d["e_task"])) if good else None
+
+
+def shortest_reaching(points, et):
+    ok = [p for p in points if p["e_task"] <= et + 1e-9]
+    return min(ok, key=lambda p: p["e_length"]) if ok else None
+
+
+def plot(task, front, published, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    pts = sorted((d["e_task"], d["e_design"]) for d in front)
+    ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=9, color="#d62728", label="rdopt reference front")
+    ax.scatter([p[1] for p in published], [p[2] for p in published], s=60, marker="x", color="black",
+               label="the paper's published designs")
+    for label, et, ed, modules in published:
+        ax.annotate(f"({label}) {modules}", (et, ed), textcoords="offset points", xytext=(6, 4), fontsize=8)
+    ax.set_xlabel("E_task (sum of pose errors)")
+    ax.set_ylabel("E_design (DOF + total length [m])")
+    ax.set_title(f"Target-{task.upper()}: rdopt's reference front and the paper's designs")
+    xmax = max(1.2, max(p[1] for p in published) + 0.3)
+    ax.set_xlim(-0.02, xmax)
+    ax.set_ylim(min((p[1] for p in pts if p[0] <= xmax), default=0) - 0.2, max(p[2] for p in published) + 0.6)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return True
+
+
+def front_line(d):
+    return f"`{d['modules']}` ({d['e_task']:.3f}, {d['e_design']:.3f})"
+
+
+def findings(task, front):
+    """Each of SPEC.md's qualitative findings, checked on the reference front."""
+    out = []
+    by_dof = {}
+    for d in front:
+        by_dof.setdefault(d["dof"], []).append(d)
+    good = [d for d in front if d["e_task"] <= 0.2]
+    if task == "arm":
+        five = by_dof.get(5, [])
+        # the prismatic module is S (P is pitch)
+        with_p = [d for d in five if "S" in d["modules"].split()]
+        without_p = [d for d in five if "S" not in d["modules"].split()]
+        bp = min(with_p, key=lambda d: d["e_task"]) if with_p else None
+        bn = min(without_p, key=lambda d: d["e_task"]) if without_p else None
+        ok = bool(with_p and without_p)
+        txt = "5-DOF designs on the front both with and without a prismatic joint: "
+        txt += f"{len(with_p)} with S (best {front_line(bp)}), " if bp else "none with S, "
+        txt += f"{len(without_p)} without (best {front_line(bn)})." if bn else "none without S."
+        out.append(("5-DOF fronts with and without a prismatic joint", ok, txt))
+        # "the prismatic one is shorter": the shortest total length reaching every target (E_task < EXACT)
+        # with S (on the front) against without S (the paper's all-rotational 5-DOF structure, its own front)
+        sp = min((d for d in with_p if d["e_task"] <= EXACT), key=lambda d: d["e_length"], default=None)
+        rot = shortest_reaching(design(task, "P F O F O F"), EXACT)
+        if sp and rot:
+            out.append(("the prismatic one is shorter", sp["e_length"] < rot["e_length"],
+                        f"to reach every target (E_task < {EXACT:g}) the best 5-DOF design with S, {front_line(sp)}, "
+                        f"takes {sp['e_length']:.3f} m; the paper's all-rotational `P F O F O F` takes "
+                        f"{rot['e_length']:.3f} m on its own front (E_task {rot['e_task']:.4f}), so on our front the "
+                        "prismatic family dominates the rotational one at 5 DOF."))
+        yaw = [d for d in good if "Y" in d["modules"].split()]
+        out.append(("no yaw joint in the best arms (front designs with E_task <= 0.2)", not yaw,
+                    f"{len(yaw)} of the {len(good)} front designs with E_task <= 0.2 contain Y" +
+                    (f", e.g. {front_line(yaw[0])}." if yaw else ".")))
+    elif task == "leg":
+        best = min(front, key=lambda d: (d["e_task"], d["e_design"]))
+        two_axis = best["modules"].split().count("O")
+        out.append(("the best leg is three two-axis joints (6 DOF)", two_axis == 3 and best["dof"] == 6,
+                    f"the front's lowest-error design is {front_line(best)}, {best['dof']} DOF, "
+                    f"{two_axis} O modules."))
+        yaw = [d for d in front if "Y" in d["modules"].split()]
+        out.append(("no yaw joint anywhere on the front", not yaw,
+                    f"{len(yaw)} of {len(front)} front designs contain Y" +
+                    (f", e.g. {front_line(yaw[0])}." if yaw else ".")))
+    elif task == "wide":
+        yp = [d for d in front if d["modules"].split()[:2] == ["Y", "P"]]
+        with_s = [d for d in front if "S" in d["modules"].split()]
+        low = [d for d in front if d["e_task"] <= 1.0]
+        yp_low = [d for d in low if d["modules"].split()[:2] == ["Y", "P"]]
+        s_low = [d for d in low if "S" in d["modules"].split()]
+        out.append(("every front design starts with Y then P", len(yp_low) == len(low),
+                    f"{len(yp_low)} of the {len(low)} front designs with E_task <= 1 start `Y P` "
+                    f"({len(yp)} of all {len(front)})."))
+        out.append(("... and contains S", len(s_low) == len(low),
+                    f"{len(s_low)} of the {len(low)} front designs with E_task <= 1 contain S "
+                    f"({len(with_s)} of all {len(front)})."))
+        three = by_dof.get(3, [])
+        b3 = min(three, key=lambda d: d["e_task"]) if three else None
+        ok = bool(b3) and b3["modules"].split()[:3] == ["Y", "P", "S"]
+        out.append(("Y P S is the minimal 3-DOF", ok,
+                    f"the front's best 3-DOF design is {front_line(b3)}." if b3 else "no 3-DOF design on the front."))
+    # bands: on the front, E_design grows with DOF in blocks (each DOF count a contiguous piece)
+    order = sorted(front, key=lambda d: d["e_task"])
+    runs = []
+    for d in order:
+        if not runs or runs[-1] != d["dof"]:
+            runs.append(d["dof"])
+    out.append(("one band per DOF count; the Pareto points are each band's lower edge",
+                len(runs) == len(set(runs)),
+                "along the front (E_task rising) the DOF counts come in the blocks " + " -> ".join(map(str, runs)) +
+                "; each block is one band's lower edge (see the run's front.svg for the bands)."))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--tasks", nargs="+", default=["arm", "leg", "wide"])
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "reproduction.md"))
+    a = ap.parse_args()
+    os.makedirs(os.path.join(ROOT, "docs", "plots"), exist_ok=True)
+    L = ["# Reproducing the paper\n",
+         "Generated by `/usr/bin/python3 bench/reproduction.py` from the reference fronts in bench/reference/ "
+         "(`rdopt enumerate`: every canonical structure solved thoroughly; see bench/reference/README.md). "
+         "Published points are SPEC.md's table, read off the paper's figures. Each published structure is "
+         "re-solved by `rdopt design --thorough --length-sum S` at its published total length S = E_design - DOF; "
+         "'shortest reaching' is the shortest total length on that structure's own front (`rdopt design --thorough`) "
+         f"with an E_task at most the published one. 'Dominated' = the reference front holds a point at least as "
+         f"good in both objectives; 'within {SLACK}' allows {SLACK} in each for the reconstruction of the targets.\n"]
+    for task in a.tasks:
+        ref_path = os.path.join(ROOT, "bench", "reference", task + ".json")
+        if not os.path.exists(ref_path):
+            L.append(f"\n## Target-{task.upper()}\n\nNo reference front yet ({ref_path}).\n")
+            continue
+        ref = json.load(open(ref_path))
+        front = [d for d in ref["designs"] if d.get("pareto", True)]
+        L.append(f"\n## Target-{task.upper()}\n")
+        L.append(f"Reference front: {len(front)} designs, hypervolume {ref['hypervolume']:.4f}.\n")
+        L.append("| label | modules | paper E_task | E_design | rdopt E_task at the paper's length | "
+                 "shortest reaching the paper's E_task | dominated | within 0.01 |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        published = []
+        for t, label, modules, et, ed in PUBLISHED:
+            if t != task:
+                continue
+            length = round(ed - dof(modules), 6)
+            at = design(task, modules, length)
+            ours = min(at, key=lambda d: d["e_task"])["e_task"]
+            whole = design(task, modules)
+            sr = shortest_reaching(whole, max(et, EXACT))
+            sr_txt = f"{sr['e_length']:.3f} m (E_task {sr['e_task']:.3f})" if sr else "not reached"
+            dom = dominated_by(front, et, ed)
+            near = dominated_by(front, et, ed, SLACK)
+            published.append((label, et, ed, modules))
+            L.append(f"| {label} | `{modules}` | {et:.3f} | {ed:.3f} | {ours:.3f} ({ours - et:+.3f}) | {sr_txt} | "
+                     f"{front_line(dom) if dom else 'no'} | {'yes' if near else '**no**'} |")
+        svg = os.path.join(ROOT, "docs", "plots", f"{task}-front.svg")
+        if plot(task, front, published, svg):
+            L.append(f"\n![{task} front](plots/{task}-front.svg)\n")
+        L.append("\nThe paper's findings, checked on the reference front:\n")
+        for claim, ok, evidence in findings(task, front):
+            L.append(f"- **{claim}**: {'reproduced' if ok else 'not reproduced'}. {evidence}")
+        L.append("")
+    with open(a.out + ".tmp", "w") as f:
+        f.write("\n".join(L) + "\n")
+    os.replace(a.out + ".tmp", a.out)
+    print("wrote", a.out)
+
+
+if __name__ == "__main__":
+    main()
