@@ -5,14 +5,20 @@
 //   p = rdopt.load_problem("problems/arm.yaml")
 //   r = rdopt.evaluate(p, "P F O F O F", [0.1, 0.05, 0.2, 0.1, 0.15, 0.045])
 //   r.e_task, r.e_design, r.targets[0].q
+//   pts = rdopt.design(p, "F P S F F P")              # one structure's front (Ipopt)
+//   front = rdopt.solve(p, method="hybrid", time=10)  # a Pareto front, designs by E_task
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "model/module.hpp"
+#include "solver/blackbox.hpp"
+#include "solver/hybrid.hpp"
 #include "solver/pareto.hpp"
 #include "solver/random.hpp"
 #include "solver/result.hpp"
 #include "solver/search.hpp"
+#include "solver/structure.hpp"
+#include "solver/structure_front.hpp"
 
 namespace py = pybind11;
 using namespace rdopt;
@@ -83,6 +89,54 @@ PYBIND11_MODULE(rdopt, m) {
       py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("seed") = 0,
       py::arg("starts") = solver::IkOptions{}.max_starts,
       "IK of every target (rdopt's default policy): a DesignResult with e_task, e_design, targets.");
+
+  m.def(
+      "design",
+      [](const problems::Problem& p, const std::string& modules, std::optional<double> length_sum, std::uint64_t seed) {
+        const model::Structure types = model::parse_structure(modules);
+        if (static_cast<int>(types.size()) != p.num_modules) throw py::value_error("wrong number of modules");
+        const solver::CanonicalStructure c = solver::canonicalize(types);
+        solver::InnerOptions o;
+        o.seed = seed;
+        py::gil_scoped_release release;
+        const solver::StructureFront f =
+            length_sum ? solver::solve_structure_at_length(p, c, *length_sum, o) : solver::solve_structure(p, c, o);
+        return f.points;
+      },
+      py::arg("problem"), py::arg("modules"), py::arg("length_sum") = std::nullopt, py::arg("seed") = 0,
+      "The single design instance (rdopt design): the structure's front as DesignResults by total length, "
+      "or its best design with total length at most length_sum. Ipopt runs in this process.");
+  m.def(
+      "solve",
+      [](const problems::Problem& p, const std::string& method, double time, long long budget, std::uint64_t seed,
+         int workers) {
+        if (method != "hybrid" && method != "blackbox") throw py::value_error("method must be hybrid or blackbox");
+        if (!(time > 0) && budget <= 0) throw py::value_error("give a time (s) or a budget");
+        solver::SearchResult r;
+        {
+          py::gil_scoped_release release;
+          if (method == "hybrid") {
+            solver::HybridOptions o;
+            if (time > 0) o.time_budget = std::chrono::duration<double>(time);
+            o.max_structures = budget;
+            o.seed = seed;
+            o.workers = workers;
+            r = solver::run_hybrid(p, o);
+          } else {
+            solver::BlackBoxOptions o;
+            if (time > 0) o.time_budget = std::chrono::duration<double>(time);
+            o.max_trials = budget;
+            o.seed = seed;
+            o.workers = workers;
+            r = solver::run_blackbox(p, o);
+          }
+        }
+        return r.to_run_result(p, method, seed).designs;
+      },
+      py::arg("problem"), py::arg("method") = "hybrid", py::arg("time") = 60.0, py::arg("budget") = 0,
+      py::arg("seed") = 1, py::arg("workers") = 2,
+      "rdopt solve: the Pareto front (DesignResults by E_task) within time seconds and/or budget structures "
+      "(hybrid) or trials (blackbox); same seed and budget, same front.");
 
   m.def("length_bounds", [](const std::string& letter) {
     const auto t = letter.size() == 1 ? model::module_type_from_letter(letter[0]) : std::nullopt;

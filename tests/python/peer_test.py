@@ -44,6 +44,33 @@ try:
 except ValueError:
     pass
 
+# The single design instance and the solver, against the CLI on the same seed and budget.
+pts = rdopt.design(p, "F P S F F P", length_sum=0.441)
+with tempfile.TemporaryDirectory() as d:
+    out = os.path.join(d, "d.json")
+    subprocess.run([RDOPT, "design", "--problem", ARM, "--modules", "F P S F F P", "--length-sum", "0.441",
+                    "--json", out], check=True, stdout=subprocess.DEVNULL)
+    cli = json.load(open(out))["designs"]
+check(len(pts) == 1 and len(cli) == 1 and pts[0].e_task == cli[0]["e_task"],
+      f"design at one length: module {[q.e_task for q in pts]} == CLI {[c['e_task'] for c in cli]}")
+check(sum(pts[0].lengths) <= 0.441 + 1e-9, "design respects the length budget")
+whole = rdopt.design(p, "F P S F F P")
+check(len(whole) >= 5 and all(a.e_design <= b.e_design for a, b in zip(whole, whole[1:])), "a front by length")
+front = rdopt.solve(p, method="hybrid", time=0, budget=12, seed=3, workers=1)
+with tempfile.TemporaryDirectory() as d:
+    run = os.path.join(d, "h")
+    subprocess.run([RDOPT, "solve", "--problem", ARM, "--structures", "12", "--seed", "3", "--workers", "2",
+                    "--out", run], check=True, stdout=subprocess.DEVNULL)
+    cli = json.load(open(os.path.join(run, "front.json")))
+hv = rdopt.hypervolume([(d.e_task, d.e_design) for d in front], p.reference_point)
+check(abs(hv - cli["hypervolume"]) < 1e-12 and len(front) == len(cli["designs"]),
+      f"solve: module HV {hv} ({len(front)} designs) == CLI {cli['hypervolume']} ({len(cli['designs'])})")
+try:
+    rdopt.solve(p, method="annealing", time=1)
+    check(False, "an unknown method raises")
+except ValueError:
+    pass
+
 try:
     import optuna  # noqa: F401
 except ImportError:
