@@ -188,6 +188,7 @@ def main():
                  "shortest reaching the paper's E_task | dominated | within 0.01 |")
         L.append("|---|---|---|---|---|---|---|---|")
         published = []
+        remarks = []
         for t, label, modules, et, ed in PUBLISHED:
             if t != task:
                 continue
@@ -200,8 +201,15 @@ def main():
             dom = dominated_by(front, et, ed)
             near = dominated_by(front, et, ed, SLACK)
             published.append((label, et, ed, modules))
+            if et == 0 and sr and sr["e_length"] > length + 1e-3:
+                remarks.append(f"({label}) `{modules}` is published with E_task 0.000 at a total length of {length:.3f} m; "
+                               f"under SPEC's conventions the structure first reaches every target at {sr['e_length']:.3f} m "
+                               f"and at {length:.3f} m its best E_task is {ours:.3f}: unreachable by {sr['e_length'] - length:.3f} m "
+                               "(SPEC: the paper's modules probably carry small connector offsets).")
             L.append(f"| {label} | `{modules}` | {et:.3f} | {ed:.3f} | {ours:.3f} ({ours - et:+.3f}) | {sr_txt} | "
                      f"{front_line(dom) if dom else 'no'} | {'yes' if near else '**no**'} |")
+        for r in remarks:
+            L.append("\n" + r)
         svg = os.path.join(ROOT, "docs", "plots", f"{task}-front.svg")
         if plot(task, front, published, svg):
             L.append(f"\n![{task} front](plots/{task}-front.svg)\n")
