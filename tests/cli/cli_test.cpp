@@ -353,6 +353,26 @@ TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
   EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;
 }
 
+// A problem naming its reference front: solve, the report and show quote the
+// run's hypervolume as the % of the reference's that the two front files give.
+TEST(Cli, RunsQuoteTheirHypervolumeAsAPercentOfTheReferenceFront) {
+  const fs::path problem = small_problem("two-ref", 2), ref = scratch("enum-two-ref"), run = scratch("bb-two-ref");
+  fs::remove_all(ref);
+  fs::remove_all(run);
+  ASSERT_EQ(rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + ref.string()).code, 0);
+  std::ofstream(problem, std::ios::app) << "reference_front: " << ref.filename().string() << "/front.json\n";
+  const CommandRun r = rdopt("solve --method blackbox --problem " + problem.string() + " --trials 100 --seed 1 --out " +
+                             run.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double hv_ref = nlohmann::json::parse(slurp(ref / "front.json")).at("hypervolume").get<double>();
+  const double hv_run = nlohmann::json::parse(slurp(run / "front.json")).at("hypervolume").get<double>();
+  char pct[64];
+  std::snprintf(pct, sizeof pct, "%.2f %% of the reference front's", 100.0 * hv_run / hv_ref);
+  EXPECT_NE(r.out.find(pct), std::string::npos) << pct << "\n" << r.out;
+  EXPECT_NE(slurp(run / "report.html").find(pct), std::string::npos) << pct;
+  EXPECT_NE(rdopt("show " + run.string()).out.find(pct), std::string::npos) << pct;
+}
+
 TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   const fs::path problem = small_problem("three", 3), whole = scratch("enum-whole"), cut = scratch("enum-cut");
   fs::remove_all(whole);
