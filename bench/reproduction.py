@@ -127,6 +127,13 @@ def findings(task, front):
         out.append(("the best leg is three two-axis joints (6 DOF)", two_axis == 3 and best["dof"] == 6,
                     f"the front's lowest-error design is {front_line(best)}, {best['dof']} DOF, "
                     f"{two_axis} O modules."))
+        a = shortest_reaching(design(task, "O F F O F O"), EXACT)
+        c = shortest_reaching(design(task, "O S F F O F"), 0.135)
+        if a and c:
+            out.append(("replacing the middle O by S gives a much shorter leg (paper: 0.531 m vs ~0.9 m)",
+                        c["e_length"] < 0.8 * a["e_length"],
+                        f"`O S F F O F` reaches the paper's E_task 0.135 at {c['e_length']:.3f} m (E_task {c['e_task']:.3f}); "
+                        f"`O F F O F O` reaches every target at {a['e_length']:.3f} m."))
         yaw = [d for d in front if "Y" in d["modules"].split()]
         out.append(("no yaw joint anywhere on the front", not yaw,
                     f"{len(yaw)} of {len(front)} front designs contain Y" +
@@ -213,6 +220,14 @@ def main():
         svg = os.path.join(ROOT, "docs", "plots", f"{task}-front.svg")
         if plot(task, front, published, svg):
             L.append(f"\n![{task} front](plots/{task}-front.svg)\n")
+        bench = os.path.join(ROOT, "BENCHMARKS.md")
+        if os.path.exists(bench):
+            text = open(bench).read()
+            at = text.find(f"## Target-{task.upper()}")
+            scale = text.find("Scale:", at) if at >= 0 else -1
+            if scale >= 0:
+                L.append("\nThe paper's scale, side by side (from BENCHMARKS.md, `bench/compare`): " +
+                         text[scale + len("Scale: "):text.find("\n", scale)])
         L.append("\nThe paper's findings, checked on the reference front:\n")
         for claim, ok, evidence in findings(task, front):
             L.append(f"- **{claim}**: {'reproduced' if ok else 'not reproduced'}. {evidence}")
