@@ -232,6 +232,16 @@ def main():
         for claim, ok, evidence in findings(task, front):
             L.append(f"- **{claim}**: {'reproduced' if ok else 'not reproduced'}. {evidence}")
         L.append("")
+    L.append("\n## Reading the findings\n")
+    L.append("Most structural findings that do not reproduce follow from our fronts reaching further with fewer "
+             "joints than the paper's: under SPEC's reconstruction of the targets (read off the paper's figure, "
+             "modules without connector offsets) a 5-DOF design reaches every LEG target (the paper needed 6) and "
+             "a 4-DOF one every WIDE target (the paper needed 5), so the paper's designs at those DOF are dominated "
+             "and the families our fronts pick differ (tables above, with the numbers). ARM's 'no yaw' is different: "
+             "the paper's own (B) `O S P F Y F` has a Y too; the statement is about its all-rotational (A) and (C), "
+             "which our front dominates with prismatic arms that end in a Y (`F F O S P Y`). The search itself is not "
+             "the cause: these are exhaustive enumerations, and every published point but the ones marked **no** "
+             "has a point of ours at least as good within 0.01.")
     with open(a.out + ".tmp", "w") as f:
         f.write("\n".join(L) + "\n")
     os.replace(a.out + ".tmp", a.out)
