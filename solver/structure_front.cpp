@@ -136,7 +136,9 @@ class InnerSolver {
         State js_state;
         js_state.L = sol[i].lengths;
         js_state.q = sol[i].q;
-        State next = refine(sol[i].lengths, seeds_of({&js_state, &cur[k]}, targets_.size()),
+        // Ipopt meets sum L <= eps to its constraint tolerance (~1e-8): scale
+        // the lengths onto the budget so a point never exceeds it.
+        State next = refine(within_budget(sol[i].lengths, eps[k]), seeds_of({&js_state, &cur[k]}, targets_.size()),
                             stream * 4096 + k * 16 + round);
         // Keep the better of the start (if it fits the budget) and the new point.
         const bool start_fits = sum(cur[k].L) <= eps[k] + 1e-12;
@@ -151,19 +153,23 @@ class InnerSolver {
 
 
 
-  // The start of a sweep point: `from` shrunk to the budget, its joints
-  // re-solved by IK at the new lengths.
-  State shrunk(const State& from, double eps, std::uint64_t stream) {
+  // L with its excess over the lower bounds scaled so that sum L <= eps.
+  std::vector<double> within_budget(std::vector<double> L, double eps) const {
     double lo = 0, total = 0;
-    for (std::size_t m = 0; m < from.L.size(); ++m) lo += s_.reduced_bounds[m].lower, total += from.L[m];
-    std::vector<double> L = from.L;
+    for (std::size_t m = 0; m < L.size(); ++m) lo += s_.reduced_bounds[m].lower, total += L[m];
     if (total > eps) {
       const double a = eps > lo ? (eps - lo) / (total - lo) : 0.0;
       for (std::size_t m = 0; m < L.size(); ++m) {
-        L[m] = s_.reduced_bounds[m].lower + a * (from.L[m] - s_.reduced_bounds[m].lower);
+        L[m] = s_.reduced_bounds[m].lower + a * (L[m] - s_.reduced_bounds[m].lower);
       }
     }
-    return refine(L, seeds_of({&from}, targets_.size()), stream);
+    return L;
+  }
+
+  // The start of a sweep point: `from` shrunk to the budget, its joints
+  // re-solved by IK at the new lengths.
+  State shrunk(const State& from, double eps, std::uint64_t stream) {
+    return refine(within_budget(from.L, eps), seeds_of({&from}, targets_.size()), stream);
   }
 
   static double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }

@@ -53,7 +53,7 @@ with tempfile.TemporaryDirectory() as d:
     cli = json.load(open(out))["designs"]
 check(len(pts) == 1 and len(cli) == 1 and pts[0].e_task == cli[0]["e_task"],
       f"design at one length: module {[q.e_task for q in pts]} == CLI {[c['e_task'] for c in cli]}")
-check(sum(pts[0].lengths) <= 0.441 + 1e-6, "design respects the length budget (to Ipopt's constraint tolerance)")
+check(sum(pts[0].lengths) <= 0.441 + 1e-12, "design respects the length budget")
 whole = rdopt.design(p, "F P S F F P")
 check(len(whole) >= 5 and all(a.e_design <= b.e_design for a, b in zip(whole, whole[1:])), "a front by length")
 front = rdopt.solve(p, method="hybrid", time=0, budget=12, seed=3, workers=1)

@@ -74,7 +74,14 @@ TEST(InnerSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   EXPECT_NEAR(model::total_length(f.points.front().design), 0.1 + 0.1 + 0.1 + 0.01 + 0.01 + 0.01, 1e-9);
   const StructureFront one = solve_structure_at_length(arm, canonicalize(model::parse_structure("O S P F Y F")), 0.45);
   ASSERT_FALSE(one.points.empty());
-  for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-9);
+  for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-12);
+  // An active budget (Ipopt alone overshot this one by 4e-8): never above it.
+  const StructureFront tight = solve_structure_at_length(arm, canonicalize(model::parse_structure("F P S F F P")), 0.441);
+  ASSERT_FALSE(tight.points.empty());
+  for (const auto& r : tight.points) {
+    EXPECT_LE(model::total_length(r.design), 0.441 + 1e-12);
+    EXPECT_GT(model::total_length(r.design), 0.441 - 1e-6);  // the budget binds
+  }
 }
 
 TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
