@@ -14,6 +14,7 @@ with the published points over it (docs/plots/<task>-front.svg, matplotlib).
 Nothing here is typed in by hand except SPEC.md's table of published points.
 """
 import argparse
+import functools
 import json
 import os
 import subprocess
@@ -34,6 +35,7 @@ def dof(modules):
     return sum(JOINTS[m] for m in modules.split())
 
 
+@functools.lru_cache(maxsize=None)  # the table and the findings ask for the same fronts
 def design(task, modules, length_sum=None):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "d.json")

@@ -46,15 +46,21 @@ std::optional<std::string> RunStore::meta(const std::string& key) const {
   return v;
 }
 
-void RunStore::put(const std::string& table, const std::map<std::string, std::string>& rows) {
-  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
-  exec("BEGIN IMMEDIATE");
+// INSERT OR REPLACE of (key, value) rows inside the caller's transaction, bound
+// as blobs (binary evaluation keys) or as text; a failure rolls it back.
+template <typename Rows>
+void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob) {
   sqlite3_stmt* st = nullptr;
   const std::string sql = "INSERT OR REPLACE INTO " + table + "(key, value) VALUES (?, ?)";
   sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr);
   for (const auto& [k, v] : rows) {
-    sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    if (blob) {
+      sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
+      sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    } else {
+      sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    }
     if (sqlite3_step(st) != SQLITE_DONE) {
       const std::string msg = sqlite3_errmsg(db_);
       sqlite3_finalize(st);
@@ -64,6 +70,12 @@ void RunStore::put(const std::string& table, const std::map<std::string, std::st
     sqlite3_reset(st);
   }
   sqlite3_finalize(st);
+}
+
+void RunStore::put(const std::string& table, const std::map<std::string, std::string>& rows) {
+  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
+  exec("BEGIN IMMEDIATE");
+  insert_rows(table, rows, false);
   exec("COMMIT");
 }
 
@@ -96,28 +108,8 @@ std::optional<std::string> RunStore::find_evaluation(const std::string& key) con
 void RunStore::store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
                                  const std::map<std::string, std::string>& meta) {
   exec("BEGIN IMMEDIATE");
-  sqlite3_stmt* st = nullptr;
-  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO evaluations(key, value) VALUES (?, ?)", -1, &st, nullptr);
-  for (const auto& [k, v] : batch) {
-    sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
-    sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    if (sqlite3_step(st) != SQLITE_DONE) {
-      const std::string msg = sqlite3_errmsg(db_);
-      sqlite3_finalize(st);
-      exec("ROLLBACK");
-      throw UserError(path_.string() + ": " + msg);
-    }
-    sqlite3_reset(st);
-  }
-  sqlite3_finalize(st);
-  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", -1, &st, nullptr);
-  for (const auto& [k, v] : meta) {
-    sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(st, 2, v.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_step(st);
-    sqlite3_reset(st);
-  }
-  sqlite3_finalize(st);
+  insert_rows("evaluations", batch, true);
+  insert_rows("meta", meta, false);
   exec("COMMIT");
 }
 

@@ -42,6 +42,8 @@ class RunStore {
 
  private:
   void exec(const std::string& sql) const;
+  template <typename Rows>
+  void insert_rows(const std::string& table, const Rows& rows, bool blob);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
 };

@@ -115,19 +115,20 @@ PYBIND11_MODULE(rdopt, m) {
         solver::SearchResult r;
         {
           py::gil_scoped_release release;
-          if (method == "hybrid") {
-            solver::HybridOptions o;
+          auto common = [&](auto& o) {
             if (time > 0) o.time_budget = std::chrono::duration<double>(time);
-            o.max_structures = budget;
             o.seed = seed;
             o.workers = workers;
+          };
+          if (method == "hybrid") {
+            solver::HybridOptions o;
+            common(o);
+            o.max_structures = budget;
             r = solver::run_hybrid(p, o);
           } else {
             solver::BlackBoxOptions o;
-            if (time > 0) o.time_budget = std::chrono::duration<double>(time);
+            common(o);
             o.max_trials = budget;
-            o.seed = seed;
-            o.workers = workers;
             r = solver::run_blackbox(p, o);
           }
         }
