@@ -103,6 +103,9 @@ void add_design_command(CLI::App& app) {
   cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->capture_default_str();
   cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")
       ->capture_default_str();
+  cmd->add_option("--top-reweight-rounds", args->inner.top_reweight_rounds,
+                  "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
+      ->capture_default_str();
   cmd->add_option("--refine-points", args->inner.refine_points, "Points of the adaptive second sweep batch")
       ->capture_default_str();
   cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->capture_default_str();

@@ -83,8 +83,8 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
                 s.trials.size(), s.evaluations, s.wall_time_s, rate, s.stopped_early ? " (interrupted)" : "");
   } else {
-      std::printf("structures   %lld solved, %lld screened, %lld gap fills; %zu designs evaluated in %.1f s%s\n",
-                s.evaluations, s.screened, s.gap_fills, s.trials.size(), s.wall_time_s,
+      std::printf("structures   %lld solved, %lld screened, %lld gap fills, %lld polished; %zu designs evaluated in %.1f s%s\n",
+                s.evaluations, s.screened, s.gap_fills, s.polished, s.trials.size(), s.wall_time_s,
                 s.stopped_early ? " (interrupted)" : "");
   }
   if (s.from_store > 0) {
@@ -224,7 +224,7 @@ void run_solve(SolveArgs a) {
     o.workers = workers;
     o.seed = a.seed;
     o.inner.ik.max_starts = std::min(a.starts, o.inner.ik.max_starts);
-    o.inner.ik.backend = o.fill_inner.ik.backend = parse_ik_backend(a.ik_backend);
+    o.inner.ik.backend = o.fill_inner.ik.backend = o.polish_inner.ik.backend = parse_ik_backend(a.ik_backend);
     o.on_generation = on_generation;
     o.store = &evaluations;
     o.elapsed_offset_s = offset;

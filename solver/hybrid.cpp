@@ -198,35 +198,23 @@ class HybridSearch {
     return out;
   }
 
-  // How much p must improve in both objectives to leave the region the front
-  // dominates (<= 0: it is not dominated).
-  static double epsilon_to(const Point2& p, const std::vector<Point2>& front) {
-    double eps = -std::numeric_limits<double>::infinity();
-    for (const Point2& f : front) eps = std::max(eps, std::min(p[0] - f[0], p[1] - f[1]));
-    return eps;
-  }
-
-  // Screens the candidates (cached per structure) and returns the `count`
-  // closest to the front, in breeding order among equals.
-  std::vector<std::pair<model::Structure, CanonicalStructure>> screen(
-      std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count, int generation,
-      SearchResult& out) {
-    if (candidates.size() <= count) return candidates;
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (!screened_.count(candidates[i].second.key())) todo.push_back(i);
+  // Screens the structures not screened yet (per-pose IK at the length
+  // vectors `lengths_of` gives), in parallel; results cached per structure.
+  template <typename LengthsOf>
+  void screen_structures(const std::vector<const CanonicalStructure*>& structures, LengthsOf lengths_of,
+                         int generation, SearchResult& out) {
+    std::vector<const CanonicalStructure*> todo;
+    std::set<std::string> seen;
+    for (const CanonicalStructure* s : structures) {
+      if (!screened_.count(s->key()) && seen.insert(s->key()).second) todo.push_back(s);
     }
     if (!todo.empty()) {
       const std::size_t chunks = std::min(todo.size(), static_cast<std::size_t>(2 * pool_.size()));
       std::vector<ScreenJob> sj(chunks);
       for (std::size_t k = 0; k < todo.size(); ++k) {
-        const CanonicalStructure& s = candidates[todo[k]].second;
         ScreenJob& j = sj[k % chunks];
-        j.canonical.push_back(s.key());
-        std::vector<std::vector<double>> L;
-        for (const WarmStart& w : warm_starts(s)) L.push_back(w.lengths);
-        L.push_back(scaled_lengths(s));
-        j.lengths.push_back(std::move(L));
+        j.canonical.push_back(todo[k]->key());
+        j.lengths.push_back(lengths_of(*todo[k]));
       }
       std::vector<std::string> jobs;
       for (ScreenJob& j : sj) {
@@ -244,12 +232,58 @@ class HybridSearch {
         }
       }
     }
-    const std::vector<Point2> front = archive_.points();
+  }
+
+  // Every canonical structure with 2..prescreen_max_dof joint variables,
+  // screened at lengths scaled to 0.8, 1.15 and 1.5 times the farthest
+  // target's distance; the unsolved ones wait in prescreened_.
+  void prescreen(int generation, SearchResult& out) {
+    if (o_.prescreen_max_dof < 2) return;
+    std::vector<const CanonicalStructure*> list;
+    for (const CanonicalStructure& c : all_canonical_structures(problem_.num_modules)) {
+      const int dof = model::joint_count(c.types);
+      if (dof < 2) continue;
+      if (dof > o_.prescreen_max_dof) break;  // ordered by DOF
+      if (memo_.count(c.key()) || pruned_.count(c.key()) || dominated_by_bound(c)) continue;
+      prescreened_.push_back(c);
+    }
+    for (const CanonicalStructure& c : prescreened_) list.push_back(&c);
+    screen_structures(list, [this](const CanonicalStructure& s) {
+      std::vector<std::vector<double>> L;
+      for (double scale : {0.8, 1.15, 1.5}) L.push_back(scaled_lengths(s, scale));
+      return L;
+    }, generation, out);
+  }
+
+  // Screens the candidates (cached per structure) and, with the pre-screened
+  // structures not solved yet, returns the `count` closest to the front, in
+  // breeding order among equals (the bred ones first).
+  std::vector<std::pair<model::Structure, CanonicalStructure>> screen(
+      std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count, int generation,
+      SearchResult& out) {
+    const std::size_t bred_count = candidates.size();
+    std::set<std::string> bred;
+    for (const auto& c : candidates) bred.insert(c.second.key());
+    std::erase_if(prescreened_, [&](const CanonicalStructure& c) { return memo_.count(c.key()) != 0; });
+    for (const CanonicalStructure& c : prescreened_) {
+      if (!bred.count(c.key())) candidates.emplace_back(c.types, c);
+    }
+    if (candidates.size() <= count) return candidates;
+    std::vector<const CanonicalStructure*> list;
+    for (std::size_t i = 0; i < bred_count; ++i) list.push_back(&candidates[i].second);
+    screen_structures(list, [this](const CanonicalStructure& s) {
+      std::vector<std::vector<double>> L;
+      for (const WarmStart& w : warm_starts(s)) L.push_back(w.lengths);
+      L.push_back(scaled_lengths(s));
+      return L;
+    }, generation, out);
+    std::vector<Point2> front = archive_.points();
+    std::sort(front.begin(), front.end(), [](const Point2& a, const Point2& b) { return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]); });
     std::vector<std::pair<double, std::size_t>> score;
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       double best = std::numeric_limits<double>::infinity();
       for (const DesignResult& r : screened_.at(candidates[i].second.key())) {
-        best = std::min(best, epsilon_to({r.e_task, r.e_design}, front));
+        best = std::min(best, additive_epsilon({r.e_task, r.e_design}, front));
       }
       score.emplace_back(best, i);
     }
@@ -259,13 +293,13 @@ class HybridSearch {
     return chosen;
   }
 
-  // Lengths scaled so the total is about 1.15 times the farthest target's distance.
-  std::vector<double> scaled_lengths(const CanonicalStructure& s) const {
+  // Lengths scaled so the total is about `scale` times the farthest target's distance.
+  std::vector<double> scaled_lengths(const CanonicalStructure& s, double scale = 1.15) const {
     double reach = 0;
     for (const auto& t : problem_.targets) reach = std::max(reach, (t.X_WT.translation() - problem_.X_WB.translation()).norm());
     double lo = 0, span = 0;
     for (ModuleType t : s.types) lo += model::length_bounds(t).lower, span += model::length_bounds(t).upper - model::length_bounds(t).lower;
-    const double a = std::clamp((1.15 * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
+    const double a = std::clamp((scale * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
     std::vector<double> L;
     for (ModuleType t : s.types) L.push_back(model::length_bounds(t).lower + a * (model::length_bounds(t).upper - model::length_bounds(t).lower));
     return L;
@@ -337,16 +371,22 @@ class HybridSearch {
         }
         for (auto& ch : breed(count - children.size())) children.push_back(std::move(ch));
       } else if (count > 0) {
+        if (generation == 1) prescreen(generation, out);
         children = screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
       }
       if (count > 0 && children.empty()) exhausted_ = true;
       // Gap filling on the structures already found, alongside the new ones.
-      std::vector<StructureJob> fills;
+      std::vector<StructureJob> fills;  // gap fills, then polishes
+      std::size_t polish_jobs = 0;
       if (generation > 0) {
         std::vector<CanonicalStructure> ids;
         for (const Evaluated& e : evaluated_) ids.push_back(e.structure);
         fills = plan_gap_fills(archive_, problem_, ids, tried_, std::max<std::size_t>(2, batch_ / 2), o_.fill_inner,
                                o_.seed);
+        std::vector<StructureJob> polish = plan_polish(archive_, problem_, ids, polished_,
+                                                       std::max<std::size_t>(2, batch_ / 2), tol_[0], o_.polish_inner, o_.seed);
+        polish_jobs = polish.size();
+        for (StructureJob& j : polish) fills.push_back(std::move(j));
       }
       if (children.empty() && fills.empty()) {
         if (fill_only || exhausted_) break;  // every structure solved, no gap left
@@ -409,7 +449,11 @@ class HybridSearch {
       for (std::size_t k = 0; k < fills.size(); ++k) {
         const std::size_t id = memo_.at(fills[k].canonical);
         StructureFront f = decode_front(replies[children.size() + k], problem_, evaluated_[id].structure);
-        ++out.gap_fills;
+        if (k + polish_jobs < fills.size()) {
+          ++out.gap_fills;
+        } else {
+          ++out.polished;
+        }
         for (const DesignResult& p : f.points) {
           archive_.offer({p.e_task, p.e_design}, {p, id});
           out.trials.push_back(make_trial(p, out.trials, generation, done_at));
@@ -463,7 +507,9 @@ class HybridSearch {
   std::set<std::string> memo_seeded_;  // generation 0's seeded structures (not bred again)
   long long from_store_ = 0;      // job replies taken from the store
   std::map<std::string, std::vector<DesignResult>> screened_;  // IK-only designs of screened structures
+  std::vector<CanonicalStructure> prescreened_;  // pre-screened structures not solved yet
   std::map<std::size_t, std::set<long long>> tried_;  // gap-filling lengths tried per structure (1e-4 m)
+  std::set<std::size_t> polished_;  // structures whose unconstrained end was polished (plan_polish)
   std::vector<std::size_t> population_;
   StructureArchive archive_{tol_};
 };

@@ -17,6 +17,13 @@
 //    is evaluated cheaply by per-pose IK at its relative's lengths and at
 //    lengths scaled to the targets, and only those whose screened designs are
 //    closest to the front (additive epsilon) get the inner solve;
+//  - pre-screening: after the first generation every canonical structure
+//    with 2..prescreen_max_dof joint variables is screened once (IK at
+//    lengths scaled to the targets); the unsolved ones compete with each
+//    generation's bred children for the inner solves, by the same measure;
+//  - polishing: the most accurate front point of each structure on the front
+//    that misses targets is re-solved once at unlimited length, reweighted
+//    towards the sum of norms (new structures get least squares only);
 //  - a child starts from the solution of its nearest evaluated relative
 //    (fewest differing modules), mapped onto its modules;
 //  - gap filling: each generation also re-solves structures already found at
@@ -49,12 +56,20 @@ struct HybridOptions {
   /// their relative's lengths and at lengths scaled to the targets), the
   /// closest to the front get the inner solve.
   int screen_factor = 6;
+  /// Structures with 2..prescreen_max_dof joint variables are all screened
+  /// after the first generation (0: none). Measured on ARM: the screen ranks
+  /// the best 4-DOF structure (P F P R F R, a needle among 1,783) first, and
+  /// 60-s runs that never bred it lost ~0.08 of hypervolume.
+  int prescreen_max_dof = 4;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;
   /// The inner solve of a new structure: lean (gap filling densifies later).
   InnerOptions inner = {.sweep_points = 6, .refine_points = 4, .reweight_rounds = 0,
                         .time_budget = std::chrono::duration<double>(5.0)};
+  /// The re-solve of a front structure's most accurate point at unlimited
+  /// length, reweighted towards the sum of norms (plan_polish).
+  InnerOptions polish_inner = {.reweight_rounds = 6, .time_budget = std::chrono::duration<double>(5.0)};
   /// The inner solve of gap-filling points (reweighted towards the sum of norms).
   InnerOptions fill_inner = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
   ProgressCallback on_generation = nullptr;

@@ -60,6 +60,15 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point
   return fronts;
 }
 
+double additive_epsilon(const Point2& p, const std::vector<Point2>& front) {
+  double eps = -std::numeric_limits<double>::infinity();
+  const auto it = std::partition_point(front.begin(), front.end(),
+                                       [&](const Point2& f) { return p[0] - f[0] < p[1] - f[1]; });
+  if (it != front.end()) eps = std::max(eps, std::min(p[0] - (*it)[0], p[1] - (*it)[1]));
+  if (it != front.begin()) eps = std::max(eps, std::min(p[0] - (*(it - 1))[0], p[1] - (*(it - 1))[1]));
+  return eps;
+}
+
 std::vector<double> crowding_distance(const std::vector<Point2>& points,
                                       const std::vector<std::size_t>& front) {
   const std::size_t n = front.size();

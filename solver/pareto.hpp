@@ -37,6 +37,14 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point
 std::vector<double> crowding_distance(const std::vector<Point2>& points,
                                       const std::vector<std::size_t>& front);
 
+/// The additive epsilon of p to a non-dominated front: the least e such that
+/// some front point f has f <= p - e in both objectives (<= 0: p is not
+/// dominated; -infinity for an empty front). `front` must be sorted by
+/// objective 1 ascending (objective 0 then descends): the maximum over f of
+/// min(p0 - f0, p1 - f1) is where the rising and the falling term cross, found
+/// by binary search.
+double additive_epsilon(const Point2& p, const std::vector<Point2>& sorted_front);
+
 /// Dominance up to a tolerance per objective: values closer than tol[k] are
 /// ties. a dominates b if it is no worse than b + tol in both objectives and
 /// better than b - tol in one. With tol = {0, 0} this is dominates().

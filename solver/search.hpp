@@ -97,6 +97,7 @@ struct SearchResult {
   std::vector<HistoryPoint> history;
   long long evaluations = 0;  ///< distinct designs (black box) or structures (hybrid) evaluated
   long long gap_fills = 0;    ///< hybrid: gap-filling jobs on structures already solved
+  long long polished = 0;     ///< hybrid: unconstrained ends re-solved towards the sum of norms
   long long screened = 0;     ///< hybrid: structures screened by IK only
   long long from_store = 0;   ///< evaluations (or jobs) a resumed run took from its store
   double wall_time_s = 0;

@@ -100,14 +100,16 @@ class InnerSolver {
   // NLP per round; every round is refined pose by pose, and the reweighted
   // rounds (IRLS) move towards the sum of norms.
   std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream,
-                              double tolerance) {
+                              double tolerance, int rounds = -1) {
     const std::size_t K = cur.size();
-    for (int round = 0; round <= o_.reweight_rounds; ++round) {
+    if (rounds < 0) rounds = o_.reweight_rounds;
+    std::vector<char> settled(K, 0);
+    for (int round = 0; round <= rounds; ++round) {
       if (out_of_time()) break;
       std::vector<JointStart> starts;
       std::vector<std::size_t> open;
       for (std::size_t k = 0; k < K; ++k) {
-        if (round > 0 && cur[k].e_task < reach_tol_) continue;  // nothing left to reweight
+        if (round > 0 && (cur[k].e_task < reach_tol_ || settled[k])) continue;  // nothing left to reweight
         // At the shortest total length the lengths are fixed (L = L_min): the
         // box has no interior for Ipopt, and the poses are IK's alone.
         if (eps[k] <= lower_sum() + 1e-9) continue;
@@ -142,6 +144,7 @@ class InnerSolver {
                             stream * 4096 + k * 16 + round);
         // Keep the better of the start (if it fits the budget) and the new point.
         const bool start_fits = sum(cur[k].L) <= eps[k] + 1e-12;
+        if (round > 0 && !(next.e_task < (1.0 - o_.reweight_stop) * cur[k].e_task)) settled[k] = 1;
         if (!start_fits || next.e_task < cur[k].e_task ||
             (next.e_task == cur[k].e_task && sum(next.L) < sum(cur[k].L))) {
           cur[k] = std::move(next);
@@ -171,6 +174,8 @@ class InnerSolver {
   State shrunk(const State& from, double eps, std::uint64_t stream) {
     return refine(within_budget(from.L, eps), seeds_of({&from}, targets_.size()), stream);
   }
+
+  int top_rounds() const { return o_.top_reweight_rounds < 0 ? o_.reweight_rounds : o_.top_reweight_rounds; }
 
   static double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
@@ -286,7 +291,7 @@ class InnerSolver {
       }
       if (starts.empty()) break;
       const std::vector<double> budgets(starts.size(), eps);
-      std::vector<State> solved = solve_ls(std::move(starts), budgets, 6000 + round, o_.top_tolerance);
+      std::vector<State> solved = solve_ls(std::move(starts), budgets, 6000 + round, o_.top_tolerance, top_rounds());
       const auto best = std::min_element(solved.begin(), solved.end(),
                                          [](const State& a, const State& b) { return a.e_task < b.e_task; });
       for (const State& st : solved) add(st);
@@ -303,7 +308,7 @@ class InnerSolver {
     std::vector<State> init = initial(warm);
     init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
     const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
-    std::vector<State> tops = solve_ls(std::move(init), eps, 1, o_.top_tolerance);
+    std::vector<State> tops = solve_ls(std::move(init), eps, 1, o_.top_tolerance, top_rounds());
     for (const State& t : tops) add(t);
     const State best = *std::min_element(tops.begin(), tops.end(), [](const State& a, const State& b) {
       return a.e_task < b.e_task || (a.e_task == b.e_task && sum(a.L) < sum(b.L));

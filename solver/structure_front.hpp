@@ -33,6 +33,15 @@ struct InnerOptions {
   int sweep_points = 8;          ///< epsilon values below the long end (first batch)
   int refine_points = 6;         ///< points of the adaptive second batch (0: none)
   int reweight_rounds = 1;       ///< IRLS rounds after the first least-squares solve
+  /// IRLS rounds of the unconstrained solves (eps = infinity; -1: reweight_rounds).
+  /// That point bounds a structure's front below over the widest range of
+  /// E_design, and where targets are missed the sum of norms prefers reaching
+  /// most targets exactly over least squares' even spread (ARM's P F P R F R:
+  /// 0.1001 by least squares, 0.0771 after 4 rounds).
+  int top_reweight_rounds = -1;
+  /// A state stops reweighting once a round improves its E_task by less than
+  /// this fraction.
+  double reweight_stop = 1e-3;
   double reweight_delta = 1e-3;  ///< weights 1 / max(||e_t||, delta)
   int random_candidates = 4;     ///< random initial length vectors besides the scaled ones
   int top_starts = 3;            ///< best initial candidates solved (batched) at eps = infinity

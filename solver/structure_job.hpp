@@ -52,13 +52,27 @@ using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
 
 /// Gap filling: for the largest gaps between neighbours of the front (inside
 /// the reference box; by the area dE_task x min(dE_design, 1) an intermediate
-/// point could claim), the longer neighbour's structure a little shorter and
-/// the shorter neighbour's a little longer, warm-started from them. At most
-/// `max_jobs` jobs of at most 16 points; lengths already tried (to 1e-4 m,
-/// recorded in `tried`) are not tried again.
+/// point could claim), the longer neighbour's structure shorter by half the
+/// gap's dE_design and the shorter neighbour's longer, warm-started from
+/// them. Lengths already tried (to 1e-4 m, recorded in `tried`) are not tried
+/// again: the step is halved instead (up to 7 times), so a gap that persists
+/// is bisected towards its neighbours over generations. At most `max_jobs`
+/// jobs of at most 16 points.
 std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
                                          const std::vector<CanonicalStructure>& structure_of_id,
                                          std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
                                          const InnerOptions& inner, std::uint64_t seed);
+
+/// Polishing: the most accurate front point of each structure on the front
+/// (not yet in `polished`) that misses a target (E_task above `task_tol`) is
+/// re-solved at unlimited length from itself with the reweighted rounds of
+/// `inner` (IRLS towards the sum of norms). A structure's unconstrained end
+/// bounds its curve over the widest range of E_design, and the search solves
+/// new structures by least squares alone. At most `max_jobs` jobs, in front
+/// order (by E_design).
+std::vector<StructureJob> plan_polish(const StructureArchive& archive, const problems::Problem& problem,
+                                      const std::vector<CanonicalStructure>& structure_of_id,
+                                      std::set<std::size_t>& polished, std::size_t max_jobs, double task_tol,
+                                      const InnerOptions& inner, std::uint64_t seed);
 
 }  // namespace rdopt::solver

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "model/kinematics.hpp"
 #include "solver/joint_nlp.hpp"
+#include "solver/structure_job.hpp"
 #include "solver/verify.hpp"
 
 namespace rdopt::solver {
@@ -84,6 +86,67 @@ TEST(InnerSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   }
 }
 
+// FK targets of D plus one target D cannot reach: at D's lengths the sum of
+// norms is the outlier's IK error alone (every other target is reached). Least
+// squares spreads the outlier's pull over all targets; reweighting (IRLS) must
+// get the unconstrained end to D's own design's value (within 1 %: the
+// weights 1 / max(||e||, delta) smooth the norm below delta).
+TEST(InnerSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
+  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+                       Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+  problems::Problem p = catalog_problem(D, 5, 11);
+  Eigen::Isometry3d outlier = p.targets[0].X_WT;
+  outlier.translation() += Eigen::Vector3d(0.35, -0.2, 0.1);
+  p.targets.push_back({"outlier", outlier});
+  const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
+  const CanonicalStructure s = canonicalize(D.types());
+  auto top_end = [&](int rounds) {
+    InnerOptions o{.sweep_points = 2, .refine_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds, .seed = 2};
+    double best = 1e9;
+    for (const DesignResult& r : solve_structure(p, s, o).points) best = std::min(best, r.e_task);
+    return best;
+  };
+  const double ls = top_end(0), irls = top_end(8);
+  EXPECT_LE(irls, 1.01 * at_D) << "least squares " << ls << ", D's design " << at_D;
+  EXPECT_LT(irls, ls - 0.01) << "reweighting changed nothing: least squares " << ls << ", D's design " << at_D;
+}
+
+// Polishing picks each front structure's most accurate point once, and only
+// where it misses targets.
+TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
+  const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("P F O F O F")),
+                                               canonicalize(model::parse_structure("P R F F O F"))};
+  auto point = [](const char* modules, double length, double e_task, double e_design) {
+    DesignResult r;
+    r.design = model::make_design(modules, std::vector<double>(6, length));
+    r.targets.resize(7);
+    r.e_task = e_task;
+    r.e_design = e_design;
+    return r;
+  };
+  StructureArchive archive{{1e-6, 0.0}};
+  archive.offer({0.0, 5.5}, {point("P F O F O F", 0.1, 0.0, 5.5), 0});    // reaches every target
+  archive.offer({0.30, 4.50}, {point("P R F F O F", 0.12, 0.30, 4.50), 1});
+  archive.offer({0.20, 4.60}, {point("P R F F O F", 0.1, 0.20, 4.60), 1});  // its most accurate
+  std::set<std::size_t> polished;
+  const InnerOptions inner{.reweight_rounds = 5};
+  const std::vector<StructureJob> jobs = plan_polish(archive, arm, ids, polished, 8, 1e-6, inner, 1);
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].canonical, ids[1].key());
+  ASSERT_EQ(jobs[0].length_sums.size(), 1u);
+  EXPECT_TRUE(std::isinf(jobs[0].length_sums[0]));
+  ASSERT_EQ(jobs[0].warm.size(), 1u);
+  EXPECT_EQ(jobs[0].warm[0].lengths, std::vector<double>(6, 0.1));  // the point at E_task 0.20, not 0.30
+  EXPECT_EQ(jobs[0].inner.reweight_rounds, 5);
+  EXPECT_EQ(polished, (std::set<std::size_t>{0, 1}));
+  EXPECT_TRUE(plan_polish(archive, arm, ids, polished, 8, 1e-6, inner, 1).empty());  // once each
+  // The job survives the worker codec, unlimited length included.
+  const StructureJob back = decode_job(encode(jobs[0]));
+  EXPECT_TRUE(std::isinf(back.length_sums.at(0)));
+  EXPECT_EQ(back.inner.reweight_rounds, 5);
+}
+
 TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
   const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
@@ -160,8 +223,14 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
 
 TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  // 40 structures: past the first generation, so the pre-screen, the
+  // screening of bred children, gap filling and polishing all take part.
   auto run = [&](int workers, std::uint64_t seed) {
-    RunResult r = run_hybrid(arm, {.max_structures = 12, .workers = workers, .seed = seed}).to_run_result(arm, "hybrid", seed);
+    const SearchResult h = run_hybrid(arm, {.max_structures = 40, .workers = workers, .seed = seed});
+    EXPECT_GT(h.screened, 2000);  // every canonical structure with 2..4 joints (2,418)
+    EXPECT_GT(h.polished, 0);
+    EXPECT_GT(h.gap_fills, 0);
+    RunResult r = h.to_run_result(arm, "hybrid", seed);
     r.wall_time_s = 0;
     return to_json(r);
   };

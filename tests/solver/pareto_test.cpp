@@ -66,6 +66,24 @@ TEST(Hypervolume, HandExamplesAndPointsOutsideTheBox) {
   EXPECT_DOUBLE_EQ(hypervolume({{1, 2}, {1, 2}, {2, 3}}, {6, 8}), 30.0);  // duplicates, dominated
 }
 
+TEST(AdditiveEpsilon, EqualsTheDefinitionOnRandomFronts) {
+  Rng rng(7);
+  for (int trial = 0; trial < 300; ++trial) {
+    ParetoArchive<int> a;
+    for (const Point2& q : random_points(rng, 1 + trial % 30, false)) a.offer(q, 0);
+    std::vector<Point2> front = a.points();
+    std::sort(front.begin(), front.end(), [](const Point2& x, const Point2& y) { return x[1] < y[1]; });
+    for (const Point2& p : random_points(rng, 20, false)) {
+      double brute = -std::numeric_limits<double>::infinity();  // max over f of min(p - f)
+      for (const Point2& f : front) brute = std::max(brute, std::min(p[0] - f[0], p[1] - f[1]));
+      EXPECT_DOUBLE_EQ(additive_epsilon(p, front), brute) << trial;
+    }
+  }
+  EXPECT_EQ(additive_epsilon({1.0, 1.0}, {}), -std::numeric_limits<double>::infinity());
+  // By hand: front (0, 2), (1, 1), (2, 0); p = (1.5, 1.5) is dominated by (1, 1) with slack 0.5.
+  EXPECT_DOUBLE_EQ(additive_epsilon({1.5, 1.5}, {{2, 0}, {1, 1}, {0, 2}}), 0.5);
+}
+
 TEST(NonDominatedSort, EqualsPeelingByDefinition) {
   Rng rng(2);
   for (int trial = 0; trial < 200; ++trial) {
