@@ -288,8 +288,26 @@ class HybridSearch {
       score.emplace_back(best, i);
     }
     std::stable_sort(score.begin(), score.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // At most half the solves go to pre-screened structures (2-4 DOF), so the
+    // bred children - the search's way to the 5- and 6-DOF structures - keep
+    // the other half; either side's unused share goes to the other. (A
+    // quarter was no better on LEG at 10 or 60 s.)
+    const std::size_t pool_cap = std::max<std::size_t>(1, count / 2);
+    std::vector<char> take(candidates.size(), 0);
+    std::size_t taken = 0, from_pool = 0;
+    for (const auto& [eps, i] : score) {
+      if (taken == count) break;
+      if (i >= bred_count && from_pool == pool_cap) continue;
+      take[i] = 1, ++taken, from_pool += i >= bred_count;
+    }
+    for (const auto& [eps, i] : score) {
+      if (taken == count) break;
+      if (!take[i]) take[i] = 1, ++taken;
+    }
     std::vector<std::pair<model::Structure, CanonicalStructure>> chosen;
-    for (std::size_t k = 0; k < count; ++k) chosen.push_back(std::move(candidates[score[k].second]));
+    for (const auto& [eps, i] : score) {
+      if (take[i]) chosen.push_back(std::move(candidates[i]));
+    }
     return chosen;
   }
 
@@ -371,7 +389,7 @@ class HybridSearch {
         }
         for (auto& ch : breed(count - children.size())) children.push_back(std::move(ch));
       } else if (count > 0) {
-        if (generation == 1) prescreen(generation, out);
+        if (generation == o_.prescreen_generation) prescreen(generation, out);
         children = screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
       }
       if (count > 0 && children.empty()) exhausted_ = true;
@@ -381,8 +399,13 @@ class HybridSearch {
       if (generation > 0) {
         std::vector<CanonicalStructure> ids;
         for (const Evaluated& e : evaluated_) ids.push_back(e.structure);
+        std::vector<std::vector<double>> own(evaluated_.size());
+        for (std::size_t i = 0; i < evaluated_.size(); ++i) {
+          for (const DesignResult& p : evaluated_[i].points) own[i].push_back(model::total_length(p.design));
+          std::sort(own[i].begin(), own[i].end());
+        }
         fills = plan_gap_fills(archive_, problem_, ids, tried_, std::max<std::size_t>(2, batch_ / 2), o_.fill_inner,
-                               o_.seed);
+                               o_.seed, own);
         std::vector<StructureJob> polish = plan_polish(archive_, problem_, ids, polished_,
                                                        std::max<std::size_t>(2, batch_ / 2), tol_[0], o_.polish_inner, o_.seed);
         polish_jobs = polish.size();

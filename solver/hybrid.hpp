@@ -20,7 +20,8 @@
 //  - pre-screening: after the first generation every canonical structure
 //    with 2..prescreen_max_dof joint variables is screened once (IK at
 //    lengths scaled to the targets); the unsolved ones compete with each
-//    generation's bred children for the inner solves, by the same measure;
+//    generation's bred children for at most half of the inner solves, by the
+//    same measure;
 //  - polishing: the most accurate front point of each structure on the front
 //    that misses targets is re-solved once at unlimited length, reweighted
 //    towards the sum of norms (new structures get least squares only);
@@ -61,6 +62,9 @@ struct HybridOptions {
   /// the best 4-DOF structure (P F P R F R, a needle among 1,783) first, and
   /// 60-s runs that never bred it lost ~0.08 of hypervolume.
   int prescreen_max_dof = 4;
+  /// The generation that runs the pre-screen (>= 1; later ones leave the
+  /// first generations to the genetic search alone - tried at 6: no better).
+  int prescreen_generation = 1;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;

@@ -228,7 +228,8 @@ WarmStart warm_of(const DesignResult& p) {
 std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
                                          const std::vector<CanonicalStructure>& structure_of_id,
                                          std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
-                                         const InnerOptions& inner, std::uint64_t seed) {
+                                         const InnerOptions& inner, std::uint64_t seed,
+                                         const std::vector<std::vector<double>>& own_lengths) {
   std::vector<const StructureArchive::Entry*> front;
   for (const auto& e : archive.entries()) {
     if (e.point[0] < problem.reference_point[0] && e.point[1] < problem.reference_point[1]) front.push_back(&e);
@@ -277,7 +278,14 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
     const auto* a = front[g.left];   // shorter, less accurate
     const auto* b = front[g.right];  // longer, more accurate
     const double dd = b->point[1] - a->point[1];
-    propose(b, -1, 0.5 * dd);
+    double reach_back = dd;  // how far back b's own curve is unsampled
+    if (const std::size_t id = b->value.second; id < own_lengths.size()) {
+      const double Lb = model::total_length(b->value.first.design);
+      const std::vector<double>& own = own_lengths[id];  // ascending
+      const auto it = std::lower_bound(own.begin(), own.end(), Lb - 1e-4);
+      if (it != own.begin()) reach_back = std::max(reach_back, Lb - *(it - 1));
+    }
+    propose(b, -1, 0.5 * reach_back);
     propose(a, +1, 0.5 * std::min(dd, 1.0));
     const bool full = jobs.size() >= max_jobs &&
                       std::all_of(jobs.begin(), jobs.end(), [](const auto& j) { return j.second.length_sums.size() >= 16; });

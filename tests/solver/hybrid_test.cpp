@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "model/kinematics.hpp"
@@ -145,6 +146,49 @@ TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
   const StructureJob back = decode_job(encode(jobs[0]));
   EXPECT_TRUE(std::isinf(back.length_sums.at(0)));
   EXPECT_EQ(back.inner.reweight_rounds, 5);
+}
+
+// Gap filling: a narrow gap next to a structure whose own curve is unsampled
+// further back gets a point halfway back; a length already tried halves the
+// step (bisection).
+TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
+  const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("F P P S F F")),
+                                               canonicalize(model::parse_structure("P S F F F P"))};
+  auto point = [](const char* modules, std::vector<double> L, double e_task) {
+    DesignResult r;
+    r.design = model::make_design(modules, L);
+    r.targets.resize(7);
+    r.e_task = e_task;
+    r.e_design = 3.0 + model::total_length(r.design);
+    return r;
+  };
+  const DesignResult a = point("F P P S F F", {0.0294, 0.1, 0.1, 0.2, 0.03, 0.03}, 0.6332);  // 0.4894
+  const DesignResult b = point("P S F F F P", {0.1, 0.25955, 0.01, 0.01, 0.01, 0.1}, 0.5155);  // 0.48955
+  StructureArchive archive{{1e-6, 0.0}};
+  archive.offer({a.e_task, a.e_design}, {a, 0});
+  archive.offer({b.e_task, b.e_design}, {b, 1});
+  const double Lb = model::total_length(b.design);
+  {
+    std::map<std::size_t, std::set<long long>> tried;  // without own lengths: the gap is too narrow to step into
+    for (const StructureJob& j : plan_gap_fills(archive, arm, ids, tried, 4, {}, 1)) {
+      EXPECT_NE(j.canonical, ids[1].key()) << j.length_sums.at(0) << " " << Lb << " " << archive.entries().size();
+    }
+  }
+  std::map<std::size_t, std::set<long long>> tried;
+  const std::vector<std::vector<double>> own = {{0.4894}, {0.40, Lb}};
+  auto job_for_b = [&]() -> std::optional<double> {
+    for (const StructureJob& j : plan_gap_fills(archive, arm, ids, tried, 4, {}, 1, own)) {
+      if (j.canonical == ids[1].key()) return j.length_sums.at(0);
+    }
+    return std::nullopt;
+  };
+  const auto first = job_for_b();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_NEAR(*first, Lb - 0.5 * (Lb - 0.40), 1e-12);
+  const auto second = job_for_b();  // the same gap again: half the step
+  ASSERT_TRUE(second.has_value());
+  EXPECT_NEAR(*second, Lb - 0.25 * (Lb - 0.40), 1e-12);
 }
 
 TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
