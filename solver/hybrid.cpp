@@ -256,8 +256,8 @@ class HybridSearch {
   }
 
   // Screens the candidates (cached per structure) and, with the pre-screened
-  // structures not solved yet, returns the `count` closest to the front, in
-  // breeding order among equals (the bred ones first).
+  // structures not solved yet, returns the `count` that choose_screened picks
+  // by their additive epsilon to the front.
   std::vector<std::pair<model::Structure, CanonicalStructure>> screen(
       std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count, int generation,
       SearchResult& out) {
@@ -279,35 +279,16 @@ class HybridSearch {
     }, generation, out);
     std::vector<Point2> front = archive_.points();
     std::sort(front.begin(), front.end(), [](const Point2& a, const Point2& b) { return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]); });
-    std::vector<std::pair<double, std::size_t>> score;
+    std::vector<double> eps(candidates.size(), std::numeric_limits<double>::infinity());
+    std::vector<int> dof(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-      double best = std::numeric_limits<double>::infinity();
       for (const DesignResult& r : screened_.at(candidates[i].second.key())) {
-        best = std::min(best, additive_epsilon({r.e_task, r.e_design}, front));
+        eps[i] = std::min(eps[i], additive_epsilon({r.e_task, r.e_design}, front));
       }
-      score.emplace_back(best, i);
-    }
-    std::stable_sort(score.begin(), score.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    // At most half the solves go to pre-screened structures (2-4 DOF), so the
-    // bred children - the search's way to the 5- and 6-DOF structures - keep
-    // the other half; either side's unused share goes to the other. (A
-    // quarter was no better on LEG at 10 or 60 s.)
-    const std::size_t pool_cap = std::max<std::size_t>(1, count / 2);
-    std::vector<char> take(candidates.size(), 0);
-    std::size_t taken = 0, from_pool = 0;
-    for (const auto& [eps, i] : score) {
-      if (taken == count) break;
-      if (i >= bred_count && from_pool == pool_cap) continue;
-      take[i] = 1, ++taken, from_pool += i >= bred_count;
-    }
-    for (const auto& [eps, i] : score) {
-      if (taken == count) break;
-      if (!take[i]) take[i] = 1, ++taken;
+      dof[i] = model::joint_count(candidates[i].second.types);
     }
     std::vector<std::pair<model::Structure, CanonicalStructure>> chosen;
-    for (const auto& [eps, i] : score) {
-      if (take[i]) chosen.push_back(std::move(candidates[i]));
-    }
+    for (std::size_t i : choose_screened(eps, dof, bred_count, count)) chosen.push_back(std::move(candidates[i]));
     return chosen;
   }
 
@@ -538,6 +519,41 @@ class HybridSearch {
 };
 
 }  // namespace
+
+std::vector<std::size_t> choose_screened(const std::vector<double>& eps, const std::vector<int>& dof,
+                                         std::size_t bred_count, std::size_t count) {
+  const std::size_t n = eps.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return eps[a] < eps[b]; });
+  std::vector<char> take(n, 0);
+  std::size_t taken = 0;
+  // The pre-screened share, round the DOF levels in epsilon order within each.
+  std::map<int, std::vector<std::size_t>> pool_by_dof;
+  for (std::size_t i : order) {
+    if (i >= bred_count) pool_by_dof[dof[i]].push_back(i);
+  }
+  const std::size_t pool_share = std::min(count, std::max<std::size_t>(1, count / 2));
+  for (std::size_t rank = 0; taken < pool_share; ++rank) {
+    bool any = false;
+    for (const auto& [d, list] : pool_by_dof) {
+      if (rank < list.size() && taken < pool_share) take[list[rank]] = 1, ++taken, any = true;
+    }
+    if (!any) break;
+  }
+  // The bred children's share, then whatever either side left.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i : order) {
+      if (taken == count) break;
+      if (!take[i] && (pass == 1 || i < bred_count)) take[i] = 1, ++taken;
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i : order) {
+    if (take[i]) out.push_back(i);
+  }
+  return out;
+}
 
 SearchResult run_hybrid(const problems::Problem& problem, const HybridOptions& options) {
   return HybridSearch(problem, options).run();

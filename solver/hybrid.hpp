@@ -82,6 +82,21 @@ struct HybridOptions {
   double elapsed_offset_s = 0;
 };
 
+/// Which screened candidates a generation solves (indices into eps and dof,
+/// in epsilon order): `count` of them, or all if fewer. Candidates
+/// [0, bred_count) are bred children, the rest pre-screened structures;
+/// eps[i] is candidate i's additive epsilon to the current front, dof[i] its
+/// joint variables. Half the count (at least one) goes to pre-screened
+/// structures, taken round the DOF levels - the best of each level, then the
+/// second best of each, ... - because a 2-DOF structure's screen points sit
+/// far from its short-length optimum and lose on epsilon to the 3- and 4-DOF
+/// ones even where its curve holds a whole band (LEG's P S family: with the
+/// plain epsilon order a 10-s run solved no 2-DOF structure after its first
+/// generation). The bred children, the search's way to 5 and 6 DOF, get the
+/// other half by epsilon; either side's unused share goes to the other.
+std::vector<std::size_t> choose_screened(const std::vector<double>& eps, const std::vector<int>& dof,
+                                         std::size_t bred_count, std::size_t count);
+
 /// Runs the search. Throws std::invalid_argument for a budget-less run.
 SearchResult run_hybrid(const problems::Problem& problem, const HybridOptions& options);
 
