@@ -64,6 +64,9 @@ def main():
         trials.append([trial.number, trial.number // 50, " ".join(types), *lengths, r.e_task, r.e_design, elapsed])
         if len(trials) % 50 == 0:
             history.append([elapsed, len(trials), len(trials), archive.hypervolume()])
+        if len(trials) % 5000 == 0:  # progress: 70,000 trials take the better part of an hour
+            print(f"optuna peer: {len(trials)} trials, {elapsed:.0f} s, hypervolume {history[-1][3]:.4f}",
+                  file=sys.stderr, flush=True)
         return r.e_task, r.e_design
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
