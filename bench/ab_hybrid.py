@@ -14,7 +14,8 @@ Runs go to runs/ab/<label>-<task>-<seed>/ and are not repeated (delete them to
 re-measure a rebuilt binary).
 """
 import argparse
-import csv
+import importlib.machinery
+import importlib.util
 import json
 import os
 import statistics
@@ -24,24 +25,24 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def history(run):
-    with open(os.path.join(run, "history.csv")) as f:
-        return [(float(r["elapsed_s"]), float(r["hypervolume"])) for r in csv.DictReader(f)]
+def load_compare():
+    """bench/compare (a script without .py) as a module: its run, history, hv_by, time_to."""
+    path = os.path.join(ROOT, "bench", "compare")
+    loader = importlib.machinery.SourceFileLoader("compare", path)
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader("compare", loader))
+    loader.exec_module(module)
+    return module
 
 
-def hv_by(h, t):
-    return max([hv for e, hv in h if e <= t] or [0.0])
+compare = load_compare()
+history, hv_by, time_to = compare.history, compare.hv_by, compare.time_to
 
 
-def time_to(h, target):
-    return next((e for e, hv in h if hv >= target), None)
-
-
-def solve(binary, method, task, seed, budget, out):
+def solve_hybrid(binary, task, seed, budget_s, out):
     if os.path.exists(os.path.join(out, "front.json")):
         return out
-    cmd = [binary, "solve", "--method", method, "--problem", os.path.join(ROOT, "problems", task + ".yaml"),
-           "--seed", str(seed), "--workers", "2", "--out", out] + budget
+    cmd = [binary, "solve", "--method", "hybrid", "--problem", os.path.join(ROOT, "problems", task + ".yaml"),
+           "--seed", str(seed), "--workers", "2", "--time", f"{budget_s:g}", "--out", out]
     print("+", " ".join(cmd), file=sys.stderr, flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     return out
@@ -89,22 +90,17 @@ def main():
     ap.add_argument("--bb-seeds", type=int, nargs="+", default=[1, 2, 3])
     ap.add_argument("--bands", action="store_true", help="also print the HV deficit per E_design band")
     a = ap.parse_args()
-    rdopt = os.path.join(ROOT, "build", "cli", "rdopt")
     for task in a.tasks:
         ref_front = json.load(open(os.path.join(ROOT, "bench", "reference", task + ".json")))
         ref = ref_front["hypervolume"]
-        bb = []
-        for s in a.bb_seeds:
-            out = solve(rdopt, "blackbox", task, s, ["--trials", "70000"],
-                        os.path.join(ROOT, "runs", "compare", f"{task}-blackbox-70000t-{s}"))
-            bb.append(history(out))
+        bb = [history(compare.run("blackbox", task, s, trials=70000)) for s in a.bb_seeds]
         bb_hv = statistics.median(h[-1][1] for h in bb)
         bb_t = statistics.median(h[-1][0] for h in bb)
         runs = {label: [] for label in a.labels}
         for s in a.seeds:
             for label, binary in zip(a.labels, (a.a, a.b)):
-                runs[label].append(solve(binary, "hybrid", task, s, ["--time", f"{a.time:g}"],
-                                         os.path.join(ROOT, "runs", "ab", f"{label}-{task}-{s}")))
+                runs[label].append(solve_hybrid(binary, task, s, a.time,
+                                                os.path.join(ROOT, "runs", "ab", f"{label}-{task}-{s}")))
         print(f"\n{task.upper()}: black box 70,000 trials ({len(bb)} seeds): HV {bb_hv:.4f} = "
               f"{100 * bb_hv / ref:.2f} % of the reference, {bb_t:.1f} s (median)")
         print(f"| build | 10 s | {a.time:g} s | time to the black box's 70,000-trial HV |")
