@@ -79,6 +79,24 @@ solver::IkBackend parse_ik_backend(const std::string& text) {
   throw UserError("--ik-backend must be lm or ceres, got '" + text + "'");
 }
 
+ProgressPrinter::ProgressPrinter(double tty_interval_s, double log_interval_s)
+    : tty_(::isatty(STDERR_FILENO) != 0), interval_s_(tty_ ? tty_interval_s : log_interval_s) {}
+
+void ProgressPrinter::update(double elapsed_s, const std::string& text, bool force) {
+  if (!force && elapsed_s - last_ < interval_s_) return;
+  last_ = elapsed_s;
+  if (tty_) {
+    std::fprintf(stderr, "\r%s   ", text.c_str());
+  } else {
+    std::fprintf(stderr, "%s\n", text.c_str());
+  }
+  std::fflush(stderr);
+}
+
+void ProgressPrinter::finish() {
+  if (tty_) std::fprintf(stderr, "\r%90s\r", "");
+}
+
 std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);

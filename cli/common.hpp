@@ -38,6 +38,24 @@ solver::IkBackend parse_ik_backend(const std::string& text);
 /// point; nullopt otherwise (a run is then quoted without a percentage).
 std::optional<double> reference_hypervolume(const problems::Problem& problem);
 
+/// Progress of a long run on stderr: on a terminal one line rewritten in
+/// place (at most every `tty_interval_s`); otherwise (a log file, nohup, CI)
+/// a full line every `log_interval_s`, so a redirected run still shows where
+/// it is without flooding the log.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(double tty_interval_s = 0.2, double log_interval_s = 30.0);
+  /// Prints `text` if the interval since the last print has passed (or `force`).
+  void update(double elapsed_s, const std::string& text, bool force = false);
+  /// Clears the terminal line (no-op for a log).
+  void finish();
+
+ private:
+  bool tty_;
+  double interval_s_;
+  double last_ = -1e300;
+};
+
 /// Fixed-point with `digits` decimals.
 std::string fixed(double x, int digits);
 /// "[0.1, -0.2]" with `digits` decimals.

@@ -1,6 +1,5 @@
 // rdopt enumerate: the reference front of a problem by solving every canonical
 // structure (thoroughly), resumable through the run's SQLite store.
-#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -32,7 +31,7 @@ struct EnumerateArgs {
   bool resume = false;
   bool fast = false;
   int batch = 32;
-  int fill_rounds = 6;
+  int fill_rounds = 50;
 };
 
 std::string front_record(const solver::StructureFront& f) {
@@ -103,7 +102,10 @@ void run_enumerate(const EnumerateArgs& a) {
   o.seed = a.seed;
   o.batch = a.batch;
   o.fill_rounds = a.fill_rounds;
-  if (a.fast) o.inner = solver::HybridOptions{}.inner;
+  if (a.fast) {
+    o.inner = solver::HybridOptions{}.inner;
+    o.polish_inner = solver::HybridOptions{}.polish_inner;
+  }
   int fill_counter = 0;
   for (const auto& [key, value] : store.all("records")) {
     const std::string base = key.substr(0, key.find('#'));
@@ -118,26 +120,33 @@ void run_enumerate(const EnumerateArgs& a) {
     }
     store.put("records", rows);  // one transaction per batch
   };
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  double last = -1;
+  ProgressPrinter progress(0.5, 30.0);
   o.on_progress = [&](const solver::SearchProgress& p) {
-    if (tty && p.elapsed_s - last >= 0.5) {
-      last = p.elapsed_s;
-      std::fprintf(stderr, "\r  %7.1f s  structures %lld/%lld  front %zu  HV %.4f   ", p.elapsed_s, p.trials,
-                   p.max_trials, p.front_size, p.hypervolume);
-    }
+    char line[160];
+    std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld  front %zu  HV %.4f", p.elapsed_s, p.trials,
+                  p.max_trials, p.front_size, p.hypervolume);
+    progress.update(p.elapsed_s, line);
     return true;
   };
   g_stop = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   o.stop = [] { return g_stop.load(); };
-  const solver::EnumerationResult r = solver::enumerate_structures(problem, o);
+  solver::EnumerationResult r = solver::enumerate_structures(problem, o);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (tty) std::fprintf(stderr, "\r%90s\r", "");
+  progress.finish();
 
   const double before = std::stod(store.meta("elapsed_s").value_or("0"));
+  if (a.resume) {
+    // The earlier sessions' history, then this one's on the same clock.
+    std::vector<solver::HistoryPoint> merged = read_history(dir / "history.csv");
+    for (solver::HistoryPoint h : r.search.history) {
+      h.elapsed_s += before;
+      merged.push_back(h);
+    }
+    r.search.history = std::move(merged);
+  }
   store.put("meta", {{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}, {"complete", r.complete ? "1" : "0"}});
   solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
   front.wall_time_s = before + r.search.wall_time_s;
@@ -149,6 +158,8 @@ void run_enumerate(const EnumerateArgs& a) {
               r.total, r.solved, resumed, r.pruned);
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");
+  std::printf("gap filling  %d rounds (of at most %d), %zu front structures polished\n", r.fill_rounds, o.fill_rounds,
+              r.polished);
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
   std::printf("wrote        %s/{front.json,history.csv,structures.csv,trials.csv,run.sqlite}\n", a.out.c_str());
 }
@@ -166,7 +177,7 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
   cmd->add_option("--batch", args->batch, "Structures per batch (one store transaction each)")->capture_default_str();
-  cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end")->capture_default_str();
+  cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"
       "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference\n"

@@ -75,4 +75,19 @@ void write_run_files(const fs::path& dir, const solver::RunResult& front,
   write_file_atomic(dir / "front.json", solver::to_json(front));
 }
 
+std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file) {
+  std::vector<solver::HistoryPoint> out;
+  std::FILE* f = std::fopen(file.c_str(), "r");
+  if (f == nullptr) return out;
+  char line[256];
+  if (std::fgets(line, sizeof line, f) != nullptr) {  // header
+    solver::HistoryPoint h;
+    while (std::fscanf(f, "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) == 4) {
+      out.push_back(h);
+    }
+  }
+  std::fclose(f);
+  return out;
+}
+
 }  // namespace rdopt::cli

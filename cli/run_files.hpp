@@ -16,6 +16,8 @@ void prepare_run_folder(const std::filesystem::path& dir);
 
 std::string trials_csv(const std::vector<solver::TrialRecord>& trials);
 std::string history_csv(const std::vector<solver::HistoryPoint>& history);
+/// The rows of a history.csv written by history_csv (none if the file is missing).
+std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file);
 std::string structures_csv(const std::vector<solver::StructureRecord>& structures);
 
 /// Writes front.json, trials.csv, history.csv (and structures.csv when the

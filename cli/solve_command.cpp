@@ -1,5 +1,4 @@
 // rdopt solve: a Pareto front for a problem, written into a run folder.
-#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -50,22 +49,6 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
           {"workers", std::to_string(a.workers)},
           {"starts", std::to_string(a.starts)},
           {"ik_backend", a.ik_backend}};
-}
-
-// Rows of an earlier session's history.csv (a resumed run keeps them).
-std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file) {
-  std::vector<solver::HistoryPoint> out;
-  std::FILE* f = std::fopen(file.c_str(), "r");
-  if (f == nullptr) return out;
-  char line[256];
-  if (std::fgets(line, sizeof line, f) != nullptr) {  // header
-    solver::HistoryPoint h;
-    while (std::fscanf(f, "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) == 4) {
-      out.push_back(h);
-    }
-  }
-  std::fclose(f);
-  return out;
 }
 
 int default_workers() {
@@ -180,18 +163,19 @@ void run_solve(SolveArgs a) {
 
   const int workers = a.workers > 0 ? a.workers : default_workers();
 
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  double last_print = -1, last_snapshot = 0, snapshot_interval = 10.0;
+  ProgressPrinter progress(0.2, 30.0);
+  double last_snapshot = 0, snapshot_interval = 10.0;
   g_interrupted = false;
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
   solver::ProgressCallback on_generation = [&](const solver::SearchProgress& p) {
-    if (tty && p.elapsed_s - last_print >= 0.2) {
-      last_print = p.elapsed_s;
+    {
       std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
       std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
-      std::fprintf(stderr, "\r  %6.1f%s  %s %s  front %zu  HV %.4f   ", p.elapsed_s, budget.c_str(),
-                   a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
+      char line[200];
+      std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
+                    a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
+      progress.update(p.elapsed_s, line);
     }
     // A killed run keeps its last snapshot; snapshots take at most ~10% of
     // the time (a long black-box run's trials.csv grows large).
@@ -241,7 +225,7 @@ void run_solve(SolveArgs a) {
   store->put("meta", {{"elapsed_s", fixed(evaluations.elapsed(), 3)}, {"complete", s.stopped_early ? "0" : "1"}});
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (tty) std::fprintf(stderr, "\r%80s\r", "");
+  progress.finish();
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_run_files(a.out, front, s);
   std::string budget = a.time > 0 ? fixed(a.time, 0) + " s" : "";

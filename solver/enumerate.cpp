@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <set>
 
+#include "model/design.hpp"
 #include "solver/process_pool.hpp"
 #include "solver/random.hpp"
 #include "solver/structure_job.hpp"
@@ -23,6 +25,12 @@ InnerOptions thorough_inner_options() {
   o.branch_alternatives = 4;
   o.ik.max_starts = 12;
   o.time_budget = std::chrono::duration<double>(30.0);
+  return o;
+}
+
+InnerOptions thorough_polish_options() {
+  InnerOptions o = thorough_inner_options();
+  o.reweight_rounds = 6;
   return o;
 }
 
@@ -170,10 +178,23 @@ EnumerationResult enumerate_structures(const problems::Problem& problem, const E
   bool filled = true;
   if (!interrupted) {
     std::map<std::size_t, std::set<long long>> tried;
+    std::set<std::size_t> polished;
     for (int round = 0; round < o.fill_rounds; ++round) {
+      // The hybrid's gap filling (bisecting towards each structure's own next
+      // point) and its polishing of every front structure's unconstrained end.
+      std::vector<std::vector<double>> own(all.size());
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        for (const DesignResult& p : points[i]) own[i].push_back(model::total_length(p.design));
+        std::sort(own[i].begin(), own[i].end());
+      }
       std::vector<StructureJob> fills = plan_gap_fills(archive, problem, all, tried,
-                                                       static_cast<std::size_t>(o.fill_jobs), o.inner, o.seed + round);
+                                                       static_cast<std::size_t>(o.fill_jobs), o.inner, o.seed + round, own);
+      std::vector<StructureJob> polish = plan_polish(archive, problem, all, polished, all.size(), tol[0],
+                                                     o.polish_inner, o.seed + round);
+      out.polished += polish.size();
+      for (StructureJob& j : polish) fills.push_back(std::move(j));
       if (fills.empty()) break;
+      ++out.fill_rounds;
       std::vector<std::string> jobs;
       for (const StructureJob& f : fills) jobs.push_back(encode(f));
       const std::vector<std::string> replies = pool.run(jobs);

@@ -2,7 +2,8 @@
 // by a thorough inner solve (skipping those whose best conceivable point,
 // (0, DOF + shortest total length), the front already dominates - exact), then
 // gap-filling rounds on the structures of the union front until the gaps
-// between its neighbours are small. Structures are solved in batches on worker
+// between its neighbours are small, each also polishing the unconstrained end
+// of every front structure not polished yet (the hybrid's plan_polish). Structures are solved in batches on worker
 // processes; the caller stores each batch (resumability lives in the CLI).
 #pragma once
 
@@ -20,13 +21,17 @@ namespace rdopt::solver {
 /// The thorough inner solve of the reference fronts: denser sweeps, more
 /// reweighting, starts and branch switching than the search's default.
 InnerOptions thorough_inner_options();
+/// The thorough polish (plan_polish): thorough_inner_options with the six
+/// reweighting rounds of the hybrid's polish.
+InnerOptions thorough_polish_options();
 
 struct EnumerateOptions {
   int workers = 2;
   int batch = 32;             ///< structures per batch
-  int fill_rounds = 6;        ///< gap-filling rounds at the end
+  int fill_rounds = 50;       ///< gap-filling rounds at the end, at most (they stop when no gap is left)
   int fill_jobs = 24;         ///< structures re-solved per gap-filling round
   InnerOptions inner = thorough_inner_options();
+  InnerOptions polish_inner = thorough_polish_options();
   std::uint64_t seed = 1;
   /// Fronts solved before (a resumed run): not solved again.
   std::map<std::string, StructureFront> done;
@@ -43,6 +48,8 @@ struct EnumerationResult {
   std::size_t solved = 0;         ///< solved in this run
   std::size_t resumed = 0;        ///< taken from options.done
   std::size_t pruned = 0;         ///< dominated by the bound, not solved
+  std::size_t polished = 0;       ///< front structures re-solved at unlimited length (plan_polish)
+  int fill_rounds = 0;            ///< gap-filling rounds run
   bool complete = false;          ///< every structure solved or pruned, gaps filled
 };
 

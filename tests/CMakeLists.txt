@@ -15,7 +15,7 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solver_tests
   solver/ik_test.cpp solver/pareto_test.cpp solver/nsga2_test.cpp solver/blackbox_test.cpp
-  solver/structure_test.cpp solver/process_pool_test.cpp solver/hybrid_test.cpp)
+  solver/structure_test.cpp solver/process_pool_test.cpp solver/hybrid_test.cpp solver/enumerate_test.cpp)
 target_link_libraries(solver_tests PRIVATE rdopt::solver GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
