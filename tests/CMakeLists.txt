@@ -28,6 +28,12 @@ target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(cli_tests rdopt)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
+# bench/compare's bookkeeping (which run serves which budget, the 10x verdict).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME Python.CompareHarnessBookkeeping
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/compare_test.py ${PROJECT_SOURCE_DIR})
+endif()
+
 # The Python module and the Optuna peer (bench/), with Debian's Python.
 if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
   add_test(NAME Python.ModuleMatchesTheCliAndThePeerFrontVerifies

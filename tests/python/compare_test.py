@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""bench/compare's bookkeeping on hand-made histories and run folders: which run
+serves which budget, the HV a budget reached, the time to a target, and the
+black box's >= 10x verdict with seeds that never got there."""
+import importlib.machinery
+import importlib.util
+import os
+import sys
+import tempfile
+import unittest
+
+ROOT = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(os.path.dirname(__file__)))
+_loader = importlib.machinery.SourceFileLoader("compare", os.path.join(ROOT, "bench", "compare"))
+compare = importlib.util.module_from_spec(importlib.util.spec_from_loader("compare", _loader))
+_loader.exec_module(compare)
+
+
+def make_run(runs, name, rows):
+    d = os.path.join(runs, name)
+    os.makedirs(d)
+    with open(os.path.join(d, "history.csv"), "w") as f:
+        f.write("elapsed_s,trials,evaluations,hypervolume\n")
+        for e, hv in rows:
+            f.write(f"{e},0,0,{hv}\n")
+    with open(os.path.join(d, "front.json"), "w") as f:
+        f.write("{}")
+    return d
+
+
+class Harness(unittest.TestCase):
+    def test_hv_by_and_time_to_read_the_history(self):
+        h = [(0.5, 10.0, 0), (2.0, 30.0, 0), (7.0, 35.0, 0)]
+        self.assertEqual(compare.hv_by(h, 0.1), 0.0)
+        self.assertEqual(compare.hv_by(h, 2.0), 30.0)
+        self.assertEqual(compare.hv_by(h, 100), 35.0)
+        self.assertEqual(compare.time_to(h, 30.0), 2.0)
+        self.assertIsNone(compare.time_to(h, 36.0))
+
+    def test_the_longest_finished_run_serves_shorter_budgets(self):
+        with tempfile.TemporaryDirectory() as runs:
+            make_run(runs, "arm-hybrid-60s-1", [(1, 1)])
+            long = make_run(runs, "arm-hybrid-600s-1", [(1, 1)])
+            make_run(runs, "arm-hybrid-900s-11", [(1, 1)])  # seed 11, not 1
+            os.makedirs(os.path.join(runs, "arm-hybrid-1200s-1"))  # unfinished: no files
+            make_run(runs, "arm-blackbox-70000t-1", [(1, 1)])  # a trial budget, not a wall budget
+            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs), (long, 600.0))
+            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 600, runs), (long, 600.0))
+            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 601, runs))
+            self.assertIsNone(compare.longest_run("hybrid", "leg", 1, 10, runs))
+            self.assertIsNone(compare.longest_run("blackbox", "arm", 1, 10, runs))
+
+    def test_ten_x_verdict(self):
+        # All seeds got there: the median decides (20, 700, 900 s -> 700 s = 11.7x of 60 s).
+        _, v, met = compare.ten_x_verdict([20.0, 700.0, 900.0], [600, 900, 900], 60)
+        self.assertEqual(met, "met")
+        self.assertIn("median 700 s", v)
+        _, _, met = compare.ten_x_verdict([20.0, 30.0, None], [600, 600, 600], 60)
+        self.assertEqual(met, "not met")
+        # Unreached seeds count as their run length, a lower bound.
+        per_seed, v, met = compare.ten_x_verdict([None, None, 50.0], [600, 600, 60], 60)
+        self.assertEqual(met, "met")  # median >= 600 s = 10x
+        self.assertEqual(per_seed, "not in 600 s, not in 600 s, 50 s")
+        _, _, met = compare.ten_x_verdict([None, None, 50.0], [600, 60, 60], 60)
+        self.assertEqual(met, "not decided by these runs (too short)")  # median >= 60 s says nothing
+        # Even count: the two middle seeds.
+        _, v, met = compare.ten_x_verdict([100.0, 500.0, 700.0, None], [600, 600, 900, 900], 60)
+        self.assertIn("median 600 s", v)
+        self.assertEqual(met, "met")
+
+    def test_formatting_names_the_seeds_a_cell_covers(self):
+        self.assertEqual(compare.fmt([50.0], 100.0), "50.00 % (1 seed)")
+        self.assertEqual(compare.fmt([50.0, 40.0, 60.0], 100.0, of=5), "50.00 % (40.00-60.00) (3 seeds)")
+        self.assertEqual(compare.fmt([50.0, 40.0], 100.0, of=2), "45.00 % (40.00-50.00)")
+        self.assertEqual(compare.run_lengths([(1, 600.0), (2, 60.0), (3, 60.0)]),
+                         "runs of 600 s (seed 1), 60 s (seeds 2 3)")
+        self.assertEqual(compare.run_lengths([(1, 60.0), (2, 60.0)]), "runs of 60 s")
+
+
+if __name__ == "__main__":
+    unittest.main()
