@@ -67,6 +67,13 @@ class Harness(unittest.TestCase):
         self.assertIn("median 600 s", v)
         self.assertEqual(met, "met")
 
+    def test_time_to_a_target_is_a_median_over_all_seeds(self):
+        self.assertEqual(compare.fmt_time([3.0, 1.0, 2.0], 60), "2.0 s")
+        self.assertEqual(compare.fmt_time([3.0, None, 1.0], 60), "3.0 s (1 of 3 not reached)")
+        self.assertEqual(compare.fmt_time([None, None, 26.3], 60),
+                         "median not reached in 60 s (1 of 3 seeds: 26.3 s)")
+        self.assertEqual(compare.fmt_time([None, None], 60), "not reached in 60 s")
+
     def test_formatting_names_the_seeds_a_cell_covers(self):
         self.assertEqual(compare.fmt([50.0], 100.0), "50.00 % (1 seed)")
         self.assertEqual(compare.fmt([50.0, 40.0, 60.0], 100.0, of=5), "50.00 % (40.00-60.00) (3 seeds)")
