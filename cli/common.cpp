@@ -82,8 +82,8 @@ solver::IkBackend parse_ik_backend(const std::string& text) {
 ProgressPrinter::ProgressPrinter(double tty_interval_s, double log_interval_s)
     : tty_(::isatty(STDERR_FILENO) != 0), interval_s_(tty_ ? tty_interval_s : log_interval_s) {}
 
-void ProgressPrinter::update(double elapsed_s, const std::string& text, bool force) {
-  if (!force && elapsed_s - last_ < interval_s_) return;
+void ProgressPrinter::update(double elapsed_s, const std::string& text) {
+  if (elapsed_s - last_ < interval_s_) return;
   last_ = elapsed_s;
   if (tty_) {
     std::fprintf(stderr, "\r%s   ", text.c_str());

@@ -45,8 +45,8 @@ std::optional<double> reference_hypervolume(const problems::Problem& problem);
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(double tty_interval_s = 0.2, double log_interval_s = 30.0);
-  /// Prints `text` if the interval since the last print has passed (or `force`).
-  void update(double elapsed_s, const std::string& text, bool force = false);
+  /// Prints `text` if the interval since the last print has passed.
+  void update(double elapsed_s, const std::string& text);
   /// Clears the terminal line (no-op for a log).
   void finish();
 

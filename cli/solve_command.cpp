@@ -169,14 +169,12 @@ void run_solve(SolveArgs a) {
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
   solver::ProgressCallback on_generation = [&](const solver::SearchProgress& p) {
-    {
-      std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
-      std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
-      char line[200];
-      std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
-                    a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
-      progress.update(p.elapsed_s, line);
-    }
+    const std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
+    const std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
+    char line[200];
+    std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
+                  a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
+    progress.update(p.elapsed_s, line);
     // A killed run keeps its last snapshot; snapshots take at most ~10% of
     // the time (a long black-box run's trials.csv grows large).
     if (p.elapsed_s - last_snapshot >= snapshot_interval) {

@@ -7,30 +7,16 @@
 
 #include "solver/search.hpp"
 #include "solver/structure.hpp"
+#include "test_problems.hpp"
 
 namespace rdopt::solver {
 namespace {
-
-problems::Problem two_module_problem() {
-  problems::Problem p;
-  p.name = "two";
-  p.axis = model::ChainAxis::kPlusZ;
-  p.num_modules = 2;
-  auto target = [](double x, double y, double z, double pitch) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() << x, y, z;
-    X.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    return problems::Target{"", X};
-  };
-  p.targets = {target(0.15, 0, 0.2, 0.8), target(0, 0.1, 0.3, 0.0), target(-0.2, 0, 0.1, -1.2)};
-  return p;
-}
 
 // The first gap-filling round polishes exactly the structures of the front the
 // structure pass left that miss a target (counted here from a run without gap
 // filling: the structure pass is the same), and filling only adds points.
 TEST(Enumerate, TheFirstFillRoundPolishesEveryFrontStructureThatMissesATarget) {
-  const problems::Problem p = two_module_problem();
+  const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
   o.workers = 2;
   o.fill_rounds = 0;

@@ -10,6 +10,7 @@
 #include "solver/joint_nlp.hpp"
 #include "solver/structure_job.hpp"
 #include "solver/verify.hpp"
+#include "test_problems.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -219,17 +220,7 @@ TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
 // Two modules: every canonical structure on a brute-force grid of lengths
 // (with multi-start IK) gives a front the hybrid must match or beat.
 TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
-  problems::Problem p;
-  p.name = "two";
-  p.axis = model::ChainAxis::kPlusZ;
-  p.num_modules = 2;
-  auto target = [](double x, double y, double z, double pitch) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() << x, y, z;
-    X.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    return problems::Target{"", X};
-  };
-  p.targets = {target(0.15, 0, 0.2, 0.8), target(0, 0.1, 0.3, 0.0), target(-0.2, 0, 0.1, -1.2)};
+  const problems::Problem p = testing::two_module_problem();
   std::set<std::string> canonical;
   std::vector<Point2> brute;
   for (auto a : model::kAllModuleTypes) {
