@@ -62,6 +62,19 @@ class Harness(unittest.TestCase):
         self.assertEqual(per_seed, "not in 600 s, not in 600 s, 50 s")
         _, _, met = compare.ten_x_verdict([None, None, 50.0], [600, 60, 60], 60)
         self.assertEqual(met, "not decided by these runs (too short)")  # median >= 60 s says nothing
+        # A seed that got there in 400 s is not the median when two unreached seeds only ran
+        # 60 s: their true times may lie anywhere beyond 60 s, so the median is 400 s or more.
+        _, v, met = compare.ten_x_verdict([None, None, 400.0, None, None], [600, 600, 600, 60, 60], 60)
+        self.assertEqual(met, "not decided by these runs (too short)")
+        self.assertIn("median beyond 400 s", v)
+        # Bracketed on both sides: 20, 30, >= 60, 700, 900 -> median between 60 and 700 s.
+        _, v, met = compare.ten_x_verdict([20.0, 30.0, None, 700.0, 900.0], [600, 600, 60, 900, 900], 60)
+        self.assertIn("median between 60 and 700 s", v)
+        self.assertEqual(met, "not decided by these runs (too short)")
+        # ... and decided when the bracket lies below the bar: 20, 30, 40, >= 60, >= 60 -> 40 s.
+        _, v, met = compare.ten_x_verdict([20.0, 30.0, 40.0, None, None], [600, 600, 600, 60, 60], 60)
+        self.assertIn("median 40 s", v)
+        self.assertEqual(met, "not met")
         # Even count: the two middle seeds.
         _, v, met = compare.ten_x_verdict([100.0, 500.0, 700.0, None], [600, 600, 900, 900], 60)
         self.assertIn("median 600 s", v)
