@@ -82,10 +82,20 @@ class Harness(unittest.TestCase):
 
     def test_time_to_a_target_is_a_median_over_all_seeds(self):
         self.assertEqual(compare.fmt_time([3.0, 1.0, 2.0], 60), "2.0 s")
-        self.assertEqual(compare.fmt_time([3.0, None, 1.0], 60), "3.0 s (1 of 3 not reached)")
+        self.assertEqual(compare.fmt_time([3.0, None, 1.0], 60), "3.0 s (1 of 3 not reached in 60 s)")
         self.assertEqual(compare.fmt_time([None, None, 26.3], 60),
                          "median not reached in 60 s (1 of 3 seeds: 26.3 s)")
         self.assertEqual(compare.fmt_time([None, None], 60), "not reached in 60 s")
+        # Runs of different lengths: an unreached 60-s run may still get there before 600 s.
+        lengths = [600, 600, 60, 60, 60]
+        self.assertEqual(compare.fmt_time([28.0, None, None, None, 26.0], 600, lengths),
+                         "median beyond 60.0 s, not reached in runs of 60-600 s (2 of 5 seeds: 26.0 s, 28.0 s)")
+        self.assertEqual(compare.fmt_time([28.0, 300.0, None, 2.0, 100.0], 600, lengths),
+                         "median between 60.0 and 100.0 s (1 of 5 not reached in runs of 60-600 s)")
+        self.assertEqual(compare.fmt_time([28.0, 300.0, None, 2.0, 3.0], 600, lengths),
+                         "28.0 s (1 of 5 not reached in runs of 60-600 s)")
+        self.assertEqual(compare.fmt_time([None, None, 5.0, 6.0, None], 600, [600, 600, 60, 60, 600]),
+                         "median not reached in 600 s (2 of 5 seeds: 5.0 s, 6.0 s)")  # the unreached ran 600 s
 
     def test_formatting_names_the_seeds_a_cell_covers(self):
         self.assertEqual(compare.fmt([50.0], 100.0), "50.00 % (1 seed)")
