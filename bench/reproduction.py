@@ -62,6 +62,7 @@ def plot(task, front, published, path):
     try:
         import matplotlib
         matplotlib.use("Agg")
+        matplotlib.rcParams["svg.hashsalt"] = "rdopt"  # the same plot gives the same file
         import matplotlib.pyplot as plt
     except ImportError:
         return False
@@ -81,7 +82,7 @@ def plot(task, front, published, path):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper right")
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, metadata={"Date": None})
     plt.close(fig)
     return True
 
