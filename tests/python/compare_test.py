@@ -97,6 +97,23 @@ class Harness(unittest.TestCase):
         self.assertEqual(compare.fmt_time([None, None, 5.0, 6.0, None], 600, [600, 600, 60, 60, 600]),
                          "median not reached in 600 s (2 of 5 seeds: 5.0 s, 6.0 s)")  # the unreached ran 600 s
 
+    def test_the_hybrids_time_to_the_black_boxs_hv_is_bracketed_like_the_others(self):
+        text, t = compare.hybrid_reach([3.0, 2.0, 9.0], [60, 60, 60], 20.0)
+        self.assertEqual(t, 3.0)
+        self.assertEqual(text, "3.00 s (median; 3 of 3 seeds within 60 s): 7x less than the black box, "
+                               "6000x less than the paper.")
+        # An unreached seed counts beyond its run, not dropped: 1, 3, 9, >= 600, >= 600 -> 9 s.
+        _, t = compare.hybrid_reach([3.0, None, 9.0, 1.0, None], [600, 600, 600, 600, 600], 20.0)
+        self.assertEqual(t, 9.0)
+        # One that ran only 5 s lies anywhere beyond 5 s: the median is 5-30 s, 30 s quoted.
+        text, t = compare.hybrid_reach([1.0, 3.0, None, 30.0, 40.0], [600, 600, 5, 600, 600], 20.0)
+        self.assertEqual(t, 30.0)
+        self.assertTrue(text.startswith("30.00 s (median at most; at least 5.00 s; 4 of 5 seeds within 600 s): "
+                                        "the black box gets there sooner"), text)
+        text, t = compare.hybrid_reach([None, None, 2.0], [600, 600, 600], 20.0)
+        self.assertIsNone(t)
+        self.assertIn("median beyond 600.00 s", text)
+
     def test_formatting_names_the_seeds_a_cell_covers(self):
         self.assertEqual(compare.fmt([50.0], 100.0), "50.00 % (1 seed)")
         self.assertEqual(compare.fmt([50.0, 40.0, 60.0], 100.0, of=5), "50.00 % (40.00-60.00) (3 seeds)")
