@@ -122,6 +122,14 @@ class Harness(unittest.TestCase):
                          "runs of 600 s (seed 1), 60 s (seeds 2 3)")
         self.assertEqual(compare.run_lengths([(1, 60.0), (2, 60.0)]), "runs of 60 s")
 
+    def test_runs_that_ended_before_their_budget_are_named(self):
+        full = [(1.0, 5.0, 0), (599.9, 6.0, 0)]
+        self.assertEqual(compare.early_ends([(1, 600.0, full), (2, 60.0, [(59.5, 4.0, 0)])]), "")
+        self.assertEqual(compare.early_ends([(1, 600.0, full), (2, 600.0, [(3.0, 5.0, 0), (107.4, 6.0, 0)]),
+                                             (3, 60.0, [(50.2, 4.0, 0)])]),
+                         " (ended on their own: seed 2 after 107 s, seed 3 after 50 s)")
+        self.assertEqual(compare.early_ends([(1, 600.0, [])]), "")
+
 
 if __name__ == "__main__":
     unittest.main()
