@@ -5,6 +5,7 @@ black box's >= 10x verdict with seeds that never got there."""
 import importlib.machinery
 import importlib.util
 import os
+import sqlite3
 import sys
 import tempfile
 import unittest
@@ -129,6 +130,42 @@ class Harness(unittest.TestCase):
                                              (3, 60.0, [(50.2, 4.0, 0)])]),
                          " (ended on their own: seed 2 after 107 s, seed 3 after 50 s)")
         self.assertEqual(compare.early_ends([(1, 600.0, [])]), "")
+
+    def test_an_unfinished_solve_is_not_a_finished_run(self):
+        # rdopt solve snapshots front.json while it runs: its run.sqlite decides.
+        with tempfile.TemporaryDirectory() as runs:
+            d = make_run(runs, "arm-hybrid-600s-1", [(1.0, 30.0)])
+            self.assertTrue(compare.complete(d))  # no store: the Optuna peer's layout
+            con = sqlite3.connect(os.path.join(d, "run.sqlite"))
+            con.execute("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)")
+            con.execute("INSERT INTO meta VALUES ('complete', '0')")
+            con.commit()
+            self.assertFalse(compare.complete(d))
+            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 60, runs))
+            con.execute("UPDATE meta SET value = '1' WHERE key = 'complete'")
+            con.commit()
+            con.close()
+            self.assertTrue(compare.complete(d))
+            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs), (d, 600.0))
+            os.remove(os.path.join(d, "front.json"))
+            self.assertFalse(compare.complete(d))
+            # Set aside, not resumed: the next run starts clean; an older copy is replaced.
+            aside = compare.set_aside(d)
+            self.assertFalse(os.path.exists(d))
+            self.assertTrue(os.path.exists(os.path.join(aside, "history.csv")))
+            make_run(runs, "arm-hybrid-600s-1", [(2.0, 31.0)])
+            self.assertEqual(compare.set_aside(d), aside)
+            self.assertEqual(open(os.path.join(aside, "history.csv")).read().splitlines()[1], "2.0,0,0,31.0")
+            self.assertIsNone(compare.set_aside(d))
+
+    def test_one_harness_at_a_time_on_a_runs_folder(self):
+        with tempfile.TemporaryDirectory() as runs:
+            held = compare.lock_runs(runs)
+            with self.assertRaises(SystemExit) as e:
+                compare.lock_runs(runs)
+            self.assertEqual(e.exception.code, 2)
+            held.close()
+            compare.lock_runs(runs).close()
 
 
 if __name__ == "__main__":
