@@ -2,8 +2,10 @@
 """bench/compare's bookkeeping on hand-made histories and run folders: which run
 serves which budget, the HV a budget reached, the time to a target, and the
 black box's >= 10x verdict with seeds that never got there."""
+import contextlib
 import importlib.machinery
 import importlib.util
+import io
 import os
 import sqlite3
 import sys
@@ -150,22 +152,36 @@ class Harness(unittest.TestCase):
             os.remove(os.path.join(d, "front.json"))
             self.assertFalse(compare.complete(d))
             # Set aside, not resumed: the next run starts clean; an older copy is replaced.
-            aside = compare.set_aside(d)
+            with contextlib.redirect_stderr(io.StringIO()):
+                aside = compare.set_aside(d)
             self.assertFalse(os.path.exists(d))
             self.assertTrue(os.path.exists(os.path.join(aside, "history.csv")))
             make_run(runs, "arm-hybrid-600s-1", [(2.0, 31.0)])
-            self.assertEqual(compare.set_aside(d), aside)
+            with contextlib.redirect_stderr(io.StringIO()):
+                self.assertEqual(compare.set_aside(d), aside)
             self.assertEqual(open(os.path.join(aside, "history.csv")).read().splitlines()[1], "2.0,0,0,31.0")
             self.assertIsNone(compare.set_aside(d))
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
             held = compare.lock_runs(runs)
-            with self.assertRaises(SystemExit) as e:
+            with self.assertRaises(SystemExit) as e, contextlib.redirect_stderr(io.StringIO()) as err:
                 compare.lock_runs(runs)
+            self.assertIn("another bench/compare is running", err.getvalue())
             self.assertEqual(e.exception.code, 2)
             held.close()
             compare.lock_runs(runs).close()
+
+    def test_trial_budget_seeds_per_method_and_per_task(self):
+        t = compare.parse_trial_seeds(["optuna=1", "optuna:leg=1,2,3"])
+        self.assertEqual(compare.trial_seeds(t, "optuna", "leg", [1, 2, 3, 4, 5]), [1, 2, 3])
+        self.assertEqual(compare.trial_seeds(t, "optuna", "arm", [1, 2, 3, 4, 5]), [1])
+        self.assertEqual(compare.trial_seeds(t, "blackbox", "arm", [1, 2, 3, 4, 5]), [1, 2, 3, 4, 5])
+        for bad in ["optuna", "optuna=", "optuna=1,x", "peer=1", "optuna:leg=0"]:
+            with self.assertRaises(SystemExit) as e, contextlib.redirect_stderr(io.StringIO()) as err:
+                compare.parse_trial_seeds([bad])
+            self.assertIn("--trial-seeds-for", err.getvalue())
+            self.assertEqual(e.exception.code, 2, bad)
 
 
 if __name__ == "__main__":
