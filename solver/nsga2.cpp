@@ -1,6 +1,7 @@
 #include "solver/nsga2.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -85,23 +86,79 @@ void Nsga2::tell(const std::vector<Point2>& objectives) {
 void Nsga2::select_survivors(std::vector<Individual> pool) {
   std::vector<Point2> points;
   for (const Individual& ind : pool) points.push_back(ind.objectives);
-  const std::size_t size = static_cast<std::size_t>(options_.population_size);
   std::vector<Individual> elite;
-  for (const std::vector<std::size_t>& front : non_dominated_sort(points)) {
-    if (elite.size() + front.size() < size) {
-      for (std::size_t i : front) elite.push_back(pool[i]);
-      continue;
-    }
-    // Optuna: stable sort by crowding distance ascending, then reverse.
-    const std::vector<double> d = crowding_distance(points, front);
-    std::vector<std::size_t> order(front.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
-    std::reverse(order.begin(), order.end());
-    for (std::size_t k = 0; elite.size() < size; ++k) elite.push_back(pool[front[order[k]]]);
-    break;
+  for (std::size_t i : optuna_elite(points, static_cast<std::size_t>(options_.population_size))) {
+    elite.push_back(pool[i]);
   }
   parents_ = std::move(elite);
+}
+
+std::vector<std::size_t> optuna_elite(const std::vector<Point2>& points, std::size_t size) {
+  const std::size_t n = points.size();
+  // _fast_non_dominated_sort: dominance over itertools.combinations(population, 2).
+  std::vector<int> dominated_count(n, 0);
+  std::vector<std::vector<std::size_t>> dominates_list(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (dominates(points[i], points[j])) {
+        dominates_list[i].push_back(j);
+        ++dominated_count[j];
+      } else if (dominates(points[j], points[i])) {
+        dominates_list[j].push_back(i);
+        ++dominated_count[i];
+      }
+    }
+  }
+  std::vector<std::size_t> rest(n);
+  std::iota(rest.begin(), rest.end(), 0);
+  std::vector<std::size_t> elite;
+  std::vector<double> distance(n, 0.0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  while (!rest.empty() && elite.size() < size) {
+    // One rank, collected in Optuna's order: a non-dominated member is replaced
+    // in place by the list's last element, which is looked at next.
+    std::vector<std::size_t> front;
+    for (std::size_t i = 0; i < rest.size();) {
+      if (dominated_count[rest[i]] != 0) {
+        ++i;
+        continue;
+      }
+      front.push_back(rest[i]);
+      rest[i] = rest.back();
+      rest.pop_back();
+    }
+    for (std::size_t x : front) {
+      for (std::size_t y : dominates_list[x]) --dominated_count[y];
+    }
+    if (elite.size() + front.size() < size) {
+      elite.insert(elite.end(), front.begin(), front.end());
+      continue;
+    }
+    // _crowding_distance_sort: the rank is sorted in place (stably) by each
+    // objective in turn, so equal values - duplicates - take their gaps in
+    // that order; then stably by distance, reversed: ties go to the larger
+    // last objective first.
+    for (int k = 0; k < 2; ++k) {
+      std::stable_sort(front.begin(), front.end(),
+                       [&](std::size_t a, std::size_t b) { return points[a][k] < points[b][k]; });
+      const double lo = points[front.front()][k];
+      const double hi = points[front.back()][k];
+      if (lo == hi) continue;
+      const double width = hi - lo;
+      const std::size_t m = front.size();
+      for (std::size_t j = 0; j < m; ++j) {
+        const double below = j == 0 ? -kInf : points[front[j - 1]][k];
+        const double above = j + 1 == m ? kInf : points[front[j + 1]][k];
+        distance[front[j]] += (below == above ? 0.0 : above - below) / width;
+      }
+    }
+    std::stable_sort(front.begin(), front.end(),
+                     [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+    std::reverse(front.begin(), front.end());
+    front.resize(size - elite.size());
+    elite.insert(elite.end(), front.begin(), front.end());
+  }
+  return elite;
 }
 
 }  // namespace rdopt::solver

@@ -13,7 +13,8 @@
 //    mutation_prob (default 1 / number of parameters);
 //  - survival (mu + lambda): the generation just evaluated plus the parent
 //    population, filled front by front of a non-dominated sort, the last front
-//    cut by descending crowding distance.
+//    cut by descending crowding distance - in Optuna's order, ties included
+//    (optuna_elite below).
 // The random streams are rdopt's own (not numpy's), so runs match Optuna's in
 // distribution, not draw for draw.
 #pragma once
@@ -47,6 +48,15 @@ struct Individual {
   Genome genome;
   Point2 objectives;
 };
+
+/// Survival as Optuna 3.1's NSGAIISampler._select_elite_population does it:
+/// the indices of `size` survivors of `points` (children first, then parents),
+/// in Optuna's order. The same set and order as Optuna's, ties included: the
+/// ranks are collected in its order (_fast_non_dominated_sort swaps the last
+/// element into a taken one's place), and the cut rank is sorted in place by
+/// each objective before it is sorted by crowding distance, so duplicates and
+/// equal distances are broken as Optuna breaks them (tested against Optuna).
+std::vector<std::size_t> optuna_elite(const std::vector<Point2>& points, std::size_t size);
 
 class Nsga2 {
  public:

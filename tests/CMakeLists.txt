@@ -41,4 +41,9 @@ if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
                    $<TARGET_FILE:rdopt>)
   set_tests_properties(Python.ModuleMatchesTheCliAndThePeerFrontVerifies PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
+  # The black box's NSGA-II survival against Optuna 3.1's own _select_elite_population.
+  add_test(NAME Python.Nsga2SurvivalMatchesOptuna
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/nsga2_optuna_test.py)
+  set_tests_properties(Python.Nsga2SurvivalMatchesOptuna PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()

@@ -13,6 +13,7 @@
 #include "model/module.hpp"
 #include "solver/blackbox.hpp"
 #include "solver/hybrid.hpp"
+#include "solver/nsga2.hpp"
 #include "solver/pareto.hpp"
 #include "solver/random.hpp"
 #include "solver/result.hpp"
@@ -149,6 +150,9 @@ PYBIND11_MODULE(rdopt, m) {
   m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, 0x494b); },
         "The IK seed rdopt's black-box search derives from its run seed.");
   m.def("hypervolume", &solver::hypervolume, py::arg("points"), py::arg("reference"));
+  m.def("nsga2_elite", &solver::optuna_elite, py::arg("points"), py::arg("size"),
+        "The black box's NSGA-II survival: indices of `size` survivors of `points` (children, then "
+        "parents), in the order Optuna 3.1's NSGAIISampler._select_elite_population returns them.");
 
   py::class_<FrontArchive>(m, "FrontArchive")
       .def(py::init<const problems::Problem&, double>(), py::arg("problem"), py::arg("ik_tolerance") = 1e-6)
