@@ -103,8 +103,12 @@ class Harness(unittest.TestCase):
     def test_the_hybrids_time_to_the_black_boxs_hv_is_bracketed_like_the_others(self):
         text, t = compare.hybrid_reach([3.0, 2.0, 9.0], [60, 60, 60], 20.0)
         self.assertEqual(t, 3.0)
-        self.assertEqual(text, "3.00 s (median; 3 of 3 seeds within 60 s): 7x less than the black box, "
+        self.assertEqual(text, "3.00 s (median; 3 of 3 seeds within 60 s): 6.7x less than the black box, "
                                "6000x less than the paper.")
+        text, _ = compare.hybrid_reach([13.0], [600], 15.5)
+        self.assertIn("1.2x less than the black box", text)
+        text, _ = compare.hybrid_reach([0.1], [600], 15.5)
+        self.assertIn("155x less than the black box", text)
         # An unreached seed counts beyond its run, not dropped: 1, 3, 9, >= 600, >= 600 -> 9 s.
         _, t = compare.hybrid_reach([3.0, None, 9.0, 1.0, None], [600, 600, 600, 600, 600], 20.0)
         self.assertEqual(t, 9.0)
