@@ -96,19 +96,7 @@ void Nsga2::select_survivors(std::vector<Individual> pool) {
 std::vector<std::size_t> optuna_elite(const std::vector<Point2>& points, std::size_t size) {
   const std::size_t n = points.size();
   // _fast_non_dominated_sort: dominance over itertools.combinations(population, 2).
-  std::vector<int> dominated_count(n, 0);
-  std::vector<std::vector<std::size_t>> dominates_list(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (dominates(points[i], points[j])) {
-        dominates_list[i].push_back(j);
-        ++dominated_count[j];
-      } else if (dominates(points[j], points[i])) {
-        dominates_list[j].push_back(i);
-        ++dominated_count[i];
-      }
-    }
-  }
+  auto [dominates_list, dominated_count] = dominance_graph(points);
   std::vector<std::size_t> rest(n);
   std::iota(rest.begin(), rest.end(), 0);
   std::vector<std::size_t> elite;

@@ -26,21 +26,26 @@ double hypervolume(const std::vector<Point2>& points, const Point2& reference) {
   return volume;
 }
 
-std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point2>& points) {
+DominanceGraph dominance_graph(const std::vector<Point2>& points) {
   const std::size_t n = points.size();
-  std::vector<int> dominated_by(n, 0);
-  std::vector<std::vector<std::size_t>> dominates_list(n);
+  DominanceGraph g{std::vector<std::vector<std::size_t>>(n), std::vector<int>(n, 0)};
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (dominates(points[i], points[j])) {
-        dominates_list[i].push_back(j);
-        ++dominated_by[j];
+        g.dominates[i].push_back(j);
+        ++g.dominated_count[j];
       } else if (dominates(points[j], points[i])) {
-        dominates_list[j].push_back(i);
-        ++dominated_by[i];
+        g.dominates[j].push_back(i);
+        ++g.dominated_count[i];
       }
     }
   }
+  return g;
+}
+
+std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point2>& points) {
+  const std::size_t n = points.size();
+  auto [dominates_list, dominated_by] = dominance_graph(points);
   std::vector<std::vector<std::size_t>> fronts;
   std::vector<std::size_t> current;
   for (std::size_t i = 0; i < n; ++i) {

@@ -24,6 +24,15 @@ inline bool dominates(const Point2& a, const Point2& b) {
 /// contribute nothing.
 double hypervolume(const std::vector<Point2>& points, const Point2& reference);
 
+/// Who dominates whom, over all pairs i < j in order (Deb's fast
+/// non-dominated sort, first half): dominates[i] lists the points i
+/// dominates, dominated_count[j] how many points dominate j.
+struct DominanceGraph {
+  std::vector<std::vector<std::size_t>> dominates;
+  std::vector<int> dominated_count;
+};
+DominanceGraph dominance_graph(const std::vector<Point2>& points);
+
 /// Fronts of a fast non-dominated sort: fronts[0] holds the indices of the
 /// points no other point dominates, fronts[1] those dominated only by
 /// fronts[0], and so on. Within a front, indices are in increasing order.
