@@ -6,6 +6,7 @@ import contextlib
 import importlib.machinery
 import importlib.util
 import io
+import json
 import os
 import sqlite3
 import sys
@@ -165,6 +166,50 @@ class Harness(unittest.TestCase):
                 self.assertEqual(compare.set_aside(d), aside)
             self.assertEqual(open(os.path.join(aside, "history.csv")).read().splitlines()[1], "2.0,0,0,31.0")
             self.assertIsNone(compare.set_aside(d))
+
+    def test_a_kept_history_reads_the_same_as_the_whole(self):
+        rows = [[f"{0.5 * i}", str(50 * i), str(50 * i), f"{hv}"] for i, hv in
+                enumerate([1.0, 1.0, 2.0, 2.0, 1.5, 3.0, 3.0, 3.0])]
+        kept = compare.thin(rows, 3)
+        self.assertEqual([r[0] for r in kept], ["0.0", "1.0", "2.5", "3.5"])  # first, rises, last
+        with tempfile.TemporaryDirectory() as tmp:
+            runs, archive = os.path.join(tmp, "runs"), os.path.join(tmp, "kept")
+            d = make_run(runs, "arm-optuna-70000t-4", [(0.5 * i, hv) for i, hv in
+                                                        enumerate([1.0, 1.0, 2.0, 2.0, 1.5, 3.0, 3.0, 3.0])])
+            whole = compare.history(d)
+            k = compare.keep(d, archive)
+            self.assertEqual(k, os.path.join(archive, "arm-optuna-70000t-4"))
+            part = compare.history(k)
+            self.assertEqual(len(part), 4)
+            for t in [0, 0.4, 0.5, 1.0, 1.2, 2.5, 3.4, 3.5, 99]:
+                self.assertEqual(compare.hv_by(part, t), compare.hv_by(whole, t), t)
+            for target in [0.5, 1.0, 1.9, 2.0, 3.0, 3.1]:
+                self.assertEqual(compare.time_to(part, target), compare.time_to(whole, target), target)
+            self.assertEqual((part[0], part[-1]), (whole[0], whole[-1]))
+            self.assertTrue(compare.complete(k))
+            info = json.load(open(os.path.join(k, "kept.json")))
+            self.assertEqual((info["history_rows"], info["rows_kept"]), (8, 4))
+            self.assertEqual(float(info["final"]["hypervolume"]), 3.0)
+
+    def test_kept_runs_serve_when_runs_is_gone(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs, archive = os.path.join(tmp, "runs"), os.path.join(tmp, "kept")
+            make_run(runs, "arm-hybrid-600s-1", [(1, 30.0)])
+            make_run(runs, "arm-optuna-70000t-2", [(3000, 37.0)])
+            make_run(runs, "arm-optuna-70000t-3", [(3000, 37.0)])
+            os.remove(os.path.join(runs, "arm-optuna-70000t-3", "front.json"))  # still running
+            self.assertEqual(compare.keep_all(runs, archive), ["arm-hybrid-600s-1", "arm-optuna-70000t-2"])
+            import shutil
+            shutil.rmtree(runs)  # a new machine: runs/ is gone, the kept histories are not
+            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs, archive),
+                             (os.path.join(archive, "arm-hybrid-600s-1"), 600.0))
+            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 60, runs))  # not asked to look there
+            # A kept run is not run again (there is no rdopt here to run it).
+            compare.RDOPT = os.path.join(tmp, "no-rdopt")
+            self.assertEqual(compare.run("optuna", "arm", 2, trials=70000, runs=runs, archive=archive),
+                             os.path.join(archive, "arm-optuna-70000t-2"))
+            with self.assertRaises(OSError), contextlib.redirect_stderr(io.StringIO()):
+                compare.run("blackbox", "arm", 3, trials=70000, runs=runs, archive=archive)
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
