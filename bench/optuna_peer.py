@@ -12,10 +12,18 @@ SPEC's layout, trials.csv, history.csv), so one script compares the two:
 Parameters as the paper's encoding (SPEC.md): J1..JN categorical over
 R P Y O S F, C1..CN uniform in [0, 1], L_i = L_min + (L_max - L_min) C_i.
 Trials run one at a time (Optuna's sampler is the bottleneck, not evaluation).
+
+Every --checkpoint-every trials (between trials) the study, its sampler's random
+state and the run's records are pickled to OUT/checkpoint.pkl; the same command
+on the same OUT resumes from there (the archive is rebuilt by re-evaluating the
+trials, which is deterministic) and reaches the trials and the front of an
+uninterrupted run. elapsed_s counts the search only: not the time the run was
+stopped, not checkpointing, not the rebuild.
 """
 import argparse
 import csv
 import os
+import pickle
 import sys
 import time
 
@@ -34,10 +42,12 @@ def main():
     ap.add_argument("--time", type=float, default=0.0, help="wall-clock budget, seconds")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--starts", type=int, default=12, help="most IK starts per target")
+    ap.add_argument("--checkpoint-every", type=int, default=5000, metavar="N",
+                    help="trials between checkpoints (0: none); a stopped run resumes from the last")
     a = ap.parse_args()
     if a.trials <= 0 and a.time <= 0:
         a.trials = 70000
-    if a.trials < 0 or a.time < 0:
+    if a.trials < 0 or a.time < 0 or a.checkpoint_every < 0:
         sys.exit("optuna_peer: budgets must be positive")
     os.makedirs(a.out, exist_ok=True)
     if os.path.exists(os.path.join(a.out, "front.json")):
@@ -50,7 +60,30 @@ def main():
     archive = rdopt.FrontArchive(problem)
     trials, history = [], []
     eval_time = [0.0]
+    checkpoint = os.path.join(a.out, "checkpoint.pkl")
+    # What a checkpoint must agree on to be resumed (the problem by content).
+    run_key = {"problem": open(a.problem).read(), "trials": a.trials, "time": a.time, "seed": a.seed,
+               "starts": a.starts}
+    study, done_s = None, 0.0
+    if os.path.exists(checkpoint):
+        with open(checkpoint, "rb") as f:
+            saved = pickle.load(f)
+        if saved["run_key"] != run_key:
+            print(f"optuna_peer: {checkpoint}: a checkpoint of another run (problem, budget, seed or starts "
+                  "differ); remove it or use another --out", file=sys.stderr)
+            sys.exit(2)
+        study, trials, history = saved["study"], saved["trials"], saved["history"]
+        eval_time[0], done_s = saved["eval_time"], saved["elapsed"]
+        t0 = time.monotonic()
+        for row in trials:  # the archive, rebuilt: evaluation is deterministic
+            archive.offer(rdopt.evaluate(problem, row[2], row[3:3 + n], seed=ik_seed, starts=a.starts))
+        print(f"optuna peer: resuming {a.out} at trial {len(trials)} ({done_s:.0f} s of search; archive rebuilt in "
+              f"{time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
     start = time.monotonic()
+    paused = [0.0]  # checkpointing, not search
+
+    def clock():
+        return done_s + time.monotonic() - start - paused[0]
 
     def objective(trial):
         types = [trial.suggest_categorical(f"J{i + 1}", LETTERS) for i in range(n)]
@@ -60,7 +93,7 @@ def main():
         r = rdopt.evaluate(problem, " ".join(types), lengths, seed=ik_seed, starts=a.starts)
         eval_time[0] += time.monotonic() - t0
         archive.offer(r)
-        elapsed = time.monotonic() - start
+        elapsed = clock()
         trials.append([trial.number, trial.number // 50, " ".join(types), *lengths, r.e_task, r.e_design, elapsed])
         if len(trials) % 50 == 0:
             history.append([elapsed, len(trials), len(trials), archive.hypervolume()])
@@ -69,11 +102,33 @@ def main():
                   file=sys.stderr, flush=True)
         return r.e_task, r.e_design
 
+    def save(study, _trial):
+        # After a trial is told: the study holds no running trial, the sampler's state is its next.
+        if not a.checkpoint_every or len(trials) % a.checkpoint_every:
+            return
+        t0 = time.monotonic()
+        tmp = checkpoint + ".tmp"
+        with open(tmp, "wb") as f:
+            pickle.dump({"run_key": run_key, "study": study, "trials": trials, "history": history,
+                         "eval_time": eval_time[0], "elapsed": clock()}, f, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, checkpoint)
+        paused[0] += time.monotonic() - t0
+
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sampler = optuna.samplers.NSGAIISampler(seed=a.seed)  # population 50, crossover 0.9, swap 0.5, mutation 1/12
-    study = optuna.create_study(directions=["minimize", "minimize"], sampler=sampler)
-    study.optimize(objective, n_trials=a.trials if a.trials > 0 else None, timeout=a.time if a.time > 0 else None)
-    wall = time.monotonic() - start
+    if study is None:
+        sampler = optuna.samplers.NSGAIISampler(seed=a.seed)  # population 50, crossover 0.9, swap 0.5, mutation 1/12
+        study = optuna.create_study(directions=["minimize", "minimize"], sampler=sampler)
+    left = a.trials - len(trials) if a.trials > 0 else None
+    timeout = a.time - done_s if a.time > 0 else None
+    try:
+        if (left is None or left > 0) and (timeout is None or timeout > 0):
+            study.optimize(objective, n_trials=left, timeout=timeout, callbacks=[save])
+    except KeyboardInterrupt:
+        print(f"optuna peer: interrupted; the same command resumes from trial "
+              f"{len(trials) // a.checkpoint_every * a.checkpoint_every if a.checkpoint_every else 0}",
+              file=sys.stderr)
+        sys.exit(130)
+    wall = clock()
     if not history or history[-1][1] != len(trials):
         history.append([wall, len(trials), len(trials), archive.hypervolume()])
 
@@ -95,6 +150,8 @@ def main():
                                  + ["e_task", "e_design", "elapsed_s"], trials))
     write("history.csv", csv_text(["elapsed_s", "trials", "evaluations", "hypervolume"], history))
     write("front.json", archive.to_json("optuna", a.seed, wall, len(trials)))
+    if os.path.exists(checkpoint):
+        os.remove(checkpoint)  # front.json marks the run done
     print(f"optuna peer: {problem.name}, seed {a.seed}: {len(trials)} trials in {wall:.1f} s "
           f"({len(trials) / wall:.0f} trials/s; evaluation {eval_time[0]:.1f} s, "
           f"sampler and bookkeeping {wall - eval_time[0]:.1f} s), front {len(archive)} designs, "

@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 import rdopt
 
@@ -87,4 +88,37 @@ with tempfile.TemporaryDirectory() as d:
     check(len(rows) == 151, "one trials.csv row per trial")
     hist = open(os.path.join(run, "history.csv")).read().splitlines()
     check(len(hist) == 4, "history every 50 trials")  # header + 3
+
+# A peer run killed after a checkpoint resumes to what an uninterrupted run reaches.
+with tempfile.TemporaryDirectory() as d:
+    def peer(out, every, seed=2):
+        return ["/usr/bin/python3", os.path.join(ROOT, "bench", "optuna_peer.py"), "--problem", ARM, "--trials",
+                "200", "--seed", str(seed), "--out", os.path.join(d, out), "--checkpoint-every", str(every)]
+
+    def kill_after_checkpoint(out):
+        p = subprocess.Popen(peer(out, 50), stdout=subprocess.DEVNULL)
+        while not os.path.exists(os.path.join(d, out, "checkpoint.pkl")) and p.poll() is None:
+            time.sleep(0.02)
+        p.kill()
+        p.wait()
+        check(not os.path.exists(os.path.join(d, out, "front.json")), "the run was killed before its end")
+    subprocess.run(peer("straight", 0), check=True, stdout=subprocess.DEVNULL)
+    kill_after_checkpoint("resumed")
+    r = subprocess.run(peer("resumed", 50), capture_output=True, text=True)
+    check(r.returncode == 0 and "resuming" in r.stderr, "the same command resumes: " + r.stderr)
+    check(not os.path.exists(os.path.join(d, "resumed", "checkpoint.pkl")), "a finished run leaves no checkpoint")
+
+    def cols(out, name, drop):  # a run file without its elapsed_s column
+        rows = open(os.path.join(d, out, name)).read().splitlines()
+        return [",".join(c for i, c in enumerate(row.split(",")) if i != drop(row)) for row in rows]
+    last = lambda row: len(row.split(",")) - 1  # noqa: E731
+    check(cols("straight", "trials.csv", last) == cols("resumed", "trials.csv", last), "same trials after resuming")
+    check(cols("straight", "history.csv", lambda row: 0) == cols("resumed", "history.csv", lambda row: 0),
+          "same hypervolume history after resuming")
+    a, b = (json.load(open(os.path.join(d, x, "front.json"))) for x in ("straight", "resumed"))
+    check(a["designs"] == b["designs"] and a["hypervolume"] == b["hypervolume"], "same front after resuming")
+    # A checkpoint of another run is refused, not resumed.
+    kill_after_checkpoint("other")
+    r = subprocess.run(peer("other", 50, seed=3), capture_output=True, text=True)
+    check(r.returncode == 2 and "checkpoint of another run" in r.stderr, "a foreign checkpoint: " + r.stderr)
 print("OK")
