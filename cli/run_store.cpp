@@ -20,7 +20,8 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
   exec("PRAGMA synchronous=NORMAL");
   exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   exec("CREATE TABLE IF NOT EXISTS records(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-  exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL)");
+  // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
+  exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL) WITHOUT ROWID");
 }
 
 RunStore::~RunStore() { sqlite3_close(db_); }

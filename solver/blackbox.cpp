@@ -55,17 +55,42 @@ RunResult SearchResult::to_run_result(const problems::Problem& problem, const st
 
 namespace {
 
-// A design's joint vectors (its errors are recomputed by FK when read back).
-std::string encode_design_result(const DesignResult& r) {
+// A stored evaluation. Only the designs that entered the archive keep their
+// joint vectors (errors recomputed by FK when read back): a resumed run replays
+// the same offers to the same archive, so the rest are only ever read for their
+// objectives, 16 bytes where the joint vectors take ~10x that. Both start with
+// a 4-byte tag; a record without one is a joint-vector record of an older store
+// (its first 8 bytes are a target count, never these tags).
+constexpr char kWithJoints[4] = {'R', 'D', '2', 'q'};
+constexpr char kObjectivesOnly[4] = {'R', 'D', '2', 'o'};
+
+std::string encode_design_result(const DesignResult& r, bool with_joints) {
   ByteWriter w;
-  w.i64(static_cast<long long>(r.targets.size()));
-  for (const TargetResult& t : r.targets) w.f64s(t.q.data(), static_cast<std::size_t>(t.q.size()));
+  w.bytes().append(with_joints ? kWithJoints : kObjectivesOnly, 4);
+  if (with_joints) {
+    w.i64(static_cast<long long>(r.targets.size()));
+    for (const TargetResult& t : r.targets) w.f64s(t.q.data(), static_cast<std::size_t>(t.q.size()));
+  } else {
+    w.f64(r.e_task);
+    w.f64(r.e_design);
+  }
   return w.bytes();
 }
 
+// An objectives-only record decodes to a result without targets.
 DesignResult decode_design_result(const std::string& bytes, const problems::Problem& problem,
                                   const model::Design& design) {
-  ByteReader r(bytes);
+  const bool tagged = bytes.size() >= 4 && (bytes.compare(0, 4, kWithJoints, 4) == 0 ||
+                                            bytes.compare(0, 4, kObjectivesOnly, 4) == 0);
+  const std::string body = tagged ? bytes.substr(4) : bytes;
+  ByteReader r(body);
+  if (tagged && bytes[3] == kObjectivesOnly[3]) {
+    DesignResult d;
+    d.design = design;
+    d.e_task = r.f64();
+    d.e_design = r.f64();
+    return d;
+  }
   std::vector<Eigen::VectorXd> q;
   const long long n = r.i64();
   for (long long t = 0; t < n; ++t) {
@@ -146,15 +171,11 @@ SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOption
       results[k] = evaluate_design(problem, decode_genome(genomes[fresh[k]]), ik);
       done_at[k] = elapsed();
     });
-    if (options.store && !compute.empty()) {
-      std::vector<std::pair<std::string, std::string>> batch;
-      for (std::size_t k : compute) batch.emplace_back(keys[fresh[k]], encode_design_result(results[k]));
-      options.store->store(batch);
-    }
     out.evaluation_time_s += std::chrono::duration<double>(Clock::now() - t_eval).count();
 
     const auto t_book = Clock::now();
     std::vector<Point2> objectives(genomes.size());
+    std::vector<char> entered(fresh.size(), 0);
     std::unordered_map<std::size_t, std::size_t> fresh_slot;
     for (std::size_t k = 0; k < fresh.size(); ++k) fresh_slot[fresh[k]] = k;
     const double batch_done = elapsed();
@@ -164,10 +185,18 @@ SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOption
       rec.generation = sampler.generation();
       rec.design = decode_genome(genomes[i]);
       if (auto it = fresh_slot.find(i); it != fresh_slot.end()) {
-        const DesignResult& r = results[it->second];
+        DesignResult& r = results[it->second];
         objectives[i] = {r.e_task, r.e_design};
         cache.emplace(keys[i], objectives[i]);
-        out.archive.offer(objectives[i], r);
+        // A stored record without joint vectors is one the archive refused when it
+        // was computed, so it refuses it again; if not (a store of another build),
+        // the design is evaluated again rather than archived without its joints.
+        if (r.targets.empty() && out.archive.accepts(objectives[i])) {
+          r = evaluate_design(problem, r.design, ik);
+          objectives[i] = {r.e_task, r.e_design};
+          cache[keys[i]] = objectives[i];
+        }
+        entered[it->second] = out.archive.offer(objectives[i], r);
         rec.elapsed_s = done_at[it->second];
       } else {
         objectives[i] = cache.at(keys[i]);
@@ -177,6 +206,11 @@ SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOption
       rec.e_task = objectives[i][0];
       rec.e_design = objectives[i][1];
       out.trials.push_back(std::move(rec));
+    }
+    if (options.store && !compute.empty()) {
+      std::vector<std::pair<std::string, std::string>> batch;
+      for (std::size_t k : compute) batch.emplace_back(keys[fresh[k]], encode_design_result(results[k], entered[k]));
+      options.store->store(batch);
     }
     sampler.tell(objectives);
     trials += static_cast<long long>(genomes.size());

@@ -84,6 +84,53 @@ TEST(BlackBox, SameSeedSameFrontWithAnyNumberOfWorkers) {
   EXPECT_NE(a.trials.back().design.lengths, c.trials.back().design.lengths);
 }
 
+// An EvaluationStore in memory, counting what it is asked.
+class MapStore final : public EvaluationStore {
+ public:
+  std::optional<std::string> find(const std::string& key) override {
+    ++finds;
+    const auto it = rows.find(key);
+    return it == rows.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+  void store(const std::vector<std::pair<std::string, std::string>>& batch) override {
+    for (const auto& [k, v] : batch) rows[k] = v;
+  }
+  std::map<std::string, std::string> rows;
+  long long finds = 0;
+};
+
+TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly) {
+  MapStore store;
+  const SearchResult first = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
+  // Objectives-only records: a 4-byte tag and two doubles. The rest hold joint
+  // vectors: as many as the designs that entered the archive when computed, at
+  // least those still on the front.
+  long long small = 0;
+  for (const auto& [k, v] : store.rows) small += v.size() == 4 + 2 * sizeof(double);
+  const long long with_joints = first.evaluations - small;
+  EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
+  EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";
+  // A replay takes every evaluation from the store and ends where the first run did.
+  const SearchResult again = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  EXPECT_EQ(again.from_store, first.evaluations);
+  ASSERT_EQ(again.trials.size(), first.trials.size());
+  for (std::size_t i = 0; i < first.trials.size(); ++i) {
+    ASSERT_EQ(again.trials[i].e_task, first.trials[i].e_task) << i;
+    ASSERT_EQ(again.trials[i].e_design, first.trials[i].e_design) << i;
+  }
+  const RunResult a = first.to_run_result(arm(), "blackbox", 5), b = again.to_run_result(arm(), "blackbox", 5);
+  ASSERT_EQ(a.designs.size(), b.designs.size());
+  for (std::size_t i = 0; i < a.designs.size(); ++i) {
+    EXPECT_EQ(a.designs[i].e_task, b.designs[i].e_task);
+    ASSERT_EQ(a.designs[i].targets.size(), b.designs[i].targets.size());
+    for (std::size_t t = 0; t < a.designs[i].targets.size(); ++t) {
+      EXPECT_EQ(a.designs[i].targets[t].q, b.designs[i].targets[t].q);
+    }
+  }
+  EXPECT_TRUE(verify(b, arm()).ok());
+}
+
 TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
   int calls = 0;
   const SearchResult s = run_blackbox(arm(), {.max_trials = 10000, .workers = 2, .seed = 1,
