@@ -187,7 +187,8 @@ class Harness(unittest.TestCase):
                 self.assertEqual(compare.time_to(part, target), compare.time_to(whole, target), target)
             self.assertEqual((part[0], part[-1]), (whole[0], whole[-1]))
             self.assertTrue(compare.complete(k))
-            info = json.load(open(os.path.join(k, "kept.json")))
+            with open(os.path.join(k, "kept.json")) as f:
+                info = json.load(f)
             self.assertEqual((info["history_rows"], info["rows_kept"]), (8, 4))
             self.assertEqual(float(info["final"]["hypervolume"]), 3.0)
 
@@ -210,6 +211,33 @@ class Harness(unittest.TestCase):
                              os.path.join(archive, "arm-optuna-70000t-2"))
             with self.assertRaises(OSError), contextlib.redirect_stderr(io.StringIO()):
                 compare.run("blackbox", "arm", 3, trials=70000, runs=runs, archive=archive)
+
+    def test_no_run_reports_the_kept_runs_and_lists_the_rest(self):
+        with tempfile.TemporaryDirectory() as root:
+            saved = compare.ROOT, compare.ARCHIVE
+            compare.ROOT, compare.ARCHIVE = root, os.path.join(root, "bench", "runs")
+            try:
+                runs = os.path.join(root, "runs", "compare")
+                make_run(runs, "arm-hybrid-60s-1", [(1.0, 30.0), (50.0, 34.0)])
+                make_run(runs, "arm-hybrid-60s-2", [(2.0, 32.0)])
+                make_run(runs, "arm-optuna-70000t-4", [(10.0, 20.0), (3000.0, 33.0)])
+                compare.keep_all(runs, compare.ARCHIVE)
+                import shutil
+                shutil.rmtree(runs)
+                out = os.path.join(root, "B.md")
+                sys.argv = ["compare", "--no-run", "--tasks", "arm", "--seeds", "1", "2", "--peer-seeds", "4",
+                            "--budgets", "10", "60", "--methods", "hybrid", "blackbox", "optuna", "--out", out]
+                with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+                    compare.main()
+                with open(out) as f:
+                    text = f.read()
+            finally:
+                compare.ROOT, compare.ARCHIVE = saved
+        self.assertIn("| hybrid | 31.0000 (30.0000-32.0000) | 33.0000 (32.0000-34.0000) | - |", text)
+        self.assertIn("| blackbox | no finished runs | - | - |", text)
+        self.assertIn("| optuna | no finished runs | - | - |", text)  # its 60-s run is missing
+        self.assertIn("Not run (--no-run), so not in this table: blackbox 60 s seed 1, blackbox 60 s seed 2, "
+                      "optuna 60 s seed 4.", text)
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
