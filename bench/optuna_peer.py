@@ -45,15 +45,22 @@ def main():
     ap.add_argument("--checkpoint-every", type=int, default=5000, metavar="N",
                     help="trials between checkpoints (0: none); a stopped run resumes from the last")
     a = ap.parse_args()
-    if a.trials <= 0 and a.time <= 0:
-        a.trials = 70000
-    if a.trials < 0 or a.time < 0 or a.checkpoint_every < 0:
-        sys.exit("optuna_peer: budgets must be positive")
-    os.makedirs(a.out, exist_ok=True)
-    if os.path.exists(os.path.join(a.out, "front.json")):
-        sys.exit(f"optuna_peer: {a.out} already holds a run")
 
-    problem = rdopt.load_problem(a.problem)
+    def refuse(what):  # bad input: one line, exit code 2, nothing written
+        print(f"optuna_peer: {what}", file=sys.stderr)
+        sys.exit(2)
+
+    if a.trials < 0 or a.time < 0 or a.checkpoint_every < 0:
+        refuse("--trials, --time and --checkpoint-every must not be negative")
+    if a.trials == 0 and a.time == 0:
+        a.trials = 70000
+    if os.path.exists(os.path.join(a.out, "front.json")):
+        refuse(f"{a.out} already holds a run")
+    try:
+        problem = rdopt.load_problem(a.problem)
+    except rdopt.ProblemError as e:
+        refuse(str(e))
+    os.makedirs(a.out, exist_ok=True)
     n = problem.num_modules
     bounds = {c: rdopt.length_bounds(c) for c in LETTERS}
     ik_seed = rdopt.ik_seed(a.seed)  # the IK seed rdopt's own baseline uses
@@ -69,9 +76,8 @@ def main():
         with open(checkpoint, "rb") as f:
             saved = pickle.load(f)
         if saved["run_key"] != run_key:
-            print(f"optuna_peer: {checkpoint}: a checkpoint of another run (problem, budget, seed or starts "
-                  "differ); remove it or use another --out", file=sys.stderr)
-            sys.exit(2)
+            refuse(f"{checkpoint}: a checkpoint of another run (problem, budget, seed or starts differ); "
+                   "remove it or use another --out")
         study, trials, history = saved["study"], saved["trials"], saved["history"]
         eval_time[0], done_s = saved["eval_time"], saved["elapsed"]
         t0 = time.monotonic()

@@ -89,6 +89,16 @@ with tempfile.TemporaryDirectory() as d:
     hist = open(os.path.join(run, "history.csv")).read().splitlines()
     check(len(hist) == 4, "history every 50 trials")  # header + 3
 
+# Bad input: one line, exit code 2, no run folder.
+with tempfile.TemporaryDirectory() as d:
+    for problem, trials, says in [(os.path.join(ROOT, "problems", "README.md"), "10", "README.md:"),
+                                  (ARM, "-1", "must not be negative")]:
+        r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "bench", "optuna_peer.py"), "--problem", problem,
+                            "--trials", trials, "--out", os.path.join(d, "bad")], capture_output=True, text=True)
+        check(r.returncode == 2 and says in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+              f"bad input refused in one line: {r.returncode} {r.stderr!r}")
+        check(not os.path.exists(os.path.join(d, "bad")), "nothing written for bad input")
+
 # A peer run killed after a checkpoint resumes to what an uninterrupted run reaches.
 with tempfile.TemporaryDirectory() as d:
     def peer(out, every, seed=2):
