@@ -235,9 +235,12 @@ class Harness(unittest.TestCase):
                 compare.ROOT, compare.ARCHIVE = saved
         self.assertIn("| hybrid | 31.0000 (30.0000-32.0000) | 33.0000 (32.0000-34.0000) | - |", text)
         self.assertIn("| blackbox | no finished runs | - | - |", text)
-        self.assertIn("| optuna | no finished runs | - | - |", text)  # its 60-s run is missing
+        # The peer's 60-s run is missing, its 70,000-trial run is kept.
+        self.assertIn("| optuna | no finished runs | - | 70,000 trials: 33.0000 (1 seed), 3000.0 s |", text)
+        self.assertIn("Seeds and run lengths: hybrid seeds 1 2, runs of 60 s (ended on their own: seed 1 after 50 s, "
+                      "seed 2 after 2 s); optuna, 70,000-trial runs of seed 4.", text)
         self.assertIn("Not run (--no-run), so not in this table: blackbox 60 s seed 1, blackbox 60 s seed 2, "
-                      "optuna 60 s seed 4.", text)
+                      "blackbox 70,000 trials seed 1, blackbox 70,000 trials seed 2, optuna 60 s seed 4.", text)
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
