@@ -118,6 +118,9 @@ class Harness(unittest.TestCase):
         self.assertEqual(t, 30.0)
         self.assertTrue(text.startswith("30.00 s (median at most; at least 5.00 s; 4 of 5 seeds within 600 s): "
                                         "the black box gets there sooner"), text)
+        # A 2-s run whose first generation ended at 3.1 s got there, but not within 2 s.
+        text, _ = compare.hybrid_reach([3.13], [2], 1.0)
+        self.assertIn("(median; 1 of 1 seeds in runs of 2 s)", text)
         text, t = compare.hybrid_reach([None, None, 2.0], [600, 600, 600], 20.0)
         self.assertIsNone(t)
         self.assertIn("median beyond 600.00 s", text)
