@@ -198,11 +198,22 @@ class HybridSearch {
     return out;
   }
 
+  // Screening (per-pose IK, its cost proportional to the targets) takes at
+  // most half the run's time left: 125 targets made the pre-screen of
+  // generation 1 (2,400 structures) take 150 s of a 60-s run.
+  std::optional<Clock::time_point> screen_deadline() const {
+    if (!o_.time_budget) return std::nullopt;
+    const double left = std::max(0.0, o_.time_budget->count() - elapsed());
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.5 * left));
+  }
+
   // Screens the structures not screened yet (per-pose IK at the length
   // vectors `lengths_of` gives), in parallel; results cached per structure.
+  // Past the deadline the workers screen no more structures: those stay
+  // unscreened.
   template <typename LengthsOf>
   void screen_structures(const std::vector<const CanonicalStructure*>& structures, LengthsOf lengths_of,
-                         int generation, SearchResult& out) {
+                         std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     std::vector<const CanonicalStructure*> todo;
     std::set<std::string> seen;
     for (const CanonicalStructure* s : structures) {
@@ -220,12 +231,13 @@ class HybridSearch {
       for (ScreenJob& j : sj) {
         j.ik = o_.inner.ik;
         j.ik.seed = mix_seed(o_.seed, 0x5343 + static_cast<std::uint64_t>(generation));
+        j.deadline = deadline;
         jobs.push_back(encode(j));
       }
       const std::vector<std::string> replies = run_jobs(jobs);
       for (std::size_t c = 0; c < chunks; ++c) {
         const auto results = decode_screen(replies[c], problem_, sj[c]);
-        for (std::size_t i = 0; i < sj[c].canonical.size(); ++i) {
+        for (std::size_t i = 0; i < results.size(); ++i) {
           for (const DesignResult& r : results[i]) out.trials.push_back(make_trial(r, out.trials, generation, elapsed()));
           screened_[sj[c].canonical[i]] = results[i];
           ++out.screened;
@@ -236,8 +248,14 @@ class HybridSearch {
 
   // Every canonical structure with 2..prescreen_max_dof joint variables,
   // screened at lengths scaled to 0.8, 1.15 and 1.5 times the farthest
-  // target's distance; the unsolved ones wait in prescreened_.
-  void prescreen(int generation, SearchResult& out) {
+  // target's distance; the unsolved ones wait in prescreened_ (and those the
+  // deadline left unscreened are screened by the next generations' screen).
+  std::vector<std::vector<double>> prescreen_lengths(const CanonicalStructure& s) const {
+    std::vector<std::vector<double>> L;
+    for (double scale : {0.8, 1.15, 1.5}) L.push_back(scaled_lengths(s, scale));
+    return L;
+  }
+  void prescreen(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     if (o_.prescreen_max_dof < 2) return;
     std::vector<const CanonicalStructure*> list;
     for (const CanonicalStructure& c : all_canonical_structures(problem_.num_modules)) {
@@ -248,19 +266,16 @@ class HybridSearch {
       prescreened_.push_back(c);
     }
     for (const CanonicalStructure& c : prescreened_) list.push_back(&c);
-    screen_structures(list, [this](const CanonicalStructure& s) {
-      std::vector<std::vector<double>> L;
-      for (double scale : {0.8, 1.15, 1.5}) L.push_back(scaled_lengths(s, scale));
-      return L;
-    }, generation, out);
+    screen_structures(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline,
+                      generation, out);
   }
 
   // Screens the candidates (cached per structure) and, with the pre-screened
   // structures not solved yet, returns the `count` that choose_screened picks
   // by their additive epsilon to the front.
   std::vector<std::pair<model::Structure, CanonicalStructure>> screen(
-      std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count, int generation,
-      SearchResult& out) {
+      std::vector<std::pair<model::Structure, CanonicalStructure>> candidates, std::size_t count,
+      std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     const std::size_t bred_count = candidates.size();
     std::set<std::string> bred;
     for (const auto& c : candidates) bred.insert(c.second.key());
@@ -276,7 +291,15 @@ class HybridSearch {
       for (const WarmStart& w : warm_starts(s)) L.push_back(w.lengths);
       L.push_back(scaled_lengths(s));
       return L;
-    }, generation, out);
+    }, deadline, generation, out);
+    std::vector<const CanonicalStructure*> pending;  // pre-screened, left unscreened by a deadline
+    for (std::size_t i = bred_count; i < candidates.size(); ++i) pending.push_back(&candidates[i].second);
+    screen_structures(pending, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline,
+                      generation, out);
+    // Only screened candidates can be ranked.
+    std::erase_if(candidates, [&](const auto& c) { return !screened_.count(c.second.key()); });
+    std::size_t ranked_bred = 0;
+    for (const auto& c : candidates) ranked_bred += bred.count(c.second.key());
     std::vector<Point2> front = archive_.points();
     std::sort(front.begin(), front.end(), [](const Point2& a, const Point2& b) { return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]); });
     std::vector<double> eps(candidates.size(), std::numeric_limits<double>::infinity());
@@ -288,7 +311,7 @@ class HybridSearch {
       dof[i] = model::joint_count(candidates[i].second.types);
     }
     std::vector<std::pair<model::Structure, CanonicalStructure>> chosen;
-    for (std::size_t i : choose_screened(eps, dof, bred_count, count)) chosen.push_back(std::move(candidates[i]));
+    for (std::size_t i : choose_screened(eps, dof, ranked_bred, count)) chosen.push_back(std::move(candidates[i]));
     return chosen;
   }
 
@@ -370,8 +393,10 @@ class HybridSearch {
         }
         for (auto& ch : breed(count - children.size())) children.push_back(std::move(ch));
       } else if (count > 0) {
-        if (generation == o_.prescreen_generation) prescreen(generation, out);
-        children = screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, generation, out);
+        const std::optional<Clock::time_point> deadline = screen_deadline();
+        if (generation == o_.prescreen_generation) prescreen(deadline, generation, out);
+        children = screen(breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor))), count, deadline,
+                          generation, out);
       }
       if (count > 0 && children.empty()) exhausted_ = true;
       // Gap filling on the structures already found, alongside the new ones.
@@ -397,23 +422,23 @@ class HybridSearch {
         continue;
       }
       std::vector<std::string> jobs;
+      // A structure never runs past the run's budget by much, also when it
+      // waits in the pool's queue (the deadline).
+      const auto budget_job = [&](StructureJob& job) {
+        if (!o_.time_budget) return;
+        const double left = std::max(0.05, o_.time_budget->count() - elapsed());
+        const double cap = job.inner.time_budget ? job.inner.time_budget->count() : left;
+        job.inner.time_budget = std::chrono::duration<double>(std::min(cap, left));
+        job.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(left));
+      };
       for (const auto& [genome, s] : children) {
         StructureJob job{s.key(), warm_starts(s), {}, o_.inner};
         job.inner.seed = mix_seed(o_.seed, std::hash<std::string>{}(s.key()));
-        if (o_.time_budget) {
-          // A structure never runs past the run's budget by much.
-          const double left = std::max(0.05, o_.time_budget->count() - elapsed());
-          const double cap = job.inner.time_budget ? job.inner.time_budget->count() : left;
-          job.inner.time_budget = std::chrono::duration<double>(std::min(cap, left));
-        }
+        budget_job(job);
         jobs.push_back(encode(job));
       }
       for (StructureJob& f : fills) {
-        if (o_.time_budget) {
-          const double left = std::max(0.05, o_.time_budget->count() - elapsed());
-          const double cap = f.inner.time_budget ? f.inner.time_budget->count() : left;
-          f.inner.time_budget = std::chrono::duration<double>(std::min(cap, left));
-        }
+        budget_job(f);
         jobs.push_back(encode(f));
       }
       out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_breed).count();

@@ -67,6 +67,7 @@ class ByteReader {
   double f64() { return get<double>(); }
   std::string str();
   std::vector<double> f64s();
+  bool at_end() const { return pos_ >= in_.size(); }
 
  private:
   template <typename T>

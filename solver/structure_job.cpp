@@ -22,31 +22,41 @@ std::string encode(const ScreenJob& j) {
   w.f64(j.ik.tolerance);
   w.i64(static_cast<long long>(j.ik.seed));
   w.i64(static_cast<long long>(j.ik.backend));
+  if (j.deadline) w.i64(static_cast<long long>(j.deadline->time_since_epoch().count()));
   return w.bytes();
 }
 
 namespace {
 
-std::string run_screen(const problems::Problem& problem, ByteReader& r) {
+// The fields after encode's "screen" tag.
+ScreenJob decode_screen_job(ByteReader& r) {
+  ScreenJob j;
   const long long n = r.i64();
-  std::vector<std::string> keys;
-  std::vector<std::vector<std::vector<double>>> lengths(static_cast<std::size_t>(n));
   for (long long i = 0; i < n; ++i) {
-    keys.push_back(r.str());
+    j.canonical.push_back(r.str());
+    j.lengths.emplace_back();
     const long long k = r.i64();
-    for (long long c = 0; c < k; ++c) lengths[i].push_back(r.f64s());
+    for (long long c = 0; c < k; ++c) j.lengths.back().push_back(r.f64s());
   }
-  IkOptions ik;
-  ik.max_starts = static_cast<int>(r.i64());
-  ik.tolerance = r.f64();
-  ik.seed = static_cast<std::uint64_t>(r.i64());
-  ik.backend = static_cast<IkBackend>(r.i64());
+  j.ik.max_starts = static_cast<int>(r.i64());
+  j.ik.tolerance = r.f64();
+  j.ik.seed = static_cast<std::uint64_t>(r.i64());
+  j.ik.backend = static_cast<IkBackend>(r.i64());
+  if (!r.at_end()) {
+    j.deadline = std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(r.i64()));
+  }
+  return j;
+}
+
+std::string run_screen(const problems::Problem& problem, ByteReader& r) {
+  const ScreenJob job = decode_screen_job(r);
   ByteWriter w;
   const auto targets = problem.target_poses();
-  for (long long i = 0; i < n; ++i) {
-    const model::Structure types = canonicalize(model::parse_structure(keys[i])).types;
-    for (const auto& L : lengths[i]) {
-      const TaskSolution sol = solve_task(problem.make_chain({types, L}), targets, ik);
+  for (std::size_t i = 0; i < job.canonical.size(); ++i) {
+    if (job.deadline && std::chrono::steady_clock::now() >= *job.deadline) break;
+    const model::Structure types = canonicalize(model::parse_structure(job.canonical[i])).types;
+    for (const auto& L : job.lengths[i]) {
+      const TaskSolution sol = solve_task(problem.make_chain({types, L}), targets, job.ik);
       w.i64(static_cast<long long>(sol.q.size()));
       for (const auto& q : sol.q) w.f64s(q.data(), static_cast<std::size_t>(q.size()));
     }
@@ -59,8 +69,9 @@ std::string run_screen(const problems::Problem& problem, ByteReader& r) {
 std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
                                                      const ScreenJob& job) {
   ByteReader r(bytes);
-  std::vector<std::vector<DesignResult>> out(job.canonical.size());
-  for (std::size_t i = 0; i < job.canonical.size(); ++i) {
+  std::vector<std::vector<DesignResult>> out;
+  for (std::size_t i = 0; i < job.canonical.size() && !r.at_end(); ++i) {
+    out.emplace_back();
     const model::Structure types = canonicalize(model::parse_structure(job.canonical[i])).types;
     for (const auto& L : job.lengths[i]) {
       std::vector<Eigen::VectorXd> q;
@@ -106,6 +117,7 @@ std::string encode(const StructureJob& j) {
   w.i64(static_cast<long long>(o.ik.backend));
   w.f64(o.time_budget ? o.time_budget->count() : -1.0);
   w.i64(static_cast<long long>(o.seed));
+  if (j.deadline) w.i64(static_cast<long long>(j.deadline->time_since_epoch().count()));
   return w.bytes();
 }
 
@@ -147,6 +159,9 @@ StructureJob decode_job(const std::string& bytes) {
   const double budget = r.f64();
   o.time_budget = budget > 0 ? std::optional(std::chrono::duration<double>(budget)) : std::nullopt;
   o.seed = static_cast<std::uint64_t>(r.i64());
+  if (!r.at_end()) {
+    j.deadline = std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(r.i64()));
+  }
   return j;
 }
 
@@ -196,10 +211,15 @@ StructureFront decode_front(const std::string& bytes, const problems::Problem& p
 std::string job_key(const std::string& bytes) {
   {
     ByteReader r(bytes);
-    if (r.str() == "screen") return bytes;  // no time budget in it
+    if (r.str() == "screen") {  // without its deadline
+      ScreenJob j = decode_screen_job(r);
+      j.deadline = std::nullopt;
+      return encode(j);
+    }
   }
   StructureJob job = decode_job(bytes);
   job.inner.time_budget = std::nullopt;
+  job.deadline = std::nullopt;
   return encode(job);
 }
 
@@ -208,7 +228,12 @@ std::string run_structure_job(const problems::Problem& problem, const std::strin
     ByteReader r(bytes);
     if (r.str() == "screen") return run_screen(problem, r);
   }
-  const StructureJob job = decode_job(bytes);
+  StructureJob job = decode_job(bytes);
+  if (job.deadline) {
+    const std::chrono::duration<double> left =
+        std::max(*job.deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero());
+    job.inner.time_budget = std::min(job.inner.time_budget.value_or(left), left);
+  }
   const CanonicalStructure s = canonicalize(model::parse_structure(job.canonical));
   if (!job.length_sums.empty()) {
     return encode(solve_structure_at_lengths(problem, s, job.length_sums, job.warm, job.inner));

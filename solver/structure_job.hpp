@@ -3,7 +3,9 @@
 // of jobs and replies, and the planning of gap-filling jobs on a front.
 #pragma once
 
+#include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -20,6 +22,10 @@ struct StructureJob {
   std::vector<WarmStart> warm;       ///< whole front: warm starts; points: one per length
   std::vector<double> length_sums;   ///< empty: the whole front; else these points only
   InnerOptions inner;
+  /// The run's end (steady clock, the same in every worker process): a job
+  /// that waited in the pool's queue gets at most what is left of the run,
+  /// whatever its inner.time_budget. Not part of the job's store key.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 };
 
 /// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank
@@ -28,10 +34,15 @@ struct ScreenJob {
   std::vector<std::string> canonical;                  ///< structures
   std::vector<std::vector<std::vector<double>>> lengths;  ///< per structure: length vectors (N modules)
   IkOptions ik;
+  /// The worker screens no structure after this instant (steady clock, which
+  /// is the machine's monotonic clock, the same in every worker process); the
+  /// ones left are not in the reply. Not part of the job's store key.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 };
 
 std::string encode(const ScreenJob& job);
-/// The reply: per structure, per length vector, the joint vectors.
+/// The reply: per structure screened (the job's first ones, all of them
+/// unless its deadline passed), per length vector, the joint vectors.
 std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
                                                      const ScreenJob& job);
 
