@@ -150,11 +150,28 @@ struct View {
 
 }  // namespace
 
+std::vector<std::size_t> panel_targets(std::size_t targets, std::size_t max_panels) {
+  std::vector<std::size_t> out;
+  if (targets <= max_panels) {
+    for (std::size_t t = 0; t < targets; ++t) out.push_back(t);
+  } else if (max_panels == 1) {
+    out.push_back(0);
+  } else {
+    // Rounded k (T - 1) / (M - 1): strictly increasing, as T > M.
+    for (std::size_t k = 0; k < max_panels; ++k) {
+      out.push_back((k * (targets - 1) + (max_panels - 1) / 2) / (max_panels - 1));
+    }
+  }
+  return out;
+}
+
 std::string robot_svg(const problems::Problem& problem, const solver::DesignResult& d, const std::string& label,
-                      double panel) {
+                      double panel, std::size_t max_panels) {
   const model::Chain chain = problem.make_chain(d.design);
   const View view;
   const std::size_t T = problem.targets.size();
+  const std::vector<std::size_t> shown = panel_targets(std::min(T, d.targets.size()), max_panels);
+  const bool all_shown = shown.size() == T;
   // One scale for every panel: the targets, the root and every pose's frames.
   std::vector<std::vector<model::ModuleFrames>> poses;
   double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
@@ -165,7 +182,7 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   };
   grow(chain.X_WB().translation());
   for (const auto& t : problem.targets) grow(t.X_WT.translation());
-  for (std::size_t t = 0; t < T && t < d.targets.size(); ++t) {
+  for (std::size_t t : shown) {
     poses.push_back(model::module_frames(chain, d.targets[t].q));
     for (const auto& f : poses.back()) grow(f.distal.translation()), grow(f.joint.translation());
   }
@@ -173,15 +190,20 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   const double cu = 0.5 * (umin + umax), cv = 0.5 * (vmin + vmax);
   const double scale = (panel - 16) / span;
   const double head = 34, gap = 8, labelw = 150;
-  const double W = labelw + T * (panel + gap), H = head + panel + 40;
+  const double W = labelw + shown.size() * (panel + gap), H = head + panel + 40;
   Svg s(W, H);
   s.rect(0, 0, W, H, "white");
   s.text(8, head + panel / 2 - 6, label, 20, "#c00", "start", "font-weight=\"bold\"");
   s.text(8, head + panel / 2 + 16, model::format_structure(d.design.types), 14, "#c00", "start", "font-weight=\"bold\"");
   s.text(8, head + panel / 2 + 36, "E_task " + fixed(d.e_task, 3), 12, "#333");
   s.text(8, head + panel / 2 + 52, "E_design " + fixed(d.e_design, 3), 12, "#333");
-  for (std::size_t t = 0; t < poses.size(); ++t) {
-    const double ox = labelw + t * (panel + gap), oy = head;
+  if (!all_shown) {
+    s.text(8, head + panel / 2 + 68, std::to_string(shown.size()) + " of " + std::to_string(T) + " targets shown", 12,
+           "#333");
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const std::size_t t = shown[k];
+    const double ox = labelw + k * (panel + gap), oy = head;
     auto P = [&](const Eigen::Vector3d& p) {
       const Eigen::Vector2d q = view.project(p);
       return Eigen::Vector2d(ox + panel / 2 + (q.x() - cu) * scale, oy + panel / 2 - (q.y() - cv) * scale);
@@ -197,22 +219,28 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
       }
     };
     for (std::size_t o = 0; o < T; ++o) {
-      if (o != t) triad(problem.targets[o].X_WT, 0.05, 1.2, 0.35);
+      if (o == t) continue;
+      if (all_shown) {
+        triad(problem.targets[o].X_WT, 0.05, 1.2, 0.35);
+      } else {
+        const Eigen::Vector2d c = P(problem.targets[o].X_WT.translation());
+        s.circle(c.x(), c.y(), 1.6, "#888");
+      }
     }
     triad(problem.targets[t].X_WT, 0.07, 2.4, 1.0);
     // Links: root -> joint -> distal of every module, thick grey.
     const Eigen::Vector2d root = P(chain.X_WB().translation());
     std::string path = Svg::num(root.x()) + "," + Svg::num(root.y()) + " ";
-    for (const auto& f : poses[t]) {
+    for (const auto& f : poses[k]) {
       const Eigen::Vector2d a = P(f.joint.translation()), b = P(f.distal.translation());
       path += Svg::num(a.x()) + "," + Svg::num(a.y()) + " " + Svg::num(b.x()) + "," + Svg::num(b.y()) + " ";
     }
     s.polyline(path, "#6d6d6d", 7, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
     s.polyline(path, "#d9d9d9", 4, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
     // Joints, coloured by type; S drawn as a block on its sliding part.
-    for (std::size_t m = 0; m < poses[t].size(); ++m) {
+    for (std::size_t m = 0; m < poses[k].size(); ++m) {
       const model::ModuleType type = chain.types()[m];
-      const auto& f = poses[t][m];
+      const auto& f = poses[k][m];
       if (type == model::ModuleType::kFixed) continue;
       if (type == model::ModuleType::kSlide) {
         const Eigen::Vector2d a = P(f.joint.translation()), b = P(f.distal.translation());

@@ -22,9 +22,15 @@ std::string front_plot_svg(const problems::Problem& problem, const std::vector<s
 /// A design in every target pose: one isometric panel per target (world x
 /// forward, y left, z up), links as thick lines, joints as markers coloured by
 /// module type, the target frame (bold) and the end-effector frame (thin) as
-/// axis triads, the other targets faint, the root marked.
+/// axis triads, the other targets faint, the root marked. Past `max_panels`
+/// targets, that many panels at evenly spaced targets (numbered as in the
+/// problem), the other targets as faint dots.
 std::string robot_svg(const problems::Problem& problem, const solver::DesignResult& design, const std::string& label,
-                      double panel = 190);
+                      double panel = 190, std::size_t max_panels = 16);
+
+/// The targets robot_svg draws a panel for: all, or `max_panels` evenly
+/// spaced ones (the first and the last among them).
+std::vector<std::size_t> panel_targets(std::size_t targets, std::size_t max_panels);
 
 /// Colour of a module type's joint marker (R blue, P green, Y orange, O purple, S red).
 std::string module_colour(model::ModuleType type);

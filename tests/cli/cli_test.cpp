@@ -226,6 +226,40 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
 }
 
+// A picture of a design on many targets has at most 16 panels, at evenly
+// spaced targets (the first and the last among them), and says so; on ARM's
+// 7 targets, one panel each.
+TEST(Cli, DrawShowsAtMostSixteenPanels) {
+  const fs::path many = scratch("forty.yaml");
+  {
+    std::ofstream f(many);
+    f << "name: forty\nroot:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]\nchain_axis: -z\nmodules: 6\n"
+         "reference_point: [40, 8]\ntargets:\n";
+    for (int t = 0; t < 40; ++t) f << "  - {position: [0.3, " << 0.01 * t - 0.2 << ", -0.1], rpy: [0, -pi/2, 0]}\n";
+  }
+  auto panels = [](const std::string& svg) {
+    std::vector<int> numbers;  // the panel numbers, as drawn
+    std::size_t at = 0;
+    const std::string mark = "fill=\"#111\" text-anchor=\"middle\" >";
+    while ((at = svg.find(mark, at)) != std::string::npos) {
+      at += mark.size();
+      numbers.push_back(std::stoi(svg.substr(at, svg.find('<', at) - at)));
+    }
+    return numbers;
+  };
+  const fs::path svg = scratch("forty.svg");
+  const std::string design = " --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o ";
+  ASSERT_EQ(rdopt("draw --problem " + many.string() + design + svg.string()).code, 0);
+  const std::string s40 = slurp(svg);
+  const std::vector<int> expect = {1, 4, 6, 9, 11, 14, 17, 19, 22, 24, 27, 30, 32, 35, 37, 40};  // round(1 + 39 k / 15)
+  EXPECT_EQ(panels(s40), expect);
+  EXPECT_NE(s40.find("16 of 40 targets shown"), std::string::npos);
+  ASSERT_EQ(rdopt("draw --problem problems/arm.yaml" + design + svg.string()).code, 0);
+  const std::string s7 = slurp(svg);
+  EXPECT_EQ(panels(s7), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(s7.find("targets shown"), std::string::npos);
+}
+
 // The report of a real run renders in headless Chromium without script
 // errors: the sort script ran (data-ready) and the designs table is there.
 TEST(Cli, ReportRendersInHeadlessChromium) {
