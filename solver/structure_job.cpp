@@ -9,6 +9,17 @@
 
 namespace rdopt::solver {
 
+namespace {
+// A job's optional deadline: the last field, present only when set.
+void write_deadline(ByteWriter& w, const std::optional<std::chrono::steady_clock::time_point>& d) {
+  if (d) w.i64(static_cast<long long>(d->time_since_epoch().count()));
+}
+std::optional<std::chrono::steady_clock::time_point> read_deadline(ByteReader& r) {
+  if (r.at_end()) return std::nullopt;
+  return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(r.i64()));
+}
+}  // namespace
+
 std::string encode(const ScreenJob& j) {
   ByteWriter w;
   w.str("screen");
@@ -22,7 +33,7 @@ std::string encode(const ScreenJob& j) {
   w.f64(j.ik.tolerance);
   w.i64(static_cast<long long>(j.ik.seed));
   w.i64(static_cast<long long>(j.ik.backend));
-  if (j.deadline) w.i64(static_cast<long long>(j.deadline->time_since_epoch().count()));
+  write_deadline(w, j.deadline);
   return w.bytes();
 }
 
@@ -42,9 +53,7 @@ ScreenJob decode_screen_job(ByteReader& r) {
   j.ik.tolerance = r.f64();
   j.ik.seed = static_cast<std::uint64_t>(r.i64());
   j.ik.backend = static_cast<IkBackend>(r.i64());
-  if (!r.at_end()) {
-    j.deadline = std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(r.i64()));
-  }
+  j.deadline = read_deadline(r);
   return j;
 }
 
@@ -117,7 +126,7 @@ std::string encode(const StructureJob& j) {
   w.i64(static_cast<long long>(o.ik.backend));
   w.f64(o.time_budget ? o.time_budget->count() : -1.0);
   w.i64(static_cast<long long>(o.seed));
-  if (j.deadline) w.i64(static_cast<long long>(j.deadline->time_since_epoch().count()));
+  write_deadline(w, j.deadline);
   return w.bytes();
 }
 
@@ -159,9 +168,7 @@ StructureJob decode_job(const std::string& bytes) {
   const double budget = r.f64();
   o.time_budget = budget > 0 ? std::optional(std::chrono::duration<double>(budget)) : std::nullopt;
   o.seed = static_cast<std::uint64_t>(r.i64());
-  if (!r.at_end()) {
-    j.deadline = std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(r.i64()));
-  }
+  j.deadline = read_deadline(r);
   return j;
 }
 
