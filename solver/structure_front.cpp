@@ -75,7 +75,16 @@ class InnerSolver {
       std::vector<Eigen::VectorXd> cand = seeds[t];
       cand.push_back(Eigen::VectorXd::Zero(chain.num_joints()));
       cand.insert(cand.end(), found.begin(), found.end());
-      const IkResult r = solver.solve_pose(targets_[t], cand, t);
+      // Past the deadline, one local solve from the first candidate per pose:
+      // the state stays complete, the overshoot at most one pose's solve.
+      IkResult r;
+      if (out_of_time()) {
+        IkLocalResult one = solver.solve_local(targets_[t], cand.front());
+        r.q = std::move(one.q);
+        r.error = one.error;
+      } else {
+        r = solver.solve_pose(targets_[t], cand, t);
+      }
       st.q.push_back(r.q);
       st.errors.push_back(r.error);
       st.e_task += r.error;

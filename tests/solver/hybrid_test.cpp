@@ -88,6 +88,43 @@ TEST(InnerSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   }
 }
 
+// Past its deadline a structure still returns a complete design: its first
+// initial state (lengths at 1.15x the farthest target, every module scaled
+// alike) with one local IK solve per pose from q = 0, not the multi-start.
+TEST(InnerSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
+  const problems::Problem arm = problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  const CanonicalStructure s = canonicalize(model::parse_structure("P R P R P P"));
+  ASSERT_EQ(model::format_structure(s.types), "P R P R P P");
+  ASSERT_EQ(s.reduced_bounds.size(), 6u);
+  InnerOptions o{.seed = 1};
+  o.time_budget = std::chrono::duration<double>(0.0);
+  const StructureFront f = solve_structure(arm, s, o);
+  EXPECT_TRUE(f.timed_out);
+  ASSERT_EQ(f.points.size(), 1u);
+
+  double reach = 0, lo = 0, span = 0;
+  for (const auto& t : arm.targets) reach = std::max(reach, (t.X_WT.translation() - arm.X_WB.translation()).norm());
+  for (const auto& b : s.reduced_bounds) lo += b.lower, span += b.upper - b.lower;
+  const double a = std::clamp((1.15 * reach - lo) / span, 0.0, 1.0);
+  model::Design d{s.types, {}};
+  for (const auto& b : s.reduced_bounds) d.lengths.push_back(b.lower + a * (b.upper - b.lower));
+  const model::Chain chain = arm.make_chain(d);
+  IkSolver one(chain, o.ik), multi(chain, o.ik);
+  double single = 0, restarted = 0;
+  std::vector<Eigen::VectorXd> found = {Eigen::VectorXd::Zero(chain.num_joints())};
+  for (std::size_t t = 0; t < arm.targets.size(); ++t) {
+    single += one.solve_local(arm.targets[t].X_WT, Eigen::VectorXd::Zero(chain.num_joints())).error;
+    const IkResult r = multi.solve_pose(arm.targets[t].X_WT, found, t);
+    restarted += r.error;
+    found.push_back(r.q);
+  }
+  for (std::size_t m = 0; m < d.lengths.size(); ++m) {
+    EXPECT_NEAR(f.points[0].design.lengths[m], d.lengths[m], 1e-12);
+  }
+  EXPECT_NEAR(f.points[0].e_task, single, 1e-9);
+  EXPECT_LT(restarted, single - 1e-3);  // the multi-start would have found more: the test tells them apart
+}
+
 // FK targets of D plus one target D cannot reach: at D's lengths the sum of
 // norms is the outlier's IK error alone (every other target is reached). Least
 // squares spreads the outlier's pull over all targets; reweighting (IRLS) must
