@@ -106,18 +106,13 @@ void run_enumerate(const EnumerateArgs& a) {
     o.inner = solver::HybridOptions{}.inner;
     o.polish_inner = solver::HybridOptions{}.polish_inner;
   }
-  int fill_counter = 0;
   for (const auto& [key, value] : store.all("records")) {
     const std::string base = key.substr(0, key.find('#'));
     o.done[key] = front_from_record(problem, solver::canonicalize(model::parse_structure(base)), value);
-    if (key.find('#') != std::string::npos) ++fill_counter;
   }
-  const std::size_t resumed = o.done.size();
-  o.on_batch = [&](const std::vector<solver::StructureFront>& fronts, bool fill) {
+  o.on_batch = [&](const std::vector<solver::StructureFront>& fronts, const std::vector<std::string>& keys) {
     std::map<std::string, std::string> rows;
-    for (const auto& f : fronts) {
-      rows[fill ? f.structure.key() + "#fill" + std::to_string(++fill_counter) : f.structure.key()] = front_record(f);
-    }
+    for (std::size_t i = 0; i < fronts.size(); ++i) rows[keys[i]] = front_record(fronts[i]);
     store.put("records", rows);  // one transaction per batch
   };
   ProgressPrinter progress(0.5, 30.0);
@@ -155,11 +150,13 @@ void run_enumerate(const EnumerateArgs& a) {
   std::printf("rdopt enumerate: %s (%s), %s inner solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
   std::printf("structures   %zu canonical: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
-              r.total, r.solved, resumed, r.pruned);
+              r.total, r.solved, r.resumed, r.pruned);
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");
-  std::printf("gap filling  %d rounds (of at most %d), %zu front structures polished\n", r.fill_rounds, o.fill_rounds,
+  std::printf("gap filling  %d rounds (of at most %d), %zu front structures polished", r.fill_rounds, o.fill_rounds,
               r.polished);
+  if (r.fills_resumed > 0) std::printf(", %zu jobs from the store", r.fills_resumed);
+  std::printf("\n");
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
   std::printf("wrote        %s/{front.json,history.csv,structures.csv,trials.csv,run.sqlite}\n", a.out.c_str());
 }

@@ -50,6 +50,10 @@ int hamming(const model::Structure& a, const model::Structure& b) {
 
 }  // namespace
 
+std::string fill_key(const std::string& canonical, int round, std::size_t job) {
+  return canonical + "#round" + std::to_string(round) + "." + std::to_string(job);
+}
+
 EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& o) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -93,14 +97,19 @@ EnumerationResult enumerate_structures(const problems::Problem& problem, const E
     out.search.structures.push_back(r);
   };
 
-  // A resumed run: what was solved before, whole fronts then gap fills ("key#...").
+  // A resumed run: the whole fronts solved before (gap fills are taken in
+  // their rounds, below). Stores written before fill_key() named fills
+  // "key#fillN": those are taken here, and their rounds run again.
   for (const auto& [key, front] : o.done) {
-    const std::string base = key.substr(0, key.find('#'));
-    const auto it = id_of.find(base);
+    const std::size_t hash = key.find('#');
+    const auto it = id_of.find(key.substr(0, hash));
     if (it == id_of.end()) continue;
-    const bool fill = key.find('#') != std::string::npos;
-    take(it->second, front, -1, fill);
-    if (!fill) ++out.resumed;
+    if (hash == std::string::npos) {
+      take(it->second, front, -1, false);
+      ++out.resumed;
+    } else if (key.compare(hash, 5, "#fill") == 0) {
+      take(it->second, front, -1, true);
+    }
   }
 
   auto dominated_by_bound = [&](const CanonicalStructure& s) {
@@ -165,12 +174,14 @@ EnumerationResult enumerate_structures(const problems::Problem& problem, const E
     if (ids.empty()) continue;
     const std::vector<std::string> replies = pool.run(jobs);
     std::vector<StructureFront> fronts;
+    std::vector<std::string> keys;
     for (std::size_t k = 0; k < ids.size(); ++k) {
       fronts.push_back(decode_front(replies[k], problem, all[ids[k]]));
+      keys.push_back(all[ids[k]].key());
       take(ids[k], fronts.back(), batch_no, false);
       ++out.solved;
     }
-    if (o.on_batch) o.on_batch(fronts, false);
+    if (o.on_batch) o.on_batch(fronts, keys);
     record_history();
     ++batch_no;
     interrupted = stopped() || !progress();
@@ -195,16 +206,29 @@ EnumerationResult enumerate_structures(const problems::Problem& problem, const E
       for (StructureJob& j : polish) fills.push_back(std::move(j));
       if (fills.empty()) break;
       ++out.fill_rounds;
-      std::vector<std::string> jobs;
-      for (const StructureJob& f : fills) jobs.push_back(encode(f));
-      const std::vector<std::string> replies = pool.run(jobs);
-      std::vector<StructureFront> fronts;
+      // Jobs a resumed run finds in the store are taken, the others solved;
+      // all in the plan's order (the archive's state after the round does
+      // not depend on which were stored).
+      std::vector<std::string> jobs, keys;
       for (std::size_t k = 0; k < fills.size(); ++k) {
-        const std::size_t id = id_of.at(fills[k].canonical);
-        fronts.push_back(decode_front(replies[k], problem, all[id]));
-        take(id, fronts.back(), batch_no, true);
+        keys.push_back(fill_key(fills[k].canonical, round, k));
+        if (!o.done.count(keys.back())) jobs.push_back(encode(fills[k]));
       }
-      if (o.on_batch) o.on_batch(fronts, true);
+      const std::vector<std::string> replies = jobs.empty() ? std::vector<std::string>{} : pool.run(jobs);
+      std::vector<StructureFront> fronts;
+      std::vector<std::string> new_keys;
+      for (std::size_t k = 0, r = 0; k < fills.size(); ++k) {
+        const std::size_t id = id_of.at(fills[k].canonical);
+        if (const auto stored = o.done.find(keys[k]); stored != o.done.end()) {
+          take(id, stored->second, batch_no, true);
+          ++out.fills_resumed;
+        } else {
+          fronts.push_back(decode_front(replies[r++], problem, all[id]));
+          new_keys.push_back(keys[k]);
+          take(id, fronts.back(), batch_no, true);
+        }
+      }
+      if (o.on_batch && !fronts.empty()) o.on_batch(fronts, new_keys);
       record_history();
       ++batch_no;
       if (stopped() || !progress()) {

@@ -33,10 +33,14 @@ struct EnumerateOptions {
   InnerOptions inner = thorough_inner_options();
   InnerOptions polish_inner = thorough_polish_options();
   std::uint64_t seed = 1;
-  /// Fronts solved before (a resumed run): not solved again.
+  /// Fronts solved before (a resumed run), by store key: not solved again.
+  /// A structure's whole front is keyed by its canonical key, a gap-filling
+  /// job by fill_key(); a resumed run replays the rounds (their plans depend
+  /// only on what was solved before them) and takes the fills it finds here,
+  /// so it ends with the front of an uninterrupted run.
   std::map<std::string, StructureFront> done;
-  /// After every batch: the structures just solved (to store them).
-  std::function<void(const std::vector<StructureFront>&, bool gap_filling)> on_batch = nullptr;
+  /// After every batch: the fronts just solved and their store keys.
+  std::function<void(const std::vector<StructureFront>&, const std::vector<std::string>& keys)> on_batch = nullptr;
   /// Polled between batches; true stops the enumeration there.
   std::function<bool()> stop = nullptr;
   ProgressCallback on_progress = nullptr;
@@ -46,12 +50,16 @@ struct EnumerationResult {
   SearchResult search;            ///< archive, structures (one record each), history
   std::size_t total = 0;          ///< canonical structures
   std::size_t solved = 0;         ///< solved in this run
-  std::size_t resumed = 0;        ///< taken from options.done
+  std::size_t resumed = 0;        ///< whole fronts taken from options.done
+  std::size_t fills_resumed = 0;  ///< gap-filling jobs taken from options.done
   std::size_t pruned = 0;         ///< dominated by the bound, not solved
   std::size_t polished = 0;       ///< front structures re-solved at unlimited length (plan_polish)
   int fill_rounds = 0;            ///< gap-filling rounds run
   bool complete = false;          ///< every structure solved or pruned, gaps filled
 };
+
+/// The store key of gap-filling round `round`'s job `job` on `canonical`.
+std::string fill_key(const std::string& canonical, int round, std::size_t job);
 
 EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& options);
 
