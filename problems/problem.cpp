@@ -101,7 +101,18 @@ class Parser {
                                                                "quaternion"}
                                     : std::vector<std::string>{"position", "rpy", "quaternion"});
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = vector<3>(require(map, "position", where), where + " position");
+    const YAML::Node position = require(map, "position", where);
+    X.translation() = vector<3>(position, where + " position");
+    // Far beyond any chain of modules, and where the pose errors would overflow.
+    constexpr double kMaxCoordinate = 1e6;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(X.translation()[i]) > kMaxCoordinate) {
+        std::ostringstream msg;
+        msg << where << " position[" << i << "] is " << X.translation()[i]
+            << " m: coordinates must be within 1e6 m of the origin";
+        fail(position[i], msg.str());
+      }
+    }
     const YAML::Node rpy = optional(map, "rpy");
     const YAML::Node quat = optional(map, "quaternion");
     if (rpy.IsDefined() && quat.IsDefined()) {

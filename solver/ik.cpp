@@ -169,7 +169,7 @@ IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eig
   auto run = [&](const Eigen::VectorXd& q0) {
     const IkLocalResult r = solve_local(X_WT, q0);
     best.iterations += r.iterations;
-    if (r.error < best.error) {
+    if (r.error < best.error || best.starts == 0) {  // the first start even if its error is not finite
       best.q = r.q;
       best.error = r.error;
       best.best_start = best.starts;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <thread>
 
@@ -110,6 +111,20 @@ TEST(Ik, FindsTheGlobalMinimumOfUnreachableTargetsOnATwoJointChain) {
     EXPECT_LE(r.error, grid_min + 1e-12) << "target " << t;
     EXPECT_GE(r.error, grid_min - 0.02) << "target " << t;  // the grid is within its spacing
   }
+}
+
+// A target so far that every error overflows to infinity still gets a joint
+// vector of the chain's size (the first start's): callers index it.
+TEST(Ik, ATargetWhoseErrorOverflowsStillGetsAJointVector) {
+  const Chain chain(make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}), Eigen::Isometry3d::Identity(),
+                    ChainAxis::kMinusZ);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() << 1e308, 0, 1e308;
+  IkSolver solver(chain, {.max_starts = 3});
+  const IkResult r = solver.solve_pose(far);
+  EXPECT_FALSE(std::isfinite(r.error));
+  EXPECT_EQ(r.q.size(), chain.num_joints());
+  EXPECT_EQ(r.starts, 3);
 }
 
 TEST(Ik, SameSeedSameResultAndSeedsAreUsed) {
