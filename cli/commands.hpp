@@ -6,6 +6,15 @@
 
 namespace rdopt::cli {
 
+/// --seed: a whole number from 0 (CLI11 would wrap -1 round to 2^64 - 1).
+inline const CLI::Validator kSeed(
+    [](std::string& text) {
+      return text.find_first_not_of("0123456789") == std::string::npos && !text.empty()
+                 ? std::string()
+                 : "must be a whole number from 0, got '" + text + "'";
+    },
+    "SEED");
+
 void add_eval_command(CLI::App& app);
 void add_urdf_command(CLI::App& app);
 void add_solve_command(CLI::App& app);

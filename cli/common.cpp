@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -71,6 +73,17 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
     std::filesystem::remove(tmp);
     throw UserError("cannot write " + path.string() + ": " + ec.message());
   }
+}
+
+int resolve_workers(int requested) {
+  constexpr int kMaxWorkers = 256;
+  if (requested < 0 || requested > kMaxWorkers) {
+    throw UserError("--workers must be from 1 to " + std::to_string(kMaxWorkers) + " (0: one per core), got " +
+                    std::to_string(requested));
+  }
+  if (requested > 0) return requested;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(std::min<unsigned>(n, kMaxWorkers));
 }
 
 solver::IkBackend parse_ik_backend(const std::string& text) {

@@ -30,6 +30,10 @@ problems::Problem load_problem_or_fail(const std::string& path);
 /// a rename, so readers never see a partial file. Throws UserError.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
+/// --workers: 0 means one per core; otherwise 1..256 (each is a process with
+/// its own pipes); throws UserError.
+int resolve_workers(int requested);
+
 /// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
 solver::IkBackend parse_ik_backend(const std::string& text);
 

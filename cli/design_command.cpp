@@ -94,7 +94,7 @@ void add_design_command(CLI::App& app) {
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"Y P F F S F\"")->required();
   CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)");
   cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
-  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--thorough", args->thorough,
                 "The reference fronts' settings (rdopt enumerate): more starts and sweep points; "
                 "overrides the tuning options below");

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -98,7 +97,7 @@ void run_enumerate(const EnumerateArgs& a) {
   }
 
   solver::EnumerateOptions o;
-  o.workers = a.workers > 0 ? a.workers : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  o.workers = resolve_workers(a.workers);
   o.seed = a.seed;
   o.batch = a.batch;
   o.fill_rounds = a.fill_rounds;
@@ -169,8 +168,8 @@ void add_enumerate_command(CLI::App& app) {
       "enumerate", "Reference front: solve every canonical structure thoroughly (resumable with --resume)");
   cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--out", args->out, "Run folder (must not hold a run unless --resume)")->required();
-  cmd->add_option("--workers", args->workers, "Worker processes (default: the number of cores)");
-  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
+  cmd->add_option("--workers", args->workers, "Worker processes, 1-256 (default: one per core)");
+  cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
   cmd->add_option("--batch", args->batch, "Structures per batch (one store transaction each)")->capture_default_str();
@@ -181,6 +180,7 @@ void add_enumerate_command(CLI::App& app) {
       "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference --resume\n");
   cmd->callback([args] {
     if (args->batch < 1) throw UserError("--batch must be at least 1");
+    resolve_workers(args->workers);  // before the run folder is made
     if (args->fill_rounds < 0) throw UserError("--fill-rounds must not be negative");
     run_enumerate(*args);
   });

@@ -79,7 +79,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();
   cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
   cmd->add_option("--json", args->json, "Also write the result in SPEC.md's JSON layout to this file");
-  cmd->add_option("--seed", args->seed, "Seed of the IK's random restarts")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the IK's random restarts")->check(kSeed)->capture_default_str();
   cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
   cmd->footer(
       "Example:\n"

@@ -155,7 +155,7 @@ void add_show_commands(CLI::App& app) {
   c->add_option("--modules", draw->modules, "Module types root to tip")->required();
   c->add_option("--lengths", draw->lengths, "Module lengths in metres, comma separated")->required();
   c->add_option("-o,--output", draw->output, "Output SVG")->capture_default_str();
-  c->add_option("--seed", draw->seed, "Seed of the IK restarts")->capture_default_str();
+  c->add_option("--seed", draw->seed, "Seed of the IK restarts")->check(kSeed)->capture_default_str();
   c->footer("Example:\n  rdopt draw --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o arm-a.svg\n");
   c->callback([draw] { run_draw(*draw); });
 

@@ -4,7 +4,6 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
-#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -49,11 +48,6 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
           {"workers", std::to_string(a.workers)},
           {"starts", std::to_string(a.starts)},
           {"ik_backend", a.ik_backend}};
-}
-
-int default_workers() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
 }
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
@@ -148,7 +142,7 @@ void run_solve(SolveArgs a) {
   if (a.method == "blackbox" && a.structures_given) throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
   if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
   const problems::Problem problem = load_problem_or_fail(a.problem);
-  if (a.workers < 0) throw UserError("--workers must be at least 1");
+  const int workers = resolve_workers(a.workers);
   if (a.starts < 1) throw UserError("--starts must be at least 1");
   parse_ik_backend(a.ik_backend);
   if (!store) {
@@ -161,7 +155,6 @@ void run_solve(SolveArgs a) {
   }
   SqliteEvaluationStore evaluations(*store, offset);
 
-  const int workers = a.workers > 0 ? a.workers : default_workers();
 
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
@@ -253,8 +246,8 @@ void add_solve_command(CLI::App& app) {
   CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
   CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
   CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
-  cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
-  cmd->add_option("--workers", args->workers, "Worker threads (default: the number of cores)");
+  cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
+  cmd->add_option("--workers", args->workers, "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();

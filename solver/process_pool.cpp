@@ -55,10 +55,20 @@ bool receive(int fd, std::string& msg) {
 ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)), work_(std::move(work)) {
   if (workers_ < 2) return;
   for (int w = 0; w < workers_; ++w) {
-    int down[2], up[2];
-    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error("ProcessPool: pipe failed");
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("ProcessPool: fork failed: ") + std::strerror(errno));
+    int down[2] = {-1, -1}, up[2] = {-1, -1};
+    const bool piped = ::pipe(down) == 0 && ::pipe(up) == 0;
+    const int error = errno;
+    const pid_t pid = piped ? ::fork() : -1;
+    if (pid < 0) {
+      // The workers started so far get EOF and are reaped: no half-built pool stays behind.
+      const std::string why = std::strerror(piped ? errno : error);
+      for (int fd : {down[0], down[1], up[0], up[1]}) {
+        if (fd >= 0) ::close(fd);
+      }
+      release();
+      throw std::runtime_error(std::string("ProcessPool: ") + (piped ? "fork" : "pipe") + " failed for worker " +
+                               std::to_string(w + 1) + " of " + std::to_string(workers_) + ": " + why);
+    }
     if (pid == 0) {
       // The worker: close what belongs to the parent and the other workers.
       ::close(down[1]);
@@ -85,7 +95,9 @@ ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)
   }
 }
 
-ProcessPool::~ProcessPool() {
+ProcessPool::~ProcessPool() { release(); }
+
+void ProcessPool::release() {
   for (Worker& w : children_) {
     ::close(w.to_child);  // EOF: the worker leaves its loop
     ::close(w.from_child);
@@ -95,6 +107,7 @@ ProcessPool::~ProcessPool() {
     while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
   }
+  children_.clear();
 }
 
 std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs) {

@@ -18,6 +18,8 @@ class ProcessPool {
   using Work = std::function<std::string(const std::string& job)>;
 
   /// workers >= 2 forks that many processes; 1 runs the jobs in this process.
+  /// Throws std::runtime_error (after reaping the workers it started) if a
+  /// pipe or a fork fails.
   ProcessPool(int workers, Work work);
   ~ProcessPool();
   ProcessPool(const ProcessPool&) = delete;
@@ -34,6 +36,7 @@ class ProcessPool {
     int to_child = -1;
     int from_child = -1;
   };
+  void release();  // EOF to every worker, then reap them
   int workers_;
   Work work_;
   std::vector<Worker> children_;

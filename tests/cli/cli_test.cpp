@@ -209,6 +209,9 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
       {"--trials -3", "--trials must be positive"},
       {"--time 0", "--time must be positive"},
       {"--time -2", "--time must be positive"},
+      {"--time 1 --workers 100000", "--workers must be from 1 to 256"},
+      {"--time 1 --workers -1", "--workers must be from 1 to 256"},
+      {"--time 1 --seed -1", "--seed: must be a whole number from 0, got '-1'"},
   };
   for (const auto& [args, expected] : cases) {
     const fs::path out = scratch("never");
@@ -224,6 +227,11 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   const CommandRun r2 = rdopt("solve --problem problems/arm.yaml --structures 2 --out /proc/rdopt-cannot-exist");
   EXPECT_EQ(r2.code, 2);
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
+  const fs::path never = scratch("never-enum");
+  const CommandRun r3 = rdopt("enumerate --problem problems/arm.yaml --workers 300 --out " + never.string());
+  EXPECT_EQ(r3.code, 2);
+  EXPECT_NE(r3.err.find("--workers must be from 1 to 256"), std::string::npos) << r3.err;
+  EXPECT_FALSE(fs::exists(never));
 }
 
 // A picture of a design on many targets has at most 16 panels, at evenly

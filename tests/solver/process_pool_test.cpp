@@ -1,7 +1,11 @@
 #include "solver/process_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <set>
 
@@ -52,6 +56,30 @@ TEST(ProcessPool, PropagatesAWorkersException) {
   ProcessPool pool(2, square);
   EXPECT_THROW(pool.run({job_of(1), job_of(-1), job_of(2)}), std::runtime_error);
   EXPECT_EQ(ByteReader(pool.run({job_of(4)}).front()).f64(), 16.0);  // still usable
+}
+
+// Out of file descriptors part-way (a low RLIMIT_NOFILE, in a child process
+// of the test): the constructor throws and leaves no worker behind.
+TEST(ProcessPool, AFailedStartReapsTheWorkersItStarted) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const rlimit low{32, 32};
+    if (::setrlimit(RLIMIT_NOFILE, &low) != 0) ::_exit(10);
+    int code = 11;  // no exception
+    try {
+      ProcessPool pool(64, square);  // 4 descriptors a worker
+    } catch (const std::runtime_error& e) {
+      const bool named = std::string(e.what()).find("pipe failed for worker") != std::string::npos;
+      // Every worker started was reaped: this process has no children left.
+      code = !named ? 12 : (::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD) ? 0 : 13;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit, 11: no exception, 12: another message, 13: workers left";
 }
 
 TEST(ByteCodec, RoundTripsAndRejectsTruncatedRecords) {
