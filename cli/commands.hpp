@@ -4,6 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
 namespace rdopt::cli {
 
 /// --seed: a whole number from 0 (CLI11 would wrap -1 round to 2^64 - 1).
@@ -14,6 +18,21 @@ inline const CLI::Validator kSeed(
                  : "must be a whole number from 0, got '" + text + "'";
     },
     "SEED");
+
+/// A finite number > 0 (kPositive) or >= 0 (kNonNegative).
+inline CLI::Validator finite_at_least(double lowest, bool strict, const char* name) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && (strict ? v > lowest : v >= lowest);
+        return ok ? std::string() : "must be a finite number " + std::string(strict ? "> " : ">= ") +
+                                        CLI::detail::to_string(lowest) + ", got '" + text + "'";
+      },
+      name);
+}
+inline const CLI::Validator kPositive = finite_at_least(0.0, true, "POSITIVE");
+inline const CLI::Validator kNonNegative = finite_at_least(0.0, false, "NONNEGATIVE");
 
 void add_eval_command(CLI::App& app);
 void add_urdf_command(CLI::App& app);

@@ -92,7 +92,8 @@ void add_design_command(CLI::App& app) {
       "design", "Solve one structure: its optimal lengths and joint vectors along its front (or at one total length)");
   cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"Y P F F S F\"")->required();
-  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)");
+  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)")
+      ->check(kPositive);
   cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--thorough", args->thorough,
@@ -100,26 +101,27 @@ void add_design_command(CLI::App& app) {
                 "overrides the tuning options below");
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
-  cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->capture_default_str();
-  cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")
+  cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--top-reweight-rounds", args->inner.top_reweight_rounds,
                   "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
+      ->check(CLI::Range(-1, 100))
       ->capture_default_str();
-  cmd->add_option("--refine-points", args->inner.refine_points, "Points of the adaptive second sweep batch")
+  cmd->add_option("--refine-points", args->inner.refine_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->capture_default_str();
-  cmd->add_option("--nlp-iterations", args->inner.nlp_max_iterations, "Ipopt's max_iter per solve")
+  cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
+  cmd->add_option("--nlp-iterations", args->inner.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--top-starts", args->inner.top_starts, "Initial candidates solved at unlimited length")
+  cmd->add_option("--top-starts", args->inner.top_starts, "Initial candidates solved at unlimited length")->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--branch-rounds", args->inner.branch_rounds, "Branch-switching rounds where targets are missed")
+  cmd->add_option("--branch-rounds", args->inner.branch_rounds, "Branch-switching rounds where targets are missed")->check(CLI::Range(0, 100))
       ->capture_default_str();
-  cmd->add_option("--branch-alternatives", args->inner.branch_alternatives, "IK branches tried per target")
+  cmd->add_option("--branch-alternatives", args->inner.branch_alternatives, "IK branches tried per target")->check(CLI::Range(0, 100))
       ->capture_default_str();
-  cmd->add_option("--branch-threshold", args->inner.branch_threshold, "Branch switching below this E_task per target")
+  cmd->add_option("--branch-threshold", args->inner.branch_threshold, "Branch switching below this E_task per target")->check(kNonNegative)
       ->capture_default_str();
-  cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")
+  cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->footer(
       "Examples:\n"

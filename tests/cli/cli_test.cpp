@@ -131,6 +131,11 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
       {"eval " + kArmA + " --starts 0", "--starts must be at least 1"},
       {"urdf --modules \"P F\" --lengths 0.1,0.1 --axis y -o x.urdf", "--axis"},
       {"urdf --modules \"P F\" --lengths 0.1,0.1 -o /nonexistent/dir/x.urdf", "cannot write"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --sweep-points 0", "not in range 1 to 1000"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --nlp-tolerance -1",
+       "--nlp-tolerance: must be a finite number > 0, got '-1'"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --length-sum nan",
+       "--length-sum: must be a finite number > 0, got 'nan'"},
   };
   for (const auto& [args, expected] : cases) {
     const CommandRun r = rdopt(args);
