@@ -155,7 +155,6 @@ void run_solve(SolveArgs a) {
   }
   SqliteEvaluationStore evaluations(*store, offset);
 
-
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
   g_interrupted = false;

@@ -57,11 +57,10 @@ ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)
   for (int w = 0; w < workers_; ++w) {
     int down[2] = {-1, -1}, up[2] = {-1, -1};
     const bool piped = ::pipe(down) == 0 && ::pipe(up) == 0;
-    const int error = errno;
     const pid_t pid = piped ? ::fork() : -1;
     if (pid < 0) {
       // The workers started so far get EOF and are reaped: no half-built pool stays behind.
-      const std::string why = std::strerror(piped ? errno : error);
+      const std::string why = std::strerror(errno);  // of the pipe or the fork that failed
       for (int fd : {down[0], down[1], up[0], up[1]}) {
         if (fd >= 0) ::close(fd);
       }
