@@ -169,7 +169,8 @@ void add_show_commands(CLI::App& app) {
   CLI::App* e = app.add_subcommand("export", "Write the URDF of one of a run's designs");
   e->add_option("dir", ex->dir, "Run folder")->required();
   CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
-  CLI::Option* index = e->add_option("--index", ex->index, "Or the design's index in front.json");
+  CLI::Option* index =
+      e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")->check(CLI::Range(0, 1 << 30));
   label->excludes(index);
   e->add_option("--problem", ex->problem, "Problem file (default: the one the run names)");
   e->add_option("-o,--output", ex->output, "Output URDF")->required();

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <thread>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -237,6 +238,39 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   EXPECT_EQ(r3.code, 2);
   EXPECT_NE(r3.err.find("--workers must be from 1 to 256"), std::string::npos) << r3.err;
   EXPECT_FALSE(fs::exists(never));
+}
+
+// export writes the URDF the run folder holds for a design (by index), or a
+// representative's (by label); bad indices and labels get one line.
+TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
+  const fs::path run = scratch("export-run"), urdf = scratch("export.urdf");
+  fs::remove_all(run);
+  ASSERT_EQ(rdopt("solve --method blackbox --problem problems/arm.yaml --trials 1000 --seed 1 --out " + run.string()).code, 0);
+  // urdf/dNNNN.urdf: the designs inside the reference box, by index in front.json.
+  std::vector<fs::path> kept;
+  for (const auto& f : fs::directory_iterator(run / "urdf")) kept.push_back(f.path());
+  ASSERT_FALSE(kept.empty());
+  std::sort(kept.begin(), kept.end());
+  const fs::path last = kept.back();
+  const int index = std::stoi(last.stem().string().substr(1));
+  const CommandRun one = rdopt("export " + run.string() + " --index " + std::to_string(index) + " -o " + urdf.string());
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(slurp(urdf), slurp(last)) << last;
+  const CommandRun a = rdopt("export " + run.string() + " --label A -o " + urdf.string());
+  EXPECT_EQ(a.code, 0) << a.err;
+  const std::size_t n = nlohmann::json::parse(slurp(run / "front.json")).at("designs").size();
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--index " + std::to_string(n), "the front has " + std::to_string(n) + " designs"},
+      {"--index -1", "--index: Value -1 not in range 0"},
+      {"--label ZZ", "--label ZZ: the run's representatives are A"},
+      {"", "give --label or --index"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const CommandRun r = rdopt("export " + run.string() + " " + args + " -o " + urdf.string());
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
 }
 
 // A picture of a design on many targets has at most 16 panels, at evenly
