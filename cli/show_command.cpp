@@ -36,10 +36,24 @@ solver::RunResult load_front(const fs::path& dir) {
   }
 }
 
-problems::Problem problem_of(const solver::RunResult& run, const std::string& given) {
+// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
+// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
+// above it (so `rdopt show bench/reference` or a run under runs/ finds problems/arm.yaml from anywhere).
+std::string locate_problem_file(const solver::RunResult& run, const fs::path& dir) {
+  const fs::path p = run.problem_file;
+  if (p.empty() || p.is_absolute() || fs::exists(p)) return run.problem_file;
+  std::error_code ec;
+  for (fs::path up = fs::absolute(dir, ec); !ec && !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up / p)) return (up / p).string();
+    if (up == up.parent_path()) break;
+  }
+  return run.problem_file;
+}
+
+problems::Problem problem_of(const solver::RunResult& run, const fs::path& dir, const std::string& given) {
   if (!given.empty()) return load_problem_or_fail(given);
   if (run.problem_file.empty()) throw UserError("the run does not name its problem file; pass --problem");
-  return load_problem_or_fail(run.problem_file);
+  return load_problem_or_fail(locate_problem_file(run, dir));
 }
 
 struct DrawArgs {
@@ -62,7 +76,7 @@ void run_draw(const DrawArgs& a) {
 }
 
 struct ShowArgs {
-  std::string dir, problem;
+  std::string dir;
 };
 
 void run_show(const ShowArgs& a) {
@@ -89,9 +103,9 @@ void run_show(const ShowArgs& a) {
               inside, run.hypervolume);
   // Quoted against the problem's reference front where the problem file still loads and names one.
   std::optional<double> ref;
-  if (!run.problem_file.empty() && fs::exists(run.problem_file)) {
+  if (const std::string pf = locate_problem_file(run, dir); !pf.empty() && fs::exists(pf)) {
     try {
-      ref = reference_hypervolume(problems::load_problem(run.problem_file));
+      ref = reference_hypervolume(problems::load_problem(pf));
     } catch (const problems::ProblemError&) {
     }
   }
@@ -117,7 +131,7 @@ struct ExportArgs {
 
 void run_export(const ExportArgs& a) {
   const solver::RunResult run = load_front(a.dir);
-  const problems::Problem problem = problem_of(run, a.problem);
+  const problems::Problem problem = problem_of(run, a.dir, a.problem);
   std::size_t i = 0;
   if (a.index >= 0) {
     if (a.index >= static_cast<int>(run.designs.size())) {

@@ -36,11 +36,11 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-// Runs rdopt with `args` (shell syntax) from the source directory.
-CommandRun rdopt(const std::string& args) {
+// Runs rdopt with `args` (shell syntax) from the source directory, or from `cwd`.
+CommandRun rdopt(const std::string& args, const std::string& cwd = RDOPT_SOURCE_DIR) {
   const fs::path dir = fs::temp_directory_path() / ("rdopt_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string cmd = std::string("cd ") + RDOPT_SOURCE_DIR + " && " + RDOPT_BINARY + " " + args +
+  const std::string cmd = "cd " + cwd + " && " + RDOPT_BINARY + " " + args +
                           " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
@@ -271,6 +271,25 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
   }
+  // The run names its problem as given, relative to where it was started: a copy of the run under tree/runs/ with
+  // the problem at tree/problems/ is found from any directory, by the folders above the run (and with it the
+  // problem's reference front, for show's percentage).
+  const fs::path tree = scratch("export-tree");
+  fs::remove_all(tree);
+  fs::create_directories(tree / "problems");
+  fs::create_directories(tree / "runs" / "arm");
+  fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems" / "arm.yaml", tree / "problems" / "arm.yaml");
+  fs::copy_file(run / "front.json", tree / "runs" / "arm" / "front.json");
+  fs::create_directory_symlink(fs::path(RDOPT_SOURCE_DIR) / "bench", tree / "bench");  // the reference front
+  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json")).problem_file, "problems/arm.yaml");
+  const CommandRun moved = rdopt("export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) +
+                                     " -o " + urdf.string(),
+                                 "/");
+  ASSERT_EQ(moved.code, 0) << moved.err;
+  EXPECT_EQ(slurp(urdf), slurp(last));
+  const CommandRun shown = rdopt("show " + (tree / "runs" / "arm").string(), "/");
+  ASSERT_EQ(shown.code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("% of the reference front's"), std::string::npos) << shown.out;
 }
 
 // A picture of a design on many targets has at most 16 panels, at evenly
