@@ -4,18 +4,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
 namespace rdopt::cli {
 
-/// --seed: a whole number from 0 (CLI11 would wrap -1 round to 2^64 - 1).
+/// --seed: a whole number from 0 to 2^64 - 1 (CLI11 would wrap -1 round to 2^64 - 1 and saturate 2^64 to it).
 inline const CLI::Validator kSeed(
     [](std::string& text) {
-      return text.find_first_not_of("0123456789") == std::string::npos && !text.empty()
-                 ? std::string()
-                 : "must be a whole number from 0, got '" + text + "'";
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+        return "must be a whole number from 0, got '" + text + "'";
+      }
+      errno = 0;
+      std::strtoull(text.c_str(), nullptr, 10);  // CLI11 would saturate an overflow to 2^64 - 1
+      return errno == ERANGE ? "must be at most 18446744073709551615, got " + text : std::string();
     },
     "SEED");
 

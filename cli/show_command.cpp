@@ -26,11 +26,21 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-solver::RunResult load_front(const fs::path& dir) {
-  const fs::path f = dir / "front.json";
-  if (!fs::exists(f)) throw UserError(dir.string() + ": no front.json (not a run folder, or nothing written yet)");
+// A run folder (its front.json), or any front file in SPEC's layout (bench/reference/arm.json, eval --json).
+struct Front {
+  fs::path dir;  ///< the run folder, or the file's folder
+  solver::RunResult run;
+};
+
+Front load_front(const std::string& given) {
+  if (given.empty()) throw UserError("give a run folder or a front.json");
+  std::error_code ec;
+  const bool file = fs::is_regular_file(given, ec);
+  const fs::path dir = file ? fs::path(given).parent_path() : fs::path(given);
+  const fs::path f = file ? fs::path(given) : dir / "front.json";
+  if (!fs::exists(f)) throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
   try {
-    return solver::run_result_from_json(slurp(f));
+    return {dir.empty() ? fs::path(".") : dir, solver::run_result_from_json(slurp(f))};
   } catch (const std::invalid_argument& e) {
     throw UserError(f.string() + ": " + e.what());
   }
@@ -80,8 +90,9 @@ struct ShowArgs {
 };
 
 void run_show(const ShowArgs& a) {
-  const solver::RunResult run = load_front(a.dir);
-  const fs::path dir = a.dir;
+  const Front front = load_front(a.dir);
+  const solver::RunResult& run = front.run;
+  const fs::path& dir = front.dir;
   std::size_t inside = 0;
   for (const auto& d : run.designs) inside += d.e_task < run.reference_point[0] && d.e_design < run.reference_point[1];
   std::printf("run          %s\n", a.dir.c_str());
@@ -130,8 +141,9 @@ struct ExportArgs {
 };
 
 void run_export(const ExportArgs& a) {
-  const solver::RunResult run = load_front(a.dir);
-  const problems::Problem problem = problem_of(run, a.dir, a.problem);
+  const Front front = load_front(a.dir);
+  const solver::RunResult& run = front.run;
+  const problems::Problem problem = problem_of(run, front.dir, a.problem);
   std::size_t i = 0;
   if (a.index >= 0) {
     if (a.index >= static_cast<int>(run.designs.size())) {
@@ -175,13 +187,13 @@ void add_show_commands(CLI::App& app) {
 
   auto show = std::make_shared<ShowArgs>();
   CLI::App* s = app.add_subcommand("show", "Summary of a finished or interrupted run");
-  s->add_option("dir", show->dir, "Run folder")->required();
+  s->add_option("dir", show->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
   s->footer("Example:\n  rdopt show runs/arm\n");
   s->callback([show] { run_show(*show); });
 
   auto ex = std::make_shared<ExportArgs>();
   CLI::App* e = app.add_subcommand("export", "Write the URDF of one of a run's designs");
-  e->add_option("dir", ex->dir, "Run folder")->required();
+  e->add_option("dir", ex->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
   CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
   CLI::Option* index =
       e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")->check(CLI::Range(0, 1 << 30));

@@ -259,6 +259,8 @@ Problem parse_problem(std::string_view yaml, const std::string& source) {
 }
 
 Problem load_problem(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw ProblemError(file.string() + ":1: is a directory, not a problem file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ProblemError(file.string() + ":1: cannot open the problem file");
   std::ostringstream ss;

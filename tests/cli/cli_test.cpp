@@ -218,6 +218,7 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
       {"--time 1 --workers 100000", "--workers must be from 1 to 256"},
       {"--time 1 --workers -1", "--workers must be from 1 to 256"},
       {"--time 1 --seed -1", "--seed: must be a whole number from 0, got '-1'"},
+      {"--time 1 --seed 18446744073709551616", "--seed: must be at most 18446744073709551615"},  // 2^64
   };
   for (const auto& [args, expected] : cases) {
     const fs::path out = scratch("never");
@@ -290,6 +291,10 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
   const CommandRun shown = rdopt("show " + (tree / "runs" / "arm").string(), "/");
   ASSERT_EQ(shown.code, 0) << shown.err;
   EXPECT_NE(shown.out.find("% of the reference front's"), std::string::npos) << shown.out;
+  // A front file names its run as well as its folder does.
+  const CommandRun by_file = rdopt("show " + (tree / "runs" / "arm" / "front.json").string(), "/");
+  ASSERT_EQ(by_file.code, 0) << by_file.err;
+  EXPECT_EQ(by_file.out.substr(by_file.out.find('\n')), shown.out.substr(shown.out.find('\n')));
 }
 
 // A picture of a design on many targets has at most 16 panels, at evenly

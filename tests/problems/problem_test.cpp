@@ -175,6 +175,12 @@ TEST(Problems, ReportsAMissingFile) {
   } catch (const ProblemError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml:1: cannot open the problem file");
   }
+  try {
+    load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems");  // a directory opens as an empty stream
+    FAIL();
+  } catch (const ProblemError& e) {
+    EXPECT_EQ(std::string(e.what()), std::string(RDOPT_SOURCE_DIR) + "/problems:1: is a directory, not a problem file");
+  }
 }
 
 TEST(Problems, MakeChainChecksTheModuleCount) {
