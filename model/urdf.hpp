@@ -21,7 +21,7 @@
 namespace rdopt::model {
 
 struct UrdfOptions {
-  std::string robot_name = "rdopt_robot";
+  std::string robot_name = "rdopt_robot";  ///< any text; written XML-escaped
   double link_radius = 0.015;  ///< m
   double density = 2.0;        ///< kg per metre of link
   double joint_effort = 10.0;  ///< N m (revolute) / N (prismatic) limit

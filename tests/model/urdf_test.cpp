@@ -118,5 +118,15 @@ TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
   EXPECT_DOUBLE_EQ(f->length, 0.05);
 }
 
+// The robot name is free text: markup characters in it are escaped, and urdfdom reads the name back as given.
+TEST(Urdf, TheRobotNameIsEscaped) {
+  const Chain chain(make_design("R F", {0.1, 0.1}), Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
+  UrdfOptions o;
+  o.robot_name = "arm <v2> & \"B\"";
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain, o));
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->getName(), o.robot_name);
+}
+
 }  // namespace
 }  // namespace rdopt::model
