@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "cli/common.hpp"
 #include "model/format.hpp"
@@ -10,6 +12,19 @@
 namespace rdopt::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw UserError(p.string() + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
 
 void prepare_run_folder(const fs::path& dir) {
   std::error_code ec;
@@ -88,6 +103,38 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
   }
   std::fclose(f);
   return out;
+}
+
+Front load_front(const std::string& given) {
+  if (given.empty()) throw UserError("give a run folder or a front.json");
+  std::error_code ec;
+  const bool file = fs::is_regular_file(given, ec);
+  const fs::path dir = file ? fs::path(given).parent_path() : fs::path(given);
+  const fs::path f = file ? fs::path(given) : dir / "front.json";
+  if (!fs::exists(given, ec)) throw UserError(given + ": no such file or folder");
+  if (!fs::exists(f, ec)) throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
+  try {
+    return {dir.empty() ? fs::path(".") : dir, solver::run_result_from_json(read_text(f))};
+  } catch (const std::invalid_argument& e) {
+    throw UserError(f.string() + ": " + e.what());
+  }
+}
+
+std::string locate_problem_file(const solver::RunResult& run, const fs::path& dir) {
+  const fs::path p = run.problem_file;
+  if (p.empty() || p.is_absolute() || fs::exists(p)) return run.problem_file;
+  std::error_code ec;
+  for (fs::path up = fs::absolute(dir, ec); !ec && !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up / p)) return (up / p).string();
+    if (up == up.parent_path()) break;
+  }
+  return run.problem_file;
+}
+
+problems::Problem problem_of(const solver::RunResult& run, const fs::path& dir, const std::string& given) {
+  if (!given.empty()) return load_problem_or_fail(given);
+  if (run.problem_file.empty()) throw UserError("the run does not name its problem file; pass --problem");
+  return load_problem_or_fail(locate_problem_file(run, dir));
 }
 
 }  // namespace rdopt::cli

@@ -1,10 +1,11 @@
-// The files of a run folder: front.json, trials.csv, history.csv.
+// The files of a run folder: front.json, trials.csv, history.csv; reading a run back.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
 #include "problems/problem.hpp"
+#include "solver/result.hpp"
 #include "solver/search.hpp"
 
 namespace rdopt::cli {
@@ -24,5 +25,22 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
 /// search solved structures) atomically.
 void write_run_files(const std::filesystem::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search);
+
+/// A run's front: from a run folder (its front.json) or from any front file in SPEC's layout (a run's front.json,
+/// bench/reference/arm.json, eval --json's output).
+struct Front {
+  std::filesystem::path dir;  ///< the run folder, or the file's folder
+  solver::RunResult run;
+};
+/// Throws UserError if there is no front there or it does not parse.
+Front load_front(const std::string& folder_or_file);
+
+/// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
+/// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
+/// above it (so bench/reference/arm.json, or a run under runs/, finds problems/arm.yaml from anywhere).
+std::string locate_problem_file(const solver::RunResult& run, const std::filesystem::path& dir);
+
+/// `given` if not empty, else the run's own problem file (located as above). Throws UserError.
+problems::Problem problem_of(const solver::RunResult& run, const std::filesystem::path& dir, const std::string& given);
 
 }  // namespace rdopt::cli

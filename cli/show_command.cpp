@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/pictures.hpp"
+#include "cli/run_files.hpp"
 #include "model/urdf.hpp"
 #include "solver/result.hpp"
 #include "solver/search.hpp"
@@ -24,46 +25,6 @@ std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-// A run folder (its front.json), or any front file in SPEC's layout (bench/reference/arm.json, eval --json).
-struct Front {
-  fs::path dir;  ///< the run folder, or the file's folder
-  solver::RunResult run;
-};
-
-Front load_front(const std::string& given) {
-  if (given.empty()) throw UserError("give a run folder or a front.json");
-  std::error_code ec;
-  const bool file = fs::is_regular_file(given, ec);
-  const fs::path dir = file ? fs::path(given).parent_path() : fs::path(given);
-  const fs::path f = file ? fs::path(given) : dir / "front.json";
-  if (!fs::exists(f)) throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
-  try {
-    return {dir.empty() ? fs::path(".") : dir, solver::run_result_from_json(slurp(f))};
-  } catch (const std::invalid_argument& e) {
-    throw UserError(f.string() + ": " + e.what());
-  }
-}
-
-// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
-// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
-// above it (so `rdopt show bench/reference` or a run under runs/ finds problems/arm.yaml from anywhere).
-std::string locate_problem_file(const solver::RunResult& run, const fs::path& dir) {
-  const fs::path p = run.problem_file;
-  if (p.empty() || p.is_absolute() || fs::exists(p)) return run.problem_file;
-  std::error_code ec;
-  for (fs::path up = fs::absolute(dir, ec); !ec && !up.empty(); up = up.parent_path()) {
-    if (fs::exists(up / p)) return (up / p).string();
-    if (up == up.parent_path()) break;
-  }
-  return run.problem_file;
-}
-
-problems::Problem problem_of(const solver::RunResult& run, const fs::path& dir, const std::string& given) {
-  if (!given.empty()) return load_problem_or_fail(given);
-  if (run.problem_file.empty()) throw UserError("the run does not name its problem file; pass --problem");
-  return load_problem_or_fail(locate_problem_file(run, dir));
 }
 
 struct DrawArgs {

@@ -1,11 +1,10 @@
 // rdopt verify: recomputes a result file's errors by FK and checks them.
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/run_files.hpp"
 #include "solver/verify.hpp"
 
 namespace rdopt::cli {
@@ -24,17 +23,9 @@ class VerifyFailed : public std::runtime_error {
 };
 
 void run_verify(const VerifyArgs& a) {
-  const problems::Problem problem = load_problem_or_fail(a.problem);
-  std::ifstream in(a.file, std::ios::binary);
-  if (!in) throw UserError(a.file + ": cannot open the result file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  solver::RunResult run;
-  try {
-    run = solver::run_result_from_json(ss.str());
-  } catch (const std::invalid_argument& e) {
-    throw UserError(a.file + ": " + e.what());
-  }
+  const Front front = load_front(a.file);
+  const solver::RunResult& run = front.run;
+  const problems::Problem problem = problem_of(run, front.dir, a.problem);
   if (run.problem != problem.name) {
     std::printf("note: %s is for problem '%s', checking against '%s'\n", a.file.c_str(),
                 run.problem.c_str(), problem.name.c_str());
@@ -59,8 +50,8 @@ void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* cmd = app.add_subcommand(
       "verify", "Recompute every error of a result file by FK and check it (exit 0: verified, 1: not)");
-  cmd->add_option("file", args->file, "Result file (front.json or eval --json output)")->required();
-  cmd->add_option("--problem", args->problem, "Problem file the result is for")->required();
+  cmd->add_option("file", args->file, "Result file (front.json, eval --json output) or a run folder")->required();
+  cmd->add_option("--problem", args->problem, "Problem file the result is for (default: the one it names)");
   cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")->capture_default_str();
   cmd->footer(
       "Example:\n"

@@ -204,6 +204,9 @@ TEST(Cli, VerifyRejectsATamperedFront) {
   const CommandRun bad = rdopt("verify " + json.string() + " --problem problems/arm.yaml");
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  const CommandRun missing = rdopt("verify /nonexistent/front.json --problem problems/arm.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "rdopt: error: /nonexistent/front.json: no such file or folder\n");
 }
 
 TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
@@ -291,6 +294,9 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
   const CommandRun shown = rdopt("show " + (tree / "runs" / "arm").string(), "/");
   ASSERT_EQ(shown.code, 0) << shown.err;
   EXPECT_NE(shown.out.find("% of the reference front's"), std::string::npos) << shown.out;
+  // verify takes the run folder and the problem the run names.
+  const CommandRun verified = rdopt("verify " + (tree / "runs" / "arm").string(), "/");
+  EXPECT_EQ(verified.code, 0) << verified.out << verified.err;
   // A front file names its run as well as its folder does.
   const CommandRun by_file = rdopt("show " + (tree / "runs" / "arm" / "front.json").string(), "/");
   ASSERT_EQ(by_file.code, 0) << by_file.err;
