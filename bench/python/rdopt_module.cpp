@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "model/format.hpp"
 #include "model/module.hpp"
 #include "solver/blackbox.hpp"
 #include "solver/hybrid.hpp"
@@ -59,7 +60,11 @@ PYBIND11_MODULE(rdopt, m) {
       .def_readonly("name", &problems::Problem::name)
       .def_readonly("num_modules", &problems::Problem::num_modules)
       .def_readonly("reference_point", &problems::Problem::reference_point)
-      .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); });
+      .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); })
+      .def("__repr__", [](const problems::Problem& p) {
+        return "<rdopt.Problem '" + p.name + "': " + std::to_string(p.targets.size()) + " targets, " +
+               std::to_string(p.num_modules) + " modules>";
+      });
 
   py::class_<solver::TargetResult>(m, "TargetResult")
       .def_property_readonly("q", [](const solver::TargetResult& t) {
@@ -67,14 +72,22 @@ PYBIND11_MODULE(rdopt, m) {
       })
       .def_readonly("error", &solver::TargetResult::error)
       .def_readonly("position_error", &solver::TargetResult::position_error)
-      .def_readonly("angle_error", &solver::TargetResult::angle_error);
+      .def_readonly("angle_error", &solver::TargetResult::angle_error)
+      .def("__repr__", [](const solver::TargetResult& t) {
+        return "<rdopt.TargetResult error " + model::format_number(t.error) + ", " + std::to_string(t.q.size()) +
+               " joint values>";
+      });
 
   py::class_<solver::DesignResult>(m, "DesignResult")
       .def_property_readonly("modules", [](const solver::DesignResult& d) { return model::format_structure(d.design.types); })
       .def_property_readonly("lengths", [](const solver::DesignResult& d) { return d.design.lengths; })
       .def_readonly("e_task", &solver::DesignResult::e_task)
       .def_readonly("e_design", &solver::DesignResult::e_design)
-      .def_readonly("targets", &solver::DesignResult::targets);
+      .def_readonly("targets", &solver::DesignResult::targets)
+      .def("__repr__", [](const solver::DesignResult& d) {
+        return "<rdopt.DesignResult " + model::format_structure(d.design.types) + ": E_task " +
+               model::format_number(d.e_task) + ", E_design " + model::format_number(d.e_design) + ">";
+      });
 
   m.def("load_problem", [](const std::string& path) { return problems::load_problem(path); },
         py::arg("path"), "Loads a problem file (raises ProblemError: 'file:line: what is wrong').");

@@ -34,6 +34,8 @@ check(cli["e_task"] == r.e_task, f"module E_task {r.e_task} == CLI {cli['e_task'
 check(abs(r.e_design - 5.645) < 1e-12, "E_design")
 check(len(r.targets) == 7 and len(r.targets[0].q) == 5, "joint vectors")
 check(rdopt.length_bounds("Y") == (0.01, 0.5), "length bounds")
+check(repr(p) == "<rdopt.Problem 'arm': 7 targets, 6 modules>", repr(p))
+check(repr(r) == f"<rdopt.DesignResult P F O F O F: E_task {r.e_task!r}, E_design {r.e_design!r}>", repr(r))
 try:
     rdopt.load_problem(os.path.join(ROOT, "problems", "README.md"))
     check(False, "a bad problem file raises")
