@@ -68,6 +68,10 @@ solver::StructureFront front_from_record(const problems::Problem& problem, const
 
 void run_enumerate(const EnumerateArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
+  if (problem.num_modules > 10) {
+    throw UserError(a.problem + ": " + std::to_string(problem.num_modules) +
+                    " modules; enumerate lists all 6^N genomes, for problems of at most 10 modules (solve takes any)");
+  }
   namespace fs = std::filesystem;
   const fs::path dir = a.out;
   if (a.resume) {

@@ -258,10 +258,10 @@ class HybridSearch {
   void prescreen(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     if (o_.prescreen_max_dof < 2) return;
     std::vector<const CanonicalStructure*> list;
-    for (const CanonicalStructure& c : all_canonical_structures(problem_.num_modules)) {
-      const int dof = model::joint_count(c.types);
-      if (dof < 2) continue;
-      if (dof > o_.prescreen_max_dof) break;  // ordered by DOF
+    int max_dof = o_.prescreen_max_dof;
+    while (max_dof > 1 && canonical_structure_count(problem_.num_modules, max_dof) > o_.prescreen_max_structures) --max_dof;
+    for (const CanonicalStructure& c : canonical_structures(problem_.num_modules, max_dof)) {
+      if (model::joint_count(c.types) < 2) continue;
       if (memo_.count(c.key()) || pruned_.count(c.key()) || dominated_by_bound(c)) continue;
       prescreened_.push_back(c);
     }
@@ -386,8 +386,8 @@ class HybridSearch {
       if (generation == 0) {
         // First every structure with at most one joint variable (15 for six
         // modules): cheap, and their curves hold the low bands of every front.
-        for (const CanonicalStructure& c : all_canonical_structures(problem_.num_modules)) {
-          if (model::joint_count(c.types) > 1 || children.size() >= count) break;  // ordered by DOF
+        for (const CanonicalStructure& c : canonical_structures(problem_.num_modules, 1)) {
+          if (children.size() >= count) break;
           memo_seeded_.insert(c.key());
           children.emplace_back(c.types, c);
         }

@@ -62,6 +62,10 @@ struct HybridOptions {
   /// the best 4-DOF structure (P F P R F R, a needle among 1,783) first, and
   /// 60-s runs that never bred it lost ~0.08 of hypervolume.
   int prescreen_max_dof = 4;
+  /// On long chains the pre-screen stops at the largest DOF whose structures
+  /// number at most this many (six modules: 2,433 up to 4 DOF; 16: 81,608,
+  /// so 3 DOF, 8,360).
+  long long prescreen_max_structures = 30000;
   /// The generation that runs the pre-screen (>= 1; later ones leave the
   /// first generations to the genetic search alone - tried at 6: no better).
   int prescreen_generation = 1;

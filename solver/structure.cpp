@@ -54,20 +54,27 @@ CanonicalStructure canonicalize(const model::Structure& genome) {
   return c;
 }
 
-std::vector<CanonicalStructure> all_canonical_structures(int modules) {
-  if (modules < 1 || modules > 10) throw std::invalid_argument("all_canonical_structures: 1 to 10 modules");
+std::vector<CanonicalStructure> canonical_structures(int modules, int max_dof) {
+  if (modules < 1 || modules > 64) throw std::invalid_argument("canonical_structures: 1 to 64 modules");
   std::vector<CanonicalStructure> out;
   std::set<std::string> seen;
   model::Structure g(static_cast<std::size_t>(modules));
-  long long total = 1;
-  for (int m = 0; m < modules; ++m) total *= 6;
-  for (long long i = 0; i < total; ++i) {
-    long long x = i;
-    for (int m = 0; m < modules; ++m, x /= 6) g[static_cast<std::size_t>(m)] = model::kAllModuleTypes[x % 6];
-    CanonicalStructure c = canonicalize(g);
-    if (c.redundant || !seen.insert(c.key()).second) continue;
-    out.push_back(std::move(c));
-  }
+  // Genomes in the order of counting i = 0 .. 6^N - 1 with module m the m-th base-6 digit of i (module N - 1 the most
+  // significant), skipping those with more than max_dof joint variables: each class keeps the `source` of its first
+  // genome, the same one for any max_dof. A genome that is not redundant has its class's DOF.
+  const auto visit = [&](const auto& self, int m, int dof) -> void {
+    if (m < 0) {
+      CanonicalStructure c = canonicalize(g);
+      if (!c.redundant && seen.insert(c.key()).second) out.push_back(std::move(c));
+      return;
+    }
+    for (ModuleType t : model::kAllModuleTypes) {
+      if (dof + model::dof(t) > max_dof) continue;
+      g[static_cast<std::size_t>(m)] = t;
+      self(self, m - 1, dof + model::dof(t));
+    }
+  };
+  visit(visit, modules - 1, 0);
   auto lower = [](const CanonicalStructure& c) {
     double lo = 0;
     for (const auto& b : c.reduced_bounds) lo += b.lower;
@@ -81,6 +88,40 @@ std::vector<CanonicalStructure> all_canonical_structures(int modules) {
     return a.key() < b.key();
   });
   return out;
+}
+
+long long canonical_structure_count(int modules, int max_dof) {
+  if (modules < 1 || modules > 64) throw std::invalid_argument("canonical_structure_count: 1 to 64 modules");
+  if (max_dof < 0) return 0;
+  // count[state][dof] over the modules so far; state 0: no Y/S/F run open (or at the start), 1: the run has its S
+  // (a Y or F may follow), 2: the run has its Y or an F (only F may follow).
+  const auto d = static_cast<std::size_t>(max_dof);
+  std::vector<std::vector<long long>> count(3, std::vector<long long>(d + 1, 0)), next = count;
+  count[0][0] = 1;
+  for (int m = 0; m < modules; ++m) {
+    for (auto& row : next) std::fill(row.begin(), row.end(), 0);
+    for (int st = 0; st < 3; ++st) {
+      for (std::size_t k = 0; k <= d; ++k) {
+        const long long c = count[st][k];
+        if (c == 0) continue;
+        if (k + 1 <= d) next[0][k + 1] += 2 * c;  // R, P
+        if (k + 2 <= d) next[0][k + 2] += c;      // O
+        next[2][k] += c;                          // F
+        if (st == 0 && k + 1 <= d) next[1][k + 1] += c;  // S
+        if (st < 2 && k + 1 <= d) next[2][k + 1] += c;   // Y
+      }
+    }
+    std::swap(count, next);
+  }
+  long long total = 0;
+  for (const auto& row : count)
+    for (long long c : row) total += c;
+  return total;
+}
+
+std::vector<CanonicalStructure> all_canonical_structures(int modules) {
+  if (modules < 1 || modules > 10) throw std::invalid_argument("all_canonical_structures: 1 to 10 modules");
+  return canonical_structures(modules, 2 * modules);
 }
 
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced) {

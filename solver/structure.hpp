@@ -34,7 +34,15 @@ CanonicalStructure canonicalize(const model::Structure& genome);
 
 /// Every canonical structure of N modules (each kinematic class once, no
 /// redundant ones), ordered by DOF, then shortest total length, then key.
+/// (6^N genomes: 1 to 10 modules.)
 std::vector<CanonicalStructure> all_canonical_structures(int modules);
+/// The structures of all_canonical_structures(modules) with at most max_dof
+/// joint variables, in the same order, each the same (its `source` included);
+/// for any N up to 64 (the count grows as N^max_dof).
+std::vector<CanonicalStructure> canonical_structures(int modules, int max_dof);
+/// canonical_structures(modules, max_dof).size(), counted without listing them
+/// (every Y/S/F run of a canonical structure reads S?, Y?, F*).
+long long canonical_structure_count(int modules, int max_dof);
 
 /// Lengths of the N canonical modules from the reduced chain's lengths.
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced);

@@ -464,6 +464,24 @@ TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
   EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;
 }
 
+// The hybrid takes long chains (its first generation and pre-screen list only the structures of few DOF); enumerate,
+// which lists all 6^N genomes, says why it does not, before it makes a folder.
+TEST(Cli, TheHybridSolvesATwelveModuleChainAndEnumerateSaysWhyNot) {
+  const fs::path problem = small_problem("twelve", 12), out = scratch("hybrid-twelve"), never = scratch("enum-twelve");
+  fs::remove_all(out);
+  fs::remove_all(never);
+  const CommandRun r = rdopt("solve --problem " + problem.string() + " --time 2 --seed 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(rdopt("verify " + out.string()).code, 0);
+  const CommandRun e = rdopt("enumerate --problem " + problem.string() + " --out " + never.string());
+  EXPECT_EQ(e.code, 2);
+  EXPECT_EQ(lines(e.err), 1) << e.err;
+  EXPECT_NE(e.err.find("12 modules; enumerate lists all 6^N genomes, for problems of at most 10 modules"),
+            std::string::npos)
+      << e.err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
 // A problem naming its reference front: solve, the report and show quote the
 // run's hypervolume as the % of the reference's that the two front files give.
 TEST(Cli, RunsQuoteTheirHypervolumeAsAPercentOfTheReferenceFront) {
