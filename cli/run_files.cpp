@@ -13,8 +13,6 @@ namespace rdopt::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) throw UserError(p.string() + ": cannot open");
@@ -22,8 +20,6 @@ std::string read_text(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-}  // namespace
 
 
 void prepare_run_folder(const fs::path& dir) {

@@ -26,6 +26,9 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
 void write_run_files(const std::filesystem::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search);
 
+/// The whole file; throws UserError if it cannot be opened.
+std::string read_text(const std::filesystem::path& file);
+
 /// A run's front: from a run folder (its front.json) or from any front file in SPEC's layout (a run's front.json,
 /// bench/reference/arm.json, eval --json's output).
 struct Front {

@@ -19,14 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw UserError(p.string() + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 struct DrawArgs {
   std::string problem, modules, lengths, output = "robot.svg";
   std::uint64_t seed = 0;
@@ -62,7 +54,7 @@ void run_show(const ShowArgs& a) {
   std::printf("evaluations  %lld in %.1f s\n", run.evaluations, run.wall_time_s);
   // The last history row tells how far an interrupted run got.
   if (fs::exists(dir / "history.csv")) {
-    std::istringstream h(slurp(dir / "history.csv"));
+    std::istringstream h(read_text(dir / "history.csv"));
     std::string line, last;
     int rows = -1;
     while (std::getline(h, line)) {
