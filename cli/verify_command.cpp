@@ -32,10 +32,10 @@ void run_verify(const VerifyArgs& a) {
   }
   const solver::VerifyReport rep = solver::verify(run, problem, a.tolerance);
   if (rep.ok()) {
-    std::printf("verified %s: %zu designs (%zu pareto), %zu targets each; errors, e_task, e_design, "
+    std::printf("verified %s: %zu design%s (%zu pareto), %zu target%s each; errors, e_task, e_design, "
                 "bounds, joint limits and hypervolume agree to %g (largest error difference %.3g)\n",
-                a.file.c_str(), rep.designs, rep.pareto_designs, problem.targets.size(), a.tolerance,
-                rep.max_error_difference);
+                a.file.c_str(), rep.designs, rep.designs == 1 ? "" : "s", rep.pareto_designs, problem.targets.size(),
+                problem.targets.size() == 1 ? "" : "s", a.tolerance, rep.max_error_difference);
     return;
   }
   const std::size_t shown = std::min<std::size_t>(rep.problems.size(), 20);
