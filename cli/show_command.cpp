@@ -97,6 +97,9 @@ void run_export(const ExportArgs& a) {
   const Front front = load_front(a.dir);
   const solver::RunResult& run = front.run;
   const problems::Problem problem = problem_of(run, front.dir, a.problem);
+  if (problem.name != run.problem) {  // another root pose or chain axis would give a wrong URDF silently
+    throw UserError(problem.source + " is problem '" + problem.name + "', the run is for '" + run.problem + "'");
+  }
   std::size_t i = 0;
   if (a.index >= 0) {
     if (a.index >= static_cast<int>(run.designs.size())) {

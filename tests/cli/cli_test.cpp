@@ -268,6 +268,7 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
       {"--index -1", "--index: Value -1 not in range 0"},
       {"--label ZZ", "--label ZZ: the run's representatives are A"},
       {"", "give --label or --index"},
+      {"--label A --problem problems/leg.yaml", "problems/leg.yaml is problem 'leg', the run is for 'arm'"},
   };
   for (const auto& [args, expected] : bad) {
     const CommandRun r = rdopt("export " + run.string() + " " + args + " -o " + urdf.string());
