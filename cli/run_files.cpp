@@ -21,7 +21,6 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-
 void prepare_run_folder(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {

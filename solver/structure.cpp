@@ -1,6 +1,7 @@
 #include "solver/structure.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <set>
 #include <stdexcept>
 
@@ -95,7 +96,9 @@ long long canonical_structure_count(int modules, int max_dof) {
   if (max_dof < 0) return 0;
   // count[state][dof] over the modules so far; state 0: no Y/S/F run open (or at the start), 1: the run has its S
   // (a Y or F may follow), 2: the run has its Y or an F (only F may follow).
-  const auto d = static_cast<std::size_t>(max_dof);
+  const auto d = static_cast<std::size_t>(std::min(max_dof, 2 * modules));
+  // Saturating at LLONG_MAX: all the classes of N >= 27 modules overflow a long long.
+  const auto add = [](long long& x, long long y) { x = x > LLONG_MAX - y ? LLONG_MAX : x + y; };
   std::vector<std::vector<long long>> count(3, std::vector<long long>(d + 1, 0)), next = count;
   count[0][0] = 1;
   for (int m = 0; m < modules; ++m) {
@@ -104,18 +107,18 @@ long long canonical_structure_count(int modules, int max_dof) {
       for (std::size_t k = 0; k <= d; ++k) {
         const long long c = count[st][k];
         if (c == 0) continue;
-        if (k + 1 <= d) next[0][k + 1] += 2 * c;  // R, P
-        if (k + 2 <= d) next[0][k + 2] += c;      // O
-        next[2][k] += c;                          // F
-        if (st == 0 && k + 1 <= d) next[1][k + 1] += c;  // S
-        if (st < 2 && k + 1 <= d) next[2][k + 1] += c;   // Y
+        if (k + 1 <= d) add(next[0][k + 1], c), add(next[0][k + 1], c);  // R, P
+        if (k + 2 <= d) add(next[0][k + 2], c);                          // O
+        add(next[2][k], c);                                              // F
+        if (st == 0 && k + 1 <= d) add(next[1][k + 1], c);               // S
+        if (st < 2 && k + 1 <= d) add(next[2][k + 1], c);                // Y
       }
     }
     std::swap(count, next);
   }
   long long total = 0;
   for (const auto& row : count)
-    for (long long c : row) total += c;
+    for (long long c : row) add(total, c);
   return total;
 }
 

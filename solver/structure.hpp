@@ -41,7 +41,8 @@ std::vector<CanonicalStructure> all_canonical_structures(int modules);
 /// for any N up to 64 (the count grows as N^max_dof).
 std::vector<CanonicalStructure> canonical_structures(int modules, int max_dof);
 /// canonical_structures(modules, max_dof).size(), counted without listing them
-/// (every Y/S/F run of a canonical structure reads S?, Y?, F*).
+/// (every Y/S/F run of a canonical structure reads S?, Y?, F*); saturates at
+/// LLONG_MAX (all the classes of 27 or more modules).
 long long canonical_structure_count(int modules, int max_dof);
 
 /// Lengths of the N canonical modules from the reduced chain's lengths.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <set>
 #include <string>
 
@@ -142,6 +143,8 @@ TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
   const auto twelve = canonical_structures(12, 1);
   EXPECT_EQ(twelve.size(), 1u + 2 * 12 + 2);
   EXPECT_EQ(canonical_structure_count(12, 1), 27);
+  EXPECT_EQ(canonical_structure_count(64, 1000), LLONG_MAX);  // saturates
+  EXPECT_LT(canonical_structure_count(26, 52), LLONG_MAX);
   EXPECT_EQ(canonical_structure_count(12, 3), static_cast<long long>(canonical_structures(12, 3).size()));
   EXPECT_THROW(all_canonical_structures(12), std::invalid_argument);
 }
