@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "model/format.hpp"
+
 namespace rdopt::cli {
 
 Svg::Svg(double width, double height) : width_(width), height_(height) {}
@@ -12,19 +14,7 @@ std::string Svg::num(double x) {
   return buf;
 }
 
-std::string Svg::escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Svg::escape(const std::string& s) { return model::xml_escape(s); }
 
 std::string Svg::str(bool standalone) const {
   std::string head = standalone ? "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" : "";

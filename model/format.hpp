@@ -1,8 +1,9 @@
-// Shortest text that reads back as the same double (std::to_chars).
+// Text for numbers and markup: the shortest text that reads back as the same double (std::to_chars), XML escaping.
 #pragma once
 
 #include <charconv>
 #include <string>
+#include <string_view>
 
 namespace rdopt::model {
 
@@ -11,6 +12,21 @@ inline std::string format_number(double x) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
+}
+
+/// Text as XML character data or a double-quoted attribute value (URDF, SVG).
+inline std::string xml_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace rdopt::model
