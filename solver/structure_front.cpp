@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "solver/joint_nlp.hpp"
 #include "solver/pareto.hpp"
@@ -121,7 +123,10 @@ class InnerSolver {
         if (round > 0 && (cur[k].e_task < reach_tol_ || settled[k])) continue;  // nothing left to reweight
         // At the shortest total length the lengths are fixed (L = L_min): the
         // box has no interior for Ipopt, and the poses are IK's alone.
-        if (eps[k] <= lower_sum() + 1e-9) continue;
+        if (eps[k] <= lower_sum() + 1e-9) {
+          if (sum(cur[k].L) > eps[k] + 1e-12) cur[k] = shrunk(cur[k], eps[k], stream * 4096 + k * 16 + 15);
+          continue;
+        }
         JointStart js{cur[k].L, cur[k].q, eps[k], {}};
         if (round > 0) {
           for (double e : cur[k].errors) js.weights.push_back(1.0 / std::max(e, o_.reweight_delta));
@@ -491,6 +496,14 @@ StructureFront solve_structure(const problems::Problem& problem, const Canonical
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const InnerOptions& options,
                                          const std::vector<WarmStart>& warm) {
+  double shortest = 0;
+  for (const model::Interval& b : structure.reduced_bounds) shortest += b.lower;
+  if (!(length_sum >= shortest - 1e-12)) {  // also NaN
+    char what[160];
+    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f", length_sum,
+                  shortest);
+    throw std::invalid_argument(what);
+  }
   return InnerSolver(problem, structure, options).run_at(length_sum, warm);
 }
 

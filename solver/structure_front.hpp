@@ -94,6 +94,8 @@ StructureFront solve_structure(const problems::Problem& problem, const Canonical
                                const InnerOptions& options = {}, const std::vector<WarmStart>& warm = {});
 
 /// One point: the best design of the structure with sum L <= length_sum.
+/// Throws std::invalid_argument if length_sum is below the shortest total
+/// length of the structure (or NaN).
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const InnerOptions& options = {},
                                          const std::vector<WarmStart>& warm = {});

@@ -57,6 +57,12 @@ with tempfile.TemporaryDirectory() as d:
 check(len(pts) == 1 and len(cli) == 1 and pts[0].e_task == cli[0]["e_task"],
       f"design at one length: module {[q.e_task for q in pts]} == CLI {[c['e_task'] for c in cli]}")
 check(sum(pts[0].lengths) <= 0.441 + 1e-12, "design respects the length budget")
+for bad in (0.3, -1.0, float("nan")):  # F P S F F P is at least 0.33 m long
+    try:
+        rdopt.design(p, "F P S F F P", length_sum=bad)
+        check(False, f"design at length_sum {bad} raises")
+    except ValueError as e:
+        check("shortest total length 0.3300" in str(e), f"design at length_sum {bad}: {e}")
 whole = rdopt.design(p, "F P S F F P")
 check(len(whole) >= 5 and all(a.e_design <= b.e_design for a, b in zip(whole, whole[1:])), "a front by length")
 front = rdopt.solve(p, method="hybrid", time=0, budget=12, seed=3, workers=1)

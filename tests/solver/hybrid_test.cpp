@@ -86,6 +86,14 @@ TEST(InnerSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
     EXPECT_LE(model::total_length(r.design), 0.441 + 1e-12);
     EXPECT_GT(model::total_length(r.design), 0.441 - 1e-6);  // the budget binds
   }
+  // Below the shortest total length (0.1 + 0.1 + 0.1 + 3 x 0.01 = 0.33) there is no design: refused, as NaN is.
+  const CanonicalStructure osp = canonicalize(model::parse_structure("O S P F Y F"));
+  EXPECT_THROW(solve_structure_at_length(arm, osp, 0.3299), std::invalid_argument);
+  EXPECT_THROW(solve_structure_at_length(arm, osp, -1.0), std::invalid_argument);
+  EXPECT_THROW(solve_structure_at_length(arm, osp, std::nan("")), std::invalid_argument);
+  const StructureFront shortest = solve_structure_at_length(arm, osp, 0.33);
+  ASSERT_EQ(shortest.points.size(), 1u);
+  EXPECT_NEAR(model::total_length(shortest.points.front().design), 0.33, 1e-9);
 }
 
 // Past its deadline a structure still returns a complete design: its first
