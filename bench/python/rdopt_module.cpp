@@ -97,6 +97,7 @@ PYBIND11_MODULE(rdopt, m) {
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
          std::uint64_t seed, int starts) {
         const model::Design d = model::make_design(modules, std::move(lengths), p.num_modules);
+        if (starts < 1) throw py::value_error("starts must be at least 1, got " + std::to_string(starts));
         py::gil_scoped_release release;
         return solver::evaluate_design(p, d, {.max_starts = starts, .seed = seed});
       },
@@ -126,6 +127,9 @@ PYBIND11_MODULE(rdopt, m) {
          int workers) {
         if (method != "hybrid" && method != "blackbox") throw py::value_error("method must be hybrid or blackbox");
         if (!(time > 0) && budget <= 0) throw py::value_error("give a time (s) or a budget");
+        if (workers < 1 || workers > 256) {
+          throw py::value_error("workers must be from 1 to 256, got " + std::to_string(workers));
+        }
         solver::SearchResult r;
         {
           py::gil_scoped_release release;
@@ -162,7 +166,18 @@ PYBIND11_MODULE(rdopt, m) {
   m.def("mix_seed", &solver::mix_seed, "Seed derivation used by rdopt's searches.");
   m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, 0x494b); },
         "The IK seed rdopt's black-box search derives from its run seed.");
-  m.def("hypervolume", &solver::hypervolume, py::arg("points"), py::arg("reference"));
+  m.def(
+      "hypervolume",
+      [](const std::vector<solver::Point2>& points, const solver::Point2& reference) {
+        auto finite = [](const solver::Point2& q) { return std::isfinite(q[0]) && std::isfinite(q[1]); };
+        if (!finite(reference)) throw py::value_error("the reference point is not finite");
+        for (const solver::Point2& q : points) {
+          if (!finite(q)) throw py::value_error("a point is not finite");
+        }
+        return solver::hypervolume(points, reference);
+      },
+      py::arg("points"), py::arg("reference"),
+      "Area dominated by the points (E_task, E_design) and bounded by the reference point.");
   m.def("nsga2_elite", &solver::optuna_elite, py::arg("points"), py::arg("size"),
         "The black box's NSGA-II survival: indices of `size` survivors of `points` (children, then "
         "parents), in the order Optuna 3.1's NSGAIISampler._select_elite_population returns them.");

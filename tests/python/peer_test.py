@@ -47,6 +47,18 @@ try:
 except ValueError:
     pass
 
+# Bad arguments raise ValueError with the value, as the CLI refuses them.
+check(rdopt.hypervolume([(0.5, 5.0)], (6.0, 8.0)) == 5.5 * 3.0, "one point's hypervolume is its rectangle")
+for what, call in [("a NaN point", lambda: rdopt.hypervolume([(float("nan"), 1.0)], (6.0, 8.0))),
+                   ("0 IK starts", lambda: rdopt.evaluate(p, "P F O F O F", lengths, starts=0)),
+                   ("0 workers", lambda: rdopt.solve(p, method="blackbox", time=0, budget=10, workers=0)),
+                   ("257 workers", lambda: rdopt.solve(p, method="blackbox", time=0, budget=10, workers=257))]:
+    try:
+        call()
+        check(False, f"{what} raises")
+    except ValueError:
+        pass
+
 # The single design instance and the solver, against the CLI on the same seed and budget.
 pts = rdopt.design(p, "F P S F F P", length_sum=0.441)
 with tempfile.TemporaryDirectory() as d:
