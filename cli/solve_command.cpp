@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -34,6 +36,7 @@ struct SolveArgs {
   int starts = solver::IkOptions{}.max_starts;
   std::string ik_backend = "lm";
   std::string resume;  // a run folder to continue
+  std::vector<std::string> given;  // the options given on the command line
 };
 
 // The run's settings, as stored in its run.sqlite (so --resume needs no other option).
@@ -104,6 +107,11 @@ void run_solve(SolveArgs a) {
     // Everything comes from the stored settings; the run replays from the
     // start, taking every stored evaluation, and goes on from there.
     if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
+    for (const std::string& o : a.given) {
+      if (o != "--resume" && o != "--out") {
+        throw UserError("--resume continues the run with the settings it was started with; give no " + o);
+      }
+    }
     if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
     store = std::make_unique<RunStore>(a.resume);
     if (store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
@@ -241,7 +249,7 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");
-  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder, with its settings");
+  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder, with the settings it was started with (give no other option)");
   CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
   CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
   CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
@@ -256,7 +264,11 @@ void add_solve_command(CLI::App& app) {
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
       "              --out runs/arm-bb\n"
       "  rdopt solve --resume runs/arm\n");
-  cmd->callback([args, trials, time, structures] {
+  cmd->callback([args, cmd, trials, time, structures] {
+    args->given.clear();
+    for (const CLI::Option* o : cmd->get_options()) {
+      if (o->count() > 0) args->given.push_back(o->get_name());
+    }
     args->trials_given = trials->count() > 0;
     args->time_given = time->count() > 0;
     args->structures_given = structures->count() > 0;

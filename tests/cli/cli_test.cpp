@@ -421,6 +421,10 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; kill it sooner";
   ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
+  // Other settings are not taken silently: the run keeps those it started with.
+  const CommandRun changed = rdopt("solve --resume " + cut.string() + " --seed 5");
+  EXPECT_EQ(changed.code, 2);
+  EXPECT_NE(changed.err.find("give no --seed"), std::string::npos) << changed.err;
   const CommandRun again = rdopt("solve --resume " + cut.string());
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("taken from run.sqlite"), std::string::npos) << again.out;
