@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/common.hpp"
+#include "cli/run_store.hpp"
 #include "model/format.hpp"
 
 namespace rdopt::cli {
@@ -107,7 +108,13 @@ Front load_front(const std::string& given) {
   const fs::path dir = file ? fs::path(given).parent_path() : fs::path(given);
   const fs::path f = file ? fs::path(given) : dir / "front.json";
   if (!fs::exists(given, ec)) throw UserError(given + ": no such file or folder");
-  if (!fs::exists(f, ec)) throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
+  if (!fs::exists(f, ec)) {
+    if (const std::string resume = RunStore::resume_command(dir); !resume.empty()) {
+      throw UserError(given + ": no front.json yet (the run was stopped before its first snapshot); '" + resume +
+                      "' continues it");
+    }
+    throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
+  }
   try {
     return {dir.empty() ? fs::path(".") : dir, solver::run_result_from_json(read_text(f))};
   } catch (const std::invalid_argument& e) {

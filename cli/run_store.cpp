@@ -8,6 +8,25 @@ namespace rdopt::cli {
 
 namespace fs = std::filesystem;
 
+std::string RunStore::resume_command(const fs::path& dir) {
+  const auto meta = read_meta(dir);
+  if (!meta) return "";
+  const auto get = [&](const char* k) -> std::string {
+    const auto it = meta->find(k);
+    return it == meta->end() ? "" : it->second;
+  };
+  if (get("complete") == "1") return "";
+  if (get("kind") == "solve") return "rdopt solve --resume " + dir.string();
+  if (get("kind") == "enumerate") {  // its settings are "fast seed 1", "thorough seed 7", ...
+    const std::string settings = get("settings");
+    std::string flags = settings.rfind("fast", 0) == 0 ? " --fast" : "";
+    const std::size_t seed = settings.find(" seed ");
+    if (seed != std::string::npos && settings.substr(seed + 6) != "1") flags += " --seed " + settings.substr(seed + 6);
+    return "rdopt enumerate --problem " + get("problem_file") + flags + " --out " + dir.string() + " --resume";
+  }
+  return "";
+}
+
 RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
   if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -27,6 +46,28 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
 RunStore::~RunStore() { sqlite3_close(db_); }
 
 bool RunStore::exists(const fs::path& dir) { return fs::exists(dir / "run.sqlite"); }
+
+std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::path& dir) {
+  const fs::path path = dir / "run.sqlite";
+  if (!fs::is_regular_file(path)) return std::nullopt;
+  sqlite3* db = nullptr;
+  std::optional<std::map<std::string, std::string>> out;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT key, value FROM meta", -1, &st, nullptr) == SQLITE_OK) {
+      out.emplace();
+      int rc = 0;
+      while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        (*out)[reinterpret_cast<const char*>(sqlite3_column_text(st, 0))] =
+            reinterpret_cast<const char*>(sqlite3_column_text(st, 1));
+      }
+      if (rc != SQLITE_DONE) out.reset();
+    }
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(db);
+  return out;
+}
 
 void RunStore::exec(const std::string& sql) const {
   char* err = nullptr;

@@ -26,6 +26,12 @@ class RunStore {
   RunStore& operator=(const RunStore&) = delete;
 
   static bool exists(const std::filesystem::path& dir);
+  /// The meta rows of DIR/run.sqlite, opened read-only (nothing is created or
+  /// changed); nullopt if it cannot be read.
+  static std::optional<std::map<std::string, std::string>> read_meta(const std::filesystem::path& dir);
+  /// The command that continues the interrupted run in DIR ("rdopt solve
+  /// --resume DIR"); "" if DIR holds no run's store or its run is complete.
+  static std::string resume_command(const std::filesystem::path& dir);
 
   std::optional<std::string> meta(const std::string& key) const;
   /// Key/value rows written and committed in one transaction.

@@ -9,6 +9,7 @@
 #include "cli/common.hpp"
 #include "cli/pictures.hpp"
 #include "cli/run_files.hpp"
+#include "cli/run_store.hpp"
 #include "model/urdf.hpp"
 #include "solver/result.hpp"
 #include "solver/search.hpp"
@@ -62,7 +63,17 @@ void run_show(const ShowArgs& a) {
     }
     if (rows > 0) std::printf("history      %d rows, last: %s (elapsed_s,trials,evaluations,hypervolume)\n", rows, last.c_str());
   }
-  if (fs::exists(dir / "run.sqlite")) std::printf("store        run.sqlite present (resumable)\n");
+  if (RunStore::exists(dir)) {
+    const std::string resume = RunStore::resume_command(dir);
+    const auto meta = RunStore::read_meta(dir);
+    if (!resume.empty()) {
+      std::printf("store        run.sqlite: interrupted; '%s' continues it\n", resume.c_str());
+    } else if (meta && meta->count("complete") && meta->at("complete") == "1") {
+      std::printf("store        run.sqlite: the run is complete\n");
+    } else {
+      std::printf("store        run.sqlite (unreadable or not a run's)\n");
+    }
+  }
   std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f", run.designs.size(),
               inside, run.hypervolume);
   // Quoted against the problem's reference front where the problem file still loads and names one.

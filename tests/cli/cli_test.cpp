@@ -421,6 +421,10 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; kill it sooner";
   ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
+  // show says how to continue it, whether or not a snapshot was written (every 10 s).
+  const CommandRun shown = rdopt("show " + cut.string());
+  EXPECT_NE((shown.out + shown.err).find("'rdopt solve --resume " + cut.string() + "' continues it"), std::string::npos)
+      << shown.out << shown.err;
   // Other settings are not taken silently: the run keeps those it started with.
   const CommandRun changed = rdopt("solve --resume " + cut.string() + " --seed 5");
   EXPECT_EQ(changed.code, 2);
@@ -434,6 +438,7 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   const CommandRun done = rdopt("solve --resume " + cut.string());
   EXPECT_EQ(done.code, 2);
   EXPECT_NE(done.err.find("is complete"), std::string::npos) << done.err;
+  EXPECT_NE(rdopt("show " + cut.string()).out.find("run.sqlite: the run is complete"), std::string::npos);
 }
 
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
@@ -525,6 +530,10 @@ TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the enumeration finished before it was killed";
+  const CommandRun shown = rdopt("show " + cut.string());
+  EXPECT_NE((shown.out + shown.err).find(problem.string() + " --fast --out " + cut.string() + " --resume' continues it"),
+            std::string::npos)
+      << shown.out << shown.err;
   const CommandRun resumed = rdopt(args + cut.string() + " --resume");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("from the store"), std::string::npos) << resumed.out;
