@@ -1,5 +1,6 @@
 // rdopt solve: a Pareto front for a problem, written into a run folder.
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -105,19 +106,22 @@ void run_solve(SolveArgs a) {
   std::vector<solver::HistoryPoint> earlier;
   if (!a.resume.empty()) {
     // Everything comes from the stored settings; the run replays from the
-    // start, taking every stored evaluation, and goes on from there.
+    // start, taking every stored evaluation, and goes on from there. A larger
+    // budget of the kind the run has (--trials, --structures, --time) extends
+    // it, also once complete: the replay then goes on as a run started with
+    // that budget would.
     if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
+    const std::vector<std::string> budget_options = {"--trials", "--structures", "--time"};
     for (const std::string& o : a.given) {
-      if (o != "--resume" && o != "--out") {
+      if (o != "--resume" && o != "--out" &&
+          std::find(budget_options.begin(), budget_options.end(), o) == budget_options.end()) {
         throw UserError("--resume continues the run with the settings it was started with; give no " + o);
       }
     }
     if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
     store = std::make_unique<RunStore>(a.resume);
     if (store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
-    if (store->meta("complete").value_or("0") == "1") {
-      throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume + "'");
-    }
+    const SolveArgs asked = a;
     auto get = [&](const char* k) { return store->meta(k).value_or(""); };
     a.method = get("method");
     a.problem = get("problem_file");
@@ -128,12 +132,41 @@ void run_solve(SolveArgs a) {
     a.workers = std::stoi(get("workers"));
     a.starts = std::stoi(get("starts"));
     a.ik_backend = get("ik_backend");
+    // The budgets in force (0: none): the black box's default is 70,000 trials, the hybrid's 60 s.
+    if (a.method == "blackbox" && a.trials == 0 && a.time == 0) a.trials = 70000;
+    if (a.method == "hybrid" && a.structures == 0 && a.time == 0) a.time = 60;
+    const bool extend = asked.trials_given || asked.structures_given || asked.time_given;
+    auto raise = [&](bool given, const std::string& name, auto& stored, auto wanted, const std::string& kind,
+                     const std::string& unit) {
+      if (!given) return;
+      if (stored == 0) throw UserError("--resume: the run has no " + kind + " budget to raise; give no " + name);
+      if (!(wanted > stored)) {
+        throw UserError("--resume: " + name + " must be above the run's " + model::format_number(stored) + " " + unit +
+                        " to extend it");
+      }
+      stored = wanted;
+    };
+    if (asked.trials_given && a.method != "blackbox") throw UserError("--trials is the blackbox budget; this is a hybrid run");
+    if (asked.structures_given && a.method != "hybrid") throw UserError("--structures is the hybrid budget; this is a blackbox run");
+    raise(asked.trials_given, "--trials", a.trials, asked.trials, "trial", "trials");
+    raise(asked.structures_given, "--structures", a.structures, asked.structures, "structure", "structures");
+    raise(asked.time_given, "--time", a.time, asked.time, "time", "s");
+    if (!extend && store->meta("complete").value_or("0") == "1") {
+      throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume +
+                      "' (or give a larger budget to extend it)");
+    }
     a.trials_given = a.trials > 0;
     a.structures_given = a.structures > 0;
     a.time_given = a.time > 0;
     a.out = a.resume;
     offset = std::stod(store->meta("elapsed_s").value_or("0"));
     earlier = read_history(std::filesystem::path(a.out) / "history.csv");
+    if (extend) {
+      std::map<std::string, std::string> meta = settings_of(a);
+      meta["problem_file"] = get("problem_file");
+      meta["complete"] = "0";
+      store->put("meta", meta);
+    }
   }
   if (a.problem.empty()) throw UserError("--problem is required");
   if (a.out.empty()) throw UserError("--out is required");
@@ -249,7 +282,7 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");
-  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder, with the settings it was started with (give no other option)");
+  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder with its settings; with a larger --trials, --structures or --time, extend it (also once complete)");
   CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
   CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
   CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
@@ -263,7 +296,8 @@ void add_solve_command(CLI::App& app) {
       "  rdopt solve --problem problems/arm.yaml --time 60 --out runs/arm\n"
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
       "              --out runs/arm-bb\n"
-      "  rdopt solve --resume runs/arm\n");
+      "  rdopt solve --resume runs/arm\n"
+      "  rdopt solve --resume runs/arm-bb --trials 100000\n");
   cmd->callback([args, cmd, trials, time, structures] {
     args->given.clear();
     for (const CLI::Option* o : cmd->get_options()) {

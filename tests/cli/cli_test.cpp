@@ -449,6 +449,43 @@ TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
   kill_and_resume("hy", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2", 150000);
 }
 
+// A complete run given a larger budget of its kind goes on to the front of a run started with that budget
+// (the replay takes every stored evaluation); a smaller budget, or one of another kind, is refused.
+void extend_run(const std::string& name, const std::string& args, const std::string& small, const std::string& large) {
+  const fs::path direct = scratch(name + "-direct"), grown = scratch(name + "-grown");
+  fs::remove_all(direct);
+  fs::remove_all(grown);
+  ASSERT_EQ(rdopt(args + " " + large + " --out " + direct.string()).code, 0);
+  ASSERT_EQ(rdopt(args + " " + small + " --out " + grown.string()).code, 0);
+  const std::string before = designs_of(grown / "front.json");
+  const CommandRun same = rdopt("solve --resume " + grown.string() + " " + small);
+  EXPECT_EQ(same.code, 2);
+  EXPECT_NE(same.err.find("must be above the run's"), std::string::npos) << same.err;
+  const CommandRun timed = rdopt("solve --resume " + grown.string() + " --time 30");
+  EXPECT_EQ(timed.code, 2);
+  EXPECT_NE(timed.err.find("the run has no time budget to raise"), std::string::npos) << timed.err;
+  EXPECT_EQ(designs_of(grown / "front.json"), before);  // refused: nothing touched
+  const CommandRun more = rdopt("solve --resume " + grown.string() + " " + large);
+  ASSERT_EQ(more.code, 0) << more.err;
+  EXPECT_NE(more.out.find("taken from run.sqlite"), std::string::npos) << more.out;
+  EXPECT_NE(designs_of(grown / "front.json"), before);
+  EXPECT_EQ(designs_of(grown / "front.json"), designs_of(direct / "front.json"));
+  EXPECT_EQ(rdopt("verify " + grown.string()).code, 0);
+  EXPECT_EQ(rdopt("solve --resume " + grown.string()).code, 2);  // complete again
+}
+
+TEST(Cli, ACompleteBlackboxRunExtendsToTheLargerBudgetsFront) {
+  extend_run("bb-extend", "solve --method blackbox --problem problems/arm.yaml --seed 3 --workers 2", "--trials 1500",
+             "--trials 3000");
+  const CommandRun kind = rdopt("solve --resume " + scratch("bb-extend-grown").string() + " --structures 40");
+  EXPECT_EQ(kind.code, 2);
+  EXPECT_NE(kind.err.find("--structures is the hybrid budget"), std::string::npos) << kind.err;
+}
+
+TEST(Cli, ACompleteHybridRunExtendsToTheLargerBudgetsFront) {
+  extend_run("hy-extend", "solve --problem problems/arm.yaml --seed 2 --workers 2", "--structures 8", "--structures 16");
+}
+
 
 fs::path small_problem(const std::string& name, int modules) {
   const fs::path p = scratch(name + ".yaml");
