@@ -104,6 +104,7 @@ void run_solve(SolveArgs a) {
   std::unique_ptr<RunStore> store;
   double offset = 0;
   std::vector<solver::HistoryPoint> earlier;
+  bool extend = false;  // --resume with a larger budget
   if (!a.resume.empty()) {
     // Everything comes from the stored settings; the run replays from the
     // start, taking every stored evaluation, and goes on from there. A larger
@@ -135,7 +136,7 @@ void run_solve(SolveArgs a) {
     // The budgets in force (0: none): the black box's default is 70,000 trials, the hybrid's 60 s.
     if (a.method == "blackbox" && a.trials == 0 && a.time == 0) a.trials = 70000;
     if (a.method == "hybrid" && a.structures == 0 && a.time == 0) a.time = 60;
-    const bool extend = asked.trials_given || asked.structures_given || asked.time_given;
+    extend = asked.trials_given || asked.structures_given || asked.time_given;
     auto raise = [&](bool given, const std::string& name, auto& stored, auto wanted, const std::string& kind,
                      const std::string& unit) {
       if (!given) return;
@@ -161,12 +162,6 @@ void run_solve(SolveArgs a) {
     a.out = a.resume;
     offset = std::stod(store->meta("elapsed_s").value_or("0"));
     earlier = read_history(std::filesystem::path(a.out) / "history.csv");
-    if (extend) {
-      std::map<std::string, std::string> meta = settings_of(a);
-      meta["problem_file"] = get("problem_file");
-      meta["complete"] = "0";
-      store->put("meta", meta);
-    }
   }
   if (a.problem.empty()) throw UserError("--problem is required");
   if (a.out.empty()) throw UserError("--out is required");
@@ -191,6 +186,10 @@ void run_solve(SolveArgs a) {
     store = std::make_unique<RunStore>(a.out);
     auto meta = settings_of(a);
     meta["elapsed_s"] = "0";
+    meta["complete"] = "0";
+    store->put("meta", meta);
+  } else if (extend) {  // the larger budget, for this run and a later --resume
+    std::map<std::string, std::string> meta = settings_of(a);
     meta["complete"] = "0";
     store->put("meta", meta);
   }
