@@ -464,6 +464,12 @@ class InnerSolver {
   }
 
   StructureFront run_at(double length_sum, const std::vector<WarmStart>& warm) {
+    if (!(length_sum >= lower_sum() - 1e-12)) {  // also NaN
+      char what[160];
+      std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f",
+                    length_sum, lower_sum());
+      throw std::invalid_argument(what);
+    }
     std::vector<State> init = initial(warm);
     init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
     const std::vector<double> eps(init.size(), length_sum);
@@ -496,14 +502,6 @@ StructureFront solve_structure(const problems::Problem& problem, const Canonical
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const InnerOptions& options,
                                          const std::vector<WarmStart>& warm) {
-  double shortest = 0;
-  for (const model::Interval& b : structure.reduced_bounds) shortest += b.lower;
-  if (!(length_sum >= shortest - 1e-12)) {  // also NaN
-    char what[160];
-    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f", length_sum,
-                  shortest);
-    throw std::invalid_argument(what);
-  }
   return InnerSolver(problem, structure, options).run_at(length_sum, warm);
 }
 
