@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "model/kinematics.hpp"
-#include "solver/ik.hpp"
+#include "solver/inner/ik.hpp"
 
 using namespace rdopt;
 

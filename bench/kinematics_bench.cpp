@@ -5,7 +5,7 @@
 
 #include "model/kinematics.hpp"
 #include "problems/problem.hpp"
-#include "solver/ik.hpp"
+#include "solver/inner/ik.hpp"
 
 using namespace rdopt;
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "problems/problem.hpp"
-#include "solver/hybrid.hpp"
-#include "solver/structure_front.hpp"
+#include "solver/search/hybrid.hpp"
+#include "solver/inner/structure_solve.hpp"
 
 using namespace rdopt;
 
@@ -21,7 +21,7 @@ const problems::Problem& arm() {
   return p;
 }
 
-void run(benchmark::State& state, const solver::InnerOptions& o) {
+void run(benchmark::State& state, const solver::StructureSolveOptions& o) {
   const solver::CanonicalStructure s = solver::canonicalize(model::parse_structure(kArmStructures[state.range(0)]));
   std::size_t points = 0;
   double hv = 0;
@@ -37,13 +37,13 @@ void run(benchmark::State& state, const solver::InnerOptions& o) {
   state.SetLabel(label);
 }
 
-void BM_StructureFront_SearchSettings(benchmark::State& state) { run(state, solver::HybridOptions{}.inner); }
+void BM_StructureFront_SearchSettings(benchmark::State& state) { run(state, solver::HybridOptions{}.solve); }
 BENCHMARK(BM_StructureFront_SearchSettings)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 void BM_StructureFront_Lean(benchmark::State& state) {
-  solver::InnerOptions o;
+  solver::StructureSolveOptions o;
   o.sweep_points = 8;
-  o.refine_points = 0;
+  o.adaptive_points = 0;
   o.reweight_rounds = 0;
   run(state, o);
 }

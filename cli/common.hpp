@@ -10,7 +10,7 @@
 
 #include "model/chain.hpp"
 #include "problems/problem.hpp"
-#include "solver/ik.hpp"
+#include "solver/inner/ik.hpp"
 
 namespace rdopt::cli {
 

@@ -5,9 +5,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "solver/enumerate.hpp"
-#include "solver/pareto.hpp"
-#include "solver/structure_front.hpp"
+#include "solver/search/enumerate.hpp"
+#include "solver/front/pareto.hpp"
+#include "solver/inner/structure_solve.hpp"
 
 namespace rdopt::cli {
 
@@ -20,7 +20,7 @@ struct DesignArgs {
   bool length_sum_given = false;
   std::string json;
   std::uint64_t seed = 0;
-  solver::InnerOptions inner;
+  solver::StructureSolveOptions solve;
   std::string ik_backend = "lm";
   bool thorough = false;
 };
@@ -44,7 +44,7 @@ void run_design(const DesignArgs& a) {
     throw UserError("--length-sum " + fixed(a.length_sum, 4) + " is below the structure's shortest total length " +
                     fixed(lo, 4));
   }
-  solver::InnerOptions o = a.thorough ? solver::thorough_inner_options() : a.inner;
+  solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
   o.seed = a.seed;
   o.ik.backend = parse_ik_backend(a.ik_backend);
   const solver::StructureFront f = a.length_sum_given
@@ -101,27 +101,27 @@ void add_design_command(CLI::App& app) {
                 "overrides the tuning options below");
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
-  cmd->add_option("--sweep-points", args->inner.sweep_points, "Epsilon values of the sweep")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--reweight-rounds", args->inner.reweight_rounds, "IRLS rounds towards the sum of norms")->check(CLI::Range(0, 100))
+  cmd->add_option("--sweep-points", args->solve.sweep_points, "Epsilon values of the sweep")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--reweight-rounds", args->solve.reweight_rounds, "IRLS rounds towards the sum of norms")->check(CLI::Range(0, 100))
       ->capture_default_str();
-  cmd->add_option("--top-reweight-rounds", args->inner.top_reweight_rounds,
+  cmd->add_option("--top-reweight-rounds", args->solve.top_reweight_rounds,
                   "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
       ->check(CLI::Range(-1, 100))
       ->capture_default_str();
-  cmd->add_option("--refine-points", args->inner.refine_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
+  cmd->add_option("--refine-points", args->solve.adaptive_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  cmd->add_option("--nlp-tolerance", args->inner.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
-  cmd->add_option("--nlp-iterations", args->inner.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))
+  cmd->add_option("--nlp-tolerance", args->solve.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
+  cmd->add_option("--nlp-iterations", args->solve.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--top-starts", args->inner.top_starts, "Initial candidates solved at unlimited length")->check(CLI::Range(1, 1000))
+  cmd->add_option("--top-starts", args->solve.top_starts, "Initial candidates solved at unlimited length")->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--branch-rounds", args->inner.branch_rounds, "Branch-switching rounds where targets are missed")->check(CLI::Range(0, 100))
+  cmd->add_option("--branch-rounds", args->solve.branch_rounds, "Branch-switching rounds where targets are missed")->check(CLI::Range(0, 100))
       ->capture_default_str();
-  cmd->add_option("--branch-alternatives", args->inner.branch_alternatives, "IK branches tried per target")->check(CLI::Range(0, 100))
+  cmd->add_option("--branch-alternatives", args->solve.branch_alternatives, "IK branches tried per target")->check(CLI::Range(0, 100))
       ->capture_default_str();
-  cmd->add_option("--branch-threshold", args->inner.branch_threshold, "Branch switching below this E_task per target")->check(kNonNegative)
+  cmd->add_option("--branch-threshold", args->solve.branch_threshold, "Branch switching below this E_task per target")->check(kNonNegative)
       ->capture_default_str();
-  cmd->add_option("--candidates", args->inner.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
+  cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->footer(
       "Examples:\n"

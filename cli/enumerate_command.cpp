@@ -12,8 +12,8 @@
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
-#include "solver/enumerate.hpp"
-#include "solver/hybrid.hpp"
+#include "solver/search/enumerate.hpp"
+#include "solver/search/hybrid.hpp"
 
 namespace rdopt::cli {
 
@@ -106,8 +106,8 @@ void run_enumerate(const EnumerateArgs& a) {
   o.batch = a.batch;
   o.fill_rounds = a.fill_rounds;
   if (a.fast) {
-    o.inner = solver::HybridOptions{}.inner;
-    o.polish_inner = solver::HybridOptions{}.polish_inner;
+    o.solve = solver::HybridOptions{}.solve;
+    o.polish = solver::HybridOptions{}.polish;
   }
   for (const auto& [key, value] : store.all("records")) {
     const std::string base = key.substr(0, key.find('#'));

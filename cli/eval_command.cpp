@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "solver/pareto.hpp"
-#include "solver/result.hpp"
+#include "solver/front/pareto.hpp"
+#include "solver/front/result.hpp"
 
 namespace rdopt::cli {
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "problems/problem.hpp"
-#include "solver/result.hpp"
-#include "solver/search.hpp"
+#include "solver/front/result.hpp"
+#include "solver/front/search_result.hpp"
 
 namespace rdopt::cli {
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/evaluation_store.hpp"
+#include "solver/parallel/evaluation_store.hpp"
 
 struct sqlite3;
 

@@ -11,8 +11,8 @@
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
 #include "model/urdf.hpp"
-#include "solver/result.hpp"
-#include "solver/search.hpp"
+#include "solver/front/result.hpp"
+#include "solver/front/search_result.hpp"
 
 namespace rdopt::cli {
 

@@ -14,8 +14,8 @@
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
-#include "solver/blackbox.hpp"
-#include "solver/hybrid.hpp"
+#include "solver/search/blackbox.hpp"
+#include "solver/search/hybrid.hpp"
 
 namespace rdopt::cli {
 
@@ -237,8 +237,8 @@ void run_solve(SolveArgs a) {
     if (a.time > 0 || a.structures == 0) o.time_budget = std::chrono::duration<double>(a.time > 0 ? a.time : 60.0);
     o.workers = workers;
     o.seed = a.seed;
-    o.inner.ik.max_starts = std::min(a.starts, o.inner.ik.max_starts);
-    o.inner.ik.backend = o.fill_inner.ik.backend = o.polish_inner.ik.backend = parse_ik_backend(a.ik_backend);
+    o.solve.ik.max_starts = std::min(a.starts, o.solve.ik.max_starts);
+    o.solve.ik.backend = o.fill.ik.backend = o.polish.ik.backend = parse_ik_backend(a.ik_backend);
     o.on_generation = on_generation;
     o.store = &evaluations;
     o.elapsed_offset_s = offset;

@@ -1,5 +1,11 @@
-# rdopt::solver - IK, the joint NLP, the genetic search, the black-box baseline,
-# Pareto archive and hypervolume. Ceres and Ipopt stay inside the .cpp files.
+# rdopt::solver - the pipeline from one structure to a whole front, one
+# folder per stage, each using only the stages listed before it:
+#   core/      the structure space (canonical forms) and seeded random numbers
+#   front/     Pareto tools, hypervolume, result files, verification
+#   inner/     the solve of one structure: per-pose IK, the joint NLP, its front
+#   parallel/  thread and process pools, the jobs workers run, the store interface
+#   search/    the searches over structures: hybrid, black box, enumeration
+# Ceres and Ipopt stay inside the .cpp files.
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -7,9 +13,11 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rdopt_solver
-  ik.cpp ik_ceres.cpp pareto.cpp result.cpp nsga2.cpp parallel.cpp search.cpp blackbox.cpp verify.cpp
-  structure.cpp joint_nlp.cpp structure_front.cpp process_pool.cpp hybrid.cpp
-  structure_job.cpp enumerate.cpp)
+  core/structure.cpp
+  front/pareto.cpp front/result.cpp front/search_result.cpp front/verify.cpp
+  inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/structure_solve.cpp inner/warm_start.cpp
+  parallel/byte_codec.cpp parallel/jobs.cpp parallel/process_pool.cpp parallel/thread_pool.cpp
+  search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

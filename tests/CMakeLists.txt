@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Test fixtures: #include "fixtures/..." from every test.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
@@ -13,9 +15,15 @@ target_link_libraries(problems_tests PRIVATE rdopt::problems GTest::gtest_main)
 target_compile_definitions(problems_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 
+# tests/solver/ mirrors solver/: one folder per stage.
 add_executable(solver_tests
-  solver/ik_test.cpp solver/pareto_test.cpp solver/nsga2_test.cpp solver/blackbox_test.cpp
-  solver/structure_test.cpp solver/process_pool_test.cpp solver/hybrid_test.cpp solver/enumerate_test.cpp)
+  solver/core/structure_test.cpp
+  solver/front/pareto_test.cpp
+  solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/structure_solve_test.cpp
+  solver/inner/warm_start_test.cpp
+  solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
+  solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
+  solver/search/nsga2_test.cpp solver/search/planning_test.cpp)
 target_link_libraries(solver_tests PRIVATE rdopt::solver GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)

@@ -12,15 +12,15 @@
 
 #include "model/format.hpp"
 #include "model/module.hpp"
-#include "solver/blackbox.hpp"
-#include "solver/hybrid.hpp"
-#include "solver/nsga2.hpp"
-#include "solver/pareto.hpp"
-#include "solver/random.hpp"
-#include "solver/result.hpp"
-#include "solver/search.hpp"
-#include "solver/structure.hpp"
-#include "solver/structure_front.hpp"
+#include "solver/search/blackbox.hpp"
+#include "solver/search/hybrid.hpp"
+#include "solver/search/nsga2.hpp"
+#include "solver/front/pareto.hpp"
+#include "solver/core/random.hpp"
+#include "solver/front/result.hpp"
+#include "solver/front/search_result.hpp"
+#include "solver/core/structure.hpp"
+#include "solver/inner/structure_solve.hpp"
 
 namespace py = pybind11;
 using namespace rdopt;
@@ -31,7 +31,7 @@ namespace {
 class FrontArchive {
  public:
   FrontArchive(const problems::Problem& problem, double ik_tolerance)
-      : problem_(problem), archive_(solver::task_tolerance(problem, {.tolerance = ik_tolerance})) {}
+      : problem_(problem), archive_(solver::task_tolerance(problem, ik_tolerance)) {}
   bool offer(const solver::DesignResult& r) { return archive_.offer({r.e_task, r.e_design}, r); }
   double hypervolume() const { return archive_.hypervolume(problem_.reference_point); }
   std::size_t size() const { return archive_.size(); }
@@ -111,7 +111,7 @@ PYBIND11_MODULE(rdopt, m) {
         const model::Structure types = model::parse_structure(modules);
         if (static_cast<int>(types.size()) != p.num_modules) throw py::value_error("wrong number of modules");
         const solver::CanonicalStructure c = solver::canonicalize(types);
-        solver::InnerOptions o;
+        solver::StructureSolveOptions o;
         o.seed = seed;
         py::gil_scoped_release release;
         const solver::StructureFront f =

@@ -17,7 +17,8 @@
 #include <string>
 
 #include "problems/problem.hpp"
-#include "solver/result.hpp"
+#include "fixtures/problems.hpp"
+#include "solver/front/result.hpp"
 
 namespace {
 
@@ -74,7 +75,7 @@ TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
   EXPECT_EQ(run.problem, "arm");
   EXPECT_EQ(d.targets.size(), 7u);
   // Recompute every error by FK from the reported joint vectors.
-  const auto problem = rdopt::problems::load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems/arm.yaml");
+  const auto problem = rdopt::testing::shipped_problem("arm");
   std::vector<Eigen::VectorXd> q;
   for (const auto& t : d.targets) q.push_back(t.q);
   const auto again = rdopt::solver::recompute(problem, d.design, q);

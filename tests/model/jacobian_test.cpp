@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "model/kinematics.hpp"
-#include "test_util.hpp"
+#include "fixtures/designs.hpp"
 
 namespace rdopt::model {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "model/rotation.hpp"
-#include "test_util.hpp"
+#include "fixtures/designs.hpp"
 
 namespace rdopt::model {
 namespace {

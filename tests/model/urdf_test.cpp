@@ -6,7 +6,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "model/kinematics.hpp"
-#include "test_util.hpp"
+#include "fixtures/designs.hpp"
 
 namespace rdopt::model {
 namespace {

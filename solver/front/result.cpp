@@ -1,0 +1,168 @@
+#include "solver/front/result.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "model/kinematics.hpp"
+
+namespace rdopt::solver {
+
+using nlohmann::json;
+
+DesignResult recompute(const problems::Problem& problem, const model::Design& design,
+                       const std::vector<Eigen::VectorXd>& q) {
+  const model::Chain chain = problem.make_chain(design);
+  if (q.size() != problem.targets.size()) {
+    throw std::invalid_argument("design \"" + model::format_structure(design.types) + "\" gives " +
+                                std::to_string(q.size()) + " joint vectors for " +
+                                std::to_string(problem.targets.size()) + " targets");
+  }
+  DesignResult r;
+  r.design = design;
+  r.e_design = model::e_design(design);
+  model::KinematicsData kd(chain);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i].size() != chain.num_joints()) {
+      throw std::invalid_argument("target " + std::to_string(i + 1) + ": joint vector has " +
+                                  std::to_string(q[i].size()) + " values, \"" +
+                                  model::format_structure(design.types) + "\" has " +
+                                  std::to_string(chain.num_joints()) + " joints");
+    }
+    model::compute_pose_error(chain, q[i], problem.targets[i].X_WT, kd);
+    const model::PoseErrorNorms n = model::norms(kd.e);
+    r.targets.push_back({q[i], n.total, n.position, n.angle});
+    r.e_task += n.total;
+  }
+  return r;
+}
+
+namespace {
+
+json vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+[[noreturn]] void bad(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+const json& field(const json& obj, const std::string& key, const std::string& where) {
+  if (!obj.is_object()) bad(where, "expected an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) bad(where, "missing field '" + key + "'");
+  return *it;
+}
+
+double number(const json& v, const std::string& where) {
+  if (!v.is_number()) bad(where, "expected a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) bad(where, "not finite");
+  return x;
+}
+
+std::vector<double> numbers(const json& v, const std::string& where) {
+  if (!v.is_array()) bad(where, "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.push_back(number(v[i], where + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string to_json(const RunResult& run) {
+  json j;
+  j["problem"] = run.problem;
+  if (!run.problem_file.empty()) j["problem_file"] = run.problem_file;
+  j["method"] = run.method;
+  j["seed"] = run.seed;
+  j["wall_time_s"] = run.wall_time_s;
+  j["evaluations"] = run.evaluations;
+  j["hypervolume"] = run.hypervolume;
+  j["reference_point"] = {run.reference_point[0], run.reference_point[1]};
+  j["designs"] = json::array();
+  for (const DesignResult& d : run.designs) {
+    json jd;
+    jd["modules"] = model::format_structure(d.design.types);
+    jd["lengths"] = d.design.lengths;
+    jd["e_task"] = d.e_task;
+    jd["e_design"] = d.e_design;
+    jd["dof"] = model::joint_count(d.design.types);
+    jd["e_length"] = model::total_length(d.design);
+    jd["pareto"] = d.pareto;
+    jd["targets"] = json::array();
+    for (const TargetResult& t : d.targets) {
+      jd["targets"].push_back({{"q", vec(t.q)},
+                               {"error", t.error},
+                               {"position_error", t.position_error},
+                               {"angle_error", t.angle_error}});
+    }
+    j["designs"].push_back(std::move(jd));
+  }
+  return j.dump(1) + "\n";
+}
+
+RunResult run_result_from_json(std::string_view text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(std::string("not valid JSON: ") + e.what());
+  }
+  RunResult r;
+  const auto str = [&](const char* key) {
+    const json& v = field(j, key, "top level");
+    if (!v.is_string()) bad(key, "expected a string");
+    return v.get<std::string>();
+  };
+  r.problem = str("problem");
+  if (j.contains("problem_file") && j["problem_file"].is_string()) r.problem_file = j["problem_file"].get<std::string>();
+  r.method = str("method");
+  if (j.contains("seed") && j["seed"].is_number_unsigned()) r.seed = j["seed"].get<std::uint64_t>();
+  if (j.contains("wall_time_s")) r.wall_time_s = number(j["wall_time_s"], "wall_time_s");
+  if (j.contains("evaluations")) r.evaluations = static_cast<long long>(number(j["evaluations"], "evaluations"));
+  if (j.contains("hypervolume")) r.hypervolume = number(j["hypervolume"], "hypervolume");
+  const std::vector<double> ref = numbers(field(j, "reference_point", "top level"), "reference_point");
+  if (ref.size() != 2) bad("reference_point", "expected two numbers");
+  r.reference_point = {ref[0], ref[1]};
+  const json& designs = field(j, "designs", "top level");
+  if (!designs.is_array()) bad("designs", "expected a list");
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    const std::string where = "designs[" + std::to_string(i) + "]";
+    const json& jd = designs[i];
+    DesignResult d;
+    const json& modules = field(jd, "modules", where);
+    if (!modules.is_string()) bad(where + ".modules", "expected a string");
+    try {
+      d.design.types = model::parse_structure(modules.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      bad(where + ".modules", e.what());
+    }
+    d.design.lengths = numbers(field(jd, "lengths", where), where + ".lengths");
+    d.e_task = number(field(jd, "e_task", where), where + ".e_task");
+    d.e_design = number(field(jd, "e_design", where), where + ".e_design");
+    if (jd.contains("pareto")) {
+      if (!jd["pareto"].is_boolean()) bad(where + ".pareto", "expected true or false");
+      d.pareto = jd["pareto"].get<bool>();
+    }
+    const json& targets = field(jd, "targets", where);
+    if (!targets.is_array()) bad(where + ".targets", "expected a list");
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      const std::string tw = where + ".targets[" + std::to_string(t) + "]";
+      TargetResult tr;
+      const std::vector<double> q = numbers(field(targets[t], "q", tw), tw + ".q");
+      tr.q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+      tr.error = number(field(targets[t], "error", tw), tw + ".error");
+      d.targets.push_back(std::move(tr));
+    }
+    r.designs.push_back(std::move(d));
+  }
+  return r;
+}
+
+}  // namespace rdopt::solver

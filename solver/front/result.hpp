@@ -1,0 +1,56 @@
+// Results in SPEC.md's layout: every design with its lengths, the joint vector
+// used at every target and the errors, so anyone can recompute them by FK.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/design.hpp"
+#include "problems/problem.hpp"
+
+namespace rdopt::solver {
+
+struct TargetResult {
+  Eigen::VectorXd q;      ///< joint vector used at the target (module order, O gives two)
+  double error = 0;       ///< ||e||
+  double position_error = 0;  ///< ||dp||, m
+  double angle_error = 0;     ///< rad
+};
+
+struct DesignResult {
+  model::Design design;
+  std::vector<TargetResult> targets;
+  double e_task = 0;    ///< sum of the target errors
+  double e_design = 0;  ///< E_joint + E_length
+  bool pareto = true;
+};
+
+struct RunResult {
+  std::string problem;
+  std::string problem_file;  ///< where the problem was read from (optional)
+  std::string method;
+  std::uint64_t seed = 0;
+  double wall_time_s = 0;
+  long long evaluations = 0;
+  double hypervolume = 0;
+  std::array<double, 2> reference_point = {6.0, 8.0};
+  std::vector<DesignResult> designs;
+};
+
+/// Rebuilds a DesignResult's errors, e_task and e_design by FK from its
+/// design and joint vectors (the verifier's route, and every search's).
+DesignResult recompute(const problems::Problem& problem, const model::Design& design,
+                       const std::vector<Eigen::VectorXd>& q);
+
+/// SPEC.md's JSON (pretty-printed, numbers in shortest round-trip form).
+std::string to_json(const RunResult& run);
+/// Parses a result file; throws std::invalid_argument ("what is wrong",
+/// with the JSON path of the culprit) on malformed input.
+RunResult run_result_from_json(std::string_view text);
+
+}  // namespace rdopt::solver

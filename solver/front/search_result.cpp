@@ -1,0 +1,64 @@
+#include "solver/front/search_result.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace rdopt::solver {
+
+Point2 task_tolerance(const problems::Problem& problem, double ik_tolerance) {
+  return {ik_tolerance * static_cast<double>(problem.targets.size()), 0.0};
+}
+
+RunResult SearchResult::to_run_result(const problems::Problem& problem, const std::string& method,
+                                      std::uint64_t seed) const {
+  RunResult r;
+  r.problem = problem.name;
+  r.problem_file = problem.source;
+  r.method = method;
+  r.seed = seed;
+  r.wall_time_s = wall_time_s;
+  r.evaluations = evaluations;
+  r.reference_point = problem.reference_point;
+  r.hypervolume = archive.hypervolume(problem.reference_point);
+  for (const auto& e : archive.entries()) r.designs.push_back(e.value);
+  std::sort(r.designs.begin(), r.designs.end(), [](const DesignResult& a, const DesignResult& b) {
+    return a.e_task < b.e_task || (a.e_task == b.e_task && a.e_design < b.e_design);
+  });
+  for (auto& d : r.designs) d.pareto = true;
+  return r;
+}
+
+std::vector<std::size_t> representatives(const RunResult& run) {
+  std::map<std::pair<int, bool>, std::size_t> best;
+  for (std::size_t i = 0; i < run.designs.size(); ++i) {
+    const DesignResult& d = run.designs[i];
+    if (!(d.e_task < run.reference_point[0] && d.e_design < run.reference_point[1])) continue;
+    const bool prismatic =
+        std::find(d.design.types.begin(), d.design.types.end(), model::ModuleType::kSlide) !=
+        d.design.types.end();
+    const std::pair<int, bool> family{model::joint_count(d.design.types), prismatic};
+    auto it = best.find(family);
+    if (it == best.end() || d.e_task < run.designs[it->second].e_task ||
+        (d.e_task == run.designs[it->second].e_task && d.e_design < run.designs[it->second].e_design)) {
+      best[family] = i;
+    }
+  }
+  std::vector<std::size_t> out;
+  for (const auto& [family, i] : best) out.push_back(i);
+  std::sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
+    return run.designs[a].e_design > run.designs[b].e_design;
+  });
+  return out;
+}
+
+std::string representative_label(std::size_t k) {
+  std::string s;
+  ++k;
+  while (k > 0) {
+    s.insert(s.begin(), static_cast<char>('A' + (k - 1) % 26));
+    k = (k - 1) / 26;
+  }
+  return s;
+}
+
+}  // namespace rdopt::solver

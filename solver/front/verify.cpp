@@ -1,0 +1,100 @@
+#include "solver/front/verify.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "model/kinematics.hpp"
+#include "solver/front/pareto.hpp"
+
+namespace rdopt::solver {
+
+namespace {
+
+std::string num(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+}  // namespace
+
+VerifyReport verify(const RunResult& run, const problems::Problem& problem, double tolerance) {
+  VerifyReport rep;
+  rep.designs = run.designs.size();
+  auto fail = [&](const std::string& s) { rep.problems.push_back(s); };
+  if (run.reference_point != problem.reference_point) {
+    fail("reference_point (" + num(run.reference_point[0]) + ", " + num(run.reference_point[1]) +
+         ") differs from the problem's (" + num(problem.reference_point[0]) + ", " +
+         num(problem.reference_point[1]) + ")");
+  }
+  std::vector<Point2> front;
+  for (std::size_t i = 0; i < run.designs.size(); ++i) {
+    const DesignResult& d = run.designs[i];
+    const std::string where = "designs[" + std::to_string(i) + "] (" + model::format_structure(d.design.types) + ")";
+    std::optional<model::Chain> chain;
+    try {
+      chain.emplace(problem.make_chain(d.design));
+    } catch (const std::invalid_argument& e) {
+      fail(where + ": " + e.what());
+      continue;
+    }
+    if (d.targets.size() != problem.targets.size()) {
+      fail(where + ": " + std::to_string(d.targets.size()) + " targets, the problem has " +
+           std::to_string(problem.targets.size()));
+      continue;
+    }
+    model::KinematicsData kd(*chain);
+    double e_task = 0;
+    bool usable = true;
+    for (std::size_t t = 0; t < d.targets.size(); ++t) {
+      const Eigen::VectorXd& q = d.targets[t].q;
+      const std::string tw = where + " target " + std::to_string(t + 1);
+      if (q.size() != chain->num_joints()) {
+        fail(tw + ": " + std::to_string(q.size()) + " joint values, the design has " +
+             std::to_string(chain->num_joints()) + " joints");
+        usable = false;
+        continue;
+      }
+      if (!chain->within_limits(q, tolerance)) {
+        for (int j = 0; j < q.size(); ++j) {
+          if (!(q[j] >= chain->q_lower()[j] - tolerance && q[j] <= chain->q_upper()[j] + tolerance)) {
+            fail(tw + ": q[" + std::to_string(j) + "] = " + num(q[j]) + " is outside [" +
+                 num(chain->q_lower()[j]) + ", " + num(chain->q_upper()[j]) + "]");
+          }
+        }
+      }
+      model::compute_pose_error(*chain, q, problem.targets[t].X_WT, kd);
+      const double err = kd.e.norm();
+      const double diff = std::abs(err - d.targets[t].error);
+      rep.max_error_difference = std::max(rep.max_error_difference, diff);
+      if (!(diff <= tolerance)) {
+        fail(tw + ": error " + num(d.targets[t].error) + " reported, " + num(err) + " by FK");
+      }
+      e_task += err;
+    }
+    if (usable && !(std::abs(e_task - d.e_task) <= tolerance)) {
+      fail(where + ": e_task " + num(d.e_task) + " reported, sum of errors by FK " + num(e_task));
+    }
+    const double e_design = model::e_design(d.design);
+    if (!(std::abs(e_design - d.e_design) <= tolerance)) {
+      fail(where + ": e_design " + num(d.e_design) + " reported, " + num(e_design) + " from the design");
+    }
+    if (d.pareto) front.push_back({d.e_task, d.e_design});
+  }
+  rep.pareto_designs = front.size();
+  for (std::size_t a = 0; a < front.size(); ++a) {
+    for (std::size_t b = 0; b < front.size(); ++b) {
+      if (a != b && dominates(front[a], front[b])) {
+        fail("pareto design (" + num(front[a][0]) + ", " + num(front[a][1]) + ") dominates pareto design (" +
+             num(front[b][0]) + ", " + num(front[b][1]) + ")");
+      }
+    }
+  }
+  const double hv = hypervolume(front, problem.reference_point);
+  if (!(std::abs(hv - run.hypervolume) <= tolerance)) {
+    fail("hypervolume " + num(run.hypervolume) + " reported, " + num(hv) + " from the pareto designs");
+  }
+  return rep;
+}
+
+}  // namespace rdopt::solver

@@ -1,0 +1,27 @@
+// Independent check of a result file against its problem: every error is
+// recomputed by FK from the reported joint vectors.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/front/result.hpp"
+
+namespace rdopt::solver {
+
+struct VerifyReport {
+  std::vector<std::string> problems;  ///< one line per disagreement; empty = verified
+  std::size_t designs = 0;
+  std::size_t pareto_designs = 0;
+  double max_error_difference = 0;  ///< largest |reported - recomputed| of any error
+  bool ok() const { return problems.empty(); }
+};
+
+/// Checks, to `tolerance`: module count and length bounds, one joint vector
+/// per target within the joint limits (S: [0, L]), every error, e_task = the
+/// sum of the errors, e_design, the reference point, that the designs marked
+/// pareto do not dominate one another, and the hypervolume of those designs.
+VerifyReport verify(const RunResult& run, const problems::Problem& problem, double tolerance = 1e-9);
+
+}  // namespace rdopt::solver

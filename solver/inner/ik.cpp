@@ -1,0 +1,244 @@
+#include "solver/inner/ik.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/kinematics.hpp"
+#include "solver/inner/ik_ceres.hpp"
+
+namespace rdopt::solver {
+
+using model::KinematicsData;
+
+struct IkSolver::Workspace {
+  explicit Workspace(const model::Chain& chain)
+      : kd(chain), trial(chain), n(chain.num_joints()) {
+    q.resize(n);
+    q_trial.resize(n);
+    g.resize(n);
+    H.resize(n, n);
+    A.resize(n, n);
+    rhs.resize(n);
+    step.resize(n);
+    free_index.resize(n);
+  }
+  KinematicsData kd;     // at the current iterate
+  KinematicsData trial;  // at the trial point
+  int n;
+  Eigen::VectorXd q, q_trial, g, rhs, step;
+  Eigen::MatrixXd H, A;
+  std::vector<int> free_index;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+};
+
+struct IkSolver::CeresBackend {
+  explicit CeresBackend(const model::Chain& chain) : solver(chain) {}
+  CeresLocalIk solver;
+};
+
+IkSolver::IkSolver(const model::Chain& chain, IkOptions options)
+    : chain_(chain), options_(options), ws_(std::make_unique<Workspace>(chain_)) {
+  if (options_.backend == IkBackend::kCeres) ceres_ = std::make_unique<CeresBackend>(chain_);
+}
+
+IkSolver::~IkSolver() = default;
+
+IkLocalResult IkSolver::solve_local(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
+  if (q0.size() != chain_.num_joints()) {
+    throw std::invalid_argument("solve_local: q0 has " + std::to_string(q0.size()) +
+                                " entries, the chain has " + std::to_string(chain_.num_joints()) +
+                                " joints");
+  }
+  if (options_.backend == IkBackend::kCeres) {
+    return ceres_->solver.solve(X_WT, chain_.clamp(q0), options_.tolerance,
+                                options_.max_iterations);
+  }
+  return solve_local_lm(X_WT, q0);
+}
+
+// Bound-constrained Levenberg-Marquardt on 1/2 ||e||^2.
+//
+// Each iteration fixes the variables that sit on a bound with the gradient
+// pointing out of the box (the active set), solves the damped Gauss-Newton
+// system (J^T J + lambda D) dx = -J^T e on the free ones, and projects the
+// trial point back into the box. Damping follows Nielsen (1999): on success
+// lambda *= max(1/3, 1 - (2 rho - 1)^3), on failure lambda *= nu, nu *= 2.
+// Derivatives are computed at every trial point, since most trials are
+// accepted and a rejected trial's Jacobian costs little more than its FK.
+IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
+  Workspace& w = *ws_;
+  const int n = w.n;
+  const Eigen::VectorXd& lo = chain_.q_lower();
+  const Eigen::VectorXd& hi = chain_.q_upper();
+  const double tol2 = 0.5 * options_.tolerance * options_.tolerance;
+
+  w.q = q0.cwiseMax(lo).cwiseMin(hi);
+  model::compute_pose_error_derivatives(chain_, w.q, X_WT, w.kd);
+  double cost = 0.5 * w.kd.e.squaredNorm();
+
+  IkLocalResult result;
+  result.status = IkStatus::kMaxIterations;
+  double lambda = 1e-3;
+  double nu = 2.0;
+  int it = 0;
+  for (; it < options_.max_iterations; ++it) {
+    if (cost < tol2) {
+      result.status = IkStatus::kConverged;
+      break;
+    }
+    w.g.noalias() = w.kd.de_dq.transpose() * w.kd.e;
+    w.H.noalias() = w.kd.de_dq.transpose() * w.kd.de_dq;
+    // Active set: on a bound with the descent direction -g pointing outward.
+    int nf = 0;
+    double gmax = 0;
+    for (int j = 0; j < n; ++j) {
+      const bool at_lo = w.q[j] <= lo[j] && w.g[j] > 0;
+      const bool at_hi = w.q[j] >= hi[j] && w.g[j] < 0;
+      if (!at_lo && !at_hi) {
+        w.free_index[nf++] = j;
+        gmax = std::max(gmax, std::abs(w.g[j]));
+      }
+    }
+    if (nf == 0 || gmax < 1e-14) {
+      result.status = IkStatus::kLocalMinimum;
+      break;
+    }
+    bool accepted = false;
+    while (!accepted) {
+      auto A = w.A.topLeftCorner(nf, nf);
+      for (int a = 0; a < nf; ++a) {
+        const int ja = w.free_index[a];
+        for (int b = 0; b < nf; ++b) A(a, b) = w.H(ja, w.free_index[b]);
+        A(a, a) += lambda * std::max(w.H(ja, ja), 1e-9);
+        w.rhs[a] = -w.g[ja];
+      }
+      w.llt.compute(A);
+      w.step.setZero();
+      if (w.llt.info() == Eigen::Success) {
+        const Eigen::VectorXd dx = w.llt.solve(w.rhs.head(nf));
+        for (int a = 0; a < nf; ++a) w.step[w.free_index[a]] = dx[a];
+      }
+      w.q_trial = (w.q + w.step).cwiseMax(lo).cwiseMin(hi);
+      w.step = w.q_trial - w.q;  // the projected step actually taken
+      const double predicted = -(w.g.dot(w.step) + 0.5 * w.step.dot(w.H * w.step));
+      model::compute_pose_error_derivatives(chain_, w.q_trial, X_WT, w.trial);
+      const double new_cost = 0.5 * w.trial.e.squaredNorm();
+      if (new_cost < cost && predicted > 0) {
+        const double rho = (cost - new_cost) / predicted;
+        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        lambda = std::max(lambda, 1e-12);
+        nu = 2.0;
+        const double decrease = cost - new_cost;
+        std::swap(w.q, w.q_trial);
+        std::swap(w.kd, w.trial);
+        cost = new_cost;
+        accepted = true;
+        // Stalled far from the target: a local minimum of the pose error.
+        if (decrease < 1e-9 * cost && w.step.lpNorm<Eigen::Infinity>() < 1e-7) {
+          result.status = cost < tol2 ? IkStatus::kConverged : IkStatus::kLocalMinimum;
+          ++it;
+          goto done;
+        }
+      } else {
+        lambda *= nu;
+        nu *= 2.0;
+        if (lambda > 1e12 || w.step.lpNorm<Eigen::Infinity>() < 1e-15) {
+          result.status = IkStatus::kLocalMinimum;
+          goto done;
+        }
+      }
+    }
+  }
+done:
+  if (cost < tol2) result.status = IkStatus::kConverged;
+  result.q = w.q;
+  result.error = std::sqrt(2.0 * cost);
+  result.iterations = it;
+  return result;
+}
+
+IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds,
+                              std::uint64_t stream) {
+  using Clock = std::chrono::steady_clock;
+  const auto start_time = Clock::now();
+  const int n = chain_.num_joints();
+  IkResult best;
+  best.error = std::numeric_limits<double>::infinity();
+  auto run = [&](const Eigen::VectorXd& q0) {
+    const IkLocalResult r = solve_local(X_WT, q0);
+    best.iterations += r.iterations;
+    if (r.error < best.error || best.starts == 0) {  // the first start even if its error is not finite
+      best.q = r.q;
+      best.error = r.error;
+      best.best_start = best.starts;
+    }
+    ++best.starts;
+    best.converged = best.error < options_.tolerance;
+  };
+  auto budget_left = [&] {
+    if (best.converged || best.starts >= options_.max_starts) return false;
+    return !options_.time_budget || Clock::now() - start_time < *options_.time_budget;
+  };
+  if (options_.start_from_zero) run(Eigen::VectorXd::Zero(n));
+  for (const auto& s : seeds) {
+    if (!budget_left()) break;
+    if (s.size() == n) run(s);
+  }
+  Rng rng(mix_seed(options_.seed, stream));
+  while (budget_left()) run(rng.uniform(chain_.q_lower(), chain_.q_upper()));
+  return best;
+}
+
+std::vector<IkLocalResult> IkSolver::local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+                                                  double separation) {
+  std::vector<IkLocalResult> found;
+  Rng rng(mix_seed(options_.seed, stream ^ 0x4252414e4348ULL));  // "BRANCH"
+  for (int k = 0; k <= starts; ++k) {
+    const Eigen::VectorXd q0 =
+        k == 0 ? Eigen::VectorXd::Zero(chain_.num_joints()) : rng.uniform(chain_.q_lower(), chain_.q_upper());
+    IkLocalResult r = solve_local(X_WT, q0);
+    bool duplicate = false;
+    for (IkLocalResult& f : found) {
+      if ((f.q - r.q).lpNorm<Eigen::Infinity>() < separation) {
+        duplicate = true;
+        if (r.error < f.error) f = r;
+        break;
+      }
+    }
+    if (!duplicate) found.push_back(std::move(r));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const IkLocalResult& a, const IkLocalResult& b) { return a.error < b.error; });
+  return found;
+}
+
+TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> targets) {
+  TaskSolution out;
+  out.q.reserve(targets.size());
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const IkResult r = solver.solve_pose(targets[i], out.q, i);
+    out.q.push_back(r.q);
+    out.errors.push_back(r.error);
+    out.e_task += r.error;
+    out.starts += r.starts;
+    out.iterations += r.iterations;
+  }
+  return out;
+}
+
+TaskSolution solve_task(const model::Chain& chain, std::span<const Eigen::Isometry3d> targets,
+                        const IkOptions& options) {
+  IkSolver solver(chain, options);
+  return solve_task(solver, targets);
+}
+
+DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design,
+                             const IkOptions& options) {
+  const model::Chain chain = problem.make_chain(design);
+  const TaskSolution s = solve_task(chain, problem.target_poses(), options);
+  return recompute(problem, design, s.q);
+}
+
+}  // namespace rdopt::solver

@@ -1,0 +1,135 @@
+// Inverse kinematics for one pose: the joint vector q within the chain's limits
+// minimising ||e(q)||, e = [p_WT - p_WE; log(R_WT R_WE^T)] (SPEC.md).
+//
+// Local solvers (minimise 1/2 ||e||^2, equivalent to ||e|| for one pose):
+//  - kLevenbergMarquardt: a bound-constrained Levenberg-Marquardt of our own
+//    (active-set projection on the box, Nielsen's damping update). It works in
+//    a preallocated workspace: no allocation per iteration.
+//  - kCeres: the same problem in ceres::Problem (DENSE_QR, box bounds), kept as
+//    the reference the fast solver is tested and benchmarked against.
+// The multi-start policy (solve_pose): q = 0 first (unless start_from_zero is
+// off), then the caller's seeds
+// (e.g. the solutions found for the task's other targets), then seeded random
+// starts uniform in the limits, until ||e|| < tolerance or the budget
+// (max_starts, and an optional wall-clock deadline) is spent.
+//
+// An IkSolver owns a copy of the chain and its workspace: use one per thread;
+// any number of them may run in parallel.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "model/chain.hpp"
+#include "problems/problem.hpp"
+#include "solver/front/result.hpp"
+#include "solver/core/random.hpp"
+
+namespace rdopt::solver {
+
+enum class IkBackend { kLevenbergMarquardt, kCeres };
+
+struct IkOptions {
+  IkBackend backend = IkBackend::kLevenbergMarquardt;
+  /// A pose counts as reached when ||e|| < tolerance.
+  double tolerance = 1e-6;
+  /// Iterations of one local solve.
+  int max_iterations = 100;
+  /// Local solves per pose (q = 0, seeds and random starts together).
+  int max_starts = 12;
+  /// Stop a pose's restarts once this much wall time is spent (nullopt: none;
+  /// a deadline makes results depend on the machine's speed).
+  std::optional<std::chrono::nanoseconds> time_budget = std::nullopt;
+  /// Seed of the random starts (each pose draws from its own stream).
+  std::uint64_t seed = 0;
+  /// Start from q = 0 before the seeds (off: the seeds first, for refining a
+  /// known good solution).
+  bool start_from_zero = true;
+};
+
+enum class IkStatus {
+  kConverged,   ///< ||e|| < tolerance
+  kLocalMinimum,///< stopped without reaching the tolerance (no further decrease)
+  kMaxIterations,
+};
+
+struct IkLocalResult {
+  Eigen::VectorXd q;
+  double error = 0;  ///< ||e(q)||
+  int iterations = 0;
+  IkStatus status = IkStatus::kLocalMinimum;
+};
+
+struct IkResult {
+  Eigen::VectorXd q;   ///< best joint vector found (within the limits)
+  double error = 0;    ///< ||e(q)||
+  bool converged = false;
+  int starts = 0;      ///< local solves run
+  int iterations = 0;  ///< over all local solves
+  int best_start = 0;  ///< 0-based index of the start that gave q
+};
+
+class IkSolver {
+ public:
+  explicit IkSolver(const model::Chain& chain, IkOptions options = {});
+  ~IkSolver();
+  IkSolver(const IkSolver&) = delete;
+  IkSolver& operator=(const IkSolver&) = delete;
+
+  const model::Chain& chain() const { return chain_; }
+  const IkOptions& options() const { return options_; }
+
+  /// One local solve from q0 (clamped into the limits first).
+  IkLocalResult solve_local(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0);
+
+  /// Distinct local optima (joint vectors more than `separation` apart,
+  /// best first) from q = 0 and `starts` random starts: the IK branches of a
+  /// pose, for searches that must choose between them.
+  std::vector<IkLocalResult> local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+                                          double separation = 0.1);
+
+  /// The multi-start policy. `stream` selects the random stream (use the
+  /// target's index) so results do not depend on the order poses are solved in.
+  IkResult solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds = {},
+                      std::uint64_t stream = 0);
+
+ private:
+  IkLocalResult solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0);
+
+  model::Chain chain_;
+  IkOptions options_;
+  struct Workspace;
+  std::unique_ptr<Workspace> ws_;
+  struct CeresBackend;
+  std::unique_ptr<CeresBackend> ceres_;
+};
+
+/// The joint vector and error of every target of a task.
+struct TaskSolution {
+  std::vector<Eigen::VectorXd> q;
+  std::vector<double> errors;  ///< ||e_i||
+  double e_task = 0;           ///< sum of errors
+  int starts = 0;
+  int iterations = 0;
+};
+
+/// Solves every target in order; each target's seeds are the solutions of the
+/// targets before it. Deterministic for given options.
+TaskSolution solve_task(const model::Chain& chain, std::span<const Eigen::Isometry3d> targets,
+                        const IkOptions& options = {});
+/// Same, reusing a solver (and its workspace) built for the chain.
+TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> targets);
+
+/// Evaluates a design on a problem: IK of every target (solve_task), errors
+/// recomputed by FK from the returned joint vectors. Throws
+/// std::invalid_argument for a design that does not fit the problem.
+DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design,
+                             const IkOptions& options = {});
+
+}  // namespace rdopt::solver

@@ -1,0 +1,32 @@
+// The reference local IK solver: 1/2 ||e(q)||^2 in a reusable ceres::Problem
+// with box bounds on q, solved by Ceres's trust-region Levenberg-Marquardt with
+// DENSE_QR (the sparse default and its preprocessing dominate at this size).
+// Internal to rdopt::solver; Ceres headers stay in the .cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "model/chain.hpp"
+#include "solver/inner/ik.hpp"
+
+namespace rdopt::solver {
+
+class CeresLocalIk {
+ public:
+  explicit CeresLocalIk(const model::Chain& chain);
+  ~CeresLocalIk();
+  CeresLocalIk(const CeresLocalIk&) = delete;
+  CeresLocalIk& operator=(const CeresLocalIk&) = delete;
+
+  /// Minimises from q0 (inside the limits) until ||e|| < tolerance.
+  IkLocalResult solve(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0, double tolerance,
+                      int max_iterations);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rdopt::solver

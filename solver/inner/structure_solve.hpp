@@ -1,0 +1,105 @@
+// The inner solve of the hybrid: the front of one structure, E_task as a
+// function of E_length, by an epsilon-constraint sweep sum L <= eps of the
+// joint NLP (joint_nlp.hpp), warm-started along the sweep from the long end
+// down to the minimal-length end.
+//
+//  1. initial lengths: a relative's solution (warm start), one scaled to the
+//     targets' distance from the root, and seeded random ones; for each, the
+//     joint vectors by multi-start per-pose IK; the best is kept;
+//  2. the unconstrained solve (eps = infinity) of the best few, batched:
+//     least squares, then reweighted rounds towards the sum of norms (IRLS);
+//     where targets are missed, branch switching: the local minima of the
+//     joint problem are mostly a wrong IK branch at one target, so the worst
+//     targets' other branches are swapped in and re-solved;
+//  3. if every target is reached: the exact-reach end, min sum L s.t. e_t = 0;
+//  4. the sweep: eps from that length down to the sum of the lower bounds;
+//  5. every point is refined pose by pose at its final lengths (multi-start IK
+//     seeded with the NLP's joints), and reports the true E_task = sum ||e_t||.
+// Only Ipopt's calls make this single-threaded per process.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/inner/ik.hpp"
+#include "solver/front/result.hpp"
+#include "solver/core/structure.hpp"
+#include "solver/inner/warm_start.hpp"
+
+namespace rdopt::solver {
+
+struct StructureSolveOptions {
+  int sweep_points = 8;          ///< epsilon values below the long end (first batch)
+  int adaptive_points = 6;         ///< points of the adaptive second batch (0: none)
+  int reweight_rounds = 1;       ///< IRLS rounds after the first least-squares solve
+  /// IRLS rounds of the unconstrained solves (eps = infinity; -1: reweight_rounds).
+  /// That point bounds a structure's front below over the widest range of
+  /// E_design, and where targets are missed the sum of norms prefers reaching
+  /// most targets exactly over least squares' even spread (ARM's P F P R F R:
+  /// 0.1001 by least squares, 0.0771 after 4 rounds).
+  int top_reweight_rounds = -1;
+  /// A state stops reweighting once a round improves its E_task by less than
+  /// this fraction.
+  double reweight_stop = 1e-3;
+  double reweight_delta = 1e-3;  ///< weights 1 / max(||e_t||, delta)
+  int random_candidates = 4;     ///< random initial length vectors besides the scaled ones
+  int top_starts = 3;            ///< best initial candidates solved (batched) at eps = infinity
+  /// Branch switching at the unconstrained end when a target is missed: the
+  /// worst targets' other IK branches (distinct local optima at the current
+  /// lengths) are swapped in one at a time and re-solved in one batch.
+  int branch_rounds = 2;
+  int branch_targets = 0;        ///< worst targets tried per round (0: all)
+  int branch_alternatives = 3;   ///< branches tried per target
+  /// Only near misses switch branches: E_task below this times the number of
+  /// targets (a structure far from reaching them has no wrong branch to fix).
+  double branch_threshold = 0.01;
+  int nlp_max_iterations = 100;
+  /// Ipopt's tol for the sweep: the per-pose refinement makes E_task exact at
+  /// the NLP's lengths, so lengths need first-order accuracy only.
+  double nlp_tolerance = 1e-6;
+  /// Ipopt's tol for the unconstrained solves: a structure with fewer joints
+  /// than pose dimensions reaches its targets only on a thin set of lengths,
+  /// which a loose tolerance stops short of.
+  double top_tolerance = 1e-10;
+  IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
+  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+  std::uint64_t seed = 0;
+  /// Structures without joints: points sampled evenly over the total length
+  /// (FK only, no NLP).
+  int rigid_points = 400;
+};
+
+struct StructureFront {
+  CanonicalStructure structure;
+  std::vector<DesignResult> points;  ///< non-dominated among themselves, by E_design ascending
+  bool reaches_all = false;          ///< some point has E_task below the task tolerance
+  int nlp_solves = 0;
+  int nlp_iterations = 0;
+  double nlp_time_s = 0;  ///< in Ipopt
+  double ik_time_s = 0;   ///< in the per-pose refinement
+  double wall_time_s = 0;
+  bool timed_out = false;
+};
+
+/// The structure's front over E_length.
+StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
+                               const StructureSolveOptions& options = {}, const std::vector<WarmStart>& warm = {});
+
+/// One point: the best design of the structure with sum L <= length_sum.
+/// Throws std::invalid_argument if length_sum is below the shortest total
+/// length of the structure (or NaN).
+StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
+                                         double length_sum, const StructureSolveOptions& options = {},
+                                         const std::vector<WarmStart>& warm = {});
+
+/// Points at given total lengths, each started from its own warm start (a
+/// neighbouring point of the front, shrunk to the budget if longer), all
+/// solved in one batch: how the hybrid fills gaps of the global front.
+StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
+                                          const std::vector<double>& length_sums,
+                                          const std::vector<WarmStart>& warm_per_point,
+                                          const StructureSolveOptions& options = {});
+
+}  // namespace rdopt::solver

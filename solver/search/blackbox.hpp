@@ -1,0 +1,49 @@
+// The paper's method, the black-box baseline: Optuna 3.1's NSGA-II (see
+// nsga2.hpp) over N categorical module types J_i and N reals C_i in [0, 1],
+// L_i = L_min + (L_max - L_min) C_i with the bounds of type J_i (SPEC.md); a
+// trial evaluates its design by per-pose IK (solve_task). Genomes already seen
+// are not evaluated again. A generation's trials are evaluated in parallel on
+// `workers` threads; every evaluation is a pure function of the genome, so the
+// result depends on the seed only, not on the number of workers.
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "problems/problem.hpp"
+#include "solver/inner/ik.hpp"
+#include "solver/parallel/evaluation_store.hpp"
+#include "solver/search/nsga2.hpp"
+#include "solver/search/progress.hpp"
+
+namespace rdopt::solver {
+
+struct BlackBoxOptions {
+  /// Stop after this many trials (0: no trial budget).
+  long long max_trials = 70000;
+  /// Stop once this much wall time is spent (checked between generations).
+  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+  int workers = 2;
+  std::uint64_t seed = 1;
+  /// NSGA-II settings; its seed is derived from `seed`.
+  Nsga2Options nsga2 = {};
+  /// IK policy of every trial; its seed is derived from `seed`.
+  IkOptions ik = {};
+  ProgressCallback on_generation = nullptr;
+  /// Evaluations kept for resuming (nullptr: none). A run resumed with the
+  /// same options takes the stored ones and reaches the same front.
+  EvaluationStore* store = nullptr;
+  /// Wall time already spent by earlier sessions of a resumed run (counts
+  /// against time_budget).
+  double elapsed_offset_s = 0;
+};
+
+/// The design a genome encodes (types by index into kAllModuleTypes).
+model::Design decode_genome(const Genome& genome);
+/// The genome of a design (inverse of decode_genome up to rounding).
+Genome encode_design(const model::Design& design);
+
+/// Runs the search. Throws std::invalid_argument for a budget-less run.
+SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options);
+
+}  // namespace rdopt::solver

@@ -1,0 +1,128 @@
+#include "solver/search/planning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "solver/core/random.hpp"
+
+namespace rdopt::solver {
+
+namespace {
+WarmStart warm_of(const DesignResult& p) {
+  WarmStart w;
+  w.lengths = p.design.lengths;
+  for (const TargetResult& t : p.targets) w.q.push_back(t.q);
+  return w;
+}
+}  // namespace
+
+std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
+                                         const std::vector<CanonicalStructure>& structure_of_id,
+                                         std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
+                                         const StructureSolveOptions& options, std::uint64_t seed,
+                                         const std::vector<std::vector<double>>& own_lengths) {
+  std::vector<const StructureArchive::Entry*> front;
+  for (const auto& e : archive.entries()) {
+    if (e.point[0] < problem.reference_point[0] && e.point[1] < problem.reference_point[1]) front.push_back(&e);
+  }
+  std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->point[1] < b->point[1]; });
+  struct Gap {
+    double score;
+    std::size_t left, right;
+  };
+  std::vector<Gap> gaps;
+  for (std::size_t i = 0; i + 1 < front.size(); ++i) {
+    const double de = front[i]->point[0] - front[i + 1]->point[0];
+    const double dd = front[i + 1]->point[1] - front[i]->point[1];
+    if (de > 0 && dd > 1e-4) gaps.push_back({de * std::min(dd, 1.0), i, i + 1});
+  }
+  std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.score > b.score; });
+  std::map<std::size_t, StructureJob> jobs;  // by structure id
+  // From a front point, a total length `step` away in direction `dir` (-1:
+  // shorter, +1: longer), clamped into the structure's range; where that
+  // length was tried already (its point was dominated, or is on the front),
+  // half the step, and so on: repeated over generations this bisects towards
+  // the point, so a curve that is steep next to it (most of its drop within a
+  // few millimetres of the unconstrained end) is still sampled there.
+  auto propose = [&](const StructureArchive::Entry* from, int dir, double step) {
+    const std::size_t id = from->value.second;
+    const CanonicalStructure& s = structure_of_id.at(id);
+    double lo = 0, hi = 0;
+    for (const auto& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
+    const double L = model::total_length(from->value.first.design);
+    step = std::min(step, dir < 0 ? L - lo - 1e-6 : hi - L);
+    if (!(step > 1e-4)) return;
+    if (!jobs.count(id) && jobs.size() >= max_jobs) return;
+    StructureJob& job = jobs[id];
+    if (job.length_sums.size() >= 16) return;
+    for (int k = 0; k < 8 && step / (1 << k) > 1e-4; ++k) {
+      const double eps = L + dir * step / (1 << k);
+      if (!tried[id].insert(std::llround(eps * 1e4)).second) continue;
+      job.canonical = s.key();
+      job.length_sums.push_back(eps);
+      job.warm.push_back(warm_of(from->value.first));
+      return;
+    }
+    if (job.length_sums.empty()) jobs.erase(id);
+  };
+  for (const Gap& g : gaps) {
+    const auto* a = front[g.left];   // shorter, less accurate
+    const auto* b = front[g.right];  // longer, more accurate
+    const double dd = b->point[1] - a->point[1];
+    double reach_back = dd;  // how far back b's own curve is unsampled
+    if (const std::size_t id = b->value.second; id < own_lengths.size()) {
+      const double Lb = model::total_length(b->value.first.design);
+      const std::vector<double>& own = own_lengths[id];  // ascending
+      const auto it = std::lower_bound(own.begin(), own.end(), Lb - 1e-4);
+      if (it != own.begin()) reach_back = std::max(reach_back, Lb - *(it - 1));
+    }
+    propose(b, -1, 0.5 * reach_back);
+    propose(a, +1, 0.5 * std::min(dd, 1.0));
+    const bool full = jobs.size() >= max_jobs &&
+                      std::all_of(jobs.begin(), jobs.end(), [](const auto& j) { return j.second.length_sums.size() >= 16; });
+    if (full) break;
+  }
+  std::vector<StructureJob> out;
+  for (auto& [id, job] : jobs) {
+    if (job.length_sums.empty()) continue;
+    job.options = options;
+    job.options.seed = mix_seed(seed, std::hash<std::string>{}(job.canonical) + job.length_sums.size());
+    out.push_back(std::move(job));
+  }
+  return out;
+}
+
+std::vector<StructureJob> plan_polish(const StructureArchive& archive, const problems::Problem& problem,
+                                      const std::vector<CanonicalStructure>& structure_of_id,
+                                      std::set<std::size_t>& polished, std::size_t max_jobs, double task_tol,
+                                      const StructureSolveOptions& options, std::uint64_t seed) {
+  std::map<std::size_t, const StructureArchive::Entry*> best;  // most accurate front point per structure
+  for (const auto& e : archive.entries()) {
+    if (!(e.point[0] < problem.reference_point[0] && e.point[1] < problem.reference_point[1])) continue;
+    const std::size_t id = e.value.second;
+    if (polished.count(id)) continue;
+    auto [it, fresh] = best.emplace(id, &e);
+    if (!fresh && e.point[0] < it->second->point[0]) it->second = &e;
+  }
+  std::vector<const StructureArchive::Entry*> order;
+  for (const auto& [id, e] : best) order.push_back(e);
+  std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->point[1] < b->point[1]; });
+  std::vector<StructureJob> out;
+  for (const auto* e : order) {
+    if (out.size() >= max_jobs) break;
+    const std::size_t id = e->value.second;
+    polished.insert(id);
+    if (e->point[0] <= task_tol) continue;  // reaches every target: nothing to reweight
+    StructureJob job;
+    job.canonical = structure_of_id.at(id).key();
+    job.length_sums = {std::numeric_limits<double>::infinity()};
+    job.warm = {warm_of(e->value.first)};
+    job.options = options;
+    job.options.seed = mix_seed(seed, std::hash<std::string>{}(job.canonical) + 0x504f4c);  // "POL"
+    out.push_back(std::move(job));
+  }
+  return out;
+}
+
+}  // namespace rdopt::solver

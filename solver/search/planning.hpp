@@ -1,0 +1,53 @@
+// The planning of the jobs that densify a front the searches have found: gap
+// fills (re-solving front structures at total lengths inside the largest gaps)
+// and polishes (re-solving a structure's most accurate point at unlimited
+// length, reweighted towards the sum of norms).
+#pragma once
+
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/core/structure.hpp"
+#include "solver/front/pareto.hpp"
+#include "solver/front/result.hpp"
+#include "solver/parallel/jobs.hpp"
+
+namespace rdopt::solver {
+
+/// A front whose entries remember the structure (by id) that produced them.
+using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
+
+/// Gap filling: for the largest gaps between neighbours of the front (inside
+/// the reference box; by the area dE_task x min(dE_design, 1) an intermediate
+/// point could claim), the longer neighbour's structure shorter by half the
+/// gap's dE_design and the shorter neighbour's longer, warm-started from
+/// them. Lengths already tried (to 1e-4 m, recorded in `tried`) are not tried
+/// again: the step is halved instead (up to 7 times), so a gap that persists
+/// is bisected towards its neighbours over generations. With `own_lengths`
+/// (per structure id, the total lengths of all its points, front or not) the
+/// longer neighbour's step is at least half the distance to its structure's
+/// next shorter point: the stretch of its curve between them is unsampled,
+/// and may reach below the shorter neighbour although the gap is narrow. At
+/// most `max_jobs` jobs of at most 16 points.
+std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const problems::Problem& problem,
+                                         const std::vector<CanonicalStructure>& structure_of_id,
+                                         std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
+                                         const StructureSolveOptions& options, std::uint64_t seed,
+                                         const std::vector<std::vector<double>>& own_lengths = {});
+
+/// Polishing: the most accurate front point of each structure on the front
+/// (not yet in `polished`) that misses a target (E_task above `task_tol`) is
+/// re-solved at unlimited length from itself with the reweighted rounds of
+/// `options` (IRLS towards the sum of norms). A structure's unconstrained end
+/// bounds its curve over the widest range of E_design, and the search solves
+/// new structures by least squares alone. At most `max_jobs` jobs, in front
+/// order (by E_design).
+std::vector<StructureJob> plan_polish(const StructureArchive& archive, const problems::Problem& problem,
+                                      const std::vector<CanonicalStructure>& structure_of_id,
+                                      std::set<std::size_t>& polished, std::size_t max_jobs, double task_tol,
+                                      const StructureSolveOptions& options, std::uint64_t seed);
+
+}  // namespace rdopt::solver

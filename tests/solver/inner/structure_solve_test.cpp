@@ -1,0 +1,140 @@
+#include "solver/inner/structure_solve.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "fixtures/designs.hpp"
+#include "fixtures/problems.hpp"
+#include "model/kinematics.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+using testing::KnownDesign;
+using testing::reachable_problem;
+
+TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
+  const std::vector<KnownDesign> catalog = {
+      {"P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}, model::ChainAxis::kMinusZ},
+      {"Y P S P F P", {0.1, 0.2, 0.2, 0.2, 0.05, 0.1}, model::ChainAxis::kPlusZ},
+      {"O F F O F O", {0.2, 0.1, 0.1, 0.2, 0.1, 0.12}, model::ChainAxis::kMinusZ},
+      {"R P Y O S F", {0.1, 0.2, 0.1, 0.2, 0.2, 0.05}, model::ChainAxis::kMinusZ},
+  };
+  for (const KnownDesign& c : catalog) {
+    SCOPED_TRACE(c.modules);
+    const model::Chain D(model::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
+    const problems::Problem p = reachable_problem(D, 5, 11);
+    const StructureFront f = solve_structure(p, canonicalize(D.types()), {.seed = 2});
+    double best_length = 1e9;
+    for (const DesignResult& r : f.points) {
+      if (r.e_task < 1e-6) best_length = std::min(best_length, model::total_length(r.design));
+    }
+    EXPECT_LE(best_length, model::total_length(D.design()) + 1e-9);
+    if (!f.reaches_all) {
+      for (const DesignResult& r : f.points) std::printf("  %.6f %.4f\n", r.e_task, model::total_length(r.design));
+    }
+    EXPECT_TRUE(f.reaches_all);
+    // Every reported point is its own design's true error.
+    for (const DesignResult& r : f.points) {
+      std::vector<Eigen::VectorXd> q;
+      for (const auto& t : r.targets) q.push_back(t.q);
+      EXPECT_NEAR(recompute(p, r.design, q).e_task, r.e_task, 1e-12);
+    }
+  }
+}
+
+TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const StructureFront f = solve_structure(arm, canonicalize(model::parse_structure("O S P F Y F")), {.seed = 1});
+  ASSERT_GE(f.points.size(), 6u);
+  for (std::size_t i = 1; i < f.points.size(); ++i) {
+    EXPECT_GT(f.points[i].e_design, f.points[i - 1].e_design);
+    EXPECT_LT(f.points[i].e_task, f.points[i - 1].e_task);  // non-dominated among themselves
+  }
+  EXPECT_NEAR(model::total_length(f.points.front().design), 0.1 + 0.1 + 0.1 + 0.01 + 0.01 + 0.01, 1e-9);
+  const StructureFront one = solve_structure_at_length(arm, canonicalize(model::parse_structure("O S P F Y F")), 0.45);
+  ASSERT_FALSE(one.points.empty());
+  for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-12);
+  // An active budget (Ipopt alone overshot this one by 4e-8): never above it.
+  const StructureFront tight = solve_structure_at_length(arm, canonicalize(model::parse_structure("F P S F F P")), 0.441);
+  ASSERT_FALSE(tight.points.empty());
+  for (const auto& r : tight.points) {
+    EXPECT_LE(model::total_length(r.design), 0.441 + 1e-12);
+    EXPECT_GT(model::total_length(r.design), 0.441 - 1e-6);  // the budget binds
+  }
+  // Below the shortest total length (0.1 + 0.1 + 0.1 + 3 x 0.01 = 0.33) there is no design: refused, as NaN is.
+  const CanonicalStructure osp = canonicalize(model::parse_structure("O S P F Y F"));
+  EXPECT_THROW(solve_structure_at_length(arm, osp, 0.3299), std::invalid_argument);
+  EXPECT_THROW(solve_structure_at_length(arm, osp, -1.0), std::invalid_argument);
+  EXPECT_THROW(solve_structure_at_length(arm, osp, std::nan("")), std::invalid_argument);
+  const StructureFront shortest = solve_structure_at_length(arm, osp, 0.33);
+  ASSERT_EQ(shortest.points.size(), 1u);
+  EXPECT_NEAR(model::total_length(shortest.points.front().design), 0.33, 1e-9);
+}
+
+// Past its deadline a structure still returns a complete design: its first
+// initial state (lengths at 1.15x the farthest target, every module scaled
+// alike) with one local IK solve per pose from q = 0, not the multi-start.
+TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const CanonicalStructure s = canonicalize(model::parse_structure("P R P R P P"));
+  ASSERT_EQ(model::format_structure(s.types), "P R P R P P");
+  ASSERT_EQ(s.reduced_bounds.size(), 6u);
+  StructureSolveOptions o{.seed = 1};
+  o.time_budget = std::chrono::duration<double>(0.0);
+  const StructureFront f = solve_structure(arm, s, o);
+  EXPECT_TRUE(f.timed_out);
+  ASSERT_EQ(f.points.size(), 1u);
+
+  double reach = 0, lo = 0, span = 0;
+  for (const auto& t : arm.targets) reach = std::max(reach, (t.X_WT.translation() - arm.X_WB.translation()).norm());
+  for (const auto& b : s.reduced_bounds) lo += b.lower, span += b.upper - b.lower;
+  const double a = std::clamp((1.15 * reach - lo) / span, 0.0, 1.0);
+  model::Design d{s.types, {}};
+  for (const auto& b : s.reduced_bounds) d.lengths.push_back(b.lower + a * (b.upper - b.lower));
+  const model::Chain chain = arm.make_chain(d);
+  IkSolver one(chain, o.ik), multi(chain, o.ik);
+  double single = 0, restarted = 0;
+  std::vector<Eigen::VectorXd> found = {Eigen::VectorXd::Zero(chain.num_joints())};
+  for (std::size_t t = 0; t < arm.targets.size(); ++t) {
+    single += one.solve_local(arm.targets[t].X_WT, Eigen::VectorXd::Zero(chain.num_joints())).error;
+    const IkResult r = multi.solve_pose(arm.targets[t].X_WT, found, t);
+    restarted += r.error;
+    found.push_back(r.q);
+  }
+  for (std::size_t m = 0; m < d.lengths.size(); ++m) {
+    EXPECT_NEAR(f.points[0].design.lengths[m], d.lengths[m], 1e-12);
+  }
+  EXPECT_NEAR(f.points[0].e_task, single, 1e-9);
+  EXPECT_LT(restarted, single - 1e-3);  // the multi-start would have found more: the test tells them apart
+}
+
+// FK targets of D plus one target D cannot reach: at D's lengths the sum of
+// norms is the outlier's IK error alone (every other target is reached). Least
+// squares spreads the outlier's pull over all targets; reweighting (IRLS) must
+// get the unconstrained end to D's own design's value (within 1 %: the
+// weights 1 / max(||e||, delta) smooth the norm below delta).
+TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
+  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+                       Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+  problems::Problem p = reachable_problem(D, 5, 11);
+  Eigen::Isometry3d outlier = p.targets[0].X_WT;
+  outlier.translation() += Eigen::Vector3d(0.35, -0.2, 0.1);
+  p.targets.push_back({"outlier", outlier});
+  const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
+  const CanonicalStructure s = canonicalize(D.types());
+  auto top_end = [&](int rounds) {
+    StructureSolveOptions o{.sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds, .seed = 2};
+    double best = 1e9;
+    for (const DesignResult& r : solve_structure(p, s, o).points) best = std::min(best, r.e_task);
+    return best;
+  };
+  const double ls = top_end(0), irls = top_end(8);
+  EXPECT_LE(irls, 1.01 * at_D) << "least squares " << ls << ", D's design " << at_D;
+  EXPECT_LT(irls, ls - 0.01) << "reweighting changed nothing: least squares " << ls << ", D's design " << at_D;
+}
+
+}  // namespace
+}  // namespace rdopt::solver

@@ -1,0 +1,145 @@
+#include "solver/search/blackbox.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "fixtures/problems.hpp"
+#include "solver/front/verify.hpp"
+#include "solver/inner/ik.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+const problems::Problem& arm() { return testing::shipped_problem("arm"); }
+
+TEST(BlackBox, GenomeEncodingFollowsTheSpec) {
+  const Genome g{{0, 2, 5}, {0.0, 0.5, 1.0}};
+  const model::Design d = decode_genome(g);
+  EXPECT_EQ(model::format_structure(d.types), "R Y F");
+  EXPECT_DOUBLE_EQ(d.lengths[0], 0.1);               // R: 0.1 + 0.4 * 0
+  EXPECT_DOUBLE_EQ(d.lengths[1], 0.01 + 0.49 * 0.5);  // Y
+  EXPECT_DOUBLE_EQ(d.lengths[2], 0.5);               // F
+  const Genome back = encode_design(d);
+  EXPECT_EQ(back.categorical, g.categorical);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.real[i], g.real[i], 1e-15);
+}
+
+TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
+  const SearchResult s = run_blackbox(arm(), {.max_trials = 520, .workers = 2, .seed = 3});
+  ASSERT_EQ(s.trials.size(), 520u);  // the last generation cut to the budget
+  EXPECT_EQ(s.trials.back().generation, 10);
+  const RunResult run = s.to_run_result(arm(), "blackbox", 3);
+  const VerifyReport rep = verify(run, arm());
+  EXPECT_TRUE(rep.ok()) << (rep.problems.empty() ? "" : rep.problems.front());
+  EXPECT_GT(run.hypervolume, 20.0);
+  // Duplicates are served from the cache with the first evaluation's values.
+  std::map<std::pair<std::string, std::vector<double>>, Point2> seen;
+  long long cached = 0;
+  for (const TrialRecord& t : s.trials) {
+    const auto key = std::make_pair(model::format_structure(t.design.types), t.design.lengths);
+    if (t.cached) {
+      ++cached;
+      ASSERT_TRUE(seen.count(key));
+      EXPECT_EQ(seen[key], (Point2{t.e_task, t.e_design}));
+    } else {
+      EXPECT_FALSE(seen.count(key));
+      seen[key] = {t.e_task, t.e_design};
+    }
+  }
+  EXPECT_EQ(cached + s.evaluations, 520);
+  // Every trial's values are its design's own evaluation.
+  for (std::size_t i = 0; i < s.trials.size(); i += 97) {
+    const DesignResult again = evaluate_design(arm(), s.trials[i].design, {.seed = mix_seed(3, 0x494b)});
+    EXPECT_EQ(again.e_task, s.trials[i].e_task);
+    EXPECT_EQ(again.e_design, s.trials[i].e_design);
+  }
+  // The hypervolume history never decreases.
+  for (std::size_t i = 1; i < s.history.size(); ++i) {
+    EXPECT_GE(s.history[i].hypervolume, s.history[i - 1].hypervolume);
+  }
+}
+
+TEST(BlackBox, SameSeedSameFrontWithAnyNumberOfWorkers) {
+  const SearchResult a = run_blackbox(arm(), {.max_trials = 300, .workers = 1, .seed = 9});
+  const SearchResult b = run_blackbox(arm(), {.max_trials = 300, .workers = 2, .seed = 9});
+  const SearchResult c = run_blackbox(arm(), {.max_trials = 300, .workers = 2, .seed = 10});
+  ASSERT_EQ(a.trials.size(), b.trials.size());
+  for (std::size_t i = 0; i < a.trials.size(); ++i) {
+    EXPECT_EQ(a.trials[i].design.lengths, b.trials[i].design.lengths);
+    EXPECT_EQ(a.trials[i].e_task, b.trials[i].e_task);
+  }
+  RunResult ra = a.to_run_result(arm(), "blackbox", 9), rb = b.to_run_result(arm(), "blackbox", 9);
+  ra.wall_time_s = rb.wall_time_s = 0;
+  EXPECT_EQ(to_json(ra), to_json(rb));  // the whole front file, byte for byte
+  ASSERT_EQ(ra.designs.size(), rb.designs.size());
+  for (std::size_t i = 0; i < ra.designs.size(); ++i) {
+    EXPECT_EQ(ra.designs[i].e_task, rb.designs[i].e_task);
+    for (std::size_t t = 0; t < ra.designs[i].targets.size(); ++t) {
+      EXPECT_EQ(ra.designs[i].targets[t].q, rb.designs[i].targets[t].q);
+    }
+  }
+  EXPECT_EQ(ra.hypervolume, rb.hypervolume);
+  EXPECT_NE(a.trials.back().design.lengths, c.trials.back().design.lengths);
+}
+
+// An EvaluationStore in memory, counting what it is asked.
+class MapStore final : public EvaluationStore {
+ public:
+  std::optional<std::string> find(const std::string& key) override {
+    ++finds;
+    const auto it = rows.find(key);
+    return it == rows.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+  void store(const std::vector<std::pair<std::string, std::string>>& batch) override {
+    for (const auto& [k, v] : batch) rows[k] = v;
+  }
+  std::map<std::string, std::string> rows;
+  long long finds = 0;
+};
+
+TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly) {
+  MapStore store;
+  const SearchResult first = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
+  // Objectives-only records: a 4-byte tag and two doubles. The rest hold joint
+  // vectors: as many as the designs that entered the archive when computed, at
+  // least those still on the front.
+  long long small = 0;
+  for (const auto& [k, v] : store.rows) small += v.size() == 4 + 2 * sizeof(double);
+  const long long with_joints = first.evaluations - small;
+  EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
+  EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";
+  // A replay takes every evaluation from the store and ends where the first run did.
+  const SearchResult again = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  EXPECT_EQ(again.from_store, first.evaluations);
+  ASSERT_EQ(again.trials.size(), first.trials.size());
+  for (std::size_t i = 0; i < first.trials.size(); ++i) {
+    ASSERT_EQ(again.trials[i].e_task, first.trials[i].e_task) << i;
+    ASSERT_EQ(again.trials[i].e_design, first.trials[i].e_design) << i;
+  }
+  const RunResult a = first.to_run_result(arm(), "blackbox", 5), b = again.to_run_result(arm(), "blackbox", 5);
+  ASSERT_EQ(a.designs.size(), b.designs.size());
+  for (std::size_t i = 0; i < a.designs.size(); ++i) {
+    EXPECT_EQ(a.designs[i].e_task, b.designs[i].e_task);
+    ASSERT_EQ(a.designs[i].targets.size(), b.designs[i].targets.size());
+    for (std::size_t t = 0; t < a.designs[i].targets.size(); ++t) {
+      EXPECT_EQ(a.designs[i].targets[t].q, b.designs[i].targets[t].q);
+    }
+  }
+  EXPECT_TRUE(verify(b, arm()).ok());
+}
+
+TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
+  int calls = 0;
+  const SearchResult s = run_blackbox(arm(), {.max_trials = 10000, .workers = 2, .seed = 1,
+                                              .on_generation = [&](const SearchProgress& p) {
+                                                EXPECT_EQ(p.state->trials.size(), static_cast<std::size_t>(p.trials));
+                                                return ++calls < 3;
+                                              }});
+  EXPECT_TRUE(s.stopped_early);
+  EXPECT_EQ(s.trials.size(), 150u);
+}
+
+}  // namespace
+}  // namespace rdopt::solver

@@ -1,0 +1,93 @@
+#include "solver/search/planning.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "fixtures/problems.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+// Polishing picks each front structure's most accurate point once, and only
+// where it misses targets.
+TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("P F O F O F")),
+                                               canonicalize(model::parse_structure("P R F F O F"))};
+  auto point = [](const char* modules, double length, double e_task, double e_design) {
+    DesignResult r;
+    r.design = model::make_design(modules, std::vector<double>(6, length));
+    r.targets.resize(7);
+    r.e_task = e_task;
+    r.e_design = e_design;
+    return r;
+  };
+  StructureArchive archive{{1e-6, 0.0}};
+  archive.offer({0.0, 5.5}, {point("P F O F O F", 0.1, 0.0, 5.5), 0});    // reaches every target
+  archive.offer({0.30, 4.50}, {point("P R F F O F", 0.12, 0.30, 4.50), 1});
+  archive.offer({0.20, 4.60}, {point("P R F F O F", 0.1, 0.20, 4.60), 1});  // its most accurate
+  std::set<std::size_t> polished;
+  const StructureSolveOptions inner{.reweight_rounds = 5};
+  const std::vector<StructureJob> jobs = plan_polish(archive, arm, ids, polished, 8, 1e-6, inner, 1);
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].canonical, ids[1].key());
+  ASSERT_EQ(jobs[0].length_sums.size(), 1u);
+  EXPECT_TRUE(std::isinf(jobs[0].length_sums[0]));
+  ASSERT_EQ(jobs[0].warm.size(), 1u);
+  EXPECT_EQ(jobs[0].warm[0].lengths, std::vector<double>(6, 0.1));  // the point at E_task 0.20, not 0.30
+  EXPECT_EQ(jobs[0].options.reweight_rounds, 5);
+  EXPECT_EQ(polished, (std::set<std::size_t>{0, 1}));
+  EXPECT_TRUE(plan_polish(archive, arm, ids, polished, 8, 1e-6, inner, 1).empty());  // once each
+  // The job survives the worker codec, unlimited length included.
+  const StructureJob back = decode_job(encode(jobs[0]));
+  EXPECT_TRUE(std::isinf(back.length_sums.at(0)));
+  EXPECT_EQ(back.options.reweight_rounds, 5);
+}
+
+// Gap filling: a narrow gap next to a structure whose own curve is unsampled
+// further back gets a point halfway back; a length already tried halves the
+// step (bisection).
+TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("F P P S F F")),
+                                               canonicalize(model::parse_structure("P S F F F P"))};
+  auto point = [](const char* modules, std::vector<double> L, double e_task) {
+    DesignResult r;
+    r.design = model::make_design(modules, L);
+    r.targets.resize(7);
+    r.e_task = e_task;
+    r.e_design = 3.0 + model::total_length(r.design);
+    return r;
+  };
+  const DesignResult a = point("F P P S F F", {0.0294, 0.1, 0.1, 0.2, 0.03, 0.03}, 0.6332);  // 0.4894
+  const DesignResult b = point("P S F F F P", {0.1, 0.25955, 0.01, 0.01, 0.01, 0.1}, 0.5155);  // 0.48955
+  StructureArchive archive{{1e-6, 0.0}};
+  archive.offer({a.e_task, a.e_design}, {a, 0});
+  archive.offer({b.e_task, b.e_design}, {b, 1});
+  const double Lb = model::total_length(b.design);
+  {
+    std::map<std::size_t, std::set<long long>> tried;  // without own lengths: the gap is too narrow to step into
+    for (const StructureJob& j : plan_gap_fills(archive, arm, ids, tried, 4, {}, 1)) {
+      EXPECT_NE(j.canonical, ids[1].key()) << j.length_sums.at(0) << " " << Lb << " " << archive.entries().size();
+    }
+  }
+  std::map<std::size_t, std::set<long long>> tried;
+  const std::vector<std::vector<double>> own = {{0.4894}, {0.40, Lb}};
+  auto job_for_b = [&]() -> std::optional<double> {
+    for (const StructureJob& j : plan_gap_fills(archive, arm, ids, tried, 4, {}, 1, own)) {
+      if (j.canonical == ids[1].key()) return j.length_sums.at(0);
+    }
+    return std::nullopt;
+  };
+  const auto first = job_for_b();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_NEAR(*first, Lb - 0.5 * (Lb - 0.40), 1e-12);
+  const auto second = job_for_b();  // the same gap again: half the step
+  ASSERT_TRUE(second.has_value());
+  EXPECT_NEAR(*second, Lb - 0.25 * (Lb - 0.40), 1e-12);
+}
+
+}  // namespace
+}  // namespace rdopt::solver
