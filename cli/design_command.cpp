@@ -108,7 +108,7 @@ void add_design_command(CLI::App& app) {
                   "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
       ->check(CLI::Range(-1, 100))
       ->capture_default_str();
-  cmd->add_option("--refine-points", args->solve.adaptive_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
+  cmd->add_option("--adaptive-points", args->solve.adaptive_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--nlp-tolerance", args->solve.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
   cmd->add_option("--nlp-iterations", args->solve.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))
