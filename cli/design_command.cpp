@@ -38,18 +38,20 @@ void run_design(const DesignArgs& a) {
                     std::to_string(problem.num_modules));
   }
   const solver::CanonicalStructure s = solver::canonicalize(types);
-  double lo = 0, hi = 0;
-  for (const auto& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
-  if (a.length_sum_given && !(a.length_sum >= lo - 1e-12)) {
-    throw UserError("--length-sum " + fixed(a.length_sum, 4) + " is below the structure's shortest total length " +
-                    fixed(lo, 4));
-  }
+  const double lo = s.min_total_length(), hi = s.max_total_length();
   solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
   o.seed = a.seed;
   o.ik.backend = parse_ik_backend(a.ik_backend);
-  const solver::StructureFront f = a.length_sum_given
-                                       ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
-                                       : solver::solve_structure(problem, s, o);
+  o.ipopt_print_level = a.solve.ipopt_print_level;
+  o.ipopt_options = a.solve.ipopt_options;
+  solver::StructureFront f;
+  try {
+    f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
+                           : solver::solve_structure(problem, s, o);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(std::string(a.length_sum_given && std::string(e.what()).rfind("length_sum", 0) == 0 ? "--" : "") +
+                    e.what());
+  }
   std::printf("problem    %s (%s), %zu targets\n", problem.name.c_str(), problem.source.c_str(),
               problem.targets.size());
   std::printf("structure  %s", model::format_structure(types).c_str());
@@ -121,6 +123,11 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--branch-threshold", args->solve.branch_threshold, "Branch switching below this E_task per target")->check(kNonNegative)
       ->capture_default_str();
+  cmd->add_option("--ipopt-print-level", args->solve.ipopt_print_level, "Ipopt's print_level (5: its iteration log)")
+      ->check(CLI::Range(0, 12))
+      ->capture_default_str();
+  cmd->add_option("--ipopt-option", args->solve.ipopt_options,
+                  "An Ipopt option NAME=VALUE over rdopt's own, e.g. mumps_pivot_order=2 (repeatable)");
   cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->footer(

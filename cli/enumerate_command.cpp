@@ -5,7 +5,6 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -32,39 +31,6 @@ struct EnumerateArgs {
   int batch = 32;
   int fill_rounds = 50;
 };
-
-std::string front_record(const solver::StructureFront& f) {
-  nlohmann::json j;
-  j["points"] = nlohmann::json::array();
-  for (const auto& p : f.points) {
-    nlohmann::json q = nlohmann::json::array();
-    for (const auto& t : p.targets) q.push_back(std::vector<double>(t.q.data(), t.q.data() + t.q.size()));
-    j["points"].push_back({{"lengths", p.design.lengths}, {"q", q}});
-  }
-  j["nlp_solves"] = f.nlp_solves;
-  j["solve_s"] = f.wall_time_s;
-  j["timed_out"] = f.timed_out;
-  return j.dump();
-}
-
-solver::StructureFront front_from_record(const problems::Problem& problem, const solver::CanonicalStructure& s,
-                                         const std::string& text) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  solver::StructureFront f;
-  f.structure = s;
-  for (const auto& p : j.at("points")) {
-    std::vector<Eigen::VectorXd> q;
-    for (const auto& v : p.at("q")) {
-      const std::vector<double> x = v.get<std::vector<double>>();
-      q.push_back(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
-    }
-    f.points.push_back(solver::recompute(problem, {s.types, p.at("lengths").get<std::vector<double>>()}, q));
-  }
-  f.nlp_solves = j.value("nlp_solves", 0);
-  f.wall_time_s = j.value("solve_s", 0.0);
-  f.timed_out = j.value("timed_out", false);
-  return f;
-}
 
 void run_enumerate(const EnumerateArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
@@ -97,7 +63,7 @@ void run_enumerate(const EnumerateArgs& a) {
       throw UserError("--resume: the run was started with settings '" + *previous + "', not '" + settings + "'");
     }
   } else {
-    store.put("meta", {{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem}, {"settings", settings}});
+    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem}, {"settings", settings}});
   }
 
   solver::EnumerateOptions o;
@@ -109,33 +75,25 @@ void run_enumerate(const EnumerateArgs& a) {
     o.solve = solver::HybridOptions{}.solve;
     o.polish = solver::HybridOptions{}.polish;
   }
-  for (const auto& [key, value] : store.all("records")) {
-    const std::string base = key.substr(0, key.find('#'));
-    o.done[key] = front_from_record(problem, solver::canonicalize(model::parse_structure(base)), value);
-  }
-  o.on_batch = [&](const std::vector<solver::StructureFront>& fronts, const std::vector<std::string>& keys) {
-    std::map<std::string, std::string> rows;
-    for (std::size_t i = 0; i < fronts.size(); ++i) rows[keys[i]] = front_record(fronts[i]);
-    store.put("records", rows);  // one transaction per batch
-  };
+  const double before = std::stod(store.meta("elapsed_s").value_or("0"));
+  SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
+  o.store = &evaluations;
   ProgressPrinter progress(0.5, 30.0);
+  g_stop = false;
   o.on_progress = [&](const solver::SearchProgress& p) {
     char line[160];
     std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld  front %zu  HV %.4f", p.elapsed_s, p.trials,
                   p.max_trials, p.front_size, p.hypervolume);
     progress.update(p.elapsed_s, line);
-    return true;
+    return !g_stop.load();
   };
-  g_stop = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  o.stop = [] { return g_stop.load(); };
   solver::EnumerationResult r = solver::enumerate_structures(problem, o);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   progress.finish();
 
-  const double before = std::stod(store.meta("elapsed_s").value_or("0"));
   if (a.resume) {
     // The earlier sessions' history, then this one's on the same clock.
     std::vector<solver::HistoryPoint> merged = read_history(dir / "history.csv");
@@ -145,7 +103,7 @@ void run_enumerate(const EnumerateArgs& a) {
     }
     r.search.history = std::move(merged);
   }
-  store.put("meta", {{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}, {"complete", r.complete ? "1" : "0"}});
+  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}, {"complete", r.complete ? "1" : "0"}});
   solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
   front.wall_time_s = before + r.search.wall_time_s;
   write_run_files(dir, front, r.search);

@@ -38,7 +38,6 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=NORMAL");
   exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-  exec("CREATE TABLE IF NOT EXISTS records(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
   exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL) WITHOUT ROWID");
 }
@@ -114,24 +113,10 @@ void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob
   sqlite3_finalize(st);
 }
 
-void RunStore::put(const std::string& table, const std::map<std::string, std::string>& rows) {
-  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
+void RunStore::put_meta(const std::map<std::string, std::string>& rows) {
   exec("BEGIN IMMEDIATE");
-  insert_rows(table, rows, false);
+  insert_rows("meta", rows, false);
   exec("COMMIT");
-}
-
-std::map<std::string, std::string> RunStore::all(const std::string& table) const {
-  if (table != "meta" && table != "records") throw UserError("RunStore: unknown table " + table);
-  std::map<std::string, std::string> out;
-  sqlite3_stmt* st = nullptr;
-  sqlite3_prepare_v2(db_, ("SELECT key, value FROM " + table).c_str(), -1, &st, nullptr);
-  while (sqlite3_step(st) == SQLITE_ROW) {
-    out[reinterpret_cast<const char*>(sqlite3_column_text(st, 0))] =
-        std::string(static_cast<const char*>(sqlite3_column_blob(st, 1)), static_cast<std::size_t>(sqlite3_column_bytes(st, 1)));
-  }
-  sqlite3_finalize(st);
-  return out;
 }
 
 std::optional<std::string> RunStore::find_evaluation(const std::string& key) const {

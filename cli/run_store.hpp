@@ -34,10 +34,8 @@ class RunStore {
   static std::string resume_command(const std::filesystem::path& dir);
 
   std::optional<std::string> meta(const std::string& key) const;
-  /// Key/value rows written and committed in one transaction.
-  void put(const std::string& table, const std::map<std::string, std::string>& rows);
-  /// Every row of a table ("meta" or "records").
-  std::map<std::string, std::string> all(const std::string& table) const;
+  /// Meta rows (the run's settings and state) written in one transaction.
+  void put_meta(const std::map<std::string, std::string>& rows);
 
   /// Binary-keyed evaluations (table "evaluations").
   std::optional<std::string> find_evaluation(const std::string& key) const;

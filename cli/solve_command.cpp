@@ -14,8 +14,7 @@
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
-#include "solver/search/blackbox.hpp"
-#include "solver/search/hybrid.hpp"
+#include "solver/search/search.hpp"
 
 namespace rdopt::cli {
 
@@ -100,115 +99,167 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   }
 }
 
-void run_solve(SolveArgs a) {
-  std::unique_ptr<RunStore> store;
-  double offset = 0;
-  std::vector<solver::HistoryPoint> earlier;
-  bool extend = false;  // --resume with a larger budget
-  if (!a.resume.empty()) {
-    // Everything comes from the stored settings; the run replays from the
-    // start, taking every stored evaluation, and goes on from there. A larger
-    // budget of the kind the run has (--trials, --structures, --time) extends
-    // it, also once complete: the replay then goes on as a run started with
-    // that budget would.
-    if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
-    const std::vector<std::string> budget_options = {"--trials", "--structures", "--time"};
-    for (const std::string& o : a.given) {
-      if (o != "--resume" && o != "--out" &&
-          std::find(budget_options.begin(), budget_options.end(), o) == budget_options.end()) {
-        throw UserError("--resume continues the run with the settings it was started with; give no " + o);
-      }
+solver::Method method_of(const SolveArgs& a) {
+  const auto m = solver::method_from_string(a.method);
+  if (!m) throw UserError("--method: unknown method '" + a.method + "' (expected: hybrid, blackbox)");
+  return *m;
+}
+
+// The budget the options give (0: not given), or the method's default.
+solver::Budget budget_of(const SolveArgs& a) {
+  const solver::Method m = method_of(a);
+  solver::Budget b;
+  if (a.time > 0) b.seconds = a.time;
+  b.count = m == solver::Method::kBlackBox ? a.trials : a.structures;
+  return solver::budget_or_default(m, b);
+}
+
+// A larger --trials / --structures / --time of the kind the run has
+// replaces the stored one; anything else is refused.
+void raise_budget(const SolveArgs& asked, SolveArgs& a) {
+  const bool blackbox = method_of(a) == solver::Method::kBlackBox;
+  if (asked.trials_given && !blackbox) throw UserError("--trials is the blackbox budget; this is a hybrid run");
+  if (asked.structures_given && blackbox) throw UserError("--structures is the hybrid budget; this is a blackbox run");
+  auto raise = [](bool given, const std::string& name, auto& stored, auto wanted, const std::string& kind,
+                  const std::string& unit) {
+    if (!given) return;
+    if (stored == 0) throw UserError("--resume: the run has no " + kind + " budget to raise; give no " + name);
+    if (!(wanted > stored)) {
+      throw UserError("--resume: " + name + " must be above the run's " + model::format_number(stored) + " " + unit +
+                      " to extend it");
     }
-    if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
-    store = std::make_unique<RunStore>(a.resume);
-    if (store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
-    const SolveArgs asked = a;
-    auto get = [&](const char* k) { return store->meta(k).value_or(""); };
-    a.method = get("method");
-    a.problem = get("problem_file");
-    a.trials = std::stoll(get("trials"));
-    a.structures = std::stoll(get("structures"));
-    a.time = std::stod(get("time"));
-    a.seed = std::stoull(get("seed"));
-    a.workers = std::stoi(get("workers"));
-    a.starts = std::stoi(get("starts"));
-    a.ik_backend = get("ik_backend");
-    // The budgets in force (0: none): the black box's default is 70,000 trials, the hybrid's 60 s.
-    if (a.method == "blackbox" && a.trials == 0 && a.time == 0) a.trials = 70000;
-    if (a.method == "hybrid" && a.structures == 0 && a.time == 0) a.time = 60;
-    extend = asked.trials_given || asked.structures_given || asked.time_given;
-    auto raise = [&](bool given, const std::string& name, auto& stored, auto wanted, const std::string& kind,
-                     const std::string& unit) {
-      if (!given) return;
-      if (stored == 0) throw UserError("--resume: the run has no " + kind + " budget to raise; give no " + name);
-      if (!(wanted > stored)) {
-        throw UserError("--resume: " + name + " must be above the run's " + model::format_number(stored) + " " + unit +
-                        " to extend it");
-      }
-      stored = wanted;
-    };
-    if (asked.trials_given && a.method != "blackbox") throw UserError("--trials is the blackbox budget; this is a hybrid run");
-    if (asked.structures_given && a.method != "hybrid") throw UserError("--structures is the hybrid budget; this is a blackbox run");
-    raise(asked.trials_given, "--trials", a.trials, asked.trials, "trial", "trials");
-    raise(asked.structures_given, "--structures", a.structures, asked.structures, "structure", "structures");
-    raise(asked.time_given, "--time", a.time, asked.time, "time", "s");
-    if (!extend && store->meta("complete").value_or("0") == "1") {
-      throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume +
-                      "' (or give a larger budget to extend it)");
-    }
-    a.trials_given = a.trials > 0;
-    a.structures_given = a.structures > 0;
-    a.time_given = a.time > 0;
-    a.out = a.resume;
-    offset = std::stod(store->meta("elapsed_s").value_or("0"));
-    earlier = read_history(std::filesystem::path(a.out) / "history.csv");
+    stored = wanted;
+  };
+  raise(asked.trials_given, "--trials", a.trials, asked.trials, "trial", "trials");
+  raise(asked.structures_given, "--structures", a.structures, asked.structures, "structure", "structures");
+  raise(asked.time_given, "--time", a.time, asked.time, "time", "s");
+}
+
+std::string progress_line(const SolveArgs& a, const solver::SearchProgress& p) {
+  const std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
+  const std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
+  char line[200];
+  std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
+                a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
+  return line;
+}
+
+// "60 s", "70000 trials", "600 s, 150 structures", ...
+std::string budget_text(const SolveArgs& a) {
+  const solver::Budget b = budget_of(a);
+  std::string text = b.seconds ? fixed(*b.seconds, 0) + " s" : "";
+  if (b.count > 0) {
+    text += (text.empty() ? "" : ", ") + std::to_string(b.count) +
+            (method_of(a) == solver::Method::kBlackBox ? " trials" : " structures");
   }
+  return text;
+}
+
+// A run folder's durable state and where an earlier session left it.
+struct RunState {
+  std::unique_ptr<RunStore> store;
+  double offset_s = 0;                          // wall time earlier sessions spent
+  std::vector<solver::HistoryPoint> earlier;    // their history
+  bool extend = false;                          // --resume with a larger budget
+};
+
+// --resume DIR: the stored settings replace `a`'s (a larger budget of the
+// run's kind may extend it, also once complete: the replay then goes on as a
+// run started with that budget would).
+RunState resume_settings(SolveArgs& a) {
+  if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
+  for (const std::string& o : a.given) {
+    if (o != "--resume" && o != "--out" && o != "--trials" && o != "--structures" && o != "--time") {
+      throw UserError("--resume continues the run with the settings it was started with; give no " + o);
+    }
+  }
+  if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
+  RunState run;
+  run.store = std::make_unique<RunStore>(a.resume);
+  if (run.store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
+  const SolveArgs asked = a;
+  auto get = [&](const char* k) { return run.store->meta(k).value_or(""); };
+  a.method = get("method");
+  a.problem = get("problem_file");
+  a.trials = std::stoll(get("trials"));
+  a.structures = std::stoll(get("structures"));
+  a.time = std::stod(get("time"));
+  a.seed = std::stoull(get("seed"));
+  a.workers = std::stoi(get("workers"));
+  a.starts = std::stoi(get("starts"));
+  a.ik_backend = get("ik_backend");
+  const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
+  a.time = in_force.seconds.value_or(0.0);
+  (method_of(a) == solver::Method::kBlackBox ? a.trials : a.structures) = in_force.count;
+  raise_budget(asked, a);
+  run.extend = asked.trials_given || asked.structures_given || asked.time_given;
+  if (!run.extend && run.store->meta("complete").value_or("0") == "1") {
+    throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume +
+                    "' (or give a larger budget to extend it)");
+  }
+  a.trials_given = a.trials > 0;
+  a.structures_given = a.structures > 0;
+  a.time_given = a.time > 0;
+  a.out = a.resume;
+  run.offset_s = std::stod(run.store->meta("elapsed_s").value_or("0"));
+  run.earlier = read_history(std::filesystem::path(a.out) / "history.csv");
+  return run;
+}
+
+// The options of one run, whichever way they came.
+void check_settings(const SolveArgs& a) {
   if (a.problem.empty()) throw UserError("--problem is required");
   if (a.out.empty()) throw UserError("--out is required");
-  if (a.method != "blackbox" && a.method != "hybrid") {
-    throw UserError("--method: unknown method '" + a.method + "' (expected: hybrid, blackbox)");
-  }
-  if (a.trials_given && a.trials <= 0) {
-    throw UserError("--trials must be positive, got " + std::to_string(a.trials));
-  }
+  const solver::Method m = method_of(a);
+  if (a.trials_given && a.trials <= 0) throw UserError("--trials must be positive, got " + std::to_string(a.trials));
   if (a.structures_given && a.structures <= 0) {
     throw UserError("--structures must be positive, got " + std::to_string(a.structures));
   }
-  if (a.method == "hybrid" && a.trials_given) throw UserError("--trials is the blackbox budget; hybrid takes --structures or --time");
-  if (a.method == "blackbox" && a.structures_given) throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
+  if (m == solver::Method::kHybrid && a.trials_given) {
+    throw UserError("--trials is the blackbox budget; hybrid takes --structures or --time");
+  }
+  if (m == solver::Method::kBlackBox && a.structures_given) {
+    throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
+  }
   if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
-  const problems::Problem problem = load_problem_or_fail(a.problem);
-  const int workers = resolve_workers(a.workers);
   if (a.starts < 1) throw UserError("--starts must be at least 1");
   parse_ik_backend(a.ik_backend);
-  if (!store) {
-    prepare_run_folder(a.out);
-    store = std::make_unique<RunStore>(a.out);
-    auto meta = settings_of(a);
-    meta["elapsed_s"] = "0";
-    meta["complete"] = "0";
-    store->put("meta", meta);
-  } else if (extend) {  // the larger budget, for this run and a later --resume
-    std::map<std::string, std::string> meta = settings_of(a);
-    meta["complete"] = "0";
-    store->put("meta", meta);
-  }
-  SqliteEvaluationStore evaluations(*store, offset);
+}
 
+// A new run's folder and store, or the larger budget of an extended one
+// (written once the problem loaded: a failed extension leaves the run as it was).
+void open_store(const SolveArgs& a, RunState& run) {
+  std::map<std::string, std::string> meta = settings_of(a);
+  meta["complete"] = "0";
+  if (!run.store) {
+    prepare_run_folder(a.out);
+    run.store = std::make_unique<RunStore>(a.out);
+    meta["elapsed_s"] = "0";
+    run.store->put_meta(meta);
+  } else if (run.extend) {
+    run.store->put_meta(meta);
+  }
+}
+
+// The search, with progress on stderr, a snapshot of the run files every 10 s
+// or more (a killed run keeps its last one) and Ctrl-C / SIGTERM stopping it
+// after the generation in flight.
+solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a, int workers, RunState& run,
+                            solver::EvaluationStore& evaluations) {
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
-  g_interrupted = false;
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
-  solver::ProgressCallback on_generation = [&](const solver::SearchProgress& p) {
-    const std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
-    const std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
-    char line[200];
-    std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
-                  a.method == "hybrid" ? "structures" : "trials", count.c_str(), p.front_size, p.hypervolume);
-    progress.update(p.elapsed_s, line);
-    // A killed run keeps its last snapshot; snapshots take at most ~10% of
-    // the time (a long black-box run's trials.csv grows large).
+  solver::SearchOptions o;
+  o.method = method_of(a);
+  o.budget = budget_of(a);
+  o.seed = a.seed;
+  o.workers = workers;
+  o.ik_starts = a.starts;
+  o.ik_backend = parse_ik_backend(a.ik_backend);
+  o.store = &evaluations;
+  o.elapsed_offset_s = run.offset_s;
+  o.on_progress = [&](const solver::SearchProgress& p) {
+    progress.update(p.elapsed_s, progress_line(a, p));
+    // Snapshots take at most ~10% of the time (a long black-box run's trials.csv grows large).
     if (p.elapsed_s - last_snapshot >= snapshot_interval) {
       const auto t0 = std::chrono::steady_clock::now();
       write_run_files(a.out, p.state->to_run_result(problem, a.method, a.seed), *p.state);
@@ -218,56 +269,45 @@ void run_solve(SolveArgs a) {
     }
     return !g_interrupted.load();
   };
-  solver::SearchResult s;
-  if (a.method == "blackbox") {
-    solver::BlackBoxOptions o;
-    o.max_trials = a.trials > 0 ? a.trials : (a.time > 0 ? 0 : 70000);
-    if (a.time > 0) o.time_budget = std::chrono::duration<double>(a.time);
-    o.workers = workers;
-    o.seed = a.seed;
-    o.ik.max_starts = a.starts;
-    o.ik.backend = parse_ik_backend(a.ik_backend);
-    o.on_generation = on_generation;
-    o.store = &evaluations;
-    o.elapsed_offset_s = offset;
-    s = solver::run_blackbox(problem, o);
-  } else {
-    solver::HybridOptions o;
-    o.max_structures = a.structures;
-    if (a.time > 0 || a.structures == 0) o.time_budget = std::chrono::duration<double>(a.time > 0 ? a.time : 60.0);
-    o.workers = workers;
-    o.seed = a.seed;
-    o.solve.ik.max_starts = std::min(a.starts, o.solve.ik.max_starts);
-    o.solve.ik.backend = o.fill.ik.backend = o.polish.ik.backend = parse_ik_backend(a.ik_backend);
-    o.on_generation = on_generation;
-    o.store = &evaluations;
-    o.elapsed_offset_s = offset;
-    s = solver::run_hybrid(problem, o);
-  }
-  // A resumed run keeps its earlier history; the replayed part is not repeated.
-  if (!earlier.empty()) {
-    std::vector<solver::HistoryPoint> merged = earlier;
-    for (const auto& h : s.history) {
-      if (h.trials > earlier.back().trials) merged.push_back(h);
-    }
-    s.history = std::move(merged);
-  }
-  store->put("meta", {{"elapsed_s", fixed(evaluations.elapsed(), 3)}, {"complete", s.stopped_early ? "0" : "1"}});
+  g_interrupted = false;
+  std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+  solver::SearchResult s = solver::run_search(problem, o);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   progress.finish();
+  return s;
+}
+
+// The run's files, its report and the summary; the store says whether the run is complete.
+void finish_run(const problems::Problem& problem, const SolveArgs& a, int workers, RunState& run,
+                solver::SearchResult& s, const SqliteEvaluationStore& evaluations) {
+  // A resumed run keeps its earlier history; the replayed part is not repeated.
+  if (!run.earlier.empty()) {
+    std::vector<solver::HistoryPoint> merged = run.earlier;
+    for (const auto& h : s.history) {
+      if (h.trials > run.earlier.back().trials) merged.push_back(h);
+    }
+    s.history = std::move(merged);
+  }
+  run.store->put_meta({{"elapsed_s", fixed(evaluations.elapsed(), 3)}, {"complete", s.stopped_early ? "0" : "1"}});
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_run_files(a.out, front, s);
-  std::string budget = a.time > 0 ? fixed(a.time, 0) + " s" : "";
-  if (a.method == "blackbox" && (a.trials > 0 || a.time == 0)) {
-    budget += (budget.empty() ? "" : ", ") + std::to_string(a.trials > 0 ? a.trials : 70000) + " trials";
-  }
-  if (a.method == "hybrid" && a.structures > 0) budget += (budget.empty() ? "" : ", ") + std::to_string(a.structures) + " structures";
-  if (budget.empty()) budget = "60 s";
-  write_report(a.out, problem, front, s.trials, {a.method, budget, a.seed, reference_hypervolume(problem)});
+  write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem)});
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s,report.html,front.svg,designs/,urdf/}\n",
               a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");
+}
+
+void run_solve(SolveArgs a) {
+  RunState run = a.resume.empty() ? RunState{} : resume_settings(a);
+  check_settings(a);
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  const int workers = resolve_workers(a.workers);
+  open_store(a, run);
+  SqliteEvaluationStore evaluations(*run.store, run.offset_s);
+  solver::SearchResult s = search(problem, a, workers, run, evaluations);
+  finish_run(problem, a, workers, run, s, evaluations);
 }
 
 }  // namespace

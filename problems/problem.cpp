@@ -247,6 +247,12 @@ model::Chain Problem::make_chain(const model::Design& design) const {
   return model::Chain(design, X_WB, axis);
 }
 
+double Problem::reach() const {
+  double r = 0;
+  for (const Target& t : targets) r = std::max(r, (t.X_WT.translation() - X_WB.translation()).norm());
+  return r;
+}
+
 std::vector<Eigen::Isometry3d> Problem::target_poses() const {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(targets.size());

@@ -38,6 +38,9 @@ struct Problem {
   /// design, including its module count; throws std::invalid_argument).
   model::Chain make_chain(const model::Design& design) const;
   std::vector<Eigen::Isometry3d> target_poses() const;
+  /// The farthest target's distance from the root: the scale of the total
+  /// length a design needs.
+  double reach() const;
 };
 
 /// A bad problem file. what() is "file:line: what is wrong".

@@ -16,8 +16,9 @@ add_library(rdopt_solver
   core/structure.cpp
   front/pareto.cpp front/result.cpp front/search_result.cpp front/verify.cpp
   inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/structure_solve.cpp inner/warm_start.cpp
-  parallel/byte_codec.cpp parallel/jobs.cpp parallel/process_pool.cpp parallel/thread_pool.cpp
-  search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp)
+  parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp parallel/thread_pool.cpp
+  search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
+  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

@@ -13,7 +13,7 @@
 #include "model/format.hpp"
 #include "model/module.hpp"
 #include "solver/search/blackbox.hpp"
-#include "solver/search/hybrid.hpp"
+#include "solver/search/search.hpp"
 #include "solver/search/nsga2.hpp"
 #include "solver/front/pareto.hpp"
 #include "solver/core/random.hpp"
@@ -123,39 +123,32 @@ PYBIND11_MODULE(rdopt, m) {
       "or its best design with total length at most length_sum. Ipopt runs in this process.");
   m.def(
       "solve",
-      [](const problems::Problem& p, const std::string& method, double time, long long budget, std::uint64_t seed,
-         int workers) {
-        if (method != "hybrid" && method != "blackbox") throw py::value_error("method must be hybrid or blackbox");
-        if (!(time > 0) && budget <= 0) throw py::value_error("give a time (s) or a budget");
-        if (workers < 1 || workers > 256) {
-          throw py::value_error("workers must be from 1 to 256, got " + std::to_string(workers));
+      [](const problems::Problem& p, const std::string& method, std::optional<double> time, long long budget,
+         std::uint64_t seed, int workers) {
+        const std::optional<solver::Method> m = solver::method_from_string(method);
+        if (!m) throw py::value_error("method must be hybrid or blackbox, got '" + method + "'");
+        solver::SearchOptions o;
+        o.method = *m;
+        o.budget = {.seconds = time, .count = budget};
+        o.seed = seed;
+        o.workers = workers;
+        try {
+          o.validate();
+        } catch (const std::invalid_argument& e) {
+          throw py::value_error(e.what());
         }
         solver::SearchResult r;
         {
           py::gil_scoped_release release;
-          auto common = [&](auto& o) {
-            if (time > 0) o.time_budget = std::chrono::duration<double>(time);
-            o.seed = seed;
-            o.workers = workers;
-          };
-          if (method == "hybrid") {
-            solver::HybridOptions o;
-            common(o);
-            o.max_structures = budget;
-            r = solver::run_hybrid(p, o);
-          } else {
-            solver::BlackBoxOptions o;
-            common(o);
-            o.max_trials = budget;
-            r = solver::run_blackbox(p, o);
-          }
+          r = solver::run_search(p, o);
         }
         return r.to_run_result(p, method, seed).designs;
       },
-      py::arg("problem"), py::arg("method") = "hybrid", py::arg("time") = 60.0, py::arg("budget") = 0,
+      py::arg("problem"), py::arg("method") = "hybrid", py::arg("time") = std::nullopt, py::arg("budget") = 0,
       py::arg("seed") = 1, py::arg("workers") = 2,
-      "rdopt solve: the Pareto front (DesignResults by E_task) within time seconds and/or budget structures "
-      "(hybrid) or trials (blackbox); same seed and budget, same front.");
+      "rdopt solve: the Pareto front (DesignResults by E_task) within `time` seconds and/or `budget` structures "
+      "(hybrid) or trials (blackbox); neither given: the method's default (rdopt solve's: the hybrid 60 s, the "
+      "black box 70,000 trials). Same seed and work budget, same front.");
 
   m.def("length_bounds", [](const std::string& letter) {
     const auto t = letter.size() == 1 ? model::module_type_from_letter(letter[0]) : std::nullopt;

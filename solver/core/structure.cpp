@@ -76,15 +76,10 @@ std::vector<CanonicalStructure> canonical_structures(int modules, int max_dof) {
     }
   };
   visit(visit, modules - 1, 0);
-  auto lower = [](const CanonicalStructure& c) {
-    double lo = 0;
-    for (const auto& b : c.reduced_bounds) lo += b.lower;
-    return lo;
-  };
   std::stable_sort(out.begin(), out.end(), [&](const CanonicalStructure& a, const CanonicalStructure& b) {
-    const int da = model::joint_count(a.types), db = model::joint_count(b.types);
+    const int da = a.dof(), db = b.dof();
     if (da != db) return da < db;
-    const double la = lower(a), lb = lower(b);
+    const double la = a.min_total_length(), lb = b.min_total_length();
     if (la != lb) return la < lb;
     return a.key() < b.key();
   });
@@ -125,6 +120,33 @@ long long canonical_structure_count(int modules, int max_dof) {
 std::vector<CanonicalStructure> all_canonical_structures(int modules) {
   if (modules < 1 || modules > 10) throw std::invalid_argument("all_canonical_structures: 1 to 10 modules");
   return canonical_structures(modules, 2 * modules);
+}
+
+double CanonicalStructure::min_total_length() const {
+  double lo = 0;
+  for (const auto& b : reduced_bounds) lo += b.lower;
+  return lo;
+}
+
+double CanonicalStructure::max_total_length() const {
+  double hi = 0;
+  for (const auto& b : reduced_bounds) hi += b.upper;
+  return hi;
+}
+
+std::vector<double> lengths_scaled_to(const std::vector<model::Interval>& bounds, double reach, double scale) {
+  double lo = 0, span = 0;
+  for (const auto& b : bounds) lo += b.lower, span += b.upper - b.lower;
+  const double a = std::clamp((scale * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
+  std::vector<double> L;
+  for (const auto& b : bounds) L.push_back(b.lower + a * (b.upper - b.lower));
+  return L;
+}
+
+std::vector<model::Interval> length_bounds_of(const model::Structure& types) {
+  std::vector<model::Interval> out;
+  for (ModuleType t : types) out.push_back(model::length_bounds(t));
+  return out;
 }
 
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced) {

@@ -27,6 +27,10 @@ struct CanonicalStructure {
   std::vector<model::Interval> reduced_bounds;  ///< length bounds per reduced module
   std::vector<int> run_length;                  ///< original modules per reduced module
   std::string key() const { return model::format_structure(types); }
+  int dof() const { return model::joint_count(types); }
+  /// The shortest and the longest total length (sums of the bounds).
+  double min_total_length() const;
+  double max_total_length() const;
 };
 
 /// The canonical form of a genome (any N module types).
@@ -44,6 +48,12 @@ std::vector<CanonicalStructure> canonical_structures(int modules, int max_dof);
 /// (every Y/S/F run of a canonical structure reads S?, Y?, F*); saturates at
 /// LLONG_MAX (all the classes of 27 or more modules).
 long long canonical_structure_count(int modules, int max_dof);
+
+/// Lengths within `bounds` whose total is `scale` times `reach` where the
+/// bounds allow: every module at the same fraction of its range.
+std::vector<double> lengths_scaled_to(const std::vector<model::Interval>& bounds, double reach, double scale);
+/// The length bounds of each module type.
+std::vector<model::Interval> length_bounds_of(const model::Structure& types);
 
 /// Lengths of the N canonical modules from the reduced chain's lengths.
 std::vector<double> expand_lengths(const CanonicalStructure& s, const std::vector<double>& reduced);

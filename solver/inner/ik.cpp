@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "model/kinematics.hpp"
 #include "solver/inner/ik_ceres.hpp"
@@ -38,8 +39,16 @@ struct IkSolver::CeresBackend {
   CeresLocalIk solver;
 };
 
+void IkOptions::validate() const {
+  if (!(tolerance > 0)) throw std::invalid_argument("IkOptions: tolerance must be > 0");
+  if (max_iterations < 1) throw std::invalid_argument("IkOptions: max_iterations must be at least 1");
+  if (max_starts < 1) throw std::invalid_argument("IkOptions: max_starts must be at least 1");
+  if (time_budget && time_budget->count() < 0) throw std::invalid_argument("IkOptions: time_budget must not be negative");
+}
+
 IkSolver::IkSolver(const model::Chain& chain, IkOptions options)
     : chain_(chain), options_(options), ws_(std::make_unique<Workspace>(chain_)) {
+  options_.validate();
   if (options_.backend == IkBackend::kCeres) ceres_ = std::make_unique<CeresBackend>(chain_);
 }
 

@@ -51,6 +51,9 @@ struct IkOptions {
   /// Start from q = 0 before the seeds (off: the seeds first, for refining a
   /// known good solution).
   bool start_from_zero = true;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
 enum class IkStatus {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <climits>
 #include <cstdlib>
 #include <numeric>
 #include <string>
@@ -403,6 +404,32 @@ Ipopt::IpoptApplication& application() {
   return *app;
 }
 
+// "name=value" as the type Ipopt registers for `name`.
+void set_ipopt_option(Ipopt::IpoptApplication& app, const std::string& item) {
+  const std::size_t eq = item.find('=');
+  const std::string name = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(reg)) throw std::invalid_argument("unknown Ipopt option '" + name + "'");
+  Ipopt::OptionsList& opt = *app.Options();
+  bool ok = false;
+  char* end = nullptr;
+  switch (reg->Type()) {
+    case Ipopt::OT_Number: {
+      const double v = std::strtod(value.c_str(), &end);
+      ok = !value.empty() && *end == '\0' && opt.SetNumericValue(name, v);
+      break;
+    }
+    case Ipopt::OT_Integer: {
+      const long v = std::strtol(value.c_str(), &end, 10);
+      ok = !value.empty() && *end == '\0' && v >= INT_MIN && v <= INT_MAX && opt.SetIntegerValue(name, static_cast<int>(v));
+      break;
+    }
+    default:
+      ok = opt.SetStringValue(name, value);
+  }
+  if (!ok) throw std::invalid_argument("Ipopt option " + name + ": value '" + value + "' is not allowed");
+}
+
 // A feasible start: lengths in bounds and within the budget (shrunk towards
 // the lower bounds), joints in their limits (S: q <= L).
 JointStart feasible(const JointProblem& problem, const JointStart& s, bool least_squares) {
@@ -435,8 +462,25 @@ JointStart feasible(const JointProblem& problem, const JointStart& s, bool least
 
 }  // namespace
 
+void JointNlpOptions::validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("JointNlpOptions: " + what);
+  };
+  require(max_iterations >= 1, "max_iterations must be at least 1");
+  require(tolerance > 0, "tolerance must be > 0");
+  require(hessian_damping >= 0, "hessian_damping must not be negative");
+  require(objective_target >= 0, "objective_target must not be negative");
+  require(print_level >= 0 && print_level <= 12, "print_level must be from 0 to 12");
+  for (const std::string& item : ipopt_options) {
+    const std::size_t eq = item.find('=');
+    require(eq != std::string::npos && eq > 0 && eq + 1 < item.size(),
+            "an Ipopt option is 'name=value', got '" + item + "'");
+  }
+}
+
 std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, const std::vector<JointStart>& starts,
                                                  const JointNlpOptions& options) {
+  options.validate();
   const model::Chain& chain = *problem.chain;
   const int M = chain.num_modules();
   if (static_cast<int>(problem.length_bounds.size()) != M) {
@@ -458,15 +502,15 @@ std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, co
 
   Ipopt::IpoptApplication& app = application();
   Ipopt::SmartPtr<Ipopt::OptionsList> opt = app.Options();
+  opt->clear();
+  opt->SetStringValue("sb", "yes");  // no banner
   opt->SetStringValue("hessian_approximation", ls ? "exact" : "limited-memory");
   opt->SetStringValue("jac_c_constant", ls ? "yes" : "no");
   opt->SetStringValue("jac_d_constant", "yes");
   opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetNumericValue("tol", options.tolerance);
   opt->SetNumericValue("acceptable_tol", std::max(1e-6, options.tolerance));
-  // RDOPT_IPOPT_PRINT=5 shows Ipopt's iteration log (debugging aid).
-  const char* print = std::getenv("RDOPT_IPOPT_PRINT");
-  opt->SetIntegerValue("print_level", print != nullptr ? std::atoi(print) : 0);
+  opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("mu_strategy", "adaptive");
   opt->SetNumericValue("mu_init", options.warm_start ? 1e-5 : 0.1);
   opt->SetNumericValue("bound_push", options.warm_start ? 1e-6 : 1e-2);
@@ -479,32 +523,7 @@ std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, co
   // automatic choice, 6 s with AMF (bench/large_targets.py).
   opt->SetIntegerValue("mumps_pivot_order", 2);
 
-  // RDOPT_IPOPT_OPTIONS="name=value,name=value" overrides any of the above
-  // (debugging and tuning aid; numbers are numeric options, others strings).
-  if (const char* extra = std::getenv("RDOPT_IPOPT_OPTIONS")) {
-    std::string all = extra;
-    std::size_t pos = 0;
-    while (pos < all.size()) {
-      const std::size_t end = std::min(all.find(',', pos), all.size());
-      const std::string item = all.substr(pos, end - pos);
-      const std::size_t eq = item.find('=');
-      if (eq != std::string::npos) {
-        const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-        char* rest = nullptr;
-        const double v = std::strtod(value.c_str(), &rest);
-        if (rest != nullptr && *rest == '\0' && !value.empty()) {
-          if (value.find_first_of(".eE") == std::string::npos) {
-            opt->SetIntegerValue(name, static_cast<int>(v));
-          } else {
-            opt->SetNumericValue(name, v);
-          }
-        } else {
-          opt->SetStringValue(name, value);
-        }
-      }
-      pos = end + 1;
-    }
-  }
+  for (const std::string& item : options.ipopt_options) set_ipopt_option(app, item);
   Ipopt::SmartPtr<JointTnlp> nlp = new JointTnlp(problem, feasible_starts, options);
   const Ipopt::ApplicationReturnStatus r = app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   JointStatus status = JointStatus::kFailed;

@@ -12,8 +12,9 @@
 // squares into the sum of norms E_task (iteratively reweighted least squares).
 //
 // Debian's Ipopt 3.11 with sequential MUMPS is not thread-safe: call this from
-// one thread per process (rdopt runs inner solves in worker processes). An
-// ipopt.opt file in the working directory is ignored.
+// one thread per process (rdopt runs structure solves in worker processes).
+// Every solve sets all of Ipopt's options afresh (nothing carries over from an
+// earlier one); an ipopt.opt file in the working directory is ignored.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,7 +41,7 @@ enum class JointObjective { kLeastSquares, kExactReach };
 struct JointNlpOptions {
   JointObjective objective = JointObjective::kLeastSquares;
   double length_budget = std::numeric_limits<double>::infinity();  ///< epsilon of the sweep
-  std::vector<double> weights;  ///< w_t (least squares); empty: all 1
+  std::vector<double> weights = {};  ///< w_t (least squares); empty: all 1
   int max_iterations = 100;
   double tolerance = 1e-9;      ///< Ipopt's tol
   /// Wall-clock deadline, enforced in Ipopt's intermediate callback.
@@ -61,6 +62,16 @@ struct JointNlpOptions {
   /// Least squares: stop once the objective is below this (the per-pose IK
   /// refinement polishes the last digits far faster than Ipopt).
   double objective_target = 0.0;
+  /// Ipopt's print_level (0: silent, 5: its iteration log).
+  int print_level = 0;
+  /// Ipopt options "name=value" applied over the ones above, each with the
+  /// type Ipopt registers for it (for tuning and experiments, e.g.
+  /// "mumps_pivot_order=2"); an unknown name or a value Ipopt refuses throws
+  /// std::invalid_argument at the solve.
+  std::vector<std::string> ipopt_options = {};
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
 enum class JointStatus { kSolved, kAcceptable, kReachedTarget, kIterationLimit, kTimeLimit, kInfeasible, kFailed };

@@ -46,11 +46,7 @@ class StructureSolver {
   };
 
   bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
-  double lower_sum() const {
-    double s = 0;
-    for (const auto& b : s_.reduced_bounds) s += b.lower;
-    return s;
-  }
+  double lower_sum() const { return s_.min_total_length(); }
 
   // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).
   State refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
@@ -142,6 +138,8 @@ class StructureSolver {
       no.warm_start = true;
       no.objective_target = 1e-12 * static_cast<double>(targets_.size());
       no.tolerance = tolerance;
+      no.print_level = o_.ipopt_print_level;
+      no.ipopt_options = o_.ipopt_options;
       const auto t0 = Clock::now();
       const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
       out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -204,6 +202,8 @@ class StructureSolver {
     no.tolerance = 1e-10;
     no.deadline = deadline_;
     no.warm_start = true;
+    no.print_level = o_.ipopt_print_level;
+    no.ipopt_options = o_.ipopt_options;
     const auto t0 = Clock::now();
     const JointSolution js = solve_joint_nlp(jp_, from.L, from.q, no);
     out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -232,15 +232,8 @@ class StructureSolver {
       candidates.push_back(L);
       warm_of.push_back(&w);
     }
-    double reach = 0;
-    for (const auto& X : targets_) reach = std::max(reach, (X.translation() - problem_.X_WB.translation()).norm());
-    double lo = 0, span = 0;
-    for (const auto& b : s_.reduced_bounds) lo += b.lower, span += b.upper - b.lower;
     for (double scale : {1.15, 0.8, 1.5}) {
-      const double a = std::clamp((scale * reach - lo) / std::max(span, 1e-12), 0.0, 1.0);
-      std::vector<double> L;
-      for (const auto& b : s_.reduced_bounds) L.push_back(b.lower + a * (b.upper - b.lower));
-      candidates.push_back(L);
+      candidates.push_back(lengths_scaled_to(s_.reduced_bounds, problem_.reach(), scale));
       warm_of.push_back(nullptr);
     }
     for (int k = 0; k < o_.random_candidates; ++k) {
@@ -389,9 +382,7 @@ class StructureSolver {
   // the curve is sampled densely, no NLP needed (the lengths inside the one
   // merged run only matter through their sum).
   StructureFront run_rigid() {
-    const double lo = lower_sum();
-    double hi = 0;
-    for (const auto& b : s_.reduced_bounds) hi += b.upper;
+    const double lo = lower_sum(), hi = s_.max_total_length();
     const int n = std::max(2, o_.rigid_points);
     for (int k = 0; k < n; ++k) {
       const double total = lo + (hi - lo) * k / (n - 1);
@@ -494,20 +485,46 @@ class StructureSolver {
 
 }  // namespace
 
+void StructureSolveOptions::validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("StructureSolveOptions: ") + what);
+  };
+  require(sweep_points >= 1, "sweep_points must be at least 1");
+  require(adaptive_points >= 0, "adaptive_points must not be negative");
+  require(reweight_rounds >= 0, "reweight_rounds must not be negative");
+  require(top_reweight_rounds >= -1, "top_reweight_rounds must be -1 or more");
+  require(reweight_stop >= 0 && reweight_stop < 1, "reweight_stop must be in [0, 1)");
+  require(reweight_delta > 0, "reweight_delta must be > 0");
+  require(random_candidates >= 0, "random_candidates must not be negative");
+  require(top_starts >= 1, "top_starts must be at least 1");
+  require(branch_rounds >= 0 && branch_targets >= 0 && branch_alternatives >= 0,
+          "branch_rounds, branch_targets and branch_alternatives must not be negative");
+  require(branch_threshold >= 0, "branch_threshold must not be negative");
+  require(nlp_max_iterations >= 1, "nlp_max_iterations must be at least 1");
+  require(nlp_tolerance > 0 && top_tolerance > 0, "nlp_tolerance and top_tolerance must be > 0");
+  require(!time_budget || time_budget->count() >= 0, "time_budget must not be negative");
+  require(rigid_points >= 2, "rigid_points must be at least 2");
+  ik.validate();
+  JointNlpOptions{.print_level = ipopt_print_level, .ipopt_options = ipopt_options}.validate();
+}
+
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
                                const StructureSolveOptions& options, const std::vector<WarmStart>& warm) {
+  options.validate();
   return StructureSolver(problem, structure, options).run(warm);
 }
 
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options,
                                          const std::vector<WarmStart>& warm) {
+  options.validate();
   return StructureSolver(problem, structure, options).run_at(length_sum, warm);
 }
 
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
                                           const std::vector<double>& length_sums,
                                           const std::vector<WarmStart>& warm_per_point, const StructureSolveOptions& options) {
+  options.validate();
   return StructureSolver(problem, structure, options).run_points(length_sums, warm_per_point);
 }
 

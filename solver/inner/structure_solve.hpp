@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "problems/problem.hpp"
@@ -31,14 +32,13 @@
 namespace rdopt::solver {
 
 struct StructureSolveOptions {
-  int sweep_points = 8;          ///< epsilon values below the long end (first batch)
-  int adaptive_points = 6;         ///< points of the adaptive second batch (0: none)
-  int reweight_rounds = 1;       ///< IRLS rounds after the first least-squares solve
+  int sweep_points = 8;     ///< epsilon values below the long end (first batch)
+  int adaptive_points = 6;  ///< points of the adaptive second batch (0: none)
+  int reweight_rounds = 1;  ///< IRLS rounds after the first least-squares solve
   /// IRLS rounds of the unconstrained solves (eps = infinity; -1: reweight_rounds).
   /// That point bounds a structure's front below over the widest range of
   /// E_design, and where targets are missed the sum of norms prefers reaching
-  /// most targets exactly over least squares' even spread (ARM's P F P R F R:
-  /// 0.1001 by least squares, 0.0771 after 4 rounds).
+  /// most targets exactly over least squares' even spread.
   int top_reweight_rounds = -1;
   /// A state stops reweighting once a round improves its E_task by less than
   /// this fraction.
@@ -64,11 +64,19 @@ struct StructureSolveOptions {
   /// which a loose tolerance stops short of.
   double top_tolerance = 1e-10;
   IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
+  /// Wall-clock limit of the whole solve (nullopt: none).
   std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
   std::uint64_t seed = 0;
   /// Structures without joints: points sampled evenly over the total length
   /// (FK only, no NLP).
   int rigid_points = 400;
+  /// Ipopt's print_level in every NLP of the solve (0: silent, 5: its log).
+  int ipopt_print_level = 0;
+  /// Ipopt options "name=value" applied over rdopt's own (joint_nlp.hpp).
+  std::vector<std::string> ipopt_options = {};
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
 struct StructureFront {

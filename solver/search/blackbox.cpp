@@ -39,9 +39,8 @@ namespace {
 // A stored evaluation. Only the designs that entered the archive keep their
 // joint vectors (errors recomputed by FK when read back): a resumed run replays
 // the same offers to the same archive, so the rest are only ever read for their
-// objectives, 16 bytes where the joint vectors take ~10x that. Both start with
-// a 4-byte tag; a record without one is a joint-vector record of an older store
-// (its first 8 bytes are a target count, never these tags).
+// objectives, 16 bytes where the joint vectors take ~10x that. A 4-byte tag
+// says which.
 constexpr char kWithJoints[4] = {'R', 'D', '2', 'q'};
 constexpr char kObjectivesOnly[4] = {'R', 'D', '2', 'o'};
 
@@ -61,11 +60,13 @@ std::string encode_design_result(const DesignResult& r, bool with_joints) {
 // An objectives-only record decodes to a result without targets.
 DesignResult decode_design_result(const std::string& bytes, const problems::Problem& problem,
                                   const model::Design& design) {
-  const bool tagged = bytes.size() >= 4 && (bytes.compare(0, 4, kWithJoints, 4) == 0 ||
-                                            bytes.compare(0, 4, kObjectivesOnly, 4) == 0);
-  const std::string body = tagged ? bytes.substr(4) : bytes;
+  const bool joints = bytes.compare(0, 4, kWithJoints, 4) == 0;
+  if (!joints && bytes.compare(0, 4, kObjectivesOnly, 4) != 0) {
+    throw std::runtime_error("black box: a stored evaluation of another format");
+  }
+  const std::string body = bytes.substr(4);
   ByteReader r(body);
-  if (tagged && bytes[3] == kObjectivesOnly[3]) {
+  if (!joints) {
     DesignResult d;
     d.design = design;
     d.e_task = r.f64();
@@ -88,130 +89,186 @@ std::string genome_key(const Genome& g) {
   return key;
 }
 
-}  // namespace
+/// One generation's trials: the genomes asked, their cache keys, and which
+/// are evaluated (the first of each genome not seen before).
+struct Generation {
+  std::vector<Genome> genomes;
+  std::vector<std::string> keys;
+  std::vector<std::size_t> fresh;       ///< indices into genomes
+  std::vector<DesignResult> results;    ///< per fresh genome
+  std::vector<double> done_at;          ///< per fresh genome: when its result was known
+  std::vector<std::size_t> computed;    ///< indices into fresh: evaluated now (not from the store)
+  std::vector<Point2> objectives;       ///< per genome
+};
 
-SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options) {
-  if (options.max_trials <= 0 && !options.time_budget) {
-    throw std::invalid_argument("black-box search needs a trial or a time budget");
+class BlackBoxSearch {
+ public:
+  BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
+      : problem_(problem), o_(o), ik_(seeded(o.ik, mix_seed(o.seed, 0x494b))),  // "IK"
+        sampler_(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
+                 problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, 0x4e534741))),  // "NSGA"
+        pool_(o.workers) {
+    out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
   }
-  const auto start = Clock::now();
-  auto elapsed = [&] {
-    return options.elapsed_offset_s + std::chrono::duration<double>(Clock::now() - start).count();
-  };
 
-  Nsga2Options nsga = options.nsga2;
-  nsga.seed = mix_seed(options.seed, 0x4e534741);  // "NSGA"
-  IkOptions ik = options.ik;
-  ik.seed = mix_seed(options.seed, 0x494b);  // "IK"
-  Nsga2 sampler(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
-                problem.num_modules, nsga);
-  const auto targets = problem.target_poses();
-  ThreadPool pool(options.workers);
-
-  SearchResult out;
-  out.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik.tolerance));
-  std::unordered_map<std::string, Point2> cache;
-  const double budget_s = options.time_budget ? options.time_budget->count() : 0.0;
-  long long trials = 0;
-  while (true) {
-    if (options.max_trials > 0 && trials >= options.max_trials) break;
-    if (options.time_budget && elapsed() >= budget_s) break;
-
-    const auto t_sample = Clock::now();
-    std::vector<Genome> genomes = sampler.ask();
-    if (options.max_trials > 0 && trials + static_cast<long long>(genomes.size()) > options.max_trials) {
-      genomes.resize(static_cast<std::size_t>(options.max_trials - trials));
-    }
-    // Distinct genomes not seen before are evaluated; the rest come from the cache.
-    std::vector<std::size_t> fresh;
-    std::unordered_map<std::string, std::size_t> first_in_batch;
-    std::vector<std::string> keys;
-    for (std::size_t i = 0; i < genomes.size(); ++i) {
-      keys.push_back(genome_key(genomes[i]));
-      if (cache.count(keys[i]) == 0 && first_in_batch.emplace(keys[i], i).second) fresh.push_back(i);
-    }
-    out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_sample).count();
-
-    const auto t_eval = Clock::now();
-    std::vector<DesignResult> results(fresh.size());
-    std::vector<double> done_at(fresh.size());
-    // Stored evaluations of a resumed run are taken, not computed again.
-    std::vector<std::size_t> compute;
-    for (std::size_t k = 0; k < fresh.size(); ++k) {
-      const std::optional<std::string> stored = options.store ? options.store->find(keys[fresh[k]]) : std::nullopt;
-      if (stored) {
-        results[k] = decode_design_result(*stored, problem, decode_genome(genomes[fresh[k]]));
-        done_at[k] = elapsed();
-        ++out.from_store;
-      } else {
-        compute.push_back(k);
-      }
-    }
-    pool.run(compute.size(), [&](std::size_t c, int) {
-      const std::size_t k = compute[c];
-      results[k] = evaluate_design(problem, decode_genome(genomes[fresh[k]]), ik);
-      done_at[k] = elapsed();
-    });
-    out.evaluation_time_s += std::chrono::duration<double>(Clock::now() - t_eval).count();
-
-    const auto t_book = Clock::now();
-    std::vector<Point2> objectives(genomes.size());
-    std::vector<char> entered(fresh.size(), 0);
-    std::unordered_map<std::size_t, std::size_t> fresh_slot;
-    for (std::size_t k = 0; k < fresh.size(); ++k) fresh_slot[fresh[k]] = k;
-    const double batch_done = elapsed();
-    for (std::size_t i = 0; i < genomes.size(); ++i) {
-      TrialRecord rec;
-      rec.number = trials + static_cast<long long>(i);
-      rec.generation = sampler.generation();
-      rec.design = decode_genome(genomes[i]);
-      if (auto it = fresh_slot.find(i); it != fresh_slot.end()) {
-        DesignResult& r = results[it->second];
-        objectives[i] = {r.e_task, r.e_design};
-        cache.emplace(keys[i], objectives[i]);
-        // A stored record without joint vectors is one the archive refused when it
-        // was computed, so it refuses it again; if not (a store of another build),
-        // the design is evaluated again rather than archived without its joints.
-        if (r.targets.empty() && out.archive.accepts(objectives[i])) {
-          r = evaluate_design(problem, r.design, ik);
-          objectives[i] = {r.e_task, r.e_design};
-          cache[keys[i]] = objectives[i];
-        }
-        entered[it->second] = out.archive.offer(objectives[i], r);
-        rec.elapsed_s = done_at[it->second];
-      } else {
-        objectives[i] = cache.at(keys[i]);
-        rec.cached = true;
-        rec.elapsed_s = batch_done;
-      }
-      rec.e_task = objectives[i][0];
-      rec.e_design = objectives[i][1];
-      out.trials.push_back(std::move(rec));
-    }
-    if (options.store && !compute.empty()) {
-      std::vector<std::pair<std::string, std::string>> batch;
-      for (std::size_t k : compute) batch.emplace_back(keys[fresh[k]], encode_design_result(results[k], entered[k]));
-      options.store->store(batch);
-    }
-    sampler.tell(objectives);
-    trials += static_cast<long long>(genomes.size());
-    out.evaluations += static_cast<long long>(fresh.size());
-    const double hv = out.archive.hypervolume(problem.reference_point);
-    out.history.push_back({elapsed(), trials, out.evaluations, hv});
-    out.sampling_time_s += std::chrono::duration<double>(Clock::now() - t_book).count();
-
-    if (options.on_generation) {
-      out.wall_time_s = elapsed();
-      const SearchProgress p{out.wall_time_s, budget_s, trials, options.max_trials, out.evaluations,
-                             out.archive.size(), hv, &out};
-      if (!options.on_generation(p)) {
-        out.stopped_early = true;
+  SearchResult run() {
+    while (!out_of_budget()) {
+      const auto t_ask = Clock::now();
+      Generation g = ask();
+      out_.sampling_time_s += seconds_since(t_ask);
+      const auto t_eval = Clock::now();
+      evaluate(g);
+      out_.evaluation_time_s += seconds_since(t_eval);
+      const auto t_book = Clock::now();
+      book(g);
+      sampler_.tell(g.objectives);
+      trials_ += static_cast<long long>(g.genomes.size());
+      out_.evaluations += static_cast<long long>(g.fresh.size());
+      out_.history.push_back({elapsed(), trials_, out_.evaluations, out_.archive.hypervolume(problem_.reference_point)});
+      out_.sampling_time_s += seconds_since(t_book);
+      if (!report_progress()) {
+        out_.stopped_early = true;
         break;
       }
     }
+    out_.wall_time_s = elapsed();
+    return std::move(out_);
   }
-  out.wall_time_s = elapsed();
-  return out;
+
+ private:
+  template <typename Options>
+  static Options seeded(Options o, std::uint64_t seed) {
+    o.seed = seed;
+    return o;
+  }
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  double elapsed() const { return o_.elapsed_offset_s + seconds_since(start_); }
+
+  bool out_of_budget() const {
+    if (o_.budget.count > 0 && trials_ >= o_.budget.count) return true;
+    return o_.budget.seconds && elapsed() >= *o_.budget.seconds;
+  }
+
+  // The sampler's next genomes, cut to the trial budget; distinct genomes not
+  // seen before are evaluated, the rest come from the cache.
+  Generation ask() {
+    Generation g;
+    g.genomes = sampler_.ask();
+    if (o_.budget.count > 0 && trials_ + static_cast<long long>(g.genomes.size()) > o_.budget.count) {
+      g.genomes.resize(static_cast<std::size_t>(o_.budget.count - trials_));
+    }
+    std::unordered_map<std::string, std::size_t> first_in_batch;
+    for (std::size_t i = 0; i < g.genomes.size(); ++i) {
+      g.keys.push_back(genome_key(g.genomes[i]));
+      if (cache_.count(g.keys[i]) == 0 && first_in_batch.emplace(g.keys[i], i).second) g.fresh.push_back(i);
+    }
+    return g;
+  }
+
+  // Stored evaluations of a resumed run are taken, the others computed on
+  // the thread pool.
+  void evaluate(Generation& g) {
+    g.results.resize(g.fresh.size());
+    g.done_at.resize(g.fresh.size());
+    for (std::size_t k = 0; k < g.fresh.size(); ++k) {
+      const std::size_t i = g.fresh[k];
+      const std::optional<std::string> stored = o_.store ? o_.store->find(g.keys[i]) : std::nullopt;
+      if (!stored) {
+        g.computed.push_back(k);
+        continue;
+      }
+      g.results[k] = decode_design_result(*stored, problem_, decode_genome(g.genomes[i]));
+      g.done_at[k] = elapsed();
+      ++out_.from_store;
+    }
+    pool_.run(g.computed.size(), [&](std::size_t c, int) {
+      const std::size_t k = g.computed[c];
+      g.results[k] = evaluate_design(problem_, decode_genome(g.genomes[g.fresh[k]]), ik_);
+      g.done_at[k] = elapsed();
+    });
+  }
+
+  // Every trial recorded; the fresh ones offered to the archive, cached and
+  // stored (in one transaction).
+  void book(Generation& g) {
+    g.objectives.resize(g.genomes.size());
+    std::vector<char> entered(g.fresh.size(), 0);
+    std::unordered_map<std::size_t, std::size_t> fresh_slot;
+    for (std::size_t k = 0; k < g.fresh.size(); ++k) fresh_slot[g.fresh[k]] = k;
+    const double batch_done = elapsed();
+    for (std::size_t i = 0; i < g.genomes.size(); ++i) {
+      TrialRecord rec;
+      rec.number = trials_ + static_cast<long long>(i);
+      rec.generation = sampler_.generation();
+      rec.design = decode_genome(g.genomes[i]);
+      if (const auto it = fresh_slot.find(i); it != fresh_slot.end()) {
+        entered[it->second] = take(g.results[it->second], g.keys[i], g.objectives[i]);
+        rec.elapsed_s = g.done_at[it->second];
+      } else {
+        g.objectives[i] = cache_.at(g.keys[i]);
+        rec.cached = true;
+        rec.elapsed_s = batch_done;
+      }
+      rec.e_task = g.objectives[i][0];
+      rec.e_design = g.objectives[i][1];
+      out_.trials.push_back(std::move(rec));
+    }
+    if (o_.store && !g.computed.empty()) {
+      std::vector<std::pair<std::string, std::string>> batch;
+      for (std::size_t k : g.computed) {
+        batch.emplace_back(g.keys[g.fresh[k]], encode_design_result(g.results[k], entered[k]));
+      }
+      o_.store->store(batch);
+    }
+  }
+
+  // A fresh result into the cache and the archive; whether it entered.
+  bool take(DesignResult& r, const std::string& key, Point2& objectives) {
+    objectives = {r.e_task, r.e_design};
+    cache_.emplace(key, objectives);
+    // A stored record without joint vectors is one the archive refused when it
+    // was computed, so it refuses it again; if not (a store of another build),
+    // the design is evaluated again rather than archived without its joints.
+    if (r.targets.empty() && out_.archive.accepts(objectives)) {
+      r = evaluate_design(problem_, r.design, ik_);
+      objectives = {r.e_task, r.e_design};
+      cache_[key] = objectives;
+    }
+    return out_.archive.offer(objectives, r);
+  }
+
+  bool report_progress() {
+    if (!o_.on_progress) return true;
+    out_.wall_time_s = elapsed();
+    const SearchProgress p{out_.wall_time_s, o_.budget.seconds.value_or(0.0), trials_, o_.budget.count,
+                           out_.evaluations, out_.archive.size(), out_.history.back().hypervolume, &out_};
+    return o_.on_progress(p);
+  }
+
+  const problems::Problem& problem_;
+  const BlackBoxOptions& o_;
+  const IkOptions ik_;
+  Nsga2 sampler_;
+  ThreadPool pool_;
+  std::unordered_map<std::string, Point2> cache_;  // objectives per genome seen
+  SearchResult out_;
+  long long trials_ = 0;
+  const Clock::time_point start_ = Clock::now();
+};
+
+}  // namespace
+
+void BlackBoxOptions::validate() const {
+  budget.validate();
+  if (workers < 1 || workers > 256) throw std::invalid_argument("BlackBoxOptions: workers must be from 1 to 256");
+  if (elapsed_offset_s < 0) throw std::invalid_argument("BlackBoxOptions: elapsed_offset_s must not be negative");
+  nsga2.validate();
+  ik.validate();
+}
+
+SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options) {
+  options.validate();
+  return BlackBoxSearch(problem, options).run();
 }
 
 }  // namespace rdopt::solver

@@ -7,35 +7,37 @@
 // result depends on the seed only, not on the number of workers.
 #pragma once
 
-#include <chrono>
-#include <optional>
+#include <cstdint>
 
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/parallel/evaluation_store.hpp"
+#include "solver/search/budget.hpp"
 #include "solver/search/nsga2.hpp"
 #include "solver/search/progress.hpp"
 
 namespace rdopt::solver {
 
 struct BlackBoxOptions {
-  /// Stop after this many trials (0: no trial budget).
-  long long max_trials = 70000;
-  /// Stop once this much wall time is spent (checked between generations).
-  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+  /// Trials and/or wall clock (checked between generations).
+  Budget budget = default_budget(Method::kBlackBox);
   int workers = 2;
   std::uint64_t seed = 1;
   /// NSGA-II settings; its seed is derived from `seed`.
   Nsga2Options nsga2 = {};
   /// IK policy of every trial; its seed is derived from `seed`.
   IkOptions ik = {};
-  ProgressCallback on_generation = nullptr;
+  /// After every generation; returning false stops the search there.
+  ProgressCallback on_progress = nullptr;
   /// Evaluations kept for resuming (nullptr: none). A run resumed with the
   /// same options takes the stored ones and reaches the same front.
   EvaluationStore* store = nullptr;
   /// Wall time already spent by earlier sessions of a resumed run (counts
-  /// against time_budget).
+  /// against the budget).
   double elapsed_offset_s = 0;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
 /// The design a genome encodes (types by index into kAllModuleTypes).
@@ -43,7 +45,7 @@ model::Design decode_genome(const Genome& genome);
 /// The genome of a design (inverse of decode_genome up to rounding).
 Genome encode_design(const model::Design& design);
 
-/// Runs the search. Throws std::invalid_argument for a budget-less run.
+/// Runs the search. Throws std::invalid_argument for invalid options.
 SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options);
 
 }  // namespace rdopt::solver

@@ -1,19 +1,16 @@
 #include "solver/search/enumerate.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <limits>
-#include <set>
+#include <stdexcept>
+#include <string>
 
-#include "model/design.hpp"
-#include "solver/parallel/process_pool.hpp"
 #include "solver/core/random.hpp"
+#include "solver/parallel/job_runner.hpp"
 #include "solver/parallel/jobs.hpp"
+#include "solver/search/known_structures.hpp"
 #include "solver/search/planning.hpp"
 
 namespace rdopt::solver {
-
-using Clock = std::chrono::steady_clock;
 
 StructureSolveOptions thorough_solve_options() {
   StructureSolveOptions o;
@@ -35,216 +32,143 @@ StructureSolveOptions thorough_polish_options() {
   return o;
 }
 
+void EnumerateOptions::validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("EnumerateOptions: ") + what);
+  };
+  require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
+  require(batch >= 1, "batch must be at least 1");
+  require(fill_rounds >= 0, "fill_rounds must not be negative");
+  require(fill_jobs >= 1, "fill_jobs must be at least 1");
+  solve.validate();
+  polish.validate();
+}
+
 namespace {
 
-double shortest(const CanonicalStructure& s) {
-  double lo = 0;
-  for (const auto& b : s.reduced_bounds) lo += b.lower;
-  return lo;
-}
+using Clock = std::chrono::steady_clock;
 
-int hamming(const model::Structure& a, const model::Structure& b) {
-  int d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d += a[i] != b[i];
-  return d;
-}
+class Enumeration {
+ public:
+  Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
+      : problem_(problem), o_(o), all_(all_canonical_structures(problem.num_modules)),
+        runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.solve.ik.tolerance)) {
+    out_.total = all_.size();
+  }
+
+  EnumerationResult run() {
+    bool stopped = false;
+    while (next_ < all_.size() && !stopped) stopped = !solve_batch();
+    for (int round = 0; round < o_.fill_rounds && !stopped; ++round) {
+      const std::vector<StructureJob> jobs = plan_round(round);
+      if (jobs.empty()) break;  // no gap left
+      stopped = !fill(jobs);
+    }
+    out_.complete = !stopped;
+    out_.search.stopped_early = stopped;
+    sync();
+    return std::move(out_);
+  }
+
+ private:
+  // The next `batch` structures the front's bound does not rule out, solved.
+  bool solve_batch() {
+    std::vector<const CanonicalStructure*> batch;
+    std::vector<std::string> jobs;
+    while (next_ < all_.size() && batch.size() < static_cast<std::size_t>(o_.batch)) {
+      const CanonicalStructure& s = all_[next_++];
+      if (known_.dominated_by_bound(s)) {
+        ++out_.pruned;
+        continue;
+      }
+      StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
+      job.options.seed = mix_seed(o_.seed, std::hash<std::string>{}(job.canonical));
+      batch.push_back(&s);
+      jobs.push_back(encode(job));
+    }
+    if (batch.empty()) return true;
+    const long long stored_before = runner_.from_store();
+    const std::vector<std::string> replies = runner_.run(jobs);
+    const auto resumed = static_cast<std::size_t>(runner_.from_store() - stored_before);
+    out_.resumed += resumed;
+    out_.solved += batch.size() - resumed;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const std::string key = batch[k]->key();
+      known_.add_structure(key, decode_front(replies[k], problem_, *batch[k]), batch_no_, elapsed(), out_.search);
+    }
+    return finish_batch();
+  }
+
+  // Gap fills on the front's structures and the polish of every front
+  // structure's unconstrained end not polished yet.
+  std::vector<StructureJob> plan_round(int round) {
+    const std::vector<CanonicalStructure> ids = known_.structures();
+    std::vector<StructureJob> jobs = plan_gap_fills(known_.archive(), problem_, ids, memory_.tried,
+                                                    static_cast<std::size_t>(o_.fill_jobs), o_.solve,
+                                                    o_.seed + round, known_.own_lengths());
+    std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, memory_.polished, all_.size(),
+                                                   known_.archive().tolerance()[0], o_.polish, o_.seed + round);
+    out_.polished += polish.size();
+    for (StructureJob& j : polish) jobs.push_back(std::move(j));
+    return jobs;
+  }
+
+  bool fill(const std::vector<StructureJob>& fills) {
+    ++out_.fill_rounds;
+    std::vector<std::string> jobs;
+    for (const StructureJob& j : fills) jobs.push_back(encode(j));
+    const long long stored_before = runner_.from_store();
+    const std::vector<std::string> replies = runner_.run(jobs);
+    out_.fills_resumed += static_cast<std::size_t>(runner_.from_store() - stored_before);
+    for (std::size_t k = 0; k < fills.size(); ++k) {
+      const std::size_t id = *known_.find(fills[k].canonical);
+      known_.add_points(id, decode_front(replies[k], problem_, known_[id].structure), batch_no_, elapsed(),
+                        out_.search);
+    }
+    return finish_batch();
+  }
+
+  // History and progress after a batch; false: the caller stops the run.
+  bool finish_batch() {
+    SearchResult& s = out_.search;
+    s.evaluations = static_cast<long long>(s.structures.size());
+    s.history.push_back({elapsed(), static_cast<long long>(s.trials.size()), s.evaluations,
+                         known_.archive().hypervolume(problem_.reference_point)});
+    ++batch_no_;
+    if (!o_.on_progress) return true;
+    sync();
+    const SearchProgress p{s.wall_time_s, 0.0, static_cast<long long>(s.structures.size() + out_.pruned),
+                           static_cast<long long>(all_.size()), s.evaluations, known_.archive().size(),
+                           s.history.back().hypervolume, &s};
+    return o_.on_progress(p);
+  }
+
+  void sync() {
+    out_.search.archive = known_.front();
+    out_.search.evaluations = static_cast<long long>(out_.search.structures.size());
+    out_.search.from_store = runner_.from_store();
+    out_.search.wall_time_s = elapsed();
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const problems::Problem& problem_;
+  const EnumerateOptions& o_;
+  const std::vector<CanonicalStructure> all_;
+  JobRunner runner_;
+  KnownStructures known_;
+  FillMemory memory_;
+  EnumerationResult out_;
+  std::size_t next_ = 0;  // the next structure of all_ to solve
+  int batch_no_ = 0;
+  Clock::time_point start_ = Clock::now();
+};
 
 }  // namespace
 
-std::string fill_key(const std::string& canonical, int round, std::size_t job) {
-  return canonical + "#round" + std::to_string(round) + "." + std::to_string(job);
-}
-
-EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& o) {
-  const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  ProcessPool pool(o.workers, [&problem](const std::string& job) { return run_structure_job(problem, job); });
-
-  const std::vector<CanonicalStructure> all = all_canonical_structures(problem.num_modules);
-  std::map<std::string, std::size_t> id_of;
-  for (std::size_t i = 0; i < all.size(); ++i) id_of[all[i].key()] = i;
-  const Point2 tol = task_tolerance(problem, o.solve.ik.tolerance);
-  StructureArchive archive(tol);
-  EnumerationResult out;
-  out.total = all.size();
-  out.search.archive = ParetoArchive<DesignResult>(tol);
-  std::vector<std::vector<DesignResult>> points(all.size());
-  std::vector<bool> solved(all.size(), false);
-
-  auto take = [&](std::size_t id, const StructureFront& f, int batch, bool fill) {
-    for (const DesignResult& p : f.points) {
-      archive.offer({p.e_task, p.e_design}, {p, id});
-      out.search.trials.push_back(make_trial(p, out.search.trials, batch, elapsed()));
-      points[id].push_back(p);
-    }
-    if (fill) return;
-    solved[id] = true;
-    StructureRecord r;
-    r.number = static_cast<long long>(id);
-    r.generation = batch;
-    r.genome = r.canonical = all[id].key();
-    r.dof = model::joint_count(all[id].types);
-    r.points = f.points.size();
-    r.best_e_task = std::numeric_limits<double>::infinity();
-    r.min_e_design = std::numeric_limits<double>::infinity();
-    for (const DesignResult& p : f.points) {
-      r.best_e_task = std::min(r.best_e_task, p.e_task);
-      r.min_e_design = std::min(r.min_e_design, p.e_design);
-    }
-    r.nlp_solves = f.nlp_solves;
-    r.solve_s = f.wall_time_s;
-    r.elapsed_s = elapsed();
-    r.timed_out = f.timed_out;
-    out.search.structures.push_back(r);
-  };
-
-  // A resumed run: the whole fronts solved before (gap fills are taken in
-  // their rounds, below). Stores written before fill_key() named fills
-  // "key#fillN": those are taken here, and their rounds run again.
-  for (const auto& [key, front] : o.done) {
-    const std::size_t hash = key.find('#');
-    const auto it = id_of.find(key.substr(0, hash));
-    if (it == id_of.end()) continue;
-    if (hash == std::string::npos) {
-      take(it->second, front, -1, false);
-      ++out.resumed;
-    } else if (key.compare(hash, 5, "#fill") == 0) {
-      take(it->second, front, -1, true);
-    }
-  }
-
-  auto dominated_by_bound = [&](const CanonicalStructure& s) {
-    const Point2 bound = {0.0, model::joint_count(s.types) + shortest(s)};
-    for (const auto& e : archive.entries()) {
-      if (dominates(e.point, bound, tol) || ties(e.point, bound, tol)) return true;
-    }
-    return false;
-  };
-  auto warm_for = [&](const CanonicalStructure& s) {
-    std::vector<WarmStart> w;
-    int best = std::numeric_limits<int>::max();
-    std::size_t rel = all.size();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (!solved[i] || points[i].empty()) continue;
-      const int d = hamming(all[i].types, s.types);
-      if (d < best) best = d, rel = i;
-    }
-    if (rel == all.size()) return w;
-    const auto p = std::min_element(points[rel].begin(), points[rel].end(),
-                                    [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
-    std::vector<Eigen::VectorXd> q;
-    for (const auto& t : p->targets) q.push_back(t.q);
-    w.push_back(map_solution(all[rel].types, p->design.lengths, q, s.types));
-    return w;
-  };
-  auto record_history = [&] {
-    out.search.evaluations = static_cast<long long>(out.search.structures.size());
-    out.search.history.push_back({elapsed(), static_cast<long long>(out.search.trials.size()),
-                                  out.search.evaluations, archive.hypervolume(problem.reference_point)});
-  };
-  auto stopped = [&] { return o.stop && o.stop(); };
-  auto progress = [&] {
-    if (!o.on_progress) return true;
-    out.search.wall_time_s = elapsed();
-    out.search.archive = ParetoArchive<DesignResult>(tol);
-    for (const auto& e : archive.entries()) out.search.archive.offer(e.point, e.value.first);
-    SearchProgress p{elapsed(), 0.0, static_cast<long long>(out.search.structures.size() + out.pruned),
-                     static_cast<long long>(all.size()), out.search.evaluations, archive.size(),
-                     archive.hypervolume(problem.reference_point), &out.search};
-    return o.on_progress(p);
-  };
-
-  int batch_no = 0;
-  std::size_t next = 0;
-  bool interrupted = false;
-  while (next < all.size() && !interrupted) {
-    std::vector<std::size_t> ids;
-    std::vector<std::string> jobs;
-    while (next < all.size() && ids.size() < static_cast<std::size_t>(o.batch)) {
-      const std::size_t id = next++;
-      if (solved[id]) continue;
-      if (dominated_by_bound(all[id])) {
-        ++out.pruned;
-        continue;
-      }
-      StructureJob job{all[id].key(), warm_for(all[id]), {}, o.solve};
-      job.options.seed = mix_seed(o.seed, std::hash<std::string>{}(job.canonical));
-      ids.push_back(id);
-      jobs.push_back(encode(job));
-    }
-    if (ids.empty()) continue;
-    const std::vector<std::string> replies = pool.run(jobs);
-    std::vector<StructureFront> fronts;
-    std::vector<std::string> keys;
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      fronts.push_back(decode_front(replies[k], problem, all[ids[k]]));
-      keys.push_back(all[ids[k]].key());
-      take(ids[k], fronts.back(), batch_no, false);
-      ++out.solved;
-    }
-    if (o.on_batch) o.on_batch(fronts, keys);
-    record_history();
-    ++batch_no;
-    interrupted = stopped() || !progress();
-  }
-  bool filled = true;
-  if (!interrupted) {
-    std::map<std::size_t, std::set<long long>> tried;
-    std::set<std::size_t> polished;
-    for (int round = 0; round < o.fill_rounds; ++round) {
-      // The hybrid's gap filling (bisecting towards each structure's own next
-      // point) and its polishing of every front structure's unconstrained end.
-      std::vector<std::vector<double>> own(all.size());
-      for (std::size_t i = 0; i < all.size(); ++i) {
-        for (const DesignResult& p : points[i]) own[i].push_back(model::total_length(p.design));
-        std::sort(own[i].begin(), own[i].end());
-      }
-      std::vector<StructureJob> fills = plan_gap_fills(archive, problem, all, tried,
-                                                       static_cast<std::size_t>(o.fill_jobs), o.solve, o.seed + round, own);
-      std::vector<StructureJob> polish = plan_polish(archive, problem, all, polished, all.size(), tol[0],
-                                                     o.polish, o.seed + round);
-      out.polished += polish.size();
-      for (StructureJob& j : polish) fills.push_back(std::move(j));
-      if (fills.empty()) break;
-      ++out.fill_rounds;
-      // Jobs a resumed run finds in the store are taken, the others solved;
-      // all in the plan's order (the archive's state after the round does
-      // not depend on which were stored).
-      std::vector<std::string> jobs, keys;
-      for (std::size_t k = 0; k < fills.size(); ++k) {
-        keys.push_back(fill_key(fills[k].canonical, round, k));
-        if (!o.done.count(keys.back())) jobs.push_back(encode(fills[k]));
-      }
-      const std::vector<std::string> replies = jobs.empty() ? std::vector<std::string>{} : pool.run(jobs);
-      std::vector<StructureFront> fronts;
-      std::vector<std::string> new_keys;
-      for (std::size_t k = 0, r = 0; k < fills.size(); ++k) {
-        const std::size_t id = id_of.at(fills[k].canonical);
-        if (const auto stored = o.done.find(keys[k]); stored != o.done.end()) {
-          take(id, stored->second, batch_no, true);
-          ++out.fills_resumed;
-        } else {
-          fronts.push_back(decode_front(replies[r++], problem, all[id]));
-          new_keys.push_back(keys[k]);
-          take(id, fronts.back(), batch_no, true);
-        }
-      }
-      if (o.on_batch && !fronts.empty()) o.on_batch(fronts, new_keys);
-      record_history();
-      ++batch_no;
-      if (stopped() || !progress()) {
-        filled = false;
-        break;
-      }
-    }
-  }
-  out.complete = !interrupted && filled;
-  out.search.archive = ParetoArchive<DesignResult>(tol);
-  for (const auto& e : archive.entries()) out.search.archive.offer(e.point, e.value.first);
-  out.search.evaluations = static_cast<long long>(out.search.structures.size());
-  out.search.wall_time_s = elapsed();
-  out.search.stopped_early = interrupted || !filled;
-  return out;
+EnumerationResult enumerate_structures(const problems::Problem& problem, const EnumerateOptions& options) {
+  options.validate();
+  return Enumeration(problem, options).run();
 }
 
 }  // namespace rdopt::solver

@@ -1,7 +1,7 @@
 // rdopt's gradient-hybrid search: a genetic search over structures (the N
 // module types) whose every evaluation is the structure's whole front from the
-// inner solve (structure_front.hpp: batched Ipopt joint NLP over lengths and
-// all poses, refined pose by pose).
+// structure solve (inner/structure_solve.hpp: batched Ipopt joint NLP over
+// lengths and all poses, refined pose by pose).
 //
 //  - structures are canonicalised (structure.hpp) and memoised: each
 //    equivalence class is solved once; a structure whose best conceivable
@@ -35,19 +35,20 @@
 //    seed, not on the number of workers (given a structure budget).
 #pragma once
 
-#include <chrono>
-#include <optional>
+#include <cstdint>
 
 #include "problems/problem.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/search/progress.hpp"
+#include "solver/inner/ik.hpp"
 #include "solver/inner/structure_solve.hpp"
+#include "solver/parallel/evaluation_store.hpp"
+#include "solver/search/budget.hpp"
+#include "solver/search/progress.hpp"
 
 namespace rdopt::solver {
 
 struct HybridOptions {
-  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
-  long long max_structures = 0;  ///< 0: no structure budget
+  /// Wall clock and/or structures solved.
+  Budget budget = default_budget(Method::kHybrid);
   int workers = 2;
   std::uint64_t seed = 1;
   int population = 24;            ///< structures kept as parents
@@ -55,53 +56,44 @@ struct HybridOptions {
   double crossover_prob = 0.5;
   /// Children bred per solved structure: all are screened (per-pose IK at
   /// their relative's lengths and at lengths scaled to the targets), the
-  /// closest to the front get the inner solve.
+  /// closest to the front are solved.
   int screen_factor = 6;
   /// Structures with 2..prescreen_max_dof joint variables are all screened
-  /// after the first generation (0: none). Measured on ARM: the screen ranks
-  /// the best 4-DOF structure (P F P R F R, a needle among 1,783) first, and
-  /// 60-s runs that never bred it lost ~0.08 of hypervolume.
+  /// after the first generation (0: none).
   int prescreen_max_dof = 4;
   /// On long chains the pre-screen stops at the largest DOF whose structures
-  /// number at most this many (six modules: 2,433 up to 4 DOF; 16: 81,608,
-  /// so 3 DOF, 8,360).
+  /// number at most this many.
   long long prescreen_max_structures = 30000;
-  /// The generation that runs the pre-screen (>= 1; later ones leave the
-  /// first generations to the genetic search alone - tried at 6: no better).
+  /// The generation that runs the pre-screen (>= 1).
   int prescreen_generation = 1;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;
-  /// The inner solve of a new structure: lean (gap filling densifies later).
+  /// The per-pose IK of the screening and of every structure solve (it
+  /// replaces the `ik` of the three solve options below).
+  IkOptions ik = {.max_starts = 6};
+  /// The solve of a new structure: lean (gap filling densifies later).
   StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0,
-                        .time_budget = std::chrono::duration<double>(5.0)};
+                                 .time_budget = std::chrono::duration<double>(5.0)};
   /// The re-solve of a front structure's most accurate point at unlimited
   /// length, reweighted towards the sum of norms (plan_polish).
   StructureSolveOptions polish = {.reweight_rounds = 6, .time_budget = std::chrono::duration<double>(5.0)};
-  /// The inner solve of gap-filling points (reweighted towards the sum of norms).
+  /// The solve of gap-filling points (reweighted towards the sum of norms).
   StructureSolveOptions fill = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
-  ProgressCallback on_generation = nullptr;
-  /// Job replies kept for resuming (nullptr: none); see BlackBoxOptions.
+  /// After every generation; returning false stops the search there.
+  ProgressCallback on_progress = nullptr;
+  /// Job replies kept for resuming (nullptr: none): a resumed run replays
+  /// the search and takes every stored reply.
   EvaluationStore* store = nullptr;
+  /// Wall time already spent by earlier sessions of a resumed run (counts
+  /// against the budget).
   double elapsed_offset_s = 0;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
-/// Which screened candidates a generation solves (indices into eps and dof,
-/// in epsilon order): `count` of them, or all if fewer. Candidates
-/// [0, bred_count) are bred children, the rest pre-screened structures;
-/// eps[i] is candidate i's additive epsilon to the current front, dof[i] its
-/// joint variables. Half the count (at least one) goes to pre-screened
-/// structures, taken round the DOF levels - the best of each level, then the
-/// second best of each, ... - because a 2-DOF structure's screen points sit
-/// far from its short-length optimum and lose on epsilon to the 3- and 4-DOF
-/// ones even where its curve holds a whole band (LEG's P S family: with the
-/// plain epsilon order a 10-s run solved no 2-DOF structure after its first
-/// generation). The bred children, the search's way to 5 and 6 DOF, get the
-/// other half by epsilon; either side's unused share goes to the other.
-std::vector<std::size_t> choose_screened(const std::vector<double>& eps, const std::vector<int>& dof,
-                                         std::size_t bred_count, std::size_t count);
-
-/// Runs the search. Throws std::invalid_argument for a budget-less run.
+/// Runs the search. Throws std::invalid_argument for invalid options.
 SearchResult run_hybrid(const problems::Problem& problem, const HybridOptions& options);
 
 }  // namespace rdopt::solver

@@ -7,9 +7,17 @@
 
 namespace rdopt::solver {
 
+void Nsga2Options::validate() const {
+  auto probability = [](double p) { return p >= 0 && p <= 1; };
+  if (population_size < 2) throw std::invalid_argument("NSGA-II: population_size must be >= 2");
+  if (!probability(crossover_prob)) throw std::invalid_argument("NSGA-II: crossover_prob must be in [0, 1]");
+  if (!probability(swapping_prob)) throw std::invalid_argument("NSGA-II: swapping_prob must be in [0, 1]");
+  if (mutation_prob && !probability(*mutation_prob)) throw std::invalid_argument("NSGA-II: mutation_prob must be in [0, 1]");
+}
+
 Nsga2::Nsga2(std::vector<int> choices, int num_real, Nsga2Options options)
     : choices_(std::move(choices)), num_real_(num_real), options_(options), rng_(options.seed) {
-  if (options_.population_size < 2) throw std::invalid_argument("NSGA-II: population_size must be >= 2");
+  options_.validate();
   for (int c : choices_) {
     if (c < 1) throw std::invalid_argument("NSGA-II: every categorical parameter needs a choice");
   }

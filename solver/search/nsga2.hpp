@@ -35,6 +35,9 @@ struct Nsga2Options {
   /// Per-parameter resampling probability; nullopt: 1 / number of parameters.
   std::optional<double> mutation_prob = std::nullopt;
   std::uint64_t seed = 0;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
 };
 
 /// Categorical parameters (an index per parameter) and real ones in [0, 1].

@@ -14,11 +14,15 @@
 #include "solver/front/pareto.hpp"
 #include "solver/front/result.hpp"
 #include "solver/parallel/jobs.hpp"
+#include "solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 
-/// A front whose entries remember the structure (by id) that produced them.
-using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
+/// What gap filling and polishing remember between rounds.
+struct FillMemory {
+  std::map<std::size_t, std::set<long long>> tried;  ///< per structure id: gap-fill lengths tried (1e-4 m)
+  std::set<std::size_t> polished;                    ///< structures whose unconstrained end was polished
+};
 
 /// Gap filling: for the largest gaps between neighbours of the front (inside
 /// the reference box; by the area dE_task x min(dE_design, 1) an intermediate

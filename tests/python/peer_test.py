@@ -51,8 +51,8 @@ except ValueError:
 check(rdopt.hypervolume([(0.5, 5.0)], (6.0, 8.0)) == 5.5 * 3.0, "one point's hypervolume is its rectangle")
 for what, call in [("a NaN point", lambda: rdopt.hypervolume([(float("nan"), 1.0)], (6.0, 8.0))),
                    ("0 IK starts", lambda: rdopt.evaluate(p, "P F O F O F", lengths, starts=0)),
-                   ("0 workers", lambda: rdopt.solve(p, method="blackbox", time=0, budget=10, workers=0)),
-                   ("257 workers", lambda: rdopt.solve(p, method="blackbox", time=0, budget=10, workers=257))]:
+                   ("0 workers", lambda: rdopt.solve(p, method="blackbox", budget=10, workers=0)),
+                   ("257 workers", lambda: rdopt.solve(p, method="blackbox", budget=10, workers=257))]:
     try:
         call()
         check(False, f"{what} raises")
@@ -77,7 +77,7 @@ for bad in (0.3, -1.0, float("nan")):  # F P S F F P is at least 0.33 m long
         check("shortest total length 0.3300" in str(e), f"design at length_sum {bad}: {e}")
 whole = rdopt.design(p, "F P S F F P")
 check(len(whole) >= 5 and all(a.e_design <= b.e_design for a, b in zip(whole, whole[1:])), "a front by length")
-front = rdopt.solve(p, method="hybrid", time=0, budget=12, seed=3, workers=1)
+front = rdopt.solve(p, method="hybrid", budget=12, seed=3, workers=1)
 with tempfile.TemporaryDirectory() as d:
     run = os.path.join(d, "h")
     subprocess.run([RDOPT, "solve", "--problem", ARM, "--structures", "12", "--seed", "3", "--workers", "2",

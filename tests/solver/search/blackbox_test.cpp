@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fixtures/problems.hpp"
+#include "fixtures/stores.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
 
@@ -26,7 +27,7 @@ TEST(BlackBox, GenomeEncodingFollowsTheSpec) {
 }
 
 TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
-  const SearchResult s = run_blackbox(arm(), {.max_trials = 520, .workers = 2, .seed = 3});
+  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 520}, .workers = 2, .seed = 3});
   ASSERT_EQ(s.trials.size(), 520u);  // the last generation cut to the budget
   EXPECT_EQ(s.trials.back().generation, 10);
   const RunResult run = s.to_run_result(arm(), "blackbox", 3);
@@ -61,9 +62,9 @@ TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
 }
 
 TEST(BlackBox, SameSeedSameFrontWithAnyNumberOfWorkers) {
-  const SearchResult a = run_blackbox(arm(), {.max_trials = 300, .workers = 1, .seed = 9});
-  const SearchResult b = run_blackbox(arm(), {.max_trials = 300, .workers = 2, .seed = 9});
-  const SearchResult c = run_blackbox(arm(), {.max_trials = 300, .workers = 2, .seed = 10});
+  const SearchResult a = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 1, .seed = 9});
+  const SearchResult b = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 9});
+  const SearchResult c = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 10});
   ASSERT_EQ(a.trials.size(), b.trials.size());
   for (std::size_t i = 0; i < a.trials.size(); ++i) {
     EXPECT_EQ(a.trials[i].design.lengths, b.trials[i].design.lengths);
@@ -83,24 +84,11 @@ TEST(BlackBox, SameSeedSameFrontWithAnyNumberOfWorkers) {
   EXPECT_NE(a.trials.back().design.lengths, c.trials.back().design.lengths);
 }
 
-// An EvaluationStore in memory, counting what it is asked.
-class MapStore final : public EvaluationStore {
- public:
-  std::optional<std::string> find(const std::string& key) override {
-    ++finds;
-    const auto it = rows.find(key);
-    return it == rows.end() ? std::nullopt : std::optional<std::string>(it->second);
-  }
-  void store(const std::vector<std::pair<std::string, std::string>>& batch) override {
-    for (const auto& [k, v] : batch) rows[k] = v;
-  }
-  std::map<std::string, std::string> rows;
-  long long finds = 0;
-};
+using testing::MapStore;
 
 TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly) {
   MapStore store;
-  const SearchResult first = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  const SearchResult first = run_blackbox(arm(), {.budget = {.count = 1500}, .workers = 2, .seed = 5, .store = &store});
   ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
   // Objectives-only records: a 4-byte tag and two doubles. The rest hold joint
   // vectors: as many as the designs that entered the archive when computed, at
@@ -111,7 +99,7 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
   EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
   EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";
   // A replay takes every evaluation from the store and ends where the first run did.
-  const SearchResult again = run_blackbox(arm(), {.max_trials = 1500, .workers = 2, .seed = 5, .store = &store});
+  const SearchResult again = run_blackbox(arm(), {.budget = {.count = 1500}, .workers = 2, .seed = 5, .store = &store});
   EXPECT_EQ(again.from_store, first.evaluations);
   ASSERT_EQ(again.trials.size(), first.trials.size());
   for (std::size_t i = 0; i < first.trials.size(); ++i) {
@@ -132,8 +120,8 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
 
 TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
   int calls = 0;
-  const SearchResult s = run_blackbox(arm(), {.max_trials = 10000, .workers = 2, .seed = 1,
-                                              .on_generation = [&](const SearchProgress& p) {
+  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 10000}, .workers = 2, .seed = 1,
+                                              .on_progress = [&](const SearchProgress& p) {
                                                 EXPECT_EQ(p.state->trials.size(), static_cast<std::size_t>(p.trials));
                                                 return ++calls < 3;
                                               }});

@@ -10,6 +10,7 @@
 #include "solver/front/search_result.hpp"
 #include "solver/core/structure.hpp"
 #include "fixtures/problems.hpp"
+#include "fixtures/stores.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -45,60 +46,52 @@ TEST(Enumerate, TheFirstFillRoundPolishesEveryFrontStructureThatMissesATarget) {
   EXPECT_GE(filled.search.archive.hypervolume(p.reference_point), bare.search.archive.hypervolume(p.reference_point));
 }
 
-// A run stopped after its second gap-filling round, resumed from what it
-// stored, takes the stored fills in their rounds and solves only the rest: it
-// ends with the uninterrupted run's front (same points, same designs).
-TEST(Enumerate, AResumedRunReplaysItsStoredFillRoundsToTheUninterruptedFront) {
+// A run stopped after its second gap-filling round, resumed from its store,
+// replays the enumeration taking every stored reply and solves only the rest:
+// it ends with the uninterrupted run's front, and its store with the same jobs.
+TEST(Enumerate, AResumedRunTakesItsStoredRepliesAndEndsWithTheUninterruptedFront) {
   const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
   o.workers = 2;
   o.fill_rounds = 4;
   o.fill_jobs = 2;
-  std::map<std::string, StructureFront> stored;
-  std::vector<std::vector<std::string>> batches;
-  o.on_batch = [&](const std::vector<StructureFront>& fronts, const std::vector<std::string>& keys) {
-    ASSERT_EQ(fronts.size(), keys.size());
-    for (std::size_t i = 0; i < fronts.size(); ++i) EXPECT_TRUE(stored.emplace(keys[i], fronts[i]).second) << keys[i];
-    batches.push_back(keys);
-  };
+  testing::MapStore whole_store;
+  o.store = &whole_store;
   const EnumerationResult whole = enumerate_structures(p, o);
   ASSERT_TRUE(whole.complete);
   ASSERT_GE(whole.fill_rounds, 3) << "too few fill rounds to stop in between";
+  const std::size_t structure_batches = whole.search.history.size() - static_cast<std::size_t>(whole.fill_rounds);
 
-  // What the store held when the run stopped after fill round 1 (0-based).
-  std::map<std::string, StructureFront> done;
-  std::size_t fill_batches = 0, fills_before = 0;
-  for (const auto& keys : batches) {
-    const bool fill = keys.front().find('#') != std::string::npos;
-    if (fill && fill_batches++ >= 2) break;
-    for (const auto& k : keys) {
-      done.emplace(k, stored.at(k));
-      fills_before += fill;
-    }
-  }
-  ASSERT_GT(fills_before, 0u);
-  o.done = done;
-  std::set<std::string> solved_again;
-  o.on_batch = [&](const std::vector<StructureFront>&, const std::vector<std::string>& keys) {
-    for (const auto& k : keys) solved_again.insert(k);
-  };
+  testing::MapStore store;
+  o.store = &store;
+  std::size_t batches = 0;
+  o.on_progress = [&](const SearchProgress&) { return ++batches < structure_batches + 2; };
+  const EnumerationResult stopped = enumerate_structures(p, o);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_EQ(stopped.fill_rounds, 2);
+  const std::size_t stored_before = store.rows.size();
+
+  o.on_progress = nullptr;
   const EnumerationResult resumed = enumerate_structures(p, o);
   EXPECT_TRUE(resumed.complete);
   EXPECT_EQ(resumed.solved, 0u);
-  EXPECT_EQ(resumed.fills_resumed, fills_before);
+  EXPECT_EQ(resumed.resumed, whole.solved);
+  EXPECT_GT(resumed.fills_resumed, 0u);
+  EXPECT_EQ(resumed.resumed + resumed.fills_resumed, stored_before);
   EXPECT_EQ(resumed.fill_rounds, whole.fill_rounds);
-  for (const auto& k : solved_again) EXPECT_FALSE(done.count(k)) << k << " solved again";
-  EXPECT_EQ(solved_again.size(), stored.size() - done.size());
-
-  // The archive lists entries as offered (the resumed run offers the stored
-  // whole fronts in key order): compare them sorted.
-  auto front = [](const EnumerationResult& r) {
-    std::vector<std::pair<Point2, std::vector<double>>> v;
-    for (const auto& e : r.search.archive.entries()) v.emplace_back(e.point, e.value.design.lengths);
-    std::sort(v.begin(), v.end());
-    return v;
+  auto keys = [](const testing::MapStore& s) {
+    std::set<std::string> k;
+    for (const auto& [key, reply] : s.rows) k.insert(key);
+    return k;
   };
-  EXPECT_EQ(front(whole), front(resumed));
+  EXPECT_EQ(keys(store), keys(whole_store));
+  const auto& a = whole.search.archive.entries();
+  const auto& b = resumed.search.archive.entries();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].point, b[i].point) << i;
+    EXPECT_EQ(a[i].value.design.lengths, b[i].value.design.lengths) << i;
+  }
 }
 
 }  // namespace

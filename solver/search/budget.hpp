@@ -1,0 +1,37 @@
+// The search methods and how long they run. A budget in work (trials,
+// structures) gives the same front on any machine; a wall-clock budget gives
+// what the machine gets done in that time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rdopt::solver {
+
+enum class Method {
+  kHybrid,    ///< genetic search over structures, each solved by the joint NLP
+  kBlackBox,  ///< the paper's NSGA-II over types and lengths, designs by per-pose IK
+};
+const char* to_string(Method method);
+/// "hybrid" or "blackbox"; nullopt for anything else.
+std::optional<Method> method_from_string(std::string_view text);
+
+struct Budget {
+  /// Wall-clock seconds (nullopt: no time limit).
+  std::optional<double> seconds = std::nullopt;
+  /// Structures solved (hybrid) or trials (black box); 0: no such limit.
+  long long count = 0;
+
+  /// A search with neither limit would not end: throws std::invalid_argument
+  /// for that, for seconds that are not > 0 and for a negative count.
+  void validate() const;
+};
+
+/// The budget of a search given none: the hybrid 60 s, the black box 70,000
+/// trials (the paper's). The command line and the Python module take it from here.
+Budget default_budget(Method method);
+/// `given` if it sets a limit, else default_budget(method).
+Budget budget_or_default(Method method, const Budget& given);
+
+}  // namespace rdopt::solver

@@ -1,0 +1,128 @@
+#include "solver/search/known_structures.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "model/design.hpp"
+
+namespace rdopt::solver {
+
+namespace {
+
+int hamming(const model::Structure& a, const model::Structure& b) {
+  int d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d += a[i] != b[i];
+  return d;
+}
+
+WarmStart mapped(const SolvedStructure& from, const DesignResult& p, const CanonicalStructure& to) {
+  std::vector<Eigen::VectorXd> q;
+  for (const TargetResult& t : p.targets) q.push_back(t.q);
+  return map_solution(from.structure.types, p.design.lengths, q, to.types);
+}
+
+}  // namespace
+
+double epsilon_to_front(const std::vector<DesignResult>& points, const std::vector<Point2>& sorted_front) {
+  double eps = std::numeric_limits<double>::infinity();
+  for (const DesignResult& r : points) eps = std::min(eps, additive_epsilon({r.e_task, r.e_design}, sorted_front));
+  return eps;
+}
+
+std::vector<Point2> sorted_front(const StructureArchive& archive) {
+  std::vector<Point2> front = archive.points();
+  std::sort(front.begin(), front.end(),
+            [](const Point2& a, const Point2& b) { return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]); });
+  return front;
+}
+
+std::size_t KnownStructures::add_structure(const std::string& genome, StructureFront front, int generation,
+                                           double elapsed_s, SearchResult& out) {
+  const std::size_t id = solved_.size();
+  StructureRecord rec;
+  rec.number = static_cast<long long>(id);
+  rec.generation = generation;
+  rec.genome = genome;
+  rec.canonical = front.structure.key();
+  rec.dof = front.structure.dof();
+  rec.points = front.points.size();
+  rec.best_e_task = std::numeric_limits<double>::infinity();
+  rec.min_e_design = std::numeric_limits<double>::infinity();
+  rec.nlp_solves = front.nlp_solves;
+  rec.solve_s = front.wall_time_s;
+  rec.elapsed_s = elapsed_s;
+  rec.timed_out = front.timed_out;
+  for (const DesignResult& p : front.points) {
+    rec.best_e_task = std::min(rec.best_e_task, p.e_task);
+    rec.min_e_design = std::min(rec.min_e_design, p.e_design);
+    archive_.offer({p.e_task, p.e_design}, {p, id});
+    out.trials.push_back(make_trial(p, out.trials, generation, elapsed_s));
+  }
+  out.structures.push_back(rec);
+  id_of_[rec.canonical] = id;
+  solved_.push_back({std::move(front.structure), std::move(front.points)});
+  return id;
+}
+
+void KnownStructures::add_points(std::size_t id, const StructureFront& front, int generation, double elapsed_s,
+                                 SearchResult& out) {
+  for (const DesignResult& p : front.points) {
+    archive_.offer({p.e_task, p.e_design}, {p, id});
+    out.trials.push_back(make_trial(p, out.trials, generation, elapsed_s));
+    solved_[id].points.push_back(p);
+  }
+  out.structures[id].points = solved_[id].points.size();
+}
+
+std::optional<std::size_t> KnownStructures::find(const std::string& key) const {
+  const auto it = id_of_.find(key);
+  if (it == id_of_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool KnownStructures::dominated_by_bound(const CanonicalStructure& s) const {
+  const Point2 bound = {0.0, s.dof() + s.min_total_length()};
+  for (const auto& e : archive_.entries()) {
+    if (dominates(e.point, bound, archive_.tolerance()) || ties(e.point, bound, archive_.tolerance())) return true;
+  }
+  return false;
+}
+
+std::vector<WarmStart> KnownStructures::warm_starts(const CanonicalStructure& s, bool with_middle) const {
+  const SolvedStructure* nearest = nullptr;
+  int best_d = std::numeric_limits<int>::max();
+  for (const SolvedStructure& e : solved_) {
+    const int d = hamming(e.structure.types, s.types);
+    if (d < best_d && !e.points.empty()) best_d = d, nearest = &e;
+  }
+  if (nearest == nullptr) return {};
+  const auto most_accurate = std::min_element(nearest->points.begin(), nearest->points.end(),
+      [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
+  std::vector<WarmStart> out = {mapped(*nearest, *most_accurate, s)};
+  const DesignResult& middle = nearest->points[nearest->points.size() / 2];
+  if (with_middle && &middle != &*most_accurate) out.push_back(mapped(*nearest, middle, s));
+  return out;
+}
+
+std::vector<CanonicalStructure> KnownStructures::structures() const {
+  std::vector<CanonicalStructure> out;
+  for (const SolvedStructure& e : solved_) out.push_back(e.structure);
+  return out;
+}
+
+std::vector<std::vector<double>> KnownStructures::own_lengths() const {
+  std::vector<std::vector<double>> own(solved_.size());
+  for (std::size_t i = 0; i < solved_.size(); ++i) {
+    for (const DesignResult& p : solved_[i].points) own[i].push_back(model::total_length(p.design));
+    std::sort(own[i].begin(), own[i].end());
+  }
+  return own;
+}
+
+ParetoArchive<DesignResult> KnownStructures::front() const {
+  ParetoArchive<DesignResult> out(archive_.tolerance());
+  for (const auto& e : archive_.entries()) out.offer(e.point, e.value.first);
+  return out;
+}
+
+}  // namespace rdopt::solver

@@ -1,0 +1,73 @@
+// The structures a search has solved and the global front their points make:
+// the bookkeeping the hybrid and the enumeration share. A structure's id is
+// its place in the order of solving.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "solver/core/structure.hpp"
+#include "solver/front/pareto.hpp"
+#include "solver/front/result.hpp"
+#include "solver/front/search_result.hpp"
+#include "solver/inner/structure_solve.hpp"
+
+namespace rdopt::solver {
+
+/// A front whose entries remember the structure (by id) that produced them.
+using StructureArchive = ParetoArchive<std::pair<DesignResult, std::size_t>>;
+
+struct SolvedStructure {
+  CanonicalStructure structure;
+  std::vector<DesignResult> points;  ///< every point of its solves, on the front or not
+};
+
+/// The additive epsilon of the best of `points` to a front sorted by E_design
+/// ascending (additive_epsilon): how much that point must improve in both
+/// objectives to leave the dominated region (< 0: it is not dominated).
+double epsilon_to_front(const std::vector<DesignResult>& points, const std::vector<Point2>& sorted_front);
+/// The archive's points sorted by E_design ascending (for epsilon_to_front).
+std::vector<Point2> sorted_front(const StructureArchive& archive);
+
+class KnownStructures {
+ public:
+  explicit KnownStructures(Point2 tolerance) : archive_(tolerance) {}
+
+  /// Takes a new structure's front: its points are offered to the archive
+  /// and recorded as trials of `out`, the structure as a record. Returns its id.
+  std::size_t add_structure(const std::string& genome, StructureFront front, int generation, double elapsed_s,
+                            SearchResult& out);
+  /// Takes the points of a further solve (gap fill, polish) of structure `id`.
+  void add_points(std::size_t id, const StructureFront& front, int generation, double elapsed_s, SearchResult& out);
+
+  std::size_t size() const { return solved_.size(); }
+  const SolvedStructure& operator[](std::size_t id) const { return solved_[id]; }
+  std::optional<std::size_t> find(const std::string& key) const;
+  bool contains(const std::string& key) const { return find(key).has_value(); }
+  const StructureArchive& archive() const { return archive_; }
+
+  /// Whether the front dominates (or ties) the best point structure s could
+  /// have, (0, DOF + its shortest total length): solving it cannot help.
+  bool dominated_by_bound(const CanonicalStructure& s) const;
+  /// The solutions of s's nearest solved relative (fewest differing modules,
+  /// the first solved on ties) mapped onto s: its most accurate point and,
+  /// with `with_middle`, its middle one. Empty while nothing is solved.
+  std::vector<WarmStart> warm_starts(const CanonicalStructure& s, bool with_middle) const;
+  /// The canonical structure of every id.
+  std::vector<CanonicalStructure> structures() const;
+  /// Per id, the total lengths of all the structure's points, ascending.
+  std::vector<std::vector<double>> own_lengths() const;
+  /// The front without the structure ids.
+  ParetoArchive<DesignResult> front() const;
+
+ private:
+  std::vector<SolvedStructure> solved_;
+  std::unordered_map<std::string, std::size_t> id_of_;
+  StructureArchive archive_;
+};
+
+}  // namespace rdopt::solver

@@ -1,0 +1,65 @@
+// Screening: designs of a structure evaluated by per-pose IK only (no NLP) at
+// a few length vectors - cheap, to rank candidate structures by how close
+// they come to the front before inner solves are spent on them. Results are
+// cached per structure: each is screened once.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/core/structure.hpp"
+#include "solver/front/search_result.hpp"
+#include "solver/inner/ik.hpp"
+#include "solver/parallel/job_runner.hpp"
+
+namespace rdopt::solver {
+
+class Screening {
+ public:
+  using LengthsOf = std::function<std::vector<std::vector<double>>(const CanonicalStructure&)>;
+
+  /// `ik`: the per-pose IK policy; its seed is derived from `seed` and the generation.
+  Screening(const problems::Problem& problem, const IkOptions& ik, std::uint64_t seed)
+      : problem_(problem), ik_(ik), seed_(seed) {}
+
+  /// Screens those of `structures` not screened yet, each at the length
+  /// vectors `lengths_of` gives it, in jobs on `runner` (two per worker).
+  /// Past `deadline` the workers screen no more: the rest stay unscreened.
+  /// Every screened design becomes a trial of `out` (at `elapsed()`).
+  void screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
+              std::optional<std::chrono::steady_clock::time_point> deadline, int generation, JobRunner& runner,
+              const std::function<double()>& elapsed, SearchResult& out);
+
+  bool screened(const std::string& key) const { return designs_.count(key) != 0; }
+  /// The additive epsilon of a screened structure's best design to a front
+  /// sorted by E_design (epsilon_to_front).
+  double epsilon(const std::string& key, const std::vector<Point2>& sorted_front) const;
+
+ private:
+  const problems::Problem& problem_;
+  IkOptions ik_;
+  std::uint64_t seed_;
+  std::map<std::string, std::vector<DesignResult>> designs_;
+};
+
+/// Which screened candidates a generation solves (indices into eps and dof,
+/// in epsilon order): `count` of them, or all if fewer. Candidates
+/// [0, bred_count) are bred children, the rest pre-screened structures;
+/// eps[i] is candidate i's additive epsilon to the current front, dof[i] its
+/// joint variables. Half the count (at least one) goes to pre-screened
+/// structures, taken round the DOF levels - the best of each level, then the
+/// second best of each, ... - because a 2-DOF structure's screen points sit
+/// far from its short-length optimum and lose on epsilon to the 3- and 4-DOF
+/// ones even where its curve holds a whole band (docs/hybrid.md). The bred
+/// children, the search's way to 5 and 6 DOF, get the other half by epsilon;
+/// either side's unused share goes to the other.
+std::vector<std::size_t> choose_screened(const std::vector<double>& eps, const std::vector<int>& dof,
+                                         std::size_t bred_count, std::size_t count);
+
+}  // namespace rdopt::solver

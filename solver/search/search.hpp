@@ -1,0 +1,37 @@
+// Either search behind one call, as the command line and the Python module
+// run them: the settings a user gives, every other option at its default.
+#pragma once
+
+#include <cstdint>
+
+#include "problems/problem.hpp"
+#include "solver/inner/ik.hpp"
+#include "solver/parallel/evaluation_store.hpp"
+#include "solver/search/budget.hpp"
+#include "solver/search/progress.hpp"
+
+namespace rdopt::solver {
+
+struct SearchOptions {
+  Method method = Method::kHybrid;
+  /// Nothing set: default_budget(method).
+  Budget budget = {};
+  std::uint64_t seed = 1;
+  /// Processes (hybrid) or threads (black box).
+  int workers = 2;
+  /// Most IK starts per target: the black box's policy; the hybrid takes at
+  /// most its own (HybridOptions::ik).
+  int ik_starts = IkOptions{}.max_starts;
+  IkBackend ik_backend = IkBackend::kLevenbergMarquardt;
+  ProgressCallback on_progress = nullptr;
+  EvaluationStore* store = nullptr;
+  double elapsed_offset_s = 0;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+/// run_hybrid or run_blackbox with these settings.
+SearchResult run_search(const problems::Problem& problem, const SearchOptions& options);
+
+}  // namespace rdopt::solver
