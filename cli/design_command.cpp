@@ -60,8 +60,8 @@ void run_design(const DesignArgs& a) {
               fixed(hi, 3).c_str());
   std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
               "%.1f ms in all%s\n\n",
-              f.points.size(), f.points.size() == 1 ? "" : "s", f.nlp_solves, f.nlp_iterations, f.nlp_time_s * 1e3, f.ik_time_s * 1e3,
-              f.wall_time_s * 1e3, f.timed_out ? ", time limit" : "");
+              f.points.size(), f.points.size() == 1 ? "" : "s", f.summary.nlp_solves, f.summary.nlp_iterations, f.summary.nlp_time_s * 1e3, f.summary.ik_time_s * 1e3,
+              f.summary.wall_time_s * 1e3, f.summary.timed_out ? ", time limit" : "");
   std::printf("  %-9s %-9s %-9s  %s\n", "E_length", "E_task", "E_design", "lengths [m]");
   for (const auto& p : f.points) {
     std::string lengths;
@@ -74,8 +74,8 @@ void run_design(const DesignArgs& a) {
     run.problem = problem.name;
     run.method = "design";
     run.seed = a.seed;
-    run.wall_time_s = f.wall_time_s;
-    run.evaluations = f.nlp_solves;
+    run.wall_time_s = f.summary.wall_time_s;
+    run.evaluations = f.summary.nlp_solves;
     run.reference_point = problem.reference_point;
     run.designs = f.points;
     std::vector<solver::Point2> pts;

@@ -55,8 +55,13 @@ std::string trials_csv(const std::vector<solver::TrialRecord>& trials) {
   return s;
 }
 
+namespace {
+// history.csv's columns, as written and read back (a resumed run merges its history).
+constexpr const char* kHistoryHeader = "elapsed_s,trials,evaluations,hypervolume\n";
+}  // namespace
+
 std::string history_csv(const std::vector<solver::HistoryPoint>& history) {
-  std::string s = "elapsed_s,trials,evaluations,hypervolume\n";
+  std::string s = kHistoryHeader;
   for (const auto& h : history) {
     s += fixed(h.elapsed_s, 6) + "," + std::to_string(h.trials) + "," + std::to_string(h.evaluations) +
          "," + model::format_number(h.hypervolume) + "\n";
@@ -91,7 +96,7 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
   std::FILE* f = std::fopen(file.c_str(), "r");
   if (f == nullptr) return out;
   char line[256];
-  if (std::fgets(line, sizeof line, f) != nullptr) {  // header
+  if (std::fgets(line, sizeof line, f) != nullptr && std::string(line) == kHistoryHeader) {
     solver::HistoryPoint h;
     while (std::fscanf(f, "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) == 4) {
       out.push_back(h);

@@ -20,10 +20,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <chrono>
+#include <concepts>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "model/chain.hpp"
@@ -55,6 +57,11 @@ struct IkOptions {
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, IkOptions>
+void fields(V& v, T& o) {
+  v(o.backend, o.tolerance, o.max_iterations, o.max_starts, o.time_budget, o.seed, o.start_from_zero);
+}
 
 enum class IkStatus {
   kConverged,   ///< ||e|| < tolerance

@@ -53,7 +53,7 @@ class StructureSolver {
                std::uint64_t stream) {
     const auto t0 = Clock::now();
     State st = refine_impl(L, seeds, stream);
-    out_.ik_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    out_.summary.ik_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
     return st;
   }
 
@@ -142,9 +142,9 @@ class StructureSolver {
       no.ipopt_options = o_.ipopt_options;
       const auto t0 = Clock::now();
       const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
-      out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-      ++out_.nlp_solves;
-      out_.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
+      out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++out_.summary.nlp_solves;
+      out_.summary.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
       for (std::size_t i = 0; i < open.size(); ++i) {
         const std::size_t k = open[i];
         State js_state;
@@ -206,9 +206,9 @@ class StructureSolver {
     no.ipopt_options = o_.ipopt_options;
     const auto t0 = Clock::now();
     const JointSolution js = solve_joint_nlp(jp_, from.L, from.q, no);
-    out_.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    ++out_.nlp_solves;
-    out_.nlp_iterations += js.iterations;
+    out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++out_.summary.nlp_solves;
+    out_.summary.nlp_iterations += js.iterations;
     State js_state;
     js_state.L = js.lengths;
     js_state.q = js.q;
@@ -220,10 +220,10 @@ class StructureSolver {
   // Initial states: a relative's solution (warm start), lengths scaled to the
   // targets' distance at three scales, and seeded random ones; each with its
   // joints by multi-start IK. Returned best first (by E_task).
-  std::vector<State> initial(const std::vector<WarmStart>& warm) {
+  std::vector<State> initial(const std::vector<Solution>& warm) {
     std::vector<std::vector<double>> candidates;
-    std::vector<const WarmStart*> warm_of;
-    for (const WarmStart& w : warm) {
+    std::vector<const Solution*> warm_of;
+    for (const Solution& w : warm) {
       if (w.lengths.size() != s_.types.size()) continue;
       std::vector<double> L = reduce_lengths(s_, w.lengths);
       for (std::size_t m = 0; m < L.size(); ++m) {
@@ -311,7 +311,7 @@ class StructureSolver {
   // The unconstrained solves (eps = infinity) of the best initial states, in
   // one batch; every result is a point of the front. Returns the best, after
   // branch switching if it misses targets.
-  State top(const std::vector<WarmStart>& warm) {
+  State top(const std::vector<Solution>& warm) {
     std::vector<State> init = initial(warm);
     init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
     const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
@@ -373,8 +373,8 @@ class StructureSolver {
     for (const auto& e : own.entries()) out_.points.push_back(e.value);
     std::sort(out_.points.begin(), out_.points.end(),
               [](const DesignResult& a, const DesignResult& b) { return a.e_design < b.e_design; });
-    out_.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
-    out_.timed_out = out_of_time();
+    out_.summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    out_.summary.timed_out = out_of_time();
     return std::move(out_);
   }
 
@@ -405,7 +405,7 @@ class StructureSolver {
     return finish();
   }
 
-  StructureFront run(const std::vector<WarmStart>& warm) {
+  StructureFront run(const std::vector<Solution>& warm) {
     if (chain_.num_joints() == 0) return run_rigid();
     const State best = top(warm);
     State end = best;
@@ -433,11 +433,11 @@ class StructureSolver {
     return finish();
   }
 
-  StructureFront run_points(const std::vector<double>& length_sums, const std::vector<WarmStart>& warm) {
+  StructureFront run_points(const std::vector<double>& length_sums, const std::vector<Solution>& warm) {
     std::vector<State> starts;
     std::vector<double> eps;
     for (std::size_t k = 0; k < length_sums.size() && k < warm.size(); ++k) {
-      const WarmStart& w = warm[k];
+      const Solution& w = warm[k];
       if (w.lengths.size() != s_.types.size() || w.q.size() != targets_.size()) continue;
       State from;
       from.L = reduce_lengths(s_, w.lengths);
@@ -454,7 +454,7 @@ class StructureSolver {
     return finish();
   }
 
-  StructureFront run_at(double length_sum, const std::vector<WarmStart>& warm) {
+  StructureFront run_at(double length_sum, const std::vector<Solution>& warm) {
     if (!(length_sum >= lower_sum() - 1e-12)) {  // also NaN
       char what[160];
       std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f",
@@ -509,21 +509,21 @@ void StructureSolveOptions::validate() const {
 }
 
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
-                               const StructureSolveOptions& options, const std::vector<WarmStart>& warm) {
+                               const StructureSolveOptions& options, const std::vector<Solution>& warm) {
   options.validate();
   return StructureSolver(problem, structure, options).run(warm);
 }
 
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options,
-                                         const std::vector<WarmStart>& warm) {
+                                         const std::vector<Solution>& warm) {
   options.validate();
   return StructureSolver(problem, structure, options).run_at(length_sum, warm);
 }
 
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
                                           const std::vector<double>& length_sums,
-                                          const std::vector<WarmStart>& warm_per_point, const StructureSolveOptions& options) {
+                                          const std::vector<Solution>& warm_per_point, const StructureSolveOptions& options) {
   options.validate();
   return StructureSolver(problem, structure, options).run_points(length_sums, warm_per_point);
 }

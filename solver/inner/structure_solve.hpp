@@ -19,8 +19,10 @@
 #pragma once
 
 #include <chrono>
+#include <concepts>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "problems/problem.hpp"
@@ -78,36 +80,54 @@ struct StructureSolveOptions {
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, StructureSolveOptions>
+void fields(V& v, T& o) {
+  v(o.sweep_points, o.adaptive_points, o.reweight_rounds, o.top_reweight_rounds, o.reweight_stop, o.reweight_delta);
+  v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
+  v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.time_budget, o.seed, o.rigid_points);
+  v(o.ipopt_print_level, o.ipopt_options);
+}
 
-struct StructureFront {
-  CanonicalStructure structure;
-  std::vector<DesignResult> points;  ///< non-dominated among themselves, by E_design ascending
-  bool reaches_all = false;          ///< some point has E_task below the task tolerance
+/// What a structure solve did.
+struct StructureSolveSummary {
   int nlp_solves = 0;
   int nlp_iterations = 0;
   double nlp_time_s = 0;  ///< in Ipopt
   double ik_time_s = 0;   ///< in the per-pose refinement
   double wall_time_s = 0;
-  bool timed_out = false;
+  bool timed_out = false;  ///< its time budget ended it
+};
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, StructureSolveSummary>
+void fields(V& v, T& s) {
+  v(s.nlp_solves, s.nlp_iterations, s.nlp_time_s, s.ik_time_s, s.wall_time_s, s.timed_out);
+}
+
+struct StructureFront {
+  CanonicalStructure structure;
+  std::vector<DesignResult> points;  ///< non-dominated among themselves, by E_design ascending
+  bool reaches_all = false;          ///< some point has E_task below the task tolerance
+  StructureSolveSummary summary;
 };
 
 /// The structure's front over E_length.
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
-                               const StructureSolveOptions& options = {}, const std::vector<WarmStart>& warm = {});
+                               const StructureSolveOptions& options = {}, const std::vector<Solution>& warm = {});
 
 /// One point: the best design of the structure with sum L <= length_sum.
 /// Throws std::invalid_argument if length_sum is below the shortest total
 /// length of the structure (or NaN).
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options = {},
-                                         const std::vector<WarmStart>& warm = {});
+                                         const std::vector<Solution>& warm = {});
 
 /// Points at given total lengths, each started from its own warm start (a
 /// neighbouring point of the front, shrunk to the budget if longer), all
 /// solved in one batch: how the hybrid fills gaps of the global front.
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
                                           const std::vector<double>& length_sums,
-                                          const std::vector<WarmStart>& warm_per_point,
+                                          const std::vector<Solution>& warm_per_point,
                                           const StructureSolveOptions& options = {});
 
 }  // namespace rdopt::solver

@@ -7,9 +7,9 @@ namespace rdopt::solver {
 
 using model::ModuleType;
 
-WarmStart map_solution(const model::Structure& from, const std::vector<double>& lengths,
+Solution map_solution(const model::Structure& from, const std::vector<double>& lengths,
                        const std::vector<Eigen::VectorXd>& q, const model::Structure& to) {
-  WarmStart w;
+  Solution w;
   const std::size_t n = std::min(from.size(), to.size());
   for (std::size_t m = 0; m < to.size(); ++m) {
     const model::Interval b = model::length_bounds(to[m]);

@@ -1,26 +1,34 @@
-// Warm starts of a structure solve: a solution of a relative structure (its
-// lengths and one joint vector per target), mapped onto the structure solved.
+// Solutions of a structure and the warm starts made of them: a relative
+// structure's solution mapped onto the structure solved.
 #pragma once
 
 #include <Eigen/Core>
+#include <concepts>
+#include <type_traits>
 #include <vector>
 
 #include "model/chain.hpp"
 
 namespace rdopt::solver {
 
-/// A solution to start from (a relative structure's point, mapped onto this
-/// structure: canonical module order, N lengths, one joint vector per target).
-struct WarmStart {
+/// A point of a structure's front as the solvers find it: the N lengths (in
+/// the canonical module order) and one joint vector per target; as a warm
+/// start, a relative structure's point mapped onto this structure.
+struct Solution {
   std::vector<double> lengths;
   std::vector<Eigen::VectorXd> q;
 };
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, Solution>
+void fields(V& v, T& s) {
+  v(s.lengths, s.q);
+}
 
 /// Maps a solution of another structure onto `to` (same module count): lengths
 /// per module clamped into the new bounds, joint values carried over where the
 /// module types allow (R, P into O and back, angles between revolute types,
 /// extensions between S), zero elsewhere.
-WarmStart map_solution(const model::Structure& from, const std::vector<double>& lengths,
+Solution map_solution(const model::Structure& from, const std::vector<double>& lengths,
                        const std::vector<Eigen::VectorXd>& q, const model::Structure& to);
 
 }  // namespace rdopt::solver

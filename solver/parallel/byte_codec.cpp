@@ -1,25 +1,32 @@
 #include "solver/parallel/byte_codec.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
 namespace rdopt::solver {
 
 std::string ByteReader::str() {
-  const auto n = static_cast<std::size_t>(i64());
-  if (pos_ + n > in_.size()) throw std::runtime_error("ByteReader: truncated record");
+  const std::size_t n = count(1);
   std::string s = in_.substr(pos_, n);
   pos_ += n;
   return s;
 }
 
 std::vector<double> ByteReader::f64s() {
-  const auto n = static_cast<std::size_t>(i64());
-  if (pos_ + n * sizeof(double) > in_.size()) throw std::runtime_error("ByteReader: truncated record");
+  const std::size_t n = count(sizeof(double));
   std::vector<double> v(n);
   std::memcpy(v.data(), in_.data() + pos_, n * sizeof(double));
   pos_ += n * sizeof(double);
   return v;
+}
+
+std::size_t ByteReader::count(std::size_t item_bytes) {
+  const long long n = i64();
+  if (n < 0 || static_cast<unsigned long long>(n) > (in_.size() - pos_) / std::max<std::size_t>(item_bytes, 1)) {
+    throw std::runtime_error("ByteReader: truncated record");
+  }
+  return static_cast<std::size_t>(n);
 }
 
 template <typename T>

@@ -7,7 +7,7 @@
 namespace rdopt::solver {
 
 JobRunner::JobRunner(const problems::Problem& problem, int workers, EvaluationStore* store)
-    : pool_(workers, [&problem](const std::string& job) { return run_structure_job(problem, job); }), store_(store) {}
+    : pool_(workers, [&problem](const std::string& job) { return run_job(problem, job); }), store_(store) {}
 
 std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs) {
   if (store_ == nullptr) return pool_.run(jobs);

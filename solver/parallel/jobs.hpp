@@ -1,12 +1,15 @@
-// Internal to rdopt::solver: the job a worker process runs (one structure's
-// inner solve: its whole front, or points at given total lengths), the codec
-// of jobs and replies, and the planning of gap-filling jobs on a front.
+// The jobs a worker process runs and their replies: a structure solve (its
+// whole front, or points at given total lengths) or a screening (designs by
+// per-pose IK only). A job's record starts with its kind; every struct here
+// crosses the process boundary as its field list (byte_codec.hpp).
 #pragma once
 
 #include <chrono>
+#include <concepts>
+#include <cstdint>
 #include <optional>
 #include <string>
-#include <utility>
+#include <type_traits>
 #include <vector>
 
 #include "problems/problem.hpp"
@@ -14,21 +17,28 @@
 
 namespace rdopt::solver {
 
+enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 2 };
+
 struct StructureJob {
   std::string canonical;
-  std::vector<WarmStart> warm;       ///< whole front: warm starts; points: one per length
+  std::vector<Solution> warm;        ///< whole front: warm starts; points: one per length
   std::vector<double> length_sums;   ///< empty: the whole front; else these points only
   StructureSolveOptions options;
   /// The run's end (steady clock, the same in every worker process): a job
   /// that waited in the pool's queue gets at most what is left of the run,
-  /// whatever its inner.time_budget. Not part of the job's store key.
+  /// whatever its options.time_budget. Not part of the job's store key.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 };
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, StructureJob>
+void fields(V& v, T& j) {
+  v(j.canonical, j.warm, j.length_sums, j.options, j.deadline);
+}
 
 /// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank
-/// candidate structures before spending inner solves on them.
+/// candidate structures before spending structure solves on them.
 struct ScreenJob {
-  std::vector<std::string> canonical;                  ///< structures
+  std::vector<std::string> canonical;                     ///< structures
   std::vector<std::vector<std::vector<double>>> lengths;  ///< per structure: length vectors (N modules)
   IkOptions ik;
   /// The worker screens no structure after this instant (steady clock, which
@@ -36,23 +46,50 @@ struct ScreenJob {
   /// ones left are not in the reply. Not part of the job's store key.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 };
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, ScreenJob>
+void fields(V& v, T& j) {
+  v(j.canonical, j.lengths, j.ik, j.deadline);
+}
 
-std::string encode(const ScreenJob& job);
-/// The reply: per structure screened (the job's first ones, all of them
-/// unless its deadline passed), per length vector, the joint vectors.
-std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
-                                                     const ScreenJob& job);
+/// The reply of a structure job: the points as the worker found them (the
+/// parent recomputes every error by FK), and what the solve did.
+struct FrontReply {
+  std::vector<Solution> points;
+  bool reaches_all = false;
+  StructureSolveSummary summary;
+};
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, FrontReply>
+void fields(V& v, T& r) {
+  v(r.points, r.reaches_all, r.summary);
+}
+
+/// The reply of a screen job: per structure screened (the job's first ones,
+/// all unless its deadline passed), per length vector, the joint vector of
+/// every target.
+using ScreenReply = std::vector<std::vector<std::vector<Eigen::VectorXd>>>;
 
 std::string encode(const StructureJob& job);
-StructureJob decode_job(const std::string& bytes);
+std::string encode(const ScreenJob& job);
+/// The kind of an encoded job.
+JobKind job_kind(const std::string& bytes);
+/// Throws std::runtime_error if `bytes` is not a job of that kind.
+StructureJob decode_structure_job(const std::string& bytes);
+ScreenJob decode_screen_job(const std::string& bytes);
+
 std::string encode(const StructureFront& front);
 /// The reply of a job on structure s; every point's errors are recomputed by FK.
 StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s);
+/// The designs of a screen job's reply, errors recomputed by FK.
+std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
+                                                     const ScreenJob& job);
 
-/// The key of a job for an EvaluationStore: the job without its time budget.
+/// The key of a job for an EvaluationStore: the job without its time limits
+/// (they depend on how much of the run was left, which a replay does not repeat).
 std::string job_key(const std::string& job);
 
-/// What a worker does with a job (either kind).
-std::string run_structure_job(const problems::Problem& problem, const std::string& job);
+/// What a worker does with a job of either kind.
+std::string run_job(const problems::Problem& problem, const std::string& job);
 
 }  // namespace rdopt::solver

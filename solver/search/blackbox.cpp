@@ -1,7 +1,9 @@
 #include "solver/search/blackbox.hpp"
 
 #include <algorithm>
+#include <concepts>
 #include <cstring>
+#include <type_traits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -39,47 +41,36 @@ namespace {
 // A stored evaluation. Only the designs that entered the archive keep their
 // joint vectors (errors recomputed by FK when read back): a resumed run replays
 // the same offers to the same archive, so the rest are only ever read for their
-// objectives, 16 bytes where the joint vectors take ~10x that. A 4-byte tag
-// says which.
-constexpr char kWithJoints[4] = {'R', 'D', '2', 'q'};
-constexpr char kObjectivesOnly[4] = {'R', 'D', '2', 'o'};
-
-std::string encode_design_result(const DesignResult& r, bool with_joints) {
-  ByteWriter w;
-  w.bytes().append(with_joints ? kWithJoints : kObjectivesOnly, 4);
-  if (with_joints) {
-    w.i64(static_cast<long long>(r.targets.size()));
-    for (const TargetResult& t : r.targets) w.f64s(t.q.data(), static_cast<std::size_t>(t.q.size()));
-  } else {
-    w.f64(r.e_task);
-    w.f64(r.e_design);
-  }
-  return w.bytes();
+// objectives, 24 bytes where the joint vectors take ~10x that.
+struct StoredEvaluation {
+  std::vector<Eigen::VectorXd> q;  ///< empty: the archive refused the design
+  double e_task = 0;
+  double e_design = 0;
+};
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, StoredEvaluation>
+void fields(V& v, T& e) {
+  v(e.q, e.e_task, e.e_design);
 }
 
-// An objectives-only record decodes to a result without targets.
+std::string encode_design_result(const DesignResult& r, bool with_joints) {
+  StoredEvaluation e{{}, r.e_task, r.e_design};
+  if (with_joints) {
+    for (const TargetResult& t : r.targets) e.q.push_back(t.q);
+  }
+  return encode_record(e);
+}
+
+// A record without joint vectors decodes to a result without targets.
 DesignResult decode_design_result(const std::string& bytes, const problems::Problem& problem,
                                   const model::Design& design) {
-  const bool joints = bytes.compare(0, 4, kWithJoints, 4) == 0;
-  if (!joints && bytes.compare(0, 4, kObjectivesOnly, 4) != 0) {
-    throw std::runtime_error("black box: a stored evaluation of another format");
-  }
-  const std::string body = bytes.substr(4);
-  ByteReader r(body);
-  if (!joints) {
-    DesignResult d;
-    d.design = design;
-    d.e_task = r.f64();
-    d.e_design = r.f64();
-    return d;
-  }
-  std::vector<Eigen::VectorXd> q;
-  const long long n = r.i64();
-  for (long long t = 0; t < n; ++t) {
-    const std::vector<double> v = r.f64s();
-    q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-  }
-  return recompute(problem, design, q);
+  const StoredEvaluation e = decode_record<StoredEvaluation>(bytes);
+  if (!e.q.empty()) return recompute(problem, design, e.q);
+  DesignResult d;
+  d.design = design;
+  d.e_task = e.e_task;
+  d.e_design = e.e_design;
+  return d;
 }
 
 std::string genome_key(const Genome& g) {

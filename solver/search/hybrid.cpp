@@ -249,7 +249,7 @@ class HybridSearch {
   // to the targets; a pre-screened structure at three scales.
   std::vector<std::vector<double>> bred_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
-    for (const WarmStart& w : known_.warm_starts(s, true)) L.push_back(w.lengths);
+    for (const Solution& w : known_.warm_starts(s, true)) L.push_back(w.lengths);
     L.push_back(lengths_scaled_to(length_bounds_of(s.types), problem_.reach(), 1.15));
     return L;
   }

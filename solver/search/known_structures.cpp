@@ -15,7 +15,7 @@ int hamming(const model::Structure& a, const model::Structure& b) {
   return d;
 }
 
-WarmStart mapped(const SolvedStructure& from, const DesignResult& p, const CanonicalStructure& to) {
+Solution mapped(const SolvedStructure& from, const DesignResult& p, const CanonicalStructure& to) {
   std::vector<Eigen::VectorXd> q;
   for (const TargetResult& t : p.targets) q.push_back(t.q);
   return map_solution(from.structure.types, p.design.lengths, q, to.types);
@@ -48,10 +48,10 @@ std::size_t KnownStructures::add_structure(const std::string& genome, StructureF
   rec.points = front.points.size();
   rec.best_e_task = std::numeric_limits<double>::infinity();
   rec.min_e_design = std::numeric_limits<double>::infinity();
-  rec.nlp_solves = front.nlp_solves;
-  rec.solve_s = front.wall_time_s;
+  rec.nlp_solves = front.summary.nlp_solves;
+  rec.solve_s = front.summary.wall_time_s;
   rec.elapsed_s = elapsed_s;
-  rec.timed_out = front.timed_out;
+  rec.timed_out = front.summary.timed_out;
   for (const DesignResult& p : front.points) {
     rec.best_e_task = std::min(rec.best_e_task, p.e_task);
     rec.min_e_design = std::min(rec.min_e_design, p.e_design);
@@ -88,7 +88,7 @@ bool KnownStructures::dominated_by_bound(const CanonicalStructure& s) const {
   return false;
 }
 
-std::vector<WarmStart> KnownStructures::warm_starts(const CanonicalStructure& s, bool with_middle) const {
+std::vector<Solution> KnownStructures::warm_starts(const CanonicalStructure& s, bool with_middle) const {
   const SolvedStructure* nearest = nullptr;
   int best_d = std::numeric_limits<int>::max();
   for (const SolvedStructure& e : solved_) {
@@ -98,7 +98,7 @@ std::vector<WarmStart> KnownStructures::warm_starts(const CanonicalStructure& s,
   if (nearest == nullptr) return {};
   const auto most_accurate = std::min_element(nearest->points.begin(), nearest->points.end(),
       [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
-  std::vector<WarmStart> out = {mapped(*nearest, *most_accurate, s)};
+  std::vector<Solution> out = {mapped(*nearest, *most_accurate, s)};
   const DesignResult& middle = nearest->points[nearest->points.size() / 2];
   if (with_middle && &middle != &*most_accurate) out.push_back(mapped(*nearest, middle, s));
   return out;

@@ -56,7 +56,7 @@ class KnownStructures {
   /// The solutions of s's nearest solved relative (fewest differing modules,
   /// the first solved on ties) mapped onto s: its most accurate point and,
   /// with `with_middle`, its middle one. Empty while nothing is solved.
-  std::vector<WarmStart> warm_starts(const CanonicalStructure& s, bool with_middle) const;
+  std::vector<Solution> warm_starts(const CanonicalStructure& s, bool with_middle) const;
   /// The canonical structure of every id.
   std::vector<CanonicalStructure> structures() const;
   /// Per id, the total lengths of all the structure's points, ascending.

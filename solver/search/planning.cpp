@@ -9,8 +9,8 @@
 namespace rdopt::solver {
 
 namespace {
-WarmStart warm_of(const DesignResult& p) {
-  WarmStart w;
+Solution warm_of(const DesignResult& p) {
+  Solution w;
   w.lengths = p.design.lengths;
   for (const TargetResult& t : p.targets) w.q.push_back(t.q);
   return w;

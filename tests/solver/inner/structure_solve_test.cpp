@@ -85,7 +85,7 @@ TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
   StructureSolveOptions o{.seed = 1};
   o.time_budget = std::chrono::duration<double>(0.0);
   const StructureFront f = solve_structure(arm, s, o);
-  EXPECT_TRUE(f.timed_out);
+  EXPECT_TRUE(f.summary.timed_out);
   ASSERT_EQ(f.points.size(), 1u);
 
   double reach = 0, lo = 0, span = 0;

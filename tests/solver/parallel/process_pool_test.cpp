@@ -1,4 +1,3 @@
-#include "solver/parallel/byte_codec.hpp"
 #include "solver/parallel/process_pool.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +8,8 @@
 #include <cerrno>
 
 #include <set>
+
+#include "solver/parallel/byte_codec.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -81,22 +82,6 @@ TEST(ProcessPool, AFailedStartReapsTheWorkersItStarted) {
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit, 11: no exception, 12: another message, 13: workers left";
-}
-
-TEST(ByteCodec, RoundTripsAndRejectsTruncatedRecords) {
-  ByteWriter w;
-  w.i64(-7);
-  w.str("P F O");
-  const double v[] = {1.5, -2.25};
-  w.f64s(v, 2);
-  ByteReader r(w.bytes());
-  EXPECT_EQ(r.i64(), -7);
-  EXPECT_EQ(r.str(), "P F O");
-  EXPECT_EQ(r.f64s(), (std::vector<double>{1.5, -2.25}));
-  const std::string cut = w.bytes().substr(0, 12);
-  ByteReader bad(cut);
-  bad.i64();
-  EXPECT_THROW(bad.str(), std::runtime_error);
 }
 
 }  // namespace

@@ -90,11 +90,11 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
   MapStore store;
   const SearchResult first = run_blackbox(arm(), {.budget = {.count = 1500}, .workers = 2, .seed = 5, .store = &store});
   ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
-  // Objectives-only records: a 4-byte tag and two doubles. The rest hold joint
-  // vectors: as many as the designs that entered the archive when computed, at
-  // least those still on the front.
+  // Objectives-only records: no joint vectors (a count of 0) and two doubles.
+  // The rest hold joint vectors: as many as the designs that entered the
+  // archive when computed, at least those still on the front.
   long long small = 0;
-  for (const auto& [k, v] : store.rows) small += v.size() == 4 + 2 * sizeof(double);
+  for (const auto& [k, v] : store.rows) small += v.size() == 3 * 8;
   const long long with_joints = first.evaluations - small;
   EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
   EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";

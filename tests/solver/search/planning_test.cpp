@@ -41,7 +41,7 @@ TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
   EXPECT_EQ(polished, (std::set<std::size_t>{0, 1}));
   EXPECT_TRUE(plan_polish(archive, arm, ids, polished, 8, 1e-6, inner, 1).empty());  // once each
   // The job survives the worker codec, unlimited length included.
-  const StructureJob back = decode_job(encode(jobs[0]));
+  const StructureJob back = decode_structure_job(encode(jobs[0]));
   EXPECT_TRUE(std::isinf(back.length_sums.at(0)));
   EXPECT_EQ(back.options.reweight_rounds, 5);
 }
