@@ -13,8 +13,8 @@ namespace rdopt::solver {
 
 using model::KinematicsData;
 
-struct IkSolver::Workspace {
-  explicit Workspace(const model::Chain& chain)
+struct IkSolverWorkspace {
+  explicit IkSolverWorkspace(const model::Chain& chain)
       : kd(chain), trial(chain), n(chain.num_joints()) {
     q.resize(n);
     q_trial.resize(n);
@@ -76,94 +76,126 @@ IkLocalResult IkSolver::solve_local(const Eigen::Isometry3d& X_WT, const Eigen::
 // lambda *= max(1/3, 1 - (2 rho - 1)^3), on failure lambda *= nu, nu *= 2.
 // Derivatives are computed at every trial point, since most trials are
 // accepted and a rejected trial's Jacobian costs little more than its FK.
-IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
-  Workspace& w = *ws_;
-  const int n = w.n;
-  const Eigen::VectorXd& lo = chain_.q_lower();
-  const Eigen::VectorXd& hi = chain_.q_upper();
-  const double tol2 = 0.5 * options_.tolerance * options_.tolerance;
+namespace {
 
-  w.q = q0.cwiseMax(lo).cwiseMin(hi);
-  model::compute_pose_error_derivatives(chain_, w.q, X_WT, w.kd);
-  double cost = 0.5 * w.kd.e.squaredNorm();
-
-  IkLocalResult result;
-  result.status = IkStatus::kMaxIterations;
+// Levenberg-Marquardt's damping state and cost at the current iterate.
+struct LmState {
+  double cost = 0;
   double lambda = 1e-3;
   double nu = 2.0;
+};
+
+enum class StepOutcome { kAccepted, kStalled, kGaveUp };
+
+}  // namespace
+
+// The free variables at the current iterate (those not on a bound with the
+// descent direction -g pointing outward) into w.free_index; returns their
+// number and the largest |g| among them.
+static std::pair<int, double> free_variables(IkSolverWorkspace& w, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  int nf = 0;
+  double gmax = 0;
+  for (int j = 0; j < w.n; ++j) {
+    const bool at_lo = w.q[j] <= lo[j] && w.g[j] > 0;
+    const bool at_hi = w.q[j] >= hi[j] && w.g[j] < 0;
+    if (!at_lo && !at_hi) {
+      w.free_index[nf++] = j;
+      gmax = std::max(gmax, std::abs(w.g[j]));
+    }
+  }
+  return {nf, gmax};
+}
+
+// Damped Gauss-Newton steps on the nf free variables, the damping raised
+// after each rejected trial, until one decreases the cost (accepted; stalled
+// if it barely moved) or the damping gives up.
+static StepOutcome lm_step(const model::Chain& chain, const Eigen::Isometry3d& X_WT, IkSolverWorkspace& w, int nf,
+                           LmState& st) {
+  const Eigen::VectorXd& lo = chain.q_lower();
+  const Eigen::VectorXd& hi = chain.q_upper();
+  while (true) {
+    auto A = w.A.topLeftCorner(nf, nf);
+    for (int a = 0; a < nf; ++a) {
+      const int ja = w.free_index[a];
+      for (int b = 0; b < nf; ++b) A(a, b) = w.H(ja, w.free_index[b]);
+      A(a, a) += st.lambda * std::max(w.H(ja, ja), 1e-9);
+      w.rhs[a] = -w.g[ja];
+    }
+    w.llt.compute(A);
+    w.step.setZero();
+    if (w.llt.info() == Eigen::Success) {
+      const Eigen::VectorXd dx = w.llt.solve(w.rhs.head(nf));
+      for (int a = 0; a < nf; ++a) w.step[w.free_index[a]] = dx[a];
+    }
+    w.q_trial = (w.q + w.step).cwiseMax(lo).cwiseMin(hi);
+    w.step = w.q_trial - w.q;  // the projected step actually taken
+    const double predicted = -(w.g.dot(w.step) + 0.5 * w.step.dot(w.H * w.step));
+    model::compute_pose_error_derivatives(chain, w.q_trial, X_WT, w.trial);
+    const double new_cost = 0.5 * w.trial.e.squaredNorm();
+    if (new_cost < st.cost && predicted > 0) {
+      const double rho = (st.cost - new_cost) / predicted;
+      st.lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+      st.lambda = std::max(st.lambda, 1e-12);
+      st.nu = 2.0;
+      const double decrease = st.cost - new_cost;
+      std::swap(w.q, w.q_trial);
+      std::swap(w.kd, w.trial);
+      st.cost = new_cost;
+      // Stalled far from the target: a local minimum of the pose error.
+      const bool stalled = decrease < 1e-9 * st.cost && w.step.lpNorm<Eigen::Infinity>() < 1e-7;
+      return stalled ? StepOutcome::kStalled : StepOutcome::kAccepted;
+    }
+    st.lambda *= st.nu;
+    st.nu *= 2.0;
+    if (st.lambda > 1e12 || w.step.lpNorm<Eigen::Infinity>() < 1e-15) return StepOutcome::kGaveUp;
+  }
+}
+
+// Bound-constrained Levenberg-Marquardt on 1/2 ||e||^2.
+//
+// Each iteration fixes the variables that sit on a bound with the gradient
+// pointing out of the box (the active set), solves the damped Gauss-Newton
+// system (J^T J + lambda D) dx = -J^T e on the free ones, and projects the
+// trial point back into the box. Damping follows Nielsen (1999): on success
+// lambda *= max(1/3, 1 - (2 rho - 1)^3), on failure lambda *= nu, nu *= 2.
+// Derivatives are computed at every trial point, since most trials are
+// accepted and a rejected trial's Jacobian costs little more than its FK.
+IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
+  Workspace& w = *ws_;
+  const double tol2 = 0.5 * options_.tolerance * options_.tolerance;
+  w.q = q0.cwiseMax(chain_.q_lower()).cwiseMin(chain_.q_upper());
+  model::compute_pose_error_derivatives(chain_, w.q, X_WT, w.kd);
+  LmState st;
+  st.cost = 0.5 * w.kd.e.squaredNorm();
+  IkLocalResult result;
+  result.status = IkStatus::kMaxIterations;
   int it = 0;
   for (; it < options_.max_iterations; ++it) {
-    if (cost < tol2) {
+    if (st.cost < tol2) {
       result.status = IkStatus::kConverged;
       break;
     }
     w.g.noalias() = w.kd.de_dq.transpose() * w.kd.e;
     w.H.noalias() = w.kd.de_dq.transpose() * w.kd.de_dq;
-    // Active set: on a bound with the descent direction -g pointing outward.
-    int nf = 0;
-    double gmax = 0;
-    for (int j = 0; j < n; ++j) {
-      const bool at_lo = w.q[j] <= lo[j] && w.g[j] > 0;
-      const bool at_hi = w.q[j] >= hi[j] && w.g[j] < 0;
-      if (!at_lo && !at_hi) {
-        w.free_index[nf++] = j;
-        gmax = std::max(gmax, std::abs(w.g[j]));
-      }
-    }
+    const auto [nf, gmax] = free_variables(w, chain_.q_lower(), chain_.q_upper());
     if (nf == 0 || gmax < 1e-14) {
       result.status = IkStatus::kLocalMinimum;
       break;
     }
-    bool accepted = false;
-    while (!accepted) {
-      auto A = w.A.topLeftCorner(nf, nf);
-      for (int a = 0; a < nf; ++a) {
-        const int ja = w.free_index[a];
-        for (int b = 0; b < nf; ++b) A(a, b) = w.H(ja, w.free_index[b]);
-        A(a, a) += lambda * std::max(w.H(ja, ja), 1e-9);
-        w.rhs[a] = -w.g[ja];
-      }
-      w.llt.compute(A);
-      w.step.setZero();
-      if (w.llt.info() == Eigen::Success) {
-        const Eigen::VectorXd dx = w.llt.solve(w.rhs.head(nf));
-        for (int a = 0; a < nf; ++a) w.step[w.free_index[a]] = dx[a];
-      }
-      w.q_trial = (w.q + w.step).cwiseMax(lo).cwiseMin(hi);
-      w.step = w.q_trial - w.q;  // the projected step actually taken
-      const double predicted = -(w.g.dot(w.step) + 0.5 * w.step.dot(w.H * w.step));
-      model::compute_pose_error_derivatives(chain_, w.q_trial, X_WT, w.trial);
-      const double new_cost = 0.5 * w.trial.e.squaredNorm();
-      if (new_cost < cost && predicted > 0) {
-        const double rho = (cost - new_cost) / predicted;
-        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
-        lambda = std::max(lambda, 1e-12);
-        nu = 2.0;
-        const double decrease = cost - new_cost;
-        std::swap(w.q, w.q_trial);
-        std::swap(w.kd, w.trial);
-        cost = new_cost;
-        accepted = true;
-        // Stalled far from the target: a local minimum of the pose error.
-        if (decrease < 1e-9 * cost && w.step.lpNorm<Eigen::Infinity>() < 1e-7) {
-          result.status = cost < tol2 ? IkStatus::kConverged : IkStatus::kLocalMinimum;
-          ++it;
-          goto done;
-        }
-      } else {
-        lambda *= nu;
-        nu *= 2.0;
-        if (lambda > 1e12 || w.step.lpNorm<Eigen::Infinity>() < 1e-15) {
-          result.status = IkStatus::kLocalMinimum;
-          goto done;
-        }
-      }
+    const StepOutcome step = lm_step(chain_, X_WT, w, nf, st);
+    if (step == StepOutcome::kStalled) {
+      result.status = st.cost < tol2 ? IkStatus::kConverged : IkStatus::kLocalMinimum;
+      ++it;
+      break;
+    }
+    if (step == StepOutcome::kGaveUp) {
+      result.status = IkStatus::kLocalMinimum;
+      break;
     }
   }
-done:
-  if (cost < tol2) result.status = IkStatus::kConverged;
+  if (st.cost < tol2) result.status = IkStatus::kConverged;
   result.q = w.q;
-  result.error = std::sqrt(2.0 * cost);
+  result.error = std::sqrt(2.0 * st.cost);
   result.iterations = it;
   return result;
 }

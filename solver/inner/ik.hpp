@@ -37,6 +37,9 @@ namespace rdopt::solver {
 
 enum class IkBackend { kLevenbergMarquardt, kCeres };
 
+/// The local solver's preallocated matrices (ik.cpp).
+struct IkSolverWorkspace;
+
 struct IkOptions {
   IkBackend backend = IkBackend::kLevenbergMarquardt;
   /// A pose counts as reached when ||e|| < tolerance.
@@ -114,7 +117,7 @@ class IkSolver {
 
   model::Chain chain_;
   IkOptions options_;
-  struct Workspace;
+  using Workspace = IkSolverWorkspace;
   std::unique_ptr<Workspace> ws_;
   struct CeresBackend;
   std::unique_ptr<CeresBackend> ceres_;

@@ -1,489 +1,156 @@
 #include "solver/inner/structure_solve.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
+#include <string>
 
-#include "solver/inner/joint_nlp.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/inner/structure_solver.hpp"
 
 namespace rdopt::solver {
 
-using Clock = std::chrono::steady_clock;
-using model::ModuleType;
-
-namespace {
-
-// A chain of the reduced structure with valid lengths (its lengths are not
-// used: the NLP passes its own).
-model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure& s) {
-  model::Design d{s.reduced, {}};
-  for (ModuleType t : s.reduced) d.lengths.push_back(model::length_bounds(t).lower);
-  return model::Chain(d, p.X_WB, p.axis);
+StructureFront StructureSolver::run(const std::vector<Solution>& warm) {
+  if (chain_.num_joints() == 0) return run_rigid();
+  const State best = top(warm);
+  State end = best;
+  if (best.e_task < reach_tol_) {
+    if (auto r = exact_reach(best)) {
+      end = *r;
+      add(end);
+    }
+  }
+  const double eps_hi = sum(end.L), eps_lo = lower_sum();
+  const int K = o_.sweep_points;
+  if (eps_hi > eps_lo + 1e-9 && !out_of_time()) {
+    std::vector<State> starts;
+    std::vector<double> eps;
+    for (int k = 0; k < K; ++k) {
+      eps.push_back(eps_lo + (eps_hi - eps_lo) * k / K);
+      starts.push_back(shrunk(end, eps.back(), kSweepStart + k));
+    }
+    std::vector<State> first = solve_ls(std::move(starts), eps, kSweepRounds, o_.nlp_tolerance);
+    std::vector<State> points = first;
+    points.push_back(end);
+    for (const State& st : first) add(st);
+    if (o_.adaptive_points > 0 && !out_of_time()) add_adaptive_points(points);
+  }
+  return finish();
 }
 
-class StructureSolver {
- public:
-  StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o)
-      : problem_(problem), s_(s), o_(o), chain_(reduced_chain(problem, s)), targets_(problem.target_poses()),
-        rng_(mix_seed(o.seed, std::hash<std::string>{}(s.key()))), start_(Clock::now()) {
-    jp_.chain = &chain_;
-    jp_.targets = targets_;
-    jp_.length_bounds = s.reduced_bounds;
-    if (o.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*o.time_budget);
-    out_.structure = s;
-    reach_tol_ = o.ik.tolerance * static_cast<double>(targets_.size());
+StructureFront StructureSolver::run_points(const std::vector<double>& length_sums, const std::vector<Solution>& warm) {
+  std::vector<State> starts;
+  std::vector<double> eps;
+  for (std::size_t k = 0; k < length_sums.size() && k < warm.size(); ++k) {
+    const Solution& w = warm[k];
+    if (w.lengths.size() != s_.types.size() || w.q.size() != targets_.size()) continue;
+    State from;
+    from.L = reduce_lengths(s_, w.lengths);
+    for (std::size_t m = 0; m < from.L.size(); ++m) {
+      from.L[m] = std::clamp(from.L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
+    }
+    from.q = w.q;
+    eps.push_back(std::max(length_sums[k], lower_sum()));
+    starts.push_back(shrunk(from, eps.back(), kPointStart + k));
   }
+  if (!starts.empty()) {
+    for (const State& st : solve_ls(std::move(starts), eps, kPointRounds, o_.nlp_tolerance)) add(st);
+  }
+  return finish();
+}
 
-  struct State {
-    std::vector<double> L;  // reduced lengths
-    std::vector<Eigen::VectorXd> q;
-    std::vector<double> errors;
-    double e_task = std::numeric_limits<double>::infinity();
+StructureFront StructureSolver::run_at(double length_sum, const std::vector<Solution>& warm) {
+  if (!(length_sum >= lower_sum() - 1e-12)) {  // also NaN
+    char what[160];
+    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f",
+                  length_sum, lower_sum());
+    throw std::invalid_argument(what);
+  }
+  std::vector<State> init = initial(warm);
+  init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
+  const std::vector<double> eps(init.size(), length_sum);
+  for (const State& st : solve_ls(std::move(init), eps, kAtLengthRounds, o_.nlp_tolerance)) add(st);
+  return finish();
+}
+
+// The unconstrained solves (eps = infinity) of the best initial states, in
+// one batch; every result is a point of the front. Returns the best, after
+// branch switching if it misses targets.
+StructureSolver::State StructureSolver::top(const std::vector<Solution>& warm) {
+  std::vector<State> init = initial(warm);
+  init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
+  const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
+  std::vector<State> tops = solve_ls(std::move(init), eps, kTopRounds, o_.top_tolerance, top_rounds());
+  for (const State& t : tops) add(t);
+  const State best = *std::min_element(tops.begin(), tops.end(), [](const State& a, const State& b) {
+    return a.e_task < b.e_task || (a.e_task == b.e_task && sum(a.L) < sum(b.L));
+  });
+  return switch_branches(best, std::numeric_limits<double>::infinity());
+}
+
+// The adaptive batch: new budgets inside the intervals between sweep points
+// where the staircase leaves the most hypervolume unclaimed,
+// (E_task(left) - E_task(right)) * (eps_right - eps_left); an interval that
+// gets k points is split evenly. Each starts from its interval's right end.
+void StructureSolver::add_adaptive_points(std::vector<State> points) {
+  std::sort(points.begin(), points.end(), [](const State& a, const State& b) { return sum(a.L) < sum(b.L); });
+  struct Gap {
+    std::size_t right;
+    double score;
+    int points = 0;
   };
-
-  bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
-  double lower_sum() const { return s_.min_total_length(); }
-
-  // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).
-  State refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
-               std::uint64_t stream) {
-    const auto t0 = Clock::now();
-    State st = refine_impl(L, seeds, stream);
-    out_.summary.ik_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    return st;
+  std::vector<Gap> gaps;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double de = points[i].e_task - points[i + 1].e_task;
+    const double dl = sum(points[i + 1].L) - sum(points[i].L);
+    if (de > 0 && dl > 1e-6) gaps.push_back({i + 1, de * dl});
   }
+  if (gaps.empty()) return;
+  for (int k = 0; k < o_.adaptive_points; ++k) {
+    // Greedy: the gap whose per-point share of its score is largest.
+    auto best = std::max_element(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) {
+      return a.score / (a.points + 1) < b.score / (b.points + 1);
+    });
+    ++best->points;
+  }
+  std::vector<State> starts;
+  std::vector<double> eps;
+  for (const Gap& g : gaps) {
+    const double lo = sum(points[g.right - 1].L), hi = sum(points[g.right].L);
+    for (int k = 1; k <= g.points; ++k) {
+      eps.push_back(lo + (hi - lo) * k / (g.points + 1));
+      starts.push_back(shrunk(points[g.right], eps.back(), kAdaptiveStart + eps.size()));
+    }
+  }
+  for (const State& st : solve_ls(std::move(starts), eps, kAdaptiveRounds, o_.nlp_tolerance)) add(st);
+}
 
-  State refine_impl(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
-                    std::uint64_t stream) {
-    const model::Design d{s_.types, expand_lengths(s_, L)};
-    const model::Chain chain = problem_.make_chain(d);
-    IkOptions ik = o_.ik;
-    ik.seed = mix_seed(rng_seed(), stream);
-    ik.start_from_zero = false;
-    IkSolver solver(chain, ik);
+// No joints: a design is its lengths alone and E_task(sum L) follows by FK;
+// the curve is sampled densely, no NLP needed (the lengths inside the one
+// merged run only matter through their sum).
+StructureFront StructureSolver::run_rigid() {
+  const double lo = lower_sum(), hi = s_.max_total_length();
+  const int n = std::max(2, o_.rigid_points);
+  for (int k = 0; k < n; ++k) {
+    const double total = lo + (hi - lo) * k / (n - 1);
+    std::vector<double> L;
+    double rest = total;
+    for (const auto& b : s_.reduced_bounds) {  // fill module by module from the lower bounds
+      L.push_back(b.lower);
+      rest -= b.lower;
+    }
+    for (std::size_t m = 0; m < L.size() && rest > 0; ++m) {
+      const double add = std::min(rest, s_.reduced_bounds[m].upper - L[m]);
+      L[m] += add;
+      rest -= add;
+    }
     State st;
     st.L = L;
-    st.e_task = 0;
-    std::vector<Eigen::VectorXd> found;
-    for (std::size_t t = 0; t < targets_.size(); ++t) {
-      std::vector<Eigen::VectorXd> cand = seeds[t];
-      cand.push_back(Eigen::VectorXd::Zero(chain.num_joints()));
-      cand.insert(cand.end(), found.begin(), found.end());
-      // Past the deadline, one local solve from the first candidate per pose:
-      // the state stays complete, the overshoot at most one pose's solve.
-      IkResult r;
-      if (out_of_time()) {
-        IkLocalResult one = solver.solve_local(targets_[t], cand.front());
-        r.q = std::move(one.q);
-        r.error = one.error;
-      } else {
-        r = solver.solve_pose(targets_[t], cand, t);
-      }
-      st.q.push_back(r.q);
-      st.errors.push_back(r.error);
-      st.e_task += r.error;
-      found.push_back(r.q);
-    }
-    return st;
+    st.q.assign(targets_.size(), Eigen::VectorXd(0));
+    add(st);
   }
-
-  std::uint64_t rng_seed() const { return mix_seed(o_.seed, std::hash<std::string>{}(s_.key())); }
-
-  static std::vector<std::vector<Eigen::VectorXd>> seeds_of(const std::vector<const State*>& states,
-                                                            std::size_t targets) {
-    std::vector<std::vector<Eigen::VectorXd>> out(targets);
-    for (const State* s : states) {
-      if (s == nullptr || s->q.size() != targets) continue;
-      for (std::size_t t = 0; t < targets; ++t) out[t].push_back(s->q[t]);
-    }
-    return out;
-  }
-
-  // Least squares at budgets eps[k] from states from[k], all in one batched
-  // NLP per round; every round is refined pose by pose, and the reweighted
-  // rounds (IRLS) move towards the sum of norms.
-  std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream,
-                              double tolerance, int rounds = -1) {
-    const std::size_t K = cur.size();
-    if (rounds < 0) rounds = o_.reweight_rounds;
-    std::vector<char> settled(K, 0);
-    for (int round = 0; round <= rounds; ++round) {
-      if (out_of_time()) break;
-      std::vector<JointStart> starts;
-      std::vector<std::size_t> open;
-      for (std::size_t k = 0; k < K; ++k) {
-        if (round > 0 && (cur[k].e_task < reach_tol_ || settled[k])) continue;  // nothing left to reweight
-        // At the shortest total length the lengths are fixed (L = L_min): the
-        // box has no interior for Ipopt, and the poses are IK's alone.
-        if (eps[k] <= lower_sum() + 1e-9) {
-          if (sum(cur[k].L) > eps[k] + 1e-12) cur[k] = shrunk(cur[k], eps[k], stream * 4096 + k * 16 + 15);
-          continue;
-        }
-        JointStart js{cur[k].L, cur[k].q, eps[k], {}};
-        if (round > 0) {
-          for (double e : cur[k].errors) js.weights.push_back(1.0 / std::max(e, o_.reweight_delta));
-        }
-        starts.push_back(std::move(js));
-        open.push_back(k);
-      }
-      if (open.empty()) break;
-      JointNlpOptions no;
-      no.objective = JointObjective::kLeastSquares;
-      no.max_iterations = o_.nlp_max_iterations;
-      no.deadline = deadline_;
-      no.warm_start = true;
-      no.objective_target = 1e-12 * static_cast<double>(targets_.size());
-      no.tolerance = tolerance;
-      no.print_level = o_.ipopt_print_level;
-      no.ipopt_options = o_.ipopt_options;
-      const auto t0 = Clock::now();
-      const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
-      out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-      ++out_.summary.nlp_solves;
-      out_.summary.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
-      for (std::size_t i = 0; i < open.size(); ++i) {
-        const std::size_t k = open[i];
-        State js_state;
-        js_state.L = sol[i].lengths;
-        js_state.q = sol[i].q;
-        // Ipopt meets sum L <= eps to its constraint tolerance (~1e-8): scale
-        // the lengths onto the budget so a point never exceeds it.
-        State next = refine(within_budget(sol[i].lengths, eps[k]), seeds_of({&js_state, &cur[k]}, targets_.size()),
-                            stream * 4096 + k * 16 + round);
-        // Keep the better of the start (if it fits the budget) and the new point.
-        const bool start_fits = sum(cur[k].L) <= eps[k] + 1e-12;
-        if (round > 0 && !(next.e_task < (1.0 - o_.reweight_stop) * cur[k].e_task)) settled[k] = 1;
-        if (!start_fits || next.e_task < cur[k].e_task ||
-            (next.e_task == cur[k].e_task && sum(next.L) < sum(cur[k].L))) {
-          cur[k] = std::move(next);
-        }
-      }
-    }
-    return cur;
-  }
-
-
-
-  // L with its excess over the lower bounds scaled so that sum L <= eps.
-  std::vector<double> within_budget(std::vector<double> L, double eps) const {
-    double lo = 0, total = 0;
-    for (std::size_t m = 0; m < L.size(); ++m) lo += s_.reduced_bounds[m].lower, total += L[m];
-    if (total > eps) {
-      const double a = eps > lo ? (eps - lo) / (total - lo) : 0.0;
-      for (std::size_t m = 0; m < L.size(); ++m) {
-        L[m] = s_.reduced_bounds[m].lower + a * (L[m] - s_.reduced_bounds[m].lower);
-      }
-    }
-    return L;
-  }
-
-  // The start of a sweep point: `from` shrunk to the budget, its joints
-  // re-solved by IK at the new lengths.
-  State shrunk(const State& from, double eps, std::uint64_t stream) {
-    return refine(within_budget(from.L, eps), seeds_of({&from}, targets_.size()), stream);
-  }
-
-  int top_rounds() const { return o_.top_reweight_rounds < 0 ? o_.reweight_rounds : o_.top_reweight_rounds; }
-
-  static double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
-
-  // Minimal total length at which every target is reached, from a state that reaches them.
-  std::optional<State> exact_reach(const State& from) {
-    // With fewer joint variables than pose dimensions the equalities e_t = 0
-    // outnumber the unknowns; the adaptive sweep finds that end instead.
-    if (out_of_time() || chain_.num_joints() < 6) return std::nullopt;
-    JointNlpOptions no;
-    no.objective = JointObjective::kExactReach;
-    no.max_iterations = 3 * o_.nlp_max_iterations;
-    no.tolerance = 1e-10;
-    no.deadline = deadline_;
-    no.warm_start = true;
-    no.print_level = o_.ipopt_print_level;
-    no.ipopt_options = o_.ipopt_options;
-    const auto t0 = Clock::now();
-    const JointSolution js = solve_joint_nlp(jp_, from.L, from.q, no);
-    out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    ++out_.summary.nlp_solves;
-    out_.summary.nlp_iterations += js.iterations;
-    State js_state;
-    js_state.L = js.lengths;
-    js_state.q = js.q;
-    State r = refine(js.lengths, seeds_of({&js_state, &from}, targets_.size()), 7777);
-    if (r.e_task < reach_tol_ && sum(r.L) < sum(from.L)) return r;
-    return std::nullopt;
-  }
-
-  // Initial states: a relative's solution (warm start), lengths scaled to the
-  // targets' distance at three scales, and seeded random ones; each with its
-  // joints by multi-start IK. Returned best first (by E_task).
-  std::vector<State> initial(const std::vector<Solution>& warm) {
-    std::vector<std::vector<double>> candidates;
-    std::vector<const Solution*> warm_of;
-    for (const Solution& w : warm) {
-      if (w.lengths.size() != s_.types.size()) continue;
-      std::vector<double> L = reduce_lengths(s_, w.lengths);
-      for (std::size_t m = 0; m < L.size(); ++m) {
-        L[m] = std::clamp(L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
-      }
-      candidates.push_back(L);
-      warm_of.push_back(&w);
-    }
-    for (double scale : {1.15, 0.8, 1.5}) {
-      candidates.push_back(lengths_scaled_to(s_.reduced_bounds, problem_.reach(), scale));
-      warm_of.push_back(nullptr);
-    }
-    for (int k = 0; k < o_.random_candidates; ++k) {
-      // Half uniform (scaled), half skewed to the short end (u^3): good designs
-      // often keep most modules at their shortest.
-      std::vector<double> L;
-      const double scale = rng_.uniform(0.3, 1.0);
-      for (const auto& b : s_.reduced_bounds) {
-        const double u = rng_.uniform();
-        L.push_back(b.lower + (k % 2 == 0 ? scale * u : u * u * u) * (b.upper - b.lower));
-      }
-      candidates.push_back(L);
-      warm_of.push_back(nullptr);
-    }
-    std::vector<State> states;
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      std::vector<std::vector<Eigen::VectorXd>> seeds(targets_.size());
-      if (warm_of[c] != nullptr && warm_of[c]->q.size() == targets_.size()) {
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-          if (warm_of[c]->q[t].size() == chain_.num_joints()) seeds[t].push_back(warm_of[c]->q[t]);
-        }
-      }
-      states.push_back(refine(candidates[c], seeds, 1000 + c));
-      if (out_of_time()) break;
-    }
-    std::stable_sort(states.begin(), states.end(), [](const State& a, const State& b) { return a.e_task < b.e_task; });
-    return states;
-  }
-
-  // At a local minimum that misses targets, the worst targets' other IK
-  // branches (at the current lengths) are swapped in one at a time, all the
-  // alternatives re-solved in one batch; the best replaces the state while it
-  // improves.
-  State switch_branches(State cur, double eps) {
-    const double threshold = o_.branch_threshold * static_cast<double>(targets_.size());
-    for (int round = 0; round < o_.branch_rounds && cur.e_task >= reach_tol_ && cur.e_task < threshold &&
-                        !out_of_time();
-         ++round) {
-      const model::Chain chain = problem_.make_chain(model::Design{s_.types, expand_lengths(s_, cur.L)});
-      IkOptions ik = o_.ik;
-      ik.seed = mix_seed(rng_seed(), 5000 + round);
-      IkSolver solver(chain, ik);
-      std::vector<std::size_t> order(targets_.size());
-      for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cur.errors[a] > cur.errors[b]; });
-      std::vector<State> starts;
-      const std::size_t tried = o_.branch_targets > 0 ? static_cast<std::size_t>(o_.branch_targets) : order.size();
-      for (std::size_t i = 0; i < order.size() && i < tried; ++i) {
-        const std::size_t t = order[i];
-        if (cur.errors[t] < o_.ik.tolerance) break;
-        int taken = 0;
-        for (const IkLocalResult& alt : solver.local_optima(targets_[t], 4 * o_.ik.max_starts, t)) {
-          if (taken >= o_.branch_alternatives) break;
-          if ((alt.q - cur.q[t]).lpNorm<Eigen::Infinity>() < 0.1) continue;
-          State s = cur;
-          s.e_task += alt.error - s.errors[t];
-          s.errors[t] = alt.error;
-          s.q[t] = alt.q;
-          starts.push_back(std::move(s));
-          ++taken;
-        }
-      }
-      if (starts.empty()) break;
-      const std::vector<double> budgets(starts.size(), eps);
-      std::vector<State> solved = solve_ls(std::move(starts), budgets, 6000 + round, o_.top_tolerance, top_rounds());
-      const auto best = std::min_element(solved.begin(), solved.end(),
-                                         [](const State& a, const State& b) { return a.e_task < b.e_task; });
-      for (const State& st : solved) add(st);
-      if (!(best->e_task < cur.e_task - 1e-12)) break;
-      cur = *best;
-    }
-    return cur;
-  }
-
-  // The unconstrained solves (eps = infinity) of the best initial states, in
-  // one batch; every result is a point of the front. Returns the best, after
-  // branch switching if it misses targets.
-  State top(const std::vector<Solution>& warm) {
-    std::vector<State> init = initial(warm);
-    init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
-    const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
-    std::vector<State> tops = solve_ls(std::move(init), eps, 1, o_.top_tolerance, top_rounds());
-    for (const State& t : tops) add(t);
-    const State best = *std::min_element(tops.begin(), tops.end(), [](const State& a, const State& b) {
-      return a.e_task < b.e_task || (a.e_task == b.e_task && sum(a.L) < sum(b.L));
-    });
-    return switch_branches(best, std::numeric_limits<double>::infinity());
-  }
-
-  // The adaptive batch: new budgets inside the intervals between sweep points
-  // where the staircase leaves the most hypervolume unclaimed,
-  // (E_task(left) - E_task(right)) * (eps_right - eps_left); an interval that
-  // gets k points is split evenly. Each starts from its interval's right end.
-  void add_adaptive_points(std::vector<State> points) {
-    std::sort(points.begin(), points.end(), [](const State& a, const State& b) { return sum(a.L) < sum(b.L); });
-    struct Gap {
-      std::size_t right;
-      double score;
-      int points = 0;
-    };
-    std::vector<Gap> gaps;
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      const double de = points[i].e_task - points[i + 1].e_task;
-      const double dl = sum(points[i + 1].L) - sum(points[i].L);
-      if (de > 0 && dl > 1e-6) gaps.push_back({i + 1, de * dl});
-    }
-    if (gaps.empty()) return;
-    for (int k = 0; k < o_.adaptive_points; ++k) {
-      // Greedy: the gap whose per-point share of its score is largest.
-      auto best = std::max_element(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) {
-        return a.score / (a.points + 1) < b.score / (b.points + 1);
-      });
-      ++best->points;
-    }
-    std::vector<State> starts;
-    std::vector<double> eps;
-    for (const Gap& g : gaps) {
-      const double lo = sum(points[g.right - 1].L), hi = sum(points[g.right].L);
-      for (int k = 1; k <= g.points; ++k) {
-        eps.push_back(lo + (hi - lo) * k / (g.points + 1));
-        starts.push_back(shrunk(points[g.right], eps.back(), 300 + eps.size()));
-      }
-    }
-    for (const State& st : solve_ls(std::move(starts), eps, 5, o_.nlp_tolerance)) add(st);
-  }
-
-  void add(const State& st) {
-    const model::Design d{s_.types, expand_lengths(s_, st.L)};
-    DesignResult r = recompute(problem_, d, st.q);
-    all_.push_back(std::move(r));
-    if (all_.back().e_task < reach_tol_) out_.reaches_all = true;
-  }
-
-  StructureFront finish() {
-    ParetoArchive<DesignResult> own({reach_tol_, 0.0});
-    for (const DesignResult& r : all_) own.offer({r.e_task, r.e_design}, r);
-    for (const auto& e : own.entries()) out_.points.push_back(e.value);
-    std::sort(out_.points.begin(), out_.points.end(),
-              [](const DesignResult& a, const DesignResult& b) { return a.e_design < b.e_design; });
-    out_.summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
-    out_.summary.timed_out = out_of_time();
-    return std::move(out_);
-  }
-
-  // No joints: a design is its lengths alone and E_task(sum L) follows by FK;
-  // the curve is sampled densely, no NLP needed (the lengths inside the one
-  // merged run only matter through their sum).
-  StructureFront run_rigid() {
-    const double lo = lower_sum(), hi = s_.max_total_length();
-    const int n = std::max(2, o_.rigid_points);
-    for (int k = 0; k < n; ++k) {
-      const double total = lo + (hi - lo) * k / (n - 1);
-      std::vector<double> L;
-      double rest = total;
-      for (const auto& b : s_.reduced_bounds) {  // fill module by module from the lower bounds
-        L.push_back(b.lower);
-        rest -= b.lower;
-      }
-      for (std::size_t m = 0; m < L.size() && rest > 0; ++m) {
-        const double add = std::min(rest, s_.reduced_bounds[m].upper - L[m]);
-        L[m] += add;
-        rest -= add;
-      }
-      State st;
-      st.L = L;
-      st.q.assign(targets_.size(), Eigen::VectorXd(0));
-      add(st);
-    }
-    return finish();
-  }
-
-  StructureFront run(const std::vector<Solution>& warm) {
-    if (chain_.num_joints() == 0) return run_rigid();
-    const State best = top(warm);
-    State end = best;
-    if (best.e_task < reach_tol_) {
-      if (auto r = exact_reach(best)) {
-        end = *r;
-        add(end);
-      }
-    }
-    const double eps_hi = sum(end.L), eps_lo = lower_sum();
-    const int K = o_.sweep_points;
-    if (eps_hi > eps_lo + 1e-9 && !out_of_time()) {
-      std::vector<State> starts;
-      std::vector<double> eps;
-      for (int k = 0; k < K; ++k) {
-        eps.push_back(eps_lo + (eps_hi - eps_lo) * k / K);
-        starts.push_back(shrunk(end, eps.back(), 200 + k));
-      }
-      std::vector<State> first = solve_ls(std::move(starts), eps, 3, o_.nlp_tolerance);
-      std::vector<State> points = first;
-      points.push_back(end);
-      for (const State& st : first) add(st);
-      if (o_.adaptive_points > 0 && !out_of_time()) add_adaptive_points(points);
-    }
-    return finish();
-  }
-
-  StructureFront run_points(const std::vector<double>& length_sums, const std::vector<Solution>& warm) {
-    std::vector<State> starts;
-    std::vector<double> eps;
-    for (std::size_t k = 0; k < length_sums.size() && k < warm.size(); ++k) {
-      const Solution& w = warm[k];
-      if (w.lengths.size() != s_.types.size() || w.q.size() != targets_.size()) continue;
-      State from;
-      from.L = reduce_lengths(s_, w.lengths);
-      for (std::size_t m = 0; m < from.L.size(); ++m) {
-        from.L[m] = std::clamp(from.L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
-      }
-      from.q = w.q;
-      eps.push_back(std::max(length_sums[k], lower_sum()));
-      starts.push_back(shrunk(from, eps.back(), 400 + k));
-    }
-    if (!starts.empty()) {
-      for (const State& st : solve_ls(std::move(starts), eps, 9, o_.nlp_tolerance)) add(st);
-    }
-    return finish();
-  }
-
-  StructureFront run_at(double length_sum, const std::vector<Solution>& warm) {
-    if (!(length_sum >= lower_sum() - 1e-12)) {  // also NaN
-      char what[160];
-      std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f",
-                    length_sum, lower_sum());
-      throw std::invalid_argument(what);
-    }
-    std::vector<State> init = initial(warm);
-    init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
-    const std::vector<double> eps(init.size(), length_sum);
-    for (const State& st : solve_ls(std::move(init), eps, 2, o_.nlp_tolerance)) add(st);
-    return finish();
-  }
-
- private:
-  const problems::Problem& problem_;
-  const CanonicalStructure& s_;
-  StructureSolveOptions o_;
-  model::Chain chain_;
-  std::vector<Eigen::Isometry3d> targets_;
-  JointProblem jp_;
-  Rng rng_;
-  Clock::time_point start_;
-  std::optional<Clock::time_point> deadline_;
-  double reach_tol_ = 0;
-  StructureFront out_;
-  std::vector<DesignResult> all_;
-};
-
-}  // namespace
+  return finish();
+}
 
 void StructureSolveOptions::validate() const {
   auto require = [](bool ok, const char* what) {

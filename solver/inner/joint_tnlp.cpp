@@ -1,0 +1,394 @@
+#include "solver/inner/joint_tnlp.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "model/kinematics.hpp"
+
+namespace rdopt::solver {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+model::Interval joint_box(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j) {
+  const int m = chain.joint_module(j);
+  const model::ModuleType type = chain.types()[m];
+  return type == model::ModuleType::kSlide ? model::Interval{0.0, length_bounds[m].upper}
+                                           : model::joint_bounds(type, 0.0);
+}
+
+namespace {
+
+constexpr double kInf = 2e19;  // Ipopt's infinity is >= 1e19
+
+// B independent blocks; block b holds x = [L (M); q_1 (nq); ...; q_T (nq)].
+class JointTnlp final : public Ipopt::TNLP {
+ public:
+  JointTnlp(const JointProblem& p, const std::vector<JointStart>& starts, const JointNlpOptions& o)
+      : p_(p), o_(o), chain_(*p.chain), M_(chain_.num_modules()), nq_(chain_.num_joints()),
+        T_(static_cast<int>(p.targets.size())), B_(static_cast<int>(starts.size())), starts_(starts),
+        kd_(chain_) {
+    for (int j = 0; j < nq_; ++j) {
+      const int m = chain_.joint_module(j);
+      if (chain_.types()[m] == model::ModuleType::kSlide) slides_.push_back({j, m});
+    }
+    e_.resize(B_ * T_);
+    A_.assign(B_ * T_, model::Matrix6Xd(6, M_));
+    Jq_.assign(B_ * T_, model::Matrix6Xd(6, nq_));
+    for (const JointStart& s : starts) w_.push_back(s.weights.empty() ? std::vector<double>(T_, 1.0) : s.weights);
+    // Until Ipopt reports an iterate, the best known point is the start.
+    x_best_.resize(n());
+    for (int b = 0; b < B_; ++b) {
+      for (int m = 0; m < M_; ++m) x_best_[li(b, m)] = starts[b].lengths[m];
+      for (int t = 0; t < T_; ++t) {
+        for (int j = 0; j < nq_; ++j) x_best_[qi(b, t, j)] = starts[b].q[t][j];
+      }
+    }
+  }
+
+  int block() const { return M_ + T_ * nq_; }
+  int n() const { return B_ * block(); }
+  bool least_squares() const { return o_.objective == JointObjective::kLeastSquares; }
+  int n_slides() const { return static_cast<int>(slides_.size()); }
+  int cons_per_block() const { return (least_squares() ? 1 : 6 * T_) + T_ * n_slides(); }
+  int li(int b, int m) const { return b * block() + m; }
+  int qi(int b, int t, int j) const { return b * block() + M_ + t * nq_ + j; }
+  int hess_per_block() const { return M_ * (M_ + 1) / 2 + T_ * (nq_ * M_ + nq_ * (nq_ + 1) / 2); }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = this->n();
+    m = B_ * cons_per_block();
+    nnz_jac_g = B_ * ((least_squares() ? M_ : 6 * T_ * (M_ + nq_)) + 2 * T_ * n_slides());
+    nnz_h_lag = least_squares() ? B_ * hess_per_block() : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    int k = 0;
+    for (int b = 0; b < B_; ++b) {
+      for (int m = 0; m < M_; ++m) {
+        x_l[li(b, m)] = p_.length_bounds[m].lower;
+        x_u[li(b, m)] = p_.length_bounds[m].upper;
+      }
+      for (int t = 0; t < T_; ++t) {
+        for (int j = 0; j < nq_; ++j) {
+          const model::Interval box = joint_box(chain_, p_.length_bounds, j);
+          x_l[qi(b, t, j)] = box.lower;
+          x_u[qi(b, t, j)] = box.upper;
+        }
+      }
+      if (least_squares()) {
+        g_l[k] = -kInf;
+        g_u[k] = std::isfinite(starts_[b].length_budget) ? starts_[b].length_budget : kInf;
+        ++k;
+      } else {
+        for (int r = 0; r < 6 * T_; ++r, ++k) g_l[k] = g_u[k] = 0.0;
+      }
+      for (int c = 0; c < T_ * n_slides(); ++c, ++k) {
+        g_l[k] = -kInf;
+        g_u[k] = 0.0;
+      }
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    std::copy(x_best_.begin(), x_best_.end(), x);
+    return true;
+  }
+
+  // Kinematics of every target at x, cached per x. Ipopt's new_x flag is not
+  // enough: it is cleared by whichever evaluation sees the new x first, which
+  // may be one that does not need the kinematics (the linear constraints).
+  void update(const Number* x) {
+    if (have_ && std::equal(x, x + n(), x_cached_.begin())) return;
+    x_cached_.assign(x, x + n());
+    for (int b = 0; b < B_; ++b) {
+      const std::span<const double> L(x + li(b, 0), static_cast<std::size_t>(M_));
+      for (int t = 0; t < T_; ++t) {
+        const Eigen::Map<const Eigen::VectorXd> q(x + qi(b, t, 0), nq_);
+        model::compute_pose_error_derivatives(chain_, L, q, p_.targets[t], kd_);
+        e_[b * T_ + t] = kd_.e;
+        A_[b * T_ + t] = kd_.de_dL;
+        Jq_[b * T_ + t] = kd_.de_dq;
+      }
+    }
+    have_ = true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = 0;
+    if (!least_squares()) {
+      for (int b = 0; b < B_; ++b) f += std::accumulate(x + li(b, 0), x + li(b, 0) + M_, 0.0);
+      return true;
+    }
+    update(x);
+    for (int b = 0; b < B_; ++b) {
+      for (int t = 0; t < T_; ++t) f += 0.5 * w_[b][t] * e_[b * T_ + t].squaredNorm();
+    }
+    return std::isfinite(f);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    std::fill(g, g + n, 0.0);
+    if (!least_squares()) {
+      for (int b = 0; b < B_; ++b) std::fill(g + li(b, 0), g + li(b, 0) + M_, 1.0);
+      return true;
+    }
+    update(x);
+    for (int b = 0; b < B_; ++b) {
+      Eigen::Map<Eigen::VectorXd> gL(g + li(b, 0), M_);
+      for (int t = 0; t < T_; ++t) {
+        const int k = b * T_ + t;
+        gL.noalias() += w_[b][t] * A_[k].transpose() * e_[k];
+        Eigen::Map<Eigen::VectorXd>(g + qi(b, t, 0), nq_).noalias() = w_[b][t] * Jq_[k].transpose() * e_[k];
+      }
+    }
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    int k = 0;
+    if (!least_squares()) update(x);
+    for (int b = 0; b < B_; ++b) {
+      if (least_squares()) {
+        g[k++] = std::accumulate(x + li(b, 0), x + li(b, 0) + M_, 0.0);
+      } else {
+        for (int t = 0; t < T_; ++t) {
+          for (int r = 0; r < 6; ++r) g[k++] = e_[b * T_ + t][r];
+        }
+      }
+      for (int t = 0; t < T_; ++t) {
+        for (const auto& [j, m] : slides_) g[k++] = x[qi(b, t, j)] - x[li(b, m)];
+      }
+    }
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) override {
+    int k = 0, row = 0;
+    if (values == nullptr) {
+      for (int b = 0; b < B_; ++b) {
+        if (least_squares()) {
+          for (int m = 0; m < M_; ++m, ++k) iRow[k] = row, jCol[k] = li(b, m);
+          ++row;
+        } else {
+          for (int t = 0; t < T_; ++t) {
+            for (int r = 0; r < 6; ++r, ++row) {
+              for (int m = 0; m < M_; ++m, ++k) iRow[k] = row, jCol[k] = li(b, m);
+              for (int j = 0; j < nq_; ++j, ++k) iRow[k] = row, jCol[k] = qi(b, t, j);
+            }
+          }
+        }
+        for (int t = 0; t < T_; ++t) {
+          for (const auto& [j, m] : slides_) {
+            iRow[k] = row, jCol[k] = qi(b, t, j), ++k;
+            iRow[k] = row, jCol[k] = li(b, m), ++k;
+            ++row;
+          }
+        }
+      }
+      return true;
+    }
+    if (!least_squares()) update(x);
+    for (int b = 0; b < B_; ++b) {
+      if (least_squares()) {
+        for (int m = 0; m < M_; ++m) values[k++] = 1.0;
+      } else {
+        for (int t = 0; t < T_; ++t) {
+          for (int r = 0; r < 6; ++r) {
+            for (int m = 0; m < M_; ++m) values[k++] = A_[b * T_ + t](r, m);
+            for (int j = 0; j < nq_; ++j) values[k++] = Jq_[b * T_ + t](r, j);
+          }
+        }
+      }
+      for (int c = 0; c < T_ * n_slides(); ++c) {
+        values[k++] = 1.0;
+        values[k++] = -1.0;
+      }
+    }
+    return true;
+  }
+
+  // Gradient of target t's term 1/2 w ||e_t||^2 over [L; q_t] at (L, q_t).
+  void target_gradient(int b, int t, const double* L, const Eigen::VectorXd& q, Eigen::VectorXd& g) {
+    model::compute_pose_error_derivatives(chain_, std::span<const double>(L, static_cast<std::size_t>(M_)), q,
+                                          p_.targets[t], kd_);
+    g.resize(M_ + nq_);
+    g.head(M_).noalias() = w_[b][t] * kd_.de_dL.transpose() * kd_.e;
+    g.tail(nq_).noalias() = w_[b][t] * kd_.de_dq.transpose() * kd_.e;
+  }
+
+  // Full Hessian of block b's least squares by central differences of the
+  // analytic gradient, target by target: H = sum_t H_t with H_t over [L; q_t].
+  void fd_hessian(int b, const Number* x, Eigen::MatrixXd& HLL, std::vector<Eigen::MatrixXd>& HqL,
+                  std::vector<Eigen::MatrixXd>& Hqq) {
+    const int d = M_ + nq_;
+    HLL.setZero();
+    std::vector<double> L(x + li(b, 0), x + li(b, 0) + M_);
+    Eigen::MatrixXd Ht(d, d);
+    Eigen::VectorXd gp, gm;
+    for (int t = 0; t < T_; ++t) {
+      Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(x + qi(b, t, 0), nq_);
+      for (int c = 0; c < d; ++c) {
+        double& v = c < M_ ? L[c] : q[c - M_];
+        const double x0 = v, h = 1e-6 * std::max(1.0, std::abs(x0));
+        v = x0 + h;
+        target_gradient(b, t, L.data(), q, gp);
+        v = x0 - h;
+        target_gradient(b, t, L.data(), q, gm);
+        v = x0;
+        Ht.col(c) = (gp - gm) / (2 * h);
+      }
+      Ht = 0.5 * (Ht + Ht.transpose()).eval();
+      HLL += Ht.topLeftCorner(M_, M_);
+      HqL[t] = Ht.bottomLeftCorner(nq_, M_);
+      Hqq[t] = Ht.bottomRightCorner(nq_, nq_);
+    }
+  }
+
+  // obj_factor * (H + damping I), lower triangle, block by block, with H the
+  // full Hessian (fd_hessian) or Gauss-Newton's sum_t w_t J_t^T J_t; the
+  // constraints are linear.
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
+    int k = 0;
+    if (values == nullptr) {
+      for (int b = 0; b < B_; ++b) {
+        for (int a = 0; a < M_; ++a) {
+          for (int c = 0; c <= a; ++c, ++k) iRow[k] = li(b, a), jCol[k] = li(b, c);
+        }
+        for (int t = 0; t < T_; ++t) {
+          for (int j = 0; j < nq_; ++j) {
+            for (int m = 0; m < M_; ++m, ++k) iRow[k] = qi(b, t, j), jCol[k] = li(b, m);
+            for (int i = 0; i <= j; ++i, ++k) iRow[k] = qi(b, t, j), jCol[k] = qi(b, t, i);
+          }
+        }
+      }
+      return true;
+    }
+    update(x);
+    Eigen::MatrixXd HLL(M_, M_);
+    std::vector<Eigen::MatrixXd> HqL(T_, Eigen::MatrixXd(nq_, M_)), Hqq(T_, Eigen::MatrixXd(nq_, nq_));
+    for (int b = 0; b < B_; ++b) {
+      if (o_.gauss_newton) {
+        HLL.setZero();
+        for (int t = 0; t < T_; ++t) {
+          const int q = b * T_ + t;
+          HLL.noalias() += w_[b][t] * A_[q].transpose() * A_[q];
+          HqL[t].noalias() = w_[b][t] * Jq_[q].transpose() * A_[q];
+          Hqq[t].noalias() = w_[b][t] * Jq_[q].transpose() * Jq_[q];
+        }
+      } else {
+        fd_hessian(b, x, HLL, HqL, Hqq);
+      }
+      HLL.diagonal().array() += o_.hessian_damping;
+      for (int a = 0; a < M_; ++a) {
+        for (int c = 0; c <= a; ++c) values[k++] = obj_factor * HLL(a, c);
+      }
+      for (int t = 0; t < T_; ++t) {
+        Hqq[t].diagonal().array() += o_.hessian_damping;
+        for (int j = 0; j < nq_; ++j) {
+          for (int m = 0; m < M_; ++m) values[k++] = obj_factor * HqL[t](j, m);
+          for (int i = 0; i <= j; ++i) values[k++] = obj_factor * Hqq[t](j, i);
+        }
+      }
+    }
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    if (least_squares() && mode == Ipopt::RegularMode && obj < o_.objective_target * B_ && inf_pr < 1e-9) {
+      reached_target_ = true;
+      return false;
+    }
+    if (o_.deadline && std::chrono::steady_clock::now() > *o_.deadline) {
+      timed_out_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    std::copy(x, x + n, x_best_.begin());
+    objective_ = obj_value;
+  }
+
+  std::vector<JointSolution> solutions(JointStatus status) const {
+    std::vector<JointSolution> out;
+    for (int b = 0; b < B_; ++b) {
+      JointSolution s;
+      s.status = reached_target_ ? JointStatus::kReachedTarget : timed_out_ ? JointStatus::kTimeLimit : status;
+      s.iterations = iterations_;
+      s.objective = B_ == 1 ? objective_ : 0.0;
+      for (int m = 0; m < M_; ++m) {
+        s.lengths.push_back(std::clamp(x_best_[li(b, m)], p_.length_bounds[m].lower, p_.length_bounds[m].upper));
+      }
+      for (int t = 0; t < T_; ++t) {
+        Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(x_best_.data() + qi(b, t, 0), nq_);
+        for (int j = 0; j < nq_; ++j) {
+          model::Interval box = joint_box(chain_, p_.length_bounds, j);
+          if (chain_.types()[chain_.joint_module(j)] == model::ModuleType::kSlide) {
+            box.upper = s.lengths[chain_.joint_module(j)];
+          }
+          q[j] = std::clamp(q[j], box.lower, box.upper);
+        }
+        s.q.push_back(std::move(q));
+      }
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+
+ private:
+  const JointProblem& p_;
+  const JointNlpOptions& o_;
+  const model::Chain& chain_;
+  int M_, nq_, T_, B_;
+  const std::vector<JointStart>& starts_;
+  std::vector<std::pair<int, int>> slides_;  // (joint index, module index)
+  model::KinematicsData kd_;
+  std::vector<model::Vector6d> e_;
+  std::vector<model::Matrix6Xd> A_, Jq_;
+  std::vector<std::vector<double>> w_;
+  bool have_ = false;
+  std::vector<double> x_cached_;
+  std::vector<double> x_best_;
+  double objective_ = 0;
+  int iterations_ = 0;
+  bool timed_out_ = false;
+  bool reached_target_ = false;
+};
+
+}  // namespace
+
+std::vector<JointSolution> optimize_joint_tnlp(Ipopt::IpoptApplication& app, const JointProblem& problem,
+                                               const std::vector<JointStart>& feasible_starts,
+                                               const JointNlpOptions& options) {
+  Ipopt::SmartPtr<JointTnlp> nlp = new JointTnlp(problem, feasible_starts, options);
+  const Ipopt::ApplicationReturnStatus r = app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  JointStatus status = JointStatus::kFailed;
+  switch (r) {
+    case Ipopt::Solve_Succeeded: status = JointStatus::kSolved; break;
+    case Ipopt::Solved_To_Acceptable_Level: status = JointStatus::kAcceptable; break;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: status = JointStatus::kIterationLimit; break;
+    case Ipopt::User_Requested_Stop: status = JointStatus::kTimeLimit; break;
+    case Ipopt::Infeasible_Problem_Detected: status = JointStatus::kInfeasible; break;
+    default: status = JointStatus::kFailed; break;
+  }
+  return nlp->solutions(status);
+}
+
+}  // namespace rdopt::solver

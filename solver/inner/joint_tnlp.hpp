@@ -1,0 +1,25 @@
+// Internal to the joint NLP (joint_nlp.hpp): Ipopt's view of it, a TNLP over
+// B independent blocks [L; q_1; ...; q_T]. Ipopt's headers stay in the .cpp.
+#pragma once
+
+#include <vector>
+
+#include "model/chain.hpp"
+#include "solver/inner/joint_nlp.hpp"
+
+namespace Ipopt {
+class IpoptApplication;
+}
+
+namespace rdopt::solver {
+
+/// The box of joint j in the NLP: revolute types as the module's, S in
+/// [0, L_max] (with the coupling constraint q <= L).
+model::Interval joint_box(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j);
+
+/// Solves the (feasible) starts with the options the application holds.
+std::vector<JointSolution> optimize_joint_tnlp(Ipopt::IpoptApplication& app, const JointProblem& problem,
+                                               const std::vector<JointStart>& feasible_starts,
+                                               const JointNlpOptions& options);
+
+}  // namespace rdopt::solver
