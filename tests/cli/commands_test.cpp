@@ -1,0 +1,285 @@
+// The rdopt binary end to end, command by command: output, files, and one-line
+// errors with exit 2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "cli_fixture.hpp"
+#include "fixtures/problems.hpp"
+#include "problems/problem.hpp"
+#include "solver/front/result.hpp"
+
+namespace {
+
+using namespace rdopt::testing::cli;
+
+TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
+  const fs::path json = scratch("arm-a.json");
+  fs::remove(json);
+  const CommandRun r = run_rdopt("eval " + kArmA + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("E_task"), std::string::npos);
+  EXPECT_NE(r.out.find("E_design  5.645000"), std::string::npos) << r.out;
+  const rdopt::solver::RunResult run = rdopt::solver::run_result_from_json(slurp(json));
+  ASSERT_EQ(run.designs.size(), 1u);
+  const auto& d = run.designs[0];
+  EXPECT_EQ(run.problem, "arm");
+  EXPECT_EQ(d.targets.size(), 7u);
+  // Recompute every error by FK from the reported joint vectors.
+  const auto problem = rdopt::testing::shipped_problem("arm");
+  std::vector<Eigen::VectorXd> q;
+  for (const auto& t : d.targets) q.push_back(t.q);
+  const auto again = rdopt::solver::recompute(problem, d.design, q);
+  EXPECT_NEAR(again.e_task, d.e_task, 1e-12);
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_NEAR(again.targets[i].error, d.targets[i].error, 1e-12);
+  EXPECT_NEAR(d.e_design, 5.645, 1e-12);
+  // The table shows the same E_task.
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "E_task    %.6f", d.e_task);
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+}
+
+TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
+  const fs::path urdf = scratch("robot.urdf");
+  fs::remove(urdf);
+  const CommandRun r = run_rdopt("urdf " + kArmA + " -o " + urdf.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(urdf));
+  const int status = std::system(("check_urdf " + urdf.string() + " >/dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "check_urdf rejected " << urdf;
+}
+
+TEST(Cli, HelpShowsARealExampleForEveryCommand) {
+  for (const char* args : {"--help", "eval --help", "urdf --help"}) {
+    const CommandRun r = run_rdopt(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.out.find("rdopt "), std::string::npos) << args;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << args;
+  }
+}
+
+TEST(Cli, BadInputGetsOneLineAndExitCode2) {
+  const fs::path bad = scratch("bad.yaml");
+  std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "subcommand"},
+      {"frobnicate", "frobnicate"},
+      {"eval --modules \"P F\" --lengths 0.1,0.1", "--problem"},
+      {"eval --problem " + bad.string() + " --modules \"P F O F O F\" --lengths 0.1,0.1,0.1,0.1,0.1,0.1",
+       bad.string() + ":3: unknown key 'colour'"},
+      {"eval --problem problems/nope.yaml --modules P --lengths 0.1", "problems/nope.yaml:1: cannot open"},
+      {"eval --problem problems/arm.yaml --modules \"P F X F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045",
+       "unknown module type 'X'"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O\" --lengths 0.1,0.05,0.2,0.1,0.15",
+       "problem asks for 6"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15",
+       "6 modules but 5 lengths"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.7,0.1,0.15,0.045",
+       "length 3 (O) = 0.7 is outside [0.1, 0.5]"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,abc,0.2,0.1,0.15,0.045",
+       "--lengths: 'abc' is not a number"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,nan,0.2,0.1,0.15,0.045",
+       "not finite"},
+      {"eval " + kArmA + " --json /nonexistent/dir/x.json", "cannot write /nonexistent/dir/x.json"},
+      {"eval " + kArmA + " --starts 0", "--starts must be at least 1"},
+      {"urdf --modules \"P F\" --lengths 0.1,0.1 --axis y -o x.urdf", "--axis"},
+      {"urdf --modules \"P F\" --lengths 0.1,0.1 -o /nonexistent/dir/x.urdf", "cannot write"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --sweep-points 0", "not in range 1 to 1000"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --nlp-tolerance -1",
+       "--nlp-tolerance: must be a finite number > 0, got '-1'"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --length-sum nan",
+       "--length-sum: must be a finite number > 0, got 'nan'"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CommandRun r = run_rdopt(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("rdopt: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists("/nonexistent/dir/x.json"));
+}
+
+// The write fails at the final rename (the target is a directory): the
+// temporary file must be gone and nothing else written beside it.
+TEST(Cli, AFailedWriteLeavesNoPartialFile) {
+  const fs::path dir = scratch("failing");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "front.json" / "occupied");
+  const CommandRun r = run_rdopt("eval " + kArmA + " --json " + (dir / "front.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++entries;
+    EXPECT_EQ(e.path().filename(), "front.json");
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(Cli, VerifyRejectsATamperedFront) {
+  const fs::path json = scratch("tamper.json");
+  ASSERT_EQ(run_rdopt("eval " + kArmA + " --json " + json.string()).code, 0);
+  nlohmann::json j = nlohmann::json::parse(slurp(json));
+  // Target 5 is reached exactly, so a small change of q moves its error at first order.
+  j["designs"][0]["targets"][4]["q"][0] = j["designs"][0]["targets"][4]["q"][0].get<double>() + 1e-6;
+  std::ofstream(json) << j.dump();
+  const CommandRun v = run_rdopt("verify " + json.string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(v.code, 1);
+  EXPECT_NE(v.out.find("target 5: error"), std::string::npos) << v.out;
+  j["designs"][0]["lengths"][2] = 0.9;
+  std::ofstream(json) << j.dump();
+  EXPECT_EQ(run_rdopt("verify " + json.string() + " --problem problems/arm.yaml").code, 1);
+  std::ofstream(json) << "{\"problem\": 3}";
+  const CommandRun bad = run_rdopt("verify " + json.string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  const CommandRun missing = run_rdopt("verify /nonexistent/front.json --problem problems/arm.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "rdopt: error: /nonexistent/front.json: no such file or folder\n");
+}
+
+// export writes the URDF the run folder holds for a design (by index), or a
+// representative's (by label); bad indices and labels get one line.
+TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
+  const fs::path run = scratch("export-run"), urdf = scratch("export.urdf");
+  fs::remove_all(run);
+  ASSERT_EQ(run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 1000 --seed 1 --out " + run.string()).code, 0);
+  // urdf/dNNNN.urdf: the designs inside the reference box, by index in front.json.
+  std::vector<fs::path> kept;
+  for (const auto& f : fs::directory_iterator(run / "urdf")) kept.push_back(f.path());
+  ASSERT_FALSE(kept.empty());
+  std::sort(kept.begin(), kept.end());
+  const fs::path last = kept.back();
+  const int index = std::stoi(last.stem().string().substr(1));
+  const CommandRun one = run_rdopt("export " + run.string() + " --index " + std::to_string(index) + " -o " + urdf.string());
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(slurp(urdf), slurp(last)) << last;
+  const CommandRun a = run_rdopt("export " + run.string() + " --label A -o " + urdf.string());
+  EXPECT_EQ(a.code, 0) << a.err;
+  const std::size_t n = nlohmann::json::parse(slurp(run / "front.json")).at("designs").size();
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--index " + std::to_string(n), "the front has " + std::to_string(n) + " designs"},
+      {"--index -1", "--index: Value -1 not in range 0"},
+      {"--label ZZ", "--label ZZ: the run's representatives are A"},
+      {"", "give --label or --index"},
+      {"--label A --problem problems/leg.yaml", "problems/leg.yaml is problem 'leg', the run is for 'arm'"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const CommandRun r = run_rdopt("export " + run.string() + " " + args + " -o " + urdf.string());
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+  // The run names its problem as given, relative to where it was started: a copy of the run under tree/runs/ with
+  // the problem at tree/problems/ is found from any directory, by the folders above the run (and with it the
+  // problem's reference front, for show's percentage).
+  const fs::path tree = scratch("export-tree");
+  fs::remove_all(tree);
+  fs::create_directories(tree / "problems");
+  fs::create_directories(tree / "runs" / "arm");
+  fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems" / "arm.yaml", tree / "problems" / "arm.yaml");
+  fs::copy_file(run / "front.json", tree / "runs" / "arm" / "front.json");
+  fs::create_directory_symlink(fs::path(RDOPT_SOURCE_DIR) / "bench", tree / "bench");  // the reference front
+  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json")).problem_file, "problems/arm.yaml");
+  const CommandRun moved = run_rdopt("export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) +
+                                     " -o " + urdf.string(),
+                                 "/");
+  ASSERT_EQ(moved.code, 0) << moved.err;
+  EXPECT_EQ(slurp(urdf), slurp(last));
+  const CommandRun shown = run_rdopt("show " + (tree / "runs" / "arm").string(), "/");
+  ASSERT_EQ(shown.code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("% of the reference front's"), std::string::npos) << shown.out;
+  // verify takes the run folder and the problem the run names.
+  const CommandRun verified = run_rdopt("verify " + (tree / "runs" / "arm").string(), "/");
+  EXPECT_EQ(verified.code, 0) << verified.out << verified.err;
+  // A front file names its run as well as its folder does.
+  const CommandRun by_file = run_rdopt("show " + (tree / "runs" / "arm" / "front.json").string(), "/");
+  ASSERT_EQ(by_file.code, 0) << by_file.err;
+  EXPECT_EQ(by_file.out.substr(by_file.out.find('\n')), shown.out.substr(shown.out.find('\n')));
+}
+
+// A picture of a design on many targets has at most 16 panels, at evenly
+// spaced targets (the first and the last among them), and says so; on ARM's
+// 7 targets, one panel each.
+TEST(Cli, DrawShowsAtMostSixteenPanels) {
+  const fs::path many = scratch("forty.yaml");
+  {
+    std::ofstream f(many);
+    f << "name: forty\nroot:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]\nchain_axis: -z\nmodules: 6\n"
+         "reference_point: [40, 8]\ntargets:\n";
+    for (int t = 0; t < 40; ++t) f << "  - {position: [0.3, " << 0.01 * t - 0.2 << ", -0.1], rpy: [0, -pi/2, 0]}\n";
+  }
+  auto panels = [](const std::string& svg) {
+    std::vector<int> numbers;  // the panel numbers, as drawn
+    std::size_t at = 0;
+    const std::string mark = "fill=\"#111\" text-anchor=\"middle\" >";
+    while ((at = svg.find(mark, at)) != std::string::npos) {
+      at += mark.size();
+      numbers.push_back(std::stoi(svg.substr(at, svg.find('<', at) - at)));
+    }
+    return numbers;
+  };
+  const fs::path svg = scratch("forty.svg");
+  const std::string design = " --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o ";
+  ASSERT_EQ(run_rdopt("draw --problem " + many.string() + design + svg.string()).code, 0);
+  const std::string s40 = slurp(svg);
+  const std::vector<int> expect = {1, 4, 6, 9, 11, 14, 17, 19, 22, 24, 27, 30, 32, 35, 37, 40};  // round(1 + 39 k / 15)
+  EXPECT_EQ(panels(s40), expect);
+  EXPECT_NE(s40.find("16 of 40 targets shown"), std::string::npos);
+  ASSERT_EQ(run_rdopt("draw --problem problems/arm.yaml" + design + svg.string()).code, 0);
+  const std::string s7 = slurp(svg);
+  EXPECT_EQ(panels(s7), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(s7.find("targets shown"), std::string::npos);
+}
+
+// The report of a real run renders in headless Chromium without script
+// errors: the sort script ran (data-ready) and the designs table is there.
+TEST(Cli, ReportRendersInHeadlessChromium) {
+  const fs::path out = scratch("report-run");
+  fs::remove_all(out);
+  const CommandRun r = run_rdopt("solve --problem problems/arm.yaml --structures 12 --workers 2 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"report.html", "front.svg", "designs/A.svg", "structures.csv"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const std::string html = slurp(out / "report.html");
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org"));  // no network resources, only the SVG namespace
+  EXPECT_NE(html.find("<table id=\"designs\">"), std::string::npos);
+  // Every URDF the table links to exists.
+  std::size_t at = 0, links = 0;
+  while ((at = html.find("href=\"urdf/", at)) != std::string::npos) {
+    const std::size_t end = html.find('"', at + 6);
+    EXPECT_TRUE(fs::exists(out / html.substr(at + 6, end - at - 6))) << html.substr(at + 6, end - at - 6);
+    at = end;
+    ++links;
+  }
+  EXPECT_GT(links, 0u);
+  const char* chromium = nullptr;
+  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
+    if (fs::exists(c)) chromium = c;
+  }
+  if (chromium == nullptr) GTEST_SKIP() << "Chromium is not installed (apt-get install chromium): report not rendered";
+  const fs::path profile = scratch("chromium-profile");
+  const std::string cmd = std::string(chromium) +
+                          " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
+                          "--disable-component-update --disable-sync --user-data-dir=" + profile.string() +
+                          " --enable-logging=stderr --v=0 --dump-dom file://" + fs::absolute(out / "report.html").string() +
+                          " >" + (out / "dom.html").string() + " 2>" + (out / "chromium.log").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(out / "chromium.log");
+  const std::string dom = slurp(out / "dom.html");
+  EXPECT_NE(dom.find("data-ready=\"1\""), std::string::npos) << "the page's script did not run";
+  EXPECT_NE(dom.find("<table id=\"designs\">"), std::string::npos);
+  EXPECT_NE(dom.find("<tbody>\n<tr"), std::string::npos) << "the designs table has no rows";
+  const std::string log = slurp(out / "chromium.log");
+  EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
+}
+
+}  // namespace

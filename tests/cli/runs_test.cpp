@@ -1,0 +1,246 @@
+// The rdopt binary's runs end to end: solve and enumerate write verifiable
+// run folders, refuse bad budgets, and resume killed or complete runs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "cli_fixture.hpp"
+#include "fixtures/problems.hpp"
+#include "problems/problem.hpp"
+#include "solver/front/result.hpp"
+
+namespace {
+
+using namespace rdopt::testing::cli;
+
+// kill -9 mid-run, resume, and get exactly the front of an uninterrupted run.
+void kill_and_resume(const std::string& name, const std::string& args, std::uintmax_t wal_bytes) {
+  const fs::path whole = scratch(name + "-whole"), cut = scratch(name + "-cut");
+  fs::remove_all(whole);
+  fs::remove_all(cut);
+  ASSERT_EQ(run_rdopt(args + " --out " + whole.string()).code, 0);
+  const pid_t pid = spawn_rdopt(args + " --out " + cut.string(), scratch(name + "-cut.log"));
+  // Wait until some batches are committed (the write-ahead log grows), then kill -9.
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path wal = cut / "run.sqlite-wal";
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    std::error_code ec;
+    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= wal_bytes) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; kill it sooner";
+  ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
+  // show says how to continue it, whether or not a snapshot was written (every 10 s).
+  const CommandRun shown = run_rdopt("show " + cut.string());
+  EXPECT_NE((shown.out + shown.err).find("'rdopt solve --resume " + cut.string() + "' continues it"), std::string::npos)
+      << shown.out << shown.err;
+  // Other settings are not taken silently: the run keeps those it started with.
+  const CommandRun changed = run_rdopt("solve --resume " + cut.string() + " --seed 5");
+  EXPECT_EQ(changed.code, 2);
+  EXPECT_NE(changed.err.find("give no --seed"), std::string::npos) << changed.err;
+  const CommandRun again = run_rdopt("solve --resume " + cut.string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("taken from run.sqlite"), std::string::npos) << again.out;
+  EXPECT_EQ(designs_of(cut / "front.json"), designs_of(whole / "front.json"));
+  EXPECT_EQ(run_rdopt("verify " + (cut / "front.json").string() + " --problem problems/arm.yaml").code, 0);
+  // A complete run is not resumed again.
+  const CommandRun done = run_rdopt("solve --resume " + cut.string());
+  EXPECT_EQ(done.code, 2);
+  EXPECT_NE(done.err.find("is complete"), std::string::npos) << done.err;
+  EXPECT_NE(run_rdopt("show " + cut.string()).out.find("run.sqlite: the run is complete"), std::string::npos);
+}
+
+// A complete run given a larger budget of its kind goes on to the front of a run started with that budget
+// (the replay takes every stored evaluation); a smaller budget, or one of another kind, is refused.
+void extend_run(const std::string& name, const std::string& args, const std::string& small, const std::string& large) {
+  const fs::path direct = scratch(name + "-direct"), grown = scratch(name + "-grown");
+  fs::remove_all(direct);
+  fs::remove_all(grown);
+  ASSERT_EQ(run_rdopt(args + " " + large + " --out " + direct.string()).code, 0);
+  ASSERT_EQ(run_rdopt(args + " " + small + " --out " + grown.string()).code, 0);
+  const std::string before = designs_of(grown / "front.json");
+  const CommandRun same = run_rdopt("solve --resume " + grown.string() + " " + small);
+  EXPECT_EQ(same.code, 2);
+  EXPECT_NE(same.err.find("must be above the run's"), std::string::npos) << same.err;
+  const CommandRun timed = run_rdopt("solve --resume " + grown.string() + " --time 30");
+  EXPECT_EQ(timed.code, 2);
+  EXPECT_NE(timed.err.find("the run has no time budget to raise"), std::string::npos) << timed.err;
+  EXPECT_EQ(designs_of(grown / "front.json"), before);  // refused: nothing touched
+  const CommandRun more = run_rdopt("solve --resume " + grown.string() + " " + large);
+  ASSERT_EQ(more.code, 0) << more.err;
+  EXPECT_NE(more.out.find("taken from run.sqlite"), std::string::npos) << more.out;
+  EXPECT_NE(designs_of(grown / "front.json"), before);
+  EXPECT_EQ(designs_of(grown / "front.json"), designs_of(direct / "front.json"));
+  EXPECT_EQ(run_rdopt("verify " + grown.string()).code, 0);
+  EXPECT_EQ(run_rdopt("solve --resume " + grown.string()).code, 2);  // complete again
+}
+
+TEST(Cli, SolveBlackboxWritesAVerifiableRunAndRefusesToOverwriteIt) {
+  const fs::path out = scratch("bb-run");
+  fs::remove_all(out);
+  const CommandRun r = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 200 --seed 2 --workers 2 --out " +
+                             out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("trials       200"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("representatives"), std::string::npos) << r.out;
+  for (const char* f : {"front.json", "trials.csv", "history.csv"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(lines(slurp(out / "trials.csv")), 201);  // header + one row per trial
+  EXPECT_EQ(lines(slurp(out / "history.csv")), 5);  // header + 4 generations
+  const CommandRun v = run_rdopt("verify " + (out / "front.json").string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_NE(v.out.find("verified"), std::string::npos);
+  // A second run into the same folder is refused and touches nothing.
+  const std::string before = slurp(out / "front.json");
+  const CommandRun again = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 50 --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(out / "front.json"), before);
+}
+
+TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
+  const fs::path file = scratch("a-file");
+  std::ofstream(file) << "x";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--method annealing --trials 10", "unknown method 'annealing'"},
+      {"--trials 0", "--trials must be positive"},
+      {"--trials -3", "--trials must be positive"},
+      {"--time 0", "--time must be positive"},
+      {"--time -2", "--time must be positive"},
+      {"--time 1 --workers 100000", "--workers must be from 1 to 256"},
+      {"--time 1 --workers -1", "--workers must be from 1 to 256"},
+      {"--time 1 --seed -1", "--seed: must be a whole number from 0, got '-1'"},
+      {"--time 1 --seed 18446744073709551616", "--seed: must be at most 18446744073709551615"},  // 2^64
+  };
+  for (const auto& [args, expected] : cases) {
+    const fs::path out = scratch("never");
+    const CommandRun r = run_rdopt("solve --problem problems/arm.yaml --out " + out.string() + " " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const CommandRun r = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 10 --out " + file.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+  const CommandRun r2 = run_rdopt("solve --problem problems/arm.yaml --structures 2 --out /proc/rdopt-cannot-exist");
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_EQ(lines(r2.err), 1) << r2.err;
+  const fs::path never = scratch("never-enum");
+  const CommandRun r3 = run_rdopt("enumerate --problem problems/arm.yaml --workers 300 --out " + never.string());
+  EXPECT_EQ(r3.code, 2);
+  EXPECT_NE(r3.err.find("--workers must be from 1 to 256"), std::string::npos) << r3.err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
+TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
+  kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
+}
+
+TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
+  kill_and_resume("hy", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2", 150000);
+}
+
+TEST(Cli, ACompleteBlackboxRunExtendsToTheLargerBudgetsFront) {
+  extend_run("bb-extend", "solve --method blackbox --problem problems/arm.yaml --seed 3 --workers 2", "--trials 1500",
+             "--trials 3000");
+  const CommandRun kind = run_rdopt("solve --resume " + scratch("bb-extend-grown").string() + " --structures 40");
+  EXPECT_EQ(kind.code, 2);
+  EXPECT_NE(kind.err.find("--structures is the hybrid budget"), std::string::npos) << kind.err;
+}
+
+TEST(Cli, ACompleteHybridRunExtendsToTheLargerBudgetsFront) {
+  extend_run("hy-extend", "solve --problem problems/arm.yaml --seed 2 --workers 2", "--structures 8", "--structures 16");
+}
+
+TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
+  const fs::path problem = small_problem("two", 2), out = scratch("enum-two");
+  fs::remove_all(out);
+  const CommandRun r = run_rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("canonical"), std::string::npos) << r.out;
+  for (const char* f : {"front.json", "structures.csv", "history.csv", "report.html", "run.sqlite"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  EXPECT_EQ(run_rdopt("verify " + (out / "front.json").string() + " --problem " + problem.string()).code, 0);
+  const CommandRun again = run_rdopt("enumerate --problem " + problem.string() + " --fast --out " + out.string() + " --resume");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;
+}
+
+// The hybrid takes long chains (its first generation and pre-screen list only the structures of few DOF); enumerate,
+// which lists all 6^N genomes, says why it does not, before it makes a folder.
+TEST(Cli, TheHybridSolvesATwelveModuleChainAndEnumerateSaysWhyNot) {
+  const fs::path problem = small_problem("twelve", 12), out = scratch("hybrid-twelve"), never = scratch("enum-twelve");
+  fs::remove_all(out);
+  fs::remove_all(never);
+  const CommandRun r = run_rdopt("solve --problem " + problem.string() + " --time 2 --seed 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(run_rdopt("verify " + out.string()).code, 0);
+  const CommandRun e = run_rdopt("enumerate --problem " + problem.string() + " --out " + never.string());
+  EXPECT_EQ(e.code, 2);
+  EXPECT_EQ(lines(e.err), 1) << e.err;
+  EXPECT_NE(e.err.find("12 modules; enumerate lists all 6^N genomes, for problems of at most 10 modules"),
+            std::string::npos)
+      << e.err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
+// A problem naming its reference front: solve, the report and show quote the
+// run's hypervolume as the % of the reference's that the two front files give.
+TEST(Cli, RunsQuoteTheirHypervolumeAsAPercentOfTheReferenceFront) {
+  const fs::path problem = small_problem("two-ref", 2), ref = scratch("enum-two-ref"), run = scratch("bb-two-ref");
+  fs::remove_all(ref);
+  fs::remove_all(run);
+  ASSERT_EQ(run_rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + ref.string()).code, 0);
+  std::ofstream(problem, std::ios::app) << "reference_front: " << ref.filename().string() << "/front.json\n";
+  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --trials 100 --seed 1 --out " +
+                             run.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double hv_ref = nlohmann::json::parse(slurp(ref / "front.json")).at("hypervolume").get<double>();
+  const double hv_run = nlohmann::json::parse(slurp(run / "front.json")).at("hypervolume").get<double>();
+  char pct[64];
+  std::snprintf(pct, sizeof pct, "%.2f %% of the reference front's", 100.0 * hv_run / hv_ref);
+  EXPECT_NE(r.out.find(pct), std::string::npos) << pct << "\n" << r.out;
+  EXPECT_NE(slurp(run / "report.html").find(pct), std::string::npos) << pct;
+  EXPECT_NE(run_rdopt("show " + run.string()).out.find(pct), std::string::npos) << pct;
+}
+
+TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
+  const fs::path problem = small_problem("three", 3), whole = scratch("enum-whole"), cut = scratch("enum-cut");
+  fs::remove_all(whole);
+  fs::remove_all(cut);
+  const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 4 --fill-rounds 0 --out ";
+  ASSERT_EQ(run_rdopt(args + whole.string()).code, 0);
+  const pid_t pid = spawn_rdopt(args + cut.string(), scratch("enum-cut.log"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path wal = cut / "run.sqlite-wal";
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    std::error_code ec;
+    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= 60000) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the enumeration finished before it was killed";
+  const CommandRun shown = run_rdopt("show " + cut.string());
+  EXPECT_NE((shown.out + shown.err).find(problem.string() + " --fast --out " + cut.string() + " --resume' continues it"),
+            std::string::npos)
+      << shown.out << shown.err;
+  const CommandRun resumed = run_rdopt(args + cut.string() + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("from the store"), std::string::npos) << resumed.out;
+  EXPECT_EQ(designs_of(cut / "front.json"), designs_of(whole / "front.json"));
+}
+
+}  // namespace
