@@ -17,7 +17,7 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 
 # tests/solver/ mirrors solver/: one folder per stage.
 add_executable(solver_tests
-  solver/core/structure_test.cpp
+  solver/core/random_test.cpp solver/core/structure_test.cpp
   solver/front/pareto_test.cpp
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string_view>
 
 namespace rdopt::solver {
 
@@ -39,5 +40,28 @@ inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
   r.next();
   return r.next() ^ b;
 }
+
+/// A hash of a string that is the same with every compiler and standard
+/// library (std::hash is not, so seeds derived from it would give other
+/// fronts elsewhere): 64-bit FNV-1a (Fowler, Noll, Vo).
+constexpr std::uint64_t stable_hash(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+/// The tags that give each random component of a run its own stream:
+/// mix_seed(run seed, tag), the tags spelling their names in ASCII.
+namespace streams {
+inline constexpr std::uint64_t kHybridBreeding = 0x485942;  ///< "HYB": the hybrid's genetic operators
+inline constexpr std::uint64_t kScreening = 0x5343;         ///< "SC" + generation: the screening's IK
+inline constexpr std::uint64_t kBlackBoxSampler = 0x4e534741;  ///< "NSGA": the black box's NSGA-II
+inline constexpr std::uint64_t kBlackBoxIk = 0x494b;           ///< "IK": the black box's per-pose IK
+inline constexpr std::uint64_t kPolish = 0x504f4c;             ///< "POL" + structure: a polish solve
+inline constexpr std::uint64_t kBranches = 0x4252414e4348;     ///< "BRANCH": IK branches of a pose
+}  // namespace streams
 
 }  // namespace rdopt::solver

@@ -235,7 +235,7 @@ IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eig
 std::vector<IkLocalResult> IkSolver::local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
                                                   double separation) {
   std::vector<IkLocalResult> found;
-  Rng rng(mix_seed(options_.seed, stream ^ 0x4252414e4348ULL));  // "BRANCH"
+  Rng rng(mix_seed(options_.seed, stream ^ streams::kBranches));
   for (int k = 0; k <= starts; ++k) {
     const Eigen::VectorXd q0 =
         k == 0 ? Eigen::VectorXd::Zero(chain_.num_joints()) : rng.uniform(chain_.q_lower(), chain_.q_upper());

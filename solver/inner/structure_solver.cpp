@@ -21,7 +21,7 @@ model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure&
 
 StructureSolver::StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o)
     : problem_(problem), s_(s), o_(o), chain_(reduced_chain(problem, s)), targets_(problem.target_poses()),
-      rng_(mix_seed(o.seed, std::hash<std::string>{}(s.key()))), start_(Clock::now()) {
+      rng_(mix_seed(o.seed, stable_hash(s.key()))), start_(Clock::now()) {
   jp_.chain = &chain_;
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
@@ -30,7 +30,7 @@ StructureSolver::StructureSolver(const problems::Problem& problem, const Canonic
   reach_tol_ = o.ik.tolerance * static_cast<double>(targets_.size());
 }
 
-std::uint64_t StructureSolver::rng_seed() const { return mix_seed(o_.seed, std::hash<std::string>{}(s_.key())); }
+std::uint64_t StructureSolver::rng_seed() const { return mix_seed(o_.seed, stable_hash(s_.key())); }
 
 double StructureSolver::sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 

@@ -95,9 +95,9 @@ struct Generation {
 class BlackBoxSearch {
  public:
   BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
-      : problem_(problem), o_(o), ik_(seeded(o.ik, mix_seed(o.seed, 0x494b))),  // "IK"
+      : problem_(problem), o_(o), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
         sampler_(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
-                 problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, 0x4e534741))),  // "NSGA"
+                 problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, streams::kBlackBoxSampler))),
         pool_(o.workers) {
     out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
   }

@@ -82,7 +82,7 @@ class Enumeration {
         continue;
       }
       StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
-      job.options.seed = mix_seed(o_.seed, std::hash<std::string>{}(job.canonical));
+      job.options.seed = mix_seed(o_.seed, stable_hash(job.canonical));
       batch.push_back(&s);
       jobs.push_back(encode(job));
     }

@@ -90,7 +90,7 @@ class HybridSearch {
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
       : problem_(problem), o_(with_ik(o)), budget_(o.budget, o.elapsed_offset_s),
         runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.ik.tolerance)),
-        breeder_(problem.num_modules, o.crossover_prob, mix_seed(o.seed, 0x485942)),  // "HYB"
+        breeder_(problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, o.ik, o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
 
@@ -276,7 +276,7 @@ class HybridSearch {
     std::vector<std::string> jobs;
     for (const Candidate& c : plan.children) {
       StructureJob job{c.structure.key(), known_.warm_starts(c.structure, true), {}, o_.solve};
-      job.options.seed = mix_seed(o_.seed, std::hash<std::string>{}(c.structure.key()));
+      job.options.seed = mix_seed(o_.seed, stable_hash(c.structure.key()));
       budget_.cap(job);
       jobs.push_back(encode(job));
     }

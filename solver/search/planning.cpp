@@ -87,7 +87,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
   for (auto& [id, job] : jobs) {
     if (job.length_sums.empty()) continue;
     job.options = options;
-    job.options.seed = mix_seed(seed, std::hash<std::string>{}(job.canonical) + job.length_sums.size());
+    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + job.length_sums.size());
     out.push_back(std::move(job));
   }
   return out;
@@ -119,7 +119,7 @@ std::vector<StructureJob> plan_polish(const StructureArchive& archive, const pro
     job.length_sums = {std::numeric_limits<double>::infinity()};
     job.warm = {warm_of(e->value.first)};
     job.options = options;
-    job.options.seed = mix_seed(seed, std::hash<std::string>{}(job.canonical) + 0x504f4c);  // "POL"
+    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kPolish);
     out.push_back(std::move(job));
   }
   return out;

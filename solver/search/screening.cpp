@@ -29,7 +29,7 @@ void Screening::screen(const std::vector<const CanonicalStructure*>& structures,
   std::vector<std::string> jobs;
   for (ScreenJob& j : sj) {
     j.ik = ik_;
-    j.ik.seed = mix_seed(seed_, 0x5343 + static_cast<std::uint64_t>(generation));
+    j.ik.seed = mix_seed(seed_, streams::kScreening + static_cast<std::uint64_t>(generation));
     j.deadline = deadline;
     jobs.push_back(encode(j));
   }
