@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The Optuna peer: the paper's search driven by Debian's python3-optuna (3.1)
 NSGAIISampler with default settings, evaluating every trial through rdopt's own
-evaluator (the `rdopt` Python module, bench/python/rdopt_module.cpp).
+evaluator (the `rdopt` Python module, python/rdopt_module.cpp).
 
 It writes the same run files as `rdopt solve --method blackbox` (front.json in
 SPEC's layout, trials.csv, history.csv), so one script compares the two:

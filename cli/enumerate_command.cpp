@@ -108,7 +108,7 @@ void run_enumerate(const EnumerateArgs& a) {
   front.wall_time_s = before + r.search.wall_time_s;
   write_run_files(dir, front, r.search);
   write_report(dir, problem, front, r.search.trials, {"enumerate", "every canonical structure", a.seed, std::nullopt});
-  std::printf("rdopt enumerate: %s (%s), %s inner solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
+  std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
   std::printf("structures   %zu canonical: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
               r.total, r.solved, r.resumed, r.pruned);

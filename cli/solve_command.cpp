@@ -316,7 +316,7 @@ void add_solve_command(CLI::App& app) {
   auto args = std::make_shared<SolveArgs>();
   CLI::App* cmd = app.add_subcommand("solve", "Find the Pareto front of a problem and write it into a run folder");
   cmd->add_option("--method", args->method,
-                  "Search method: hybrid (genetic search over structures, Ipopt inner solves) or blackbox "
+                  "Search method: hybrid (genetic search over structures, Ipopt structure solves) or blackbox "
                   "(the paper's NSGA-II)")
       ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");

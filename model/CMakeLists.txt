@@ -1,9 +1,12 @@
 # rdopt::model - modules, designs, chains, kinematics, URDF text. Eigen only.
+configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/model/version.hpp @ONLY)
 add_library(rdopt_model
   module.cpp design.cpp chain.cpp kinematics.cpp rotation.cpp urdf.cpp)
 add_library(rdopt::model ALIAS rdopt_model)
 target_include_directories(rdopt_model PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/rdopt> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rdopt>)
+target_compile_features(rdopt_model PUBLIC cxx_std_20)
 target_link_libraries(rdopt_model PUBLIC Eigen3::Eigen)
 set_target_properties(rdopt_model PROPERTIES EXPORT_NAME model)
+install(FILES ${PROJECT_BINARY_DIR}/generated/model/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rdopt/model)

@@ -43,7 +43,11 @@ if ((${#missing[@]})); then
   fi
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE="${RDOPT_BUILD_TYPE:-Release}" >/dev/null
-cmake --build build -j"$(nproc)" 2>&1 | grep -E "error|warning:|Error" || true
-test -x build/cli/rdopt || { echo "bootstrap: build failed (run: cmake --build build)" >&2; exit 1; }
+# Warnings are errors here (and so in CI); a plain cmake build only warns.
+cmake -S . -B build -DCMAKE_BUILD_TYPE="${RDOPT_BUILD_TYPE:-Release}" -DRDOPT_WARNINGS_AS_ERRORS=ON >/dev/null
+if ! cmake --build build -j"$(nproc)" > build/bootstrap-build.log 2>&1; then
+  grep -E "error|warning:|Error" build/bootstrap-build.log | head -40 >&2
+  echo "bootstrap: build failed (log: build/bootstrap-build.log)" >&2
+  exit 1
+fi
 echo "bootstrap: built build/cli/rdopt" >&2

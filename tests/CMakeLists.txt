@@ -55,3 +55,14 @@ if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
   set_tests_properties(Python.Nsga2SurvivalMatchesOptuna PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()
+
+# The installed package: cmake --install into a temporary prefix and a
+# consumer built against it with find_package(rdopt).
+add_test(NAME Install.AConsumerBuildsAgainstTheInstalledPackage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.AConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+
+# House rules: dependency direction, function and file sizes, no environment
+# reads or std::hash seeds in the library.
+find_program(RDOPT_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME House.Rules COMMAND ${RDOPT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/house/house_test.py ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,7 @@
 // one run are redundant: Rz(a) Rz(b) = Rz(a + b), so one of them is replaced by
 // an F of the same length (one DOF fewer, the same reach; for S S the extension
 // range becomes that of one S, as in the paper's convention). Consecutive F are
-// merged into one length variable of the inner solve with bounds [0.01 k, 0.5 k]
+// merged into one length variable of the structure solve with bounds [0.01 k, 0.5 k]
 // (k = run length); reported designs split it equally back over the k modules.
 #pragma once
 
@@ -22,7 +22,7 @@ struct CanonicalStructure {
   model::Structure types;   ///< N modules, canonical order; reported designs use these
   bool redundant = false;   ///< the genome had redundant joints (replaced by F)
   std::vector<int> source;  ///< genome module each canonical module came from
-  /// The inner solve's chain: F runs merged into one module each.
+  /// The structure solve's chain: F runs merged into one module each.
   model::Structure reduced;
   std::vector<model::Interval> reduced_bounds;  ///< length bounds per reduced module
   std::vector<int> run_length;                  ///< original modules per reduced module

@@ -49,7 +49,7 @@ inline TrialRecord make_trial(const DesignResult& d, const std::vector<TrialReco
   return t;
 }
 
-/// One structure the hybrid solved (its inner front).
+/// One structure the hybrid solved (its front).
 struct StructureRecord {
   long long number = 0;
   int generation = 0;
@@ -61,7 +61,7 @@ struct StructureRecord {
   double min_e_design = 0;
   double contribution = 0;  ///< exclusive hypervolume in the final front
   int nlp_solves = 0;
-  double solve_s = 0;       ///< the inner solve's own wall time
+  double solve_s = 0;       ///< the structure solve's own wall time
   double elapsed_s = 0;     ///< since the start of the run, when it was known
   bool timed_out = false;
 };

@@ -154,12 +154,10 @@ std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, co
   opt->SetNumericValue("mu_init", options.warm_start ? 1e-5 : 0.1);
   opt->SetNumericValue("bound_push", options.warm_start ? 1e-6 : 1e-2);
   opt->SetNumericValue("bound_frac", options.warm_start ? 1e-6 : 1e-2);
-  // MUMPS's fill-reducing ordering: AMF. Its automatic choice (7) is AMF for
-  // the KKT systems of a few targets (same iterates, checked) but switches on
-  // large ones (to METIS by the timings: 5 took as long), which orders this
-  // arrow-shaped system (each target's joints couple only with the lengths)
-  // badly: 343 targets, one structure's front, 77-106 s in Ipopt with the
-  // automatic choice, 6 s with AMF (bench/large_targets.py).
+  // MUMPS's fill-reducing ordering: AMF. Its automatic choice is AMF for the
+  // KKT systems of a few targets but switches on large ones to an ordering
+  // that fills this arrow-shaped system (each target's joints couple only with
+  // the lengths) badly; docs/hybrid.md has the measurements.
   opt->SetIntegerValue("mumps_pivot_order", 2);
 
   for (const std::string& item : options.ipopt_options) set_ipopt_option(app, item);

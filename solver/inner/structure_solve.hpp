@@ -1,4 +1,4 @@
-// The inner solve of the hybrid: the front of one structure, E_task as a
+// The structure solve: the front of one structure, E_task as a
 // function of E_length, by an epsilon-constraint sweep sum L <= eps of the
 // joint NLP (joint_nlp.hpp), warm-started along the sweep from the long end
 // down to the minimal-length end.

@@ -1,5 +1,5 @@
 // Reference fronts by exhaustive enumeration: every canonical structure solved
-// by a thorough inner solve (skipping those whose best conceivable point,
+// by a thorough structure solve (skipping those whose best conceivable point,
 // (0, DOF + shortest total length), the front already dominates - exact), then
 // gap-filling rounds on the structures of the union front until the gaps
 // between its neighbours are small, each also polishing the unconstrained end

@@ -16,11 +16,11 @@
 //  - screening: screen_factor times more children are bred than solved; each
 //    is evaluated cheaply by per-pose IK at its relative's lengths and at
 //    lengths scaled to the targets, and only those whose screened designs are
-//    closest to the front (additive epsilon) get the inner solve;
+//    closest to the front (additive epsilon) get the structure solve;
 //  - pre-screening: after the first generation every canonical structure
 //    with 2..prescreen_max_dof joint variables is screened once (IK at
 //    lengths scaled to the targets); the unsolved ones compete with each
-//    generation's bred children for at most half of the inner solves, by the
+//    generation's bred children for at most half of the structure solves, by the
 //    same measure;
 //  - polishing: the most accurate front point of each structure on the front
 //    that misses targets is re-solved once at unlimited length, reweighted
@@ -29,7 +29,7 @@
 //    (fewest differing modules), mapped onto its modules;
 //  - gap filling: each generation also re-solves structures already found at
 //    total lengths inside the largest gaps of the global front (a structure's
-//    front is a continuous curve the inner solve samples at a few points);
+//    front is a continuous curve the structure solve samples at a few points);
 //  - a generation's structures are solved in parallel in worker processes
 //    (Ipopt is not thread-safe) and taken in order: the front depends on the
 //    seed, not on the number of workers (given a structure budget).

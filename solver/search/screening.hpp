@@ -1,6 +1,6 @@
 // Screening: designs of a structure evaluated by per-pose IK only (no NLP) at
 // a few length vectors - cheap, to rank candidate structures by how close
-// they come to the front before inner solves are spent on them. Results are
+// they come to the front before structure solves are spent on them. Results are
 // cached per structure: each is screened once.
 #pragma once
 

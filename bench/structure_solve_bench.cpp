@@ -1,5 +1,5 @@
 // Google Benchmark: one structure's whole front on Target-ARM (the hybrid's
-// inner solve: batched Ipopt sweep + per-pose refinement), for the paper's
+// structure solve: batched Ipopt sweep + per-pose refinement), for the paper's
 // five ARM structures, with the search's settings and with a lean 8-10 point
 // setting (one sweep batch, no reweighting).
 #include <benchmark/benchmark.h>

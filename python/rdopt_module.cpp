@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "model/format.hpp"
+#include "model/version.hpp"
 #include "model/module.hpp"
 #include "solver/search/blackbox.hpp"
 #include "solver/search/search.hpp"
@@ -52,7 +53,8 @@ class FrontArchive {
 }  // namespace
 
 PYBIND11_MODULE(rdopt, m) {
-  m.doc() = "rdopt's evaluator for Python drivers (the Optuna peer)";
+  m.doc() = "rdopt: robot design optimisation - problems, design evaluation, one structure's solve, the searches";
+  m.attr("__version__") = rdopt::kVersion;
 
   py::register_exception<problems::ProblemError>(m, "ProblemError", PyExc_ValueError);
 
@@ -157,7 +159,7 @@ PYBIND11_MODULE(rdopt, m) {
     return std::make_pair(b.lower, b.upper);
   });
   m.def("mix_seed", &solver::mix_seed, "Seed derivation used by rdopt's searches.");
-  m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, 0x494b); },
+  m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, solver::streams::kBlackBoxIk); },
         "The IK seed rdopt's black-box search derives from its run seed.");
   m.def(
       "hypervolume",

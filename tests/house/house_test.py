@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""The house rules that code review would otherwise have to check by eye:
+
+- dependencies point one way: model <- problems <- solver <- cli, and inside
+  solver/ the stages core <- front <- inner <- parallel <- search;
+- no function in model/, problems/ or solver/ over 80 lines, no C++ or Python
+  source file anywhere over 500 lines;
+- the library reads no environment variables (configuration flows from the
+  command line through options structs) and derives no seed from std::hash
+  (the standard leaves it to each library: fronts would differ between them).
+
+  python3 tests/house/house_test.py ROOT
+"""
+import os
+import re
+import sys
+
+ROOT = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
+LIBRARY = ["model", "problems", "solver"]
+LAYERS = ["model", "problems", "solver", "cli"]  # python/ sits beside cli/
+STAGES = ["core", "front", "inner", "parallel", "search"]
+MAX_FUNCTION_LINES = 80
+MAX_FILE_LINES = 500
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+
+
+def sources(folders, exts=(".cpp", ".hpp")):
+    for folder in folders:
+        for dirpath, _, files in os.walk(os.path.join(ROOT, folder)):
+            for f in sorted(files):
+                if f.endswith(exts):
+                    yield os.path.join(dirpath, f)
+
+
+def rel(path):
+    return os.path.relpath(path, ROOT)
+
+
+def strip_code(src):
+    """Comments and string literals blanked (newlines kept)."""
+    out, i, n = [], 0, len(src)
+    while i < n:
+        if src.startswith("//", i):
+            j = src.find("\n", i)
+            i = n if j < 0 else j
+        elif src.startswith("/*", i):
+            j = src.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            out.append("\n" * src.count("\n", i, j))
+            i = j
+        elif src.startswith('R"', i) and re.match(r'R"([^(\s]*)\(', src[i:]):
+            delim = re.match(r'R"([^(\s]*)\(', src[i:]).group(1)
+            j = src.find(")" + delim + '"', i)
+            j = n if j < 0 else j + len(delim) + 2
+            out.append('""' + "\n" * src.count("\n", i, j))
+            i = j
+        elif src[i] in "\"'":
+            q, j = src[i], i + 1
+            while j < n and src[j] != q:
+                j += 2 if src[j] == "\\" else 1
+            out.append('""')
+            i = j + 1
+        else:
+            out.append(src[i])
+            i += 1
+    return "".join(out)
+
+
+def functions(path):
+    """(first line, lines) of every function body at namespace or class scope."""
+    code = strip_code(open(path).read())
+    stack, found, head_start, line = [], [], 0, 1
+    for i, c in enumerate(code):
+        if c == "\n":
+            line += 1
+        elif c == "{":
+            head = " ".join(code[head_start:i].split())
+            if "func" in (k for k, _ in stack):
+                kind = "block"
+            elif re.search(r"\bnamespace\b", head) or head.startswith("extern"):
+                kind = "scope"
+            elif re.match(r"^(template\s*<.*>\s*)?(class|struct|union|enum)\b", head) and "(" not in head:
+                kind = "scope"
+            elif "(" in head and not head.endswith("="):
+                kind = "func"
+            else:
+                kind = "block"
+            stack.append((kind, line))
+            head_start = i + 1
+        elif c == "}":
+            if stack:
+                kind, start = stack.pop()
+                if kind == "func":
+                    found.append((start, line - start + 1))
+            head_start = i + 1
+        elif c == ";":
+            head_start = i + 1
+    return found
+
+
+def main():
+    problems = []
+    # Dependency direction.
+    for path in sources(LAYERS + ["python"]):
+        r = rel(path)
+        top = r.split(os.sep)[0]
+        if top == "python":
+            top = "cli"
+        for inc in INCLUDE.findall(open(path).read()):
+            target = inc.split("/")[0]
+            if top in LAYERS and target in LAYERS and LAYERS.index(target) > LAYERS.index(top):
+                problems.append(f"{r}: includes {inc} (the layers are model <- problems <- solver <- cli)")
+            if top == "solver" and target == "solver":
+                mine, theirs = r.split(os.sep)[1], inc.split("/")[1]
+                if mine in STAGES and theirs in STAGES and STAGES.index(theirs) > STAGES.index(mine):
+                    problems.append(f"{r}: includes {inc} (solver's stages are {' <- '.join(STAGES)})")
+    # Sizes.
+    for path in sources(LIBRARY):
+        for start, n in functions(path):
+            if n > MAX_FUNCTION_LINES:
+                problems.append(f"{rel(path)}:{start}: a function of {n} lines (at most {MAX_FUNCTION_LINES})")
+    for path in sources(LAYERS + ["python", "bench", "tests", "scripts"], (".cpp", ".hpp", ".py")):
+        n = sum(1 for _ in open(path))
+        if n > MAX_FILE_LINES:
+            problems.append(f"{rel(path)}: {n} lines (at most {MAX_FILE_LINES})")
+    # Configuration and seeds.
+    for path in sources(LIBRARY):
+        code = strip_code(open(path).read())
+        for what, pattern in [("reads the environment", r"\b(getenv|secure_getenv|environ)\b"),
+                              ("derives a value from std::hash", r"\bstd::hash\b")]:
+            for m in re.finditer(pattern, code):
+                problems.append(f"{rel(path)}:{code.count(chr(10), 0, m.start()) + 1}: {what}")
+    for p in problems:
+        print(p)
+    print(f"house rules: {len(problems)} problem{'' if len(problems) == 1 else 's'}")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
