@@ -14,28 +14,16 @@ Runs go to runs/ab/<label>-<task>-<seed>/ and are not repeated (delete them to
 re-measure a rebuilt binary).
 """
 import argparse
-import importlib.machinery
-import importlib.util
 import json
 import os
 import statistics
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def load_compare():
-    """bench/compare (a script without .py) as a module: its run, history, hv_by, time_to."""
-    path = os.path.join(ROOT, "bench", "compare")
-    loader = importlib.machinery.SourceFileLoader("compare", path)
-    module = importlib.util.module_from_spec(importlib.util.spec_from_loader("compare", loader))
-    loader.exec_module(module)
-    return module
-
-
-compare = load_compare()
-history, hv_by, time_to = compare.history, compare.hv_by, compare.time_to
+from harness import runs  # bench/ is this script's folder
+from harness.paths import ROOT
+from harness.runs import history
+from harness.stats import hv_by, time_to
 
 
 def solve_hybrid(binary, task, seed, budget_s, out):
@@ -93,7 +81,7 @@ def main():
     for task in a.tasks:
         ref_front = json.load(open(os.path.join(ROOT, "bench", "reference", task + ".json")))
         ref = ref_front["hypervolume"]
-        bb = [history(compare.run("blackbox", task, s, trials=70000)) for s in a.bb_seeds]
+        bb = [history(runs.run("blackbox", task, s, trials=70000)) for s in a.bb_seeds]
         bb_hv = statistics.median(h[-1][1] for h in bb)
         bb_t = statistics.median(h[-1][0] for h in bb)
         runs = {label: [] for label in a.labels}

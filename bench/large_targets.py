@@ -3,7 +3,7 @@
 number of targets, per MUMPS ordering. The targets are ARM's pose (rpy 0,
 -pi/2, 0) on an n x n x n grid over ARM's box (x 0.3-0.6, y -0.2-0.2,
 z -0.3-0), n = 3, 5, 7, ...; each run is `rdopt design --problem GRID
---modules "Y P S F F P"` with RDOPT_IPOPT_OPTIONS=mumps_pivot_order=K.
+--modules "Y P S F F P" --ipopt-option mumps_pivot_order=K`.
 Prints a markdown table of medians over --reps runs.
 
   /usr/bin/python3 bench/large_targets.py --grid 3 5 7 --orders 7 2 6 0 --reps 3
@@ -55,11 +55,11 @@ def main():
             for order in a.orders:
                 if (order, n) in skip:
                     continue
-                env = dict(os.environ, RDOPT_IPOPT_OPTIONS=f"mumps_pivot_order={order}")
                 runs, fronts = [], []
                 for _ in range(a.reps):
-                    out = subprocess.run([a.rdopt, "design", "--problem", path, "--modules", a.modules],
-                                         env=env, capture_output=True, text=True, check=True).stdout
+                    out = subprocess.run([a.rdopt, "design", "--problem", path, "--modules", a.modules,
+                                          "--ipopt-option", f"mumps_pivot_order={order}"],
+                                         capture_output=True, text=True, check=True).stdout
                     m = SOLVE.search(out)
                     if not m:
                         sys.exit(f"large_targets.py: no solve line in rdopt's output:\n{out}")

@@ -36,9 +36,9 @@ target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(cli_tests rdopt)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
-# bench/compare's bookkeeping (which run serves which budget, the 10x verdict).
+# The benchmark harness (bench/harness/): which run serves which budget, the verdicts, the report.
 if(EXISTS /usr/bin/python3)
-  add_test(NAME Python.CompareHarnessBookkeeping
+  add_test(NAME Python.BenchmarkHarness
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/compare_test.py ${PROJECT_SOURCE_DIR})
 endif()
 

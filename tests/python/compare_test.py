@@ -1,10 +1,9 @@
 #!/usr/bin/python3
-"""bench/compare's bookkeeping on hand-made histories and run folders: which run
-serves which budget, the HV a budget reached, the time to a target, and the
-black box's >= 10x verdict with seeds that never got there."""
+"""The benchmark harness (bench/harness/) on hand-made histories and run folders:
+which run serves which budget, the HV a budget reached, the time to a target,
+the black box's >= 10x verdict with seeds that never got there, and a report
+written from the kept runs alone."""
 import contextlib
-import importlib.machinery
-import importlib.util
 import io
 import json
 import os
@@ -14,9 +13,8 @@ import tempfile
 import unittest
 
 ROOT = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(os.path.dirname(__file__)))
-_loader = importlib.machinery.SourceFileLoader("compare", os.path.join(ROOT, "bench", "compare"))
-compare = importlib.util.module_from_spec(importlib.util.spec_from_loader("compare", _loader))
-_loader.exec_module(compare)
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from harness import paths, report, runs as harness_runs, stats  # noqa: E402
 
 
 def make_run(runs, name, rows):
@@ -34,11 +32,11 @@ def make_run(runs, name, rows):
 class Harness(unittest.TestCase):
     def test_hv_by_and_time_to_read_the_history(self):
         h = [(0.5, 10.0, 0), (2.0, 30.0, 0), (7.0, 35.0, 0)]
-        self.assertEqual(compare.hv_by(h, 0.1), 0.0)
-        self.assertEqual(compare.hv_by(h, 2.0), 30.0)
-        self.assertEqual(compare.hv_by(h, 100), 35.0)
-        self.assertEqual(compare.time_to(h, 30.0), 2.0)
-        self.assertIsNone(compare.time_to(h, 36.0))
+        self.assertEqual(stats.hv_by(h, 0.1), 0.0)
+        self.assertEqual(stats.hv_by(h, 2.0), 30.0)
+        self.assertEqual(stats.hv_by(h, 100), 35.0)
+        self.assertEqual(stats.time_to(h, 30.0), 2.0)
+        self.assertIsNone(stats.time_to(h, 36.0))
 
     def test_the_longest_finished_run_serves_shorter_budgets(self):
         with tempfile.TemporaryDirectory() as runs:
@@ -47,149 +45,149 @@ class Harness(unittest.TestCase):
             make_run(runs, "arm-hybrid-900s-11", [(1, 1)])  # seed 11, not 1
             os.makedirs(os.path.join(runs, "arm-hybrid-1200s-1"))  # unfinished: no files
             make_run(runs, "arm-blackbox-70000t-1", [(1, 1)])  # a trial budget, not a wall budget
-            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs), (long, 600.0))
-            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 600, runs), (long, 600.0))
-            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 601, runs))
-            self.assertIsNone(compare.longest_run("hybrid", "leg", 1, 10, runs))
-            self.assertIsNone(compare.longest_run("blackbox", "arm", 1, 10, runs))
+            self.assertEqual(harness_runs.longest_run("hybrid", "arm", 1, 60, runs), (long, 600.0))
+            self.assertEqual(harness_runs.longest_run("hybrid", "arm", 1, 600, runs), (long, 600.0))
+            self.assertIsNone(harness_runs.longest_run("hybrid", "arm", 1, 601, runs))
+            self.assertIsNone(harness_runs.longest_run("hybrid", "leg", 1, 10, runs))
+            self.assertIsNone(harness_runs.longest_run("blackbox", "arm", 1, 10, runs))
 
     def test_ten_x_verdict(self):
         # All seeds got there: the median decides (20, 700, 900 s -> 700 s = 11.7x of 60 s).
-        _, v, met = compare.ten_x_verdict([20.0, 700.0, 900.0], [600, 900, 900], 60)
+        _, v, met = stats.ten_x_verdict([20.0, 700.0, 900.0], [600, 900, 900], 60)
         self.assertEqual(met, "met")
         self.assertIn("median 700 s", v)
-        _, _, met = compare.ten_x_verdict([20.0, 30.0, None], [600, 600, 600], 60)
+        _, _, met = stats.ten_x_verdict([20.0, 30.0, None], [600, 600, 600], 60)
         self.assertEqual(met, "not met")
         # Unreached seeds count as their run length, a lower bound.
-        per_seed, v, met = compare.ten_x_verdict([None, None, 50.0], [600, 600, 60], 60)
+        per_seed, v, met = stats.ten_x_verdict([None, None, 50.0], [600, 600, 60], 60)
         self.assertEqual(met, "met")  # median >= 600 s = 10x
         self.assertEqual(per_seed, "not in 600 s, not in 600 s, 50 s")
-        _, _, met = compare.ten_x_verdict([None, None, 50.0], [600, 60, 60], 60)
+        _, _, met = stats.ten_x_verdict([None, None, 50.0], [600, 60, 60], 60)
         self.assertEqual(met, "not decided by these runs (too short)")  # median >= 60 s says nothing
         # A seed that got there in 400 s is not the median when two unreached seeds only ran
         # 60 s: their true times may lie anywhere beyond 60 s, so the median is 400 s or more.
-        _, v, met = compare.ten_x_verdict([None, None, 400.0, None, None], [600, 600, 600, 60, 60], 60)
+        _, v, met = stats.ten_x_verdict([None, None, 400.0, None, None], [600, 600, 600, 60, 60], 60)
         self.assertEqual(met, "not decided by these runs (too short)")
         self.assertIn("median beyond 400 s", v)
         # Bracketed on both sides: 20, 30, >= 60, 700, 900 -> median between 60 and 700 s.
-        _, v, met = compare.ten_x_verdict([20.0, 30.0, None, 700.0, 900.0], [600, 600, 60, 900, 900], 60)
+        _, v, met = stats.ten_x_verdict([20.0, 30.0, None, 700.0, 900.0], [600, 600, 60, 900, 900], 60)
         self.assertIn("median between 60 and 700 s", v)
         self.assertEqual(met, "not decided by these runs (too short)")
         # ... and decided when the bracket lies below the bar: 20, 30, 40, >= 60, >= 60 -> 40 s.
-        _, v, met = compare.ten_x_verdict([20.0, 30.0, 40.0, None, None], [600, 600, 600, 60, 60], 60)
+        _, v, met = stats.ten_x_verdict([20.0, 30.0, 40.0, None, None], [600, 600, 600, 60, 60], 60)
         self.assertIn("median 40 s", v)
         self.assertEqual(met, "not met")
         # Even count: the two middle seeds.
-        _, v, met = compare.ten_x_verdict([100.0, 500.0, 700.0, None], [600, 600, 900, 900], 60)
+        _, v, met = stats.ten_x_verdict([100.0, 500.0, 700.0, None], [600, 600, 900, 900], 60)
         self.assertIn("median 600 s", v)
         self.assertEqual(met, "met")
 
     def test_time_to_a_target_is_a_median_over_all_seeds(self):
-        self.assertEqual(compare.fmt_time([3.0, 1.0, 2.0], 60), "2.0 s")
-        self.assertEqual(compare.fmt_time([3.0, None, 1.0], 60), "3.0 s (1 of 3 not reached in 60 s)")
-        self.assertEqual(compare.fmt_time([None, None, 26.3], 60),
+        self.assertEqual(stats.fmt_time([3.0, 1.0, 2.0], 60), "2.0 s")
+        self.assertEqual(stats.fmt_time([3.0, None, 1.0], 60), "3.0 s (1 of 3 not reached in 60 s)")
+        self.assertEqual(stats.fmt_time([None, None, 26.3], 60),
                          "median not reached in 60 s (1 of 3 seeds: 26.3 s)")
-        self.assertEqual(compare.fmt_time([None, None], 60), "not reached in 60 s")
+        self.assertEqual(stats.fmt_time([None, None], 60), "not reached in 60 s")
         # Runs of different lengths: an unreached 60-s run may still get there before 600 s.
         lengths = [600, 600, 60, 60, 60]
-        self.assertEqual(compare.fmt_time([28.0, None, None, None, 26.0], 600, lengths),
+        self.assertEqual(stats.fmt_time([28.0, None, None, None, 26.0], 600, lengths),
                          "median beyond 60.0 s, not reached in runs of 60-600 s (2 of 5 seeds: 26.0 s, 28.0 s)")
-        self.assertEqual(compare.fmt_time([28.0, 300.0, None, 2.0, 100.0], 600, lengths),
+        self.assertEqual(stats.fmt_time([28.0, 300.0, None, 2.0, 100.0], 600, lengths),
                          "median between 60.0 and 100.0 s (1 of 5 not reached in runs of 60-600 s)")
-        self.assertEqual(compare.fmt_time([28.0, 300.0, None, 2.0, 3.0], 600, lengths),
+        self.assertEqual(stats.fmt_time([28.0, 300.0, None, 2.0, 3.0], 600, lengths),
                          "28.0 s (1 of 5 not reached in runs of 60-600 s)")
-        self.assertEqual(compare.fmt_time([None, None, 5.0, 6.0, None], 600, [600, 600, 60, 60, 600]),
+        self.assertEqual(stats.fmt_time([None, None, 5.0, 6.0, None], 600, [600, 600, 60, 60, 600]),
                          "median not reached in 600 s (2 of 5 seeds: 5.0 s, 6.0 s)")  # the unreached ran 600 s
 
     def test_the_hybrids_time_to_the_black_boxs_hv_is_bracketed_like_the_others(self):
-        text, t = compare.hybrid_reach([3.0, 2.0, 9.0], [60, 60, 60], 20.0)
+        text, t = stats.hybrid_reach([3.0, 2.0, 9.0], [60, 60, 60], 20.0)
         self.assertEqual(t, 3.0)
         self.assertEqual(text, "3.00 s (median; 3 of 3 seeds within 60 s): 6.7x less than the black box, "
                                "6000x less than the paper.")
-        text, _ = compare.hybrid_reach([13.0], [600], 15.5)
+        text, _ = stats.hybrid_reach([13.0], [600], 15.5)
         self.assertIn("1.2x less than the black box", text)
-        text, _ = compare.hybrid_reach([0.1], [600], 15.5)
+        text, _ = stats.hybrid_reach([0.1], [600], 15.5)
         self.assertIn("155x less than the black box", text)
         # An unreached seed counts beyond its run, not dropped: 1, 3, 9, >= 600, >= 600 -> 9 s.
-        _, t = compare.hybrid_reach([3.0, None, 9.0, 1.0, None], [600, 600, 600, 600, 600], 20.0)
+        _, t = stats.hybrid_reach([3.0, None, 9.0, 1.0, None], [600, 600, 600, 600, 600], 20.0)
         self.assertEqual(t, 9.0)
         # One that ran only 5 s lies anywhere beyond 5 s: the median is 5-30 s, 30 s quoted.
-        text, t = compare.hybrid_reach([1.0, 3.0, None, 30.0, 40.0], [600, 600, 5, 600, 600], 20.0)
+        text, t = stats.hybrid_reach([1.0, 3.0, None, 30.0, 40.0], [600, 600, 5, 600, 600], 20.0)
         self.assertEqual(t, 30.0)
         self.assertTrue(text.startswith("30.00 s (median at most; at least 5.00 s; 4 of 5 seeds within 600 s): "
                                         "the black box gets there sooner"), text)
         # A 2-s run whose first generation ended at 3.1 s got there, but not within 2 s.
-        text, _ = compare.hybrid_reach([3.13], [2], 1.0)
+        text, _ = stats.hybrid_reach([3.13], [2], 1.0)
         self.assertIn("(median; 1 of 1 seeds in runs of 2 s)", text)
-        text, t = compare.hybrid_reach([None, None, 2.0], [600, 600, 600], 20.0)
+        text, t = stats.hybrid_reach([None, None, 2.0], [600, 600, 600], 20.0)
         self.assertIsNone(t)
         self.assertIn("median beyond 600.00 s", text)
 
     def test_formatting_names_the_seeds_a_cell_covers(self):
-        self.assertEqual(compare.fmt([50.0], 100.0), "50.00 % (1 seed)")
-        self.assertEqual(compare.fmt([50.0, 40.0, 60.0], 100.0, of=5), "50.00 % (40.00-60.00) (3 seeds)")
-        self.assertEqual(compare.fmt([50.0, 40.0], 100.0, of=2), "45.00 % (40.00-50.00)")
-        self.assertEqual(compare.run_lengths([(1, 600.0), (2, 60.0), (3, 60.0)]),
+        self.assertEqual(stats.fmt([50.0], 100.0), "50.00 % (1 seed)")
+        self.assertEqual(stats.fmt([50.0, 40.0, 60.0], 100.0, of=5), "50.00 % (40.00-60.00) (3 seeds)")
+        self.assertEqual(stats.fmt([50.0, 40.0], 100.0, of=2), "45.00 % (40.00-50.00)")
+        self.assertEqual(stats.run_lengths([(1, 600.0), (2, 60.0), (3, 60.0)]),
                          "runs of 600 s (seed 1), 60 s (seeds 2 3)")
-        self.assertEqual(compare.run_lengths([(1, 60.0), (2, 60.0)]), "runs of 60 s")
+        self.assertEqual(stats.run_lengths([(1, 60.0), (2, 60.0)]), "runs of 60 s")
 
     def test_runs_that_ended_before_their_budget_are_named(self):
         full = [(1.0, 5.0, 0), (599.9, 6.0, 0)]
-        self.assertEqual(compare.early_ends([(1, 600.0, full), (2, 60.0, [(59.5, 4.0, 0)])]), "")
-        self.assertEqual(compare.early_ends([(1, 600.0, full), (2, 600.0, [(3.0, 5.0, 0), (107.4, 6.0, 0)]),
+        self.assertEqual(stats.early_ends([(1, 600.0, full), (2, 60.0, [(59.5, 4.0, 0)])]), "")
+        self.assertEqual(stats.early_ends([(1, 600.0, full), (2, 600.0, [(3.0, 5.0, 0), (107.4, 6.0, 0)]),
                                              (3, 60.0, [(50.2, 4.0, 0)])]),
                          " (ended on their own: seed 2 after 107 s, seed 3 after 50 s)")
-        self.assertEqual(compare.early_ends([(1, 600.0, [])]), "")
+        self.assertEqual(stats.early_ends([(1, 600.0, [])]), "")
 
     def test_an_unfinished_solve_is_not_a_finished_run(self):
         # rdopt solve snapshots front.json while it runs: its run.sqlite decides.
         with tempfile.TemporaryDirectory() as runs:
             d = make_run(runs, "arm-hybrid-600s-1", [(1.0, 30.0)])
-            self.assertTrue(compare.complete(d))  # no store: the Optuna peer's layout
+            self.assertTrue(harness_runs.complete(d))  # no store: the Optuna peer's layout
             con = sqlite3.connect(os.path.join(d, "run.sqlite"))
             con.execute("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)")
             con.execute("INSERT INTO meta VALUES ('complete', '0')")
             con.commit()
-            self.assertFalse(compare.complete(d))
-            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 60, runs))
+            self.assertFalse(harness_runs.complete(d))
+            self.assertIsNone(harness_runs.longest_run("hybrid", "arm", 1, 60, runs))
             con.execute("UPDATE meta SET value = '1' WHERE key = 'complete'")
             con.commit()
             con.close()
-            self.assertTrue(compare.complete(d))
-            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs), (d, 600.0))
+            self.assertTrue(harness_runs.complete(d))
+            self.assertEqual(harness_runs.longest_run("hybrid", "arm", 1, 60, runs), (d, 600.0))
             os.remove(os.path.join(d, "front.json"))
-            self.assertFalse(compare.complete(d))
+            self.assertFalse(harness_runs.complete(d))
             # Set aside, not resumed: the next run starts clean; an older copy is replaced.
             with contextlib.redirect_stderr(io.StringIO()):
-                aside = compare.set_aside(d)
+                aside = harness_runs.set_aside(d)
             self.assertFalse(os.path.exists(d))
             self.assertTrue(os.path.exists(os.path.join(aside, "history.csv")))
             make_run(runs, "arm-hybrid-600s-1", [(2.0, 31.0)])
             with contextlib.redirect_stderr(io.StringIO()):
-                self.assertEqual(compare.set_aside(d), aside)
+                self.assertEqual(harness_runs.set_aside(d), aside)
             self.assertEqual(open(os.path.join(aside, "history.csv")).read().splitlines()[1], "2.0,0,0,31.0")
-            self.assertIsNone(compare.set_aside(d))
+            self.assertIsNone(harness_runs.set_aside(d))
 
     def test_a_kept_history_reads_the_same_as_the_whole(self):
         rows = [[f"{0.5 * i}", str(50 * i), str(50 * i), f"{hv}"] for i, hv in
                 enumerate([1.0, 1.0, 2.0, 2.0, 1.5, 3.0, 3.0, 3.0])]
-        kept = compare.thin(rows, 3)
+        kept = harness_runs.thin(rows, 3)
         self.assertEqual([r[0] for r in kept], ["0.0", "1.0", "2.5", "3.5"])  # first, rises, last
         with tempfile.TemporaryDirectory() as tmp:
             runs, archive = os.path.join(tmp, "runs"), os.path.join(tmp, "kept")
             d = make_run(runs, "arm-optuna-70000t-4", [(0.5 * i, hv) for i, hv in
                                                         enumerate([1.0, 1.0, 2.0, 2.0, 1.5, 3.0, 3.0, 3.0])])
-            whole = compare.history(d)
-            k = compare.keep(d, archive)
+            whole = harness_runs.history(d)
+            k = harness_runs.keep(d, archive)
             self.assertEqual(k, os.path.join(archive, "arm-optuna-70000t-4"))
-            part = compare.history(k)
+            part = harness_runs.history(k)
             self.assertEqual(len(part), 4)
             for t in [0, 0.4, 0.5, 1.0, 1.2, 2.5, 3.4, 3.5, 99]:
-                self.assertEqual(compare.hv_by(part, t), compare.hv_by(whole, t), t)
+                self.assertEqual(stats.hv_by(part, t), stats.hv_by(whole, t), t)
             for target in [0.5, 1.0, 1.9, 2.0, 3.0, 3.1]:
-                self.assertEqual(compare.time_to(part, target), compare.time_to(whole, target), target)
+                self.assertEqual(stats.time_to(part, target), stats.time_to(whole, target), target)
             self.assertEqual((part[0], part[-1]), (whole[0], whole[-1]))
-            self.assertTrue(compare.complete(k))
+            self.assertTrue(harness_runs.complete(k))
             with open(os.path.join(k, "kept.json")) as f:
                 info = json.load(f)
             self.assertEqual((info["history_rows"], info["rows_kept"]), (8, 4))
@@ -202,40 +200,40 @@ class Harness(unittest.TestCase):
             make_run(runs, "arm-optuna-70000t-2", [(3000, 37.0)])
             make_run(runs, "arm-optuna-70000t-3", [(3000, 37.0)])
             os.remove(os.path.join(runs, "arm-optuna-70000t-3", "front.json"))  # still running
-            self.assertEqual(compare.keep_all(runs, archive), ["arm-hybrid-600s-1", "arm-optuna-70000t-2"])
+            self.assertEqual(harness_runs.keep_all(runs, archive), ["arm-hybrid-600s-1", "arm-optuna-70000t-2"])
             import shutil
             shutil.rmtree(runs)  # a new machine: runs/ is gone, the kept histories are not
-            self.assertEqual(compare.longest_run("hybrid", "arm", 1, 60, runs, archive),
+            self.assertEqual(harness_runs.longest_run("hybrid", "arm", 1, 60, runs, archive),
                              (os.path.join(archive, "arm-hybrid-600s-1"), 600.0))
-            self.assertIsNone(compare.longest_run("hybrid", "arm", 1, 60, runs))  # not asked to look there
+            self.assertIsNone(harness_runs.longest_run("hybrid", "arm", 1, 60, runs))  # not asked to look there
             # A kept run is not run again (there is no rdopt here to run it).
-            compare.RDOPT = os.path.join(tmp, "no-rdopt")
-            self.assertEqual(compare.run("optuna", "arm", 2, trials=70000, runs=runs, archive=archive),
+            paths.RDOPT = os.path.join(tmp, "no-rdopt")
+            self.assertEqual(harness_runs.run("optuna", "arm", 2, trials=70000, runs=runs, archive=archive),
                              os.path.join(archive, "arm-optuna-70000t-2"))
             with self.assertRaises(OSError), contextlib.redirect_stderr(io.StringIO()):
-                compare.run("blackbox", "arm", 3, trials=70000, runs=runs, archive=archive)
+                harness_runs.run("blackbox", "arm", 3, trials=70000, runs=runs, archive=archive)
 
     def test_no_run_reports_the_kept_runs_and_lists_the_rest(self):
         with tempfile.TemporaryDirectory() as root:
-            saved = compare.ROOT, compare.ARCHIVE
-            compare.ROOT, compare.ARCHIVE = root, os.path.join(root, "bench", "runs")
+            saved = paths.ROOT, paths.ARCHIVE
+            paths.ROOT, paths.ARCHIVE = root, os.path.join(root, "bench", "runs")
             try:
                 runs = os.path.join(root, "runs", "compare")
                 make_run(runs, "arm-hybrid-60s-1", [(1.0, 30.0), (50.0, 34.0)])
                 make_run(runs, "arm-hybrid-60s-2", [(2.0, 32.0)])
                 make_run(runs, "arm-optuna-70000t-4", [(10.0, 20.0), (3000.0, 33.0)])
-                compare.keep_all(runs, compare.ARCHIVE)
+                harness_runs.keep_all(runs, paths.ARCHIVE)
                 import shutil
                 shutil.rmtree(runs)
                 out = os.path.join(root, "B.md")
-                sys.argv = ["compare", "--no-run", "--tasks", "arm", "--seeds", "1", "2", "--peer-seeds", "4",
-                            "--budgets", "10", "60", "--methods", "hybrid", "blackbox", "optuna", "--out", out]
+                argv = ["--no-run", "--tasks", "arm", "--seeds", "1", "2", "--peer-seeds", "4",
+                        "--budgets", "10", "60", "--methods", "hybrid", "blackbox", "optuna", "--out", out]
                 with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-                    compare.main()
+                    report.main(argv)
                 with open(out) as f:
                     text = f.read()
             finally:
-                compare.ROOT, compare.ARCHIVE = saved
+                paths.ROOT, paths.ARCHIVE = saved
         self.assertIn("| hybrid | 31.0000 (30.0000-32.0000) | 33.0000 (32.0000-34.0000) | - |", text)
         self.assertIn("| blackbox | no finished runs | - | - |", text)
         # The peer's 60-s run is missing, its 70,000-trial run is kept.
@@ -247,24 +245,60 @@ class Harness(unittest.TestCase):
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
-            held = compare.lock_runs(runs)
+            held = harness_runs.lock_runs(runs)
             with self.assertRaises(SystemExit) as e, contextlib.redirect_stderr(io.StringIO()) as err:
-                compare.lock_runs(runs)
+                harness_runs.lock_runs(runs)
             self.assertIn("another bench/compare is running", err.getvalue())
             self.assertEqual(e.exception.code, 2)
             held.close()
-            compare.lock_runs(runs).close()
+            harness_runs.lock_runs(runs).close()
 
     def test_trial_budget_seeds_per_method_and_per_task(self):
-        t = compare.parse_trial_seeds(["optuna=1", "optuna:leg=1,2,3"])
-        self.assertEqual(compare.trial_seeds(t, "optuna", "leg", [1, 2, 3, 4, 5]), [1, 2, 3])
-        self.assertEqual(compare.trial_seeds(t, "optuna", "arm", [1, 2, 3, 4, 5]), [1])
-        self.assertEqual(compare.trial_seeds(t, "blackbox", "arm", [1, 2, 3, 4, 5]), [1, 2, 3, 4, 5])
+        t = stats.parse_trial_seeds(["optuna=1", "optuna:leg=1,2,3"])
+        self.assertEqual(stats.trial_seeds(t, "optuna", "leg", [1, 2, 3, 4, 5]), [1, 2, 3])
+        self.assertEqual(stats.trial_seeds(t, "optuna", "arm", [1, 2, 3, 4, 5]), [1])
+        self.assertEqual(stats.trial_seeds(t, "blackbox", "arm", [1, 2, 3, 4, 5]), [1, 2, 3, 4, 5])
         for bad in ["optuna", "optuna=", "optuna=1,x", "peer=1", "optuna:leg=0"]:
             with self.assertRaises(SystemExit) as e, contextlib.redirect_stderr(io.StringIO()) as err:
-                compare.parse_trial_seeds([bad])
+                stats.parse_trial_seeds([bad])
             self.assertIn("--trial-seeds-for", err.getvalue())
             self.assertEqual(e.exception.code, 2, bad)
+
+
+class Provenance(unittest.TestCase):
+    def test_a_kept_runs_build_and_machine_reach_the_report(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs_dir, archive = os.path.join(tmp, "runs"), os.path.join(tmp, "kept")
+            d = make_run(runs_dir, "arm-hybrid-60s-1", [(1.0, 30.0)])
+            with open(os.path.join(d, "provenance.json"), "w") as f:
+                json.dump({"source": "abc1234", "machine": "box (2 cores, x86_64)"}, f)
+            make_run(runs_dir, "arm-hybrid-60s-2", [(1.0, 31.0)])  # made by hand: no provenance
+            kept = [harness_runs.keep(os.path.join(runs_dir, n), archive) for n in ["arm-hybrid-60s-1", "arm-hybrid-60s-2"]]
+            m = report.MethodRuns("hybrid", wall=[(i + 1, harness_runs.history(k), 60.0, k) for i, k in enumerate(kept)])
+            line = report.provenance_line([m])
+            self.assertIn("hybrid: 1 run of abc1234 on box (2 cores, x86_64), finished ", line)
+            self.assertIn("hybrid: 1 run of build not recorded on ", line)
+
+
+class Fronts(unittest.TestCase):
+    def test_a_digest_leaves_out_the_wall_time_only(self):
+        from harness import fronts
+        with tempfile.TemporaryDirectory() as tmp:
+            def front(wall, e_task):
+                d = os.path.join(tmp, f"{wall}-{e_task}")
+                os.makedirs(d)
+                with open(os.path.join(d, "front.json"), "w") as f:
+                    f.write(json.dumps({"designs": [{"e_task": e_task}], "hypervolume": 1.5, "wall_time_s": wall},
+                                       indent=1))
+                return fronts.digest(d)
+            a, b, c = front(1.0, 0.5), front(2.0, 0.5), front(1.0, 0.25)
+            self.assertEqual(a, b)
+            self.assertNotEqual(a[2], c[2])
+            self.assertEqual(a[:2], (1, "1.5000000"))
+            path = os.path.join(tmp, "table.md")
+            with open(path, "w") as f:
+                f.write(fronts.table({"arm-hybrid-1": a, "leg-blackbox-2": c}, "a test"))
+            self.assertEqual(fronts.read_table(path), {"arm-hybrid-1": a, "leg-blackbox-2": c})
 
 
 if __name__ == "__main__":
