@@ -60,6 +60,19 @@ class ProgressPrinter {
   double last_ = -1e300;
 };
 
+/// While one lives, SIGINT and SIGTERM only set a flag (a long run stops
+/// cleanly after the generation or batch in flight and writes its files);
+/// the default handlers are back once it is gone.
+class StopOnSignal {
+ public:
+  StopOnSignal();
+  ~StopOnSignal();
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  /// Whether a signal asked to stop.
+  static bool requested();
+};
+
 /// Fixed-point with `digits` decimals.
 std::string fixed(double x, int digits);
 /// "[0.1, -0.2]" with `digits` decimals.

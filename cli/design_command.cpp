@@ -44,6 +44,12 @@ void run_design(const DesignArgs& a) {
   o.ik.backend = parse_ik_backend(a.ik_backend);
   o.ipopt_print_level = a.solve.ipopt_print_level;
   o.ipopt_options = a.solve.ipopt_options;
+  for (const std::string& item : o.ipopt_options) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw UserError("--ipopt-option: expected NAME=VALUE, got '" + item + "'");
+    }
+  }
   solver::StructureFront f;
   try {
     f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o)

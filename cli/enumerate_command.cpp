@@ -1,8 +1,6 @@
 // rdopt enumerate: the reference front of a problem by solving every canonical
 // structure (thoroughly), resumable through the run's SQLite store.
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
@@ -18,8 +16,6 @@ namespace rdopt::cli {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
 
 struct EnumerateArgs {
   std::string problem;
@@ -79,19 +75,18 @@ void run_enumerate(const EnumerateArgs& a) {
   SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
   o.store = &evaluations;
   ProgressPrinter progress(0.5, 30.0);
-  g_stop = false;
   o.on_progress = [&](const solver::SearchProgress& p) {
     char line[160];
     std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld  front %zu  HV %.4f", p.elapsed_s, p.trials,
                   p.max_trials, p.front_size, p.hypervolume);
     progress.update(p.elapsed_s, line);
-    return !g_stop.load();
+    return !StopOnSignal::requested();
   };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  solver::EnumerationResult r = solver::enumerate_structures(problem, o);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  solver::EnumerationResult r;
+  {
+    StopOnSignal stop;
+    r = solver::enumerate_structures(problem, o);
+  }
   progress.finish();
 
   if (a.resume) {

@@ -1,8 +1,6 @@
 // rdopt solve: a Pareto front for a problem, written into a run folder.
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -20,8 +18,6 @@ namespace rdopt::cli {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct SolveArgs {
   std::string method = "hybrid";
@@ -267,14 +263,13 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
       last_snapshot = p.elapsed_s + took;
       snapshot_interval = std::max(10.0, 10.0 * took);
     }
-    return !g_interrupted.load();
+    return !StopOnSignal::requested();
   };
-  g_interrupted = false;
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
-  solver::SearchResult s = solver::run_search(problem, o);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  solver::SearchResult s;
+  {
+    StopOnSignal stop;
+    s = solver::run_search(problem, o);
+  }
   progress.finish();
   return s;
 }

@@ -23,7 +23,8 @@ add_executable(solver_tests
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
   solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
-  solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp)
+  solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp
+  solver/search/search_test.cpp)
 target_link_libraries(solver_tests PRIVATE rdopt::solver GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)

@@ -24,7 +24,7 @@ Budget default_budget(Method method) {
 }
 
 Budget budget_or_default(Method method, const Budget& given) {
-  return given.seconds || given.count > 0 ? given : default_budget(method);
+  return given.seconds || given.count != 0 ? given : default_budget(method);
 }
 
 }  // namespace rdopt::solver

@@ -31,7 +31,8 @@ struct Budget {
 /// The budget of a search given none: the hybrid 60 s, the black box 70,000
 /// trials (the paper's). The command line and the Python module take it from here.
 Budget default_budget(Method method);
-/// `given` if it sets a limit, else default_budget(method).
+/// `given` if it sets anything (a bad value is then refused by validate), else
+/// default_budget(method).
 Budget budget_or_default(Method method, const Budget& given);
 
 }  // namespace rdopt::solver

@@ -1,0 +1,95 @@
+#include "solver/search/search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "fixtures/problems.hpp"
+#include "solver/inner/joint_nlp.hpp"
+#include "solver/search/blackbox.hpp"
+#include "solver/search/enumerate.hpp"
+#include "solver/search/hybrid.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+// `call` throws std::invalid_argument whose message names `field`.
+template <typename F>
+void expect_refused(F call, const std::string& field) {
+  try {
+    call();
+    ADD_FAILURE() << "accepted a bad " << field;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(Budget, DefaultsAreWrittenOnceAndABudgetMustEnd) {
+  EXPECT_EQ(default_budget(Method::kHybrid).seconds, 60.0);
+  EXPECT_EQ(default_budget(Method::kHybrid).count, 0);
+  EXPECT_FALSE(default_budget(Method::kBlackBox).seconds.has_value());
+  EXPECT_EQ(default_budget(Method::kBlackBox).count, 70000);
+  EXPECT_EQ(budget_or_default(Method::kHybrid, {}).seconds, 60.0);
+  EXPECT_EQ(budget_or_default(Method::kHybrid, {.count = 150}).count, 150);
+  EXPECT_FALSE(budget_or_default(Method::kHybrid, {.count = 150}).seconds.has_value());
+  EXPECT_EQ(HybridOptions{}.budget.seconds, default_budget(Method::kHybrid).seconds);
+  EXPECT_EQ(BlackBoxOptions{}.budget.count, default_budget(Method::kBlackBox).count);
+  expect_refused([] { Budget{}.validate(); }, "time or a work limit");
+  for (double bad : {0.0, -1.0, std::nan("")}) expect_refused([bad] { Budget{.seconds = bad}.validate(); }, "seconds");
+  expect_refused([] { Budget{.count = -3}.validate(); }, "count");
+  EXPECT_EQ(method_from_string("hybrid"), Method::kHybrid);
+  EXPECT_EQ(method_from_string("blackbox"), Method::kBlackBox);
+  EXPECT_FALSE(method_from_string("Hybrid").has_value());
+  EXPECT_STREQ(to_string(Method::kBlackBox), "blackbox");
+}
+
+// Every options struct checks itself, whoever filled it in: a bad value is
+// refused with the field's name; the defaults pass.
+TEST(Options, EveryStructRefusesABadValueByName) {
+  IkOptions{}.validate();
+  StructureSolveOptions{}.validate();
+  JointNlpOptions{}.validate();
+  Nsga2Options{}.validate();
+  HybridOptions{}.validate();
+  BlackBoxOptions{}.validate();
+  EnumerateOptions{}.validate();
+  SearchOptions{}.validate();
+  expect_refused([] { IkOptions{.tolerance = 0}.validate(); }, "tolerance");
+  expect_refused([] { IkOptions{.max_starts = 0}.validate(); }, "max_starts");
+  expect_refused([] { StructureSolveOptions{.sweep_points = 0}.validate(); }, "sweep_points");
+  expect_refused([] { StructureSolveOptions{.ik = {.max_iterations = 0}}.validate(); }, "max_iterations");
+  expect_refused([] { StructureSolveOptions{.ipopt_options = {"tol"}}.validate(); }, "name=value");
+  expect_refused([] { JointNlpOptions{.print_level = 13}.validate(); }, "print_level");
+  expect_refused([] { Nsga2Options{.population_size = 1}.validate(); }, "population_size");
+  expect_refused([] { Nsga2Options{.mutation_prob = 1.5}.validate(); }, "mutation_prob");
+  expect_refused([] { HybridOptions{.workers = 0}.validate(); }, "workers");
+  expect_refused([] { HybridOptions{.crossover_prob = 2}.validate(); }, "crossover_prob");
+  expect_refused([] { HybridOptions{.fill = {.adaptive_points = -1}}.validate(); }, "adaptive_points");
+  expect_refused([] { BlackBoxOptions{.budget = {}}.validate(); }, "time or a work limit");
+  expect_refused([] { EnumerateOptions{.batch = 0}.validate(); }, "batch");
+  expect_refused([] { SearchOptions{.workers = 257}.validate(); }, "workers");
+  expect_refused([] { SearchOptions{.ik_starts = 0}.validate(); }, "ik_starts");
+  // The searches check before they start.
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  expect_refused([&] { run_hybrid(arm, {.budget = {.seconds = -1.0}}); }, "seconds");
+  expect_refused([&] { run_blackbox(arm, {.workers = -2}); }, "workers");
+  expect_refused([&] { run_search(arm, {.method = Method::kBlackBox, .budget = {.count = -1}}); }, "count");
+}
+
+// The command line's and the Python module's way in: the method's default
+// budget when none is given, and the same front as the search called directly.
+TEST(RunSearch, IsTheSearchWithTheUsersSettings) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const SearchResult a = run_search(arm, {.method = Method::kBlackBox, .budget = {.count = 200}, .seed = 4});
+  const SearchResult b = run_blackbox(arm, {.budget = {.count = 200}, .seed = 4});
+  ASSERT_EQ(a.trials.size(), 200u);
+  ASSERT_EQ(a.archive.size(), b.archive.size());
+  for (std::size_t i = 0; i < a.archive.size(); ++i) {
+    EXPECT_EQ(a.archive.entries()[i].point, b.archive.entries()[i].point);
+  }
+}
+
+}  // namespace
+}  // namespace rdopt::solver
