@@ -23,6 +23,20 @@ inline const CLI::Validator kSeed(
     },
     "SEED");
 
+/// --trials, --structures: a whole number from 1 to 10^12 (CLI11 would clamp a
+/// larger one to the type's maximum; 10^12 trials would take years).
+inline const CLI::Validator kCount(
+    [](std::string& text) {
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+        return "must be a whole number from 1, got '" + text + "'";
+      }
+      errno = 0;
+      const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+      if (errno == ERANGE || v > 1000000000000ULL) return "must be at most 1000000000000, got " + text;
+      return v == 0 ? "must be positive, got 0" : std::string();
+    },
+    "COUNT");
+
 /// A finite number > 0 (kPositive) or >= 0 (kNonNegative).
 inline CLI::Validator finite_at_least(double lowest, bool strict, const char* name) {
   return CLI::Validator(

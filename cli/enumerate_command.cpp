@@ -98,11 +98,13 @@ void run_enumerate(const EnumerateArgs& a) {
     }
     r.search.history = std::move(merged);
   }
-  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}, {"complete", r.complete ? "1" : "0"}});
+  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}});
   solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
   front.wall_time_s = before + r.search.wall_time_s;
-  write_run_files(dir, front, r.search);
-  write_report(dir, problem, front, r.search.trials, {"enumerate", "every canonical structure", a.seed, std::nullopt});
+  write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
+    write_run_files(dir, front, r.search);
+    write_report(dir, problem, front, r.search.trials, {"enumerate", "every canonical structure", a.seed, std::nullopt});
+  });
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
   std::printf("structures   %zu canonical: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",

@@ -153,4 +153,16 @@ void SqliteEvaluationStore::store(const std::vector<std::pair<std::string, std::
   store_.store_evaluations(batch, {{"elapsed_s", fixed(elapsed(), 3)}});
 }
 
+void write_outputs_then_mark_complete(RunStore& store, const fs::path& dir, bool complete,
+                                      const std::string& resume_command, const std::function<void()>& write) {
+  store.put_meta({{"complete", "0"}});
+  try {
+    write();
+  } catch (const UserError& e) {
+    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable: '" + resume_command +
+                    "' writes its files again");
+  }
+  if (complete) store.put_meta({{"complete", "1"}});
+}
+
 }  // namespace rdopt::cli

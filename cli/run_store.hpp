@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -51,6 +52,12 @@ class RunStore {
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
 };
+
+/// Writes a run's output files (`write`), and only then marks the run complete
+/// (if `complete`): a failed write (a full disk) leaves it resumable, and the
+/// error says so with `resume_command`.
+void write_outputs_then_mark_complete(RunStore& store, const std::filesystem::path& dir, bool complete,
+                                      const std::string& resume_command, const std::function<void()>& write);
 
 /// The solver's EvaluationStore over a RunStore; every batch also records the
 /// run's elapsed time (earlier sessions plus this one) in the same transaction.

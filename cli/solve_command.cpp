@@ -218,6 +218,10 @@ void check_settings(const SolveArgs& a) {
     throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
   }
   if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
+  if (!budget_of(a).seconds && budget_of(a).count == 0) {
+    throw UserError("--time " + model::format_number(a.time) + " is no time limit; give --" +
+                    (m == solver::Method::kBlackBox ? "trials" : "structures") + " as well (or a finite --time)");
+  }
   if (a.starts < 1) throw UserError("--starts must be at least 1");
   parse_ik_backend(a.ik_backend);
 }
@@ -285,10 +289,12 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
     }
     s.history = std::move(merged);
   }
-  run.store->put_meta({{"elapsed_s", fixed(evaluations.elapsed(), 3)}, {"complete", s.stopped_early ? "0" : "1"}});
+  run.store->put_meta({{"elapsed_s", fixed(evaluations.elapsed(), 3)}});
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
-  write_run_files(a.out, front, s);
-  write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem)});
+  write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, "rdopt solve --resume " + a.out, [&] {
+    write_run_files(a.out, front, s);
+    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem)});
+  });
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s,report.html,front.svg,designs/,urdf/}\n",
               a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");
@@ -317,9 +323,12 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");
   cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder with its settings; with a larger --trials, --structures or --time, extend it (also once complete)");
-  CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)");
-  CLI::Option* time = cmd->add_option("--time", args->time, "Wall-clock budget in seconds (hybrid default: 60)");
-  CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)");
+  CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)")
+                            ->check(kCount);
+  CLI::Option* time = cmd->add_option("--time", args->time,
+                                      "Wall-clock budget in seconds (hybrid default: 60; inf or 1e9 and more: none)");
+  CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)")
+                                ->check(kCount);
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_option("--workers", args->workers, "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();

@@ -202,7 +202,6 @@ IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eige
 
 IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds,
                               std::uint64_t stream) {
-  using Clock = std::chrono::steady_clock;
   const auto start_time = Clock::now();
   const int n = chain_.num_joints();
   IkResult best;

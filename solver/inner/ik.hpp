@@ -28,6 +28,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/core/clock.hpp"
 #include "model/chain.hpp"
 #include "problems/problem.hpp"
 #include "solver/front/result.hpp"

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/core/clock.hpp"
 #include "model/chain.hpp"
 
 namespace rdopt::solver {
@@ -45,7 +46,7 @@ struct JointNlpOptions {
   int max_iterations = 100;
   double tolerance = 1e-9;      ///< Ipopt's tol
   /// Wall-clock deadline, enforced in Ipopt's intermediate callback.
-  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  std::optional<Clock::time_point> deadline = std::nullopt;
   /// A warm start: a small initial barrier parameter keeps Ipopt near x0.
   bool warm_start = false;
   /// Damping added to the Gauss-Newton Hessian's diagonal (Levenberg-Marquardt

@@ -311,7 +311,7 @@ class JointTnlp final : public Ipopt::TNLP {
       reached_target_ = true;
       return false;
     }
-    if (o_.deadline && std::chrono::steady_clock::now() > *o_.deadline) {
+    if (o_.deadline && Clock::now() > *o_.deadline) {
       timed_out_ = true;
       return false;
     }

@@ -169,7 +169,8 @@ void StructureSolveOptions::validate() const {
   require(branch_threshold >= 0, "branch_threshold must not be negative");
   require(nlp_max_iterations >= 1, "nlp_max_iterations must be at least 1");
   require(nlp_tolerance > 0 && top_tolerance > 0, "nlp_tolerance and top_tolerance must be > 0");
-  require(!time_budget || time_budget->count() >= 0, "time_budget must not be negative");
+  require(!time_budget || (time_budget->count() >= 0 && time_budget->count() < 1e9),
+          "time_budget must be from 0 to 1e9 s");
   require(rigid_points >= 2, "rigid_points must be at least 2");
   ik.validate();
   JointNlpOptions{.print_level = ipopt_print_level, .ipopt_options = ipopt_options}.validate();

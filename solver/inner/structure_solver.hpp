@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "solver/core/clock.hpp"
 #include "problems/problem.hpp"
 #include "solver/core/random.hpp"
 #include "solver/inner/joint_nlp.hpp"
@@ -30,7 +31,6 @@ class StructureSolver {
   StructureFront run_at(double length_sum, const std::vector<Solution>& warm);
 
  private:
-  using Clock = std::chrono::steady_clock;
 
   /// A point of the solve: reduced lengths, a joint vector and error per target.
   struct State {

@@ -16,7 +16,7 @@ std::string ByteReader::str() {
 std::vector<double> ByteReader::f64s() {
   const std::size_t n = count(sizeof(double));
   std::vector<double> v(n);
-  std::memcpy(v.data(), in_.data() + pos_, n * sizeof(double));
+  if (n > 0) std::memcpy(v.data(), in_.data() + pos_, n * sizeof(double));  // v.data() may be null for n = 0
   pos_ += n * sizeof(double);
   return v;
 }

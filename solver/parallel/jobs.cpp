@@ -32,7 +32,7 @@ std::string run_screen(const problems::Problem& problem, const ScreenJob& job) {
   ScreenReply reply;
   const auto targets = problem.target_poses();
   for (std::size_t i = 0; i < job.canonical.size(); ++i) {
-    if (job.deadline && std::chrono::steady_clock::now() >= *job.deadline) break;
+    if (job.deadline && Clock::now() >= *job.deadline) break;
     const model::Structure types = canonicalize(model::parse_structure(job.canonical[i])).types;
     reply.emplace_back();
     for (const auto& L : job.lengths[i]) reply.back().push_back(solve_task(problem.make_chain({types, L}), targets, job.ik).q);
@@ -43,7 +43,7 @@ std::string run_screen(const problems::Problem& problem, const ScreenJob& job) {
 std::string run_structure(const problems::Problem& problem, StructureJob job) {
   if (job.deadline) {
     const std::chrono::duration<double> left =
-        std::max(*job.deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero());
+        std::max(*job.deadline - Clock::now(), Clock::duration::zero());
     job.options.time_budget = std::min(job.options.time_budget.value_or(left), left);
   }
   const CanonicalStructure s = canonicalize(model::parse_structure(job.canonical));

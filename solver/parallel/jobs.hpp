@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/core/clock.hpp"
 #include "problems/problem.hpp"
 #include "solver/inner/structure_solve.hpp"
 
@@ -27,7 +28,7 @@ struct StructureJob {
   /// The run's end (steady clock, the same in every worker process): a job
   /// that waited in the pool's queue gets at most what is left of the run,
   /// whatever its options.time_budget. Not part of the job's store key.
-  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
   requires std::same_as<std::remove_const_t<T>, StructureJob>
@@ -44,7 +45,7 @@ struct ScreenJob {
   /// The worker screens no structure after this instant (steady clock, which
   /// is the machine's monotonic clock, the same in every worker process); the
   /// ones left are not in the reply. Not part of the job's store key.
-  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
   requires std::same_as<std::remove_const_t<T>, ScreenJob>

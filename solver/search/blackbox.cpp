@@ -12,7 +12,6 @@
 
 namespace rdopt::solver {
 
-using Clock = std::chrono::steady_clock;
 
 model::Design decode_genome(const Genome& genome) {
   model::Design d;
@@ -95,7 +94,7 @@ struct Generation {
 class BlackBoxSearch {
  public:
   BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
-      : problem_(problem), o_(o), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
+      : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
         sampler_(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
                  problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, streams::kBlackBoxSampler))),
         pool_(o.workers) {
@@ -127,6 +126,10 @@ class BlackBoxSearch {
   }
 
  private:
+  static BlackBoxOptions with_normalized_budget(BlackBoxOptions o) {
+    o.budget = o.budget.normalized();
+    return o;
+  }
   template <typename Options>
   static Options seeded(Options o, std::uint64_t seed) {
     o.seed = seed;
@@ -237,7 +240,7 @@ class BlackBoxSearch {
   }
 
   const problems::Problem& problem_;
-  const BlackBoxOptions& o_;
+  const BlackBoxOptions o_;
   const IkOptions ik_;
   Nsga2 sampler_;
   ThreadPool pool_;

@@ -22,7 +22,6 @@ StructureSolveOptions thorough_solve_options() {
   o.branch_rounds = 3;
   o.branch_alternatives = 4;
   o.ik.max_starts = 12;
-  o.time_budget = std::chrono::duration<double>(30.0);
   return o;
 }
 
@@ -46,12 +45,11 @@ void EnumerateOptions::validate() const {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(o), all_(all_canonical_structures(problem.num_modules)),
+      : problem_(problem), o_(untimed(o)), all_(all_canonical_structures(problem.num_modules)),
         runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.solve.ik.tolerance)) {
     out_.total = all_.size();
   }
@@ -152,8 +150,15 @@ class Enumeration {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+  // An enumeration is bounded in work alone: no solve of it has a wall-clock
+  // limit, so the reference front is the same on any machine.
+  static EnumerateOptions untimed(EnumerateOptions o) {
+    o.solve.time_budget = o.polish.time_budget = std::nullopt;
+    return o;
+  }
+
   const problems::Problem& problem_;
-  const EnumerateOptions& o_;
+  const EnumerateOptions o_;
   const std::vector<CanonicalStructure> all_;
   JobRunner runner_;
   KnownStructures known_;

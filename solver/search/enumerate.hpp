@@ -19,7 +19,8 @@
 namespace rdopt::solver {
 
 /// The thorough structure solve of the reference fronts: denser sweeps, more
-/// reweighting, starts and branch switching than the search's default.
+/// reweighting, starts and branch switching than the search's default. No
+/// time budget (the solves of an enumeration never have one).
 StructureSolveOptions thorough_solve_options();
 /// The thorough polish (plan_polish): thorough_solve_options with the six
 /// reweighting rounds of the hybrid's polish.

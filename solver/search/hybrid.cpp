@@ -18,7 +18,6 @@
 
 namespace rdopt::solver {
 
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -88,7 +87,7 @@ class RunBudget {
 class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
-      : problem_(problem), o_(with_ik(o)), budget_(o.budget, o.elapsed_offset_s),
+      : problem_(problem), o_(normalized(o)), budget_(o_.budget, o.elapsed_offset_s),
         runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.ik.tolerance)),
         breeder_(problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, o.ik, o.seed),
@@ -124,8 +123,13 @@ class HybridSearch {
   }
 
  private:
-  static HybridOptions with_ik(HybridOptions o) {
+  // Every solve's per-pose IK is o.ik. A run without a time budget has no
+  // wall-clock limit anywhere: its solves end by their iteration and start
+  // limits, so its front is the same on any machine.
+  static HybridOptions normalized(HybridOptions o) {
+    o.budget = o.budget.normalized();
     o.solve.ik = o.polish.ik = o.fill.ik = o.ik;
+    if (!o.budget.seconds) o.solve.time_budget = o.polish.time_budget = o.fill.time_budget = std::nullopt;
     return o;
   }
 

@@ -72,7 +72,8 @@ struct HybridOptions {
   /// The per-pose IK of the screening and of every structure solve (it
   /// replaces the `ik` of the three solve options below).
   IkOptions ik = {.max_starts = 6};
-  /// The solve of a new structure: lean (gap filling densifies later).
+  /// The solve of a new structure: lean (gap filling densifies later). The
+  /// solves' time budgets apply to runs with a time budget only.
   StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0,
                                  .time_budget = std::chrono::duration<double>(5.0)};
   /// The re-solve of a front structure's most accurate point at unlimited

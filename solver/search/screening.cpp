@@ -11,7 +11,7 @@
 namespace rdopt::solver {
 
 void Screening::screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
-                       std::optional<std::chrono::steady_clock::time_point> deadline, int generation,
+                       std::optional<Clock::time_point> deadline, int generation,
                        JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out) {
   std::vector<const CanonicalStructure*> todo;
   std::set<std::string> seen;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/core/clock.hpp"
 #include "problems/problem.hpp"
 #include "solver/core/structure.hpp"
 #include "solver/front/search_result.hpp"
@@ -33,7 +34,7 @@ class Screening {
   /// Past `deadline` the workers screen no more: the rest stay unscreened.
   /// Every screened design becomes a trial of `out` (at `elapsed()`).
   void screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
-              std::optional<std::chrono::steady_clock::time_point> deadline, int generation, JobRunner& runner,
+              std::optional<Clock::time_point> deadline, int generation, JobRunner& runner,
               const std::function<double()>& elapsed, SearchResult& out);
 
   bool screened(const std::string& key) const { return designs_.count(key) != 0; }

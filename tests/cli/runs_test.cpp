@@ -112,14 +112,20 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   std::ofstream(file) << "x";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--method annealing --trials 10", "unknown method 'annealing'"},
-      {"--trials 0", "--trials must be positive"},
-      {"--trials -3", "--trials must be positive"},
+      {"--trials 0", "--trials: must be positive"},
+      {"--trials -3", "--trials: must be a whole number from 1"},
       {"--time 0", "--time must be positive"},
       {"--time -2", "--time must be positive"},
       {"--time 1 --workers 100000", "--workers must be from 1 to 256"},
       {"--time 1 --workers -1", "--workers must be from 1 to 256"},
       {"--time 1 --seed -1", "--seed: must be a whole number from 0, got '-1'"},
       {"--time 1 --seed 18446744073709551616", "--seed: must be at most 18446744073709551615"},  // 2^64
+      {"--time nan", "--time must be positive"},
+      {"--time inf", "--time inf is no time limit; give --structures as well"},
+      {"--method blackbox --time 1e12", "--time 1e+12 is no time limit; give --trials as well"},
+      {"--method blackbox --trials 99999999999999999999999", "--trials: must be at most 1000000000000"},
+      {"--structures 1000000000001", "--structures: must be at most 1000000000000"},
+      {"--structures 3.5", "--structures: must be a whole number from 1"},
   };
   for (const auto& [args, expected] : cases) {
     const fs::path out = scratch("never");
@@ -140,6 +146,46 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
   EXPECT_EQ(r3.code, 2);
   EXPECT_NE(r3.err.find("--workers must be from 1 to 256"), std::string::npos) << r3.err;
   EXPECT_FALSE(fs::exists(never));
+}
+
+// An infinite or huge --time is no time limit: with --structures it is the
+// structure budget's run (the deadline used to overflow and cripple it).
+TEST(Cli, AnInfiniteTimeIsNoTimeLimit) {
+  const fs::path a = scratch("time-inf"), b = scratch("time-none"), c = scratch("time-huge");
+  for (const fs::path& d : {a, b, c}) fs::remove_all(d);
+  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time inf --out " + a.string()).code, 0);
+  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --out " + b.string()).code, 0);
+  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time 1e12 --out " + c.string()).code, 0);
+  EXPECT_EQ(designs_of(a / "front.json"), designs_of(b / "front.json"));
+  EXPECT_EQ(designs_of(c / "front.json"), designs_of(b / "front.json"));
+}
+
+// A run whose final write fails (here report.html cannot be replaced; a full
+// disk alike) is not marked complete: the error says how to resume it, show
+// says it is interrupted, and the resumed run writes the front it had.
+TEST(Cli, AFailedFinalWriteLeavesTheRunResumable) {
+  const fs::path d = scratch("final-write"), direct = scratch("final-write-direct");
+  fs::remove_all(d);
+  fs::remove_all(direct);
+  const std::string args = "solve --method blackbox --problem problems/arm.yaml --seed 6 --workers 2 ";
+  ASSERT_EQ(run_rdopt(args + "--trials 300 --out " + d.string()).code, 0);
+  ASSERT_EQ(run_rdopt(args + "--trials 600 --out " + direct.string()).code, 0);
+  fs::remove(d / "report.html");
+  fs::create_directories(d / "report.html" / "in-the-way");
+  const CommandRun failed = run_rdopt("solve --resume " + d.string() + " --trials 600");
+  EXPECT_EQ(failed.code, 2);
+  EXPECT_EQ(failed.err.find("rdopt: error:"), failed.err.rfind("rdopt: error:")) << failed.err;  // one error line
+  EXPECT_NE(failed.err.find("cannot write " + (d / "report.html").string()), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("kept resumable: 'rdopt solve --resume " + d.string() + "'"), std::string::npos)
+      << failed.err;
+  const CommandRun shown = run_rdopt("show " + d.string());
+  EXPECT_NE(shown.out.find("'rdopt solve --resume " + d.string() + "' continues it"), std::string::npos) << shown.out;
+  fs::remove_all(d / "report.html");
+  const CommandRun again = run_rdopt("solve --resume " + d.string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(designs_of(d / "front.json"), designs_of(direct / "front.json"));
+  EXPECT_TRUE(fs::is_regular_file(d / "report.html"));
+  EXPECT_NE(run_rdopt("show " + d.string()).out.find("the run is complete"), std::string::npos);
 }
 
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {

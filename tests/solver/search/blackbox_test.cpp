@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fixtures/problems.hpp"
+#include "solver/core/clock.hpp"
 #include "fixtures/stores.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
@@ -127,6 +128,18 @@ TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
                                               }});
   EXPECT_TRUE(s.stopped_early);
   EXPECT_EQ(s.trials.size(), 150u);
+}
+
+// A trial budget's front does not depend on the clock either.
+TEST(BlackBox, ATrialBudgetsFrontDoesNotDependOnTheClock) {
+  const SearchResult normal = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 2});
+  Clock::set_rate(100.0);
+  const SearchResult fast = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 2});
+  Clock::set_rate(1.0);
+  ASSERT_EQ(normal.archive.size(), fast.archive.size());
+  for (std::size_t i = 0; i < normal.archive.size(); ++i) {
+    EXPECT_EQ(normal.archive.entries()[i].point, fast.archive.entries()[i].point);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "fixtures/problems.hpp"
+#include "solver/core/clock.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
 
@@ -66,6 +67,32 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   const std::string a = run(1, 4);
   EXPECT_EQ(a, run(2, 4));
   EXPECT_NE(a, run(2, 5));
+}
+
+// A work budget gives the same front on any machine: with the clock running
+// 100x fast (every solve looks 100x slower: a 50-ms solve would pass the 5-s
+// cap a timed run gives a structure), a structure-budget run ends with the
+// front of a run at the machine's own speed.
+TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const HybridOptions o{.budget = {.count = 40}, .workers = 2, .seed = 7};
+  const SearchResult normal = run_hybrid(arm, o);
+  Clock::set_rate(100.0);
+  const SearchResult slow = run_hybrid(arm, o);
+  // The rate does bite where a wall-clock limit is meant: a timed structure solve.
+  const StructureFront capped = solve_structure(arm, canonicalize(model::parse_structure("O S P F Y F")),
+                                                {.time_budget = std::chrono::duration<double>(5.0), .seed = 1});
+  Clock::set_rate(1.0);
+  EXPECT_TRUE(capped.summary.timed_out);
+  ASSERT_EQ(normal.archive.size(), slow.archive.size());
+  for (std::size_t i = 0; i < normal.archive.size(); ++i) {
+    const auto& a = normal.archive.entries()[i];
+    const auto& b = slow.archive.entries()[i];
+    ASSERT_EQ(a.point, b.point) << i;
+    EXPECT_EQ(a.value.design.lengths, b.value.design.lengths) << i;
+    for (std::size_t t = 0; t < a.value.targets.size(); ++t) EXPECT_EQ(a.value.targets[t].q, b.value.targets[t].q);
+  }
+  EXPECT_EQ(normal.trials.size(), slow.trials.size());
 }
 
 }  // namespace

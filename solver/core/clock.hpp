@@ -1,0 +1,40 @@
+// The clock every deadline and wall-clock budget of the library reads: the
+// machine's monotonic clock, which a test may make run faster or slower (to
+// show that a work budget's front does not depend on the machine's speed).
+// The rate is process-wide and inherited by worker processes forked after it
+// is set; time points are steady_clock's, so they can travel between them.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+
+namespace rdopt::solver {
+
+class Clock {
+ public:
+  using duration = std::chrono::steady_clock::duration;
+  using time_point = std::chrono::steady_clock::time_point;
+
+  /// The machine's monotonic time, elapsed time scaled by the rate since it was set.
+  static time_point now() {
+    const time_point real = std::chrono::steady_clock::now();
+    const double r = rate_.load(std::memory_order_relaxed);
+    if (r == 1.0) return real;
+    const time_point origin(duration(origin_.load(std::memory_order_relaxed)));
+    return origin + std::chrono::duration_cast<duration>((real - origin) * r);
+  }
+
+  /// Elapsed time runs `rate` times as fast as the machine's from now on (1:
+  /// the machine's own). For tests; set it before any worker is forked.
+  static void set_rate(double rate) {
+    const time_point t = now();
+    origin_.store(t.time_since_epoch().count(), std::memory_order_relaxed);
+    rate_.store(rate, std::memory_order_relaxed);
+  }
+
+ private:
+  static inline std::atomic<double> rate_{1.0};
+  static inline std::atomic<duration::rep> origin_{0};
+};
+
+}  // namespace rdopt::solver
