@@ -18,12 +18,12 @@
 namespace rdopt::cli {
 
 namespace {
-std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) { g_stop_requested = true; }
+std::atomic<int> g_stop_signal{0};
+extern "C" void request_stop(int sig) { g_stop_signal = sig; }
 }  // namespace
 
 StopOnSignal::StopOnSignal() {
-  g_stop_requested = false;
+  g_stop_signal = 0;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 }
@@ -33,7 +33,12 @@ StopOnSignal::~StopOnSignal() {
   std::signal(SIGTERM, SIG_DFL);
 }
 
-bool StopOnSignal::requested() { return g_stop_requested.load(); }
+bool StopOnSignal::requested() { return g_stop_signal.load() != 0; }
+
+int StopOnSignal::exit_code() {
+  const int sig = g_stop_signal.load();
+  return sig == 0 ? 0 : 128 + sig;
+}
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> out;

@@ -71,6 +71,9 @@ class StopOnSignal {
   StopOnSignal& operator=(const StopOnSignal&) = delete;
   /// Whether a signal asked to stop.
   static bool requested();
+  /// The shell's code for the signal that stopped the run (130: SIGINT, 143:
+  /// SIGTERM), 0 if none did: rdopt exits with it, its results written.
+  static int exit_code();
 };
 
 /// Fixed-point with `digits` decimals.

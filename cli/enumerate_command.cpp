@@ -36,30 +36,35 @@ void run_enumerate(const EnumerateArgs& a) {
   }
   namespace fs = std::filesystem;
   const fs::path dir = a.out;
-  if (a.resume) {
-    if (!RunStore::exists(dir)) throw UserError("--resume: " + dir.string() + " holds no run (no run.sqlite)");
+  const std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
+  const std::string hash = problem_hash(a.problem);
+  if (a.resume) {  // checked on the store read-only: a refused resume touches nothing
+    const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
+    if (!meta) throw UserError("--resume: " + dir.string() + " holds no run (no readable run.sqlite)");
+    const auto get = [&](const char* k) { return meta->count(k) ? meta->at(k) : std::string(); };
+    if (get("kind") != "enumerate") throw UserError("--resume: " + dir.string() + " holds a '" + get("kind") + "' run");
+    if (get("problem") != problem.name) {
+      throw UserError("--resume: " + dir.string() + " is a run of problem '" + get("problem") + "', not '" +
+                      problem.name + "'");
+    }
+    if (!get("problem_hash").empty() && get("problem_hash") != hash) {
+      throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
+                      "restore it, or start a new run");
+    }
+    if (get("complete") == "1") {
+      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with 'rdopt show " +
+                      dir.string() + "'");
+    }
+    if (get("settings") != settings) {
+      throw UserError("--resume: the run was started with settings '" + get("settings") + "', not '" + settings + "'");
+    }
   } else {
     prepare_run_folder(dir);
   }
   RunStore store(dir);
-  const std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
-  if (a.resume) {
-    const auto kind = store.meta("kind");
-    if (kind && *kind != "enumerate") throw UserError("--resume: " + dir.string() + " holds a '" + *kind + "' run");
-    const auto name = store.meta("problem");
-    if (name && *name != problem.name) {
-      throw UserError("--resume: " + dir.string() + " is a run of problem '" + *name + "', not '" + problem.name + "'");
-    }
-    if (store.meta("complete").value_or("0") == "1") {
-      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with 'rdopt show " +
-                      dir.string() + "'");
-    }
-    const auto previous = store.meta("settings");
-    if (previous && *previous != settings) {
-      throw UserError("--resume: the run was started with settings '" + *previous + "', not '" + settings + "'");
-    }
-  } else {
-    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem}, {"settings", settings}});
+  if (!a.resume) {
+    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
+                    {"settings", settings}, {"problem_hash", hash}});
   }
 
   solver::EnumerateOptions o;

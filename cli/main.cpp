@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+    return rdopt::cli::StopOnSignal::exit_code();
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
@@ -61,5 +62,4 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(e.what());
   }
-  return 0;
 }

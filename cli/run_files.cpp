@@ -1,5 +1,9 @@
 #include "cli/run_files.hpp"
 
+#include <cstdio>
+
+#include "solver/core/random.hpp"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,6 +24,12 @@ std::string read_text(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string problem_hash(const std::filesystem::path& file) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(solver::stable_hash(read_text(file))));
+  return hex;
 }
 
 void prepare_run_folder(const fs::path& dir) {
@@ -114,6 +124,9 @@ Front load_front(const std::string& given) {
   const fs::path f = file ? fs::path(given) : dir / "front.json";
   if (!fs::exists(given, ec)) throw UserError(given + ": no such file or folder");
   if (!fs::exists(f, ec)) {
+    if (const auto pid = RunStore::running(dir)) {
+      throw UserError(given + ": no front.json yet: the run (process " + *pid + ") writes its first snapshot 10 s in");
+    }
     if (const std::string resume = RunStore::resume_command(dir); !resume.empty()) {
       throw UserError(given + ": no front.json yet (the run was stopped before its first snapshot); '" + resume +
                       "' continues it");

@@ -1,5 +1,12 @@
 #include "cli/run_store.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <sqlite3.h>
 
 #include "cli/common.hpp"
@@ -28,21 +35,69 @@ std::string RunStore::resume_command(const fs::path& dir) {
 }
 
 RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
+  lock(dir);
   if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
+    release();
     throw UserError(path_.string() + ": cannot open the run database: " + msg);
   }
-  sqlite3_busy_timeout(db_, 5000);
-  exec("PRAGMA journal_mode=WAL");
-  exec("PRAGMA synchronous=NORMAL");
-  exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-  // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
-  exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL) WITHOUT ROWID");
+  try {
+    sqlite3_busy_timeout(db_, 5000);
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+    // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
+    exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL) WITHOUT ROWID");
+  } catch (...) {
+    release();  // the destructor does not run when a constructor throws
+    throw;
+  }
 }
 
-RunStore::~RunStore() { sqlite3_close(db_); }
+RunStore::~RunStore() { release(); }
+
+void RunStore::release() {
+  sqlite3_close(db_);
+  db_ = nullptr;
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+  lock_fd_ = -1;
+}
+
+namespace {
+std::string read_pid(int fd) {
+  char buf[32] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  std::string pid(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() ? "unknown" : pid;
+}
+}  // namespace
+
+void RunStore::lock(const fs::path& dir) {
+  const fs::path file = dir / "run.lock";
+  lock_fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw UserError(file.string() + ": cannot open the run's lock: " + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const std::string pid = read_pid(lock_fd_);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw UserError(dir.string() + " is in use by a running rdopt (process " + pid +
+                    "); wait for it to end, or stop it (kill -INT " + pid + ")");
+  }
+  // Without the number the lock still holds; a refused second run then says "process unknown".
+  const std::string pid = std::to_string(static_cast<long long>(::getpid())) + "\n";
+  [[maybe_unused]] const bool recorded =
+      ::ftruncate(lock_fd_, 0) == 0 && ::pwrite(lock_fd_, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
+}
+
+std::optional<std::string> RunStore::running(const fs::path& dir) {
+  const int fd = ::open((dir / "run.lock").c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> pid;
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK) pid = read_pid(fd);
+  ::close(fd);
+  return pid;
+}
 
 bool RunStore::exists(const fs::path& dir) { return fs::exists(dir / "run.sqlite"); }
 

@@ -20,13 +20,18 @@ namespace rdopt::cli {
 
 class RunStore {
  public:
-  /// Opens (creating if needed) DIR/run.sqlite. Throws UserError.
+  /// Opens (creating if needed) DIR/run.sqlite and locks the run folder
+  /// (DIR/run.lock, an advisory lock held while this store lives, with the
+  /// process id in it): a second process is refused with one line naming
+  /// the first. Throws UserError.
   explicit RunStore(const std::filesystem::path& dir);
   ~RunStore();
   RunStore(const RunStore&) = delete;
   RunStore& operator=(const RunStore&) = delete;
 
   static bool exists(const std::filesystem::path& dir);
+  /// The process id of the rdopt whose store holds DIR's lock (a live run), if any.
+  static std::optional<std::string> running(const std::filesystem::path& dir);
   /// The meta rows of DIR/run.sqlite, opened read-only (nothing is created or
   /// changed); nullopt if it cannot be read.
   static std::optional<std::map<std::string, std::string>> read_meta(const std::filesystem::path& dir);
@@ -47,10 +52,13 @@ class RunStore {
 
  private:
   void exec(const std::string& sql) const;
+  void lock(const std::filesystem::path& dir);
+  void release();
   template <typename Rows>
   void insert_rows(const std::string& table, const Rows& rows, bool blob);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
+  int lock_fd_ = -1;
 };
 
 /// Writes a run's output files (`write`), and only then marks the run complete

@@ -66,7 +66,9 @@ void run_show(const ShowArgs& a) {
   if (RunStore::exists(dir)) {
     const std::string resume = RunStore::resume_command(dir);
     const auto meta = RunStore::read_meta(dir);
-    if (!resume.empty()) {
+    if (const auto pid = RunStore::running(dir)) {
+      std::printf("store        run.sqlite: running (process %s); this is its last snapshot\n", pid->c_str());
+    } else if (!resume.empty()) {
       std::printf("store        run.sqlite: interrupted; '%s' continues it\n", resume.c_str());
     } else if (meta && meta->count("complete") && meta->at("complete") == "1") {
       std::printf("store        run.sqlite: the run is complete\n");

@@ -153,15 +153,30 @@ std::string budget_text(const SolveArgs& a) {
 
 // A run folder's durable state and where an earlier session left it.
 struct RunState {
-  std::unique_ptr<RunStore> store;
+  std::unique_ptr<RunStore> store;              // opened (and locked) once every check passed
+  std::map<std::string, std::string> meta;      // a resumed run's stored settings
   double offset_s = 0;                          // wall time earlier sessions spent
   std::vector<solver::HistoryPoint> earlier;    // their history
   bool extend = false;                          // --resume with a larger budget
 };
 
+// A stored setting, or one line saying which is bad.
+template <typename T, typename Parse>
+T stored(const RunState& run, const std::string& dir, const char* key, Parse parse) {
+  const auto it = run.meta.find(key);
+  try {
+    if (it == run.meta.end()) throw std::invalid_argument("missing");
+    return parse(it->second);
+  } catch (const std::exception&) {
+    throw UserError("--resume: " + dir + "/run.sqlite has a bad setting '" + key + "': '" +
+                    (it == run.meta.end() ? std::string("(missing)") : it->second) + "'");
+  }
+}
+
 // --resume DIR: the stored settings replace `a`'s (a larger budget of the
 // run's kind may extend it, also once complete: the replay then goes on as a
-// run started with that budget would).
+// run started with that budget would). Reads the store only: a refused
+// resume touches nothing.
 RunState resume_settings(SolveArgs& a) {
   if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
   for (const std::string& o : a.given) {
@@ -169,27 +184,29 @@ RunState resume_settings(SolveArgs& a) {
       throw UserError("--resume continues the run with the settings it was started with; give no " + o);
     }
   }
-  if (!RunStore::exists(a.resume)) throw UserError("--resume: " + a.resume + " holds no resumable run (no run.sqlite)");
   RunState run;
-  run.store = std::make_unique<RunStore>(a.resume);
-  if (run.store->meta("kind").value_or("") != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
+  const auto meta = RunStore::exists(a.resume) ? RunStore::read_meta(a.resume) : std::nullopt;
+  if (!meta) throw UserError("--resume: " + a.resume + " holds no resumable run (no readable run.sqlite)");
+  run.meta = *meta;
+  if (run.meta["kind"] != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
   const SolveArgs asked = a;
-  auto get = [&](const char* k) { return run.store->meta(k).value_or(""); };
-  a.method = get("method");
-  a.problem = get("problem_file");
-  a.trials = std::stoll(get("trials"));
-  a.structures = std::stoll(get("structures"));
-  a.time = std::stod(get("time"));
-  a.seed = std::stoull(get("seed"));
-  a.workers = std::stoi(get("workers"));
-  a.starts = std::stoi(get("starts"));
-  a.ik_backend = get("ik_backend");
+  const auto text = [](const std::string& v) { return v; };
+  const auto count = [](const std::string& v) { return std::stoll(v); };
+  a.method = stored<std::string>(run, a.resume, "method", text);
+  a.problem = stored<std::string>(run, a.resume, "problem_file", text);
+  a.trials = stored<long long>(run, a.resume, "trials", count);
+  a.structures = stored<long long>(run, a.resume, "structures", count);
+  a.time = stored<double>(run, a.resume, "time", [](const std::string& v) { return std::stod(v); });
+  a.seed = stored<std::uint64_t>(run, a.resume, "seed", [](const std::string& v) { return std::stoull(v); });
+  a.workers = stored<int>(run, a.resume, "workers", [](const std::string& v) { return std::stoi(v); });
+  a.starts = stored<int>(run, a.resume, "starts", [](const std::string& v) { return std::stoi(v); });
+  a.ik_backend = stored<std::string>(run, a.resume, "ik_backend", text);
   const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
-  a.time = in_force.seconds.value_or(0.0);
+  a.time = in_force.seconds.value_or(a.time);
   (method_of(a) == solver::Method::kBlackBox ? a.trials : a.structures) = in_force.count;
   raise_budget(asked, a);
   run.extend = asked.trials_given || asked.structures_given || asked.time_given;
-  if (!run.extend && run.store->meta("complete").value_or("0") == "1") {
+  if (!run.extend && run.meta["complete"] == "1") {
     throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume +
                     "' (or give a larger budget to extend it)");
   }
@@ -197,7 +214,9 @@ RunState resume_settings(SolveArgs& a) {
   a.structures_given = a.structures > 0;
   a.time_given = a.time > 0;
   a.out = a.resume;
-  run.offset_s = std::stod(run.store->meta("elapsed_s").value_or("0"));
+  run.offset_s = run.meta.count("elapsed_s") ? stored<double>(run, a.resume, "elapsed_s", [](const std::string& v) {
+    return std::stod(v);
+  }) : 0.0;
   run.earlier = read_history(std::filesystem::path(a.out) / "history.csv");
   return run;
 }
@@ -226,14 +245,22 @@ void check_settings(const SolveArgs& a) {
   parse_ik_backend(a.ik_backend);
 }
 
-// A new run's folder and store, or the larger budget of an extended one
-// (written once the problem loaded: a failed extension leaves the run as it was).
+// A new run's folder and store, or a resumed run's store (locked), with the
+// larger budget of an extended one; written once the problem loaded (a failed
+// extension leaves the run as it was). The problem file's content is hashed:
+// a resumed run refuses an edited one.
 void open_store(const SolveArgs& a, RunState& run) {
+  const std::string hash = problem_hash(a.problem);
+  if (!run.meta.empty() && run.meta.count("problem_hash") && run.meta.at("problem_hash") != hash) {
+    throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
+                    "restore it, or start a new run");
+  }
   std::map<std::string, std::string> meta = settings_of(a);
   meta["complete"] = "0";
-  if (!run.store) {
-    prepare_run_folder(a.out);
-    run.store = std::make_unique<RunStore>(a.out);
+  meta["problem_hash"] = hash;
+  if (run.meta.empty()) prepare_run_folder(a.out);
+  run.store = std::make_unique<RunStore>(a.out);
+  if (run.meta.empty()) {
     meta["elapsed_s"] = "0";
     run.store->put_meta(meta);
   } else if (run.extend) {

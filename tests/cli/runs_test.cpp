@@ -188,6 +188,65 @@ TEST(Cli, AFailedFinalWriteLeavesTheRunResumable) {
   EXPECT_NE(run_rdopt("show " + d.string()).out.find("the run is complete"), std::string::npos);
 }
 
+// Waits until a spawned run holds its folder's lock (run.lock names it).
+bool wait_for_lock(const fs::path& dir, pid_t pid) {
+  for (int i = 0; i < 6000; ++i) {
+    std::error_code ec;
+    if (fs::exists(dir / "run.lock", ec) && slurp(dir / "run.lock") == std::to_string(pid) + "\n") return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// A live run is locked: a second solve on its folder is refused naming the
+// first, show says it runs; Ctrl-C (SIGINT) stops it with its files written,
+// exit code 130, and it stays resumable. SIGTERM alike with 143.
+TEST(Cli, ALiveRunIsLockedAndASignalStopsItWith128PlusTheSignal) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path d = scratch("live-" + std::to_string(sig));
+    fs::remove_all(d);
+    const pid_t pid = spawn_rdopt("solve --problem problems/arm.yaml --time 60 --seed 3 --workers 2 --out " + d.string(),
+                                  scratch("live.log"));
+    ASSERT_TRUE(wait_for_lock(d, pid));
+    const CommandRun second = run_rdopt("solve --resume " + d.string());
+    EXPECT_EQ(second.code, 2);
+    EXPECT_EQ(lines(second.err), 1) << second.err;
+    EXPECT_NE(second.err.find("in use by a running rdopt (process " + std::to_string(pid) + ")"), std::string::npos)
+        << second.err;
+    const CommandRun fresh = run_rdopt("solve --problem problems/arm.yaml --time 5 --out " + d.string());
+    EXPECT_EQ(fresh.code, 2) << fresh.err;
+    const CommandRun shown = run_rdopt("show " + d.string());
+    EXPECT_NE((shown.out + shown.err).find("process " + std::to_string(pid)), std::string::npos)
+        << shown.out << shown.err;
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    ::kill(pid, sig);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_TRUE(fs::exists(d / "front.json"));
+    EXPECT_NE(run_rdopt("show " + d.string()).out.find("interrupted; 'rdopt solve --resume " + d.string()),
+              std::string::npos);
+    EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string()).code, 0);
+  }
+}
+
+// A resumed run refuses a problem file edited since it started (the targets
+// may have moved); restored, it goes on.
+TEST(Cli, AResumedRunRefusesAnEditedProblem) {
+  const fs::path problem = scratch("edited.yaml"), d = scratch("edited-run");
+  fs::remove_all(d);
+  fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems/arm.yaml", problem, fs::copy_options::overwrite_existing);
+  const std::string original = slurp(problem);
+  ASSERT_EQ(run_rdopt("solve --problem " + problem.string() + " --structures 4 --out " + d.string()).code, 0);
+  std::ofstream(problem, std::ios::app) << "# edited\n";
+  const CommandRun refused = run_rdopt("solve --resume " + d.string() + " --structures 8");
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("has changed since the run started"), std::string::npos) << refused.err;
+  std::ofstream(problem) << original;
+  EXPECT_EQ(run_rdopt("solve --resume " + d.string() + " --structures 8").code, 0);
+}
+
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
   kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
 }
