@@ -1,5 +1,7 @@
 #include "cli/common.hpp"
 
+#include "problems/text_file.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -154,10 +156,14 @@ std::string format_vector(const Eigen::VectorXd& v, int digits) {
 
 std::optional<double> reference_hypervolume(const problems::Problem& problem) {
   if (problem.reference_front.empty()) return std::nullopt;
-  std::ifstream in(problem.reference_front);
-  if (!in) return std::nullopt;
+  std::string text;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    text = problems::read_regular_file(problem.reference_front, problems::kMaxResultBytes);
+  } catch (const problems::FileError&) {
+    return std::nullopt;  // a run is then quoted without a percentage
+  }
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
     const auto r = j.at("reference_point").get<std::vector<double>>();
     if (r.size() != 2 || r[0] != problem.reference_point[0] || r[1] != problem.reference_point[1]) return std::nullopt;
     const double hv = j.at("hypervolume").get<double>();

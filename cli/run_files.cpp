@@ -13,17 +13,18 @@
 #include "cli/common.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
+#include "problems/text_file.hpp"
 
 namespace rdopt::cli {
 
 namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw UserError(p.string() + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return problems::read_regular_file(p, problems::kMaxResultBytes);
+  } catch (const problems::FileError& e) {
+    throw UserError(e.what());
+  }
 }
 
 std::string problem_hash(const std::filesystem::path& file) {
@@ -103,16 +104,17 @@ void write_run_files(const fs::path& dir, const solver::RunResult& front,
 
 std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file) {
   std::vector<solver::HistoryPoint> out;
-  std::FILE* f = std::fopen(file.c_str(), "r");
-  if (f == nullptr) return out;
-  char line[256];
-  if (std::fgets(line, sizeof line, f) != nullptr && std::string(line) == kHistoryHeader) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return out;
+  const std::string text = read_text(file);
+  if (text.rfind(kHistoryHeader, 0) != 0) return out;
+  std::istringstream in(text.substr(std::string(kHistoryHeader).size()));
+  std::string line;
+  while (std::getline(in, line)) {
     solver::HistoryPoint h;
-    while (std::fscanf(f, "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) == 4) {
-      out.push_back(h);
-    }
+    if (std::sscanf(line.c_str(), "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) != 4) break;
+    out.push_back(h);
   }
-  std::fclose(f);
   return out;
 }
 
@@ -123,6 +125,7 @@ Front load_front(const std::string& given) {
   const fs::path dir = file ? fs::path(given).parent_path() : fs::path(given);
   const fs::path f = file ? fs::path(given) : dir / "front.json";
   if (!fs::exists(given, ec)) throw UserError(given + ": no such file or folder");
+  if (!file && !fs::is_directory(given, ec)) throw UserError(given + ": is not a regular file or a folder");
   if (!fs::exists(f, ec)) {
     if (const auto pid = RunStore::running(dir)) {
       throw UserError(given + ": no front.json yet: the run (process " + *pid + ") writes its first snapshot 10 s in");

@@ -35,6 +35,10 @@ std::string RunStore::resume_command(const fs::path& dir) {
 }
 
 RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
+  for (const fs::path& f : {path_, dir / "run.lock"}) {
+    std::error_code ec;
+    if (fs::exists(f, ec) && !fs::is_regular_file(f, ec)) throw UserError(f.string() + ": is not a regular file");
+  }
   lock(dir);
   if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";

@@ -1,5 +1,7 @@
 #include "problems/problem.hpp"
 
+#include "problems/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -267,11 +269,15 @@ Problem parse_problem(std::string_view yaml, const std::string& source) {
 Problem load_problem(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw ProblemError(file.string() + ":1: is a directory, not a problem file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ProblemError(file.string() + ":1: cannot open the problem file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_problem(ss.str(), file.string());
+  std::string text;
+  try {
+    text = read_regular_file(file, kMaxProblemBytes);
+  } catch (const FileError& e) {
+    const std::string what = e.what();
+    const std::string reason = what.substr(std::min(what.size(), file.string().size() + 2));
+    throw ProblemError(file.string() + ":1: " + (reason.rfind("cannot open", 0) == 0 ? "cannot open the problem file" : reason));
+  }
+  return parse_problem(text, file.string());
 }
 
 }  // namespace rdopt::problems

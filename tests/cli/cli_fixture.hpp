@@ -2,6 +2,7 @@
 // wrote, make scratch folders and small problems.
 #pragma once
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <signal.h>
@@ -30,11 +31,12 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-// Runs rdopt with `args` (shell syntax) from the source directory, or from `cwd`.
-inline CommandRun run_rdopt(const std::string& args, const std::string& cwd = RDOPT_SOURCE_DIR) {
+// Runs rdopt with `args` (shell syntax) from the source directory, or from
+// `cwd`; with prefix = false, `args` is the whole command.
+inline CommandRun run_rdopt(const std::string& args, const std::string& cwd = RDOPT_SOURCE_DIR, bool prefix = true) {
   const fs::path dir = fs::temp_directory_path() / ("rdopt_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string cmd = "cd " + cwd + " && " + RDOPT_BINARY + " " + args +
+  const std::string cmd = "cd " + cwd + " && " + (prefix ? std::string(RDOPT_BINARY) + " " : std::string()) + args +
                           " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};

@@ -282,4 +282,32 @@ TEST(Cli, ReportRendersInHeadlessChromium) {
   EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
 }
 
+// FIFOs and devices are refused before they are read (a FIFO used to hang, /dev/zero
+// to read until memory ran out), wherever rdopt takes a file.
+TEST(Cli, FifosAndDevicesAreRefusedNotRead) {
+  const fs::path fifo = scratch("a-fifo");
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path run = scratch("fifo-run");
+  fs::remove_all(run);
+  fs::create_directories(run);
+  ASSERT_EQ(::mkfifo((run / "front.json").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((run / "run.sqlite").c_str(), 0600), 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"eval --problem " + fifo.string() + " --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045",
+       "is not a regular file"},
+      {"eval --problem /dev/zero --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045",
+       "is not a regular file"},
+      {"show " + run.string(), "is not a regular file"},
+      {"verify " + (run / "front.json").string(), "is not a regular file or a folder"},
+      {"solve --resume " + run.string(), "holds no resumable run"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CommandRun r = run_rdopt("timeout 20 " + std::string(RDOPT_BINARY) + " " + args, RDOPT_SOURCE_DIR, false);
+    EXPECT_EQ(r.code, 2) << args << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 }  // namespace

@@ -1,0 +1,44 @@
+#include "problems/text_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace rdopt::problems {
+
+std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  // Non-blocking: opening a FIFO must not wait for a writer; fstat then tells what it is.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw FileError(file.string() + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  std::string why;
+  if (::fstat(fd, &st) != 0) {
+    why = std::string("cannot read: ") + std::strerror(errno);
+  } else if (S_ISDIR(st.st_mode)) {
+    why = "is a directory, not a file";
+  } else if (!S_ISREG(st.st_mode)) {
+    why = "is not a regular file (a FIFO, a socket or a device)";
+  } else if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    why = "is " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(max_bytes) + " allowed";
+  }
+  std::string text;
+  if (why.empty()) {
+    text.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = 0;
+    while (got < text.size()) {
+      const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+    if (got != text.size()) why = "changed while it was read";
+  }
+  ::close(fd);
+  if (!why.empty()) throw FileError(file.string() + ": " + why);
+  return text;
+}
+
+}  // namespace rdopt::problems

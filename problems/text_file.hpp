@@ -1,0 +1,28 @@
+// Reading the files rdopt is given - problems, fronts, histories - safely: only
+// regular files (a FIFO, a device or a directory is refused before anything
+// is read from it, so nothing blocks or reads without end), up to a size.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace rdopt::problems {
+
+/// "file: what is wrong".
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The most a problem file may hold (a million targets need ~80 MB).
+inline constexpr std::uintmax_t kMaxProblemBytes = std::uintmax_t{128} << 20;
+/// The most a result file may hold (a long black-box run's front.json is ~40 MB).
+inline constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{2} << 30;
+
+/// The whole content of `file`. Throws FileError if it cannot be opened, is
+/// not a regular file, or is larger than max_bytes.
+std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
+
+}  // namespace rdopt::problems
