@@ -9,6 +9,7 @@
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
+#include "solver/parallel/process_pool.hpp"
 #include "solver/search/enumerate.hpp"
 #include "solver/search/hybrid.hpp"
 
@@ -88,9 +89,12 @@ void run_enumerate(const EnumerateArgs& a) {
     return !StopOnSignal::requested();
   };
   solver::EnumerationResult r;
-  {
+  try {
     StopOnSignal stop;
     r = solver::enumerate_structures(problem, o);
+  } catch (const solver::WorkerHung& e) {
+    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable: '" +
+                    RunStore::resume_command(dir) + "'");
   }
   progress.finish();
 

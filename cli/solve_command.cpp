@@ -12,6 +12,7 @@
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
+#include "solver/parallel/process_pool.hpp"
 #include "solver/search/search.hpp"
 
 namespace rdopt::cli {
@@ -297,9 +298,12 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
     return !StopOnSignal::requested();
   };
   solver::SearchResult s;
-  {
+  try {
     StopOnSignal stop;
     s = solver::run_search(problem, o);
+  } catch (const solver::WorkerHung& e) {
+    throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable: 'rdopt solve --resume " +
+                    a.out + "'");
   }
   progress.finish();
   return s;

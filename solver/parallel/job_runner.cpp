@@ -6,11 +6,12 @@
 
 namespace rdopt::solver {
 
-JobRunner::JobRunner(const problems::Problem& problem, int workers, EvaluationStore* store)
-    : pool_(workers, [&problem](const std::string& job) { return run_job(problem, job); }), store_(store) {}
+JobRunner::JobRunner(const problems::Problem& problem, int workers, EvaluationStore* store, double silence_limit_s)
+    : pool_(workers, [&problem](const std::string& job) { return run_job(problem, job); }, silence_limit_s),
+      store_(store) {}
 
-std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs) {
-  if (store_ == nullptr) return pool_.run(jobs);
+std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at) {
+  if (store_ == nullptr) return pool_.run(jobs, stop_at);
   std::vector<std::string> replies(jobs.size()), keys(jobs.size()), todo;
   std::vector<std::size_t> where;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -23,7 +24,7 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs) {
       where.push_back(i);
     }
   }
-  const std::vector<std::string> computed = pool_.run(todo);
+  const std::vector<std::string> computed = pool_.run(todo, stop_at);
   std::vector<std::pair<std::string, std::string>> batch;
   for (std::size_t k = 0; k < where.size(); ++k) {
     replies[where[k]] = computed[k];

@@ -5,6 +5,7 @@
 // are stored in one transaction per batch.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,17 @@ namespace rdopt::solver {
 class JobRunner {
  public:
   /// Forks `workers` processes running run_job on `problem` (build it before
-  /// any thread starts); `store` may be nullptr (nothing kept).
-  JobRunner(const problems::Problem& problem, int workers, EvaluationStore* store);
+  /// any thread starts); `store` may be nullptr (nothing kept). A worker
+  /// silent on one job for `silence_limit_s` is killed (ProcessPool).
+  JobRunner(const problems::Problem& problem, int workers, EvaluationStore* store,
+            double silence_limit_s = ProcessPool::kDefaultSilenceLimitS);
 
   int workers() const { return pool_.size(); }
-  /// The replies, in job order.
-  std::vector<std::string> run(const std::vector<std::string>& jobs);
+  /// The replies, in job order. Past `stop_at` the running jobs are killed
+  /// and PoolStopped is thrown (their replies are lost, the earlier batches'
+  /// are stored).
+  std::vector<std::string> run(const std::vector<std::string>& jobs,
+                               std::optional<Clock::time_point> stop_at = std::nullopt);
   /// Replies taken from the store so far.
   long long from_store() const { return from_store_; }
 

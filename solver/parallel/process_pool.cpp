@@ -1,59 +1,83 @@
 #include "solver/parallel/process_pool.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace rdopt::solver {
 
 namespace {
 
-bool write_all(int fd, const void* data, std::size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t k = ::write(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= static_cast<std::size_t>(k);
+// What a transfer came to: done, the other end closed (or an error), or the
+// deadline passed with the other end not reading or writing (a hung worker).
+enum class Io { kDone, kClosed, kTimedOut };
+
+// Waits until fd is ready for `events` or the deadline passes.
+bool wait_for(int fd, short events, std::optional<Clock::time_point> until) {
+  while (true) {
+    int timeout = -1;
+    if (until) {
+      const double ms = std::chrono::duration<double, std::milli>(*until - Clock::now()).count();
+      if (ms <= 0) return false;
+      timeout = ms > 3.6e6 ? 3600000 : static_cast<int>(std::ceil(ms));
+    }
+    pollfd p{fd, events, 0};
+    const int r = ::poll(&p, 1, timeout);
+    if (r > 0) return true;
+    if (r < 0 && errno != EINTR) return true;  // let the transfer report the error
   }
-  return true;
 }
 
-bool read_all(int fd, void* data, std::size_t n) {
+// Moves n bytes through fd (write or read), waiting when a non-blocking fd
+// would block, until the deadline (none: as long as it takes).
+template <bool kWrite>
+Io transfer(int fd, void* data, std::size_t n, std::optional<Clock::time_point> until) {
   char* p = static_cast<char*>(data);
   while (n > 0) {
-    const ssize_t k = ::read(fd, p, n);
+    const ssize_t k = kWrite ? ::write(fd, p, n) : ::read(fd, p, n);
     if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
+    if (k < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      if (!wait_for(fd, kWrite ? POLLOUT : POLLIN, until)) return Io::kTimedOut;
+      continue;
+    }
+    if (k <= 0) return Io::kClosed;
     p += k;
     n -= static_cast<std::size_t>(k);
   }
-  return true;
+  return Io::kDone;
 }
 
 // A message: its size (8 bytes) and its bytes. Status byte first on replies.
-bool send(int fd, const std::string& msg) {
-  const std::uint64_t n = msg.size();
-  return write_all(fd, &n, sizeof n) && write_all(fd, msg.data(), msg.size());
+Io send(int fd, const std::string& msg, std::optional<Clock::time_point> until = std::nullopt) {
+  std::uint64_t n = msg.size();
+  const Io head = transfer<true>(fd, &n, sizeof n, until);
+  return head != Io::kDone ? head : transfer<true>(fd, const_cast<char*>(msg.data()), msg.size(), until);
 }
 
-bool receive(int fd, std::string& msg) {
+Io receive(int fd, std::string& msg, std::optional<Clock::time_point> until = std::nullopt) {
   std::uint64_t n = 0;
-  if (!read_all(fd, &n, sizeof n)) return false;
+  const Io head = transfer<false>(fd, &n, sizeof n, until);
+  if (head != Io::kDone) return head;
   msg.resize(n);
-  return read_all(fd, msg.data(), n);
+  return transfer<false>(fd, msg.data(), n, until);
 }
 
 }  // namespace
 
-ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)), work_(std::move(work)) {
+ProcessPool::ProcessPool(int workers, Work work, double silence_limit_s)
+    : workers_(std::max(1, workers)), silence_limit_s_(silence_limit_s), work_(std::move(work)) {
   if (workers_ < 2) return;
+  const pid_t parent = ::getpid();
   for (int w = 0; w < workers_; ++w) {
     int down[2] = {-1, -1}, up[2] = {-1, -1};
     const bool piped = ::pipe(down) == 0 && ::pipe(up) == 0;
@@ -69,6 +93,9 @@ ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)
                                std::to_string(w + 1) + " of " + std::to_string(workers_) + ": " + why);
     }
     if (pid == 0) {
+      // The worker dies with its parent (at once, not at its next read).
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(0);
       // The worker: close what belongs to the parent and the other workers.
       ::close(down[1]);
       ::close(up[0]);
@@ -77,24 +104,32 @@ ProcessPool::ProcessPool(int workers, Work work) : workers_(std::max(1, workers)
         ::close(other.from_child);
       }
       std::string job;
-      while (receive(down[0], job)) {
+      while (receive(down[0], job) == Io::kDone) {
         std::string reply;
         try {
           reply = std::string(1, '\1') + work_(job);
         } catch (const std::exception& e) {
           reply = std::string(1, '\0') + e.what();
         }
-        if (!send(up[1], reply)) break;
+        if (send(up[1], reply) != Io::kDone) break;
       }
       ::_exit(0);
     }
     ::close(down[0]);
     ::close(up[1]);
+    // The parent's ends do not block: a worker that stops reading or writing is seen.
+    ::fcntl(down[1], F_SETFL, ::fcntl(down[1], F_GETFL) | O_NONBLOCK);
+    ::fcntl(up[0], F_SETFL, ::fcntl(up[0], F_GETFL) | O_NONBLOCK);
     children_.push_back({pid, down[1], up[0]});
   }
 }
 
 ProcessPool::~ProcessPool() { release(); }
+
+void ProcessPool::kill_all() {
+  for (Worker& w : children_) ::kill(w.pid, SIGKILL);
+  release();
+}
 
 void ProcessPool::release() {
   for (Worker& w : children_) {
@@ -109,34 +144,63 @@ void ProcessPool::release() {
   children_.clear();
 }
 
-std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs) {
+std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
+                                          std::optional<Clock::time_point> stop_at) {
   std::vector<std::string> results(jobs.size());
-  if (children_.empty()) {
+  if (workers_ < 2) {
     for (std::size_t i = 0; i < jobs.size(); ++i) results[i] = work_(jobs[i]);
     return results;
   }
+  if (children_.empty()) throw std::runtime_error("ProcessPool: its workers were killed");
   std::vector<long long> running(children_.size(), -1);
+  std::vector<Clock::time_point> since(children_.size());
+  const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
+  auto hung = [&](std::size_t w) {
+    const std::string what = "a worker (process " + std::to_string(children_[w].pid) + ") was silent for " +
+                             std::to_string(static_cast<long long>(silence_limit_s_)) + " s on one job; killed it";
+    kill_all();
+    return WorkerHung(what);
+  };
   std::size_t next = 0, done = 0;
   auto dispatch = [&](std::size_t w) {
     if (next >= jobs.size()) return;
-    if (!send(children_[w].to_child, jobs[next])) throw std::runtime_error("ProcessPool: a worker died");
+    since[w] = Clock::now();
+    const Io sent = send(children_[w].to_child, jobs[next], since[w] + silence);
+    if (sent == Io::kTimedOut) throw hung(w);
+    if (sent == Io::kClosed) throw std::runtime_error("ProcessPool: a worker died");
     running[w] = static_cast<long long>(next++);
   };
   for (std::size_t w = 0; w < children_.size(); ++w) dispatch(w);
   std::string error;
   while (done < jobs.size()) {
+    // Wait at most until the stop time or the first worker's silence limit.
+    const Clock::time_point now = Clock::now();
+    if (stop_at && now >= *stop_at) {
+      kill_all();
+      throw PoolStopped("ProcessPool: stopped at its stop time");
+    }
+    Clock::time_point wake = stop_at.value_or(now + std::chrono::hours(1));
+    for (std::size_t w = 0; w < children_.size(); ++w) {
+      if (running[w] < 0) continue;
+      if (now - since[w] >= silence) throw hung(w);
+      wake = std::min(wake, since[w] + silence);
+    }
+    const double wait_ms = std::chrono::duration<double, std::milli>(wake - now).count();
+    const int timeout = static_cast<int>(std::ceil(std::clamp(wait_ms, 0.0, 3.6e6)));
     std::vector<pollfd> fds;
     for (std::size_t w = 0; w < children_.size(); ++w) {
       fds.push_back({children_[w].from_child, static_cast<short>(running[w] >= 0 ? POLLIN : 0), 0});
     }
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
+    if (::poll(fds.data(), fds.size(), timeout) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error("ProcessPool: poll failed");
     }
     for (std::size_t w = 0; w < children_.size(); ++w) {
       if (running[w] < 0 || (fds[w].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
       std::string reply;
-      if (!receive(children_[w].from_child, reply) || reply.empty()) {
+      const Io got = receive(children_[w].from_child, reply, Clock::now() + silence);
+      if (got == Io::kTimedOut) throw hung(w);
+      if (got == Io::kClosed || reply.empty()) {
         throw std::runtime_error("ProcessPool: a worker died (job " + std::to_string(running[w]) + ")");
       }
       if (reply[0] != '\1' && error.empty()) error = reply.substr(1);

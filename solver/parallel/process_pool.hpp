@@ -2,33 +2,58 @@
 // sequential MUMPS is not thread-safe). The pool forks its workers when it is
 // built - build it before starting any thread - and each worker runs `work`
 // on the byte strings it is sent. Results come back in job order, so they do
-// not depend on which worker ran which job.
+// not depend on which worker ran which job. Workers die with the process that
+// made them (PR_SET_PDEATHSIG); one silent for longer than the pool's silence
+// limit is taken for hung and killed, and so are all running ones at a run's
+// stop time.
 #pragma once
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <functional>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "solver/core/clock.hpp"
+
 namespace rdopt::solver {
+
+/// run() was stopped at its stop time; the running jobs' workers were killed.
+class PoolStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// A worker was silent on one job for longer than the silence limit: killed.
+class WorkerHung : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class ProcessPool {
  public:
   using Work = std::function<std::string(const std::string& job)>;
+  /// The default silence limit: far longer than any job of rdopt takes (a
+  /// structure solve on 729 targets takes ~15 s).
+  static constexpr double kDefaultSilenceLimitS = 1200;
 
-  /// workers >= 2 forks that many processes; 1 runs the jobs in this process.
-  /// Throws std::runtime_error (after reaping the workers it started) if a
-  /// pipe or a fork fails.
-  ProcessPool(int workers, Work work);
+  /// workers >= 2 forks that many processes; 1 runs the jobs in this process
+  /// (no limits apply there). Throws std::runtime_error (after reaping the
+  /// workers it started) if a pipe or a fork fails.
+  ProcessPool(int workers, Work work, double silence_limit_s = kDefaultSilenceLimitS);
   ~ProcessPool();
   ProcessPool(const ProcessPool&) = delete;
   ProcessPool& operator=(const ProcessPool&) = delete;
 
   int size() const { return workers_; }
   /// Runs every job, at most one per worker at a time; throws
-  /// std::runtime_error if a worker dies or fails.
-  std::vector<std::string> run(const std::vector<std::string>& jobs);
+  /// std::runtime_error if a worker dies or fails, WorkerHung if one is
+  /// silent past the silence limit, PoolStopped if `stop_at` passes first.
+  /// After either of the last two the pool has no workers left.
+  std::vector<std::string> run(const std::vector<std::string>& jobs,
+                               std::optional<Clock::time_point> stop_at = std::nullopt);
 
  private:
   struct Worker {
@@ -37,7 +62,9 @@ class ProcessPool {
     int from_child = -1;
   };
   void release();  // EOF to every worker, then reap them
+  void kill_all();  // SIGKILL to every worker, then reap them
   int workers_;
+  double silence_limit_s_;
   Work work_;
   std::vector<Worker> children_;
 };

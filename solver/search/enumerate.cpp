@@ -39,6 +39,7 @@ void EnumerateOptions::validate() const {
   require(batch >= 1, "batch must be at least 1");
   require(fill_rounds >= 0, "fill_rounds must not be negative");
   require(fill_jobs >= 1, "fill_jobs must be at least 1");
+  require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
   solve.validate();
   polish.validate();
 }
@@ -50,7 +51,7 @@ class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
       : problem_(problem), o_(untimed(o)), all_(all_canonical_structures(problem.num_modules)),
-        runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.solve.ik.tolerance)) {
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(task_tolerance(problem, o.solve.ik.tolerance)) {
     out_.total = all_.size();
   }
 

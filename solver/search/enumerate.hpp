@@ -14,6 +14,7 @@
 #include "problems/problem.hpp"
 #include "solver/inner/structure_solve.hpp"
 #include "solver/parallel/evaluation_store.hpp"
+#include "solver/parallel/process_pool.hpp"
 #include "solver/search/progress.hpp"
 
 namespace rdopt::solver {
@@ -41,6 +42,9 @@ struct EnumerateOptions {
   /// After every batch (of structures, or a gap-filling round); returning
   /// false stops the enumeration there.
   ProgressCallback on_progress = nullptr;
+  /// A worker silent this long on one job is killed and the enumeration
+  /// throws WorkerHung (it stays resumable).
+  double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -68,6 +68,11 @@ class RunBudget {
     if (!timed()) return std::nullopt;
     return in_seconds(0.5 * std::max(0.0, *budget_.seconds - elapsed()));
   }
+  /// When the jobs still running are stopped: half a second past the run's end.
+  std::optional<Clock::time_point> stop_at() const {
+    if (!timed()) return std::nullopt;
+    return in_seconds(std::max(0.0, *budget_.seconds - elapsed()) + 0.5);
+  }
   /// A job never runs past the run's end by much, also when it waits in the
   /// pool's queue (its deadline).
   void cap(StructureJob& job) const {
@@ -88,7 +93,7 @@ class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
       : problem_(problem), o_(normalized(o)), budget_(o_.budget, o.elapsed_offset_s),
-        runner_(problem, o.workers, o.store), known_(task_tolerance(problem, o.ik.tolerance)),
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(task_tolerance(problem, o.ik.tolerance)),
         breeder_(problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, o.ik, o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
@@ -100,19 +105,11 @@ class HybridSearch {
       // Past the structure budget (or with every structure solved), only gap filling.
       const bool fill_only = budget_.out_of_structures(known_.size()) || exhausted_;
       if (fill_only && final_rounds++ >= o_.final_fill_rounds) break;
-      const auto t_plan = Clock::now();
-      GenerationPlan plan = plan_generation(generation, fill_only, out);
-      if (plan.empty()) break;  // every structure solved, no gap left
-      const std::vector<std::string> jobs = encode_jobs(plan);
-      out.sampling_time_s += seconds_since(t_plan);
-      const auto t_eval = Clock::now();
-      const std::vector<std::string> replies = runner_.run(jobs);
-      out.evaluation_time_s += seconds_since(t_eval);
-      const auto t_take = Clock::now();
-      take(plan, replies, generation, budget_.elapsed(), out);
-      ranking_ = rank(known_, problem_.reference_point, static_cast<std::size_t>(o_.population));
-      record_history(out);
-      out.sampling_time_s += seconds_since(t_take);
+      try {
+        if (!run_generation(generation, fill_only, out)) break;
+      } catch (const PoolStopped&) {
+        break;  // the time is up: the generation in flight is dropped
+      }
       if (!report_progress(out)) {
         out.stopped_early = true;
         break;
@@ -123,6 +120,25 @@ class HybridSearch {
   }
 
  private:
+  // Plans a generation, runs its jobs and takes their replies; false if it has
+  // nothing to do (every structure solved, no gap left).
+  bool run_generation(int generation, bool fill_only, SearchResult& out) {
+    const auto t_plan = Clock::now();
+    GenerationPlan plan = plan_generation(generation, fill_only, out);
+    if (plan.empty()) return false;
+    const std::vector<std::string> jobs = encode_jobs(plan);
+    out.sampling_time_s += seconds_since(t_plan);
+    const auto t_eval = Clock::now();
+    const std::vector<std::string> replies = runner_.run(jobs, budget_.stop_at());
+    out.evaluation_time_s += seconds_since(t_eval);
+    const auto t_take = Clock::now();
+    take(plan, replies, generation, budget_.elapsed(), out);
+    ranking_ = rank(known_, problem_.reference_point, static_cast<std::size_t>(o_.population));
+    record_history(out);
+    out.sampling_time_s += seconds_since(t_take);
+    return true;
+  }
+
   // Every solve's per-pose IK is o.ik. A run without a time budget has no
   // wall-clock limit anywhere: its solves end by their iteration and start
   // limits, so its front is the same on any machine.
@@ -245,8 +261,8 @@ class HybridSearch {
 
   void screen(const std::vector<const CanonicalStructure*>& structures, const Screening::LengthsOf& lengths_of,
               std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
-    screening_.screen(structures, lengths_of, deadline, generation, runner_, [this] { return budget_.elapsed(); },
-                      out);
+    screening_.screen(structures, lengths_of, deadline, budget_.stop_at(), generation, runner_,
+                      [this] { return budget_.elapsed(); }, out);
   }
 
   // A bred child is screened at its relative's lengths and at lengths scaled
@@ -361,6 +377,7 @@ void HybridOptions::validate() const {
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(elapsed_offset_s >= 0, "elapsed_offset_s must not be negative");
+  require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
   ik.validate();
   solve.validate();
   polish.validate();

@@ -41,6 +41,7 @@
 #include "solver/inner/ik.hpp"
 #include "solver/inner/structure_solve.hpp"
 #include "solver/parallel/evaluation_store.hpp"
+#include "solver/parallel/process_pool.hpp"
 #include "solver/search/budget.hpp"
 #include "solver/search/progress.hpp"
 
@@ -89,6 +90,11 @@ struct HybridOptions {
   /// Wall time already spent by earlier sessions of a resumed run (counts
   /// against the budget).
   double elapsed_offset_s = 0;
+  /// A worker silent this long on one job is taken for hung: it is killed and
+  /// the search throws WorkerHung (the run stays resumable). Under a time
+  /// budget, the jobs still running half a second past its end are killed and
+  /// the search ends with what it has.
+  double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

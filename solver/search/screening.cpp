@@ -11,8 +11,8 @@
 namespace rdopt::solver {
 
 void Screening::screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
-                       std::optional<Clock::time_point> deadline, int generation,
-                       JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out) {
+                       std::optional<Clock::time_point> deadline, std::optional<Clock::time_point> stop_at,
+                       int generation, JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out) {
   std::vector<const CanonicalStructure*> todo;
   std::set<std::string> seen;
   for (const CanonicalStructure* s : structures) {
@@ -33,7 +33,7 @@ void Screening::screen(const std::vector<const CanonicalStructure*>& structures,
     j.deadline = deadline;
     jobs.push_back(encode(j));
   }
-  const std::vector<std::string> replies = runner.run(jobs);
+  const std::vector<std::string> replies = runner.run(jobs, stop_at);
   for (std::size_t c = 0; c < chunks; ++c) {
     const auto results = decode_screen(replies[c], problem_, sj[c]);
     for (std::size_t i = 0; i < results.size(); ++i) {

@@ -31,11 +31,12 @@ class Screening {
 
   /// Screens those of `structures` not screened yet, each at the length
   /// vectors `lengths_of` gives it, in jobs on `runner` (two per worker).
-  /// Past `deadline` the workers screen no more: the rest stay unscreened.
-  /// Every screened design becomes a trial of `out` (at `elapsed()`).
+  /// Past `deadline` the workers screen no more: the rest stay unscreened;
+  /// at the run's `stop_at` the runner stops (PoolStopped). Every screened
+  /// design becomes a trial of `out` (at `elapsed()`).
   void screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
-              std::optional<Clock::time_point> deadline, int generation, JobRunner& runner,
-              const std::function<double()>& elapsed, SearchResult& out);
+              std::optional<Clock::time_point> deadline, std::optional<Clock::time_point> stop_at, int generation,
+              JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out);
 
   bool screened(const std::string& key) const { return designs_.count(key) != 0; }
   /// The additive epsilon of a screened structure's best design to a front

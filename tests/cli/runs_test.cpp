@@ -247,6 +247,28 @@ TEST(Cli, AResumedRunRefusesAnEditedProblem) {
   EXPECT_EQ(run_rdopt("solve --resume " + d.string() + " --structures 8").code, 0);
 }
 
+// A worker stopped (SIGSTOP) in a timed run does not hold it past its time:
+// the jobs still running at the end are killed and the run ends normally.
+TEST(Cli, AStoppedWorkerDoesNotHoldATimedRunPastItsTime) {
+  const fs::path d = scratch("stopped-worker");
+  fs::remove_all(d);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = spawn_rdopt("solve --problem problems/arm.yaml --time 5 --seed 1 --workers 2 --out " + d.string(),
+                                scratch("stopped-worker.log"));
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  pid_t worker = 0;
+  ASSERT_TRUE(in >> worker);
+  ::kill(worker, SIGSTOP);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_LT(took, 9.0) << "a 5-s run";
+  EXPECT_NE(run_rdopt("show " + d.string()).out.find("the run is complete"), std::string::npos);
+}
+
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
   kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
 }

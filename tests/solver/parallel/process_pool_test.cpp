@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-
+#include <chrono>
+#include <fstream>
 #include <set>
+#include <thread>
 
 #include "solver/parallel/byte_codec.hpp"
 
@@ -82,6 +84,93 @@ TEST(ProcessPool, AFailedStartReapsTheWorkersItStarted) {
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit, 11: no exception, 12: another message, 13: workers left";
+}
+
+// A job that never ends (x = 1000: it sleeps), else square.
+std::string square_or_hang(const std::string& job) {
+  if (ByteReader(job).f64() == 1000) ::sleep(600);
+  return square(job);
+}
+
+// The child processes of `pid` (its main thread's).
+std::vector<pid_t> children_of(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::vector<pid_t> out;
+  for (pid_t c; in >> c;) out.push_back(c);
+  return out;
+}
+
+bool alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A worker silent past the silence limit is taken for hung: killed, and run()
+// throws WorkerHung; a stop time kills the running jobs and throws PoolStopped.
+TEST(ProcessPool, AHungWorkerIsKilledAtTheSilenceLimitAndAllAtTheStopTime) {
+  {
+    ProcessPool pool(2, square_or_hang, 0.5);
+    const std::vector<pid_t> workers = children_of(::getpid());
+    ASSERT_EQ(workers.size(), 2u);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_THROW(pool.run({job_of(2), job_of(1000), job_of(3)}), WorkerHung);
+    EXPECT_LT(seconds_since(t0), 3.0);
+    for (pid_t w : workers) EXPECT_FALSE(alive(w)) << w;  // killed and reaped
+    EXPECT_THROW(pool.run({job_of(2)}), std::runtime_error);  // no workers left
+  }
+  {
+    ProcessPool pool(2, square_or_hang);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_THROW(pool.run({job_of(1000), job_of(1000)}, Clock::now() + std::chrono::milliseconds(300)), PoolStopped);
+    EXPECT_LT(seconds_since(t0), 2.0);
+  }
+  {  // A stopped (SIGSTOP) worker is silent too.
+    ProcessPool pool(2, square, 0.5);
+    const std::vector<pid_t> workers = children_of(::getpid());
+    ASSERT_EQ(workers.size(), 2u);
+    ::kill(workers[0], SIGSTOP);
+    std::vector<std::string> jobs;
+    for (int i = 0; i < 10; ++i) jobs.push_back(job_of(i));
+    EXPECT_THROW(pool.run(jobs), WorkerHung);
+    EXPECT_FALSE(alive(workers[0]));
+  }
+}
+
+// Workers die with their parent at once (PR_SET_PDEATHSIG), not at their next read.
+TEST(ProcessPool, WorkersDieWithTheirParent) {
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t parent = ::fork();
+  if (parent == 0) {
+    ProcessPool pool(2, square_or_hang);
+    const char c = 'x';
+    (void)!::write(ready[1], &c, 1);
+    pool.run({job_of(1000), job_of(1000)});  // both busy; killed from outside
+    ::_exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::vector<pid_t> workers = children_of(parent);
+  ASSERT_EQ(workers.size(), 2u);
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  // Orphans are reaped by whoever adopts them: a dead worker is gone, or a zombie for a while.
+  auto dead = [](pid_t w) {
+    std::ifstream stat("/proc/" + std::to_string(w) + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    return line.empty() || line.find(") Z ") != std::string::npos;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (seconds_since(t0) < 5.0 && !(dead(workers[0]) && dead(workers[1]))) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(dead(workers[0]) && dead(workers[1]));
+  EXPECT_LT(seconds_since(t0), 1.0);
+  ::close(ready[0]);
+  ::close(ready[1]);
 }
 
 }  // namespace

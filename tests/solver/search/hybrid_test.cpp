@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <fstream>
 #include <set>
+#include <unistd.h>
 
 #include "fixtures/problems.hpp"
+#include "fixtures/stores.hpp"
 #include "solver/core/clock.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
@@ -93,6 +97,36 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
     for (std::size_t t = 0; t < a.value.targets.size(); ++t) EXPECT_EQ(a.value.targets[t].q, b.value.targets[t].q);
   }
   EXPECT_EQ(normal.trials.size(), slow.trials.size());
+}
+
+// A worker that stops answering (SIGSTOP after the first generation) is
+// killed at the silence limit: the search throws WorkerHung, its store keeps
+// every generation before, and the resumed search ends with the front of a
+// run that was never interrupted.
+TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  const HybridOptions plain{.budget = {.count = 40}, .workers = 2, .seed = 7};
+  const SearchResult whole = run_hybrid(arm, plain);
+  testing::MapStore store;
+  HybridOptions o = plain;
+  o.store = &store;
+  o.worker_silence_limit_s = 3.0;
+  o.on_progress = [](const SearchProgress&) {
+    std::ifstream in("/proc/" + std::to_string(::getpid()) + "/task/" + std::to_string(::getpid()) + "/children");
+    pid_t worker = 0;
+    if (in >> worker) ::kill(worker, SIGSTOP);
+    return true;
+  };
+  EXPECT_THROW(run_hybrid(arm, o), WorkerHung);
+  EXPECT_FALSE(store.rows.empty());
+  o.on_progress = nullptr;
+  o.worker_silence_limit_s = plain.worker_silence_limit_s;
+  const SearchResult resumed = run_hybrid(arm, o);
+  EXPECT_GT(resumed.from_store, 0);
+  ASSERT_EQ(resumed.archive.size(), whole.archive.size());
+  for (std::size_t i = 0; i < whole.archive.size(); ++i) {
+    EXPECT_EQ(resumed.archive.entries()[i].point, whole.archive.entries()[i].point) << i;
+  }
 }
 
 }  // namespace
