@@ -77,7 +77,13 @@ void run_enumerate(const EnumerateArgs& a) {
     o.solve = solver::HybridOptions{}.solve;
     o.polish = solver::HybridOptions{}.polish;
   }
-  const double before = std::stod(store.meta("elapsed_s").value_or("0"));
+  double before = 0;  // what earlier sessions spent
+  try {
+    before = std::stod(store.meta("elapsed_s").value_or("0"));
+  } catch (const std::exception&) {
+    throw UserError("--resume: " + dir.string() + "/run.sqlite has a bad setting 'elapsed_s': '" +
+                    store.meta("elapsed_s").value_or("") + "'");
+  }
   SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
   o.store = &evaluations;
   ProgressPrinter progress(0.5, 30.0);

@@ -80,7 +80,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
   cmd->add_option("--json", args->json, "Also write the result in SPEC.md's JSON layout to this file");
   cmd->add_option("--seed", args->seed, "Seed of the IK's random restarts")->check(kSeed)->capture_default_str();
-  cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
+  cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   cmd->footer(
       "Example:\n"
       "  rdopt eval --problem problems/arm.yaml --modules \"P F O F O F\" \\\n"

@@ -11,11 +11,21 @@
 
 namespace {
 
-// One line, exit code 2, for every mistake of the user's.
+// One line, exit code 2, for every mistake of the user's; control characters
+// (from a file or an argument) are shown escaped, not sent to the terminal.
 int fail(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n') c = ' ';
+  std::string line;
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      line += ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", u);
+      line += esc;
+    } else {
+      line += c;
+    }
   }
   std::fprintf(stderr, "rdopt: error: %s\n", line.c_str());
   return 2;

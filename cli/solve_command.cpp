@@ -362,7 +362,9 @@ void add_solve_command(CLI::App& app) {
                                 ->check(kCount);
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_option("--workers", args->workers, "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
-  cmd->add_option("--starts", args->starts, "Most IK starts per target")->capture_default_str();
+  cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
   cmd->footer(

@@ -52,7 +52,7 @@ void add_verify_command(CLI::App& app) {
       "verify", "Recompute every error of a result file by FK and check it (exit 0: verified, 1: not)");
   cmd->add_option("file", args->file, "Result file (front.json, eval --json output) or a run folder")->required();
   cmd->add_option("--problem", args->problem, "Problem file the result is for (default: the one it names)");
-  cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")->check(kPositive)->capture_default_str();
   cmd->footer(
       "Example:\n"
       "  rdopt verify runs/arm-bb/front.json --problem problems/arm.yaml\n");

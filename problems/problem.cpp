@@ -31,13 +31,17 @@ class Parser {
     throw ProblemError(source_ + ":" + std::to_string(line) + ": " + what);
   }
 
+  // A mapping's key as text ("" for a key that is not a scalar).
+  static std::string key_of(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : std::string(); }
+
   // Checks that `map` is a mapping whose keys are all in `allowed` and appear once.
   void check_keys(const YAML::Node& map, const std::string& where,
                   const std::vector<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, where + " must be a mapping");
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, "a key in " + where + " is not a name (a list or a mapping)");
+      const std::string key = kv.first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -51,13 +55,13 @@ class Parser {
                      const std::string& where) const {
     // Iterate instead of operator[] so a missing key does not mutate or throw.
     for (const auto& kv : map) {
-      if (kv.first.as<std::string>() == key) return kv.second;
+      if (key_of(kv.first) == key) return kv.second;
     }
     fail(map, "missing field '" + key + "' in " + where);
   }
   static YAML::Node optional(const YAML::Node& map, const std::string& key) {
     for (const auto& kv : map) {
-      if (kv.first.as<std::string>() == key) return kv.second;
+      if (key_of(kv.first) == key) return kv.second;
     }
     return YAML::Node(YAML::NodeType::Undefined);
   }
@@ -154,6 +158,9 @@ class Parser {
     if (auto n = optional(root, "name"); n.IsDefined()) {
       if (!n.IsScalar()) fail(n, "name must be a string");
       p.name = n.Scalar();
+      if (std::any_of(p.name.begin(), p.name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; })) {
+        fail(n, "name must not hold control characters");
+      }
     } else {
       p.name = std::filesystem::path(source_).stem().string();
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "model/kinematics.hpp"
 #include "solver/front/pareto.hpp"
@@ -28,9 +29,12 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
          num(problem.reference_point[1]) + ")");
   }
   std::vector<Point2> front;
+  std::map<std::pair<std::string, std::vector<double>>, std::size_t> first_of;  // a design listed twice
   for (std::size_t i = 0; i < run.designs.size(); ++i) {
     const DesignResult& d = run.designs[i];
     const std::string where = "designs[" + std::to_string(i) + "] (" + model::format_structure(d.design.types) + ")";
+    const auto [it, fresh] = first_of.emplace(std::pair(model::format_structure(d.design.types), d.design.lengths), i);
+    if (!fresh) fail(where + ": the same design as designs[" + std::to_string(it->second) + "]");
     std::optional<model::Chain> chain;
     try {
       chain.emplace(problem.make_chain(d.design));

@@ -20,8 +20,9 @@ struct VerifyReport {
 
 /// Checks, to `tolerance`: module count and length bounds, one joint vector
 /// per target within the joint limits (S: [0, L]), every error, e_task = the
-/// sum of the errors, e_design, the reference point, that the designs marked
-/// pareto do not dominate one another, and the hypervolume of those designs.
+/// sum of the errors, e_design, the reference point, that no design is listed
+/// twice, that the designs marked pareto do not dominate one another, and the
+/// hypervolume of those designs.
 VerifyReport verify(const RunResult& run, const problems::Problem& problem, double tolerance = 1e-9);
 
 }  // namespace rdopt::solver

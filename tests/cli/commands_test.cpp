@@ -68,6 +68,9 @@ TEST(Cli, HelpShowsARealExampleForEveryCommand) {
 TEST(Cli, BadInputGetsOneLineAndExitCode2) {
   const fs::path bad = scratch("bad.yaml");
   std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";
+  const fs::path control = scratch("control.yaml"), key = scratch("key.yaml");
+  std::ofstream(control) << "name: \"a\\x1b[31mred\"\nchain_axis: \"\\x07z\"\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
+  std::ofstream(key) << "modules: 2\n[a, b]: 1\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"", "subcommand"},
       {"frobnicate", "frobnicate"},
@@ -88,7 +91,14 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
       {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,nan,0.2,0.1,0.15,0.045",
        "not finite"},
       {"eval " + kArmA + " --json /nonexistent/dir/x.json", "cannot write /nonexistent/dir/x.json"},
-      {"eval " + kArmA + " --starts 0", "--starts must be at least 1"},
+      {"eval " + kArmA + " --starts 0", "--starts: Value 0 not in range 1 to 10000"},
+      {"eval " + kArmA + " --starts 1000000000", "--starts: Value 1000000000 not in range 1 to 10000"},
+      {"eval --problem " + control.string() + " --modules \"P F\" --lengths 0.1,0.1",
+       control.string() + ":1: name must not hold control characters"},
+      {"eval --problem " + key.string() + " --modules \"P F\" --lengths 0.1,0.1",
+       key.string() + ":2: a key in the problem is not a name"},
+      {"verify bench/reference/arm.json --tolerance -1", "--tolerance: must be a finite number > 0"},
+      {"verify bench/reference/arm.json --tolerance nan", "--tolerance: must be a finite number > 0"},
       {"urdf --modules \"P F\" --lengths 0.1,0.1 --axis y -o x.urdf", "--axis"},
       {"urdf --modules \"P F\" --lengths 0.1,0.1 -o /nonexistent/dir/x.urdf", "cannot write"},
       {"design --problem problems/arm.yaml --modules \"P F O F O F\" --sweep-points 0", "not in range 1 to 1000"},
@@ -105,6 +115,11 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
   }
   EXPECT_FALSE(fs::exists("/nonexistent/dir/x.json"));
+  // A control character in a message is shown escaped, not sent to the terminal.
+  std::ofstream(control) << "chain_axis: \"\\x07z\"\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
+  const CommandRun axis = run_rdopt("eval --problem " + control.string() + " --modules \"P F\" --lengths 0.1,0.1");
+  EXPECT_NE(axis.err.find("got '\\x07z'"), std::string::npos) << axis.err;
+  EXPECT_EQ(axis.err.find('\x07'), std::string::npos);
 }
 
 // The write fails at the final rename (the target is a directory): the
@@ -137,6 +152,15 @@ TEST(Cli, VerifyRejectsATamperedFront) {
   j["designs"][0]["lengths"][2] = 0.9;
   std::ofstream(json) << j.dump();
   EXPECT_EQ(run_rdopt("verify " + json.string() + " --problem problems/arm.yaml").code, 1);
+  // A design listed twice is found (a front holds each design once).
+  nlohmann::json twice = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(run_rdopt("eval " + kArmA + " --json " + json.string()).code, 0);
+  twice = nlohmann::json::parse(slurp(json));
+  twice["designs"].push_back(twice["designs"][0]);
+  std::ofstream(json) << twice.dump();
+  const CommandRun dup = run_rdopt("verify " + json.string() + " --problem problems/arm.yaml");
+  EXPECT_EQ(dup.code, 1);
+  EXPECT_NE(dup.out.find("designs[1] (P F O F O F): the same design as designs[0]"), std::string::npos) << dup.out;
   std::ofstream(json) << "{\"problem\": 3}";
   const CommandRun bad = run_rdopt("verify " + json.string() + " --problem problems/arm.yaml");
   EXPECT_EQ(bad.code, 2);
