@@ -80,15 +80,15 @@ problems::Problem load_problem_or_fail(const std::string& path) {
   }
 }
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
+void write_file_atomic(const std::filesystem::path& path, const std::string& text, Durability durability) {
   const std::filesystem::path tmp =
       path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
     throw UserError("cannot write " + path.string() + ": " + std::strerror(errno));
   }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
-                  std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+                  (durability == Durability::kUnsynced || ::fsync(fileno(f)) == 0);
   const int err = errno;
   if (std::fclose(f) != 0 || !ok) {
     std::filesystem::remove(tmp);

@@ -28,7 +28,11 @@ problems::Problem load_problem_or_fail(const std::string& path);
 
 /// Writes `text` to `path` through a temporary file in the same directory and
 /// a rename, so readers never see a partial file. Throws UserError.
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+/// With kUnsynced the file is not forced to disk (fsync): for the many small
+/// files of a report (URDFs, pictures) that a run can write again.
+enum class Durability { kSynced, kUnsynced };
+void write_file_atomic(const std::filesystem::path& path, const std::string& text,
+                       Durability durability = Durability::kSynced);
 
 /// --workers: 0 means one per core; otherwise 1..256 (each is a process with
 /// its own pipes); throws UserError.

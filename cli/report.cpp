@@ -73,7 +73,7 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const std::string label = solver::representative_label(k);
     pictures.push_back(robot_svg(problem, front.designs[reps[k]], "(" + label + ")"));
-    write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back());
+    write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back(), Durability::kUnsynced);
   }
   // Every Pareto design inside the box gets its URDF.
   std::vector<int> rep_of(front.designs.size(), -1);
@@ -86,7 +86,8 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     ++inside;
     model::UrdfOptions uo;
     uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
-    write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo));
+    write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo),
+                      Durability::kUnsynced);
     std::string lengths, errors;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";

@@ -279,6 +279,9 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
   solver::SearchOptions o;
   o.method = method_of(a);
   o.budget = budget_of(a);
+  // --time is the whole command's: the search leaves time for writing the
+  // run's files and report after it (~1 % of the budget and half a second).
+  if (o.budget.seconds) *o.budget.seconds -= std::min(0.5 + 0.01 * *o.budget.seconds, 0.05 * *o.budget.seconds);
   o.seed = a.seed;
   o.workers = workers;
   o.ik_starts = a.starts;

@@ -175,11 +175,35 @@ class BlackBoxSearch {
       g.done_at[k] = elapsed();
       ++out_.from_store;
     }
+    // Under a time budget no trial starts past its end (a generation of a
+    // large target set takes seconds); the generation is then cut short.
+    std::vector<char> done(g.computed.size(), 0);
     pool_.run(g.computed.size(), [&](std::size_t c, int) {
+      if (o_.budget.seconds && elapsed() >= *o_.budget.seconds) return;
       const std::size_t k = g.computed[c];
       g.results[k] = evaluate_design(problem_, decode_genome(g.genomes[g.fresh[k]]), ik_);
       g.done_at[k] = elapsed();
+      done[c] = 1;
     });
+    if (std::find(done.begin(), done.end(), 0) != done.end()) cut_at_first_missing(g, done);
+  }
+
+  // Keeps the generation's trials before its first fresh genome left
+  // unevaluated (a later trial may repeat an earlier one of the generation,
+  // never one after it, so the prefix is whole).
+  static void cut_at_first_missing(Generation& g, const std::vector<char>& done) {
+    std::size_t cut = g.genomes.size();
+    for (std::size_t c = 0; c < done.size(); ++c) {
+      if (!done[c]) cut = std::min(cut, g.fresh[g.computed[c]]);
+    }
+    g.genomes.resize(cut);
+    g.keys.resize(cut);
+    std::size_t kept = 0;
+    while (kept < g.fresh.size() && g.fresh[kept] < cut) ++kept;
+    g.fresh.resize(kept);
+    g.results.resize(kept);
+    g.done_at.resize(kept);
+    std::erase_if(g.computed, [&](std::size_t k) { return k >= kept; });
   }
 
   // Every trial recorded; the fresh ones offered to the archive, cached and

@@ -269,6 +269,28 @@ TEST(Cli, AStoppedWorkerDoesNotHoldATimedRunPastItsTime) {
   EXPECT_NE(run_rdopt("show " + d.string()).out.find("the run is complete"), std::string::npos);
 }
 
+// A timed black-box run on a large target set (a generation takes seconds)
+// starts no trial past its time: it ends near its budget, not a generation later.
+TEST(Cli, ATimedBlackboxRunStopsInsideAGeneration) {
+  const fs::path problem = scratch("grid300.yaml"), d = scratch("grid300-run");
+  fs::remove_all(d);
+  {
+    std::ofstream f(problem);
+    f << "name: grid1200\nchain_axis: -z\nmodules: 6\nreference_point: [1200, 8]\ntargets:\n";
+    for (int i = 0; i < 1200; ++i) {
+      f << "  - {position: [" << 0.3 + 0.03 * (i % 10) << ", " << -0.2 + 0.08 * (i / 10 % 6) << ", "
+        << -0.005 * (i / 60) << "], rpy: [0, -pi/2, 0]}\n";
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --time 3 --workers 2 --out " +
+                                 d.string());
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_LT(took, 4.5) << "a 3-s run (a generation of 50 trials on 1,200 targets takes seconds)";
+  EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string() + " --problem " + problem.string()).code, 0);
+}
+
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
   kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
 }
