@@ -68,6 +68,17 @@ void RunStore::release() {
 }
 
 namespace {
+// A column's text or bytes; "" for NULL (a tampered store may hold one).
+std::string column_text(sqlite3_stmt* st, int col) {
+  const unsigned char* t = sqlite3_column_text(st, col);
+  return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
+}
+std::string column_blob(sqlite3_stmt* st, int col) {
+  const void* b = sqlite3_column_blob(st, col);
+  const int n = sqlite3_column_bytes(st, col);
+  return b == nullptr || n <= 0 ? std::string() : std::string(static_cast<const char*>(b), static_cast<std::size_t>(n));
+}
+
 std::string read_pid(int fd) {
   char buf[32] = {};
   const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
@@ -116,8 +127,7 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
       out.emplace();
       int rc = 0;
       while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-        (*out)[reinterpret_cast<const char*>(sqlite3_column_text(st, 0))] =
-            reinterpret_cast<const char*>(sqlite3_column_text(st, 1));
+        (*out)[column_text(st, 0)] = column_text(st, 1);
       }
       if (rc != SQLITE_DONE) out.reset();
     }
@@ -141,7 +151,7 @@ std::optional<std::string> RunStore::meta(const std::string& key) const {
   sqlite3_prepare_v2(db_, "SELECT value FROM meta WHERE key = ?", -1, &st, nullptr);
   sqlite3_bind_text(st, 1, key.c_str(), -1, SQLITE_TRANSIENT);
   std::optional<std::string> v;
-  if (sqlite3_step(st) == SQLITE_ROW) v = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  if (sqlite3_step(st) == SQLITE_ROW) v = column_text(st, 0);
   sqlite3_finalize(st);
   return v;
 }
@@ -184,8 +194,7 @@ std::optional<std::string> RunStore::find_evaluation(const std::string& key) con
   sqlite3_bind_blob(st, 1, key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
   std::optional<std::string> v;
   if (sqlite3_step(st) == SQLITE_ROW) {
-    v = std::string(static_cast<const char*>(sqlite3_column_blob(st, 0)),
-                    static_cast<std::size_t>(sqlite3_column_bytes(st, 0)));
+    v = column_blob(st, 0);
   }
   sqlite3_finalize(st);
   return v;

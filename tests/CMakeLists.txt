@@ -18,7 +18,7 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 # tests/solver/ mirrors solver/: one folder per stage.
 add_executable(solver_tests
   solver/core/random_test.cpp solver/core/structure_test.cpp
-  solver/front/pareto_test.cpp
+  solver/front/pareto_test.cpp solver/front/result_test.cpp
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
@@ -59,9 +59,12 @@ endif()
 
 # The installed package: cmake --install into a temporary prefix and a
 # consumer built against it with find_package(rdopt).
-add_test(NAME Install.AConsumerBuildsAgainstTheInstalledPackage
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.AConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+# (Not in a sanitizer build: its libraries need the sanitizers' runtime.)
+if(NOT RDOPT_SANITIZE)
+  add_test(NAME Install.AConsumerBuildsAgainstTheInstalledPackage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.AConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+endif()
 
 # House rules: dependency direction, function and file sizes, no environment
 # reads or std::hash seeds in the library.

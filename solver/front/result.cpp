@@ -111,7 +111,7 @@ RunResult run_result_from_json(std::string_view text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
     throw std::invalid_argument(std::string("not valid JSON: ") + e.what());
   }
   RunResult r;

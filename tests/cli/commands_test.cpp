@@ -334,4 +334,21 @@ TEST(Cli, FifosAndDevicesAreRefusedNotRead) {
   }
 }
 
+// Found by fuzz_store: a run.sqlite whose meta table holds a NULL (a tampered
+// or corrupt store) crashed its reader (std::string from a null pointer).
+TEST(Cli, ATamperedStoreIsRefusedNotACrash) {
+  const fs::path d = scratch("tampered-store");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string crash = slurp(fs::path(RDOPT_SOURCE_DIR) / "tests/fuzz/corpus/store/crash-null-meta-value.bin");
+  ASSERT_GT(crash.size(), 1u);
+  std::ofstream(d / "run.sqlite", std::ios::binary) << crash.substr(1);  // the first byte picks the fuzzed reader
+  for (const std::string& args : {"show " + d.string(), "solve --resume " + d.string()}) {
+    const CommandRun r = run_rdopt(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.find("basic_string"), std::string::npos) << r.err;  // what the old reader said
+  }
+}
+
 }  // namespace
