@@ -96,13 +96,17 @@ void RunStore::lock(const fs::path& dir) {
     const std::string pid = read_pid(lock_fd_);
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw UserError(dir.string() + " is in use by a running rdopt (process " + pid +
-                    "); wait for it to end, or stop it (kill -INT " + pid + ")");
+    throw in_use(dir, pid);
   }
   // Without the number the lock still holds; a refused second run then says "process unknown".
   const std::string pid = std::to_string(static_cast<long long>(::getpid())) + "\n";
   [[maybe_unused]] const bool recorded =
       ::ftruncate(lock_fd_, 0) == 0 && ::pwrite(lock_fd_, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
+}
+
+UserError RunStore::in_use(const fs::path& dir, const std::string& pid) {
+  return UserError(dir.string() + " is in use by a running rdopt (process " + pid +
+                   "); wait for it to end, or stop it (kill -INT " + pid + ")");
 }
 
 std::optional<std::string> RunStore::running(const fs::path& dir) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/common.hpp"
 #include "solver/parallel/evaluation_store.hpp"
 
 struct sqlite3;
@@ -32,6 +33,8 @@ class RunStore {
   static bool exists(const std::filesystem::path& dir);
   /// The process id of the rdopt whose store holds DIR's lock (a live run), if any.
   static std::optional<std::string> running(const std::filesystem::path& dir);
+  /// The one-line refusal for a folder a live run (process PID) holds.
+  static UserError in_use(const std::filesystem::path& dir, const std::string& pid);
   /// The meta rows of DIR/run.sqlite, opened read-only (nothing is created or
   /// changed); nullopt if it cannot be read.
   static std::optional<std::map<std::string, std::string>> read_meta(const std::filesystem::path& dir);

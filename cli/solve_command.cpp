@@ -185,6 +185,8 @@ RunState resume_settings(SolveArgs& a) {
       throw UserError("--resume continues the run with the settings it was started with; give no " + o);
     }
   }
+  // A run that has just started holds the lock before its store exists.
+  if (const auto pid = RunStore::running(a.resume)) throw RunStore::in_use(a.resume, *pid);
   RunState run;
   const auto meta = RunStore::exists(a.resume) ? RunStore::read_meta(a.resume) : std::nullopt;
   if (!meta) throw UserError("--resume: " + a.resume + " holds no resumable run (no readable run.sqlite)");

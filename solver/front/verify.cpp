@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "model/kinematics.hpp"
 #include "solver/front/pareto.hpp"
@@ -15,6 +16,45 @@ std::string num(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", x);
   return buf;
+}
+
+// Checks each target's joint values (count, limits) and recomputes its error
+// by FK; returns the sum of errors, or nothing when a target's q is unusable.
+std::optional<double> verify_targets(const model::Chain& chain, const DesignResult& d,
+                                     const problems::Problem& problem, double tolerance, const std::string& where,
+                                     VerifyReport& rep) {
+  auto fail = [&](const std::string& s) { rep.problems.push_back(s); };
+  model::KinematicsData kd(chain);
+  double e_task = 0;
+  bool usable = true;
+  for (std::size_t t = 0; t < d.targets.size(); ++t) {
+    const Eigen::VectorXd& q = d.targets[t].q;
+    const std::string tw = where + " target " + std::to_string(t + 1);
+    if (q.size() != chain.num_joints()) {
+      fail(tw + ": " + std::to_string(q.size()) + " joint values, the design has " +
+          std::to_string(chain.num_joints()) + " joints");
+      usable = false;
+      continue;
+    }
+    if (!chain.within_limits(q, tolerance)) {
+      for (int j = 0; j < q.size(); ++j) {
+        if (!(q[j] >= chain.q_lower()[j] - tolerance && q[j] <= chain.q_upper()[j] + tolerance)) {
+          fail(tw + ": q[" + std::to_string(j) + "] = " + num(q[j]) + " is outside [" +
+              num(chain.q_lower()[j]) + ", " + num(chain.q_upper()[j]) + "]");
+        }
+      }
+    }
+    model::compute_pose_error(chain, q, problem.targets[t].X_WT, kd);
+    const double err = kd.e.norm();
+    const double diff = std::abs(err - d.targets[t].error);
+    rep.max_error_difference = std::max(rep.max_error_difference, diff);
+    if (!(diff <= tolerance)) {
+      fail(tw + ": error " + num(d.targets[t].error) + " reported, " + num(err) + " by FK");
+    }
+    e_task += err;
+  }
+  if (!usable) return std::nullopt;
+  return e_task;
 }
 
 }  // namespace
@@ -47,37 +87,9 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
            std::to_string(problem.targets.size()));
       continue;
     }
-    model::KinematicsData kd(*chain);
-    double e_task = 0;
-    bool usable = true;
-    for (std::size_t t = 0; t < d.targets.size(); ++t) {
-      const Eigen::VectorXd& q = d.targets[t].q;
-      const std::string tw = where + " target " + std::to_string(t + 1);
-      if (q.size() != chain->num_joints()) {
-        fail(tw + ": " + std::to_string(q.size()) + " joint values, the design has " +
-             std::to_string(chain->num_joints()) + " joints");
-        usable = false;
-        continue;
-      }
-      if (!chain->within_limits(q, tolerance)) {
-        for (int j = 0; j < q.size(); ++j) {
-          if (!(q[j] >= chain->q_lower()[j] - tolerance && q[j] <= chain->q_upper()[j] + tolerance)) {
-            fail(tw + ": q[" + std::to_string(j) + "] = " + num(q[j]) + " is outside [" +
-                 num(chain->q_lower()[j]) + ", " + num(chain->q_upper()[j]) + "]");
-          }
-        }
-      }
-      model::compute_pose_error(*chain, q, problem.targets[t].X_WT, kd);
-      const double err = kd.e.norm();
-      const double diff = std::abs(err - d.targets[t].error);
-      rep.max_error_difference = std::max(rep.max_error_difference, diff);
-      if (!(diff <= tolerance)) {
-        fail(tw + ": error " + num(d.targets[t].error) + " reported, " + num(err) + " by FK");
-      }
-      e_task += err;
-    }
-    if (usable && !(std::abs(e_task - d.e_task) <= tolerance)) {
-      fail(where + ": e_task " + num(d.e_task) + " reported, sum of errors by FK " + num(e_task));
+    const std::optional<double> e_task = verify_targets(*chain, d, problem, tolerance, where, rep);
+    if (e_task && !(std::abs(*e_task - d.e_task) <= tolerance)) {
+      fail(where + ": e_task " + num(d.e_task) + " reported, sum of errors by FK " + num(*e_task));
     }
     const double e_design = model::e_design(d.design);
     if (!(std::abs(e_design - d.e_design) <= tolerance)) {
