@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libsqlite3-dev pybind11-dev python3-dev python3-optuna python3-numpy
   librsvg2-bin chromium python3-matplotlib
+  clang libclang-rt-14-dev faketime
 )
 
 missing=()

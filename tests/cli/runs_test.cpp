@@ -160,6 +160,29 @@ TEST(Cli, AnInfiniteTimeIsNoTimeLimit) {
   EXPECT_EQ(designs_of(c / "front.json"), designs_of(b / "front.json"));
 }
 
+// A work budget's front does not depend on the machine's speed: with the
+// clock made to run 50x fast (libfaketime, as a slow or loaded machine looks
+// to the solver) the hybrid's --structures and the black box's --trials runs
+// give the fronts of the real clock, byte for byte.
+TEST(Cli, AWorkBudgetsFrontIsTheSameUnderAClockFiftyTimesFast) {
+  std::string lib;
+  for (const char* p : {"/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1", "/usr/lib/faketime/libfaketimeMT.so.1"}) {
+    if (fs::exists(p)) lib = p;
+  }
+  if (lib.empty()) GTEST_SKIP() << "libfaketime is not installed (scripts/bootstrap.sh installs faketime)";
+  const std::string fast = "FAKETIME='+0 x50' LD_PRELOAD=" + lib + " " + RDOPT_BINARY + " ";
+  for (const std::string budget : {"--structures 40", "--method blackbox --trials 4000"}) {
+    const std::string args = "solve --problem problems/arm.yaml --seed 7 --workers 2 " + budget + " --out ";
+    const fs::path real = scratch("clock-real"), faked = scratch("clock-fast");
+    fs::remove_all(real);
+    fs::remove_all(faked);
+    ASSERT_EQ(run_rdopt(args + real.string()).code, 0);
+    const CommandRun f = run_rdopt(fast + args + faked.string(), RDOPT_SOURCE_DIR, false);
+    ASSERT_EQ(f.code, 0) << f.err;
+    EXPECT_EQ(designs_of(faked / "front.json"), designs_of(real / "front.json")) << budget;
+  }
+}
+
 // A run whose final write fails (here report.html cannot be replaced; a full
 // disk alike) is not marked complete: the error says how to resume it, show
 // says it is interrupted, and the resumed run writes the front it had.
