@@ -24,10 +24,19 @@ build() {  # preset [targets...]
   fi
 }
 
-echo "check: ASan + UBSan suite" >&2
+# Left out of the sanitized suite (each over a minute there, 3-9 min for some;
+# the whole suite would take ~45 min on 2 cores): the tests that run whole
+# searches again and again to compare fronts - determinism across workers,
+# the clock, resumes against uninterrupted runs. Their code runs sanitized in
+# the tests kept (every command, a resumed run, a stopped worker killed at
+# the silence limit, the enumeration and the hybrid against it).
+slow='Hybrid\.SameSeed|Hybrid\.AHungWorker|Hybrid\.AStructureBudgets|Enumerate\.AResumed|Enumerate\.TheFirstFill'
+slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
+
+echo "check: ASan + UBSan suite (all but the repeated-search tests)" >&2
 build sanitize
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "$slow"
 
 echo "check: TSan threaded tests" >&2
 build tsan solver_tests

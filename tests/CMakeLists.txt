@@ -36,6 +36,9 @@ target_link_libraries(cli_tests PRIVATE rdopt::solver nlohmann_json::nlohmann_js
 target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              RDOPT_BINARY="$<TARGET_FILE:rdopt>")
 add_dependencies(cli_tests rdopt)
+if(RDOPT_SANITIZE)
+  target_compile_definitions(cli_tests PRIVATE RDOPT_SANITIZED=1)
+endif()
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # The benchmark harness (bench/harness/): which run serves which budget, the verdicts, the report.

@@ -165,6 +165,11 @@ TEST(Cli, AnInfiniteTimeIsNoTimeLimit) {
 // to the solver) the hybrid's --structures and the black box's --trials runs
 // give the fronts of the real clock, byte for byte.
 TEST(Cli, AWorkBudgetsFrontIsTheSameUnderAClockFiftyTimesFast) {
+#ifdef RDOPT_SANITIZED
+  // ASan's runtime must be the first library loaded, and LD_PRELOAD comes
+  // before it; the library's own clock test covers the sanitizer build.
+  GTEST_SKIP() << "not with sanitizers (LD_PRELOAD of libfaketime)";
+#endif
   std::string lib;
   for (const char* p : {"/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1", "/usr/lib/faketime/libfaketimeMT.so.1"}) {
     if (fs::exists(p)) lib = p;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <fstream>
 #include <set>
@@ -79,7 +80,9 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
 // front of a run at the machine's own speed.
 TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const HybridOptions o{.budget = {.count = 40}, .workers = 2, .seed = 7};
+  // The 100x clock would make the workers' 20-min silence limit 12 s, which
+  // a job of a sanitizer build can take: the limit is no budget, lift it.
+  const HybridOptions o{.budget = {.count = 40}, .workers = 2, .seed = 7, .worker_silence_limit_s = 1e7};
   const SearchResult normal = run_hybrid(arm, o);
   Clock::set_rate(100.0);
   const SearchResult slow = run_hybrid(arm, o);
@@ -110,7 +113,11 @@ TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
   testing::MapStore store;
   HybridOptions o = plain;
   o.store = &store;
-  o.worker_silence_limit_s = 3.0;
+  // A limit well above the slowest job of the whole run (a sanitizer build's
+  // jobs are ~20x slower), so only the stopped worker passes it.
+  double slowest = 0;
+  for (const StructureRecord& r : whole.structures) slowest = std::max(slowest, r.solve_s);
+  o.worker_silence_limit_s = std::max(3.0, 4 * slowest);
   o.on_progress = [](const SearchProgress&) {
     std::ifstream in("/proc/" + std::to_string(::getpid()) + "/task/" + std::to_string(::getpid()) + "/children");
     pid_t worker = 0;
