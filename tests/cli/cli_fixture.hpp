@@ -7,12 +7,15 @@
 #include <unistd.h>
 #include <signal.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace rdopt::testing::cli {
 
@@ -67,6 +70,22 @@ inline pid_t spawn_rdopt(const std::string& args, const fs::path& log) {
     ::_exit(127);
   }
   return pid;
+}
+
+// Waits for a spawned run to end, at most `seconds`: one still going then is
+// killed, so that a test fails instead of hanging. Its wait status, or none.
+inline std::optional<int> wait_for_exit(pid_t pid, double seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return std::nullopt;
 }
 
 inline std::string designs_of(const fs::path& front) {

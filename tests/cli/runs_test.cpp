@@ -248,8 +248,9 @@ TEST(Cli, ALiveRunIsLockedAndASignalStopsItWith128PlusTheSignal) {
         << shown.out << shown.err;
     std::this_thread::sleep_for(std::chrono::seconds(2));
     ::kill(pid, sig);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
+    const std::optional<int> ended = wait_for_exit(pid, 120);
+    ASSERT_TRUE(ended) << "still running 120 s after the signal";
+    const int status = *ended;
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     EXPECT_TRUE(fs::exists(d / "front.json"));
@@ -288,8 +289,9 @@ TEST(Cli, AStoppedWorkerDoesNotHoldATimedRunPastItsTime) {
   pid_t worker = 0;
   ASSERT_TRUE(in >> worker);
   ::kill(worker, SIGSTOP);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const std::optional<int> ended = wait_for_exit(pid, 120);
+  ASSERT_TRUE(ended) << "a 5-s run still going after 120 s";
+  const int status = *ended;
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);

@@ -135,6 +135,18 @@ TEST(ProcessPool, AHungWorkerIsKilledAtTheSilenceLimitAndAllAtTheStopTime) {
     EXPECT_THROW(pool.run(jobs), WorkerHung);
     EXPECT_FALSE(alive(workers[0]));
   }
+  {  // A stopped worker's pipe fills up on a job larger than the pipe: the
+     // send, too, ends at the stop time (it waited for the silence limit).
+    ProcessPool pool(2, [](const std::string& job) { return std::to_string(job.size()); }, 600.0);
+    const std::vector<pid_t> workers = children_of(::getpid());
+    ASSERT_EQ(workers.size(), 2u);
+    for (pid_t w : workers) ::kill(w, SIGSTOP);
+    const std::string large(1 << 20, 'x');
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_THROW(pool.run({large, large}, Clock::now() + std::chrono::milliseconds(300)), PoolStopped);
+    EXPECT_LT(seconds_since(t0), 2.0);
+    for (pid_t w : workers) EXPECT_FALSE(alive(w)) << w;
+  }
 }
 
 // Workers die with their parent at once (PR_SET_PDEATHSIG), not at their next read.
