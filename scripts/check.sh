@@ -32,6 +32,10 @@ build() {  # preset [targets...]
 # the silence limit, the enumeration and the hybrid against it).
 slow='Hybrid\.SameSeed|Hybrid\.AHungWorker|Hybrid\.AStructureBudgets|Enumerate\.AResumed|Enumerate\.TheFirstFill'
 slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
+# Nor the two that assert a release build's wall time (a stopped worker does
+# not hold a 5-s run past 9 s; a 1,200-target black box ends near its 3 s):
+# sanitized, one evaluation can take longer than the margin.
+slow+='|Cli\.AStoppedWorker|Cli\.ATimedBlackbox'
 
 echo "check: ASan + UBSan suite (all but the repeated-search tests)" >&2
 build sanitize
