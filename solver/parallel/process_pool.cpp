@@ -164,19 +164,20 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   // A transfer waits until the worker's silence limit or the stop time,
   // whichever is first (a stopped worker's pipe fills up on a large job).
   auto until = [&](Clock::time_point limit) { return stop_at ? std::min(limit, *stop_at) : limit; };
-  auto timed_out = [&](std::size_t w) -> std::exception_ptr {
-    if (stop_at && Clock::now() >= *stop_at) {
-      kill_all();
-      return std::make_exception_ptr(PoolStopped("ProcessPool: stopped at its stop time"));
-    }
-    return std::make_exception_ptr(hung(w));
+  auto stop = [&] {
+    kill_all();
+    return PoolStopped("ProcessPool: stopped at its stop time");
+  };
+  auto timed_out = [&](std::size_t w) {
+    if (stop_at && Clock::now() >= *stop_at) throw stop();
+    throw hung(w);
   };
   std::size_t next = 0, done = 0;
   auto dispatch = [&](std::size_t w) {
     if (next >= jobs.size()) return;
     since[w] = Clock::now();
     const Io sent = send(children_[w].to_child, jobs[next], until(since[w] + silence));
-    if (sent == Io::kTimedOut) std::rethrow_exception(timed_out(w));
+    if (sent == Io::kTimedOut) timed_out(w);
     if (sent == Io::kClosed) throw std::runtime_error("ProcessPool: a worker died");
     running[w] = static_cast<long long>(next++);
   };
@@ -185,10 +186,7 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   while (done < jobs.size()) {
     // Wait at most until the stop time or the first worker's silence limit.
     const Clock::time_point now = Clock::now();
-    if (stop_at && now >= *stop_at) {
-      kill_all();
-      throw PoolStopped("ProcessPool: stopped at its stop time");
-    }
+    if (stop_at && now >= *stop_at) throw stop();
     Clock::time_point wake = stop_at.value_or(now + std::chrono::hours(1));
     for (std::size_t w = 0; w < children_.size(); ++w) {
       if (running[w] < 0) continue;
@@ -209,7 +207,7 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
       if (running[w] < 0 || (fds[w].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
       std::string reply;
       const Io got = receive(children_[w].from_child, reply, until(Clock::now() + silence));
-      if (got == Io::kTimedOut) std::rethrow_exception(timed_out(w));
+      if (got == Io::kTimedOut) timed_out(w);
       if (got == Io::kClosed || reply.empty()) {
         throw std::runtime_error("ProcessPool: a worker died (job " + std::to_string(running[w]) + ")");
       }
