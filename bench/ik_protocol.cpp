@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "problems/catalog_file.hpp"
 #include "model/kinematics.hpp"
 #include "solver/inner/ik.hpp"
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
   std::printf("%-13s %-16s %9s %10s %10s %10s %8s\n", "design", "note", "solved%", "mean_ms",
               "median_ms", "p99_ms", "starts");
   for (const BenchDesign& d : designs) {
-    const model::Chain chain(model::make_design(d.modules, d.lengths), Eigen::Isometry3d::Identity(), d.axis);
+    const model::Chain chain(problems::paper_catalog(), model::make_design(*problems::paper_catalog(), d.modules, d.lengths), Eigen::Isometry3d::Identity(), d.axis);
     solver::Rng rng(solver::mix_seed(seed, 99));
     std::vector<Eigen::Isometry3d> poses;
     for (int i = 0; i < targets; ++i) {

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 #include <cstdio>
 
+#include "problems/catalog_file.hpp"
 #include "model/kinematics.hpp"
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
@@ -22,7 +23,7 @@ const Fixture kDesigns[] = {
 };
 
 model::Chain chain_of(int i) {
-  return model::Chain(model::make_design(kDesigns[i].modules, kDesigns[i].lengths),
+  return model::Chain(problems::paper_catalog(), model::make_design(*problems::paper_catalog(), kDesigns[i].modules, kDesigns[i].lengths),
                       Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
 }
 

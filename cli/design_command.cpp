@@ -29,7 +29,7 @@ void run_design(const DesignArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Structure types;
   try {
-    types = model::parse_structure(a.modules);
+    types = problem.catalog->parse(a.modules);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
@@ -37,7 +37,7 @@ void run_design(const DesignArgs& a) {
     throw UserError("--modules has " + std::to_string(types.size()) + " modules, the problem asks for " +
                     std::to_string(problem.num_modules));
   }
-  const solver::CanonicalStructure s = solver::canonicalize(types);
+  const solver::CanonicalStructure s = solver::StructureSpace(problem.catalog, problem.types).canonicalize(types);
   const double lo = s.min_total_length(), hi = s.max_total_length();
   solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
   o.seed = a.seed;
@@ -60,9 +60,9 @@ void run_design(const DesignArgs& a) {
   }
   std::printf("problem    %s (%s), %zu targets\n", problem.name.c_str(), problem.source.c_str(),
               problem.targets.size());
-  std::printf("structure  %s", model::format_structure(types).c_str());
-  if (s.key() != model::format_structure(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
-  std::printf(", %d DOF, total length in [%s, %s] m\n", model::joint_count(s.types), fixed(lo, 3).c_str(),
+  std::printf("structure  %s", problem.format(types).c_str());
+  if (s.key() != problem.format(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
+  std::printf(", %d DOF, total length in [%s, %s] m\n", s.dof(), fixed(lo, 3).c_str(),
               fixed(hi, 3).c_str());
   std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
               "%.1f ms in all%s\n\n",
@@ -77,6 +77,7 @@ void run_design(const DesignArgs& a) {
   }
   if (!a.json.empty()) {
     solver::RunResult run;
+    run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "design";
     run.seed = a.seed;

@@ -26,7 +26,7 @@ void run_eval(const EvalArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Design design;
   try {
-    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"),
+    design = model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"),
                                 problem.num_modules);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
@@ -41,7 +41,7 @@ void run_eval(const EvalArgs& a) {
 
   std::printf("problem   %s (%s), %zu targets, chain axis %s\n", problem.name.c_str(),
               problem.source.c_str(), problem.targets.size(), model::to_string(problem.axis).c_str());
-  std::printf("design    %s  lengths", model::format_structure(design.types).c_str());
+  std::printf("design    %s  lengths", problem.format(design.types).c_str());
   for (double l : design.lengths) std::printf(" %s", fixed(l, 3).c_str());
   std::printf("\n\n%-7s %9s %9s %9s  %s\n", "target", "error", "pos [m]", "ang [rad]", "q");
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
@@ -51,12 +51,13 @@ void run_eval(const EvalArgs& a) {
   }
   std::printf("\nE_task    %.6f\n", r.e_task);
   std::printf("E_design  %.6f  (E_joint %d + E_length %.6f)\n", r.e_design,
-              model::joint_count(design.types), model::total_length(design));
+              problem.catalog->joint_count(design.types), model::total_length(design));
   std::printf("IK        %d starts per target at most, seed %llu, %.2f ms\n", a.starts,
               static_cast<unsigned long long>(a.seed), seconds * 1e3);
 
   if (!a.json.empty()) {
     solver::RunResult run;
+    run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "eval";
     run.seed = a.seed;

@@ -37,16 +37,13 @@ double nice_step(double range, int ticks) {
 
 }  // namespace
 
-std::string module_colour(model::ModuleType t) {
-  switch (t) {
-    case model::ModuleType::kRoll: return "#1f4fd8";
-    case model::ModuleType::kPitch: return "#2ca02c";
-    case model::ModuleType::kYaw: return "#ff7f0e";
-    case model::ModuleType::kTwoAxis: return "#8e44ad";
-    case model::ModuleType::kSlide: return "#b01919";
-    case model::ModuleType::kFixed: return "#888888";
-  }
-  return "#000";
+std::string module_colour(const model::Catalog& catalog, model::ModuleType t) {
+  const model::ModuleSpec& m = catalog[t];
+  if (!m.colour.empty()) return m.colour;
+  if (m.dof() == 0) return "#888888";
+  static const char* const kPalette[] = {"#1f4fd8", "#2ca02c", "#ff7f0e", "#8e44ad", "#b01919",
+                                         "#17becf", "#bcbd22", "#e377c2", "#8c564b", "#7f7f7f"};
+  return kPalette[static_cast<std::size_t>(model::index(t)) % std::size(kPalette)];
 }
 
 std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<solver::TrialRecord>& trials,
@@ -118,7 +115,7 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
     s.line(px + 7, py, bx, by + bh / 2 - 4, "#d62728", 1.2);
     s.rect(bx, by, bw, bh - 8, "white", "#d62728", 1.5, "rx=\"4\"");
     const std::string label = "(" + solver::representative_label(k) + ")";
-    s.text(bx + 8, by + 18, label + "  " + model::format_structure(d.design.types), 13, "#b00", "start",
+    s.text(bx + 8, by + 18, label + "  " + front.catalog->format(d.design.types), 13, "#b00", "start",
            "font-weight=\"bold\"");
     s.text(bx + 8, by + 35, "E_task " + fixed(d.e_task, 3) + "   E_design " + fixed(d.e_design, 3), 12, "#333");
   }
@@ -194,7 +191,7 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   Svg s(W, H);
   s.rect(0, 0, W, H, "white");
   s.text(8, head + panel / 2 - 6, label, 20, "#c00", "start", "font-weight=\"bold\"");
-  s.text(8, head + panel / 2 + 16, model::format_structure(d.design.types), 14, "#c00", "start", "font-weight=\"bold\"");
+  s.text(8, head + panel / 2 + 16, problem.format(d.design.types), 14, "#c00", "start", "font-weight=\"bold\"");
   s.text(8, head + panel / 2 + 36, "E_task " + fixed(d.e_task, 3), 12, "#333");
   s.text(8, head + panel / 2 + 52, "E_design " + fixed(d.e_design, 3), 12, "#333");
   if (!all_shown) {
@@ -237,18 +234,19 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
     }
     s.polyline(path, "#6d6d6d", 7, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
     s.polyline(path, "#d9d9d9", 4, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
-    // Joints, coloured by type; S drawn as a block on its sliding part.
+    // Joints, coloured by type; a module whose last joint slides drawn as a block on its sliding part.
     for (std::size_t m = 0; m < poses[k].size(); ++m) {
-      const model::ModuleType type = chain.types()[m];
+      const model::ModuleSpec& spec = chain.module(static_cast<int>(m));
+      const std::string colour = module_colour(chain.catalog(), chain.types()[m]);
       const auto& f = poses[k][m];
-      if (type == model::ModuleType::kFixed) continue;
-      if (type == model::ModuleType::kSlide) {
+      if (spec.dof() == 0) continue;
+      if (!spec.is_revolute(spec.dof() - 1)) {
         const Eigen::Vector2d a = P(f.joint.translation()), b = P(f.distal.translation());
-        s.line(a.x(), a.y(), b.x(), b.y(), module_colour(type), 8, "stroke-linecap=\"butt\"");
-        s.circle(a.x(), a.y(), 4.5, module_colour(type), "white", 1);
+        s.line(a.x(), a.y(), b.x(), b.y(), colour, 8, "stroke-linecap=\"butt\"");
+        s.circle(a.x(), a.y(), 4.5, colour, "white", 1);
       } else {
         const Eigen::Vector2d a = P(f.joint.translation());
-        s.circle(a.x(), a.y(), 5.5, module_colour(type), "white", 1.2);
+        s.circle(a.x(), a.y(), 5.5, colour, "white", 1.2);
       }
     }
     s.rect(root.x() - 6, root.y() - 6, 12, 12, "#444", "white", 1.5);  // the root
@@ -260,10 +258,11 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   }
   // Legend.
   double lx = labelw, ly = H - 14;
-  for (model::ModuleType type : {model::ModuleType::kRoll, model::ModuleType::kPitch, model::ModuleType::kYaw,
-                                 model::ModuleType::kTwoAxis, model::ModuleType::kSlide}) {
-    s.circle(lx + 5, ly - 4, 5, module_colour(type));
-    s.text(lx + 14, ly, std::string(1, model::letter(type)) + " " + std::string(model::name(type)), 11, "#333");
+  for (model::ModuleType type : problem.types) {
+    const model::ModuleSpec& spec = (*problem.catalog)[type];
+    if (spec.dof() == 0) continue;
+    s.circle(lx + 5, ly - 4, 5, module_colour(*problem.catalog, type));
+    s.text(lx + 14, ly, spec.name + (spec.description.empty() ? "" : " " + spec.description), 11, "#333");
     lx += 92;
   }
   s.rect(lx, ly - 9, 10, 10, "#444");

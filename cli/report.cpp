@@ -93,8 +93,8 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";
     const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
-            "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + model::format_structure(d.design.types) +
-            "</td><td>" + std::to_string(model::joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
+            "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + problem.format(d.design.types) +
+            "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
             "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) + "</td><td data-v=\"" +
             model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) + "</td><td class=\"l\">" + errors +
             "</td><td class=\"l\"><a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a></td></tr>\n";

@@ -51,14 +51,14 @@ void prepare_run_folder(const fs::path& dir) {
   }
 }
 
-std::string trials_csv(const std::vector<solver::TrialRecord>& trials) {
+std::string trials_csv(const model::Catalog& catalog, const std::vector<solver::TrialRecord>& trials) {
   std::string s = "trial,generation,modules";
   const std::size_t n = trials.empty() ? 0 : trials.front().design.lengths.size();
   for (std::size_t i = 1; i <= n; ++i) s += ",L" + std::to_string(i);
   s += ",e_task,e_design,elapsed_s,cached\n";
   for (const auto& t : trials) {
     s += std::to_string(t.number) + "," + std::to_string(t.generation) + "," +
-         model::format_structure(t.design.types);
+         catalog.format(t.design.types);
     for (double l : t.design.lengths) s += "," + model::format_number(l);
     s += "," + model::format_number(t.e_task) + "," + model::format_number(t.e_design) + "," +
          fixed(t.elapsed_s, 6) + "," + (t.cached ? "1" : "0") + "\n";
@@ -96,7 +96,7 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
 
 void write_run_files(const fs::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search) {
-  write_file_atomic(dir / "trials.csv", trials_csv(search.trials));
+  write_file_atomic(dir / "trials.csv", trials_csv(*front.catalog, search.trials));
   write_file_atomic(dir / "history.csv", history_csv(search.history));
   if (!search.structures.empty()) write_file_atomic(dir / "structures.csv", structures_csv(search.structures));
   write_file_atomic(dir / "front.json", solver::to_json(front));
@@ -118,7 +118,7 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
   return out;
 }
 
-Front load_front(const std::string& given) {
+Front load_front(const std::string& given, const std::string& problem_file) {
   if (given.empty()) throw UserError("give a run folder or a front.json");
   std::error_code ec;
   const bool file = fs::is_regular_file(given, ec);
@@ -136,11 +136,24 @@ Front load_front(const std::string& given) {
     }
     throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
   }
+  const fs::path folder = dir.empty() ? fs::path(".") : dir;
+  const std::string text = read_text(f);
+  std::string named;
   try {
-    return {dir.empty() ? fs::path(".") : dir, solver::run_result_from_json(read_text(f))};
+    named = solver::result_problem_file(text);
   } catch (const std::invalid_argument& e) {
     throw UserError(f.string() + ": " + e.what());
   }
+  if (problem_file.empty() && named.empty()) throw UserError(f.string() + ": the run does not name its problem file; pass --problem");
+  solver::RunResult probe;
+  probe.problem_file = named;
+  Front out{folder, {}, load_problem_or_fail(problem_file.empty() ? locate_problem_file(probe, folder) : problem_file)};
+  try {
+    out.run = solver::run_result_from_json(text, out.problem.catalog);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(f.string() + ": " + e.what());
+  }
+  return out;
 }
 
 std::string locate_problem_file(const solver::RunResult& run, const fs::path& dir) {
@@ -154,10 +167,5 @@ std::string locate_problem_file(const solver::RunResult& run, const fs::path& di
   return run.problem_file;
 }
 
-problems::Problem problem_of(const solver::RunResult& run, const fs::path& dir, const std::string& given) {
-  if (!given.empty()) return load_problem_or_fail(given);
-  if (run.problem_file.empty()) throw UserError("the run does not name its problem file; pass --problem");
-  return load_problem_or_fail(locate_problem_file(run, dir));
-}
 
 }  // namespace rdopt::cli

@@ -15,7 +15,7 @@ namespace rdopt::cli {
 /// creating an empty folder).
 void prepare_run_folder(const std::filesystem::path& dir);
 
-std::string trials_csv(const std::vector<solver::TrialRecord>& trials);
+std::string trials_csv(const model::Catalog& catalog, const std::vector<solver::TrialRecord>& trials);
 std::string history_csv(const std::vector<solver::HistoryPoint>& history);
 /// The rows of a history.csv written by history_csv (none if the file is missing).
 std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file);
@@ -38,16 +38,18 @@ std::string problem_hash(const std::filesystem::path& file);
 struct Front {
   std::filesystem::path dir;  ///< the run folder, or the file's folder
   solver::RunResult run;
+  problems::Problem problem;  ///< the problem (`problem_file`), whose catalog names the modules
 };
-/// Throws UserError if there is no front there or it does not parse.
-Front load_front(const std::string& folder_or_file);
+/// The front of a run folder or file, with its problem: `problem_file` (the
+/// one the front names, found as locate_problem_file does) unless given.
+/// Throws UserError if there is no front there, it does not parse, or the
+/// problem cannot be found or read.
+Front load_front(const std::string& folder_or_file, const std::string& problem_file = "");
 
 /// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
 /// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
 /// above it (so bench/reference/arm.json, or a run under runs/, finds problems/arm.yaml from anywhere).
 std::string locate_problem_file(const solver::RunResult& run, const std::filesystem::path& dir);
 
-/// `given` if not empty, else the run's own problem file (located as above). Throws UserError.
-problems::Problem problem_of(const solver::RunResult& run, const std::filesystem::path& dir, const std::string& given);
 
 }  // namespace rdopt::cli

@@ -29,14 +29,14 @@ void run_draw(const DrawArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Design design;
   try {
-    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
+    design = model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
   const solver::DesignResult r = solver::evaluate_design(problem, design, {.seed = a.seed});
   write_file_atomic(a.output, robot_svg(problem, r, "design"));
   std::printf("wrote %s: %s in %zu target poses, E_task %.6f, E_design %.6f\n", a.output.c_str(),
-              model::format_structure(design.types).c_str(), problem.targets.size(), r.e_task, r.e_design);
+              problem.format(design.types).c_str(), problem.targets.size(), r.e_task, r.e_design);
 }
 
 struct ShowArgs {
@@ -95,7 +95,7 @@ void run_show(const ShowArgs& a) {
     std::string lengths;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     std::printf("  %-4s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
-                d.e_design, model::joint_count(d.design.types), model::format_structure(d.design.types).c_str(),
+                d.e_design, front.run.catalog->joint_count(d.design.types), front.run.catalog->format(d.design.types).c_str(),
                 lengths.c_str());
   }
   if (fs::exists(dir / "report.html")) std::printf("\nreport       %s\n", (dir / "report.html").c_str());
@@ -107,9 +107,9 @@ struct ExportArgs {
 };
 
 void run_export(const ExportArgs& a) {
-  const Front front = load_front(a.dir);
+  const Front front = load_front(a.dir, a.problem);
   const solver::RunResult& run = front.run;
-  const problems::Problem problem = problem_of(run, front.dir, a.problem);
+  const problems::Problem& problem = front.problem;
   if (problem.name != run.problem) {  // another root pose or chain axis would give a wrong URDF silently
     throw UserError(problem.source + " is problem '" + problem.name + "', the run is for '" + run.problem + "'");
   }
@@ -137,7 +137,7 @@ void run_export(const ExportArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
-  std::printf("wrote %s: %s, E_task %.6f, E_design %.6f\n", a.output.c_str(), model::format_structure(d.design.types).c_str(),
+  std::printf("wrote %s: %s, E_task %.6f, E_design %.6f\n", a.output.c_str(), problem.format(d.design.types).c_str(),
               d.e_task, d.e_design);
 }
 

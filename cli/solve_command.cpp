@@ -91,8 +91,8 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     std::string lengths;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     std::printf("  %-3s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(),
-                d.e_task, d.e_design, model::joint_count(d.design.types),
-                model::format_structure(d.design.types).c_str(), lengths.c_str());
+                d.e_task, d.e_design, problem.catalog->joint_count(d.design.types),
+                problem.format(d.design.types).c_str(), lengths.c_str());
   }
 }
 

@@ -28,24 +28,26 @@ void run_urdf(const UrdfArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw UserError(std::string("--axis: ") + e.what());
   }
+  model::CatalogPtr catalog = problems::paper_catalog();
   if (!a.problem.empty()) {
     const problems::Problem p = load_problem_or_fail(a.problem);
+    catalog = p.catalog;
     X_WB = p.X_WB;
     axis = p.axis;
     count = p.num_modules;
   }
   model::Design design;
   try {
-    design = model::make_design(a.modules, parse_number_list(a.lengths, "--lengths"), count);
+    design = model::make_design(*catalog, a.modules, parse_number_list(a.lengths, "--lengths"), count);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
   model::UrdfOptions o;
   o.robot_name = a.name;
-  const std::string xml = model::to_urdf(model::Chain(design, X_WB, axis), o);
+  const std::string xml = model::to_urdf(model::Chain(catalog, design, X_WB, axis), o);
   write_file_atomic(a.output, xml);
   std::printf("wrote %s: %s, %d joints, chain axis %s\n", a.output.c_str(),
-              model::format_structure(design.types).c_str(), model::joint_count(design.types),
+              catalog->format(design.types).c_str(), catalog->joint_count(design.types),
               model::to_string(axis).c_str());
 }
 

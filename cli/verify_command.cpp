@@ -23,9 +23,9 @@ class VerifyFailed : public std::runtime_error {
 };
 
 void run_verify(const VerifyArgs& a) {
-  const Front front = load_front(a.file);
+  const Front front = load_front(a.file, a.problem);
   const solver::RunResult& run = front.run;
-  const problems::Problem problem = problem_of(run, front.dir, a.problem);
+  const problems::Problem& problem = front.problem;
   if (run.problem != problem.name) {
     std::printf("note: %s is for problem '%s', checking against '%s'\n", a.file.c_str(),
                 run.problem.c_str(), problem.name.c_str());

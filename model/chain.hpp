@@ -27,11 +27,15 @@ inline double axis_sign(ChainAxis axis) { return axis == ChainAxis::kPlusZ ? 1.0
 
 class Chain {
  public:
-  /// Validates the design (throws std::invalid_argument) and precomputes the
-  /// joint layout and limits. The root rotation must be orthonormal.
-  explicit Chain(Design design, const Eigen::Isometry3d& X_WB = Eigen::Isometry3d::Identity(),
-                 ChainAxis axis = ChainAxis::kPlusZ);
+  /// Validates the design against the catalog (throws std::invalid_argument)
+  /// and precomputes the joint layout and limits. The root rotation must be
+  /// orthonormal.
+  Chain(CatalogPtr catalog, Design design, const Eigen::Isometry3d& X_WB = Eigen::Isometry3d::Identity(),
+        ChainAxis axis = ChainAxis::kPlusZ);
 
+  const Catalog& catalog() const { return *catalog_; }
+  const CatalogPtr& catalog_ptr() const { return catalog_; }
+  const ModuleSpec& module(int m) const { return (*catalog_)[design_.types[m]]; }
   const Design& design() const { return design_; }
   const Structure& types() const { return design_.types; }
   const std::vector<double>& lengths() const { return design_.lengths; }
@@ -42,10 +46,16 @@ class Chain {
   int num_modules() const { return static_cast<int>(design_.types.size()); }
   /// Number of joint variables (E_joint): R, P, Y, S one each, O two, F none.
   int num_joints() const { return num_joints_; }
-  /// Index of the first joint variable of module m, or -1 for F.
+  /// Index of the first joint variable of module m, or -1 for a module without joints.
   int first_joint(int module) const { return first_joint_[module]; }
   /// Module that joint variable j belongs to.
   int joint_module(int joint) const { return joint_module_[joint]; }
+  /// True if joint variable j is prismatic (a displacement, not an angle).
+  bool is_prismatic(int joint) const { return prismatic_[joint]; }
+  /// True if joint j's range is proportional to its module's length (S: [0, 1] L):
+  /// then its range at length L is proportional_range(j) times L.
+  bool is_proportional(int joint) const { return proportional_[joint]; }
+  Interval proportional_range(int joint) const;
 
   /// Joint limits at the chain's lengths (S: [0, L]).
   const Eigen::VectorXd& q_lower() const { return q_lower_; }
@@ -59,6 +69,7 @@ class Chain {
   Chain with_lengths(std::vector<double> lengths) const;
 
  private:
+  CatalogPtr catalog_;
   Design design_;
   Eigen::Isometry3d X_WB_;
   ChainAxis axis_;
@@ -66,6 +77,7 @@ class Chain {
   int num_joints_ = 0;
   std::vector<int> first_joint_;
   std::vector<int> joint_module_;
+  std::vector<bool> prismatic_, proportional_;
   Eigen::VectorXd q_lower_, q_upper_;
 };
 

@@ -25,12 +25,25 @@ inline void rotate_z(Eigen::Matrix3d& R, double c, double s) {
   R.col(1) = c * c1 - s * c0;
 }
 
-// Revolute joint about local axis k (0 = x, 1 = y, 2 = z) at the current frame.
+// A vector of a module's steps (offset, prismatic axis) in frame R: x and y
+// along the frame's, z along the link axis s*z.
+inline Eigen::Vector3d link_vector(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double sgn) {
+  return R * Eigen::Vector3d(v.x(), v.y(), sgn * v.z());
+}
+
+// A prismatic joint along the link axis (+z), which a translate step right
+// before it joins: S is T(L + q).
+inline bool slides_along_link(const Step& s) {
+  return s.kind == Step::Kind::kPrismatic && s.aligned_axis() == 2;
+}
+
+// Revolute joint about the step's axis at the current frame.
 template <bool kJacobian>
-inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, int k, double q, int j,
+inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& step, double q, int j,
                      KinematicsData& d) {
+  const int k = step.aligned_axis();
   if constexpr (kJacobian) {
-    d.axis_W.col(j) = R.col(k);
+    d.axis_W.col(j) = k >= 0 ? Eigen::Vector3d(R.col(k)) : Eigen::Vector3d(R * step.vector);
     d.point_W.col(j) = p;
   }
   const double c = std::cos(q), s = std::sin(q);
@@ -38,8 +51,73 @@ inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, int k, double
     rotate_x(R, c, s);
   } else if (k == 1) {
     rotate_y(R, c, s);
-  } else {
+  } else if (k == 2) {
     rotate_z(R, c, s);
+  } else {
+    R = R * Eigen::AngleAxisd(q, step.vector).toRotationMatrix();
+  }
+}
+
+// One module's steps from frame (R, p); j is its first joint variable.
+// dp/dL of the module is the sum of f * (link axis) over its translate steps.
+template <bool kJacobian>
+void module_kinematics(const ModuleSpec& spec, double sgn, double l, const double* q, int j, int m,
+                       Eigen::Matrix3d& R, Eigen::Vector3d& p, KinematicsData& d) {
+  bool moved_by_L = false;
+  const auto add_dL = [&](const Eigen::Vector3d& v) {
+    if constexpr (kJacobian) {
+      if (moved_by_L) {
+        d.dp_WE_dL.col(m) += v;
+      } else {
+        d.dp_WE_dL.col(m) = v;
+      }
+    }
+    moved_by_L = true;
+  };
+  const auto& steps = spec.steps;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Step& s = steps[i];
+    switch (s.kind) {
+      case Step::Kind::kTranslate: {
+        const Eigen::Vector3d z = sgn * R.col(2);
+        if (i + 1 < steps.size() && slides_along_link(steps[i + 1])) {
+          if constexpr (kJacobian) {
+            d.axis_W.col(j) = z;
+            d.point_W.col(j) = p + (s.fraction * l) * z;
+          }
+          add_dL(s.fraction * z);
+          p += (s.fraction * l + q[j]) * z;
+          ++j, ++i;
+          break;
+        }
+        p += (s.fraction * l) * z;
+        add_dL(s.fraction * z);
+        break;
+      }
+      case Step::Kind::kOffset:
+        p += link_vector(R, s.vector, sgn);
+        break;
+      case Step::Kind::kRotate:
+        R = R * s.rotation;
+        break;
+      case Step::Kind::kRevolute:
+        revolute<kJacobian>(R, p, s, q[j], j, d);
+        ++j;
+        break;
+      case Step::Kind::kPrismatic: {
+        const Eigen::Vector3d a = link_vector(R, s.vector, sgn);
+        if constexpr (kJacobian) {
+          d.axis_W.col(j) = a;
+          d.point_W.col(j) = p;
+        }
+        p += q[j] * a;
+        ++j;
+        break;
+      }
+    }
+  }
+  if constexpr (kJacobian) {
+    if (!moved_by_L) d.dp_WE_dL.col(m).setZero();
   }
 }
 
@@ -48,58 +126,19 @@ void chain_kinematics(const Chain& chain, const double* L, const double* q, Kine
   const double sgn = chain.sign();
   Eigen::Matrix3d R = chain.X_WB().linear();
   Eigen::Vector3d p = chain.X_WB().translation();
-  const auto& types = chain.types();
   const int n = chain.num_modules();
   int j = 0;
   for (int m = 0; m < n; ++m) {
-    const double l = L[m];
-    const Eigen::Vector3d z0 = sgn * R.col(2);  // link direction at the module's base
-    switch (types[m]) {
-      case ModuleType::kRoll:
-      case ModuleType::kPitch:
-      case ModuleType::kYaw: {
-        const int k = types[m] == ModuleType::kRoll ? 0 : types[m] == ModuleType::kPitch ? 1 : 2;
-        p += (0.5 * l) * z0;
-        revolute<kJacobian>(R, p, k, q[j], j, d);
-        const Eigen::Vector3d z1 = sgn * R.col(2);
-        p += (0.5 * l) * z1;
-        if constexpr (kJacobian) d.dp_WE_dL.col(m) = 0.5 * (z0 + z1);
-        j += 1;
-        break;
-      }
-      case ModuleType::kTwoAxis: {
-        p += (0.5 * l) * z0;
-        revolute<kJacobian>(R, p, 0, q[j], j, d);
-        revolute<kJacobian>(R, p, 1, q[j + 1], j + 1, d);
-        const Eigen::Vector3d z1 = sgn * R.col(2);
-        p += (0.5 * l) * z1;
-        if constexpr (kJacobian) d.dp_WE_dL.col(m) = 0.5 * (z0 + z1);
-        j += 2;
-        break;
-      }
-      case ModuleType::kSlide: {
-        if constexpr (kJacobian) {
-          d.axis_W.col(j) = z0;
-          d.point_W.col(j) = p + l * z0;
-          d.dp_WE_dL.col(m) = z0;
-        }
-        p += (l + q[j]) * z0;
-        j += 1;
-        break;
-      }
-      case ModuleType::kFixed: {
-        p += l * z0;
-        if constexpr (kJacobian) d.dp_WE_dL.col(m) = z0;
-        break;
-      }
-    }
+    const ModuleSpec& spec = chain.module(m);
+    module_kinematics<kJacobian>(spec, sgn, L[m], q, j, m, R, p, d);
+    j += spec.dof();
   }
   d.R_WE = R;
   d.p_WE = p;
   if constexpr (kJacobian) {
     for (int k = 0; k < chain.num_joints(); ++k) {
       const Eigen::Vector3d a = d.axis_W.col(k);
-      if (types[chain.joint_module(k)] == ModuleType::kSlide) {
+      if (chain.is_prismatic(k)) {
         d.J_WE.col(k).head<3>() = a;
         d.J_WE.col(k).tail<3>().setZero();
       } else {
@@ -263,43 +302,57 @@ std::vector<ModuleFrames> module_frames(const Chain& chain,
   int j = 0;
   for (int m = 0; m < chain.num_modules(); ++m) {
     const double l = chain.lengths()[m];
+    const ModuleSpec& spec = chain.module(m);
     ModuleFrames f;
     f.proximal = make(R, p);
-    const ModuleType t = chain.types()[m];
-    auto z = [&] { return Eigen::Vector3d(sgn * R.col(2)); };
-    switch (t) {
-      case ModuleType::kRoll:
-      case ModuleType::kPitch:
-      case ModuleType::kYaw:
-      case ModuleType::kTwoAxis: {
-        p += 0.5 * l * z();
-        if (t == ModuleType::kRoll || t == ModuleType::kTwoAxis) {
-          rotate_x(R, std::cos(q[j]), std::sin(q[j]));
+    bool joint_seen = false;
+    for (std::size_t i = 0; i < spec.steps.size(); ++i) {
+      const Step& s = spec.steps[i];
+      const Eigen::Vector3d z = sgn * R.col(2);
+      switch (s.kind) {
+        case Step::Kind::kTranslate:
+          if (i + 1 < spec.steps.size() && slides_along_link(spec.steps[i + 1])) {
+            f.joint = make(R, p + l * s.fraction * z);
+            joint_seen = true;
+            p += (s.fraction * l + q[j]) * z;
+            ++j, ++i;
+          } else {
+            p += s.fraction * l * z;
+          }
+          break;
+        case Step::Kind::kOffset:
+          p += link_vector(R, s.vector, sgn);
+          break;
+        case Step::Kind::kRotate:
+          R = R * s.rotation;
+          break;
+        case Step::Kind::kRevolute: {
+          const int k = s.aligned_axis();
+          const double c = std::cos(q[j]), sn = std::sin(q[j]);
+          if (k == 0) {
+            rotate_x(R, c, sn);
+          } else if (k == 1) {
+            rotate_y(R, c, sn);
+          } else if (k == 2) {
+            rotate_z(R, c, sn);
+          } else {
+            R = R * Eigen::AngleAxisd(q[j], s.vector).toRotationMatrix();
+          }
+          f.joint = make(R, p);
+          joint_seen = true;
           ++j;
+          break;
         }
-        if (t == ModuleType::kPitch || t == ModuleType::kTwoAxis) {
-          rotate_y(R, std::cos(q[j]), std::sin(q[j]));
+        case Step::Kind::kPrismatic:
+          f.joint = make(R, p);
+          joint_seen = true;
+          p += q[j] * link_vector(R, s.vector, sgn);
           ++j;
-        }
-        if (t == ModuleType::kYaw) {
-          rotate_z(R, std::cos(q[j]), std::sin(q[j]));
-          ++j;
-        }
-        f.joint = make(R, p);
-        p += 0.5 * l * z();
-        break;
+          break;
       }
-      case ModuleType::kSlide:
-        f.joint = make(R, p + l * z());
-        p += (l + q[j]) * z();
-        ++j;
-        break;
-      case ModuleType::kFixed:
-        f.joint = make(R, p + 0.5 * l * z());
-        p += l * z();
-        break;
     }
     f.distal = make(R, p);
+    if (!joint_seen) f.joint = make(R, 0.5 * (f.proximal.translation() + p));
     out.push_back(f);
   }
   return out;

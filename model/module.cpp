@@ -1,80 +1,83 @@
 #include "model/module.hpp"
 
-#include <numbers>
+#include <Eigen/LU>
+#include <cmath>
 #include <stdexcept>
 
 namespace rdopt::model {
 
+int Step::aligned_axis() const {
+  for (int k = 0; k < 3; ++k) {
+    if (vector == Eigen::Vector3d::Unit(k)) return k;
+  }
+  return -1;
+}
+
+Interval ModuleSpec::joint_range(int k, double L) const {
+  const Step& s = steps[joint_steps_[k]];
+  if (!s.proportional) return s.range;
+  return {s.range.lower * L, s.range.upper * L};
+}
+
 namespace {
-constexpr double kPi = std::numbers::pi;
+
+bool is_name_char(char c) {
+  return c != ' ' && c != ',' && c != '\t' && static_cast<unsigned char>(c) > 0x20 && c != 0x7f;
 }
 
-char letter(ModuleType type) {
-  switch (type) {
-    case ModuleType::kRoll: return 'R';
-    case ModuleType::kPitch: return 'P';
-    case ModuleType::kYaw: return 'Y';
-    case ModuleType::kTwoAxis: return 'O';
-    case ModuleType::kSlide: return 'S';
-    case ModuleType::kFixed: return 'F';
+}  // namespace
+
+void ModuleSpec::validate() {
+  const std::string who = "module '" + name + "'";
+  auto fail = [&](const std::string& what) { throw std::invalid_argument(who + ": " + what); };
+  if (name.empty()) throw std::invalid_argument("a module needs a name");
+  for (char c : name) {
+    if (!is_name_char(c)) fail("a name must not hold blanks, commas or control characters");
   }
-  throw std::logic_error("letter: invalid ModuleType");
-}
-
-std::optional<ModuleType> module_type_from_letter(char c) {
-  switch (c) {
-    case 'R': return ModuleType::kRoll;
-    case 'P': return ModuleType::kPitch;
-    case 'Y': return ModuleType::kYaw;
-    case 'O': return ModuleType::kTwoAxis;
-    case 'S': return ModuleType::kSlide;
-    case 'F': return ModuleType::kFixed;
-    default: return std::nullopt;
+  if (!std::isfinite(length.lower) || !std::isfinite(length.upper)) fail("length bounds must be finite");
+  if (length.lower <= 0) fail("the length's lower bound must be positive");
+  if (length.lower > length.upper) fail("the length's lower bound is above its upper bound");
+  if (!(joint_cost >= 0) || !std::isfinite(joint_cost)) fail("joint_cost must be finite and not negative");
+  if (!(length_cost >= 0) || !std::isfinite(length_cost)) fail("length_cost must be finite and not negative");
+  if (!(mass >= 0) || !std::isfinite(mass) || !(mass_per_metre >= 0) || !std::isfinite(mass_per_metre)) {
+    fail("masses must be finite and not negative");
   }
-}
-
-std::string_view name(ModuleType type) {
-  switch (type) {
-    case ModuleType::kRoll: return "roll";
-    case ModuleType::kPitch: return "pitch";
-    case ModuleType::kYaw: return "yaw";
-    case ModuleType::kTwoAxis: return "two-axis";
-    case ModuleType::kSlide: return "prismatic";
-    case ModuleType::kFixed: return "fixed";
+  if (steps.empty()) fail("a module needs at least one step");
+  joint_steps_.clear();
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    Step& s = steps[i];
+    const std::string step = "step " + std::to_string(i + 1) + ": ";
+    switch (s.kind) {
+      case Step::Kind::kTranslate:
+        if (!std::isfinite(s.fraction)) fail(step + "the fraction of L must be finite");
+        break;
+      case Step::Kind::kOffset:
+        if (!s.vector.allFinite()) fail(step + "the offset must be finite");
+        break;
+      case Step::Kind::kRotate:
+        if (!s.rotation.allFinite() ||
+            (s.rotation.transpose() * s.rotation - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+            s.rotation.determinant() < 0) {
+          fail(step + "the rotation must be a proper rotation");
+        }
+        break;
+      case Step::Kind::kRevolute:
+      case Step::Kind::kPrismatic: {
+        const double norm = s.vector.norm();
+        if (!s.vector.allFinite() || norm < 1e-9) fail(step + "a joint axis must be a non-zero vector");
+        if (std::abs(norm - 1.0) > 1e-12) s.vector /= norm;
+        if (!std::isfinite(s.range.lower) || !std::isfinite(s.range.upper)) fail(step + "the range must be finite");
+        if (s.range.lower > s.range.upper) fail(step + "the range's lower end is above its upper end");
+        if (s.proportional && s.kind != Step::Kind::kPrismatic) fail(step + "only a prismatic range can be proportional to L");
+        const bool moves = s.range.upper > s.range.lower &&
+                           (!s.proportional || length.upper > 0);
+        if (!moves) fail(step + "the joint's range is a single value: it makes no motion");
+        joint_steps_.push_back(static_cast<int>(i));
+        break;
+      }
+    }
   }
-  throw std::logic_error("name: invalid ModuleType");
-}
-
-int dof(ModuleType type) {
-  switch (type) {
-    case ModuleType::kTwoAxis: return 2;
-    case ModuleType::kFixed: return 0;
-    default: return 1;
-  }
-}
-
-Interval length_bounds(ModuleType type) {
-  switch (type) {
-    case ModuleType::kYaw:
-    case ModuleType::kFixed: return {0.01, 0.5};
-    default: return {0.1, 0.5};
-  }
-}
-
-Interval joint_bounds(ModuleType type, double length) {
-  switch (type) {
-    case ModuleType::kRoll:
-    case ModuleType::kPitch:
-    case ModuleType::kTwoAxis: return {-0.75 * kPi, 0.75 * kPi};
-    case ModuleType::kYaw: return {-2.0 * kPi, 2.0 * kPi};
-    case ModuleType::kSlide: return {0.0, length};
-    case ModuleType::kFixed: return {0.0, 0.0};
-  }
-  throw std::logic_error("joint_bounds: invalid ModuleType");
-}
-
-bool is_revolute(ModuleType type) {
-  return type != ModuleType::kSlide && type != ModuleType::kFixed;
+  dof_ = static_cast<int>(joint_steps_.size());
 }
 
 }  // namespace rdopt::model

@@ -1,28 +1,28 @@
-// The six joint modules of Kawaharazuka et al. (IROS 2024), as fixed by SPEC.md.
+// A joint module: its length variable, its geometry as steps from the proximal
+// to the distal end, and its design cost (docs/spec.md, "Module catalogs").
 //
-// Every module has a length L (its total length in the initial pose) and a
-// transform from its proximal to its distal frame; T(d) is a translation by
-// s*d along the current local z, s = +1 or -1 from the chain axis.
-//
-//   R roll      T(L/2) Rx(q) T(L/2)          q in [-3pi/4, 3pi/4], L in [0.1, 0.5]
-//   P pitch     T(L/2) Ry(q) T(L/2)          q in [-3pi/4, 3pi/4], L in [0.1, 0.5]
-//   Y yaw       T(L/2) Rz(q) T(L/2)          q in [-2pi, 2pi],     L in [0.01, 0.5]
-//   O two-axis  T(L/2) Rx(q1) Ry(q2) T(L/2)  both [-3pi/4, 3pi/4], L in [0.1, 0.5]
-//   S prismatic T(L + q)                     q in [0, L],          L in [0.1, 0.5]
-//   F fixed     T(L)                         no joint,             L in [0.01, 0.5]
+// A module's frame starts at its proximal end with the orientation of the
+// previous module's distal frame. The link axis is s*z, s = +1 or -1 from the
+// chain axis. Steps act in order on the current frame:
+//   translate f      move by f*L along the link axis
+//   offset v         move by the constant v (metres): x and y along the frame's
+//                    x and y, z along the link axis
+//   rotate R         turn the frame by the constant rotation R
+//   revolute a, r    a joint turning the frame about the unit axis a (frame
+//                    coordinates), q in the range r (radians)
+//   prismatic a, r   a joint moving the frame by q along the unit axis a (x, y,
+//                    z as for offset); q in r, or in r*L when proportional
+// The paper's modules (problems/modules/paper.yaml):
+//   R  translate 1/2, revolute x, translate 1/2     P, Y: about y, z
+//   O  translate 1/2, revolute x, revolute y, translate 1/2
+//   S  translate 1, prismatic z in [0, 1]*L         F  translate 1
 #pragma once
 
-#include <array>
-#include <optional>
-#include <string_view>
+#include <Eigen/Core>
+#include <string>
+#include <vector>
 
 namespace rdopt::model {
-
-enum class ModuleType { kRoll, kPitch, kYaw, kTwoAxis, kSlide, kFixed };
-
-inline constexpr std::array<ModuleType, 6> kAllModuleTypes = {
-    ModuleType::kRoll,    ModuleType::kPitch, ModuleType::kYaw,
-    ModuleType::kTwoAxis, ModuleType::kSlide, ModuleType::kFixed};
 
 /// Closed interval [lower, upper].
 struct Interval {
@@ -31,21 +31,47 @@ struct Interval {
   constexpr bool contains(double x) const { return x >= lower && x <= upper; }
 };
 
-/// The letter of a module type: one of R P Y O S F.
-char letter(ModuleType type);
-/// The module type of a letter (upper case only); empty if it is none of R P Y O S F.
-std::optional<ModuleType> module_type_from_letter(char c);
-/// A human name ("roll", "pitch", ...).
-std::string_view name(ModuleType type);
+struct Step {
+  enum class Kind { kTranslate, kOffset, kRotate, kRevolute, kPrismatic };
+  Kind kind = Kind::kTranslate;
+  double fraction = 0.0;                               ///< translate: of L
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();    ///< offset (m); a joint's unit axis
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< rotate
+  Interval range{0.0, 0.0};                            ///< a joint's range
+  bool proportional = false;                           ///< prismatic: range times L
 
-/// Number of joint variables of the module (O: 2, F: 0, others 1).
-int dof(ModuleType type);
-/// Admissible length L of the module, metres.
-Interval length_bounds(ModuleType type);
-/// Range of a revolute joint variable, radians (R, P, Y, O). For S the range is
-/// [0, L] and depends on the length: use joint_bounds(type, L).
-Interval joint_bounds(ModuleType type, double length);
-/// True for the joint types whose variable is an angle (R, P, Y, O).
-bool is_revolute(ModuleType type);
+  bool is_joint() const { return kind == Kind::kRevolute || kind == Kind::kPrismatic; }
+  /// 0, 1, 2 if `vector` is +x, +y, +z exactly; -1 otherwise.
+  int aligned_axis() const;
+};
+
+struct ModuleSpec {
+  std::string name;         ///< "R", "servo", ...: no blanks or commas
+  std::string description;  ///< "roll", ...
+  Interval length{0.1, 0.5};  ///< bounds of L, metres (equal: a fixed length)
+  std::vector<Step> steps;
+  double joint_cost = 1.0;  ///< E_design per joint variable
+  double length_cost = 1.0; ///< E_design per metre of L
+  double mass = 0.0;        ///< kg, URDF inertials
+  double mass_per_metre = 0.0;
+  std::string colour;       ///< "#rrggbb" for pictures; empty: a palette's
+
+  /// Number of joint variables.
+  int dof() const { return dof_; }
+  /// The joint steps in order (indices into steps).
+  const std::vector<int>& joint_steps() const { return joint_steps_; }
+  /// Range of joint k at length L.
+  Interval joint_range(int k, double L) const;
+  bool is_revolute(int k) const { return steps[joint_steps_[k]].kind == Step::Kind::kRevolute; }
+  /// True if joint k is prismatic with a range proportional to L.
+  bool is_proportional(int k) const { return steps[joint_steps_[k]].proportional; }
+  /// Throws std::invalid_argument ("module 'X': what is wrong") unless the
+  /// module is well-formed; then caches dof() and joint_steps().
+  void validate();
+
+ private:
+  int dof_ = 0;
+  std::vector<int> joint_steps_;
+};
 
 }  // namespace rdopt::model

@@ -3,15 +3,21 @@
 // Layout, with i the 1-based module index and s the chain-axis sign:
 //   base_link                       the root frame (world), no geometry
 //   root_joint (fixed)              origin X_WB
-//   R/P/Y: mi_proximal --mi_joint (revolute about x/y/z, at s*L/2)--> mi_distal
-//   O:     mi_proximal --mi_joint1 (x)--> mi_cross --mi_joint2 (y)--> mi_distal
-//          (mi_cross is massless and of zero length)
-//   S:     mi_base --mi_joint (prismatic along s*z at s*L, limits [0, L])--> mi_slider
-//   F:     mi_link
+//   per module, its links joined by its joints in the order of its steps:
+//     links  mi_proximal (mi_base before a prismatic joint), mi_cross (mi_cross1,
+//            ... for more) between two joints, mi_distal (mi_slider after a
+//            prismatic joint); mi_link for a module without joints
+//     joints mi_joint (mi_joint1, mi_joint2, ... for more), at the fixed
+//            transform the steps before it give, axis and limits from its step
+//   the paper's R/P/Y: mi_proximal --mi_joint (about x/y/z, at s*L/2)--> mi_distal;
+//   O: mi_proximal --mi_joint1 (x)--> mi_cross --mi_joint2 (y)--> mi_distal;
+//   S: mi_base --mi_joint (along s*z at s*L, limits [0, L])--> mi_slider; F: mi_link
 //   mi_to_m(i+1) (fixed)            from the tip of module i to the next module
 //   ee_joint (fixed) -> ee_link     the end-effector frame E
-// Every link with geometry has a cylinder visual (its length, the given
-// radius) and the inertial of a solid cylinder of linear density `density`.
+// Every link with extent has a cylinder visual (from its frame to the next
+// joint, the given radius; after a prismatic joint, the sliding rod reaching
+// back by the joint's range) and the inertial of a solid cylinder: of linear
+// density `density`, or of the module's catalog mass spread over its links.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 // A task: the poses the end effector must reach, the root frame, the chain axis,
-// the number of modules and the hypervolume reference point (SPEC.md).
+// the number of modules, the module catalog designs are built from and the
+// hypervolume reference point (SPEC.md, docs/spec.md).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "model/chain.hpp"
+#include "problems/catalog_file.hpp"
+#include "problems/problem_error.hpp"
 
 namespace rdopt::problems {
 
@@ -25,6 +28,10 @@ struct Problem {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   model::ChainAxis axis = model::ChainAxis::kPlusZ;
   int num_modules = 6;
+  /// The module types designs are built from (default: the paper's six).
+  model::CatalogPtr catalog = paper_catalog();
+  /// The catalog's types the searches use, in catalog order (default: all).
+  model::Structure types = paper_catalog()->types();
   std::vector<Target> targets;
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
@@ -38,15 +45,11 @@ struct Problem {
   /// design, including its module count; throws std::invalid_argument).
   model::Chain make_chain(const model::Design& design) const;
   std::vector<Eigen::Isometry3d> target_poses() const;
+  /// The catalog's name of each type, "P F O F O F".
+  std::string format(const model::Structure& s) const { return catalog->format(s); }
   /// The farthest target's distance from the root: the scale of the total
   /// length a design needs.
   double reach() const;
-};
-
-/// A bad problem file. what() is "file:line: what is wrong".
-class ProblemError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 /// Reads a problem file (format: problems/README.md). Throws ProblemError.

@@ -28,12 +28,23 @@ using namespace rdopt;
 
 namespace {
 
+// A design result with the catalog that names its modules.
+struct PyDesign {
+  solver::DesignResult result;
+  model::CatalogPtr catalog;
+};
+std::vector<PyDesign> with_catalog(std::vector<solver::DesignResult> results, const model::CatalogPtr& catalog) {
+  std::vector<PyDesign> out;
+  for (auto& r : results) out.push_back({std::move(r), catalog});
+  return out;
+}
+
 // A front in SPEC's layout, filled by a Python driver.
 class FrontArchive {
  public:
   FrontArchive(const problems::Problem& problem, double ik_tolerance)
       : problem_(problem), archive_(solver::task_tolerance(problem, ik_tolerance)) {}
-  bool offer(const solver::DesignResult& r) { return archive_.offer({r.e_task, r.e_design}, r); }
+  bool offer(const PyDesign& d) { return archive_.offer({d.result.e_task, d.result.e_design}, d.result); }
   double hypervolume() const { return archive_.hypervolume(problem_.reference_point); }
   std::size_t size() const { return archive_.size(); }
   std::string to_json(const std::string& method, std::uint64_t seed, double wall_time_s,
@@ -80,15 +91,15 @@ PYBIND11_MODULE(rdopt, m) {
                " joint values>";
       });
 
-  py::class_<solver::DesignResult>(m, "DesignResult")
-      .def_property_readonly("modules", [](const solver::DesignResult& d) { return model::format_structure(d.design.types); })
-      .def_property_readonly("lengths", [](const solver::DesignResult& d) { return d.design.lengths; })
-      .def_readonly("e_task", &solver::DesignResult::e_task)
-      .def_readonly("e_design", &solver::DesignResult::e_design)
-      .def_readonly("targets", &solver::DesignResult::targets)
-      .def("__repr__", [](const solver::DesignResult& d) {
-        return "<rdopt.DesignResult " + model::format_structure(d.design.types) + ": E_task " +
-               model::format_number(d.e_task) + ", E_design " + model::format_number(d.e_design) + ">";
+  py::class_<PyDesign>(m, "DesignResult")
+      .def_property_readonly("modules", [](const PyDesign& d) { return d.catalog->format(d.result.design.types); })
+      .def_property_readonly("lengths", [](const PyDesign& d) { return d.result.design.lengths; })
+      .def_property_readonly("e_task", [](const PyDesign& d) { return d.result.e_task; })
+      .def_property_readonly("e_design", [](const PyDesign& d) { return d.result.e_design; })
+      .def_property_readonly("targets", [](const PyDesign& d) { return d.result.targets; })
+      .def("__repr__", [](const PyDesign& d) {
+        return "<rdopt.DesignResult " + d.catalog->format(d.result.design.types) + ": E_task " +
+               model::format_number(d.result.e_task) + ", E_design " + model::format_number(d.result.e_design) + ">";
       });
 
   m.def("load_problem", [](const std::string& path) { return problems::load_problem(path); },
@@ -98,10 +109,10 @@ PYBIND11_MODULE(rdopt, m) {
       "evaluate",
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
          std::uint64_t seed, int starts) {
-        const model::Design d = model::make_design(modules, std::move(lengths), p.num_modules);
+        const model::Design d = model::make_design(*p.catalog, modules, std::move(lengths), p.num_modules);
         if (starts < 1) throw py::value_error("starts must be at least 1, got " + std::to_string(starts));
         py::gil_scoped_release release;
-        return solver::evaluate_design(p, d, {.max_starts = starts, .seed = seed});
+        return PyDesign{solver::evaluate_design(p, d, {.max_starts = starts, .seed = seed}), p.catalog};
       },
       py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("seed") = 0,
       py::arg("starts") = solver::IkOptions{}.max_starts,
@@ -110,15 +121,15 @@ PYBIND11_MODULE(rdopt, m) {
   m.def(
       "design",
       [](const problems::Problem& p, const std::string& modules, std::optional<double> length_sum, std::uint64_t seed) {
-        const model::Structure types = model::parse_structure(modules);
+        const model::Structure types = p.catalog->parse(modules);
         if (static_cast<int>(types.size()) != p.num_modules) throw py::value_error("wrong number of modules");
-        const solver::CanonicalStructure c = solver::canonicalize(types);
+        const solver::CanonicalStructure c = solver::StructureSpace(p.catalog, p.types).canonicalize(types);
         solver::StructureSolveOptions o;
         o.seed = seed;
         py::gil_scoped_release release;
         const solver::StructureFront f =
             length_sum ? solver::solve_structure_at_length(p, c, *length_sum, o) : solver::solve_structure(p, c, o);
-        return f.points;
+        return with_catalog(f.points, p.catalog);
       },
       py::arg("problem"), py::arg("modules"), py::arg("length_sum") = std::nullopt, py::arg("seed") = 0,
       "The single design instance (rdopt design): the structure's front as DesignResults by total length, "
@@ -144,7 +155,7 @@ PYBIND11_MODULE(rdopt, m) {
           py::gil_scoped_release release;
           r = solver::run_search(p, o);
         }
-        return r.to_run_result(p, method, seed).designs;
+        return with_catalog(r.to_run_result(p, method, seed).designs, p.catalog);
       },
       py::arg("problem"), py::arg("method") = "hybrid", py::arg("time") = std::nullopt, py::arg("budget") = 0,
       py::arg("seed") = 1, py::arg("workers") = 2,
@@ -152,12 +163,17 @@ PYBIND11_MODULE(rdopt, m) {
       "(hybrid) or trials (blackbox); neither given: the method's default (rdopt solve's: the hybrid 60 s, the "
       "black box 70,000 trials). Same seed and work budget, same front.");
 
-  m.def("length_bounds", [](const std::string& letter) {
-    const auto t = letter.size() == 1 ? model::module_type_from_letter(letter[0]) : std::nullopt;
-    if (!t) throw py::value_error("unknown module type '" + letter + "'");
-    const model::Interval b = model::length_bounds(*t);
-    return std::make_pair(b.lower, b.upper);
-  });
+  m.def(
+      "length_bounds",
+      [](const std::string& name, const std::optional<problems::Problem>& problem) {
+        const model::Catalog& catalog = problem ? *problem->catalog : *problems::paper_catalog();
+        const auto t = catalog.find(name);
+        if (!t) throw py::value_error("unknown module type '" + name + "' (the catalog has " + catalog.names() + ")");
+        const model::Interval b = catalog[*t].length;
+        return std::make_pair(b.lower, b.upper);
+      },
+      py::arg("name"), py::arg("problem") = std::nullopt,
+      "The length bounds (metres) of a module type of the problem's catalog (default: the paper's).");
   m.def("mix_seed", &solver::mix_seed, "Seed derivation used by rdopt's searches.");
   m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, solver::streams::kBlackBoxIk); },
         "The IK seed rdopt's black-box search derives from its run seed.");

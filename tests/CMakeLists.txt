@@ -7,7 +7,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_executable(model_tests
   model/design_test.cpp model/kinematics_test.cpp model/jacobian_test.cpp model/urdf_test.cpp)
-target_link_libraries(model_tests PRIVATE rdopt::model PkgConfig::URDFDOM GTest::gtest_main)
+target_link_libraries(model_tests PRIVATE rdopt::model rdopt::problems PkgConfig::URDFDOM GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(problems_tests problems/problem_test.cpp)

@@ -15,19 +15,19 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
                        const std::vector<Eigen::VectorXd>& q) {
   const model::Chain chain = problem.make_chain(design);
   if (q.size() != problem.targets.size()) {
-    throw std::invalid_argument("design \"" + model::format_structure(design.types) + "\" gives " +
+    throw std::invalid_argument("design \"" + problem.format(design.types) + "\" gives " +
                                 std::to_string(q.size()) + " joint vectors for " +
                                 std::to_string(problem.targets.size()) + " targets");
   }
   DesignResult r;
   r.design = design;
-  r.e_design = model::e_design(design);
+  r.e_design = model::e_design(*problem.catalog, design);
   model::KinematicsData kd(chain);
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q[i].size() != chain.num_joints()) {
       throw std::invalid_argument("target " + std::to_string(i + 1) + ": joint vector has " +
                                   std::to_string(q[i].size()) + " values, \"" +
-                                  model::format_structure(design.types) + "\" has " +
+                                  problem.format(design.types) + "\" has " +
                                   std::to_string(chain.num_joints()) + " joints");
     }
     model::compute_pose_error(chain, q[i], problem.targets[i].X_WT, kd);
@@ -77,8 +77,10 @@ std::vector<double> numbers(const json& v, const std::string& where) {
 
 std::string to_json(const RunResult& run) {
   json j;
+  if (!run.catalog) throw std::invalid_argument("to_json: the run has no catalog");
   j["problem"] = run.problem;
   if (!run.problem_file.empty()) j["problem_file"] = run.problem_file;
+  if (run.catalog != problems::paper_catalog()) j["catalog"] = run.catalog->source();
   j["method"] = run.method;
   j["seed"] = run.seed;
   j["wall_time_s"] = run.wall_time_s;
@@ -88,11 +90,11 @@ std::string to_json(const RunResult& run) {
   j["designs"] = json::array();
   for (const DesignResult& d : run.designs) {
     json jd;
-    jd["modules"] = model::format_structure(d.design.types);
+    jd["modules"] = run.catalog->format(d.design.types);
     jd["lengths"] = d.design.lengths;
     jd["e_task"] = d.e_task;
     jd["e_design"] = d.e_design;
-    jd["dof"] = model::joint_count(d.design.types);
+    jd["dof"] = run.catalog->joint_count(d.design.types);
     jd["e_length"] = model::total_length(d.design);
     jd["pareto"] = d.pareto;
     jd["targets"] = json::array();
@@ -107,14 +109,29 @@ std::string to_json(const RunResult& run) {
   return j.dump(1) + "\n";
 }
 
-RunResult run_result_from_json(std::string_view text) {
-  json j;
+namespace {
+
+json parse_json(std::string_view text) {
   try {
-    j = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
     throw std::invalid_argument(std::string("not valid JSON: ") + e.what());
   }
+}
+
+}  // namespace
+
+std::string result_problem_file(std::string_view text) {
+  const json j = parse_json(text);
+  return j.is_object() && j.contains("problem_file") && j["problem_file"].is_string() ? j["problem_file"].get<std::string>()
+                                                                                       : std::string();
+}
+
+RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog) {
+  if (!catalog) throw std::invalid_argument("run_result_from_json: no catalog");
+  const json j = parse_json(text);
   RunResult r;
+  r.catalog = catalog;
   const auto str = [&](const char* key) {
     const json& v = field(j, key, "top level");
     if (!v.is_string()) bad(key, "expected a string");
@@ -139,7 +156,7 @@ RunResult run_result_from_json(std::string_view text) {
     const json& modules = field(jd, "modules", where);
     if (!modules.is_string()) bad(where + ".modules", "expected a string");
     try {
-      d.design.types = model::parse_structure(modules.get<std::string>());
+      d.design.types = catalog->parse(modules.get<std::string>());
     } catch (const std::invalid_argument& e) {
       bad(where + ".modules", e.what());
     }

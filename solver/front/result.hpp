@@ -26,11 +26,12 @@ struct DesignResult {
   model::Design design;
   std::vector<TargetResult> targets;
   double e_task = 0;    ///< sum of the target errors
-  double e_design = 0;  ///< E_joint + E_length
+  double e_design = 0;  ///< joint and length costs (the paper's: E_joint + E_length)
   bool pareto = true;
 };
 
 struct RunResult {
+  model::CatalogPtr catalog;  ///< the problem's: its names of the module types
   std::string problem;
   std::string problem_file;  ///< where the problem was read from (optional)
   std::string method;
@@ -51,6 +52,9 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
 std::string to_json(const RunResult& run);
 /// Parses a result file; throws std::invalid_argument ("what is wrong",
 /// with the JSON path of the culprit) on malformed input.
-RunResult run_result_from_json(std::string_view text);
+RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog);
+/// The "problem_file" a result file names ("" if none); throws
+/// std::invalid_argument if the text is not JSON.
+std::string result_problem_file(std::string_view text);
 
 }  // namespace rdopt::solver

@@ -12,6 +12,7 @@ Point2 task_tolerance(const problems::Problem& problem, double ik_tolerance) {
 RunResult SearchResult::to_run_result(const problems::Problem& problem, const std::string& method,
                                       std::uint64_t seed) const {
   RunResult r;
+  r.catalog = problem.catalog;
   r.problem = problem.name;
   r.problem_file = problem.source;
   r.method = method;
@@ -33,10 +34,12 @@ std::vector<std::size_t> representatives(const RunResult& run) {
   for (std::size_t i = 0; i < run.designs.size(); ++i) {
     const DesignResult& d = run.designs[i];
     if (!(d.e_task < run.reference_point[0] && d.e_design < run.reference_point[1])) continue;
-    const bool prismatic =
-        std::find(d.design.types.begin(), d.design.types.end(), model::ModuleType::kSlide) !=
-        d.design.types.end();
-    const std::pair<int, bool> family{model::joint_count(d.design.types), prismatic};
+    bool prismatic = false;
+    for (model::ModuleType t : d.design.types) {
+      const model::ModuleSpec& m = (*run.catalog)[t];
+      for (int k = 0; k < m.dof(); ++k) prismatic = prismatic || !m.is_revolute(k);
+    }
+    const std::pair<int, bool> family{run.catalog->joint_count(d.design.types), prismatic};
     auto it = best.find(family);
     if (it == best.end() || d.e_task < run.designs[it->second].e_task ||
         (d.e_task == run.designs[it->second].e_task && d.e_design < run.designs[it->second].e_design)) {

@@ -72,8 +72,8 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
   std::map<std::pair<std::string, std::vector<double>>, std::size_t> first_of;  // a design listed twice
   for (std::size_t i = 0; i < run.designs.size(); ++i) {
     const DesignResult& d = run.designs[i];
-    const std::string where = "designs[" + std::to_string(i) + "] (" + model::format_structure(d.design.types) + ")";
-    const auto [it, fresh] = first_of.emplace(std::pair(model::format_structure(d.design.types), d.design.lengths), i);
+    const std::string where = "designs[" + std::to_string(i) + "] (" + problem.format(d.design.types) + ")";
+    const auto [it, fresh] = first_of.emplace(std::pair(problem.format(d.design.types), d.design.lengths), i);
     if (!fresh) fail(where + ": the same design as designs[" + std::to_string(it->second) + "]");
     std::optional<model::Chain> chain;
     try {
@@ -91,7 +91,7 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
     if (e_task && !(std::abs(*e_task - d.e_task) <= tolerance)) {
       fail(where + ": e_task " + num(d.e_task) + " reported, sum of errors by FK " + num(*e_task));
     }
-    const double e_design = model::e_design(d.design);
+    const double e_design = model::e_design(*problem.catalog, d.design);
     if (!(std::abs(e_design - d.e_design) <= tolerance)) {
       fail(where + ": e_design " + num(d.e_design) + " reported, " + num(e_design) + " from the design");
     }

@@ -89,10 +89,7 @@ JointStart feasible(const JointProblem& problem, const JointStart& s, bool least
   }
   for (auto& q : out.q) {
     for (int j = 0; j < chain.num_joints(); ++j) {
-      model::Interval box = joint_box(chain, problem.length_bounds, j);
-      if (chain.types()[chain.joint_module(j)] == model::ModuleType::kSlide) {
-        box.upper = out.lengths[chain.joint_module(j)];
-      }
+      const model::Interval box = joint_limits_at(chain, problem.length_bounds, j, out.lengths[chain.joint_module(j)]);
       q[j] = std::clamp(q[j], box.lower, box.upper);
     }
   }

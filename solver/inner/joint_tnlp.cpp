@@ -15,10 +15,16 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 model::Interval joint_box(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j) {
-  const int m = chain.joint_module(j);
-  const model::ModuleType type = chain.types()[m];
-  return type == model::ModuleType::kSlide ? model::Interval{0.0, length_bounds[m].upper}
-                                           : model::joint_bounds(type, 0.0);
+  if (!chain.is_proportional(j)) return {chain.q_lower()[j], chain.q_upper()[j]};
+  const model::Interval f = chain.proportional_range(j), L = length_bounds[chain.joint_module(j)];
+  return {std::min(f.lower * L.lower, f.lower * L.upper), std::max(f.upper * L.lower, f.upper * L.upper)};
+}
+
+model::Interval joint_limits_at(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j,
+                                double length) {
+  if (!chain.is_proportional(j)) return joint_box(chain, length_bounds, j);
+  const model::Interval f = chain.proportional_range(j);
+  return {f.lower * length, f.upper * length};
 }
 
 namespace {
@@ -32,9 +38,12 @@ class JointTnlp final : public Ipopt::TNLP {
       : p_(p), o_(o), chain_(*p.chain), M_(chain_.num_modules()), nq_(chain_.num_joints()),
         T_(static_cast<int>(p.targets.size())), B_(static_cast<int>(starts.size())), starts_(starts),
         kd_(chain_) {
+    // A range proportional to L: q <= b L (and a L <= q unless a = 0), constraints on q and L.
     for (int j = 0; j < nq_; ++j) {
-      const int m = chain_.joint_module(j);
-      if (chain_.types()[m] == model::ModuleType::kSlide) slides_.push_back({j, m});
+      if (!chain_.is_proportional(j)) continue;
+      const model::Interval f = chain_.proportional_range(j);
+      slides_.push_back({j, chain_.joint_module(j), f.upper, 1.0});
+      if (f.lower != 0.0) slides_.push_back({j, chain_.joint_module(j), f.lower, -1.0});
     }
     e_.resize(B_ * T_);
     A_.assign(B_ * T_, model::Matrix6Xd(6, M_));
@@ -165,7 +174,7 @@ class JointTnlp final : public Ipopt::TNLP {
         }
       }
       for (int t = 0; t < T_; ++t) {
-        for (const auto& [j, m] : slides_) g[k++] = x[qi(b, t, j)] - x[li(b, m)];
+        for (const auto& c : slides_) g[k++] = c.sign * (x[qi(b, t, c.j)] - c.fraction * x[li(b, c.m)]);
       }
     }
     return true;
@@ -187,9 +196,9 @@ class JointTnlp final : public Ipopt::TNLP {
           }
         }
         for (int t = 0; t < T_; ++t) {
-          for (const auto& [j, m] : slides_) {
-            iRow[k] = row, jCol[k] = qi(b, t, j), ++k;
-            iRow[k] = row, jCol[k] = li(b, m), ++k;
+          for (const auto& c : slides_) {
+            iRow[k] = row, jCol[k] = qi(b, t, c.j), ++k;
+            iRow[k] = row, jCol[k] = li(b, c.m), ++k;
             ++row;
           }
         }
@@ -208,9 +217,11 @@ class JointTnlp final : public Ipopt::TNLP {
           }
         }
       }
-      for (int c = 0; c < T_ * n_slides(); ++c) {
-        values[k++] = 1.0;
-        values[k++] = -1.0;
+      for (int t = 0; t < T_; ++t) {
+        for (const auto& c : slides_) {
+          values[k++] = c.sign;
+          values[k++] = -c.sign * c.fraction;
+        }
       }
     }
     return true;
@@ -338,10 +349,7 @@ class JointTnlp final : public Ipopt::TNLP {
       for (int t = 0; t < T_; ++t) {
         Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(x_best_.data() + qi(b, t, 0), nq_);
         for (int j = 0; j < nq_; ++j) {
-          model::Interval box = joint_box(chain_, p_.length_bounds, j);
-          if (chain_.types()[chain_.joint_module(j)] == model::ModuleType::kSlide) {
-            box.upper = s.lengths[chain_.joint_module(j)];
-          }
+          const model::Interval box = joint_limits_at(chain_, p_.length_bounds, j, s.lengths[chain_.joint_module(j)]);
           q[j] = std::clamp(q[j], box.lower, box.upper);
         }
         s.q.push_back(std::move(q));
@@ -357,7 +365,12 @@ class JointTnlp final : public Ipopt::TNLP {
   const model::Chain& chain_;
   int M_, nq_, T_, B_;
   const std::vector<JointStart>& starts_;
-  std::vector<std::pair<int, int>> slides_;  // (joint index, module index)
+  // q - fraction L <= 0 (sign +1) or fraction L - q <= 0 (sign -1) for joint j of module m.
+  struct LengthLinkedLimit {
+    int j, m;
+    double fraction, sign;
+  };
+  std::vector<LengthLinkedLimit> slides_;
   model::KinematicsData kd_;
   std::vector<model::Vector6d> e_;
   std::vector<model::Matrix6Xd> A_, Jq_;

@@ -16,6 +16,9 @@ namespace rdopt::solver {
 /// The box of joint j in the NLP: revolute types as the module's, S in
 /// [0, L_max] (with the coupling constraint q <= L).
 model::Interval joint_box(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j);
+/// Joint j's limits when its module has `length` (a range proportional to L: at that L).
+model::Interval joint_limits_at(const model::Chain& chain, const std::vector<model::Interval>& length_bounds, int j,
+                                double length);
 
 /// Solves the (feasible) starts with the options the application holds.
 std::vector<JointSolution> optimize_joint_tnlp(Ipopt::IpoptApplication& app, const JointProblem& problem,

@@ -13,8 +13,8 @@ namespace {
 // A chain of the reduced structure with valid lengths.
 model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure& s) {
   model::Design d{s.reduced, {}};
-  for (model::ModuleType t : s.reduced) d.lengths.push_back(model::length_bounds(t).lower);
-  return model::Chain(d, p.X_WB, p.axis);
+  for (model::ModuleType t : s.reduced) d.lengths.push_back((*p.catalog)[t].length.lower);
+  return model::Chain(p.catalog, d, p.X_WB, p.axis);
 }
 
 }  // namespace

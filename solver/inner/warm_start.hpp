@@ -26,9 +26,10 @@ void fields(V& v, T& s) {
 
 /// Maps a solution of another structure onto `to` (same module count): lengths
 /// per module clamped into the new bounds, joint values carried over where the
-/// module types allow (R, P into O and back, angles between revolute types,
-/// extensions between S), zero elsewhere.
-Solution map_solution(const model::Structure& from, const std::vector<double>& lengths,
-                       const std::vector<Eigen::VectorXd>& q, const model::Structure& to);
+/// module types allow (joints of one kind about the same axis: R, P into O and
+/// back; angles between single revolute joints; extensions between S), zero
+/// elsewhere.
+Solution map_solution(const model::Catalog& catalog, const model::Structure& from, const std::vector<double>& lengths,
+                      const std::vector<Eigen::VectorXd>& q, const model::Structure& to);
 
 }  // namespace rdopt::solver

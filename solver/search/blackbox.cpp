@@ -13,24 +13,25 @@
 namespace rdopt::solver {
 
 
-model::Design decode_genome(const Genome& genome) {
+model::Design decode_genome(const problems::Problem& problem, const Genome& genome) {
   model::Design d;
   for (std::size_t i = 0; i < genome.categorical.size(); ++i) {
-    const model::ModuleType t = model::kAllModuleTypes.at(genome.categorical[i]);
-    const model::Interval b = model::length_bounds(t);
+    const model::ModuleType t = problem.types.at(static_cast<std::size_t>(genome.categorical[i]));
+    const model::Interval b = (*problem.catalog)[t].length;
     d.types.push_back(t);
     d.lengths.push_back(b.lower + (b.upper - b.lower) * genome.real.at(i));
   }
   return d;
 }
 
-Genome encode_design(const model::Design& design) {
+Genome encode_design(const problems::Problem& problem, const model::Design& design) {
   Genome g;
   for (std::size_t i = 0; i < design.types.size(); ++i) {
-    const auto it = std::find(model::kAllModuleTypes.begin(), model::kAllModuleTypes.end(), design.types[i]);
-    g.categorical.push_back(static_cast<int>(it - model::kAllModuleTypes.begin()));
-    const model::Interval b = model::length_bounds(design.types[i]);
-    g.real.push_back((design.lengths[i] - b.lower) / (b.upper - b.lower));
+    const auto it = std::find(problem.types.begin(), problem.types.end(), design.types[i]);
+    if (it == problem.types.end()) throw std::invalid_argument("encode_design: a module type the problem does not use");
+    g.categorical.push_back(static_cast<int>(it - problem.types.begin()));
+    const model::Interval b = (*problem.catalog)[design.types[i]].length;
+    g.real.push_back(b.upper > b.lower ? (design.lengths[i] - b.lower) / (b.upper - b.lower) : 0.0);
   }
   return g;
 }
@@ -95,7 +96,7 @@ class BlackBoxSearch {
  public:
   BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
       : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
-        sampler_(std::vector<int>(problem.num_modules, static_cast<int>(model::kAllModuleTypes.size())),
+        sampler_(std::vector<int>(problem.num_modules, static_cast<int>(problem.types.size())),
                  problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, streams::kBlackBoxSampler))),
         pool_(o.workers) {
     out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
@@ -171,7 +172,7 @@ class BlackBoxSearch {
         g.computed.push_back(k);
         continue;
       }
-      g.results[k] = decode_design_result(*stored, problem_, decode_genome(g.genomes[i]));
+      g.results[k] = decode_design_result(*stored, problem_, decode_genome(problem_, g.genomes[i]));
       g.done_at[k] = elapsed();
       ++out_.from_store;
     }
@@ -181,7 +182,7 @@ class BlackBoxSearch {
     pool_.run(g.computed.size(), [&](std::size_t c, int) {
       if (o_.budget.seconds && elapsed() >= *o_.budget.seconds) return;
       const std::size_t k = g.computed[c];
-      g.results[k] = evaluate_design(problem_, decode_genome(g.genomes[g.fresh[k]]), ik_);
+      g.results[k] = evaluate_design(problem_, decode_genome(problem_, g.genomes[g.fresh[k]]), ik_);
       g.done_at[k] = elapsed();
       done[c] = 1;
     });
@@ -218,7 +219,7 @@ class BlackBoxSearch {
       TrialRecord rec;
       rec.number = trials_ + static_cast<long long>(i);
       rec.generation = sampler_.generation();
-      rec.design = decode_genome(g.genomes[i]);
+      rec.design = decode_genome(problem_, g.genomes[i]);
       if (const auto it = fresh_slot.find(i); it != fresh_slot.end()) {
         entered[it->second] = take(g.results[it->second], g.keys[i], g.objectives[i]);
         rec.elapsed_s = g.done_at[it->second];

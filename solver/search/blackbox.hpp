@@ -40,10 +40,10 @@ struct BlackBoxOptions {
   void validate() const;
 };
 
-/// The design a genome encodes (types by index into kAllModuleTypes).
-model::Design decode_genome(const Genome& genome);
+/// The design a genome encodes (types by index into problem.types).
+model::Design decode_genome(const problems::Problem& problem, const Genome& genome);
 /// The genome of a design (inverse of decode_genome up to rounding).
-Genome encode_design(const model::Design& design);
+Genome encode_design(const problems::Problem& problem, const model::Design& design);
 
 /// Runs the search. Throws std::invalid_argument for invalid options.
 SearchResult run_blackbox(const problems::Problem& problem, const BlackBoxOptions& options);

@@ -45,19 +45,20 @@ Ranking rank(const KnownStructures& known, const Point2& reference, std::size_t 
   return r;
 }
 
-Breeder::Breeder(int modules, double crossover_prob, std::uint64_t seed)
-    : modules_(modules), crossover_prob_(crossover_prob), rng_(seed) {}
+Breeder::Breeder(const StructureSpace& space, int modules, double crossover_prob, std::uint64_t seed)
+    : types_(space.types()), jointed_(space.jointed_types().empty() ? space.types() : space.jointed_types()),
+      filler_(space.filler()), modules_(modules), crossover_prob_(crossover_prob), rng_(seed) {}
 
 model::Structure Breeder::random_genome() {
   const int n = modules_;
-  model::Structure g(n, ModuleType::kFixed);
+  model::Structure g(n, filler_);
   const int joints = 1 + static_cast<int>(rng_.below(static_cast<std::uint64_t>(n)));
   std::vector<int> slots(n);
   for (int m = 0; m < n; ++m) slots[m] = m;
   for (int k = 0; k < joints; ++k) {
     const std::size_t pick = k + rng_.below(static_cast<std::uint64_t>(n - k));
     std::swap(slots[k], slots[pick]);
-    g[slots[k]] = model::kAllModuleTypes[rng_.below(5)];  // R P Y O S
+    g[slots[k]] = jointed_[rng_.below(jointed_.size())];
   }
   return g;
 }
@@ -86,7 +87,7 @@ void Breeder::mutate(model::Structure& g) {
   const std::size_t n = g.size();
   switch (rng_.below(3)) {
     case 0:  // change a type
-      g[rng_.below(n)] = model::kAllModuleTypes[rng_.below(6)];
+      g[rng_.below(n)] = types_[rng_.below(types_.size())];
       break;
     case 1:  // swap neighbours
       if (n > 1) {
@@ -94,9 +95,9 @@ void Breeder::mutate(model::Structure& g) {
         std::swap(g[i], g[i + 1]);
       }
       break;
-    default: {  // a joint into F, or an F into a joint
+    default: {  // a joint into the filler (F), or the filler into a joint
       const std::size_t i = rng_.below(n);
-      g[i] = g[i] == ModuleType::kFixed ? model::kAllModuleTypes[rng_.below(5)] : ModuleType::kFixed;
+      g[i] = g[i] == filler_ ? jointed_[rng_.below(jointed_.size())] : filler_;
       break;
     }
   }

@@ -8,6 +8,7 @@
 
 #include "model/chain.hpp"
 #include "solver/core/random.hpp"
+#include "solver/core/structure.hpp"
 #include "solver/front/pareto.hpp"
 #include "solver/search/known_structures.hpp"
 
@@ -35,10 +36,12 @@ Ranking rank(const KnownStructures& known, const Point2& reference, std::size_t 
 
 class Breeder {
  public:
-  Breeder(int modules, double crossover_prob, std::uint64_t seed);
+  /// Genomes of `modules` modules of the space's types.
+  Breeder(const StructureSpace& space, int modules, double crossover_prob, std::uint64_t seed);
 
-  /// A random genome with its number of joint modules uniform in 1..N
-  /// (uniform types would put most at about N DOF, where fronts rarely are).
+  /// A random genome with its number of jointed modules uniform in 1..N, the
+  /// rest the space's filler (uniform types would put most at about N DOF,
+  /// where fronts rarely are).
   model::Structure random_genome();
   /// A child of the ranking's parents (structures of `known`): the winner of
   /// a binary tournament, crossed over with a second winner with the
@@ -47,9 +50,11 @@ class Breeder {
 
  private:
   std::size_t tournament(const Ranking& ranking);
-  /// Changes a type, swaps neighbours, or turns a joint into F (or an F into a joint).
+  /// Changes a type, swaps neighbours, or turns a jointed module into the filler (or back).
   void mutate(model::Structure& g);
 
+  model::Structure types_, jointed_;
+  model::ModuleType filler_;
   int modules_;
   double crossover_prob_;
   Rng rng_;

@@ -50,8 +50,8 @@ namespace {
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(untimed(o)), all_(all_canonical_structures(problem.num_modules)),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(task_tolerance(problem, o.solve.ik.tolerance)) {
+      : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance)) {
     out_.total = all_.size();
   }
 

@@ -92,9 +92,9 @@ class RunBudget {
 class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
-      : problem_(problem), o_(normalized(o)), budget_(o_.budget, o.elapsed_offset_s),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(task_tolerance(problem, o.ik.tolerance)),
-        breeder_(problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
+      : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.elapsed_offset_s),
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance)),
+        breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, o.ik, o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
 
@@ -170,7 +170,7 @@ class HybridSearch {
   std::vector<Candidate> first_generation(std::size_t count) {
     std::vector<Candidate> children;
     std::set<std::string> taken;
-    for (const CanonicalStructure& c : canonical_structures(problem_.num_modules, 1)) {
+    for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, 1)) {
       if (children.size() >= count) break;
       taken.insert(c.key());
       children.push_back({c.types, c});
@@ -186,7 +186,7 @@ class HybridSearch {
     for (std::size_t attempt = 0; out.size() < count && attempt < 200 * count; ++attempt) {
       const bool random = ranking_.parents.empty() || attempt > 100 * count;
       model::Structure g = random ? breeder_.random_genome() : breeder_.child(ranking_, known_);
-      CanonicalStructure c = canonicalize(g);
+      CanonicalStructure c = space_.canonicalize(g);
       const std::string key = c.key();
       if (known_.contains(key) || ruled_out_.count(key) != 0 || !taken.insert(key).second) continue;
       if (known_.dominated_by_bound(c)) {
@@ -214,10 +214,10 @@ class HybridSearch {
   void prescreen(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     if (o_.prescreen_max_dof < 2) return;
     int max_dof = o_.prescreen_max_dof;
-    while (max_dof > 1 && canonical_structure_count(problem_.num_modules, max_dof) > o_.prescreen_max_structures) {
+    while (max_dof > 1 && space_.canonical_structure_count(problem_.num_modules, max_dof) > o_.prescreen_max_structures) {
       --max_dof;
     }
-    for (const CanonicalStructure& c : canonical_structures(problem_.num_modules, max_dof)) {
+    for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, max_dof)) {
       if (c.dof() < 2 || known_.contains(c.key()) || ruled_out_.count(c.key()) || known_.dominated_by_bound(c)) continue;
       prescreened_.push_back(c);
     }
@@ -270,12 +270,12 @@ class HybridSearch {
   std::vector<std::vector<double>> bred_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
     for (const Solution& w : known_.warm_starts(s, true)) L.push_back(w.lengths);
-    L.push_back(lengths_scaled_to(length_bounds_of(s.types), problem_.reach(), 1.15));
+    L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), 1.15));
     return L;
   }
   std::vector<std::vector<double>> prescreen_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
-    for (double scale : {0.8, 1.15, 1.5}) L.push_back(lengths_scaled_to(length_bounds_of(s.types), problem_.reach(), scale));
+    for (double scale : {0.8, 1.15, 1.5}) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
     return L;
   }
 
@@ -313,7 +313,7 @@ class HybridSearch {
             SearchResult& out) {
     for (std::size_t k = 0; k < plan.children.size(); ++k) {
       const Candidate& c = plan.children[k];
-      known_.add_structure(model::format_structure(c.genome), decode_front(replies[k], problem_, c.structure),
+      known_.add_structure(problem_.format(c.genome), decode_front(replies[k], problem_, c.structure),
                            generation, done_at, out);
     }
     for (std::size_t k = 0; k < plan.fills.size(); ++k) {
@@ -348,6 +348,7 @@ class HybridSearch {
 
   const problems::Problem& problem_;
   const HybridOptions o_;
+  const StructureSpace space_;
   RunBudget budget_;
   JobRunner runner_;
   KnownStructures known_;

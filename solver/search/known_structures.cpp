@@ -15,10 +15,11 @@ int hamming(const model::Structure& a, const model::Structure& b) {
   return d;
 }
 
-Solution mapped(const SolvedStructure& from, const DesignResult& p, const CanonicalStructure& to) {
+Solution mapped(const model::Catalog& catalog, const SolvedStructure& from, const DesignResult& p,
+                const CanonicalStructure& to) {
   std::vector<Eigen::VectorXd> q;
   for (const TargetResult& t : p.targets) q.push_back(t.q);
-  return map_solution(from.structure.types, p.design.lengths, q, to.types);
+  return map_solution(catalog, from.structure.types, p.design.lengths, q, to.types);
 }
 
 }  // namespace
@@ -98,9 +99,9 @@ std::vector<Solution> KnownStructures::warm_starts(const CanonicalStructure& s, 
   if (nearest == nullptr) return {};
   const auto most_accurate = std::min_element(nearest->points.begin(), nearest->points.end(),
       [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
-  std::vector<Solution> out = {mapped(*nearest, *most_accurate, s)};
+  std::vector<Solution> out = {mapped(*catalog_, *nearest, *most_accurate, s)};
   const DesignResult& middle = nearest->points[nearest->points.size() / 2];
-  if (with_middle && &middle != &*most_accurate) out.push_back(mapped(*nearest, middle, s));
+  if (with_middle && &middle != &*most_accurate) out.push_back(mapped(*catalog_, *nearest, middle, s));
   return out;
 }
 

@@ -35,7 +35,8 @@ std::vector<Point2> sorted_front(const StructureArchive& archive);
 
 class KnownStructures {
  public:
-  explicit KnownStructures(Point2 tolerance) : archive_(tolerance) {}
+  /// Structures of `catalog`'s types; `tolerance` the front's (task_tolerance).
+  KnownStructures(model::CatalogPtr catalog, Point2 tolerance) : catalog_(std::move(catalog)), archive_(tolerance) {}
 
   /// Takes a new structure's front: its points are offered to the archive
   /// and recorded as trials of `out`, the structure as a record. Returns its id.
@@ -67,6 +68,7 @@ class KnownStructures {
  private:
   std::vector<SolvedStructure> solved_;
   std::unordered_map<std::string, std::size_t> id_of_;
+  model::CatalogPtr catalog_;
   StructureArchive archive_;
 };
 

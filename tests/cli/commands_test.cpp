@@ -1,5 +1,6 @@
 // The rdopt binary end to end, command by command: output, files, and one-line
 // errors with exit 2.
+#include "fixtures/paper_space.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,7 +28,7 @@ TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("E_task"), std::string::npos);
   EXPECT_NE(r.out.find("E_design  5.645000"), std::string::npos) << r.out;
-  const rdopt::solver::RunResult run = rdopt::solver::run_result_from_json(slurp(json));
+  const rdopt::solver::RunResult run = rdopt::solver::run_result_from_json(slurp(json), rdopt::testing::paper());
   ASSERT_EQ(run.designs.size(), 1u);
   const auto& d = run.designs[0];
   EXPECT_EQ(run.problem, "arm");
@@ -212,7 +213,7 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
   fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems" / "arm.yaml", tree / "problems" / "arm.yaml");
   fs::copy_file(run / "front.json", tree / "runs" / "arm" / "front.json");
   fs::create_directory_symlink(fs::path(RDOPT_SOURCE_DIR) / "bench", tree / "bench");  // the reference front
-  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json")).problem_file, "problems/arm.yaml");
+  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json"), rdopt::testing::paper()).problem_file, "problems/arm.yaml");
   const CommandRun moved = run_rdopt("export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) +
                                      " -o " + urdf.string(),
                                  "/");

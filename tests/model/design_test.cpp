@@ -1,3 +1,4 @@
+#include "fixtures/designs.hpp"
 #include "model/design.hpp"
 
 #include <gtest/gtest.h>
@@ -8,10 +9,11 @@
 
 namespace rdopt::model {
 namespace {
+using namespace rdopt::testing;
 
 TEST(Structure, ParsesSpacedCommaAndRunTogetherForms) {
-  const Structure expected = {ModuleType::kPitch,   ModuleType::kFixed, ModuleType::kTwoAxis,
-                              ModuleType::kFixed,   ModuleType::kTwoAxis, ModuleType::kFixed};
+  const Structure expected = {rdopt::testing::kPitch,   rdopt::testing::kFixed, rdopt::testing::kTwoAxis,
+                              rdopt::testing::kFixed,   rdopt::testing::kTwoAxis, rdopt::testing::kFixed};
   EXPECT_EQ(parse_structure("P F O F O F"), expected);
   EXPECT_EQ(parse_structure("P,F,O,F,O,F"), expected);
   EXPECT_EQ(parse_structure("PFOFOF"), expected);
@@ -32,19 +34,19 @@ TEST(Structure, RejectsUnknownLetterNamingIt) {
 }
 
 TEST(Module, BoundsFollowTheSpec) {
-  EXPECT_DOUBLE_EQ(length_bounds(ModuleType::kYaw).lower, 0.01);
-  EXPECT_DOUBLE_EQ(length_bounds(ModuleType::kFixed).lower, 0.01);
-  for (ModuleType t : {ModuleType::kRoll, ModuleType::kPitch, ModuleType::kTwoAxis,
-                       ModuleType::kSlide}) {
+  EXPECT_DOUBLE_EQ(length_bounds(rdopt::testing::kYaw).lower, 0.01);
+  EXPECT_DOUBLE_EQ(length_bounds(rdopt::testing::kFixed).lower, 0.01);
+  for (ModuleType t : {rdopt::testing::kRoll, rdopt::testing::kPitch, rdopt::testing::kTwoAxis,
+                       rdopt::testing::kSlide}) {
     EXPECT_DOUBLE_EQ(length_bounds(t).lower, 0.1);
   }
-  for (ModuleType t : kAllModuleTypes) EXPECT_DOUBLE_EQ(length_bounds(t).upper, 0.5);
-  EXPECT_DOUBLE_EQ(joint_bounds(ModuleType::kRoll, 0.2).upper, 3 * M_PI / 4);
-  EXPECT_DOUBLE_EQ(joint_bounds(ModuleType::kYaw, 0.2).lower, -2 * M_PI);
-  EXPECT_DOUBLE_EQ(joint_bounds(ModuleType::kSlide, 0.3).upper, 0.3);
-  EXPECT_DOUBLE_EQ(joint_bounds(ModuleType::kSlide, 0.3).lower, 0.0);
-  EXPECT_EQ(dof(ModuleType::kTwoAxis), 2);
-  EXPECT_EQ(dof(ModuleType::kFixed), 0);
+  for (ModuleType t : rdopt::testing::all_types()) EXPECT_DOUBLE_EQ(length_bounds(t).upper, 0.5);
+  EXPECT_DOUBLE_EQ((*paper())[rdopt::testing::kRoll].joint_range(0, 0.2).upper, 3 * M_PI / 4);
+  EXPECT_DOUBLE_EQ((*paper())[rdopt::testing::kYaw].joint_range(0, 0.2).lower, -2 * M_PI);
+  EXPECT_DOUBLE_EQ((*paper())[rdopt::testing::kSlide].joint_range(0, 0.3).upper, 0.3);
+  EXPECT_DOUBLE_EQ((*paper())[rdopt::testing::kSlide].joint_range(0, 0.3).lower, 0.0);
+  EXPECT_EQ(dof(rdopt::testing::kTwoAxis), 2);
+  EXPECT_EQ(dof(rdopt::testing::kFixed), 0);
 }
 
 TEST(Design, RejectsWrongCountOutOfBoundsAndNonFiniteLengthsWithTheValues) {
@@ -56,20 +58,20 @@ TEST(Design, RejectsWrongCountOutOfBoundsAndNonFiniteLengthsWithTheValues) {
     }
     return std::string("no exception");
   };
-  EXPECT_NE(message([] { make_design("P F", {0.2}); }).find("2 modules but 1 lengths"),
+  EXPECT_NE(message([] { rdopt::testing::make_design("P F", {0.2}); }).find("2 modules but 1 lengths"),
             std::string::npos);
-  EXPECT_NE(message([] { make_design("P F", {0.2, 0.1}, 6); }).find("problem asks for 6"),
+  EXPECT_NE(message([] { rdopt::testing::make_design("P F", {0.2, 0.1}, 6); }).find("problem asks for 6"),
             std::string::npos);
-  const std::string low = message([] { make_design("P F", {0.05, 0.1}); });
+  const std::string low = message([] { rdopt::testing::make_design("P F", {0.05, 0.1}); });
   EXPECT_NE(low.find("0.05"), std::string::npos) << low;
   EXPECT_NE(low.find("[0.1, 0.5]"), std::string::npos) << low;
-  EXPECT_NE(message([] { make_design("F", {0.6}); }).find("0.6"), std::string::npos);
-  EXPECT_NE(message([] { make_design("S", {std::nan("")}); }).find("not finite"),
+  EXPECT_NE(message([] { rdopt::testing::make_design("F", {0.6}); }).find("0.6"), std::string::npos);
+  EXPECT_NE(message([] { rdopt::testing::make_design("S", {std::nan("")}); }).find("not finite"),
             std::string::npos);
-  EXPECT_NE(message([] { make_design("Y", {std::numeric_limits<double>::infinity()}); })
+  EXPECT_NE(message([] { rdopt::testing::make_design("Y", {std::numeric_limits<double>::infinity()}); })
                 .find("not finite"),
             std::string::npos);
-  EXPECT_NO_THROW(make_design("Y F", {0.01, 0.5}));  // bounds are inclusive
+  EXPECT_NO_THROW(rdopt::testing::make_design("Y F", {0.01, 0.5}));  // bounds are inclusive
 }
 
 // The 16 designs the paper published (SPEC.md), with their DOF counted by
@@ -114,9 +116,9 @@ TEST(Design, EDesignOfEveryPublishedDesignEqualsThePublishedValue) {
       const Interval b = length_bounds(t);
       lengths.push_back(b.lower + fraction * (b.upper - b.lower));
     }
-    const Design d = make_design(p.modules, lengths, 6);
+    const Design d = rdopt::testing::make_design(p.modules, lengths, 6);
     EXPECT_NEAR(total_length(d), e_length, 1e-12);
-    EXPECT_NEAR(e_design(d), p.e_design, 1e-12);
+    EXPECT_NEAR(e_design(*paper(), d), p.e_design, 1e-12);
   }
 }
 

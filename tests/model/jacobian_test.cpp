@@ -7,6 +7,7 @@
 
 namespace rdopt::model {
 namespace {
+using namespace rdopt::testing;
 
 constexpr double kStep = 1e-6;
 constexpr double kTol = 2e-7;
@@ -49,13 +50,13 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryTypePositionAndAxis) {
   std::mt19937_64 rng(11);
   std::uniform_int_distribution<int> other(0, 5);
   int checked = 0, large_rotation_errors = 0;
-  for (ModuleType type : kAllModuleTypes) {
+  for (ModuleType type : rdopt::testing::all_types()) {
     for (int position = 0; position < 3; ++position) {
       for (ChainAxis axis : {ChainAxis::kPlusZ, ChainAxis::kMinusZ}) {
         for (int state = 0; state < 6; ++state) {
           Structure types(3);
-          for (int m = 0; m < 3; ++m) types[m] = m == position ? type : kAllModuleTypes[other(rng)];
-          const Chain chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
+          for (int m = 0; m < 3; ++m) types[m] = m == position ? type : rdopt::testing::all_types()[other(rng)];
+          const Chain chain = rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
           const Eigen::VectorXd q = testing::random_q(rng, chain);
           // A target whose rotation error stays away from pi, where log is not smooth.
           Eigen::Isometry3d X_WT;
@@ -88,7 +89,7 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryTypePositionAndAxis) {
 }
 
 TEST(Jacobian, LengthOverloadsEqualAChainBuiltWithThoseLengths) {
-  const Chain chain(make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
   const std::vector<double> other = {0.3, 0.15, 0.4, 0.2, 0.02, 0.3};
   const Chain rebuilt = chain.with_lengths(other);
   Eigen::VectorXd q(5);

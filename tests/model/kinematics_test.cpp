@@ -9,6 +9,7 @@
 
 namespace rdopt::model {
 namespace {
+using namespace rdopt::testing;
 
 constexpr double kHalfPi = M_PI / 2;
 
@@ -45,7 +46,7 @@ TEST(ForwardKinematics, MatchesHandComputedPosesForEveryModuleAndBothAxes) {
   };
   for (const HandCase& c : cases) {
     SCOPED_TRACE(std::string(c.modules) + " " + to_string(c.axis));
-    const Chain chain(make_design(c.modules, {0.4}), Eigen::Isometry3d::Identity(), c.axis);
+    const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design(c.modules, {0.4}), Eigen::Isometry3d::Identity(), c.axis);
     const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(c.q.data(), c.q.size());
     const Eigen::Isometry3d X = end_effector_pose(chain, q);
     EXPECT_LT((X.translation() - c.p).norm(), 1e-15);
@@ -54,8 +55,8 @@ TEST(ForwardKinematics, MatchesHandComputedPosesForEveryModuleAndBothAxes) {
 }
 
 TEST(ForwardKinematics, AtZeroTheLinksFormOneStraightLine) {
-  const Chain up(make_design("R P Y O S F", {0.1, 0.2, 0.3, 0.4, 0.5, 0.06}));
-  const Chain down(make_design("R P Y O S F", {0.1, 0.2, 0.3, 0.4, 0.5, 0.06}),
+  const Chain up(rdopt::testing::paper(), rdopt::testing::make_design("R P Y O S F", {0.1, 0.2, 0.3, 0.4, 0.5, 0.06}));
+  const Chain down(rdopt::testing::paper(), rdopt::testing::make_design("R P Y O S F", {0.1, 0.2, 0.3, 0.4, 0.5, 0.06}),
                    Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6);
   EXPECT_LT((end_effector_pose(up, q0).translation() - Eigen::Vector3d(0, 0, 1.56)).norm(), 1e-15);
@@ -65,7 +66,7 @@ TEST(ForwardKinematics, AtZeroTheLinksFormOneStraightLine) {
 
 // Planar two-link arm P F P: the textbook formula.
 TEST(ForwardKinematics, PlanarTwoLinkArmMatchesTheTextbookFormula) {
-  const Chain chain(make_design("P F P", {0.2, 0.3, 0.2}));
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F P", {0.2, 0.3, 0.2}));
   for (double t1 : {-2.0, -0.3, 0.0, 0.7, 2.2}) {
     for (double t2 : {-1.9, 0.0, 0.4, 2.3}) {
       const Eigen::Vector3d d1(std::sin(t1), 0, std::cos(t1));
@@ -82,7 +83,7 @@ TEST(ForwardKinematics, RespectsTheRootPose) {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(1, 2, 3);
   X_WB.linear() = Rz(kHalfPi);
-  const Chain chain(make_design("P Y", {0.2, 0.1}), X_WB, ChainAxis::kPlusZ);
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P Y", {0.2, 0.1}), X_WB, ChainAxis::kPlusZ);
   const Eigen::Isometry3d X = end_effector_pose(chain, Eigen::Vector2d(kHalfPi, kHalfPi));
   // By hand: up 0.1 to the pitch joint, which turns the link onto the root's x
   // axis = world +y; 0.1 further, then the 0.1 yaw module along world +y.
@@ -96,8 +97,8 @@ TEST(ForwardKinematics, EqualsTheProductOfSpecTransformsOnRandomChains) {
   for (int trial = 0; trial < 200; ++trial) {
     Structure types;
     const int n = 1 + trial % 7;
-    for (int m = 0; m < n; ++m) types.push_back(kAllModuleTypes[type(rng)]);
-    const Chain chain(testing::random_design(rng, types), testing::random_pose(rng),
+    for (int m = 0; m < n; ++m) types.push_back(rdopt::testing::all_types()[type(rng)]);
+    const Chain chain(rdopt::testing::paper(), testing::random_design(rng, types), testing::random_pose(rng),
                       trial % 2 ? ChainAxis::kPlusZ : ChainAxis::kMinusZ);
     const Eigen::VectorXd q = testing::random_q(rng, chain);
     const Eigen::Isometry3d expected = testing::spec_fk(chain, q);
@@ -115,7 +116,7 @@ TEST(ForwardKinematics, EqualsTheProductOfSpecTransformsOnRandomChains) {
 }
 
 TEST(Chain, JointLayoutAndLimits) {
-  const Chain chain(make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
   EXPECT_EQ(chain.num_joints(), 5);
   EXPECT_EQ(chain.first_joint(0), 0);
   EXPECT_EQ(chain.first_joint(1), 2);
@@ -129,7 +130,7 @@ TEST(Chain, JointLayoutAndLimits) {
   q[2] = 0.31;
   EXPECT_FALSE(chain.within_limits(q));
   EXPECT_TRUE(chain.within_limits(chain.clamp(q)));
-  EXPECT_THROW(Chain(Design{parse_structure("P"), {0.05}}), std::invalid_argument);
+  EXPECT_THROW(Chain(rdopt::testing::paper(), Design{parse_structure("P"), {0.05}}), std::invalid_argument);
 }
 
 TEST(PoseError, NormsSplitPositionAndAngle) {

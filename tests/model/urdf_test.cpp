@@ -10,6 +10,7 @@
 
 namespace rdopt::model {
 namespace {
+using namespace rdopt::testing;
 
 Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -62,12 +63,12 @@ TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
   for (int trial = 0; trial < 60; ++trial) {
     Structure types;
     if (trial < 12) {
-      types = {kAllModuleTypes[trial % 6], kAllModuleTypes[(trial + 3) % 6]};  // every type
+      types = {rdopt::testing::all_types()[trial % 6], rdopt::testing::all_types()[(trial + 3) % 6]};  // every type
     } else {
-      for (int m = 0; m < 6; ++m) types.push_back(kAllModuleTypes[type(rng)]);
+      for (int m = 0; m < 6; ++m) types.push_back(rdopt::testing::all_types()[type(rng)]);
     }
     const ChainAxis axis = trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ;
-    const Chain chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
+    const Chain chain = rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
     const std::string xml = to_urdf(chain);
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     ASSERT_TRUE(model) << xml;
@@ -84,7 +85,7 @@ TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
 }
 
 TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
-  const Chain chain(make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}),
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}),
                     Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain));
   ASSERT_TRUE(model);
@@ -120,7 +121,7 @@ TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
 
 // The robot name is free text: markup characters in it are escaped, and urdfdom reads the name back as given.
 TEST(Urdf, TheRobotNameIsEscaped) {
-  const Chain chain(make_design("R F", {0.1, 0.1}), Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("R F", {0.1, 0.1}), Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
   UrdfOptions o;
   o.robot_name = "arm <v2> & \"B\"";
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain, o));

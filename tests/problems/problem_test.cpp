@@ -1,3 +1,4 @@
+#include "fixtures/designs.hpp"
 #include "problems/problem.hpp"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 
 namespace rdopt::problems {
 namespace {
+using namespace rdopt::testing;
 
 const std::string kDir = std::string(RDOPT_SOURCE_DIR) + "/problems/";
 
@@ -185,8 +187,8 @@ TEST(Problems, ReportsAMissingFile) {
 
 TEST(Problems, MakeChainChecksTheModuleCount) {
   const Problem p = load_problem(kDir + "arm.yaml");
-  EXPECT_THROW(p.make_chain(model::make_design("P F", {0.2, 0.1})), std::invalid_argument);
-  const model::Chain c = p.make_chain(model::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}));
+  EXPECT_THROW(p.make_chain(rdopt::testing::make_design("P F", {0.2, 0.1})), std::invalid_argument);
+  const model::Chain c = p.make_chain(rdopt::testing::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}));
   EXPECT_EQ(c.axis(), model::ChainAxis::kMinusZ);
 }
 

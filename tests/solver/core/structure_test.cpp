@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/core/structure.hpp"
 
 #include <gtest/gtest.h>
@@ -11,30 +12,31 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
-using model::parse_structure;
+
 
 TEST(Canonicalize, OrdersYawSlideFixedRunsAndKeepsOtherModules) {
-  EXPECT_EQ(canonicalize(parse_structure("Y S P F Y")).key(), "S Y P Y F");
-  EXPECT_EQ(canonicalize(parse_structure("F Y P S F")).key(), "Y F P S F");
-  EXPECT_EQ(canonicalize(parse_structure("P R O")).key(), "P R O");
-  EXPECT_EQ(canonicalize(parse_structure("S Y")).key(), canonicalize(parse_structure("Y S")).key());
-  EXPECT_FALSE(canonicalize(parse_structure("Y S P")).redundant);
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("Y S P F Y")).key(), "S Y P Y F");
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("F Y P S F")).key(), "Y F P S F");
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("P R O")).key(), "P R O");
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S Y")).key(), rdopt::testing::paper_space().canonicalize(parse_structure("Y S")).key());
+  EXPECT_FALSE(rdopt::testing::paper_space().canonicalize(parse_structure("Y S P")).redundant);
 }
 
 TEST(Canonicalize, ReplacesRedundantYawsAndSlidesByFixedModules) {
-  const CanonicalStructure yy = canonicalize(parse_structure("P Y Y P"));
+  const CanonicalStructure yy = rdopt::testing::paper_space().canonicalize(parse_structure("P Y Y P"));
   EXPECT_TRUE(yy.redundant);
   EXPECT_EQ(yy.key(), "P Y F P");
-  const CanonicalStructure ysy = canonicalize(parse_structure("Y S Y"));  // Y S Y = Y Y S
+  const CanonicalStructure ysy = rdopt::testing::paper_space().canonicalize(parse_structure("Y S Y"));  // Y S Y = Y Y S
   EXPECT_TRUE(ysy.redundant);
   EXPECT_EQ(ysy.key(), "S Y F");
-  EXPECT_EQ(canonicalize(parse_structure("S F S")).key(), "S F F");
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S F S")).key(), "S F F");
 }
 
 TEST(Canonicalize, MergesFixedRunsIntoOneLengthVariable) {
-  const CanonicalStructure c = canonicalize(parse_structure("P F F F O F"));
-  EXPECT_EQ(model::format_structure(c.reduced), "P F O F");
+  const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(parse_structure("P F F F O F"));
+  EXPECT_EQ(rdopt::testing::format_structure(c.reduced), "P F O F");
   EXPECT_EQ(c.run_length, (std::vector<int>{1, 3, 1, 1}));
   EXPECT_DOUBLE_EQ(c.reduced_bounds[1].lower, 0.03);
   EXPECT_DOUBLE_EQ(c.reduced_bounds[1].upper, 1.5);
@@ -54,27 +56,27 @@ TEST(Canonicalize, IsKinematicallyEquivalentToTheGenome) {
   int checked = 0;
   for (int trial = 0; trial < 400; ++trial) {
     model::Structure g;
-    for (int m = 0; m < 6; ++m) g.push_back(model::kAllModuleTypes[rng.below(6)]);
-    const CanonicalStructure c = canonicalize(g);
+    for (int m = 0; m < 6; ++m) g.push_back(rdopt::testing::all_types()[rng.below(6)]);
+    const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(g);
     if (c.redundant) continue;  // replaced by a dominating structure by design
     std::vector<double> Lg;
-    for (auto t : g) Lg.push_back(rng.uniform(model::length_bounds(t).lower, model::length_bounds(t).upper));
+    for (auto t : g) Lg.push_back(rng.uniform(rdopt::testing::length_bounds(t).lower, rdopt::testing::length_bounds(t).upper));
     std::vector<double> Lc;
     for (int i = 0; i < 6; ++i) Lc.push_back(Lg[c.source[i]]);
-    const model::Chain cg(model::Design{g, Lg}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
-    const model::Chain cc(model::Design{c.types, Lc}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+    const model::Chain cg = rdopt::testing::paper_chain(model::Design{g, Lg}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+    const model::Chain cc = rdopt::testing::paper_chain(model::Design{c.types, Lc}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
     const Eigen::VectorXd qg = rng.uniform(cg.q_lower(), cg.q_upper());
     Eigen::VectorXd qc(cc.num_joints());
     for (int m = 0; m < 6; ++m) {
-      for (int k = 0; k < model::dof(c.types[m]); ++k) qc[cc.first_joint(m) + k] = qg[cg.first_joint(c.source[m]) + k];
+      for (int k = 0; k < rdopt::testing::dof(c.types[m]); ++k) qc[cc.first_joint(m) + k] = qg[cg.first_joint(c.source[m]) + k];
     }
     const Eigen::Isometry3d a = model::end_effector_pose(cg, qg), b = model::end_effector_pose(cc, qc);
-    EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-12) << model::format_structure(g) << " -> " << c.key();
+    EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-12) << rdopt::testing::format_structure(g) << " -> " << c.key();
     ++checked;
   }
   EXPECT_GT(checked, 250);
   // Reordering did happen in some of them.
-  EXPECT_NE(canonicalize(parse_structure("P Y S F O F")).source, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NE(rdopt::testing::paper_space().canonicalize(parse_structure("P Y S F O F")).source, (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
 
 // A sequence is canonical when every maximal run of Y, S and F modules reads S?, Y?, F* (at most one S and one Y,
@@ -85,8 +87,8 @@ bool reads_canonically(const model::Structure& g) {
     std::size_t j = i;
     int stage = 0;  // 0: S may come, 1: Y may come, 2: only F
     bool ok = true;
-    for (; j < g.size() && (g[j] == ModuleType::kSlide || g[j] == ModuleType::kYaw || g[j] == ModuleType::kFixed); ++j) {
-      const int s = g[j] == ModuleType::kSlide ? 0 : g[j] == ModuleType::kYaw ? 1 : 2;
+    for (; j < g.size() && (g[j] == rdopt::testing::kSlide || g[j] == rdopt::testing::kYaw || g[j] == rdopt::testing::kFixed); ++j) {
+      const int s = g[j] == rdopt::testing::kSlide ? 0 : g[j] == rdopt::testing::kYaw ? 1 : 2;
       if (s < stage || (s < 2 && s == stage && j > i && g[j - 1] == g[j])) ok = false;
       stage = s + (s < 2);
     }
@@ -103,31 +105,31 @@ TEST(CanonicalStructures, AreTheGenomesThatReadCanonicallyOrderedByDofThenLength
     int total = 1;
     for (int m = 0; m < n; ++m) total *= 6;
     for (int i = 0; i < total; ++i) {
-      for (int m = 0, x = i; m < n; ++m, x /= 6) g[static_cast<std::size_t>(m)] = model::kAllModuleTypes[x % 6];
-      if (reads_canonically(g)) expected.insert(model::format_structure(g));
+      for (int m = 0, x = i; m < n; ++m, x /= 6) g[static_cast<std::size_t>(m)] = rdopt::testing::all_types()[x % 6];
+      if (reads_canonically(g)) expected.insert(rdopt::testing::format_structure(g));
     }
-    const auto all = all_canonical_structures(n);
+    const auto all = rdopt::testing::paper_space().all_canonical_structures(n);
     std::set<std::string> got;
     for (const auto& c : all) got.insert(c.key());
     EXPECT_EQ(got.size(), all.size()) << n;
     EXPECT_EQ(got, expected) << n;
     for (std::size_t k = 1; k < all.size(); ++k) {
-      EXPECT_LE(model::joint_count(all[k - 1].types), model::joint_count(all[k].types));
+      EXPECT_LE(rdopt::testing::joint_count(all[k - 1].types), rdopt::testing::joint_count(all[k].types));
     }
   }
   // docs/hybrid.md: 23,605 for six modules, 15 of them with at most one joint variable.
-  EXPECT_EQ(all_canonical_structures(6).size(), 23605u);
+  EXPECT_EQ(rdopt::testing::paper_space().all_canonical_structures(6).size(), 23605u);
 }
 
 // The hybrid's first generation and pre-screen take the structures of few DOF for any module count: the same
 // structures, in the same order and from the same genomes, as filtering the whole list.
 TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
   for (int n = 1; n <= 6; ++n) {
-    const auto all = all_canonical_structures(n);
+    const auto all = rdopt::testing::paper_space().all_canonical_structures(n);
     for (int d = 0; d <= 2 * n; ++d) {
-      const auto few = canonical_structures(n, d);
+      const auto few = rdopt::testing::paper_space().canonical_structures(n, d);
       std::size_t k = 0;
-      while (k < all.size() && model::joint_count(all[k].types) <= d) ++k;
+      while (k < all.size() && rdopt::testing::joint_count(all[k].types) <= d) ++k;
       ASSERT_EQ(few.size(), k) << n << " " << d;
       for (std::size_t i = 0; i < k; ++i) {
         EXPECT_EQ(few[i].types, all[i].types);
@@ -135,18 +137,18 @@ TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
         EXPECT_EQ(few[i].reduced, all[i].reduced);
         EXPECT_EQ(few[i].run_length, all[i].run_length);
       }
-      EXPECT_EQ(canonical_structure_count(n, d), static_cast<long long>(k)) << n << " " << d;
+      EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(n, d), static_cast<long long>(k)) << n << " " << d;
     }
   }
   // Twelve modules, at most one joint: all F, R or P at any of the 12 places, and Y or S (with F only, the whole
   // chain is one run: Y F ... F, S F ... F).
-  const auto twelve = canonical_structures(12, 1);
+  const auto twelve = rdopt::testing::paper_space().canonical_structures(12, 1);
   EXPECT_EQ(twelve.size(), 1u + 2 * 12 + 2);
-  EXPECT_EQ(canonical_structure_count(12, 1), 27);
-  EXPECT_EQ(canonical_structure_count(64, 1000), LLONG_MAX);  // saturates
-  EXPECT_LT(canonical_structure_count(26, 52), LLONG_MAX);
-  EXPECT_EQ(canonical_structure_count(12, 3), static_cast<long long>(canonical_structures(12, 3).size()));
-  EXPECT_THROW(all_canonical_structures(12), std::invalid_argument);
+  EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 1), 27);
+  EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(64, 1000), LLONG_MAX);  // saturates
+  EXPECT_LT(rdopt::testing::paper_space().canonical_structure_count(26, 52), LLONG_MAX);
+  EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 3), static_cast<long long>(rdopt::testing::paper_space().canonical_structures(12, 3).size()));
+  EXPECT_THROW(rdopt::testing::paper_space().all_canonical_structures(12), std::invalid_argument);
 }
 
 }  // namespace

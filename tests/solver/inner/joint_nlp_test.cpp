@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/inner/joint_nlp.hpp"
 
 #include <gtest/gtest.h>
@@ -11,17 +12,18 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 using testing::reachable_problem;
 
 TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
-  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   const problems::Problem p = reachable_problem(D, 4, 5);
-  const CanonicalStructure s = canonicalize(D.types());
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   model::Design rd{s.reduced, {}};
-  for (auto t : s.reduced) rd.lengths.push_back(model::length_bounds(t).lower);
-  const model::Chain chain(rd, p.X_WB, p.axis);
+  for (auto t : s.reduced) rd.lengths.push_back(rdopt::testing::length_bounds(t).lower);
+  const model::Chain chain = rdopt::testing::paper_chain(rd, p.X_WB, p.axis);
   const auto targets = p.target_poses();
   const JointProblem jp{&chain, targets, s.reduced_bounds};
   // Start from D's lengths and the joint values near the truth: the NLP must reach zero.
@@ -44,7 +46,7 @@ TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
 // its lengths 1-4 % off, goes back to zero error. (From 5 % off the batch
 // found a local minimum: ~8e-6 per instance, every target a little off.)
 TEST(JointNlp, LargeTargetSetsConvergeInABatch) {
-  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   Rng rng(7);
   std::vector<Eigen::VectorXd> q_true;
@@ -53,10 +55,10 @@ TEST(JointNlp, LargeTargetSetsConvergeInABatch) {
     q_true.push_back(rng.uniform(D.q_lower(), D.q_upper()));
     targets.push_back(model::end_effector_pose(D, q_true.back()));
   }
-  const CanonicalStructure s = canonicalize(D.types());
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   model::Design rd{s.reduced, {}};
-  for (auto t : s.reduced) rd.lengths.push_back(model::length_bounds(t).lower);
-  const model::Chain chain(rd, D.X_WB(), D.axis());
+  for (auto t : s.reduced) rd.lengths.push_back(rdopt::testing::length_bounds(t).lower);
+  const model::Chain chain = rdopt::testing::paper_chain(rd, D.X_WB(), D.axis());
   const JointProblem jp{&chain, targets, s.reduced_bounds};
   const std::vector<double> L = reduce_lengths(s, D.lengths());
   std::vector<JointStart> starts;
@@ -71,7 +73,7 @@ TEST(JointNlp, LargeTargetSetsConvergeInABatch) {
     // A batch reports no per-instance objective: FK at each solution must
     // reach every target (position and orientation).
     model::Design sd{s.reduced, sol.lengths};
-    const model::Chain at(sd, D.X_WB(), D.axis());
+    const model::Chain at = rdopt::testing::paper_chain(sd, D.X_WB(), D.axis());
     double worst = 0;
     for (std::size_t t = 0; t < targets.size(); ++t) {
       const Eigen::Isometry3d X = model::end_effector_pose(at, sol.q[t]);

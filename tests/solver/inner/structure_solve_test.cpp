@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/inner/structure_solve.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 using testing::KnownDesign;
 using testing::reachable_problem;
@@ -24,9 +26,9 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
   };
   for (const KnownDesign& c : catalog) {
     SCOPED_TRACE(c.modules);
-    const model::Chain D(model::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
+    const model::Chain D = rdopt::testing::paper_chain(rdopt::testing::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
     const problems::Problem p = reachable_problem(D, 5, 11);
-    const StructureFront f = solve_structure(p, canonicalize(D.types()), {.seed = 2});
+    const StructureFront f = solve_structure(p, rdopt::testing::paper_space().canonicalize(D.types()), {.seed = 2});
     double best_length = 1e9;
     for (const DesignResult& r : f.points) {
       if (r.e_task < 1e-6) best_length = std::min(best_length, model::total_length(r.design));
@@ -47,25 +49,25 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
 
 TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const StructureFront f = solve_structure(arm, canonicalize(model::parse_structure("O S P F Y F")), {.seed = 1});
+  const StructureFront f = solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), {.seed = 1});
   ASSERT_GE(f.points.size(), 6u);
   for (std::size_t i = 1; i < f.points.size(); ++i) {
     EXPECT_GT(f.points[i].e_design, f.points[i - 1].e_design);
     EXPECT_LT(f.points[i].e_task, f.points[i - 1].e_task);  // non-dominated among themselves
   }
   EXPECT_NEAR(model::total_length(f.points.front().design), 0.1 + 0.1 + 0.1 + 0.01 + 0.01 + 0.01, 1e-9);
-  const StructureFront one = solve_structure_at_length(arm, canonicalize(model::parse_structure("O S P F Y F")), 0.45);
+  const StructureFront one = solve_structure_at_length(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), 0.45);
   ASSERT_FALSE(one.points.empty());
   for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-12);
   // An active budget (Ipopt alone overshot this one by 4e-8): never above it.
-  const StructureFront tight = solve_structure_at_length(arm, canonicalize(model::parse_structure("F P S F F P")), 0.441);
+  const StructureFront tight = solve_structure_at_length(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P S F F P")), 0.441);
   ASSERT_FALSE(tight.points.empty());
   for (const auto& r : tight.points) {
     EXPECT_LE(model::total_length(r.design), 0.441 + 1e-12);
     EXPECT_GT(model::total_length(r.design), 0.441 - 1e-6);  // the budget binds
   }
   // Below the shortest total length (0.1 + 0.1 + 0.1 + 3 x 0.01 = 0.33) there is no design: refused, as NaN is.
-  const CanonicalStructure osp = canonicalize(model::parse_structure("O S P F Y F"));
+  const CanonicalStructure osp = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   EXPECT_THROW(solve_structure_at_length(arm, osp, 0.3299), std::invalid_argument);
   EXPECT_THROW(solve_structure_at_length(arm, osp, -1.0), std::invalid_argument);
   EXPECT_THROW(solve_structure_at_length(arm, osp, std::nan("")), std::invalid_argument);
@@ -79,8 +81,8 @@ TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
 // alike) with one local IK solve per pose from q = 0, not the multi-start.
 TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure s = canonicalize(model::parse_structure("P R P R P P"));
-  ASSERT_EQ(model::format_structure(s.types), "P R P R P P");
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R P R P P"));
+  ASSERT_EQ(rdopt::testing::format_structure(s.types), "P R P R P P");
   ASSERT_EQ(s.reduced_bounds.size(), 6u);
   StructureSolveOptions o{.seed = 1};
   o.time_budget = std::chrono::duration<double>(0.0);
@@ -117,14 +119,14 @@ TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
 // get the unconstrained end to D's own design's value (within 1 %: the
 // weights 1 / max(||e||, delta) smooth the norm below delta).
 TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
-  const model::Chain D(model::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   problems::Problem p = reachable_problem(D, 5, 11);
   Eigen::Isometry3d outlier = p.targets[0].X_WT;
   outlier.translation() += Eigen::Vector3d(0.35, -0.2, 0.1);
   p.targets.push_back({"outlier", outlier});
   const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
-  const CanonicalStructure s = canonicalize(D.types());
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   auto top_end = [&](int rounds) {
     StructureSolveOptions o{.sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds, .seed = 2};
     double best = 1e9;

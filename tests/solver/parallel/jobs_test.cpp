@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/parallel/jobs.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 // Screening under a deadline: a worker screens no structure once the deadline
 // has passed and the reply holds the ones screened (none here); without one,
@@ -18,7 +20,7 @@ TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   ScreenJob job;
   for (const char* m : {"P F O F O F", "F P S F F P", "R F P F Y F"}) {
-    const CanonicalStructure c = canonicalize(model::parse_structure(m));
+    const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure(m));
     job.canonical.push_back(c.key());
     job.lengths.push_back({std::vector<double>(6, 0.1), std::vector<double>(6, 0.15)});
   }
@@ -42,7 +44,7 @@ TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
 // its first check, timed out, whatever its own budget.
 TEST(StructureJob, ARunsDeadlineCapsTheJobsBudget) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure c = canonicalize(model::parse_structure("O S P F Y F"));
+  const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   StructureJob job{c.key(), {}, {}, StructureSolveOptions{.seed = 1}};
   job.options.time_budget = std::chrono::duration<double>(100.0);
   const std::string key = job_key(encode(job));
@@ -153,7 +155,7 @@ TEST(ScreenJob, EveryFieldRoundTrips) {
 // reader recomputes every error by FK.
 TEST(FrontReply, CarriesThePointsAndTheSummary) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure c = canonicalize(model::parse_structure("O S P F Y F"));
+  const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   const StructureFront f = solve_structure(arm, c, {.sweep_points = 2, .adaptive_points = 0, .seed = 4});
   const StructureFront back = decode_front(encode(f), arm, c);
   ASSERT_EQ(back.points.size(), f.points.size());

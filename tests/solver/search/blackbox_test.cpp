@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/search/blackbox.hpp"
 
 #include <gtest/gtest.h>
@@ -12,17 +13,18 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 const problems::Problem& arm() { return testing::shipped_problem("arm"); }
 
 TEST(BlackBox, GenomeEncodingFollowsTheSpec) {
   const Genome g{{0, 2, 5}, {0.0, 0.5, 1.0}};
-  const model::Design d = decode_genome(g);
-  EXPECT_EQ(model::format_structure(d.types), "R Y F");
+  const model::Design d = decode_genome(arm(), g);
+  EXPECT_EQ(rdopt::testing::format_structure(d.types), "R Y F");
   EXPECT_DOUBLE_EQ(d.lengths[0], 0.1);               // R: 0.1 + 0.4 * 0
   EXPECT_DOUBLE_EQ(d.lengths[1], 0.01 + 0.49 * 0.5);  // Y
   EXPECT_DOUBLE_EQ(d.lengths[2], 0.5);               // F
-  const Genome back = encode_design(d);
+  const Genome back = encode_design(arm(), d);
   EXPECT_EQ(back.categorical, g.categorical);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.real[i], g.real[i], 1e-15);
 }
@@ -39,7 +41,7 @@ TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
   std::map<std::pair<std::string, std::vector<double>>, Point2> seen;
   long long cached = 0;
   for (const TrialRecord& t : s.trials) {
-    const auto key = std::make_pair(model::format_structure(t.design.types), t.design.lengths);
+    const auto key = std::make_pair(rdopt::testing::format_structure(t.design.types), t.design.lengths);
     if (t.cached) {
       ++cached;
       ASSERT_TRUE(seen.count(key));

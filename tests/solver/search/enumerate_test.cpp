@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/search/enumerate.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 // The first gap-filling round polishes exactly the structures of the front the
 // structure pass left that miss a target (counted here from a run without gap
@@ -31,7 +33,7 @@ TEST(Enumerate, TheFirstFillRoundPolishesEveryFrontStructureThatMissesATarget) {
   std::map<std::string, double> best;  // most accurate front point per structure, inside the reference box
   for (const auto& e : bare.search.archive.entries()) {
     if (!(e.point[0] < p.reference_point[0] && e.point[1] < p.reference_point[1])) continue;
-    const std::string key = canonicalize(e.value.design.types).key();
+    const std::string key = rdopt::testing::paper_space().canonicalize(e.value.design.types).key();
     const auto it = best.find(key);
     if (it == best.end() || e.point[0] < it->second) best[key] = e.point[0];
   }

@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/search/hybrid.hpp"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 // Two modules: every canonical structure on a brute-force grid of lengths
 // (with multi-start IK) gives a front the hybrid must match or beat.
@@ -23,14 +25,14 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
   const problems::Problem p = testing::two_module_problem();
   std::set<std::string> canonical;
   std::vector<Point2> brute;
-  for (auto a : model::kAllModuleTypes) {
-    for (auto b : model::kAllModuleTypes) {
-      const CanonicalStructure s = canonicalize({a, b});
+  for (auto a : rdopt::testing::all_types()) {
+    for (auto b : rdopt::testing::all_types()) {
+      const CanonicalStructure s = rdopt::testing::paper_space().canonicalize({a, b});
       if (!canonical.insert(s.key()).second) continue;
       const int steps = 10;
       for (int i = 0; i <= steps; ++i) {
         for (int j = 0; j <= steps; ++j) {
-          const model::Interval ba = model::length_bounds(s.types[0]), bb = model::length_bounds(s.types[1]);
+          const model::Interval ba = rdopt::testing::length_bounds(s.types[0]), bb = rdopt::testing::length_bounds(s.types[1]);
           const model::Design d{s.types, {ba.lower + (ba.upper - ba.lower) * i / steps * 0.6,
                                           bb.lower + (bb.upper - bb.lower) * j / steps * 0.6}};
           const DesignResult r = evaluate_design(p, d, {.max_starts = 20});
@@ -87,7 +89,7 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
   Clock::set_rate(100.0);
   const SearchResult slow = run_hybrid(arm, o);
   // The rate does bite where a wall-clock limit is meant: a timed structure solve.
-  const StructureFront capped = solve_structure(arm, canonicalize(model::parse_structure("O S P F Y F")),
+  const StructureFront capped = solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")),
                                                 {.time_budget = std::chrono::duration<double>(5.0), .seed = 1});
   Clock::set_rate(1.0);
   EXPECT_TRUE(capped.summary.timed_out);

@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/search/planning.hpp"
 
 #include <gtest/gtest.h>
@@ -9,16 +10,17 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 // Polishing picks each front structure's most accurate point once, and only
 // where it misses targets.
 TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("P F O F O F")),
-                                               canonicalize(model::parse_structure("P R F F O F"))};
+  const std::vector<CanonicalStructure> ids = {rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P F O F O F")),
+                                               rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R F F O F"))};
   auto point = [](const char* modules, double length, double e_task, double e_design) {
     DesignResult r;
-    r.design = model::make_design(modules, std::vector<double>(6, length));
+    r.design = rdopt::testing::make_design(modules, std::vector<double>(6, length));
     r.targets.resize(7);
     r.e_task = e_task;
     r.e_design = e_design;
@@ -51,11 +53,11 @@ TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
 // step (bisection).
 TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const std::vector<CanonicalStructure> ids = {canonicalize(model::parse_structure("F P P S F F")),
-                                               canonicalize(model::parse_structure("P S F F F P"))};
+  const std::vector<CanonicalStructure> ids = {rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P P S F F")),
+                                               rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P S F F F P"))};
   auto point = [](const char* modules, std::vector<double> L, double e_task) {
     DesignResult r;
-    r.design = model::make_design(modules, L);
+    r.design = rdopt::testing::make_design(modules, L);
     r.targets.resize(7);
     r.e_task = e_task;
     r.e_design = 3.0 + model::total_length(r.design);

@@ -1,3 +1,4 @@
+#include "fixtures/paper_space.hpp"
 #include "solver/search/search.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 
 namespace rdopt::solver {
 namespace {
+using namespace rdopt::testing;
 
 // `call` throws std::invalid_argument whose message names `field`.
 template <typename F>
