@@ -12,6 +12,7 @@
 
 #include "model/format.hpp"
 #include "model/version.hpp"
+#include "model/kinematics.hpp"
 #include "model/module.hpp"
 #include "solver/search/blackbox.hpp"
 #include "solver/search/search.hpp"
@@ -174,6 +175,33 @@ PYBIND11_MODULE(rdopt, m) {
       },
       py::arg("name"), py::arg("problem") = std::nullopt,
       "The length bounds (metres) of a module type of the problem's catalog (default: the paper's).");
+  m.def(
+      "forward_kinematics",
+      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths, std::vector<double> q) {
+        const model::Chain chain = p.make_chain(model::make_design(*p.catalog, modules, std::move(lengths), p.num_modules));
+        const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+        if (qv.size() != chain.num_joints()) {
+          throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
+                                std::to_string(chain.num_joints()) + " joints");
+        }
+        const Eigen::Matrix4d X = model::end_effector_pose(chain, qv).matrix();
+        std::vector<std::vector<double>> rows(4, std::vector<double>(4));
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) rows[r][c] = X(r, c);
+        return rows;
+      },
+      py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("q"),
+      "The end effector's pose X_WE (4x4, rows) of a design of the problem's catalog at joint vector q.");
+  m.def(
+      "joint_limits",
+      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths) {
+        const model::Chain chain = p.make_chain(model::make_design(*p.catalog, modules, std::move(lengths), p.num_modules));
+        const Eigen::VectorXd &lo = chain.q_lower(), &hi = chain.q_upper();
+        return std::make_pair(std::vector<double>(lo.data(), lo.data() + lo.size()),
+                              std::vector<double>(hi.data(), hi.data() + hi.size()));
+      },
+      py::arg("problem"), py::arg("modules"), py::arg("lengths"),
+      "The (lower, upper) joint limits of a design of the problem's catalog at its lengths.");
   m.def("mix_seed", &solver::mix_seed, "Seed derivation used by rdopt's searches.");
   m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, solver::streams::kBlackBoxIk); },
         "The IK seed rdopt's black-box search derives from its run seed.");

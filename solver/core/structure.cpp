@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -28,7 +29,8 @@ bool is_axial(const model::ModuleSpec& m) {
         if (!along_link_axis(s.vector)) return false;
         break;
       case Step::Kind::kRotate:
-        if (s.rotation(0, 2) != 0 || s.rotation(1, 2) != 0 || s.rotation(2, 2) != 1) return false;
+        // About the link axis: it maps z onto itself (to rounding: Rz(a) from an axis-angle).
+        if (std::abs(s.rotation(0, 2)) > 1e-12 || std::abs(s.rotation(1, 2)) > 1e-12 || s.rotation(2, 2) < 0) return false;
         break;
     }
   }
@@ -146,6 +148,7 @@ CanonicalStructure StructureSpace::canonicalize(const model::Structure& genome) 
   }
   c.name = catalog_->format(t);
   c.joints = catalog_->joint_count(t);
+  c.joint_cost = catalog_->joint_cost(t);
   return c;
 }
 

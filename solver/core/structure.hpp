@@ -37,9 +37,12 @@ struct CanonicalStructure {
   std::vector<int> run_length;                  ///< original modules per reduced module
   std::string name;                             ///< the catalog's names, "P F O F O F"
   int joints = 0;                               ///< joint variables
+  double joint_cost = 0;                        ///< their E_design cost (the paper's: joints)
 
   const std::string& key() const { return name; }
   int dof() const { return joints; }
+  /// The least E_design of the structure: its joint cost plus the shortest length.
+  double min_design_cost() const { return joint_cost + min_total_length(); }
   /// The shortest and the longest total length (sums of the bounds).
   double min_total_length() const;
   double max_total_length() const;

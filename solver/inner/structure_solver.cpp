@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "solver/front/pareto.hpp"
 #include "solver/inner/ik.hpp"
@@ -10,8 +11,17 @@ namespace rdopt::solver {
 
 namespace {
 
-// A chain of the reduced structure with valid lengths.
+// A chain of the reduced structure with valid lengths. The sweep runs over
+// the total length, which is E_design's length part only at a cost of 1 per
+// metre.
 model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure& s) {
+  for (model::ModuleType t : s.reduced) {
+    if ((*p.catalog)[t].length_cost != 1.0) {
+      throw std::invalid_argument("module '" + (*p.catalog)[t].name +
+                                  "': a length_cost other than 1 is not supported by structure solves (the hybrid, "
+                                  "enumerate, design) yet; the black box and eval take it");
+    }
+  }
   model::Design d{s.reduced, {}};
   for (model::ModuleType t : s.reduced) d.lengths.push_back((*p.catalog)[t].length.lower);
   return model::Chain(p.catalog, d, p.X_WB, p.axis);

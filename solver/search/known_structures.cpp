@@ -82,7 +82,7 @@ std::optional<std::size_t> KnownStructures::find(const std::string& key) const {
 }
 
 bool KnownStructures::dominated_by_bound(const CanonicalStructure& s) const {
-  const Point2 bound = {0.0, s.dof() + s.min_total_length()};
+  const Point2 bound = {0.0, s.min_design_cost()};
   for (const auto& e : archive_.entries()) {
     if (dominates(e.point, bound, archive_.tolerance()) || ties(e.point, bound, archive_.tolerance())) return true;
   }

@@ -1,6 +1,7 @@
 // The rdopt binary end to end, command by command: output, files, and one-line
 // errors with exit 2.
 #include "fixtures/paper_space.hpp"
+#include <fstream>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -350,6 +351,59 @@ TEST(Cli, ATamperedStoreIsRefusedNotACrash) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_EQ(r.err.find("basic_string"), std::string::npos) << r.err;  // what the old reader said
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The servo catalog's FK task (bench/fk_task.py): targets its generating design reaches exactly.
+TEST(Cli, ACatalogsTaskRunsEndToEndAndItsFrontVerifies) {
+  const fs::path out = scratch("servo-fk");
+  fs::remove_all(out);
+  const CommandRun r = run_rdopt("solve --problem problems/servo-fk.yaml --structures 40 --seed 2 --workers 2 --out " +
+                                 out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Tw"), std::string::npos) << r.out;  // the catalog's names
+  const std::string json = slurp(out / "front.json");
+  EXPECT_NE(json.find("\"catalog\": \"problems/modules/servo.yaml\""), std::string::npos);
+  const CommandRun v = run_rdopt("verify " + out.string());
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  // Every URDF the report wrote passes check_urdf (offset axes, a turned elbow, a linear actuator).
+  int checked = 0;
+  for (const auto& f : fs::directory_iterator(out / "urdf")) {
+    const int status = std::system(("check_urdf " + f.path().string() + " >/dev/null 2>&1").c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << f.path();
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+  // The generating design, evaluated: E_design = 4 joints + 0.765 m.
+  const CommandRun e = run_rdopt(
+      "eval --problem problems/servo-fk.yaml --modules \"Tw Hy K Hy K Hx\" --lengths 0.09,0.075,0.25,0.075,0.2,0.075");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("E_design  4.765000"), std::string::npos) << e.out;
+  // The black box on the same catalog.
+  const fs::path bb = scratch("servo-fk-bb");
+  fs::remove_all(bb);
+  const CommandRun b = run_rdopt("solve --method blackbox --problem problems/servo-fk.yaml --trials 2000 --seed 2 --out " +
+                                 bb.string());
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(run_rdopt("verify " + bb.string()).code, 0);
+}
+
+TEST(Cli, ABadCatalogGetsOneLineAndExitCode2) {
+  const fs::path dir = scratch("badcat");
+  fs::create_directories(dir / "modules");
+  std::ofstream(dir / "modules" / "c.yaml") << "modules:\n  - name: A\n    length: [0.1, 0.2]\n    steps:\n"
+                                                "      - revolute: {axis: [0, 0, 0], range: [-1, 1]}\n";
+  std::ofstream(dir / "p.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/c.yaml\n"
+                                   "targets:\n  - position: [0, 0, 0.3]\n    rpy: [0, 0, 0]\n";
+  const CommandRun r = run_rdopt("eval --problem " + (dir / "p.yaml").string() + " --modules \"A A\" --lengths 0.1,0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find((dir / "modules" / "c.yaml").string() + ":5: module 'A' step 1: the joint axis is zero"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

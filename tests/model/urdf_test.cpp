@@ -6,6 +6,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "model/kinematics.hpp"
+#include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 
 namespace rdopt::model {
@@ -82,6 +83,50 @@ TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
       EXPECT_LT((X.linear() - expected.linear()).norm(), 1e-12) << format_structure(types);
     }
   }
+}
+
+TEST(Urdf, RandomCatalogsParsedBackFkEqualsRdoptFkWithTheirLimitsAndMasses) {
+  std::mt19937_64 rng(43);
+  for (int trial = 0; trial < 80; ++trial) {
+    const Chain chain = random_catalog_chain(rng, random_catalog(rng, 4), 5,
+                                             trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    const std::string xml = to_urdf(chain);
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    ASSERT_TRUE(model) << xml;
+    const ParsedChain parsed = walk(*model);
+    ASSERT_EQ(parsed.moving, chain.num_joints()) << xml;
+    int k = 0;
+    for (const auto& j : parsed.joints) {
+      if (j->type == urdf::Joint::FIXED) continue;
+      EXPECT_NEAR(j->limits->lower, chain.q_lower()[k], 1e-12);
+      EXPECT_NEAR(j->limits->upper, chain.q_upper()[k], 1e-12);
+      ++k;
+    }
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::VectorXd q = testing::random_q(rng, chain);
+      const Eigen::Isometry3d expected = end_effector_pose(chain, q), X = urdf_fk(parsed, q);
+      EXPECT_LT((X.translation() - expected.translation()).norm(), 1e-12) << xml;
+      EXPECT_LT((X.linear() - expected.linear()).norm(), 1e-12) << xml;
+    }
+  }
+}
+
+TEST(Urdf, ACatalogsModuleMassIsSpreadOverItsLinks) {
+  std::vector<ModuleSpec> specs(1);
+  specs[0].name = "A";
+  specs[0].length = {0.2, 0.2};
+  specs[0].mass = 0.3;
+  specs[0].mass_per_metre = 1.0;
+  specs[0].steps = {Step{.kind = Step::Kind::kTranslate, .fraction = 0.25},
+                    Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-1, 1}},
+                    Step{.kind = Step::Kind::kTranslate, .fraction = 0.75}};
+  const auto c = std::make_shared<const Catalog>(specs, "mass");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(Chain(c, Design{c->parse("A A"), {0.2, 0.2}})));
+  ASSERT_TRUE(model);
+  double total = 0;
+  for (const auto& [name, link] : model->links_) total += link->inertial ? link->inertial->mass : 0.0;
+  EXPECT_NEAR(total, 2 * (0.3 + 1.0 * 0.2), 1e-12);
+  EXPECT_NEAR(model->getLink("m1_proximal")->inertial->mass, 0.25 * 0.5, 1e-12);
 }
 
 TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {

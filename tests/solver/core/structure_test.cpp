@@ -9,6 +9,7 @@
 
 #include "model/kinematics.hpp"
 #include "solver/core/random.hpp"
+#include "fixtures/catalogs.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -149,6 +150,122 @@ TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
   EXPECT_LT(rdopt::testing::paper_space().canonical_structure_count(26, 52), LLONG_MAX);
   EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 3), static_cast<long long>(rdopt::testing::paper_space().canonical_structures(12, 3).size()));
   EXPECT_THROW(rdopt::testing::paper_space().all_canonical_structures(12), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rdopt::solver
+
+namespace rdopt::solver {
+namespace {
+
+// FK of a genome and of its canonical form, joint values and lengths carried by
+// `source`, at random states; a redundant module's joints at 0 (its replacement
+// is it at q = 0). Returns how many genomes were reordered or replaced.
+int check_equivalence(const StructureSpace& space, const model::Structure& g, std::mt19937_64& rng, int trials) {
+  const model::Catalog& cat = space.catalog();
+  const CanonicalStructure c = space.canonicalize(g);
+  const std::size_t n = g.size();
+  int changed = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> Lg;
+    for (auto m : g) Lg.push_back(std::uniform_real_distribution<double>(cat[m].length.lower, cat[m].length.upper)(rng));
+    std::vector<double> Lc;
+    for (std::size_t i = 0; i < n; ++i) Lc.push_back(Lg[c.source[i]]);
+    const model::ChainAxis axis = t % 2 ? model::ChainAxis::kMinusZ : model::ChainAxis::kPlusZ;
+    const model::Chain cg(space.catalog_ptr(), {g, Lg}, rdopt::testing::random_pose(rng), axis);
+    const model::Chain cc(space.catalog_ptr(), {c.types, Lc}, cg.X_WB(), axis);
+    Eigen::VectorXd qg = rdopt::testing::random_q(rng, cg);
+    Eigen::VectorXd qc = Eigen::VectorXd::Zero(cc.num_joints());
+    for (std::size_t m = 0; m < n; ++m) {
+      const int src = c.source[m];
+      if (c.types[m] != g[src]) {  // replaced: the genome's module at q = 0
+        for (int k = 0; k < cat.dof(g[src]); ++k) qg[cg.first_joint(src) + k] = 0.0;
+        ++changed;
+        continue;
+      }
+      for (int k = 0; k < cat.dof(c.types[m]); ++k) qc[cc.first_joint(m) + k] = qg[cg.first_joint(src) + k];
+      changed += src != static_cast<int>(m);
+    }
+    const Eigen::Isometry3d a = model::end_effector_pose(cg, qg), b = model::end_effector_pose(cc, qc);
+    EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-11) << cat.format(g) << " -> " << c.key();
+    // The structure solve's chain (runs of links merged, evaluated at their summed lengths) reaches the same pose.
+    model::Design at_lower{c.reduced, {}};
+    for (auto m : c.reduced) at_lower.lengths.push_back(cat[m].length.lower);
+    const model::Chain cr(space.catalog_ptr(), at_lower, cc.X_WB(), axis);
+    model::KinematicsData kd(cr);
+    model::forward_kinematics(cr, reduce_lengths(c, Lc), qc, kd);
+    EXPECT_LT((kd.p_WE - b.translation()).norm(), 1e-11) << c.key();
+    EXPECT_LT((kd.R_WE - b.linear()).norm(), 1e-11) << c.key();
+  }
+  return changed;
+}
+
+}  // namespace
+}  // namespace rdopt::solver
+
+namespace rdopt::solver {
+namespace {
+
+TEST(Canonicalize, RandomCatalogsMergeOnlyWhatFkProvesEquivalent) {
+  std::mt19937_64 rng(57);
+  int changed = 0, genomes = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const model::CatalogPtr cat = rdopt::testing::random_catalog(rng, 4);
+    const StructureSpace space(cat, cat->types());
+    for (int k = 0; k < 20; ++k) {
+      model::Structure g;
+      for (int m = 0; m < 5; ++m) g.push_back(static_cast<model::ModuleType>(rng() % 4));
+      changed += check_equivalence(space, g, rng, 2);
+      ++genomes;
+    }
+  }
+  EXPECT_GT(changed, genomes / 4);  // reordering and replacing did happen
+}
+
+TEST(Canonicalize, ACatalogWhoseModulesDoNotCommuteMergesNothing) {
+  std::mt19937_64 rng(61);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<model::ModuleSpec> specs;
+    for (int i = 0; i < 3; ++i) specs.push_back(rdopt::testing::random_module(rng, std::string(1, char('A' + i)), false));
+    for (auto& m : specs) {  // a step off the link axis: no module is axial
+      m.steps.push_back(model::Step{.kind = model::Step::Kind::kOffset, .vector = Eigen::Vector3d(0.03, 0, 0)});
+    }
+    const auto cat = std::make_shared<const model::Catalog>(specs, "offset");
+    const StructureSpace space(cat, cat->types());
+    for (int k = 0; k < 20; ++k) {
+      model::Structure g;
+      for (int m = 0; m < 4; ++m) g.push_back(static_cast<model::ModuleType>(rng() % 3));
+      const CanonicalStructure c = space.canonicalize(g);
+      EXPECT_EQ(c.types, g);
+      EXPECT_FALSE(c.redundant);
+      EXPECT_EQ(c.reduced, g);
+    }
+    EXPECT_EQ(space.canonical_structure_count(3, 100), 27);
+  }
+}
+
+TEST(CanonicalStructures, RandomCatalogsCountEqualsTheListing) {
+  std::mt19937_64 rng(67);
+  for (int trial = 0; trial < 40; ++trial) {
+    const model::CatalogPtr cat = rdopt::testing::random_catalog(rng, 3 + static_cast<int>(rng() % 3));
+    model::Structure types;
+    for (auto t : cat->types()) {
+      if (rng() % 4 != 0 || types.empty()) types.push_back(t);
+    }
+    const StructureSpace space(cat, types);
+    for (int n = 1; n <= 4; ++n) {
+      for (int dof : {0, 1, 2, 3, 8}) {
+        const auto list = space.canonical_structures(n, dof);
+        EXPECT_EQ(space.canonical_structure_count(n, dof), static_cast<long long>(list.size())) << n << " " << dof;
+        std::set<std::string> keys;
+        for (const auto& c : list) {
+          EXPECT_TRUE(keys.insert(c.key()).second) << c.key();
+          EXPECT_EQ(space.canonicalize(c.types).key(), c.key());  // canonical forms are fixed points
+          EXPECT_LE(c.dof(), dof);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
