@@ -19,7 +19,7 @@ const rdopt::problems::Problem& arm() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const rdopt::solver::RunResult run =
-        rdopt::solver::run_result_from_json(std::string_view(reinterpret_cast<const char*>(data), size));
+        rdopt::solver::run_result_from_json(std::string_view(reinterpret_cast<const char*>(data), size), arm().catalog);
     (void)rdopt::solver::verify(run, arm());
   } catch (const std::invalid_argument&) {
   }
