@@ -215,16 +215,27 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
                "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
       }
     };
+    // A target as what it asks for: a pose its frame, a position a ring, an axis target a ring and its axis (blue).
+    auto mark = [&](const problems::Target& target, double len, double width, double opacity) {
+      if (target.kind == model::TargetKind::kPose) return triad(target.X_WT, len, width, opacity);
+      const Eigen::Vector2d o = P(target.X_WT.translation());
+      s.circle(o.x(), o.y(), 2 * width, "none", "#d62728", width, "stroke-opacity=\"" + Svg::num(opacity) + "\"");
+      if (target.kind == model::TargetKind::kAxis) {
+        const Eigen::Vector2d e = P(target.X_WT.translation() + len * target.axis);
+        s.line(o.x(), o.y(), e.x(), e.y(), "#1f77b4", width,
+               "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
+      }
+    };
     for (std::size_t o = 0; o < T; ++o) {
       if (o == t) continue;
       if (all_shown) {
-        triad(problem.targets[o].X_WT, 0.05, 1.2, 0.35);
+        mark(problem.targets[o], 0.05, 1.2, 0.35);
       } else {
         const Eigen::Vector2d c = P(problem.targets[o].X_WT.translation());
         s.circle(c.x(), c.y(), 1.6, "#888");
       }
     }
-    triad(problem.targets[t].X_WT, 0.07, 2.4, 1.0);
+    mark(problem.targets[t], 0.07, 2.4, 1.0);
     // Links: root -> joint -> distal of every module, thick grey.
     const Eigen::Vector2d root = P(chain.X_WB().translation());
     std::string path = Svg::num(root.x()) + "," + Svg::num(root.y()) + " ";

@@ -28,8 +28,11 @@ std::string read_text(const fs::path& p) {
 }
 
 std::string problem_hash(const std::filesystem::path& file) {
+  std::string text = read_text(file);
+  const problems::Problem p = load_problem_or_fail(file.string());
+  for (const std::string& f : p.inputs) text += "\n-- " + f + "\n" + read_text(f);  // the catalog, the targets
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(solver::stable_hash(read_text(file))));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(solver::stable_hash(text)));
   return hex;
 }
 

@@ -29,8 +29,9 @@ void write_run_files(const std::filesystem::path& dir, const solver::RunResult& 
 /// The whole file; throws UserError if it cannot be opened.
 std::string read_text(const std::filesystem::path& file);
 
-/// A hash of a problem file's content (64-bit FNV-1a, hex), stored with a run
-/// so that a resumed run refuses an edited problem.
+/// A hash of a problem file's content and of the files it names (its catalog,
+/// its targets_csv; 64-bit FNV-1a, hex), stored with a run so that a resumed
+/// run refuses an edited problem.
 std::string problem_hash(const std::filesystem::path& file);
 
 /// A run's front: from a run folder (its front.json) or from any front file in SPEC's layout (a run's front.json,

@@ -157,9 +157,62 @@ void check_sizes(const Chain& chain, std::span<const double> lengths,
   }
 }
 
-void pose_error_into(const Eigen::Isometry3d& X_WT, KinematicsData& d) {
-  d.e.head<3>() = X_WT.translation() - d.p_WE;
-  d.e.tail<3>() = log_so3(X_WT.linear() * d.R_WE.transpose());
+// g(x) = asin(x/2) / (x/2) and g'(x) / x, for the chord x = |a_T - a_E| in [0, 2]
+// (a series below x = 2e-4; g' grows without bound at x = 2, antipodal axes).
+void axis_scale(double x, double& g, double& dg_over_x) {
+  const double u = std::min(0.5 * x, 1.0);
+  if (u < 1e-4) {
+    g = 1.0 + u * u / 6.0;
+    dg_over_x = 1.0 / 12.0 + 3.0 * u * u / 80.0;
+    return;
+  }
+  const double as = std::asin(u);
+  g = as / u;
+  dg_over_x = 0.5 * (u / std::sqrt(std::max(1.0 - u * u, 1e-24)) - as) / (u * u) / x;
+}
+
+// The error of the target at the FK in d (derivatives: rotation part of de_dq
+// from J_WE, de_dL from dp_WE_dL).
+template <bool kDerivatives>
+void target_error_into(const Target& target, double sgn, KinematicsData& d) {
+  const double w = target.angle_weight;
+  d.e.head<3>() = target.X_WT.translation() - d.p_WE;
+  if constexpr (kDerivatives) {
+    d.de_dq.topRows<3>() = -d.J_WE.topRows<3>();
+    d.de_dL.topRows<3>() = -d.dp_WE_dL;
+    d.de_dL.bottomRows<3>().setZero();
+  }
+  switch (target.kind) {
+    case TargetKind::kPose: {
+      // de_rot/dq = -Jr^-1(r) J_w with Jr^-1 = (1 - c th^2) I + 1/2 [r]x + c r r^T.
+      const Eigen::Vector3d r = log_so3(target.X_WT.linear() * d.R_WE.transpose());
+      d.e.tail<3>() = w == 1.0 ? r : Eigen::Vector3d(w * r);
+      if constexpr (kDerivatives) {
+        const Eigen::Matrix3d Jr_inv = w == 1.0 ? so3_right_jacobian_inverse(r) : Eigen::Matrix3d(w * so3_right_jacobian_inverse(r));
+        d.de_dq.bottomRows<3>().noalias() = -Jr_inv * d.J_WE.bottomRows<3>();
+      }
+      break;
+    }
+    case TargetKind::kPosition:
+      d.e.tail<3>().setZero();
+      if constexpr (kDerivatives) d.de_dq.bottomRows<3>().setZero();
+      break;
+    case TargetKind::kAxis: {
+      const Eigen::Vector3d a = sgn * d.R_WE.col(2);
+      const Eigen::Vector3d c = target.axis - a;
+      double g, dg_over_x;
+      axis_scale(c.norm(), g, dg_over_x);
+      d.e.tail<3>() = (w * g) * c;
+      if constexpr (kDerivatives) {
+        // dc/dq = -da/dq = -(w_j x a) = [a]x J_w.
+        Eigen::Matrix3d ax;
+        ax << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+        const Eigen::Matrix3d de_dc = w * (g * Eigen::Matrix3d::Identity() + dg_over_x * c * c.transpose());
+        d.de_dq.bottomRows<3>().noalias() = (de_dc * ax) * d.J_WE.bottomRows<3>();
+      }
+      break;
+    }
+  }
 }
 
 }  // namespace
@@ -197,31 +250,24 @@ void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
 
 void compute_pose_error(const Chain& chain, std::span<const double> lengths,
                         const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+                        const Target& target, KinematicsData& data) {
   forward_kinematics(chain, lengths, q, data);
-  pose_error_into(X_WT, data);
+  target_error_into<false>(target, chain.sign(), data);
 }
 void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Isometry3d& X_WT, KinematicsData& data) {
-  compute_pose_error(chain, chain.lengths(), q, X_WT, data);
+                        const Target& target, KinematicsData& data) {
+  compute_pose_error(chain, chain.lengths(), q, target, data);
 }
 
 void compute_pose_error_derivatives(const Chain& chain, std::span<const double> lengths,
                                     const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Eigen::Isometry3d& X_WT, KinematicsData& data) {
+                                    const Target& target, KinematicsData& data) {
   compute_jacobians(chain, lengths, q, data);
-  pose_error_into(X_WT, data);
-  // de_rot/dq = -Jr^-1(r) J_w with Jr^-1 = (1 - c th^2) I + 1/2 [r]x + c r r^T.
-  const Eigen::Vector3d r = data.e.tail<3>();
-  const Eigen::Matrix3d Jr_inv = so3_right_jacobian_inverse(r);
-  data.de_dq.topRows<3>() = -data.J_WE.topRows<3>();
-  data.de_dq.bottomRows<3>().noalias() = -Jr_inv * data.J_WE.bottomRows<3>();
-  data.de_dL.topRows<3>() = -data.dp_WE_dL;
-  data.de_dL.bottomRows<3>().setZero();
+  target_error_into<true>(target, chain.sign(), data);
 }
 void compute_pose_error_derivatives(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Eigen::Isometry3d& X_WT, KinematicsData& data) {
-  compute_pose_error_derivatives(chain, chain.lengths(), q, X_WT, data);
+                                    const Target& target, KinematicsData& data) {
+  compute_pose_error_derivatives(chain, chain.lengths(), q, target, data);
 }
 
 Eigen::Isometry3d end_effector_pose(const Chain& chain,
@@ -242,8 +288,9 @@ Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE,
   return e;
 }
 
-PoseErrorNorms norms(const Vector6d& e) {
-  return {e.head<3>().norm(), e.tail<3>().norm(), e.norm()};
+PoseErrorNorms norms(const Vector6d& e, double angle_weight) {
+  const double angle = e.tail<3>().norm();
+  return {e.head<3>().norm(), angle_weight == 1.0 ? angle : angle / angle_weight, e.norm()};
 }
 
 Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {

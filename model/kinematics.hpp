@@ -14,7 +14,8 @@
 // Pose error of a target T (SPEC.md): e = [p_WT - p_WE; log(R_WT R_WE^T)], and
 //   de/dq = [-J_v; -Jr^-1(r) J_w], de/dL = [-dp_WE_dL; 0]
 // with Jr^-1 the inverse right Jacobian of SO(3) at r = log(R_WT R_WE^T) (exact,
-// not the small-angle approximation).
+// not the small-angle approximation). Position and axis targets: model/target.hpp;
+// for an axis target de_rot/dq = w (g I + g'(x)/x c c^T) [a_E]x J_w.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "model/chain.hpp"
+#include "model/target.hpp"
 
 namespace rdopt::model {
 
@@ -56,19 +58,20 @@ void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
 void compute_jacobians(const Chain& chain, std::span<const double> lengths,
                        const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);
 
-/// Forward kinematics plus data.e for target X_WT.
+/// Forward kinematics plus data.e, the error of the target (model/target.hpp:
+/// a pose, or a target of any kind).
 void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Isometry3d& X_WT, KinematicsData& data);
+                        const Target& target, KinematicsData& data);
 void compute_pose_error(const Chain& chain, std::span<const double> lengths,
                         const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Isometry3d& X_WT, KinematicsData& data);
+                        const Target& target, KinematicsData& data);
 
 /// Everything: FK, Jacobians, data.e, data.de_dq, data.de_dL.
 void compute_pose_error_derivatives(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Eigen::Isometry3d& X_WT, KinematicsData& data);
+                                    const Target& target, KinematicsData& data);
 void compute_pose_error_derivatives(const Chain& chain, std::span<const double> lengths,
                                     const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Eigen::Isometry3d& X_WT, KinematicsData& data);
+                                    const Target& target, KinematicsData& data);
 
 /// X_WE (convenience; allocates a workspace).
 Eigen::Isometry3d end_effector_pose(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
@@ -77,14 +80,14 @@ Eigen::Isometry3d end_effector_pose(const Chain& chain, const Eigen::Ref<const E
 Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE,
                     const Eigen::Vector3d& p_WE);
 
-/// Position and angle parts of a pose error: ||dp|| (m), theta (rad), and
-/// the total ||e|| = sqrt(||dp||^2 + theta^2).
+/// Position and angle parts of a target's error: ||dp|| (m), theta (rad; 0 for
+/// a position target), and the total ||e|| = sqrt(||dp||^2 + (w theta)^2).
 struct PoseErrorNorms {
   double position;
   double angle;
   double total;
 };
-PoseErrorNorms norms(const Vector6d& e);
+PoseErrorNorms norms(const Vector6d& e, double angle_weight = 1.0);
 
 /// Rotation vector of R (angle in [0, pi]).
 Eigen::Vector3d log_so3(const Eigen::Matrix3d& R);

@@ -155,17 +155,7 @@ model::CatalogPtr parse_catalog(std::string_view yaml, const std::string& source
 }
 
 model::CatalogPtr load_catalog(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw ProblemError(file.string() + ":1: is a directory, not a catalog file");
-  std::string text;
-  try {
-    text = read_regular_file(file, kMaxProblemBytes);
-  } catch (const FileError& e) {
-    const std::string what = e.what();
-    const std::string reason = what.substr(std::min(what.size(), file.string().size() + 2));
-    throw ProblemError(file.string() + ":1: " +
-                       (reason.rfind("cannot open", 0) == 0 ? "cannot open the catalog file" : reason));
-  }
+  const std::string text = read_input_file(file, "catalog");
   return parse_catalog(text, file.string());
 }
 

@@ -1,6 +1,7 @@
 #include "problems/problem.hpp"
 
 #include "problems/catalog_file.hpp"
+#include "problems/targets_csv.hpp"
 #include "problems/text_file.hpp"
 #include "problems/yaml_reader.hpp"
 
@@ -28,8 +29,8 @@ class Parser {
   Problem parse(std::string_view text) {
     const YAML::Node root = r_.load(text, "problem file");
     r_.check_keys(root, "the problem",
-                  {"name", "description", "root", "chain_axis", "modules", "catalog", "types", "reference_point",
-                   "reference_front", "targets"});
+                  {"name", "description", "root", "chain_axis", "modules", "catalog", "types", "angle_weight",
+                   "reference_point", "reference_front", "targets", "targets_csv"});
     Problem p;
     p.source = source_;
     if (auto n = r_.optional(root, "name"); n.IsDefined()) {
@@ -75,21 +76,26 @@ class Parser {
       p.reference_front = path.lexically_normal().string();
     }
 
-    const YAML::Node targets = r_.require(root, "targets", "the problem");
+    if (auto w = r_.optional(root, "angle_weight"); w.IsDefined()) {
+      p.angle_weight = r_.number(w, "angle_weight");
+      if (!(p.angle_weight > 0)) r_.fail(w, "angle_weight must be positive (radians against metres)");
+    }
+    const YAML::Node targets = r_.optional(root, "targets");
+    const YAML::Node csv = r_.optional(root, "targets_csv");
+    if (targets.IsDefined() == csv.IsDefined()) {
+      r_.fail(root, "give the targets either as 'targets' (a list) or as 'targets_csv' (a file), one of them");
+    }
+    if (csv.IsDefined()) {
+      if (!csv.IsScalar() || csv.Scalar().empty()) r_.fail(csv, "targets_csv must be a file name");
+      std::filesystem::path path(csv.Scalar());
+      if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+      p.targets = load_targets_csv(path.lexically_normal());
+      p.inputs.push_back(path.lexically_normal().string());
+      return p;
+    }
     if (!targets.IsSequence()) r_.fail(targets, "targets must be a list");
     if (targets.size() == 0) r_.fail(targets, "targets is empty: give at least one target pose");
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      const std::string where = "target " + std::to_string(i + 1);
-      Target t;
-      t.X_WT = r_.pose(targets[i], where, true);
-      if (auto n = r_.optional(targets[i], "name"); n.IsDefined()) {
-        if (!n.IsScalar()) r_.fail(n, where + " name must be a string");
-        t.name = n.Scalar();
-      } else {
-        t.name = std::to_string(i + 1);
-      }
-      p.targets.push_back(std::move(t));
-    }
+    for (std::size_t i = 0; i < targets.size(); ++i) p.targets.push_back(target(targets[i], i));
     return p;
   }
 
@@ -103,6 +109,7 @@ class Parser {
       std::filesystem::path path(c.Scalar());
       if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
       p.catalog = load_catalog(path.lexically_normal());
+      p.inputs.push_back(path.lexically_normal().string());
     }
     p.types.clear();
     const YAML::Node types = r_.optional(root, "types");
@@ -127,6 +134,54 @@ class Parser {
     }
   }
 
+  // One entry of `targets`: a pose (default), a position or an axis, with its
+  // weight and tolerance.
+  Target target(const YAML::Node& node, std::size_t i) const {
+    const std::string where = "target " + std::to_string(i + 1);
+    Target t;
+    const YAML::Node kind = node.IsMap() ? r_.optional(node, "kind") : YAML::Node();
+    if (kind.IsDefined()) {
+      const std::string k = kind.IsScalar() ? kind.Scalar() : "";
+      if (k == "position") {
+        t.kind = model::TargetKind::kPosition;
+      } else if (k == "axis") {
+        t.kind = model::TargetKind::kAxis;
+      } else if (k != "pose") {
+        r_.fail(kind, where + " kind must be pose, position or axis, got '" + k + "'");
+      }
+    }
+    const bool pose = t.kind == model::TargetKind::kPose;
+    t.X_WT = r_.pose(node, where, pose,
+                     pose ? std::vector<std::string>{"name", "kind", "weight", "tolerance"}
+                          : std::vector<std::string>{"name", "kind", "weight", "tolerance", "axis"});
+    if (!pose && (r_.optional(node, "rpy").IsDefined() || r_.optional(node, "quaternion").IsDefined())) {
+      r_.fail(node, where + " is a " + kind.Scalar() + " target: it takes no rpy or quaternion");
+    }
+    if (t.kind == model::TargetKind::kAxis) {
+      const YAML::Node axis = r_.require(node, "axis", where);
+      t.axis = r_.vector(axis, 3, where + " axis");
+      if (t.axis.norm() < 1e-9) r_.fail(axis, where + " axis is zero");
+      t.axis.normalize();
+    } else if (r_.optional(node, "axis").IsDefined()) {
+      r_.fail(r_.optional(node, "axis"), where + " axis is for targets of kind axis");
+    }
+    if (auto w = r_.optional(node, "weight"); w.IsDefined()) {
+      t.weight = r_.number(w, where + " weight");
+      if (t.weight < 0) r_.fail(w, where + " weight must not be negative");
+    }
+    if (auto tol = r_.optional(node, "tolerance"); tol.IsDefined()) {
+      t.tolerance = r_.number(tol, where + " tolerance");
+      if (t.tolerance < 0) r_.fail(tol, where + " tolerance must not be negative");
+    }
+    if (auto n = r_.optional(node, "name"); n.IsDefined()) {
+      if (!n.IsScalar()) r_.fail(n, where + " name must be a string");
+      t.name = n.Scalar();
+    } else {
+      t.name = std::to_string(i + 1);
+    }
+    return t;
+  }
+
   YamlReader r_;
   std::string source_;
 };
@@ -144,10 +199,19 @@ double Problem::reach() const {
   return r;
 }
 
-std::vector<Eigen::Isometry3d> Problem::target_poses() const {
-  std::vector<Eigen::Isometry3d> out;
+model::Target Problem::solver_target(std::size_t i) const {
+  const Target& t = targets.at(i);
+  model::Target m(t.X_WT);
+  m.kind = t.kind;
+  m.axis = t.axis;
+  m.angle_weight = angle_weight;
+  return m;
+}
+
+std::vector<model::Target> Problem::target_poses() const {
+  std::vector<model::Target> out;
   out.reserve(targets.size());
-  for (const auto& t : targets) out.push_back(t.X_WT);
+  for (std::size_t i = 0; i < targets.size(); ++i) out.push_back(solver_target(i));
   return out;
 }
 
@@ -156,16 +220,7 @@ Problem parse_problem(std::string_view yaml, const std::string& source) {
 }
 
 Problem load_problem(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw ProblemError(file.string() + ":1: is a directory, not a problem file");
-  std::string text;
-  try {
-    text = read_regular_file(file, kMaxProblemBytes);
-  } catch (const FileError& e) {
-    const std::string what = e.what();
-    const std::string reason = what.substr(std::min(what.size(), file.string().size() + 2));
-    throw ProblemError(file.string() + ":1: " + (reason.rfind("cannot open", 0) == 0 ? "cannot open the problem file" : reason));
-  }
+  const std::string text = read_input_file(file, "problem");
   return parse_problem(text, file.string());
 }
 

@@ -1,5 +1,7 @@
 #include "problems/text_file.hpp"
 
+#include "problems/problem_error.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -39,6 +41,20 @@ std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t 
   ::close(fd);
   if (!why.empty()) throw FileError(file.string() + ": " + why);
   return text;
+}
+
+std::string read_input_file(const std::filesystem::path& file, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw ProblemError(file.string() + ":1: is a directory, not a " + what + " file");
+  }
+  try {
+    return read_regular_file(file, kMaxProblemBytes);
+  } catch (const FileError& e) {
+    const std::string message = e.what();
+    const std::string reason = message.substr(std::min(message.size(), file.string().size() + 2));
+    throw ProblemError(file.string() + ":1: " + (reason.rfind("cannot open", 0) == 0 ? "cannot open the " + what + " file" : reason));
+  }
 }
 
 }  // namespace rdopt::problems

@@ -25,4 +25,9 @@ inline constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{2} << 30;
 /// not a regular file, or is larger than max_bytes.
 std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
 
+/// The content of an input file of a problem (`what`: "problem", "catalog",
+/// "targets"), at most kMaxProblemBytes. Throws ProblemError ("file:1: cannot
+/// open the catalog file", "file:1: is a directory, not a catalog file", ...).
+std::string read_input_file(const std::filesystem::path& file, const std::string& what);
+
 }  // namespace rdopt::problems

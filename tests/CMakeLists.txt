@@ -6,11 +6,12 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_executable(model_tests
-  model/design_test.cpp model/catalog_test.cpp model/kinematics_test.cpp model/jacobian_test.cpp model/urdf_test.cpp)
+  model/design_test.cpp model/catalog_test.cpp model/kinematics_test.cpp model/jacobian_test.cpp model/target_test.cpp
+  model/urdf_test.cpp)
 target_link_libraries(model_tests PRIVATE rdopt::model rdopt::problems PkgConfig::URDFDOM GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp)
+add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp problems/targets_test.cpp)
 target_link_libraries(problems_tests PRIVATE rdopt::problems GTest::gtest_main)
 target_compile_definitions(problems_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)

@@ -44,14 +44,14 @@ std::optional<double> verify_targets(const model::Chain& chain, const DesignResu
         }
       }
     }
-    model::compute_pose_error(chain, q, problem.targets[t].X_WT, kd);
+    model::compute_pose_error(chain, q, problem.solver_target(t), kd);
     const double err = kd.e.norm();
     const double diff = std::abs(err - d.targets[t].error);
     rep.max_error_difference = std::max(rep.max_error_difference, diff);
     if (!(diff <= tolerance)) {
       fail(tw + ": error " + num(d.targets[t].error) + " reported, " + num(err) + " by FK");
     }
-    e_task += err;
+    e_task += problem.targets[t].counted(err);
   }
   if (!usable) return std::nullopt;
   return e_task;

@@ -54,7 +54,7 @@ IkSolver::IkSolver(const model::Chain& chain, IkOptions options)
 
 IkSolver::~IkSolver() = default;
 
-IkLocalResult IkSolver::solve_local(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
+IkLocalResult IkSolver::solve_local(const model::Target& X_WT, const Eigen::VectorXd& q0) {
   if (q0.size() != chain_.num_joints()) {
     throw std::invalid_argument("solve_local: q0 has " + std::to_string(q0.size()) +
                                 " entries, the chain has " + std::to_string(chain_.num_joints()) +
@@ -109,7 +109,7 @@ static std::pair<int, double> free_variables(IkSolverWorkspace& w, const Eigen::
 // Damped Gauss-Newton steps on the nf free variables, the damping raised
 // after each rejected trial, until one decreases the cost (accepted; stalled
 // if it barely moved) or the damping gives up.
-static StepOutcome lm_step(const model::Chain& chain, const Eigen::Isometry3d& X_WT, IkSolverWorkspace& w, int nf,
+static StepOutcome lm_step(const model::Chain& chain, const model::Target& X_WT, IkSolverWorkspace& w, int nf,
                            LmState& st) {
   const Eigen::VectorXd& lo = chain.q_lower();
   const Eigen::VectorXd& hi = chain.q_upper();
@@ -160,7 +160,7 @@ static StepOutcome lm_step(const model::Chain& chain, const Eigen::Isometry3d& X
 // lambda *= max(1/3, 1 - (2 rho - 1)^3), on failure lambda *= nu, nu *= 2.
 // Derivatives are computed at every trial point, since most trials are
 // accepted and a rejected trial's Jacobian costs little more than its FK.
-IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0) {
+IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0) {
   Workspace& w = *ws_;
   const double tol2 = 0.5 * options_.tolerance * options_.tolerance;
   w.q = q0.cwiseMax(chain_.q_lower()).cwiseMin(chain_.q_upper());
@@ -200,7 +200,7 @@ IkLocalResult IkSolver::solve_local_lm(const Eigen::Isometry3d& X_WT, const Eige
   return result;
 }
 
-IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds,
+IkResult IkSolver::solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds,
                               std::uint64_t stream) {
   const auto start_time = Clock::now();
   const int n = chain_.num_joints();
@@ -231,7 +231,7 @@ IkResult IkSolver::solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eig
   return best;
 }
 
-std::vector<IkLocalResult> IkSolver::local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+std::vector<IkLocalResult> IkSolver::local_optima(const model::Target& X_WT, int starts, std::uint64_t stream,
                                                   double separation) {
   std::vector<IkLocalResult> found;
   Rng rng(mix_seed(options_.seed, stream ^ streams::kBranches));
@@ -254,7 +254,7 @@ std::vector<IkLocalResult> IkSolver::local_optima(const Eigen::Isometry3d& X_WT,
   return found;
 }
 
-TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> targets) {
+TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets) {
   TaskSolution out;
   out.q.reserve(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -268,7 +268,7 @@ TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> tar
   return out;
 }
 
-TaskSolution solve_task(const model::Chain& chain, std::span<const Eigen::Isometry3d> targets,
+TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets,
                         const IkOptions& options) {
   IkSolver solver(chain, options);
   return solve_task(solver, targets);

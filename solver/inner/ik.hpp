@@ -100,21 +100,21 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
 
   /// One local solve from q0 (clamped into the limits first).
-  IkLocalResult solve_local(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0);
+  IkLocalResult solve_local(const model::Target& X_WT, const Eigen::VectorXd& q0);
 
   /// Distinct local optima (joint vectors more than `separation` apart,
   /// best first) from q = 0 and `starts` random starts: the IK branches of a
   /// pose, for searches that must choose between them.
-  std::vector<IkLocalResult> local_optima(const Eigen::Isometry3d& X_WT, int starts, std::uint64_t stream,
+  std::vector<IkLocalResult> local_optima(const model::Target& X_WT, int starts, std::uint64_t stream,
                                           double separation = 0.1);
 
   /// The multi-start policy. `stream` selects the random stream (use the
   /// target's index) so results do not depend on the order poses are solved in.
-  IkResult solve_pose(const Eigen::Isometry3d& X_WT, std::span<const Eigen::VectorXd> seeds = {},
+  IkResult solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds = {},
                       std::uint64_t stream = 0);
 
  private:
-  IkLocalResult solve_local_lm(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0);
+  IkLocalResult solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0);
 
   model::Chain chain_;
   IkOptions options_;
@@ -135,10 +135,10 @@ struct TaskSolution {
 
 /// Solves every target in order; each target's seeds are the solutions of the
 /// targets before it. Deterministic for given options.
-TaskSolution solve_task(const model::Chain& chain, std::span<const Eigen::Isometry3d> targets,
+TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets,
                         const IkOptions& options = {});
 /// Same, reusing a solver (and its workspace) built for the chain.
-TaskSolution solve_task(IkSolver& solver, std::span<const Eigen::Isometry3d> targets);
+TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets);
 
 /// Evaluates a design on a problem: IK of every target (solve_task), errors
 /// recomputed by FK from the returned joint vectors. Throws

@@ -12,7 +12,7 @@ namespace {
 
 class PoseErrorCost final : public ceres::CostFunction {
  public:
-  PoseErrorCost(const model::Chain& chain, const Eigen::Isometry3d* X_WT)
+  PoseErrorCost(const model::Chain& chain, const model::Target* X_WT)
       : chain_(chain), X_WT_(X_WT), kd_(chain) {
     set_num_residuals(6);
     mutable_parameter_block_sizes()->push_back(chain.num_joints());
@@ -36,7 +36,7 @@ class PoseErrorCost final : public ceres::CostFunction {
 
  private:
   const model::Chain& chain_;
-  const Eigen::Isometry3d* X_WT_;
+  const model::Target* X_WT_;
   mutable model::KinematicsData kd_;  // Ceres evaluates one problem on one thread here
 };
 
@@ -74,7 +74,7 @@ struct CeresLocalIk::Impl {
     options.callbacks.push_back(&stop);
   }
   const model::Chain& chain;
-  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  model::Target X_WT;
   Eigen::VectorXd q;
   PoseErrorCost cost;
   StopAtTolerance stop;
@@ -85,7 +85,7 @@ struct CeresLocalIk::Impl {
 CeresLocalIk::CeresLocalIk(const model::Chain& chain) : impl_(std::make_unique<Impl>(chain)) {}
 CeresLocalIk::~CeresLocalIk() = default;
 
-IkLocalResult CeresLocalIk::solve(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q0,
+IkLocalResult CeresLocalIk::solve(const model::Target& X_WT, const Eigen::VectorXd& q0,
                                   double tolerance, int max_iterations) {
   Impl& im = *impl_;
   im.X_WT = X_WT;

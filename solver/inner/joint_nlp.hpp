@@ -28,12 +28,13 @@
 
 #include "solver/core/clock.hpp"
 #include "model/chain.hpp"
+#include "model/target.hpp"
 
 namespace rdopt::solver {
 
 struct JointProblem {
   const model::Chain* chain = nullptr;  ///< structure, root and axis; its own lengths are unused
-  std::span<const Eigen::Isometry3d> targets;
+  std::span<const model::Target> targets;
   std::vector<model::Interval> length_bounds;  ///< per module of the chain
 };
 

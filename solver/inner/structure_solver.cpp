@@ -81,7 +81,7 @@ StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L
     }
     st.q.push_back(r.q);
     st.errors.push_back(r.error);
-    st.e_task += r.error;
+    st.e_task += problem_.targets[t].counted(r.error);
     found.push_back(r.q);
   }
   return st;
@@ -119,7 +119,9 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
       }
       JointStart js{cur[k].L, cur[k].q, eps[k], {}};
       if (round > 0) {
-        for (double e : cur[k].errors) js.weights.push_back(1.0 / std::max(e, o_.reweight_delta));
+        for (std::size_t t = 0; t < cur[k].errors.size(); ++t) {
+          js.weights.push_back(problem_.targets[t].weight / std::max(cur[k].errors[t], o_.reweight_delta));
+        }
       }
       starts.push_back(std::move(js));
       open.push_back(k);
@@ -277,7 +279,7 @@ StructureSolver::State StructureSolver::switch_branches(State cur, double eps) {
         if (taken >= o_.branch_alternatives) break;
         if ((alt.q - cur.q[t]).lpNorm<Eigen::Infinity>() < 0.1) continue;
         State s = cur;
-        s.e_task += alt.error - s.errors[t];
+        s.e_task += problem_.targets[t].counted(alt.error) - problem_.targets[t].counted(s.errors[t]);
         s.errors[t] = alt.error;
         s.q[t] = alt.q;
         starts.push_back(std::move(s));

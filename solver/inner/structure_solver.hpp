@@ -90,7 +90,7 @@ class StructureSolver {
   const CanonicalStructure& s_;
   StructureSolveOptions o_;
   model::Chain chain_;  // the reduced structure's (its lengths are unused: the NLP passes its own)
-  std::vector<Eigen::Isometry3d> targets_;
+  std::vector<model::Target> targets_;
   JointProblem jp_;
   Rng rng_;
   Clock::time_point start_;

@@ -407,3 +407,22 @@ TEST(Cli, ABadCatalogGetsOneLineAndExitCode2) {
 }
 
 }  // namespace
+
+namespace {
+
+// Axis targets (gripper down, free about the vertical): a 4-joint servo arm reaches them, the searches and
+// verify use the same error.
+TEST(Cli, AxisTargetsAreReachedWithoutTheFreeRotationAndVerify) {
+  const CommandRun e = run_rdopt(
+      "eval --problem problems/servo-pick.yaml --modules \"Tw Hy K Hy K Hy\" --lengths 0.09,0.075,0.2,0.075,0.2,0.075");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("bin-left  0.000000"), std::string::npos) << e.out;
+  const fs::path out = scratch("servo-pick");
+  fs::remove_all(out);
+  const CommandRun r = run_rdopt("solve --problem problems/servo-pick.yaml --structures 30 --seed 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CommandRun v = run_rdopt("verify " + out.string());
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+}
+
+}  // namespace

@@ -120,8 +120,8 @@ TEST(Ik, SameSeedSameResultAndSeedsAreUsed) {
   const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O F F O F O", {0.2, 0.1, 0.1, 0.2, 0.1, 0.12}),
                     Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   const auto targets = reachable_targets(chain, 20, 5);
-  const TaskSolution a = solve_task(chain, targets, {.seed = 3});
-  const TaskSolution b = solve_task(chain, targets, {.seed = 3});
+  const TaskSolution a = solve_task(chain, as_targets(targets), {.seed = 3});
+  const TaskSolution b = solve_task(chain, as_targets(targets), {.seed = 3});
   ASSERT_EQ(a.q.size(), b.q.size());
   for (std::size_t i = 0; i < a.q.size(); ++i) EXPECT_EQ(a.q[i], b.q[i]);
   EXPECT_EQ(a.e_task, b.e_task);
@@ -136,11 +136,11 @@ TEST(Ik, SameSeedSameResultAndSeedsAreUsed) {
 TEST(Ik, SolversRunInParallelThreadsWithTheSequentialResults) {
   const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("Y P S P F P", {0.1, 0.15, 0.2, 0.2, 0.05, 0.1}));
   const auto targets = reachable_targets(chain, 40, 8);
-  const TaskSolution sequential = solve_task(chain, targets, {.seed = 2});
+  const TaskSolution sequential = solve_task(chain, as_targets(targets), {.seed = 2});
   std::vector<TaskSolution> parallel(4);
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
-    threads.emplace_back([&, t] { parallel[t] = solve_task(chain, targets, {.seed = 2}); });
+    threads.emplace_back([&, t] { parallel[t] = solve_task(chain, as_targets(targets), {.seed = 2}); });
   }
   for (auto& th : threads) th.join();
   for (const TaskSolution& p : parallel) {
@@ -154,7 +154,7 @@ TEST(Ik, TaskSolutionSumsTheErrors) {
   targets[0].translation() << 0.5, 0, 0;
   targets[1].translation() << 0, 0, -0.4;
   targets[2].translation() << 0, 0.3, -0.1;
-  const TaskSolution s = solve_task(chain, targets);
+  const TaskSolution s = solve_task(chain, as_targets(targets));
   EXPECT_NEAR(s.errors[1], 0.0, 1e-6);  // straight down, reachable at q = 0
   double sum = 0;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -162,6 +162,44 @@ TEST(Ik, TaskSolutionSumsTheErrors) {
     sum += s.errors[i];
   }
   EXPECT_DOUBLE_EQ(s.e_task, sum);
+}
+
+}  // namespace
+}  // namespace rdopt::solver
+
+namespace rdopt::solver {
+namespace {
+
+// Targets of each kind made by FK of a chain with just enough joints for the kind
+// (3 for a position, 5 for a position and an axis, 6 for a pose): both backends reach them.
+TEST(Ik, ReachesFkTargetsOfEachKind) {
+  using model::TargetKind;
+  struct Case {
+    TargetKind kind;
+    const char* modules;
+  };
+  for (const Case c : {Case{TargetKind::kPosition, "Y P F P F F"}, Case{TargetKind::kAxis, "Y P F P Y P"},
+                       Case{TargetKind::kPose, "Y P P Y P Y"}}) {
+    const model::Chain chain(rdopt::testing::paper(),
+                             rdopt::testing::make_design(c.modules, {0.1, 0.2, 0.1, 0.2, 0.1, 0.1}),
+                             Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+    std::mt19937_64 rng(83);
+    for (IkBackend backend : {IkBackend::kLevenbergMarquardt, IkBackend::kCeres}) {
+      IkSolver solver(chain, {.backend = backend, .seed = 5});
+      int reached = 0;
+      for (int i = 0; i < 40; ++i) {
+        const Eigen::VectorXd q = rdopt::testing::random_q(rng, chain);
+        model::Target t(model::end_effector_pose(chain, q));
+        t.kind = c.kind;
+        t.axis = chain.sign() * t.X_WT.linear().col(2);
+        t.X_WT.linear() = rdopt::testing::random_pose(rng).linear();  // what the kind frees must not matter
+        if (c.kind == TargetKind::kPose) t.X_WT.linear() = model::end_effector_pose(chain, q).linear();
+        const IkResult r = solver.solve_pose(t, {}, static_cast<std::uint64_t>(i));
+        reached += r.error < 1e-6;
+      }
+      EXPECT_GE(reached, 38) << c.modules << " of 40";
+    }
+  }
 }
 
 }  // namespace

@@ -59,7 +59,8 @@ TEST(JointNlp, LargeTargetSetsConvergeInABatch) {
   model::Design rd{s.reduced, {}};
   for (auto t : s.reduced) rd.lengths.push_back(rdopt::testing::length_bounds(t).lower);
   const model::Chain chain = rdopt::testing::paper_chain(rd, D.X_WB(), D.axis());
-  const JointProblem jp{&chain, targets, s.reduced_bounds};
+  const std::vector<model::Target> ts = as_targets(targets);
+  const JointProblem jp{&chain, ts, s.reduced_bounds};
   const std::vector<double> L = reduce_lengths(s, D.lengths());
   std::vector<JointStart> starts;
   for (int k = 0; k < 4; ++k) {
