@@ -32,6 +32,9 @@ build() {  # preset [targets...]
 # the silence limit, the enumeration and the hybrid against it).
 slow='Hybrid\.SameSeed|Hybrid\.AHungWorker|Hybrid\.AStructureBudgets|Enumerate\.AResumed|Enumerate\.TheFirstFill'
 slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
+# The catalog task end to end (a hybrid and a black-box run, ~280 s sanitized);
+# its catalog code runs sanitized in the model, problems and structure tests.
+slow+='|Cli\.ACatalogsTask'
 # Nor the two that assert a release build's wall time (a stopped worker does
 # not hold a 5-s run past 9 s; a 1,200-target black box ends near its 3 s):
 # sanitized, one evaluation can take longer than the margin.
