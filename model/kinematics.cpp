@@ -37,15 +37,8 @@ inline bool slides_along_link(const Step& s) {
   return s.kind == Step::Kind::kPrismatic && s.aligned_axis() == 2;
 }
 
-// Revolute joint about the step's axis at the current frame.
-template <bool kJacobian>
-inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& step, double q, int j,
-                     KinematicsData& d) {
-  const int k = step.aligned_axis();
-  if constexpr (kJacobian) {
-    d.axis_W.col(j) = k >= 0 ? Eigen::Vector3d(R.col(k)) : Eigen::Vector3d(R * step.vector);
-    d.point_W.col(j) = p;
-  }
+// R <- R * Rot(axis of the step, q); k the step's aligned axis (-1: any axis).
+inline void turn(Eigen::Matrix3d& R, const Step& step, int k, double q) {
   const double c = std::cos(q), s = std::sin(q);
   if (k == 0) {
     rotate_x(R, c, s);
@@ -56,6 +49,18 @@ inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& s
   } else {
     R = R * Eigen::AngleAxisd(q, step.vector).toRotationMatrix();
   }
+}
+
+// Revolute joint about the step's axis at the current frame.
+template <bool kJacobian>
+inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& step, double q, int j,
+                     KinematicsData& d) {
+  const int k = step.aligned_axis();
+  if constexpr (kJacobian) {
+    d.axis_W.col(j) = k >= 0 ? Eigen::Vector3d(R.col(k)) : Eigen::Vector3d(R * step.vector);
+    d.point_W.col(j) = p;
+  }
+  turn(R, step, k, q);
 }
 
 // One module's steps from frame (R, p); j is its first joint variable.
@@ -374,17 +379,7 @@ std::vector<ModuleFrames> module_frames(const Chain& chain,
           R = R * s.rotation;
           break;
         case Step::Kind::kRevolute: {
-          const int k = s.aligned_axis();
-          const double c = std::cos(q[j]), sn = std::sin(q[j]);
-          if (k == 0) {
-            rotate_x(R, c, sn);
-          } else if (k == 1) {
-            rotate_y(R, c, sn);
-          } else if (k == 2) {
-            rotate_z(R, c, sn);
-          } else {
-            R = R * Eigen::AngleAxisd(q[j], s.vector).toRotationMatrix();
-          }
+          turn(R, s, s.aligned_axis(), q[j]);
           f.joint = make(R, p);
           joint_seen = true;
           ++j;
