@@ -1,5 +1,6 @@
 // rdopt design: the single design instance - one structure's front (its
 // optimal lengths and joint vectors for each total length), or one point.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -38,7 +39,10 @@ void run_design(const DesignArgs& a) {
                     std::to_string(problem.num_modules));
   }
   const solver::CanonicalStructure s = solver::StructureSpace(problem.catalog, problem.types).canonicalize(types);
-  const double lo = s.min_total_length(), hi = s.max_total_length();
+  double lo = 0, hi = 0;  // total length
+  for (const model::Interval& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
+  const bool unit_costs = std::all_of(s.reduced_length_costs.begin(), s.reduced_length_costs.end(),
+                                      [](double c) { return c == 1.0; });
   solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
   o.seed = a.seed;
   o.ik.backend = parse_ik_backend(a.ik_backend);
@@ -55,15 +59,19 @@ void run_design(const DesignArgs& a) {
     f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
                            : solver::solve_structure(problem, s, o);
   } catch (const std::invalid_argument& e) {
-    throw UserError(std::string(a.length_sum_given && std::string(e.what()).rfind("length_sum", 0) == 0 ? "--" : "") +
-                    e.what());
+    const std::string what = e.what();
+    const std::string option = "length_sum";
+    throw UserError(a.length_sum_given && what.rfind(option, 0) == 0 ? "--length-sum" + what.substr(option.size()) : what);
   }
   std::printf("problem    %s (%s), %zu targets\n", problem.name.c_str(), problem.source.c_str(),
               problem.targets.size());
   std::printf("structure  %s", problem.format(types).c_str());
   if (s.key() != problem.format(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
-  std::printf(", %d DOF, total length in [%s, %s] m\n", s.dof(), fixed(lo, 3).c_str(),
-              fixed(hi, 3).c_str());
+  std::printf(", %d DOF, total length in [%s, %s] m", s.dof(), fixed(lo, 3).c_str(), fixed(hi, 3).c_str());
+  if (!unit_costs) {
+    std::printf(", length cost in [%s, %s]", fixed(s.min_length_cost(), 3).c_str(), fixed(s.max_length_cost(), 3).c_str());
+  }
+  std::printf("\n");
   std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
               "%.1f ms in all%s\n\n",
               f.points.size(), f.points.size() == 1 ? "" : "s", f.summary.nlp_solves, f.summary.nlp_iterations, f.summary.nlp_time_s * 1e3, f.summary.ik_time_s * 1e3,
@@ -101,7 +109,8 @@ void add_design_command(CLI::App& app) {
       "design", "Solve one structure: its optimal lengths and joint vectors along its front (or at one total length)");
   cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"Y P F F S F\"")->required();
-  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: total length at most this (m)")
+  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: E_design's length part (sum of length cost x length; "
+                                "the total length in m with the paper's costs) at most this")
       ->check(kPositive);
   cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();

@@ -52,12 +52,14 @@ double total_length(const Design& design) {
   return std::accumulate(design.lengths.begin(), design.lengths.end(), 0.0);
 }
 
+double length_cost(const Catalog& catalog, const Design& design) {
+  double cost = 0.0;
+  for (std::size_t i = 0; i < design.types.size(); ++i) cost += catalog[design.types[i]].length_cost * design.lengths[i];
+  return cost;
+}
+
 double e_design(const Catalog& catalog, const Design& design) {
-  double length_cost = 0.0;
-  for (std::size_t i = 0; i < design.types.size(); ++i) {
-    length_cost += catalog[design.types[i]].length_cost * design.lengths[i];
-  }
-  return catalog.joint_cost(design.types) + length_cost;
+  return catalog.joint_cost(design.types) + length_cost(catalog, design);
 }
 
 }  // namespace rdopt::model

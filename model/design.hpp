@@ -32,6 +32,9 @@ Design make_design(const Catalog& catalog, std::string_view modules, std::vector
 
 /// E_length = sum of all lengths, jointless modules included.
 double total_length(const Design& design);
+/// The length part of E_design: sum of each module's length cost per metre
+/// times its length (the paper's catalog: the total length).
+double length_cost(const Catalog& catalog, const Design& design);
 /// E_design = the joint costs plus the length costs (the paper's catalog:
 /// E_joint + E_length, the joint count plus the total length).
 double e_design(const Catalog& catalog, const Design& design);

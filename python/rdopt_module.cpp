@@ -134,7 +134,8 @@ PYBIND11_MODULE(rdopt, m) {
       },
       py::arg("problem"), py::arg("modules"), py::arg("length_sum") = std::nullopt, py::arg("seed") = 0,
       "The single design instance (rdopt design): the structure's front as DesignResults by total length, "
-      "or its best design with total length at most length_sum. Ipopt runs in this process.");
+      "or its best design with E_design's length part (sum of length_cost x L: the total length with the "
+      "paper's costs) at most length_sum. Ipopt runs in this process.");
   m.def(
       "solve",
       [](const problems::Problem& p, const std::string& method, std::optional<double> time, long long budget,

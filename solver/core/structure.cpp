@@ -92,7 +92,7 @@ StructureSpace::StructureSpace(model::CatalogPtr catalog, model::Structure types
       const model::ModuleSpec& link = (*catalog_)[l];
       const auto lf = plain_fraction(link);
       if (link.dof() == 0 && lf && *lf == *f && link.length.lower <= m.length.lower &&
-          link.length.upper >= m.length.upper && is_axial(link)) {
+          link.length.upper >= m.length.upper && link.length_cost <= m.length_cost && is_axial(link)) {
         r.limited = true;
         r.replacement = l;
         break;
@@ -144,6 +144,7 @@ CanonicalStructure StructureSpace::canonicalize(const model::Structure& genome) 
     }
     c.reduced.push_back(t[i]);
     c.reduced_bounds.push_back(b);
+    c.reduced_length_costs.push_back((*catalog_)[t[i]].length_cost);
     c.run_length.push_back(1);
   }
   c.name = catalog_->format(t);
@@ -178,7 +179,7 @@ std::vector<CanonicalStructure> StructureSpace::canonical_structures(int modules
   std::stable_sort(out.begin(), out.end(), [&](const CanonicalStructure& a, const CanonicalStructure& b) {
     const int da = a.dof(), db = b.dof();
     if (da != db) return da < db;
-    const double la = a.min_total_length(), lb = b.min_total_length();
+    const double la = a.min_length_cost(), lb = b.min_length_cost();
     if (la != lb) return la < lb;
     return a.key() < b.key();
   });
@@ -247,16 +248,22 @@ std::vector<model::Interval> StructureSpace::length_bounds_of(const model::Struc
   return out;
 }
 
-double CanonicalStructure::min_total_length() const {
+double CanonicalStructure::min_length_cost() const {
   double lo = 0;
-  for (const auto& b : reduced_bounds) lo += b.lower;
+  for (std::size_t r = 0; r < reduced_bounds.size(); ++r) lo += reduced_length_costs[r] * reduced_bounds[r].lower;
   return lo;
 }
 
-double CanonicalStructure::max_total_length() const {
+double CanonicalStructure::max_length_cost() const {
   double hi = 0;
-  for (const auto& b : reduced_bounds) hi += b.upper;
+  for (std::size_t r = 0; r < reduced_bounds.size(); ++r) hi += reduced_length_costs[r] * reduced_bounds[r].upper;
   return hi;
+}
+
+double CanonicalStructure::length_cost(const std::vector<double>& L) const {
+  double cost = 0;
+  for (std::size_t r = 0; r < L.size(); ++r) cost += reduced_length_costs[r] * L[r];
+  return cost;
 }
 
 std::vector<double> lengths_scaled_to(const std::vector<model::Interval>& bounds, double reach, double scale) {

@@ -12,8 +12,9 @@
 // (the paper's convention: the extension range becomes that of one slide): it is
 // replaced by the catalog's plain link of the same length where one exists (a
 // jointless module that is a translation along the link axis of the same
-// fraction of L, whose bounds contain the module's) - the module at q = 0, so
-// one DOF fewer and the same reach. Consecutive plain links of one type are
+// fraction of L, whose bounds contain the module's and whose length cost is not
+// higher) - the module at q = 0, so one DOF fewer and the same reach at no more
+// cost. Consecutive plain links of one type are
 // merged into one length variable of the structure solve with the bounds summed
 // (k modules: [k lo, k hi]); reported designs split it equally back over them.
 // With the paper's catalog: runs of Y, S, F ordered S, Y, F; Y Y and S S become
@@ -34,6 +35,7 @@ struct CanonicalStructure {
   /// The structure solve's chain: runs of plain links merged into one module each.
   model::Structure reduced;
   std::vector<model::Interval> reduced_bounds;  ///< length bounds per reduced module
+  std::vector<double> reduced_length_costs;     ///< E_design per metre per reduced module
   std::vector<int> run_length;                  ///< original modules per reduced module
   std::string name;                             ///< the catalog's names, "P F O F O F"
   int joints = 0;                               ///< joint variables
@@ -41,11 +43,14 @@ struct CanonicalStructure {
 
   const std::string& key() const { return name; }
   int dof() const { return joints; }
-  /// The least E_design of the structure: its joint cost plus the shortest length.
-  double min_design_cost() const { return joint_cost + min_total_length(); }
-  /// The shortest and the longest total length (sums of the bounds).
-  double min_total_length() const;
-  double max_total_length() const;
+  /// The least E_design of the structure: its joint cost plus the least length cost.
+  double min_design_cost() const { return joint_cost + min_length_cost(); }
+  /// The least and the greatest length part of E_design (sum of c_m L_m at
+  /// the lower and the upper bounds; the paper's catalog: total lengths).
+  double min_length_cost() const;
+  double max_length_cost() const;
+  /// The length part of E_design at reduced-chain lengths L.
+  double length_cost(const std::vector<double>& L) const;
 };
 
 /// The structures a search explores: N modules of a problem's types, with the
@@ -71,7 +76,7 @@ class StructureSpace {
   CanonicalStructure parse(std::string_view names) const;
 
   /// Every canonical structure of N modules (each kinematic class once, no
-  /// redundant ones), ordered by DOF, then shortest total length, then key.
+  /// redundant ones), ordered by DOF, then least length cost, then key.
   /// (|types|^N genomes: N from 1 to 10 and at most 10^8 genomes.)
   std::vector<CanonicalStructure> all_canonical_structures(int modules) const;
   /// The structures of all_canonical_structures(modules) with at most max_dof

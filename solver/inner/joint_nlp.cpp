@@ -69,17 +69,18 @@ void set_ipopt_option(Ipopt::IpoptApplication& app, const std::string& item) {
   if (!ok) throw std::invalid_argument("Ipopt option " + name + ": value '" + value + "' is not allowed");
 }
 
-// A feasible start: lengths in bounds and within the budget (shrunk towards
-// the lower bounds), joints in their limits (S: q <= L).
+// A feasible start: lengths in bounds and within the length-cost budget
+// (shrunk towards the lower bounds), joints in their limits (S: q <= L).
 JointStart feasible(const JointProblem& problem, const JointStart& s, bool least_squares) {
   const model::Chain& chain = *problem.chain;
   const int M = chain.num_modules();
   JointStart out = s;
   double lo_sum = 0, sum = 0;
   for (int m = 0; m < M; ++m) {
+    const double c = problem.length_costs.empty() ? 1.0 : problem.length_costs[m];
     out.lengths[m] = std::clamp(s.lengths[m], problem.length_bounds[m].lower, problem.length_bounds[m].upper);
-    lo_sum += problem.length_bounds[m].lower;
-    sum += out.lengths[m];
+    lo_sum += c * problem.length_bounds[m].lower;
+    sum += c * out.lengths[m];
   }
   if (least_squares && sum > s.length_budget) {
     const double a = s.length_budget > lo_sum ? (s.length_budget - lo_sum) / (sum - lo_sum) : 0.0;
@@ -121,6 +122,9 @@ std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, co
   const int M = chain.num_modules();
   if (static_cast<int>(problem.length_bounds.size()) != M) {
     throw std::invalid_argument("solve_joint_nlp: one length bound per module is needed");
+  }
+  if (!problem.length_costs.empty() && static_cast<int>(problem.length_costs.size()) != M) {
+    throw std::invalid_argument("solve_joint_nlp: one length cost per module (or none) is needed");
   }
   const bool ls = options.objective == JointObjective::kLeastSquares;
   std::vector<JointStart> feasible_starts;

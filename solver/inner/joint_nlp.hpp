@@ -2,12 +2,13 @@
 // every target together, solved by Ipopt (interior point, MUMPS).
 //
 //   least squares:  min 1/2 sum_t w_t ||e_t(L, q_t)||^2
-//                   s.t. sum L <= length_budget, L in bounds, q_t in limits,
+//                   s.t. sum c L <= length_budget, L in bounds, q_t in limits,
 //                        q_tj <= L_m for the prismatic joints j of module m,
 //                   with the exact Gauss-Newton Hessian sum_t w_t J_t^T J_t.
-//   exact reach:    min sum L  s.t. e_t(L, q_t) = 0 for all t, same bounds,
+//   exact reach:    min sum c L  s.t. e_t(L, q_t) = 0 for all t, same bounds,
 //                   with a limited-memory Hessian (the constraints' second
-//                   derivatives are not available).
+//                   derivatives are not available),
+// with c_m the modules' length costs per metre (E_design's length part).
 // Reweighting w_t = 1 / max(||e_t||, delta) over a few rounds turns the least
 // squares into the sum of norms E_task (iteratively reweighted least squares).
 //
@@ -36,6 +37,7 @@ struct JointProblem {
   const model::Chain* chain = nullptr;  ///< structure, root and axis; its own lengths are unused
   std::span<const model::Target> targets;
   std::vector<model::Interval> length_bounds;  ///< per module of the chain
+  std::vector<double> length_costs = {};       ///< c_m per module of the chain; empty: all 1
 };
 
 enum class JointObjective { kLeastSquares, kExactReach };

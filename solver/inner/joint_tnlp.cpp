@@ -49,6 +49,7 @@ class JointTnlp final : public Ipopt::TNLP {
     A_.assign(B_ * T_, model::Matrix6Xd(6, M_));
     Jq_.assign(B_ * T_, model::Matrix6Xd(6, nq_));
     for (const JointStart& s : starts) w_.push_back(s.weights.empty() ? std::vector<double>(T_, 1.0) : s.weights);
+    c_ = p.length_costs.empty() ? std::vector<double>(M_, 1.0) : p.length_costs;
     // Until Ipopt reports an iterate, the best known point is the start.
     x_best_.resize(n());
     for (int b = 0; b < B_; ++b) {
@@ -66,6 +67,12 @@ class JointTnlp final : public Ipopt::TNLP {
   int cons_per_block() const { return (least_squares() ? 1 : 6 * T_) + T_ * n_slides(); }
   int li(int b, int m) const { return b * block() + m; }
   int qi(int b, int t, int j) const { return b * block() + M_ + t * nq_ + j; }
+  // sum_m c_m L_m of instance b.
+  double length_cost(const Number* x, int b) const {
+    double sum = 0.0;
+    for (int m = 0; m < M_; ++m) sum += c_[m] * x[li(b, m)];
+    return sum;
+  }
   int hess_per_block() const { return M_ * (M_ + 1) / 2 + T_ * (nq_ * M_ + nq_ * (nq_ + 1) / 2); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -134,7 +141,7 @@ class JointTnlp final : public Ipopt::TNLP {
   bool eval_f(Index, const Number* x, bool, Number& f) override {
     f = 0;
     if (!least_squares()) {
-      for (int b = 0; b < B_; ++b) f += std::accumulate(x + li(b, 0), x + li(b, 0) + M_, 0.0);
+      for (int b = 0; b < B_; ++b) f += length_cost(x, b);
       return true;
     }
     update(x);
@@ -147,7 +154,7 @@ class JointTnlp final : public Ipopt::TNLP {
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
     std::fill(g, g + n, 0.0);
     if (!least_squares()) {
-      for (int b = 0; b < B_; ++b) std::fill(g + li(b, 0), g + li(b, 0) + M_, 1.0);
+      for (int b = 0; b < B_; ++b) std::copy(c_.begin(), c_.end(), g + li(b, 0));
       return true;
     }
     update(x);
@@ -167,7 +174,7 @@ class JointTnlp final : public Ipopt::TNLP {
     if (!least_squares()) update(x);
     for (int b = 0; b < B_; ++b) {
       if (least_squares()) {
-        g[k++] = std::accumulate(x + li(b, 0), x + li(b, 0) + M_, 0.0);
+        g[k++] = length_cost(x, b);
       } else {
         for (int t = 0; t < T_; ++t) {
           for (int r = 0; r < 6; ++r) g[k++] = e_[b * T_ + t][r];
@@ -208,7 +215,7 @@ class JointTnlp final : public Ipopt::TNLP {
     if (!least_squares()) update(x);
     for (int b = 0; b < B_; ++b) {
       if (least_squares()) {
-        for (int m = 0; m < M_; ++m) values[k++] = 1.0;
+        for (int m = 0; m < M_; ++m) values[k++] = c_[m];
       } else {
         for (int t = 0; t < T_; ++t) {
           for (int r = 0; r < 6; ++r) {
@@ -375,6 +382,7 @@ class JointTnlp final : public Ipopt::TNLP {
   std::vector<model::Vector6d> e_;
   std::vector<model::Matrix6Xd> A_, Jq_;
   std::vector<std::vector<double>> w_;
+  std::vector<double> c_;  // length costs per module
   bool have_ = false;
   std::vector<double> x_cached_;
   std::vector<double> x_best_;

@@ -20,7 +20,7 @@ StructureFront StructureSolver::run(const std::vector<Solution>& warm) {
       add(end);
     }
   }
-  const double eps_hi = sum(end.L), eps_lo = lower_sum();
+  const double eps_hi = cost(end.L), eps_lo = lower_cost();
   const int K = o_.sweep_points;
   if (eps_hi > eps_lo + 1e-9 && !out_of_time()) {
     std::vector<State> starts;
@@ -50,7 +50,7 @@ StructureFront StructureSolver::run_points(const std::vector<double>& length_sum
       from.L[m] = std::clamp(from.L[m], s_.reduced_bounds[m].lower, s_.reduced_bounds[m].upper);
     }
     from.q = w.q;
-    eps.push_back(std::max(length_sums[k], lower_sum()));
+    eps.push_back(std::max(length_sums[k], lower_cost()));
     starts.push_back(shrunk(from, eps.back(), kPointStart + k));
   }
   if (!starts.empty()) {
@@ -60,10 +60,10 @@ StructureFront StructureSolver::run_points(const std::vector<double>& length_sum
 }
 
 StructureFront StructureSolver::run_at(double length_sum, const std::vector<Solution>& warm) {
-  if (!(length_sum >= lower_sum() - 1e-12)) {  // also NaN
+  if (!(length_sum >= lower_cost() - 1e-12)) {  // also NaN
     char what[160];
-    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's shortest total length %.4f",
-                  length_sum, lower_sum());
+    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's least length cost %.4f",
+                  length_sum, lower_cost());
     throw std::invalid_argument(what);
   }
   std::vector<State> init = initial(warm);
@@ -82,8 +82,8 @@ StructureSolver::State StructureSolver::top(const std::vector<Solution>& warm) {
   const std::vector<double> eps(init.size(), std::numeric_limits<double>::infinity());
   std::vector<State> tops = solve_ls(std::move(init), eps, kTopRounds, o_.top_tolerance, top_rounds());
   for (const State& t : tops) add(t);
-  const State best = *std::min_element(tops.begin(), tops.end(), [](const State& a, const State& b) {
-    return a.e_task < b.e_task || (a.e_task == b.e_task && sum(a.L) < sum(b.L));
+  const State best = *std::min_element(tops.begin(), tops.end(), [this](const State& a, const State& b) {
+    return a.e_task < b.e_task || (a.e_task == b.e_task && cost(a.L) < cost(b.L));
   });
   return switch_branches(best, std::numeric_limits<double>::infinity());
 }
@@ -93,7 +93,7 @@ StructureSolver::State StructureSolver::top(const std::vector<Solution>& warm) {
 // (E_task(left) - E_task(right)) * (eps_right - eps_left); an interval that
 // gets k points is split evenly. Each starts from its interval's right end.
 void StructureSolver::add_adaptive_points(std::vector<State> points) {
-  std::sort(points.begin(), points.end(), [](const State& a, const State& b) { return sum(a.L) < sum(b.L); });
+  std::sort(points.begin(), points.end(), [this](const State& a, const State& b) { return cost(a.L) < cost(b.L); });
   struct Gap {
     std::size_t right;
     double score;
@@ -102,7 +102,7 @@ void StructureSolver::add_adaptive_points(std::vector<State> points) {
   std::vector<Gap> gaps;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const double de = points[i].e_task - points[i + 1].e_task;
-    const double dl = sum(points[i + 1].L) - sum(points[i].L);
+    const double dl = cost(points[i + 1].L) - cost(points[i].L);
     if (de > 0 && dl > 1e-6) gaps.push_back({i + 1, de * dl});
   }
   if (gaps.empty()) return;
@@ -116,7 +116,7 @@ void StructureSolver::add_adaptive_points(std::vector<State> points) {
   std::vector<State> starts;
   std::vector<double> eps;
   for (const Gap& g : gaps) {
-    const double lo = sum(points[g.right - 1].L), hi = sum(points[g.right].L);
+    const double lo = cost(points[g.right - 1].L), hi = cost(points[g.right].L);
     for (int k = 1; k <= g.points; ++k) {
       eps.push_back(lo + (hi - lo) * k / (g.points + 1));
       starts.push_back(shrunk(points[g.right], eps.back(), kAdaptiveStart + eps.size()));
@@ -129,7 +129,8 @@ void StructureSolver::add_adaptive_points(std::vector<State> points) {
 // the curve is sampled densely, no NLP needed (the lengths inside the one
 // merged run only matter through their sum).
 StructureFront StructureSolver::run_rigid() {
-  const double lo = lower_sum(), hi = s_.max_total_length();
+  double lo = 0, hi = 0;
+  for (const auto& b : s_.reduced_bounds) lo += b.lower, hi += b.upper;
   const int n = std::max(2, o_.rigid_points);
   for (int k = 0; k < n; ++k) {
     const double total = lo + (hi - lo) * k / (n - 1);

@@ -1,7 +1,8 @@
-// The structure solve: the front of one structure, E_task as a
-// function of E_length, by an epsilon-constraint sweep sum L <= eps of the
-// joint NLP (joint_nlp.hpp), warm-started along the sweep from the long end
-// down to the minimal-length end.
+// The structure solve: the front of one structure, E_task as a function of
+// the length part of E_design, sum_m c_m L_m (c_m: the module's length cost per
+// metre; the paper's catalog: E_length, the total length), by an
+// epsilon-constraint sweep sum c L <= eps of the joint NLP (joint_nlp.hpp),
+// warm-started along the sweep from the long end down to the cheapest end.
 //
 //  1. initial lengths: a relative's solution (warm start), one scaled to the
 //     targets' distance from the root, and seeded random ones; for each, the
@@ -11,8 +12,8 @@
 //     where targets are missed, branch switching: the local minima of the
 //     joint problem are mostly a wrong IK branch at one target, so the worst
 //     targets' other branches are swapped in and re-solved;
-//  3. if every target is reached: the exact-reach end, min sum L s.t. e_t = 0;
-//  4. the sweep: eps from that length down to the sum of the lower bounds;
+//  3. if every target is reached: the exact-reach end, min sum c L s.t. e_t = 0;
+//  4. the sweep: eps from that length cost down to that of the lower bounds;
 //  5. every point is refined pose by pose at its final lengths (multi-start IK
 //     seeded with the NLP's joints), and reports the true E_task = sum ||e_t||.
 // Only Ipopt's calls make this single-threaded per process.
@@ -111,18 +112,18 @@ struct StructureFront {
   StructureSolveSummary summary;
 };
 
-/// The structure's front over E_length.
+/// The structure's front over its length cost.
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
                                const StructureSolveOptions& options = {}, const std::vector<Solution>& warm = {});
 
-/// One point: the best design of the structure with sum L <= length_sum.
-/// Throws std::invalid_argument if length_sum is below the shortest total
-/// length of the structure (or NaN).
+/// One point: the best design of the structure with sum c L <= length_sum.
+/// Throws std::invalid_argument if length_sum is below the structure's least
+/// length cost (or NaN).
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options = {},
                                          const std::vector<Solution>& warm = {});
 
-/// Points at given total lengths, each started from its own warm start (a
+/// Points at given length costs, each started from its own warm start (a
 /// neighbouring point of the front, shrunk to the budget if longer), all
 /// solved in one batch: how the hybrid fills gaps of the global front.
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,

@@ -11,17 +11,8 @@ namespace rdopt::solver {
 
 namespace {
 
-// A chain of the reduced structure with valid lengths. The sweep runs over
-// the total length, which is E_design's length part only at a cost of 1 per
-// metre.
+// A chain of the reduced structure with valid lengths.
 model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure& s) {
-  for (model::ModuleType t : s.reduced) {
-    if ((*p.catalog)[t].length_cost != 1.0) {
-      throw std::invalid_argument("module '" + (*p.catalog)[t].name +
-                                  "': a length_cost other than 1 is not supported by structure solves (the hybrid, "
-                                  "enumerate, design) yet; the black box and eval take it");
-    }
-  }
   model::Design d{s.reduced, {}};
   for (model::ModuleType t : s.reduced) d.lengths.push_back((*p.catalog)[t].length.lower);
   return model::Chain(p.catalog, d, p.X_WB, p.axis);
@@ -35,6 +26,7 @@ StructureSolver::StructureSolver(const problems::Problem& problem, const Canonic
   jp_.chain = &chain_;
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
+  jp_.length_costs = s.reduced_length_costs;
   if (o.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*o.time_budget);
   out_.structure = s;
   reach_tol_ = o.ik.tolerance * static_cast<double>(targets_.size());
@@ -42,7 +34,6 @@ StructureSolver::StructureSolver(const problems::Problem& problem, const Canonic
 
 std::uint64_t StructureSolver::rng_seed() const { return mix_seed(o_.seed, stable_hash(s_.key())); }
 
-double StructureSolver::sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
 // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).
 StructureSolver::State StructureSolver::refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
@@ -111,10 +102,11 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
     std::vector<std::size_t> open;
     for (std::size_t k = 0; k < K; ++k) {
       if (round > 0 && (cur[k].e_task < reach_tol_ || settled[k])) continue;  // nothing left to reweight
-      // At the shortest total length the lengths are fixed (L = L_min): the
-      // box has no interior for Ipopt, and the poses are IK's alone.
-      if (eps[k] <= lower_sum() + 1e-9) {
-        if (sum(cur[k].L) > eps[k] + 1e-12) cur[k] = shrunk(cur[k], eps[k], stream * 4096 + k * 16 + 15);
+      // At the least length cost the lengths are fixed (L = L_min where every
+      // cost is positive): the box has no interior for Ipopt, and the poses
+      // are IK's alone.
+      if (eps[k] <= lower_cost() + 1e-9) {
+        if (cost(cur[k].L) > eps[k] + 1e-12) cur[k] = shrunk(cur[k], eps[k], stream * 4096 + k * 16 + 15);
         continue;
       }
       JointStart js{cur[k].L, cur[k].q, eps[k], {}};
@@ -146,15 +138,15 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
       State js_state;
       js_state.L = sol[i].lengths;
       js_state.q = sol[i].q;
-      // Ipopt meets sum L <= eps to its constraint tolerance (~1e-8): scale
+      // Ipopt meets sum c L <= eps to its constraint tolerance (~1e-8): scale
       // the lengths onto the budget so a point never exceeds it.
       State next = refine(within_budget(sol[i].lengths, eps[k]), seeds_of({&js_state, &cur[k]}, targets_.size()),
                           stream * 4096 + k * 16 + round);
       // Keep the better of the start (if it fits the budget) and the new point.
-      const bool start_fits = sum(cur[k].L) <= eps[k] + 1e-12;
+      const bool start_fits = cost(cur[k].L) <= eps[k] + 1e-12;
       if (round > 0 && !(next.e_task < (1.0 - o_.reweight_stop) * cur[k].e_task)) settled[k] = 1;
       if (!start_fits || next.e_task < cur[k].e_task ||
-          (next.e_task == cur[k].e_task && sum(next.L) < sum(cur[k].L))) {
+          (next.e_task == cur[k].e_task && cost(next.L) < cost(cur[k].L))) {
         cur[k] = std::move(next);
       }
     }
@@ -162,10 +154,10 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
   return cur;
 }
 
-// L with its excess over the lower bounds scaled so that sum L <= eps.
+// L with its excess over the lower bounds scaled so that its length cost is
+// at most eps.
 std::vector<double> StructureSolver::within_budget(std::vector<double> L, double eps) const {
-  double lo = 0, total = 0;
-  for (std::size_t m = 0; m < L.size(); ++m) lo += s_.reduced_bounds[m].lower, total += L[m];
+  const double lo = lower_cost(), total = cost(L);
   if (total > eps) {
     const double a = eps > lo ? (eps - lo) / (total - lo) : 0.0;
     for (std::size_t m = 0; m < L.size(); ++m) {
@@ -181,7 +173,7 @@ StructureSolver::State StructureSolver::shrunk(const State& from, double eps, st
   return refine(within_budget(from.L, eps), seeds_of({&from}, targets_.size()), stream);
 }
 
-// Minimal total length at which every target is reached, from a state that reaches them.
+// Least length cost at which every target is reached, from a state that reaches them.
 std::optional<StructureSolver::State> StructureSolver::exact_reach(const State& from) {
   // With fewer joint variables than pose dimensions the equalities e_t = 0
   // outnumber the unknowns; the adaptive sweep finds that end instead.
@@ -203,7 +195,7 @@ std::optional<StructureSolver::State> StructureSolver::exact_reach(const State& 
   js_state.L = js.lengths;
   js_state.q = js.q;
   State r = refine(js.lengths, seeds_of({&js_state, &from}, targets_.size()), kExactReach);
-  if (r.e_task < reach_tol_ && sum(r.L) < sum(from.L)) return r;
+  if (r.e_task < reach_tol_ && cost(r.L) < cost(from.L)) return r;
   return std::nullopt;
 }
 

@@ -66,7 +66,8 @@ class StructureSolver {
 
   // The building blocks (structure_solver.cpp).
   bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
-  double lower_sum() const { return s_.min_total_length(); }
+  double lower_cost() const { return s_.min_length_cost(); }
+  double cost(const std::vector<double>& L) const { return s_.length_cost(L); }
   std::uint64_t rng_seed() const;
   State refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
                std::uint64_t stream);
@@ -79,7 +80,6 @@ class StructureSolver {
   std::vector<double> within_budget(std::vector<double> L, double eps) const;
   State shrunk(const State& from, double eps, std::uint64_t stream);
   int top_rounds() const { return o_.top_reweight_rounds < 0 ? o_.reweight_rounds : o_.top_reweight_rounds; }
-  static double sum(const std::vector<double>& v);
   std::optional<State> exact_reach(const State& from);
   std::vector<State> initial(const std::vector<Solution>& warm);
   State switch_branches(State cur, double eps);

@@ -104,7 +104,7 @@ class Enumeration {
     const std::vector<CanonicalStructure> ids = known_.structures();
     std::vector<StructureJob> jobs = plan_gap_fills(known_.archive(), problem_, ids, memory_.tried,
                                                     static_cast<std::size_t>(o_.fill_jobs), o_.solve,
-                                                    o_.seed + round, known_.own_lengths());
+                                                    o_.seed + round, known_.own_length_costs());
     std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, memory_.polished, all_.size(),
                                                    known_.archive().tolerance()[0], o_.polish, o_.seed + round);
     out_.polished += polish.size();

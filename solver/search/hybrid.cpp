@@ -285,7 +285,7 @@ class HybridSearch {
     const std::vector<CanonicalStructure> ids = known_.structures();
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
     plan.fills = plan_gap_fills(known_.archive(), problem_, ids, fills_.tried, max_jobs, o_.fill, o_.seed,
-                                known_.own_lengths());
+                                known_.own_length_costs());
     std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, fills_.polished, max_jobs,
                                                    known_.archive().tolerance()[0], o_.polish, o_.seed);
     plan.polishes = polish.size();

@@ -111,10 +111,10 @@ std::vector<CanonicalStructure> KnownStructures::structures() const {
   return out;
 }
 
-std::vector<std::vector<double>> KnownStructures::own_lengths() const {
+std::vector<std::vector<double>> KnownStructures::own_length_costs() const {
   std::vector<std::vector<double>> own(solved_.size());
   for (std::size_t i = 0; i < solved_.size(); ++i) {
-    for (const DesignResult& p : solved_[i].points) own[i].push_back(model::total_length(p.design));
+    for (const DesignResult& p : solved_[i].points) own[i].push_back(model::length_cost(*catalog_, p.design));
     std::sort(own[i].begin(), own[i].end());
   }
   return own;

@@ -60,8 +60,9 @@ class KnownStructures {
   std::vector<Solution> warm_starts(const CanonicalStructure& s, bool with_middle) const;
   /// The canonical structure of every id.
   std::vector<CanonicalStructure> structures() const;
-  /// Per id, the total lengths of all the structure's points, ascending.
-  std::vector<std::vector<double>> own_lengths() const;
+  /// Per id, the length costs (E_design's length part) of all the structure's
+  /// points, ascending.
+  std::vector<std::vector<double>> own_length_costs() const;
   /// The front without the structure ids.
   ParetoArchive<DesignResult> front() const;
 

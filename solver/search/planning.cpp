@@ -21,7 +21,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
                                          const std::vector<CanonicalStructure>& structure_of_id,
                                          std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
                                          const StructureSolveOptions& options, std::uint64_t seed,
-                                         const std::vector<std::vector<double>>& own_lengths) {
+                                         const std::vector<std::vector<double>>& own_length_costs) {
   std::vector<const StructureArchive::Entry*> front;
   for (const auto& e : archive.entries()) {
     if (e.point[0] < problem.reference_point[0] && e.point[1] < problem.reference_point[1]) front.push_back(&e);
@@ -39,18 +39,17 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
   }
   std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.score > b.score; });
   std::map<std::size_t, StructureJob> jobs;  // by structure id
-  // From a front point, a total length `step` away in direction `dir` (-1:
+  // From a front point, a length cost `step` away in direction `dir` (-1:
   // shorter, +1: longer), clamped into the structure's range; where that
-  // length was tried already (its point was dominated, or is on the front),
+  // cost was tried already (its point was dominated, or is on the front),
   // half the step, and so on: repeated over generations this bisects towards
   // the point, so a curve that is steep next to it (most of its drop within a
   // few millimetres of the unconstrained end) is still sampled there.
   auto propose = [&](const StructureArchive::Entry* from, int dir, double step) {
     const std::size_t id = from->value.second;
     const CanonicalStructure& s = structure_of_id.at(id);
-    double lo = 0, hi = 0;
-    for (const auto& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
-    const double L = model::total_length(from->value.first.design);
+    const double lo = s.min_length_cost(), hi = s.max_length_cost();
+    const double L = model::length_cost(*problem.catalog, from->value.first.design);
     step = std::min(step, dir < 0 ? L - lo - 1e-6 : hi - L);
     if (!(step > 1e-4)) return;
     if (!jobs.count(id) && jobs.size() >= max_jobs) return;
@@ -71,9 +70,9 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
     const auto* b = front[g.right];  // longer, more accurate
     const double dd = b->point[1] - a->point[1];
     double reach_back = dd;  // how far back b's own curve is unsampled
-    if (const std::size_t id = b->value.second; id < own_lengths.size()) {
-      const double Lb = model::total_length(b->value.first.design);
-      const std::vector<double>& own = own_lengths[id];  // ascending
+    if (const std::size_t id = b->value.second; id < own_length_costs.size()) {
+      const double Lb = model::length_cost(*problem.catalog, b->value.first.design);
+      const std::vector<double>& own = own_length_costs[id];  // ascending
       const auto it = std::lower_bound(own.begin(), own.end(), Lb - 1e-4);
       if (it != own.begin()) reach_back = std::max(reach_back, Lb - *(it - 1));
     }

@@ -28,10 +28,10 @@ struct FillMemory {
 /// the reference box; by the area dE_task x min(dE_design, 1) an intermediate
 /// point could claim), the longer neighbour's structure shorter by half the
 /// gap's dE_design and the shorter neighbour's longer, warm-started from
-/// them. Lengths already tried (to 1e-4 m, recorded in `tried`) are not tried
+/// them. Length costs already tried (to 1e-4, recorded in `tried`) are not tried
 /// again: the step is halved instead (up to 7 times), so a gap that persists
-/// is bisected towards its neighbours over generations. With `own_lengths`
-/// (per structure id, the total lengths of all its points, front or not) the
+/// is bisected towards its neighbours over generations. With `own_length_costs`
+/// (per structure id, the length costs of all its points, front or not) the
 /// longer neighbour's step is at least half the distance to its structure's
 /// next shorter point: the stretch of its curve between them is unsampled,
 /// and may reach below the shorter neighbour although the gap is narrow. At
@@ -40,7 +40,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
                                          const std::vector<CanonicalStructure>& structure_of_id,
                                          std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
                                          const StructureSolveOptions& options, std::uint64_t seed,
-                                         const std::vector<std::vector<double>>& own_lengths = {});
+                                         const std::vector<std::vector<double>>& own_length_costs = {});
 
 /// Polishing: the most accurate front point of each structure on the front
 /// (not yet in `polished`) that misses a target (E_task above `task_tol`) is

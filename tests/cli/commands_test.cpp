@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <sstream>
 #include <thread>
 
 #include "cli_fixture.hpp"
@@ -389,6 +390,50 @@ TEST(Cli, ACatalogsTaskRunsEndToEndAndItsFrontVerifies) {
                                  bb.string());
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(run_rdopt("verify " + bb.string()).code, 0);
+}
+
+// Length costs other than 1 through `design` and `enumerate`: the hinge's
+// metre costs 3, the link's 1; the designs' E_design and the front verify.
+TEST(Cli, DesignAndEnumeratePriceACatalogsLengthCosts) {
+  const fs::path dir = scratch("costs");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "modules");
+  std::ofstream(dir / "modules" / "c.yaml")
+      << "modules:\n"
+         "  - {name: H, length: [0.05, 0.4], length_cost: 3,\n"
+         "     steps: [{revolute: {axis: [0, 1, 0], range: [-3, 3]}}, {translate: 1}]}\n"
+         "  - {name: K, length: [0.05, 0.4], steps: [{translate: 1}]}\n"
+         "  - {name: T, length: [0.05, 0.3], steps: [{revolute: {axis: [0, 0, 1], range: [-pi, pi]}}, {translate: 1}]}\n";
+  std::ofstream(dir / "p.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/c.yaml\nreference_point: [3, 4]\n"
+                                   "targets:\n"
+                                   "  - {position: [0.1478, 0, 0.4777], rpy: [0, 0.3, 0]}\n"
+                                   "  - {position: [-0.2823, 0, 0.4127], rpy: [0, -0.6, 0]}\n"
+                                   "  - {position: [0.4207, 0, 0.2702], rpy: [0, 1.0, 0]}\n";
+  const std::string problem = (dir / "p.yaml").string();
+  const CommandRun d = run_rdopt("design --problem " + problem + " --modules \"H K\" --seed 1");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("total length in [0.100, 0.800] m, length cost in [0.200, 1.600]"), std::string::npos) << d.out;
+  // The reach end costs 1 + 3 x 0.1 + 0.4 (the cheap link at its longest; the
+  // targets' 4 decimals leave E_task ~1e-4 there).
+  bool cheapest_reach = false;
+  std::istringstream rows(d.out);
+  for (std::string row; std::getline(rows, row);) {
+    double length = 0, task = 0, cost = 0;
+    if (std::sscanf(row.c_str(), " %lf %lf %lf", &length, &task, &cost) == 3 && task < 1e-3 && cost < 1.7001) {
+      cheapest_reach = true;
+    }
+  }
+  EXPECT_TRUE(cheapest_reach) << d.out;
+  const CommandRun below = run_rdopt("design --problem " + problem + " --modules \"H K\" --length-sum 0.19");
+  EXPECT_EQ(below.code, 2);
+  EXPECT_NE(below.err.find("--length-sum 0.1900 is below the structure's least length cost 0.2000"), std::string::npos)
+      << below.err;
+  const fs::path out = dir / "ref";
+  const CommandRun e = run_rdopt("enumerate --fast --workers 2 --problem " + problem + " --out " + out.string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  const CommandRun v = run_rdopt("verify " + out.string());
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_NE(slurp(out / "front.json").find("\"H K\""), std::string::npos);
 }
 
 TEST(Cli, ABadCatalogGetsOneLineAndExitCode2) {

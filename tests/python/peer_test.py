@@ -74,7 +74,7 @@ for bad in (0.3, -1.0, float("nan")):  # F P S F F P is at least 0.33 m long
         rdopt.design(p, "F P S F F P", length_sum=bad)
         check(False, f"design at length_sum {bad} raises")
     except ValueError as e:
-        check("shortest total length 0.3300" in str(e), f"design at length_sum {bad}: {e}")
+        check("least length cost 0.3300" in str(e), f"design at length_sum {bad}: {e}")
 whole = rdopt.design(p, "F P S F F P")
 check(len(whole) >= 5 and all(a.e_design <= b.e_design for a, b in zip(whole, whole[1:])), "a front by length")
 front = rdopt.solve(p, method="hybrid", budget=12, seed=3, workers=1)

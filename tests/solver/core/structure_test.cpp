@@ -35,6 +35,28 @@ TEST(Canonicalize, ReplacesRedundantYawsAndSlidesByFixedModules) {
   EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S F S")).key(), "S F F");
 }
 
+// A redundant yaw or slide becomes a plain link only if that costs no more per
+// metre: with F dearer than Y and S, "Y Y" and "S S" are kept as they are.
+TEST(Canonicalize, ReplacesRedundantModulesOnlyByLinksThatCostNoMore) {
+  for (double f_cost : {2.0, 1.0, 0.5}) {
+    SCOPED_TRACE(f_cost);
+    std::vector<model::ModuleSpec> specs = rdopt::testing::paper()->modules();
+    for (auto& m : specs) {
+      if (m.name == "F") m.length_cost = f_cost;
+    }
+    const auto cat = std::make_shared<const model::Catalog>(specs, "dear links");
+    const StructureSpace space(cat, cat->types());
+    const CanonicalStructure yy = space.parse("P Y Y P"), ss = space.parse("S F S");
+    EXPECT_EQ(yy.redundant, f_cost <= 1.0);
+    EXPECT_EQ(yy.key(), f_cost <= 1.0 ? "P Y F P" : "P Y Y P");
+    EXPECT_EQ(ss.key(), f_cost <= 1.0 ? "S F F" : "S S F");
+    const CanonicalStructure fff = space.parse("P F F F O F");
+    EXPECT_EQ(fff.reduced_length_costs, (std::vector<double>{1.0, f_cost, 1.0, f_cost}));
+    EXPECT_NEAR(fff.min_length_cost(), 0.1 + 3 * 0.01 * f_cost + 0.1 + 0.01 * f_cost, 1e-15);
+    EXPECT_NEAR(fff.length_cost({0.2, 0.9, 0.3, 0.05}), 0.2 + 0.9 * f_cost + 0.3 + 0.05 * f_cost, 1e-15);
+  }
+}
+
 TEST(Canonicalize, MergesFixedRunsIntoOneLengthVariable) {
   const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(parse_structure("P F F F O F"));
   EXPECT_EQ(rdopt::testing::format_structure(c.reduced), "P F O F");

@@ -138,5 +138,83 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
   EXPECT_LT(irls, ls - 0.01) << "reweighting changed nothing: least squares " << ls << ", D's design " << at_D;
 }
 
+// A hinge H (about y at the root, then its length) and a plain link K: every
+// target at distance 0.5 from the hinge is reached exactly when
+// L_H + L_K = 0.5, and E_task = sum of (0.5 - L_H - L_K) below that. The true
+// front is therefore (3 (0.5 - T), 1 + the cheapest split of total T), the
+// split found here by brute force on a 0.1 mm grid; the solved points must lie
+// on it, whatever the length costs (a sweep over the total length would miss
+// it by up to 0.35 x |c_H - c_K|).
+TEST(StructureSolve, LengthCostsPriceTheSweep) {
+  using model::Step;
+  const auto module = [](const std::string& name, bool hinge, double cost) {
+    model::ModuleSpec m;
+    m.name = name;
+    m.length = {0.05, 0.4};
+    m.length_cost = cost;
+    if (hinge) {
+      Step r;
+      r.kind = Step::Kind::kRevolute;
+      r.vector = Eigen::Vector3d::UnitY();
+      r.range = {-3.0, 3.0};
+      m.steps.push_back(r);
+    }
+    Step t;
+    t.kind = Step::Kind::kTranslate;
+    t.fraction = 1.0;
+    m.steps.push_back(t);
+    return m;
+  };
+  for (const auto& [c_h, c_k] : std::vector<std::pair<double, double>>{{3.0, 1.0}, {0.5, 1.0}, {1.0, 0.0}}) {
+    SCOPED_TRACE(::testing::Message() << "c_H " << c_h << ", c_K " << c_k);
+    const auto catalog = std::make_shared<const model::Catalog>(
+        std::vector<model::ModuleSpec>{module("H", true, c_h), module("K", false, c_k)}, "costs");
+    problems::Problem p;
+    p.catalog = catalog;
+    p.types = catalog->types();
+    p.num_modules = 2;
+    for (double a : {0.3, -0.6, 1.0}) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      X.translation() = X.linear() * Eigen::Vector3d(0, 0, 0.5);
+      p.targets.push_back({std::to_string(p.targets.size() + 1), X});
+    }
+    const auto cheapest = [&](double T) {
+      double best = 1e9;
+      for (int k = 0; k <= 3500; ++k) {
+        const double l_h = 0.05 + 1e-4 * k, l_k = T - l_h;
+        if (l_k >= 0.05 - 1e-12 && l_k <= 0.4 + 1e-12) best = std::min(best, c_h * l_h + c_k * l_k);
+      }
+      return best;
+    };
+    const CanonicalStructure s = StructureSpace(catalog, catalog->types()).parse("H K");
+    EXPECT_NEAR(s.min_design_cost(), 1.0 + 0.05 * (c_h + c_k), 1e-12);
+    const StructureFront f = solve_structure(p, s, {.seed = 3});
+    ASSERT_TRUE(f.reaches_all);
+    for (const DesignResult& r : f.points) {
+      const double T = model::total_length(r.design);
+      EXPECT_NEAR(r.e_design, 1.0 + c_h * r.design.lengths[0] + c_k * r.design.lengths[1], 1e-12);
+      EXPECT_NEAR(r.e_task, 3 * std::max(0.0, 0.5 - T), 1e-6) << "T " << T;
+    }
+    // Every point of the sweep is the cheapest split of its total, and the
+    // reach end is found to 1e-4 (with fewer than six joint variables the
+    // sweep approaches it; the unconstrained end's split is arbitrary).
+    double reach_cost = 1e9;
+    for (const DesignResult& r : f.points) {
+      const double T = model::total_length(r.design);
+      if (r.e_task > 1e-6) {
+        EXPECT_LE(r.e_design, 1.0 + cheapest(T) + 1e-4) << "T " << T;
+      }
+      if (r.e_task <= 1e-4) reach_cost = std::min(reach_cost, r.e_design);
+    }
+    EXPECT_LE(reach_cost, 1.0 + cheapest(0.5) + 1e-4);
+    // One point at a length-cost budget: never above it.
+    const double budget = 0.5 * (s.min_length_cost() + cheapest(0.5));
+    const StructureFront one = solve_structure_at_length(p, s, budget, {.seed = 3});
+    ASSERT_FALSE(one.points.empty());
+    for (const DesignResult& r : one.points) EXPECT_LE(r.e_design - 1.0, budget + 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace rdopt::solver
