@@ -1,6 +1,7 @@
 #include "solver/inner/structure_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -16,6 +17,19 @@ model::Chain reduced_chain(const problems::Problem& p, const CanonicalStructure&
   model::Design d{s.reduced, {}};
   for (model::ModuleType t : s.reduced) d.lengths.push_back((*p.catalog)[t].length.lower);
   return model::Chain(p.catalog, d, p.X_WB, p.axis);
+}
+
+// The weight of a target's squared error in a reweighted round, from its
+// error e in the last. Above the tolerance w / e, the sum of norms' IRLS
+// weight (w / max(e, delta): near e = 0 the norm's kink is smoothed). Inside
+// it the target counts nothing, and a reached target's w / delta would pull
+// the lengths towards it hardest of all: it weighs w / (tol + sqrt(tol^2 -
+// e^2)) instead, w / (2 tol) at e = 0 rising to meet w / e at the edge, so the
+// length budget goes to the targets that count (docs/hybrid.md has the runs).
+double irls_weight(const problems::Target& target, double e, double delta) {
+  const double tol = target.tolerance;
+  if (tol > 0 && e <= tol) return target.weight / (tol + std::sqrt(tol * tol - e * e));
+  return target.weight / std::max(e, delta);
 }
 
 }  // namespace
@@ -110,10 +124,9 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
         continue;
       }
       JointStart js{cur[k].L, cur[k].q, eps[k], {}};
-      if (round > 0) {
-        for (std::size_t t = 0; t < cur[k].errors.size(); ++t) {
-          js.weights.push_back(problem_.targets[t].weight / std::max(cur[k].errors[t], o_.reweight_delta));
-        }
+      for (std::size_t t = 0; t < problem_.targets.size(); ++t) {
+        js.weights.push_back(round == 0 ? problem_.targets[t].weight
+                                        : irls_weight(problem_.targets[t], cur[k].errors[t], o_.reweight_delta));
       }
       starts.push_back(std::move(js));
       open.push_back(k);

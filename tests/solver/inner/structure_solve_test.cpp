@@ -138,6 +138,27 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
   EXPECT_LT(irls, ls - 0.01) << "reweighting changed nothing: least squares " << ls << ", D's design " << at_D;
 }
 
+// A module of length in [0.05, 0.4]: a hinge about y, then its length (or
+// only the length: a plain link).
+model::ModuleSpec hinge_or_link(const std::string& name, bool hinge, double length_cost) {
+  using model::Step;
+  model::ModuleSpec m;
+  m.name = name;
+  m.length = {0.05, 0.4};
+  m.length_cost = length_cost;
+  if (hinge) m.steps.push_back(Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-3.0, 3.0}});
+  m.steps.push_back(Step{.kind = Step::Kind::kTranslate, .fraction = 1.0});
+  return m;
+}
+
+// A pose at distance r from the origin, turned by a about y.
+Eigen::Isometry3d turned(double a, double r) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X.translation() = X.linear() * Eigen::Vector3d(0, 0, r);
+  return X;
+}
+
 // A hinge H (about y at the root, then its length) and a plain link K: every
 // target at distance 0.5 from the hinge is reached exactly when
 // L_H + L_K = 0.5, and E_task = sum of (0.5 - L_H - L_K) below that. The true
@@ -146,39 +167,15 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
 // on it, whatever the length costs (a sweep over the total length would miss
 // it by up to 0.35 x |c_H - c_K|).
 TEST(StructureSolve, LengthCostsPriceTheSweep) {
-  using model::Step;
-  const auto module = [](const std::string& name, bool hinge, double cost) {
-    model::ModuleSpec m;
-    m.name = name;
-    m.length = {0.05, 0.4};
-    m.length_cost = cost;
-    if (hinge) {
-      Step r;
-      r.kind = Step::Kind::kRevolute;
-      r.vector = Eigen::Vector3d::UnitY();
-      r.range = {-3.0, 3.0};
-      m.steps.push_back(r);
-    }
-    Step t;
-    t.kind = Step::Kind::kTranslate;
-    t.fraction = 1.0;
-    m.steps.push_back(t);
-    return m;
-  };
   for (const auto& [c_h, c_k] : std::vector<std::pair<double, double>>{{3.0, 1.0}, {0.5, 1.0}, {1.0, 0.0}}) {
     SCOPED_TRACE(::testing::Message() << "c_H " << c_h << ", c_K " << c_k);
     const auto catalog = std::make_shared<const model::Catalog>(
-        std::vector<model::ModuleSpec>{module("H", true, c_h), module("K", false, c_k)}, "costs");
+        std::vector<model::ModuleSpec>{hinge_or_link("H", true, c_h), hinge_or_link("K", false, c_k)}, "costs");
     problems::Problem p;
     p.catalog = catalog;
     p.types = catalog->types();
     p.num_modules = 2;
-    for (double a : {0.3, -0.6, 1.0}) {
-      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
-      X.translation() = X.linear() * Eigen::Vector3d(0, 0, 0.5);
-      p.targets.push_back({std::to_string(p.targets.size() + 1), X});
-    }
+    for (double a : {0.3, -0.6, 1.0}) p.targets.push_back({std::to_string(p.targets.size() + 1), turned(a, 0.5)});
     const auto cheapest = [&](double T) {
       double best = 1e9;
       for (int k = 0; k <= 3500; ++k) {
@@ -214,6 +211,46 @@ TEST(StructureSolve, LengthCostsPriceTheSweep) {
     ASSERT_FALSE(one.points.empty());
     for (const DesignResult& r : one.points) EXPECT_LE(r.e_design - 1.0, budget + 1e-12);
   }
+}
+
+// Two targets on the H K arm at distances 0.3 and 0.6: at total length T,
+// E_task = sum_i w_i max(0, |T - r_i| - tol_i). A tenfold weight on the far one
+// puts the best point at T = 0.6, E_task 0.3 (reweighting approaches it: 1e-3
+// with delta = 1e-3); a tolerance of 0.2 on both makes E_task 0 for T in
+// [0.4, 0.5], the cheapest such design at T = 0.4.
+TEST(StructureSolve, TargetWeightsAndTolerancesShapeTheFront) {
+  const auto catalog = std::make_shared<const model::Catalog>(
+      std::vector<model::ModuleSpec>{hinge_or_link("H", true, 1.0), hinge_or_link("K", false, 1.0)}, "hinge");
+  problems::Problem p;
+  p.catalog = catalog;
+  p.types = catalog->types();
+  p.num_modules = 2;
+  p.targets = {{"near", turned(0.4, 0.3)}, {"far", turned(-0.7, 0.6)}};
+  const auto e_task = [&](double T) {
+    double e = 0;
+    for (const problems::Target& t : p.targets) e += t.counted(std::abs(T - t.X_WT.translation().norm()));
+    return e;
+  };
+  const CanonicalStructure s = StructureSpace(catalog, catalog->types()).parse("H K");
+  const StructureSolveOptions o{.top_reweight_rounds = 8, .seed = 1};
+  p.targets[1].weight = 10.0;
+  double best = 1e9;
+  for (const DesignResult& r : solve_structure(p, s, o).points) {
+    EXPECT_NEAR(r.e_task, e_task(model::total_length(r.design)), 1e-6);
+    best = std::min(best, r.e_task);
+  }
+  EXPECT_NEAR(best, 0.3, 1e-3);
+  p.targets[1].weight = 1.0;
+  for (auto& t : p.targets) t.tolerance = 0.2;
+  double cheapest_zero = 1e9;
+  for (const DesignResult& r : solve_structure(p, s, o).points) {
+    EXPECT_NEAR(r.e_task, e_task(model::total_length(r.design)), 1e-6);
+    if (r.e_task == 0.0) cheapest_zero = std::min(cheapest_zero, r.e_design);
+  }
+  // With fewer than six joint variables the sweep's grid approaches that end
+  // (here to 0.00625); nothing may beat it.
+  EXPECT_GE(cheapest_zero, 1.4 - 1e-9);
+  EXPECT_LE(cheapest_zero, 1.4 + 0.01);
 }
 
 }  // namespace
