@@ -20,7 +20,7 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 add_executable(solver_tests
   solver/core/random_test.cpp solver/core/structure_test.cpp
   solver/front/pareto_test.cpp solver/front/result_test.cpp
-  solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/structure_solve_test.cpp
+  solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
   solver/parallel/thread_pool_test.cpp

@@ -317,7 +317,12 @@ TEST(Cli, ATimedBlackboxRunStopsInsideAGeneration) {
                                  d.string());
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_LT(took, 4.5) << "a 3-s run (a generation of 50 trials on 1,200 targets takes seconds)";
+  // By the run's own clock (process start and the report excluded, which a
+  // loaded machine stretches): a generation of 50 trials on 1,200 targets
+  // takes seconds, so stopping only between generations would overshoot.
+  const double wall = nlohmann::json::parse(slurp(d / "front.json")).at("wall_time_s").get<double>();
+  EXPECT_LT(wall, 5.0) << "a 3-s run";  // 2.9-3.5 s measured on an idle machine, 4.2 s beside two other jobs
+  EXPECT_LT(took, 20.0);
   EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string() + " --problem " + problem.string()).code, 0);
 }
 

@@ -1,0 +1,139 @@
+#include "solver/inner/joint_sparse.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "fixtures/paper_space.hpp"
+#include "fixtures/problems.hpp"
+#include "model/kinematics.hpp"
+#include "solver/core/structure.hpp"
+#include "solver/inner/joint_tnlp.hpp"
+
+namespace rdopt::solver {
+namespace {
+using namespace rdopt::testing;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// FK targets of a design with a slide (S: q <= L) and a length run (F P ...):
+// the reduced chain, its targets and the generating lengths and joints.
+struct Fixture {
+  model::Chain D;
+  CanonicalStructure s;
+  model::Chain chain;
+  std::vector<model::Target> targets;
+  std::vector<Eigen::VectorXd> q_true;
+  std::vector<double> L_true;
+
+  explicit Fixture(int count)
+      : D(rdopt::testing::paper(), rdopt::testing::make_design("Y P S P F P", {0.1, 0.2, 0.2, 0.2, 0.05, 0.1}),
+          Eigen::Isometry3d::Identity(), model::ChainAxis::kPlusZ),
+        s(rdopt::testing::paper_space().canonicalize(D.types())),
+        chain(reduced_chain()) {
+    targets = as_targets(reachable_targets(D, count, 17, &q_true));
+    L_true = reduce_lengths(s, D.lengths());
+  }
+  model::Chain reduced_chain() const {
+    model::Design rd{s.reduced, {}};
+    for (auto t : s.reduced) rd.lengths.push_back(rdopt::testing::length_bounds(t).lower);
+    return rdopt::testing::paper_chain(rd, D.X_WB(), D.axis());
+  }
+  JointProblem problem(std::vector<double> costs = {}) const { return {&chain, targets, s.reduced_bounds, costs}; }
+  // Every length in its bounds, every joint in its limits at its module's length.
+  void expect_feasible(const JointSolution& sol) const {
+    for (std::size_t m = 0; m < sol.lengths.size(); ++m) {
+      EXPECT_GE(sol.lengths[m], s.reduced_bounds[m].lower);
+      EXPECT_LE(sol.lengths[m], s.reduced_bounds[m].upper);
+    }
+    for (const Eigen::VectorXd& q : sol.q) {
+      for (int j = 0; j < chain.num_joints(); ++j) {
+        const model::Interval lim = joint_limits_at(chain, s.reduced_bounds, j, sol.lengths[chain.joint_module(j)]);
+        EXPECT_GE(q[j], lim.lower);
+        EXPECT_LE(q[j], lim.upper);
+      }
+    }
+  }
+  // The largest pose error of a solution, by FK of the full design.
+  double worst_error(const JointSolution& sol) const {
+    const model::Chain at = rdopt::testing::paper_chain(model::Design{s.reduced, sol.lengths}, D.X_WB(), D.axis());
+    double worst = 0;
+    model::KinematicsData kd(at);
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      model::compute_pose_error(at, sol.q[t], targets[t], kd);
+      worst = std::max(worst, kd.e.norm());
+    }
+    return worst;
+  }
+};
+
+// Lengths 3 % off the generating ones, joints at the truth: back to zero error.
+TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
+  const Fixture f(40);
+  std::vector<double> L = f.L_true;
+  for (std::size_t m = 0; m < L.size(); ++m) L[m] *= m % 2 ? 0.97 : 1.03;
+  for (SchurSolver ls : {SchurSolver::kSparse, SchurSolver::kDense, SchurSolver::kIterative}) {
+    SCOPED_TRACE(static_cast<int>(ls));
+    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, kInf, {}}, {.linear_solver = ls});
+    EXPECT_EQ(sol.status, JointStatus::kSolved);
+    EXPECT_LT(sol.objective, 1e-16);
+    EXPECT_LT(f.worst_error(sol), 1e-8);
+    f.expect_feasible(sol);
+  }
+}
+
+// A budget below the generating lengths binds: the lengths' cost ends within
+// it exactly (and close to it), every bound holds, and the objective is below
+// the start's (the generating joints at the lengths scaled onto the budget),
+// with unequal length costs as well. (Against Ipopt from the same start, this
+// instance measured 0.0767 vs 0.0568 at equal lengths, and 6.4e-6 vs 3e-17
+// with the costs: docs/hybrid.md.)
+TEST(JointSparse, ABindingBudgetHoldsExactlyAndTheObjectiveDescends) {
+  const Fixture f(12);
+  for (const std::vector<double>& costs : {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
+    SCOPED_TRACE(costs.size());
+    ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
+    const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
+    double full = 0, lo = 0;
+    for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m], lo += c(m) * f.s.reduced_bounds[m].lower;
+    const double budget = 0.6 * full;
+    std::vector<double> L0 = f.L_true;  // the start, scaled onto the budget
+    for (std::size_t m = 0; m < L0.size(); ++m) {
+      L0[m] = f.s.reduced_bounds[m].lower + (budget - lo) / (full - lo) * (L0[m] - f.s.reduced_bounds[m].lower);
+    }
+    const model::Chain at = rdopt::testing::paper_chain(model::Design{f.s.reduced, L0}, f.D.X_WB(), f.D.axis());
+    model::KinematicsData kd(at);
+    double start_objective = 0;
+    for (std::size_t t = 0; t < f.targets.size(); ++t) {
+      Eigen::VectorXd q = f.q_true[t];
+      for (int j = 0; j < at.num_joints(); ++j) {
+        const model::Interval lim = joint_limits_at(f.chain, f.s.reduced_bounds, j, L0[f.chain.joint_module(j)]);
+        q[j] = std::clamp(q[j], lim.lower, lim.upper);
+      }
+      model::compute_pose_error(at, q, f.targets[t], kd);
+      start_objective += 0.5 * kd.e.squaredNorm();
+    }
+    const JointSolution sparse = solve_joint_sparse(f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
+    double spent = 0;
+    for (std::size_t m = 0; m < sparse.lengths.size(); ++m) spent += c(m) * sparse.lengths[m];
+    EXPECT_LE(spent, budget + 1e-12);
+    EXPECT_GT(spent, budget - 1e-4);
+    EXPECT_LT(sparse.objective, 0.5 * start_objective);
+    f.expect_feasible(sparse);
+  }
+}
+
+TEST(JointSparse, BadSizesAndOptionsAreRefused) {
+  const Fixture f(3);
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{{0.1}, f.q_true, kInf, {}}), std::invalid_argument);
+  EXPECT_THROW(solve_joint_sparse(f.problem({1.0}), JointStart{f.L_true, f.q_true, kInf, {}}), std::invalid_argument);
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.max_iterations = 0}),
+               std::invalid_argument);
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.budget_rounds = 0}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rdopt::solver
