@@ -75,19 +75,10 @@ JointStart feasible(const JointProblem& problem, const JointStart& s, bool least
   const model::Chain& chain = *problem.chain;
   const int M = chain.num_modules();
   JointStart out = s;
-  double lo_sum = 0, sum = 0;
   for (int m = 0; m < M; ++m) {
-    const double c = problem.length_costs.empty() ? 1.0 : problem.length_costs[m];
     out.lengths[m] = std::clamp(s.lengths[m], problem.length_bounds[m].lower, problem.length_bounds[m].upper);
-    lo_sum += c * problem.length_bounds[m].lower;
-    sum += c * out.lengths[m];
   }
-  if (least_squares && sum > s.length_budget) {
-    const double a = s.length_budget > lo_sum ? (s.length_budget - lo_sum) / (sum - lo_sum) : 0.0;
-    for (int m = 0; m < M; ++m) {
-      out.lengths[m] = problem.length_bounds[m].lower + a * (out.lengths[m] - problem.length_bounds[m].lower);
-    }
-  }
+  if (least_squares) scale_onto_budget(problem.length_bounds, problem.length_costs, s.length_budget, out.lengths);
   for (auto& q : out.q) {
     for (int j = 0; j < chain.num_joints(); ++j) {
       const model::Interval box = joint_limits_at(chain, problem.length_bounds, j, out.lengths[chain.joint_module(j)]);
@@ -98,6 +89,19 @@ JointStart feasible(const JointProblem& problem, const JointStart& s, bool least
 }
 
 }  // namespace
+
+void scale_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs, double budget,
+                       std::vector<double>& lengths) {
+  double lo = 0, total = 0;
+  for (std::size_t m = 0; m < lengths.size(); ++m) {
+    const double c = costs.empty() ? 1.0 : costs[m];
+    lo += c * bounds[m].lower;
+    total += c * lengths[m];
+  }
+  if (!(total > budget)) return;
+  const double a = budget > lo ? (budget - lo) / (total - lo) : 0.0;
+  for (std::size_t m = 0; m < lengths.size(); ++m) lengths[m] = bounds[m].lower + a * (lengths[m] - bounds[m].lower);
+}
 
 void JointNlpOptions::validate() const {
   auto require = [](bool ok, const std::string& what) {

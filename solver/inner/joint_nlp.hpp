@@ -89,6 +89,12 @@ struct JointSolution {
   JointStatus status = JointStatus::kFailed;
 };
 
+/// Lengths whose length cost sum c L exceeds `budget`, with their excess over
+/// the lower bounds scaled so that it is the budget (all at the lower bounds if
+/// even those cost more); others unchanged. `costs` empty: all 1.
+void scale_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs, double budget,
+                       std::vector<double>& lengths);
+
 /// Solves from (L0, q0). Throws std::invalid_argument on mismatched sizes.
 JointSolution solve_joint_nlp(const JointProblem& problem, const std::vector<double>& L0,
                               const std::vector<Eigen::VectorXd>& q0, const JointNlpOptions& options);

@@ -107,16 +107,6 @@ class BudgetResidual final : public ceres::CostFunction {
   double rho_ = 1.0, lambda_ = 0.0;
 };
 
-// Lengths whose cost exceeds the budget: their excess over the lower bounds
-// scaled so that sum c L is the budget.
-void onto_budget(const JointProblem& problem, const std::vector<double>& c, double budget, std::vector<double>& L) {
-  double lo = 0, total = 0;
-  for (std::size_t m = 0; m < L.size(); ++m) lo += c[m] * problem.length_bounds[m].lower, total += c[m] * L[m];
-  if (!(total > budget)) return;
-  const double a = budget > lo ? (budget - lo) / (total - lo) : 0.0;
-  for (std::size_t m = 0; m < L.size(); ++m) L[m] = problem.length_bounds[m].lower + a * (L[m] - problem.length_bounds[m].lower);
-}
-
 ceres::LinearSolverType linear_solver(SchurSolver s) {
   switch (s) {
     case SchurSolver::kDense: return ceres::DENSE_SCHUR;
@@ -153,7 +143,7 @@ class SparseJointSolve {
   void start_variables() {
     L_.resize(M());
     for (int m = 0; m < M(); ++m) L_[m] = std::clamp(start_.lengths[m], p_.length_bounds[m].lower, p_.length_bounds[m].upper);
-    onto_budget(p_, c_, start_.length_budget, L_);
+    scale_onto_budget(p_.length_bounds, c_, start_.length_budget, L_);
     box_.resize(nq());
     for (int j = 0; j < nq(); ++j) {
       box_[j] = param_.proportional(j) ? chain_.proportional_range(j) : joint_box(chain_, p_.length_bounds, j);
@@ -251,7 +241,7 @@ class SparseJointSolve {
   // The lengths onto the budget, q from x within the limits at those lengths,
   // and the objective there.
   void solution(JointSolution& out) {
-    onto_budget(p_, c_, start_.length_budget, L_);
+    scale_onto_budget(p_.length_bounds, c_, start_.length_budget, L_);
     out.lengths = L_;
     out.objective = 0;
     model::KinematicsData kd(chain_);

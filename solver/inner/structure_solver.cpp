@@ -170,13 +170,7 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
 // L with its excess over the lower bounds scaled so that its length cost is
 // at most eps.
 std::vector<double> StructureSolver::within_budget(std::vector<double> L, double eps) const {
-  const double lo = lower_cost(), total = cost(L);
-  if (total > eps) {
-    const double a = eps > lo ? (eps - lo) / (total - lo) : 0.0;
-    for (std::size_t m = 0; m < L.size(); ++m) {
-      L[m] = s_.reduced_bounds[m].lower + a * (L[m] - s_.reduced_bounds[m].lower);
-    }
-  }
+  scale_onto_budget(s_.reduced_bounds, s_.reduced_length_costs, eps, L);
   return L;
 }
 
