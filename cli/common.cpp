@@ -113,6 +113,13 @@ int resolve_workers(int requested) {
   return n == 0 ? 1 : static_cast<int>(std::min<unsigned>(n, kMaxWorkers));
 }
 
+solver::NlpPath parse_nlp_path(const std::string& text) {
+  if (text == "auto") return solver::NlpPath::kAuto;
+  if (text == "ipopt") return solver::NlpPath::kIpopt;
+  if (text == "sparse") return solver::NlpPath::kSparse;
+  throw UserError("--nlp must be auto, ipopt or sparse, got '" + text + "'");
+}
+
 solver::IkBackend parse_ik_backend(const std::string& text) {
   if (text == "lm") return solver::IkBackend::kLevenbergMarquardt;
   if (text == "ceres") return solver::IkBackend::kCeres;

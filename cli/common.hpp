@@ -11,6 +11,7 @@
 #include "model/chain.hpp"
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/inner/structure_solve.hpp"
 
 namespace rdopt::cli {
 
@@ -40,6 +41,8 @@ int resolve_workers(int requested);
 
 /// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
 solver::IkBackend parse_ik_backend(const std::string& text);
+/// --nlp: auto, ipopt or sparse.
+solver::NlpPath parse_nlp_path(const std::string& text);
 
 /// The hypervolume of the problem's reference front (its `reference_front`
 /// file), if it names one that exists, parses, and uses the same reference

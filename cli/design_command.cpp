@@ -24,6 +24,8 @@ struct DesignArgs {
   solver::StructureSolveOptions solve;
   std::string ik_backend = "lm";
   bool thorough = false;
+  int threads = 0;
+  std::string nlp = "auto";
 };
 
 void run_design(const DesignArgs& a) {
@@ -48,6 +50,11 @@ void run_design(const DesignArgs& a) {
   o.ik.backend = parse_ik_backend(a.ik_backend);
   o.ipopt_print_level = a.solve.ipopt_print_level;
   o.ipopt_options = a.solve.ipopt_options;
+  o.nlp = parse_nlp_path(a.nlp);
+  if (a.threads < 0 || a.threads > 256) {
+    throw UserError("--threads must be from 1 to 256 (0: one per core), got " + std::to_string(a.threads));
+  }
+  o.threads = resolve_workers(a.threads);
   for (const std::string& item : o.ipopt_options) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
@@ -72,10 +79,15 @@ void run_design(const DesignArgs& a) {
     std::printf(", length cost in [%s, %s]", fixed(s.min_length_cost(), 3).c_str(), fixed(s.max_length_cost(), 3).c_str());
   }
   std::printf("\n");
-  std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), IK refinement %.1f ms, "
-              "%.1f ms in all%s\n\n",
-              f.points.size(), f.points.size() == 1 ? "" : "s", f.summary.nlp_solves, f.summary.nlp_iterations, f.summary.nlp_time_s * 1e3, f.summary.ik_time_s * 1e3,
-              f.summary.wall_time_s * 1e3, f.summary.timed_out ? ", time limit" : "");
+  const solver::StructureSolveSummary& sum = f.summary;
+  std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), ", f.points.size(),
+              f.points.size() == 1 ? "" : "s", sum.nlp_solves, sum.nlp_iterations, sum.nlp_time_s * 1e3);
+  if (sum.sparse_solves > 0) {
+    std::printf("%d sparse solves (%d Ceres iterations, %.1f ms), ", sum.sparse_solves, sum.sparse_iterations,
+                sum.sparse_time_s * 1e3);
+  }
+  std::printf("IK refinement %.1f ms, %.1f ms in all%s\n\n", sum.ik_time_s * 1e3, sum.wall_time_s * 1e3,
+              sum.timed_out ? ", time limit" : "");
   std::printf("  %-9s %-9s %-9s  %s\n", "E_length", "E_task", "E_design", "lengths [m]");
   for (const auto& p : f.points) {
     std::string lengths;
@@ -144,6 +156,12 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--ipopt-option", args->solve.ipopt_options,
                   "An Ipopt option NAME=VALUE over rdopt's own, e.g. mumps_pivot_order=2 (repeatable)");
+  cmd->add_option("--nlp", args->nlp,
+                  "The sweep's least-squares solver: ipopt, sparse (Ceres, Schur complement) or auto (by targets)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "Threads of the per-pose refinement and the sparse solves (0: one per core; same result on any)")
+      ->capture_default_str();
   cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->footer(

@@ -32,6 +32,7 @@ struct SolveArgs {
   int workers = 0;
   int starts = solver::IkOptions{}.max_starts;
   std::string ik_backend = "lm";
+  std::string nlp = "auto";
   std::string resume;  // a run folder to continue
   std::vector<std::string> given;  // the options given on the command line
 };
@@ -47,7 +48,8 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
           {"seed", std::to_string(a.seed)},
           {"workers", std::to_string(a.workers)},
           {"starts", std::to_string(a.starts)},
-          {"ik_backend", a.ik_backend}};
+          {"ik_backend", a.ik_backend},
+          {"nlp", a.nlp}};
 }
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
@@ -204,6 +206,8 @@ RunState resume_settings(SolveArgs& a) {
   a.workers = stored<int>(run, a.resume, "workers", [](const std::string& v) { return std::stoi(v); });
   a.starts = stored<int>(run, a.resume, "starts", [](const std::string& v) { return std::stoi(v); });
   a.ik_backend = stored<std::string>(run, a.resume, "ik_backend", text);
+  if (!run.meta.count("nlp")) run.meta["nlp"] = "ipopt";  // runs from before --nlp: Ipopt was the only path
+  a.nlp = stored<std::string>(run, a.resume, "nlp", text);
   const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
   a.time = in_force.seconds.value_or(a.time);
   (method_of(a) == solver::Method::kBlackBox ? a.trials : a.structures) = in_force.count;
@@ -246,6 +250,7 @@ void check_settings(const SolveArgs& a) {
   }
   if (a.starts < 1) throw UserError("--starts must be at least 1");
   parse_ik_backend(a.ik_backend);
+  parse_nlp_path(a.nlp);
 }
 
 // A new run's folder and store, or a resumed run's store (locked), with the
@@ -288,6 +293,7 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
   o.workers = workers;
   o.ik_starts = a.starts;
   o.ik_backend = parse_ik_backend(a.ik_backend);
+  o.nlp = parse_nlp_path(a.nlp);
   o.store = &evaluations;
   o.elapsed_offset_s = run.offset_s;
   o.on_progress = [&](const solver::SearchProgress& p) {
@@ -371,6 +377,9 @@ void add_solve_command(CLI::App& app) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
+      ->capture_default_str();
+  cmd->add_option("--nlp", args->nlp,
+                  "The hybrid's least-squares solver: ipopt, sparse (Ceres, Schur complement) or auto (by targets)")
       ->capture_default_str();
   cmd->footer(
       "Examples:\n"

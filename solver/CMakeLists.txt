@@ -1,6 +1,6 @@
 # rdopt::solver - the pipeline from one structure to a whole front, one
 # folder per stage, each using only the stages listed before it:
-#   core/      the structure space (canonical forms) and seeded random numbers
+#   core/      the structure space (canonical forms), seeded random numbers, a thread pool
 #   front/     Pareto tools, hypervolume, result files, verification
 #   inner/     the solve of one structure: per-pose IK, the joint NLP, its front
 #   parallel/  thread and process pools, the jobs workers run, the store interface
@@ -13,10 +13,10 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rdopt_solver
-  core/structure.cpp
+  core/structure.cpp core/thread_pool.cpp
   front/pareto.cpp front/result.cpp front/search_result.cpp front/verify.cpp
   inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp inner/structure_solve.cpp inner/structure_solver.cpp inner/warm_start.cpp
-  parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp parallel/thread_pool.cpp
+  parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)

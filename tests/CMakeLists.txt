@@ -23,7 +23,7 @@ add_executable(solver_tests
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
-  solver/parallel/thread_pool_test.cpp
+  solver/core/thread_pool_test.cpp
   solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
   solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp
   solver/search/search_test.cpp)

@@ -76,35 +76,103 @@ class TargetResidual final : public ceres::CostFunction {
   mutable Eigen::VectorXd q_;
 };
 
-// The augmented Lagrangian's term of the budget g(L) = sum c L - budget <= 0:
-// (rho / 2) max(0, g + lambda / rho)^2, as the residual sqrt(rho) max(0, g + lambda / rho).
-class BudgetResidual final : public ceres::CostFunction {
+// The lengths' budget as a manifold: the lengths with sum c L = budget within
+// their bounds. Its tangent space is the hyperplane c . d = 0 over the free
+// lengths (the fixed ones, lower = upper, do not move), with an orthonormal
+// basis B; a step x + B delta is projected back onto the bounds along c
+// (L_m = clamp(y_m - lambda c_m), lambda such that the budget holds), so every
+// point Ceres visits is feasible. Lengths held at a bound (the solve's active
+// set) are left out of the tangent space, where a projected step would stall.
+class BudgetManifold final : public ceres::Manifold {
  public:
-  BudgetResidual(std::vector<double> costs, double budget) : c_(std::move(costs)), budget_(budget) {
-    set_num_residuals(1);
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(c_.size()));
-  }
-  void set(double rho, double lambda) { rho_ = rho, lambda_ = lambda; }
-  double g(const double* L) const {
-    double sum = 0;
-    for (std::size_t m = 0; m < c_.size(); ++m) sum += c_[m] * L[m];
-    return sum - budget_;
+  /// `held[m]`: length m stays where it is (at the bound it reached).
+  BudgetManifold(const std::vector<model::Interval>& bounds, const std::vector<double>& costs, double budget,
+                 const std::vector<char>& held)
+      : bounds_(bounds), c_(costs), budget_(budget) {
+    const int M = static_cast<int>(bounds.size());
+    for (int m = 0; m < M; ++m) {
+      if (bounds[m].lower < bounds[m].upper && !held[m]) free_.push_back(m);
+    }
+    const int F = static_cast<int>(free_.size());
+    Eigen::VectorXd v(F);
+    for (int i = 0; i < F; ++i) v[i] = c_[free_[i]];
+    basis_ = Eigen::MatrixXd::Zero(M, std::max(F - 1, 0));
+    if (F < 2) return;
+    // A Householder reflection maps v onto e_1; its other columns span v's complement.
+    const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(v).householderQ();
+    for (int i = 0; i < F; ++i) basis_.row(free_[i]) = Q.row(i).tail(F - 1);
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const double shifted = g(parameters[0]) + lambda_ / rho_;
-    const double s = std::sqrt(rho_);
-    residuals[0] = shifted > 0 ? s * shifted : 0.0;
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      for (std::size_t m = 0; m < c_.size(); ++m) jacobians[0][m] = shifted > 0 ? s * c_[m] : 0.0;
-    }
+  int AmbientSize() const override { return static_cast<int>(bounds_.size()); }
+  int TangentSize() const override { return static_cast<int>(basis_.cols()); }
+
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    const int M = AmbientSize();
+    Eigen::Map<Eigen::VectorXd> y(x_plus_delta, M);
+    y = Eigen::Map<const Eigen::VectorXd>(x, M) + basis_ * Eigen::Map<const Eigen::VectorXd>(delta, TangentSize());
+    project(y.data());
+    return true;
+  }
+  bool PlusJacobian(const double*, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, AmbientSize(),
+                                                                                          TangentSize()) = basis_;
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    const int M = AmbientSize();
+    Eigen::Map<Eigen::VectorXd>(y_minus_x, TangentSize()) =
+        basis_.transpose() * (Eigen::Map<const Eigen::VectorXd>(y, M) - Eigen::Map<const Eigen::VectorXd>(x, M));
+    return true;
+  }
+  bool MinusJacobian(const double*, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, TangentSize(),
+                                                                                          AmbientSize()) =
+        basis_.transpose();
     return true;
   }
 
+  /// y's free lengths moved along c onto the budget within their bounds: the
+  /// exact root of the piecewise-linear sum c clamp(y - lambda c) = budget (all
+  /// at a bound if the budget lies outside the bounds' range).
+  void project(double* y) const {
+    double target = budget_;
+    for (int m = 0; m < AmbientSize(); ++m) {
+      if (std::find(free_.begin(), free_.end(), m) == free_.end()) target -= c_[m] * y[m];
+    }
+    const auto spent = [&](double lambda) {
+      double sum = 0;
+      for (int m : free_) sum += c_[m] * std::clamp(y[m] - lambda * c_[m], bounds_[m].lower, bounds_[m].upper);
+      return sum;
+    };
+    std::vector<double> breaks;
+    for (int m : free_) {
+      if (c_[m] == 0) continue;
+      breaks.push_back((y[m] - bounds_[m].upper) / c_[m]);
+      breaks.push_back((y[m] - bounds_[m].lower) / c_[m]);
+    }
+    double lambda = 0;
+    if (!breaks.empty()) {
+      std::sort(breaks.begin(), breaks.end());  // spent() falls from its top (first) to its bottom (last)
+      if (target >= spent(breaks.front())) {
+        lambda = breaks.front();
+      } else if (target <= spent(breaks.back())) {
+        lambda = breaks.back();
+      } else {
+        std::size_t k = 1;
+        while (spent(breaks[k]) > target) ++k;  // target within [spent(breaks[k]), spent(breaks[k - 1]))
+        const double a = breaks[k - 1], b = breaks[k], sa = spent(a), sb = spent(b);
+        lambda = sa == sb ? a : a + (sa - target) / (sa - sb) * (b - a);
+      }
+    }
+    for (int m : free_) y[m] = std::clamp(y[m] - lambda * c_[m], bounds_[m].lower, bounds_[m].upper);
+  }
+
  private:
-  std::vector<double> c_;
+  const std::vector<model::Interval>& bounds_;
+  const std::vector<double>& c_;
   double budget_;
-  double rho_ = 1.0, lambda_ = 0.0;
+  std::vector<int> free_;
+  Eigen::MatrixXd basis_;
 };
 
 ceres::LinearSolverType linear_solver(SchurSolver s) {
@@ -116,8 +184,12 @@ ceres::LinearSolverType linear_solver(SchurSolver s) {
   return ceres::SPARSE_SCHUR;
 }
 
-// One solve: the variables, the Ceres problem over them, and the
-// augmented-Lagrangian rounds on the budget.
+// One solve: the variables, a Ceres problem over them per round, and the
+// rounds on the budget. A budget that binds is a manifold of the lengths
+// (BudgetManifold), one that does not is dropped (the lengths keep their
+// boxes); a round ends by checking which was right: a binding budget whose
+// multiplier comes out negative (the objective wants a shorter design) is
+// dropped, a dropped one that the lengths exceed binds.
 class SparseJointSolve {
  public:
   SparseJointSolve(const JointProblem& problem, const JointStart& start, const SparseJointOptions& o)
@@ -126,8 +198,33 @@ class SparseJointSolve {
 
   JointSolution run() {
     start_variables();
-    build();
-    JointSolution out = minimize();
+    for (std::size_t t = 0; t < p_.targets.size(); ++t) {
+      residuals_.push_back(std::make_unique<TargetResidual>(chain_, p_.targets[t], weight(t)));
+    }
+    held_L_.assign(static_cast<std::size_t>(M()), 0);
+    held_x_.assign(T(), std::vector<char>(static_cast<std::size_t>(nq()), 0));
+    JointSolution out;
+    bool binding = budgeted() && cost(L_) >= start_.length_budget - o_.budget_tolerance;
+    for (int round = 0; round < o_.active_set_rounds; ++round) {
+      if (binding) {
+        budget_ = std::make_unique<BudgetManifold>(p_.length_bounds, c_, start_.length_budget, held_L_);
+        budget_->project(L_.data());
+      }
+      if (!minimize(binding, out)) break;
+      gradients();
+      double mu = 0;  // the budget's multiplier
+      if (budgeted() && !binding && cost(L_) > start_.length_budget + o_.budget_tolerance) {
+        binding = true;  // the lengths exceed a budget thought slack
+        held_L_.assign(held_L_.size(), 0);
+        continue;
+      }
+      if (binding && (mu = multiplier()) < 0) {
+        binding = false;  // the objective wants a shorter design: the budget does not bind
+        held_L_.assign(held_L_.size(), 0);
+        continue;
+      }
+      if (!update_holds(mu)) break;
+    }
     solution(out);
     return out;
   }
@@ -135,8 +232,16 @@ class SparseJointSolve {
  private:
   int M() const { return chain_.num_modules(); }
   int nq() const { return chain_.num_joints(); }
+  std::size_t T() const { return p_.targets.size(); }
+  double* x(std::size_t t) { return xs_.data() + t * static_cast<std::size_t>(nq()); }
+  const double* x(std::size_t t) const { return xs_.data() + t * static_cast<std::size_t>(nq()); }
   double weight(std::size_t t) const { return start_.weights.empty() ? 1.0 : start_.weights[t]; }
   bool budgeted() const { return std::isfinite(start_.length_budget); }
+  double cost(const std::vector<double>& L) const {
+    double sum = 0;
+    for (int m = 0; m < M(); ++m) sum += c_[m] * L[m];
+    return sum;
+  }
 
   // L clamped into its bounds and scaled onto the budget (as the Ipopt path
   // starts), x_t clamped into the joints' boxes.
@@ -148,49 +253,67 @@ class SparseJointSolve {
     for (int j = 0; j < nq(); ++j) {
       box_[j] = param_.proportional(j) ? chain_.proportional_range(j) : joint_box(chain_, p_.length_bounds, j);
     }
-    x_.assign(p_.targets.size(), std::vector<double>(static_cast<std::size_t>(nq())));
-    for (std::size_t t = 0; t < x_.size(); ++t) {
+    xs_.assign(p_.targets.size() * static_cast<std::size_t>(nq()), 0.0);
+    for (std::size_t t = 0; t < T(); ++t) {
       for (int j = 0; j < nq(); ++j) {
         const double v = param_.proportional(j) ? start_.q[t][j] / L_[chain_.joint_module(j)] : start_.q[t][j];
-        x_[t][j] = std::clamp(v, box_[j].lower, box_[j].upper);
+        x(t)[j] = std::clamp(v, box_[j].lower, box_[j].upper);
       }
     }
   }
 
-  // The length block (bounded; fixed lengths held by a subset manifold, as a
-  // box needs an interior), a joint block and a residual per target, the
-  // budget's residual; the joint blocks are eliminated first.
-  void build() {
-    cp_.AddParameterBlock(L_.data(), M());
-    std::vector<int> fixed;
-    for (int m = 0; m < M(); ++m) {
-      if (p_.length_bounds[m].lower == p_.length_bounds[m].upper) {
-        fixed.push_back(m);
-        continue;
+  // The round's problem: the length block (on the budget's manifold, or
+  // boxed), a boxed joint block and a residual per target; the joint blocks
+  // are eliminated first. Fixed lengths and the held variables stay where
+  // they are (subset manifolds: a box needs an interior).
+  void build(ceres::Problem& cp, bool binding) {
+    manifolds_.clear();
+    cp.AddParameterBlock(L_.data(), M());
+    if (binding) {
+      if (budget_->TangentSize() == 0) {
+        cp.SetParameterBlockConstant(L_.data());
+      } else {
+        cp.SetManifold(L_.data(), budget_.get());
       }
-      cp_.SetParameterLowerBound(L_.data(), m, p_.length_bounds[m].lower);
-      cp_.SetParameterUpperBound(L_.data(), m, p_.length_bounds[m].upper);
-    }
-    if (static_cast<int>(fixed.size()) == M()) {
-      cp_.SetParameterBlockConstant(L_.data());
-    } else if (!fixed.empty()) {
-      cp_.SetManifold(L_.data(), new ceres::SubsetManifold(M(), fixed));
+    } else {
+      std::vector<int> fixed;
+      for (int m = 0; m < M(); ++m) {
+        if (p_.length_bounds[m].lower == p_.length_bounds[m].upper || held_L_[m]) {
+          fixed.push_back(m);
+          continue;
+        }
+        cp.SetParameterLowerBound(L_.data(), m, p_.length_bounds[m].lower);
+        cp.SetParameterUpperBound(L_.data(), m, p_.length_bounds[m].upper);
+      }
+      hold(cp, L_.data(), M(), fixed);
     }
     ordering_ = std::make_shared<ceres::ParameterBlockOrdering>();
-    for (std::size_t t = 0; t < x_.size(); ++t) {
-      cp_.AddParameterBlock(x_[t].data(), nq());
+    for (std::size_t t = 0; t < T(); ++t) {
+      cp.AddParameterBlock(x(t), nq());
+      std::vector<int> fixed;
       for (int j = 0; j < nq(); ++j) {
-        cp_.SetParameterLowerBound(x_[t].data(), j, box_[j].lower);
-        cp_.SetParameterUpperBound(x_[t].data(), j, box_[j].upper);
+        if (held_x_[t][j]) {
+          fixed.push_back(j);
+          continue;
+        }
+        cp.SetParameterLowerBound(x(t), j, box_[j].lower);
+        cp.SetParameterUpperBound(x(t), j, box_[j].upper);
       }
-      ordering_->AddElementToGroup(x_[t].data(), 0);
-      cp_.AddResidualBlock(new TargetResidual(chain_, p_.targets[t], weight(t)), nullptr, L_.data(), x_[t].data());
+      hold(cp, x(t), nq(), fixed);
+      ordering_->AddElementToGroup(x(t), 0);
+      cp.AddResidualBlock(residuals_[t].get(), nullptr, L_.data(), x(t));
     }
     ordering_->AddElementToGroup(L_.data(), 1);
-    if (budgeted()) {
-      budget_ = new BudgetResidual(c_, start_.length_budget);
-      cp_.AddResidualBlock(budget_, nullptr, L_.data());
+  }
+
+  void hold(ceres::Problem& cp, double* block, int size, const std::vector<int>& fixed) {
+    if (fixed.empty()) return;
+    if (static_cast<int>(fixed.size()) == size) {
+      cp.SetParameterBlockConstant(block);
+      return;
     }
+    manifolds_.push_back(std::make_unique<ceres::SubsetManifold>(size, fixed));
+    cp.SetManifold(block, manifolds_.back().get());
   }
 
   ceres::Solver::Options solver_options() const {
@@ -208,34 +331,79 @@ class SparseJointSolve {
     return so;
   }
 
-  // Levenberg-Marquardt rounds; between them the budget's multiplier is
-  // updated, and its penalty raised where the excess shrinks too slowly.
-  // Done once the budget holds and the multiplier is complementary to it (a
-  // positive multiplier on a slack budget still pulls the lengths in).
-  JointSolution minimize() {
-    const ceres::Solver::Options so = solver_options();
-    JointSolution out;
-    double rho = 1.0, lambda = 0.0, last_g = 0.0;
-    for (int round = 0; round < o_.budget_rounds; ++round) {
-      if (budget_) budget_->set(rho, lambda);
-      ceres::Solver::Summary summary;
-      ceres::Solve(so, &cp_, &summary);
-      out.iterations += static_cast<int>(summary.iterations.size());
-      if (summary.termination_type == ceres::FAILURE) {
-        out.status = JointStatus::kFailed;
-        break;
-      }
-      out.status = summary.termination_type == ceres::CONVERGENCE ? JointStatus::kSolved : JointStatus::kIterationLimit;
-      if (!budget_) break;
-      const double g = budget_->g(L_.data());
-      const double next = std::max(0.0, lambda + rho * g);
-      const bool done = g <= o_.budget_tolerance && (next == 0.0 || g >= -o_.budget_tolerance);
-      lambda = next;
-      if (done) break;
-      if (g > o_.budget_tolerance && round > 0 && g > 0.25 * last_g) rho *= 10.0;
-      last_g = std::max(g, 0.0);
+  // One round's Levenberg-Marquardt; false if Ceres failed.
+  bool minimize(bool binding, JointSolution& out) {
+    ceres::Problem::Options po;
+    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem cp(po);
+    build(cp, binding);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options(), &cp, &summary);
+    out.iterations += static_cast<int>(summary.iterations.size());
+    if (summary.termination_type == ceres::FAILURE) {
+      out.status = JointStatus::kFailed;
+      return false;
     }
-    return out;
+    out.status = summary.termination_type == ceres::CONVERGENCE ? JointStatus::kSolved : JointStatus::kIterationLimit;
+    return true;
+  }
+
+  static bool at_lower(double v, const model::Interval& b) { return v <= b.lower + 1e-9 * (1.0 + b.upper - b.lower); }
+  static bool at_upper(double v, const model::Interval& b) { return v >= b.upper - 1e-9 * (1.0 + b.upper - b.lower); }
+
+  // The objective's gradient in L and in every x_t at the current point.
+  void gradients() {
+    g_L_ = Eigen::VectorXd::Zero(M());
+    g_x_.resize(T());
+    Eigen::Matrix<double, 6, 1> r;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> JL(6, M()), Jx(6, nq());
+    for (std::size_t t = 0; t < T(); ++t) {
+      const double* params[] = {L_.data(), x(t)};
+      double* jacobians[] = {JL.data(), Jx.data()};
+      residuals_[t]->Evaluate(params, r.data(), jacobians);
+      g_L_ += JL.transpose() * r;
+      g_x_[t] = Jx.transpose() * r;
+    }
+  }
+
+  // The budget's multiplier mu from the stationarity g + mu c = 0 of the
+  // lengths that are free, unheld and off their bounds (least squares); 0 if
+  // there are none.
+  double multiplier() const {
+    double cg = 0, cc = 0;
+    for (int m = 0; m < M(); ++m) {
+      const model::Interval& b = p_.length_bounds[m];
+      if (held_L_[m] || at_lower(L_[m], b) || at_upper(L_[m], b)) continue;
+      cg += c_[m] * g_L_[m], cc += c_[m] * c_[m];
+    }
+    return cc > 0 ? -cg / cc : 0.0;
+  }
+
+  // The active sets: a variable at or near a bound (within kNear of its
+  // range: a projected step stalls short of it) is held on it if the
+  // Lagrangian's gradient (the objective's, plus mu c for the lengths) pushes
+  // it outwards, released if it pulls it inwards. True if either set changed.
+  bool update_holds(double mu) {
+    constexpr double kNear = 1e-6;
+    bool changed = false;
+    const auto update = [&changed](char& held, double& v, const model::Interval& b, double pull) {
+      const double near = kNear * (b.upper - b.lower);
+      const bool lower = v <= b.lower + near && pull >= 0, upper = v >= b.upper - near && pull <= 0;
+      const char next = lower || upper;
+      if (next) v = lower ? b.lower : b.upper;
+      changed |= next != held;
+      held = next;
+    };
+    for (int m = 0; m < M(); ++m) {
+      if (p_.length_bounds[m].lower < p_.length_bounds[m].upper) {
+        update(held_L_[m], L_[m], p_.length_bounds[m], g_L_[m] + mu * c_[m]);
+      }
+    }
+    for (std::size_t t = 0; t < T(); ++t) {
+      for (int j = 0; j < nq(); ++j) update(held_x_[t][j], x(t)[j], box_[j], g_x_[t][j]);
+    }
+    return changed;
   }
 
   // The lengths onto the budget, q from x within the limits at those lengths,
@@ -245,11 +413,11 @@ class SparseJointSolve {
     out.lengths = L_;
     out.objective = 0;
     model::KinematicsData kd(chain_);
-    for (std::size_t t = 0; t < x_.size(); ++t) {
+    for (std::size_t t = 0; t < T(); ++t) {
       Eigen::VectorXd q(nq());
       for (int j = 0; j < nq(); ++j) {
         const model::Interval lim = joint_limits_at(chain_, p_.length_bounds, j, L_[chain_.joint_module(j)]);
-        q[j] = std::clamp(param_.q(j, L_.data(), x_[t].data()), lim.lower, lim.upper);
+        q[j] = std::clamp(param_.q(j, L_.data(), x(t)), lim.lower, lim.upper);
       }
       model::compute_pose_error(chain_, std::span<const double>(L_), q, p_.targets[t], kd);
       out.objective += 0.5 * weight(t) * kd.e.squaredNorm();
@@ -264,11 +432,19 @@ class SparseJointSolve {
   const JointParametrisation param_;
   const std::vector<double> c_;
   std::vector<double> L_;
-  std::vector<std::vector<double>> x_;
+  // Every target's x_t, in target order in one buffer: Ceres orders the
+  // eliminated blocks by address, so this keeps its order (and the result's
+  // last bits) independent of where the allocator puts them.
+  std::vector<double> xs_;
   std::vector<model::Interval> box_;
-  ceres::Problem cp_;
+  std::vector<std::unique_ptr<TargetResidual>> residuals_;
+  std::unique_ptr<BudgetManifold> budget_;
+  std::vector<std::unique_ptr<ceres::Manifold>> manifolds_;  // this round's subset manifolds
+  std::vector<char> held_L_;                                 // the active sets
+  std::vector<std::vector<char>> held_x_;
+  Eigen::VectorXd g_L_;                                      // the objective's gradient
+  std::vector<Eigen::VectorXd> g_x_;
   std::shared_ptr<ceres::ParameterBlockOrdering> ordering_;
-  BudgetResidual* budget_ = nullptr;  // owned by cp_
 };
 
 }  // namespace
@@ -280,7 +456,7 @@ void SparseJointOptions::validate() const {
   require(max_iterations >= 1, "max_iterations must be at least 1");
   require(function_tolerance >= 0 && gradient_tolerance >= 0 && parameter_tolerance >= 0,
           "the tolerances must not be negative");
-  require(budget_rounds >= 1, "budget_rounds must be at least 1");
+  require(active_set_rounds >= 1, "active_set_rounds must be at least 1");
   require(budget_tolerance > 0, "budget_tolerance must be > 0");
   require(threads >= 1 && threads <= 256, "threads must be from 1 to 256");
 }

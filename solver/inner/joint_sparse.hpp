@@ -10,10 +10,13 @@
 // a Schur complement eliminates every target's block onto the lengths (the
 // targets are the points, the lengths the one camera). A joint whose range is
 // proportional to its module's length is solved as the fraction u = q / L in
-// [a, b], which makes its limits a box; the length budget, the one coupled
-// constraint, by an augmented Lagrangian on it, and the lengths are scaled onto
-// it at the end, so a solution never exceeds it. Thread-safe (Ceres; one
-// problem per call).
+// [a, b], which makes its limits a box. The length budget, the one coupled
+// constraint, is exact: where it binds, the lengths move on the manifold
+// sum c L = budget within their bounds (a step is projected back onto them);
+// where it does not (its multiplier would be negative), the lengths keep
+// their boxes alone. Bounds are active sets over a few solves (see
+// SparseJointOptions::active_set_rounds). Thread-safe (Ceres; one problem per
+// call).
 #pragma once
 
 #include <vector>
@@ -32,13 +35,18 @@ enum class SchurSolver {
 struct SparseJointOptions {
   SchurSolver linear_solver = SchurSolver::kSparse;
   int max_iterations = 100;       ///< Levenberg-Marquardt iterations per round
-  double function_tolerance = 1e-12;
-  double gradient_tolerance = 1e-12;
+  /// Ceres's convergence tests. Tight: a front's E_task moves with the
+  /// lengths at first order, and looser tests left points short of Ipopt's.
+  double function_tolerance = 1e-15;
+  double gradient_tolerance = 1e-15;
   double parameter_tolerance = 1e-12;
-  /// Augmented-Lagrangian rounds on the length budget (a budget that does
-  /// not bind ends after the first).
-  int budget_rounds = 10;
-  /// The budget counts as met once sum c L - budget is below this (the final
+  /// Levenberg-Marquardt solves, each on fixed active sets (the variables
+  /// held at their bounds, the budget binding or not), each correcting the
+  /// sets the last one ended with; done once they stay. Ceres projects steps
+  /// onto boxes, which stalls at a bound the objective pushes against: held
+  /// variables leave the step, the others move freely.
+  int active_set_rounds = 8;
+  /// The budget binds once sum c L exceeds it by more than this (a final
   /// scaling removes the rest).
   double budget_tolerance = 1e-9;
   int threads = 1;  ///< Ceres's threads for one problem

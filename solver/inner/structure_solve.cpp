@@ -153,11 +153,22 @@ StructureFront StructureSolver::run_rigid() {
   return finish();
 }
 
+const char* to_string(NlpPath p) {
+  switch (p) {
+    case NlpPath::kIpopt: return "ipopt";
+    case NlpPath::kSparse: return "sparse";
+    case NlpPath::kAuto: break;
+  }
+  return "auto";
+}
+
 void StructureSolveOptions::validate() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("StructureSolveOptions: ") + what);
   };
   require(sweep_points >= 1, "sweep_points must be at least 1");
+  require(sparse_from_targets >= 1, "sparse_from_targets must be at least 1");
+  require(threads >= 1 && threads <= 256, "threads must be from 1 to 256");
   require(adaptive_points >= 0, "adaptive_points must not be negative");
   require(reweight_rounds >= 0, "reweight_rounds must not be negative");
   require(top_reweight_rounds >= -1, "top_reweight_rounds must be -1 or more");

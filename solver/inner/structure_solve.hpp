@@ -34,6 +34,12 @@
 
 namespace rdopt::solver {
 
+/// Which solver takes the least squares of the sweep: Ipopt (all points of a
+/// batch in one NLP) or the sparse Levenberg-Marquardt (joint_sparse.hpp, one
+/// problem per point); kAuto picks by the number of targets.
+enum class NlpPath { kAuto, kIpopt, kSparse };
+const char* to_string(NlpPath p);
+
 struct StructureSolveOptions {
   int sweep_points = 8;     ///< epsilon values below the long end (first batch)
   int adaptive_points = 6;  ///< points of the adaptive second batch (0: none)
@@ -77,6 +83,15 @@ struct StructureSolveOptions {
   int ipopt_print_level = 0;
   /// Ipopt options "name=value" applied over rdopt's own (joint_nlp.hpp).
   std::vector<std::string> ipopt_options = {};
+  NlpPath nlp = NlpPath::kAuto;
+  /// kAuto's switch-over: the sparse path from this many targets on. It
+  /// measured 1.8-2.7x faster than Ipopt from 27 to 1,000 targets, with the
+  /// same fronts (bench/README.md); below, where every shipped task lies,
+  /// Ipopt stays until the hybrid's runs are compared on both.
+  int sparse_from_targets = 27;
+  /// Threads of the per-pose refinement and of the sparse solves (Ipopt's
+  /// stay on the calling thread). The result does not depend on them.
+  int threads = 1;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -87,7 +102,7 @@ void fields(V& v, T& o) {
   v(o.sweep_points, o.adaptive_points, o.reweight_rounds, o.top_reweight_rounds, o.reweight_stop, o.reweight_delta);
   v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
   v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.time_budget, o.seed, o.rigid_points);
-  v(o.ipopt_print_level, o.ipopt_options);
+  v(o.ipopt_print_level, o.ipopt_options, o.nlp, o.sparse_from_targets, o.threads);
 }
 
 /// What a structure solve did.
@@ -95,6 +110,9 @@ struct StructureSolveSummary {
   int nlp_solves = 0;
   int nlp_iterations = 0;
   double nlp_time_s = 0;  ///< in Ipopt
+  int sparse_solves = 0;  ///< the sparse path's least squares (one per point and round)
+  int sparse_iterations = 0;
+  double sparse_time_s = 0;
   double ik_time_s = 0;   ///< in the per-pose refinement
   double wall_time_s = 0;
   bool timed_out = false;  ///< its time budget ended it
@@ -102,7 +120,8 @@ struct StructureSolveSummary {
 template <class V, class T>
   requires std::same_as<std::remove_const_t<T>, StructureSolveSummary>
 void fields(V& v, T& s) {
-  v(s.nlp_solves, s.nlp_iterations, s.nlp_time_s, s.ik_time_s, s.wall_time_s, s.timed_out);
+  v(s.nlp_solves, s.nlp_iterations, s.nlp_time_s, s.sparse_solves, s.sparse_iterations, s.sparse_time_s);
+  v(s.ik_time_s, s.wall_time_s, s.timed_out);
 }
 
 struct StructureFront {

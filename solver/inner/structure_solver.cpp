@@ -7,6 +7,7 @@
 
 #include "solver/front/pareto.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/inner/joint_sparse.hpp"
 
 namespace rdopt::solver {
 
@@ -36,7 +37,8 @@ double irls_weight(const problems::Target& target, double e, double delta) {
 
 StructureSolver::StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o)
     : problem_(problem), s_(s), o_(o), chain_(reduced_chain(problem, s)), targets_(problem.target_poses()),
-      rng_(mix_seed(o.seed, stable_hash(s.key()))), start_(Clock::now()) {
+      rng_(mix_seed(o.seed, stable_hash(s.key()))), pool_(std::make_unique<ThreadPool>(o.threads)),
+      start_(Clock::now()) {
   jp_.chain = &chain_;
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
@@ -65,30 +67,38 @@ StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L
   IkOptions ik = o_.ik;
   ik.seed = mix_seed(rng_seed(), stream);
   ik.start_from_zero = false;
-  IkSolver solver(chain, ik);
   State st;
   st.L = L;
-  st.e_task = 0;
-  std::vector<Eigen::VectorXd> found;
-  for (std::size_t t = 0; t < targets_.size(); ++t) {
-    std::vector<Eigen::VectorXd> cand = seeds[t];
-    cand.push_back(Eigen::VectorXd::Zero(chain.num_joints()));
-    cand.insert(cand.end(), found.begin(), found.end());
-    // Past the deadline, one local solve from the first candidate per pose:
-    // the state stays complete, the overshoot at most one pose's solve.
-    IkResult r;
-    if (out_of_time()) {
-      IkLocalResult one = solver.solve_local(targets_[t], cand.front());
-      r.q = std::move(one.q);
-      r.error = one.error;
-    } else {
-      r = solver.solve_pose(targets_[t], cand, t);
+  st.q.resize(targets_.size());
+  st.errors.resize(targets_.size());
+  // Fixed chunks of targets, solved in order within a chunk (each pose also
+  // starts from the chunk's earlier solutions), the chunks on the pool's
+  // threads: the result does not depend on the number of threads.
+  const std::size_t chunks = (targets_.size() + kRefineChunk - 1) / kRefineChunk;
+  pool_->run(chunks, [&](std::size_t c, int) {
+    IkSolver solver(chain, ik);
+    std::vector<Eigen::VectorXd> found;
+    for (std::size_t t = c * kRefineChunk; t < std::min(targets_.size(), (c + 1) * kRefineChunk); ++t) {
+      std::vector<Eigen::VectorXd> cand = seeds[t];
+      cand.push_back(Eigen::VectorXd::Zero(chain.num_joints()));
+      cand.insert(cand.end(), found.begin(), found.end());
+      // Past the deadline, one local solve from the first candidate per pose:
+      // the state stays complete, the overshoot at most one pose's solve.
+      IkResult r;
+      if (out_of_time()) {
+        IkLocalResult one = solver.solve_local(targets_[t], cand.front());
+        r.q = std::move(one.q);
+        r.error = one.error;
+      } else {
+        r = solver.solve_pose(targets_[t], cand, t);
+      }
+      st.q[t] = r.q;
+      st.errors[t] = r.error;
+      found.push_back(std::move(r.q));
     }
-    st.q.push_back(r.q);
-    st.errors.push_back(r.error);
-    st.e_task += problem_.targets[t].counted(r.error);
-    found.push_back(r.q);
-  }
+  });
+  st.e_task = 0;
+  for (std::size_t t = 0; t < targets_.size(); ++t) st.e_task += problem_.targets[t].counted(st.errors[t]);
   return st;
 }
 
@@ -142,10 +152,25 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
     no.print_level = o_.ipopt_print_level;
     no.ipopt_options = o_.ipopt_options;
     const auto t0 = Clock::now();
-    const std::vector<JointSolution> sol = solve_joint_nlp_batch(jp_, starts, no);
-    out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    ++out_.summary.nlp_solves;
-    out_.summary.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
+    std::vector<JointSolution> sol;
+    if (sparse()) {
+      SparseJointOptions so;
+      so.max_iterations = o_.nlp_max_iterations;
+      sol.resize(starts.size());
+      pool_->run(starts.size(), [&](std::size_t i, int) { sol[i] = solve_joint_sparse(jp_, starts[i], so); });
+    } else {
+      sol = solve_joint_nlp_batch(jp_, starts, no);
+    }
+    const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (sparse()) {
+      out_.summary.sparse_time_s += took;
+      out_.summary.sparse_solves += static_cast<int>(sol.size());
+      for (const JointSolution& js : sol) out_.summary.sparse_iterations += js.iterations;
+    } else {  // one NLP for the batch
+      out_.summary.nlp_time_s += took;
+      ++out_.summary.nlp_solves;
+      out_.summary.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
+    }
     for (std::size_t i = 0; i < open.size(); ++i) {
       const std::size_t k = open[i];
       State js_state;

@@ -10,12 +10,14 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "solver/core/clock.hpp"
 #include "problems/problem.hpp"
 #include "solver/core/random.hpp"
+#include "solver/core/thread_pool.hpp"
 #include "solver/inner/joint_nlp.hpp"
 #include "solver/inner/structure_solve.hpp"
 
@@ -65,6 +67,10 @@ class StructureSolver {
   StructureFront run_rigid();
 
   // The building blocks (structure_solver.cpp).
+  bool sparse() const {
+    return o_.nlp == NlpPath::kSparse ||
+           (o_.nlp == NlpPath::kAuto && static_cast<int>(targets_.size()) >= o_.sparse_from_targets);
+  }
   bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
   double lower_cost() const { return s_.min_length_cost(); }
   double cost(const std::vector<double>& L) const { return s_.length_cost(L); }
@@ -73,6 +79,8 @@ class StructureSolver {
                std::uint64_t stream);
   State refine_impl(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
                     std::uint64_t stream);
+  /// Targets per chunk of the per-pose refinement (the unit of its threads).
+  static constexpr std::size_t kRefineChunk = 64;
   static std::vector<std::vector<Eigen::VectorXd>> seeds_of(const std::vector<const State*>& states,
                                                             std::size_t targets);
   std::vector<State> solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream,
@@ -93,6 +101,7 @@ class StructureSolver {
   std::vector<model::Target> targets_;
   JointProblem jp_;
   Rng rng_;
+  std::unique_ptr<ThreadPool> pool_;  // the refinement's chunks, the sparse solves
   Clock::time_point start_;
   std::optional<Clock::time_point> deadline_;
   double reach_tol_ = 0;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "solver/parallel/thread_pool.hpp"
+#include "solver/core/thread_pool.hpp"
 #include "solver/parallel/byte_codec.hpp"
 
 namespace rdopt::solver {

@@ -36,6 +36,7 @@ SearchResult run_search(const problems::Problem& problem, const SearchOptions& o
   h.seed = o.seed;
   h.ik.max_starts = std::min(o.ik_starts, h.ik.max_starts);
   h.ik.backend = o.ik_backend;
+  for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = o.nlp;
   h.on_progress = o.on_progress;
   h.store = o.store;
   h.elapsed_offset_s = o.elapsed_offset_s;

@@ -6,6 +6,7 @@
 
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/inner/structure_solve.hpp"
 #include "solver/parallel/evaluation_store.hpp"
 #include "solver/search/budget.hpp"
 #include "solver/search/progress.hpp"
@@ -23,6 +24,7 @@ struct SearchOptions {
   /// most its own (HybridOptions::ik).
   int ik_starts = IkOptions{}.max_starts;
   IkBackend ik_backend = IkBackend::kLevenbergMarquardt;
+  NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_solve.hpp)
   ProgressCallback on_progress = nullptr;
   EvaluationStore* store = nullptr;
   double elapsed_offset_s = 0;

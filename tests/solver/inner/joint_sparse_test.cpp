@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "fixtures/paper_space.hpp"
 #include "fixtures/problems.hpp"
@@ -69,9 +70,10 @@ struct Fixture {
   }
 };
 
-// Lengths 3 % off the generating ones, joints at the truth: back to zero error.
+// 300 FK targets; lengths 3 % off the generating ones, joints at the truth:
+// back to zero error.
 TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
-  const Fixture f(40);
+  const Fixture f(300);
   std::vector<double> L = f.L_true;
   for (std::size_t m = 0; m < L.size(); ++m) L[m] *= m % 2 ? 0.97 : 1.03;
   for (SchurSolver ls : {SchurSolver::kSparse, SchurSolver::kDense, SchurSolver::kIterative}) {
@@ -84,44 +86,68 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
   }
 }
 
-// A budget below the generating lengths binds: the lengths' cost ends within
-// it exactly (and close to it), every bound holds, and the objective is below
-// the start's (the generating joints at the lengths scaled onto the budget),
-// with unequal length costs as well. (Against Ipopt from the same start, this
-// instance measured 0.0767 vs 0.0568 at equal lengths, and 6.4e-6 vs 3e-17
-// with the costs: docs/hybrid.md.)
-TEST(JointSparse, ABindingBudgetHoldsExactlyAndTheObjectiveDescends) {
+// A budget below the generating lengths binds: the lengths' cost ends on it
+// to rounding, every bound holds, and the objective is Ipopt's from the same
+// start (Ipopt's interior point with the exact Hessian), with unequal length
+// costs as well. Equal to 1e-5, not to rounding: at five targets the two end
+// on different joint vectors of nearly equal error (the problem is not
+// convex; 1.3e-6 apart here), where a budget handled wrongly is 80 % off.
+TEST(JointSparse, ABindingBudgetHoldsExactlyAtIpoptsOptimum) {
   const Fixture f(12);
   for (const std::vector<double>& costs : {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
     SCOPED_TRACE(costs.size());
     ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
     const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
-    double full = 0, lo = 0;
-    for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m], lo += c(m) * f.s.reduced_bounds[m].lower;
+    double full = 0;
+    for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m];
     const double budget = 0.6 * full;
-    std::vector<double> L0 = f.L_true;  // the start, scaled onto the budget
-    for (std::size_t m = 0; m < L0.size(); ++m) {
-      L0[m] = f.s.reduced_bounds[m].lower + (budget - lo) / (full - lo) * (L0[m] - f.s.reduced_bounds[m].lower);
-    }
-    const model::Chain at = rdopt::testing::paper_chain(model::Design{f.s.reduced, L0}, f.D.X_WB(), f.D.axis());
-    model::KinematicsData kd(at);
-    double start_objective = 0;
-    for (std::size_t t = 0; t < f.targets.size(); ++t) {
-      Eigen::VectorXd q = f.q_true[t];
-      for (int j = 0; j < at.num_joints(); ++j) {
-        const model::Interval lim = joint_limits_at(f.chain, f.s.reduced_bounds, j, L0[f.chain.joint_module(j)]);
-        q[j] = std::clamp(q[j], lim.lower, lim.upper);
-      }
-      model::compute_pose_error(at, q, f.targets[t], kd);
-      start_objective += 0.5 * kd.e.squaredNorm();
-    }
     const JointSolution sparse = solve_joint_sparse(f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
+    JointNlpOptions no;
+    no.length_budget = budget;
+    no.tolerance = 1e-12;
+    no.max_iterations = 500;
+    const JointSolution ipopt = solve_joint_nlp(f.problem(costs), f.L_true, f.q_true, no);
     double spent = 0;
     for (std::size_t m = 0; m < sparse.lengths.size(); ++m) spent += c(m) * sparse.lengths[m];
     EXPECT_LE(spent, budget + 1e-12);
-    EXPECT_GT(spent, budget - 1e-4);
-    EXPECT_LT(sparse.objective, 0.5 * start_objective);
+    EXPECT_GT(spent, budget - 1e-9);
+    EXPECT_EQ(sparse.status, JointStatus::kSolved);
+    EXPECT_NEAR(sparse.objective, ipopt.objective, 1e-5 * ipopt.objective + 1e-12);
     f.expect_feasible(sparse);
+  }
+}
+
+// A budget above what the unconstrained optimum needs does not bind: the
+// solve ends off it, at zero error (FK targets, generating lengths within it).
+TEST(JointSparse, ASlackBudgetIsLeft) {
+  const Fixture f(20);
+  std::vector<double> L = f.L_true;
+  for (double& l : L) l *= 1.02;
+  const double budget = 1.5 * std::accumulate(f.L_true.begin(), f.L_true.end(), 0.0);
+  const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, budget, {}});
+  EXPECT_LT(sol.objective, 1e-16);
+  EXPECT_LT(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), budget - 1e-3);
+  f.expect_feasible(sol);
+}
+
+// Ceres orders the eliminated blocks by address; the joint vectors' one
+// buffer keeps that order, so a solve gives the same bits on any thread (the
+// main thread's allocator and a worker's differ; this failed before).
+TEST(JointSparse, SameResultOnAnyThread) {
+  const Fixture f(300);
+  std::vector<double> L = f.L_true;
+  for (double& l : L) l *= 0.8;
+  const JointStart js{L, f.q_true, 0.7 * std::accumulate(f.L_true.begin(), f.L_true.end(), 0.0), {}};
+  const JointSolution here = solve_joint_sparse(f.problem(), js);
+  JointSolution a, b;
+  std::thread ta([&] { a = solve_joint_sparse(f.problem(), js); });
+  std::thread tb([&] { b = solve_joint_sparse(f.problem(), js); });
+  ta.join();
+  tb.join();
+  for (const JointSolution* other : {&a, &b}) {
+    EXPECT_EQ(other->objective, here.objective);
+    EXPECT_EQ(other->lengths, here.lengths);
+    EXPECT_EQ(other->iterations, here.iterations);
   }
 }
 
@@ -131,7 +157,7 @@ TEST(JointSparse, BadSizesAndOptionsAreRefused) {
   EXPECT_THROW(solve_joint_sparse(f.problem({1.0}), JointStart{f.L_true, f.q_true, kInf, {}}), std::invalid_argument);
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.max_iterations = 0}),
                std::invalid_argument);
-  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.budget_rounds = 0}),
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.active_set_rounds = 0}),
                std::invalid_argument);
 }
 

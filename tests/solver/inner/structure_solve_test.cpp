@@ -255,3 +255,83 @@ TEST(StructureSolve, TargetWeightsAndTolerancesShapeTheFront) {
 
 }  // namespace
 }  // namespace rdopt::solver
+
+namespace rdopt::solver {
+namespace {
+
+// bench/large_targets.py's task: ARM's pose (rpy 0, -pi/2, 0) on an n x n x n
+// grid over ARM's box, from the root at the origin along -z.
+problems::Problem grid_problem(int n) {
+  problems::Problem p = testing::shipped_problem("arm");
+  p.name = "grid";
+  p.X_WB = Eigen::Isometry3d::Identity();
+  p.axis = model::ChainAxis::kMinusZ;
+  p.targets.clear();
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) {
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.translation() << 0.3 + 0.3 * i / (n - 1), -0.2 + 0.4 * j / (n - 1), -0.3 * k / (n - 1);
+        X.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+        p.targets.push_back({"", X});
+      }
+    }
+  }
+  return p;
+}
+
+// A front's E_task at length cost x, linear between its points (nullopt
+// outside them).
+std::optional<double> front_at(const StructureFront& f, const CanonicalStructure& s, double x) {
+  for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {
+    const double x0 = s.length_cost(reduce_lengths(s, f.points[i].design.lengths));
+    const double x1 = s.length_cost(reduce_lengths(s, f.points[i + 1].design.lengths));
+    if (x0 <= x && x <= x1) {
+      const double y0 = f.points[i].e_task, y1 = f.points[i + 1].e_task;
+      return x1 == x0 ? y0 : y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+    }
+  }
+  return std::nullopt;
+}
+
+// The sparse least squares (Ceres, joints eliminated onto the lengths) and
+// Ipopt's batched NLP solve the same sweep: on 27 targets their fronts agree
+// point by point (bench/README.md measured 7e-7 relative at 27 and 125).
+TEST(StructureSolve, TheSparsePathGivesIpoptsFront) {
+  const problems::Problem p = grid_problem(3);
+  const CanonicalStructure s = paper_space().canonicalize(paper()->parse("Y P S F F P"));
+  const StructureFront ipopt = solve_structure(p, s, {.seed = 1, .nlp = NlpPath::kIpopt});
+  const StructureFront sparse = solve_structure(p, s, {.seed = 1, .nlp = NlpPath::kSparse});
+  ASSERT_EQ(sparse.points.size(), ipopt.points.size());
+  int compared = 0;
+  for (const auto& [a, b] : {std::pair{&sparse, &ipopt}, std::pair{&ipopt, &sparse}}) {
+    for (const DesignResult& r : a->points) {
+      const std::optional<double> other = front_at(*b, s, s.length_cost(reduce_lengths(s, r.design.lengths)));
+      if (!other) continue;
+      EXPECT_NEAR(r.e_task, *other, 1e-5 * *other);
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, static_cast<int>(ipopt.points.size()));
+}
+
+// The per-pose refinement runs in fixed chunks of targets and the sparse
+// solves one per point, on any number of threads: the front is the same to
+// the last bit (125 targets: two chunks).
+TEST(StructureSolve, TheFrontDoesNotDependOnTheThreads) {
+  const problems::Problem p = grid_problem(5);
+  const CanonicalStructure s = paper_space().canonicalize(paper()->parse("Y P S F F P"));
+  const StructureFront one = solve_structure(p, s, {.seed = 3, .nlp = NlpPath::kSparse, .threads = 1});
+  const StructureFront two = solve_structure(p, s, {.seed = 3, .nlp = NlpPath::kSparse, .threads = 2});
+  ASSERT_EQ(one.points.size(), two.points.size());
+  for (std::size_t i = 0; i < one.points.size(); ++i) {
+    EXPECT_EQ(one.points[i].e_task, two.points[i].e_task);
+    EXPECT_EQ(one.points[i].design.lengths, two.points[i].design.lengths);
+    for (std::size_t t = 0; t < p.targets.size(); ++t) {
+      EXPECT_EQ(one.points[i].targets[t].q, two.points[i].targets[t].q);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rdopt::solver

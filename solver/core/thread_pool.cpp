@@ -1,4 +1,4 @@
-#include "solver/parallel/thread_pool.hpp"
+#include "solver/core/thread_pool.hpp"
 
 #include <algorithm>
 

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""One structure's front on large target sets, the two least-squares paths side
+by side: `rdopt design --nlp ipopt` (all sweep points of a batch as one
+block-diagonal NLP, MUMPS) against `--nlp sparse` (Ceres's Levenberg-Marquardt
+per point, every target's joints eliminated onto the lengths), on the grids of
+bench/large_targets.py (ARM's pose on n x n x n points over ARM's box). Every
+repetition runs both paths back to back; prints a markdown table of medians.
+
+The fronts are compared point by point: each point's E_task against the other
+front's E_task at the same E_length (linear between its points), as a
+relative difference; the table gives the largest over both fronts.
+
+  /usr/bin/python3 bench/sparse_vs_ipopt.py --grid 3 5 7 9 10 --reps 3
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from large_targets import grid_problem  # noqa: E402
+
+SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, \d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
+                   r"(?P<ipopt_ms>[0-9.]+) ms\), (?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) Ceres iterations, "
+                   r"(?P<lm_ms>[0-9.]+) ms\), )?IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all", re.M)
+
+
+def front_of(path):
+    with open(path) as f:
+        designs = json.load(f)["designs"]
+    return sorted((d["e_length"], d["e_task"]) for d in designs)
+
+
+def at(front, x):
+    """The front's E_task at E_length x: linear between its points, None outside."""
+    for (x0, y0), (x1, y1) in zip(front, front[1:]):
+        if x0 <= x <= x1:
+            return y0 if x1 == x0 else y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return front[0][1] if abs(x - front[0][0]) < 1e-12 else None
+
+
+def largest_difference(a, b):
+    worst = 0.0
+    for p, q in ((a, b), (b, a)):
+        for x, y in p:
+            other = at(q, x)
+            if other is not None:
+                worst = max(worst, abs(y - other) / max(abs(other), 1e-300))
+    return worst
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--rdopt", default="build/cli/rdopt")
+    ap.add_argument("--modules", default="Y P S F F P")
+    ap.add_argument("--grid", type=int, nargs="+", default=[3, 5, 7, 9, 10])
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--extra", nargs="*", default=[], help="further `rdopt design` arguments for both paths")
+    a = ap.parse_args()
+    print("| targets | path | points | Ipopt iterations (ms) | sparse solves, Ceres iterations (ms) | "
+          "IK refinement ms | total ms (median) | Ipopt / sparse | largest E_task difference |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in a.grid:
+            problem = os.path.join(tmp, f"grid{n ** 3}.yaml")
+            grid_problem(n, problem)
+            runs = {"ipopt": [], "sparse": []}
+            fronts = {}
+            for _ in range(a.reps):
+                for path in runs:
+                    out_json = os.path.join(tmp, f"{path}.json")
+                    out = subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", a.modules,
+                                          "--nlp", path, "--threads", str(a.threads), "--json", out_json, *a.extra],
+                                         capture_output=True, text=True, check=True).stdout
+                    m = SOLVE.search(out)
+                    if not m:
+                        sys.exit(f"sparse_vs_ipopt.py: no solve line in rdopt's output:\n{out}")
+                    runs[path].append(m)
+                    fronts[path] = front_of(out_json)
+            med = lambda r, g: statistics.median(float(m.group(g) or 0) for m in r)  # noqa: E731
+            total = {p: med(r, "total_ms") for p, r in runs.items()}
+            diff = largest_difference(fronts["ipopt"], fronts["sparse"])
+            for p, r in runs.items():
+                m = r[0]
+                sparse = f"{m.group('sparse')}, {m.group('lm_it')} ({med(r, 'lm_ms'):.0f})" if m.group("sparse") else ""
+                ratio = f"{total['ipopt'] / total['sparse']:.1f}x" if p == "sparse" else ""
+                print(f"| {n ** 3} | {p} | {m.group('points')} | {m.group('ipopt_it')} ({med(r, 'ipopt_ms'):.0f}) | "
+                      f"{sparse} | {med(r, 'ik_ms'):.0f} | {total[p]:.0f} | {ratio} | "
+                      f"{f'{diff:.1e}' if p == 'sparse' else ''} |", flush=True)
+
+if __name__ == "__main__":
+    main()
