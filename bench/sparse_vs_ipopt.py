@@ -6,9 +6,12 @@ per point, every target's joints eliminated onto the lengths), on the grids of
 bench/large_targets.py (ARM's pose on n x n x n points over ARM's box). Every
 repetition runs both paths back to back; prints a markdown table of medians.
 
-The fronts are compared point by point: each point's E_task against the other
-front's E_task at the same E_length (linear between its points), as a
-relative difference; the table gives the largest over both fronts.
+The fronts are compared two ways: the hypervolume of each in (E_length,
+E_task) from a common reference point (1.1 x the worst of both), as the
+sparse front's relative gain; and point by point, each point's E_task against
+the other front's at the same E_length, linear between its points - an upper
+bound: on a convex front the chord lies above the curve, and the adaptive
+points of the two sweeps sit at different budgets.
 
   /usr/bin/python3 bench/sparse_vs_ipopt.py --grid 3 5 7 9 10 --reps 3
 """
@@ -24,8 +27,8 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from large_targets import grid_problem  # noqa: E402
 
-SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, \d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
-                   r"(?P<ipopt_ms>[0-9.]+) ms\), (?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) Ceres iterations, "
+SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, (?:\d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
+                   r"(?P<ipopt_ms>[0-9.]+) ms\), )?(?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) Ceres iterations, "
                    r"(?P<lm_ms>[0-9.]+) ms\), )?IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all", re.M)
 
 
@@ -53,6 +56,16 @@ def largest_difference(a, b):
     return worst
 
 
+def hypervolume(front, ref):
+    """Area dominated by `front` (minimising both) inside the box up to ref."""
+    area, last_y = 0.0, ref[1]
+    for x, y in sorted(front):
+        if x < ref[0] and y < last_y:
+            area += (ref[0] - x) * (last_y - y)
+            last_y = y
+    return area
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rdopt", default="build/cli/rdopt")
@@ -63,8 +76,8 @@ def main():
     ap.add_argument("--extra", nargs="*", default=[], help="further `rdopt design` arguments for both paths")
     a = ap.parse_args()
     print("| targets | path | points | Ipopt iterations (ms) | sparse solves, Ceres iterations (ms) | "
-          "IK refinement ms | total ms (median) | Ipopt / sparse | largest E_task difference |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "IK refinement ms | total ms (median) | Ipopt / sparse | HV, sparse vs Ipopt | largest E_task difference |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for n in a.grid:
             problem = os.path.join(tmp, f"grid{n ** 3}.yaml")
@@ -84,14 +97,18 @@ def main():
                     fronts[path] = front_of(out_json)
             med = lambda r, g: statistics.median(float(m.group(g) or 0) for m in r)  # noqa: E731
             total = {p: med(r, "total_ms") for p, r in runs.items()}
-            diff = largest_difference(fronts["ipopt"], fronts["sparse"])
+            both = fronts["ipopt"] + fronts["sparse"]
+            ref = (1.1 * max(x for x, _ in both), 1.1 * max(y for _, y in both))
+            gain = hypervolume(fronts["sparse"], ref) / hypervolume(fronts["ipopt"], ref) - 1
+            diff = f"{gain:+.1e} | {largest_difference(fronts['ipopt'], fronts['sparse']):.1e}"
             for p, r in runs.items():
                 m = r[0]
                 sparse = f"{m.group('sparse')}, {m.group('lm_it')} ({med(r, 'lm_ms'):.0f})" if m.group("sparse") else ""
                 ratio = f"{total['ipopt'] / total['sparse']:.1f}x" if p == "sparse" else ""
-                print(f"| {n ** 3} | {p} | {m.group('points')} | {m.group('ipopt_it')} ({med(r, 'ipopt_ms'):.0f}) | "
+                ipopt = f"{m.group('ipopt_it')} ({med(r, 'ipopt_ms'):.0f})" if m.group("ipopt_it") else ""
+                print(f"| {n ** 3} | {p} | {m.group('points')} | {ipopt} | "
                       f"{sparse} | {med(r, 'ik_ms'):.0f} | {total[p]:.0f} | {ratio} | "
-                      f"{f'{diff:.1e}' if p == 'sparse' else ''} |", flush=True)
+                      f"{diff if p == 'sparse' else ' | '} |", flush=True)
 
 if __name__ == "__main__":
     main()

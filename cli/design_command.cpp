@@ -80,8 +80,11 @@ void run_design(const DesignArgs& a) {
   }
   std::printf("\n");
   const solver::StructureSolveSummary& sum = f.summary;
-  std::printf("solve      %zu point%s, %d NLP solves (%d Ipopt iterations, %.1f ms), ", f.points.size(),
-              f.points.size() == 1 ? "" : "s", sum.nlp_solves, sum.nlp_iterations, sum.nlp_time_s * 1e3);
+  std::printf("solve      %zu point%s, ", f.points.size(), f.points.size() == 1 ? "" : "s");
+  if (sum.nlp_solves > 0 || sum.sparse_solves == 0) {
+    std::printf("%d NLP solves (%d Ipopt iterations, %.1f ms), ", sum.nlp_solves, sum.nlp_iterations,
+                sum.nlp_time_s * 1e3);
+  }
   if (sum.sparse_solves > 0) {
     std::printf("%d sparse solves (%d Ceres iterations, %.1f ms), ", sum.sparse_solves, sum.sparse_iterations,
                 sum.sparse_time_s * 1e3);

@@ -32,17 +32,17 @@ class TargetResidual final : public ceres::CostFunction {
       : chain_(chain), target_(target), scale_(std::sqrt(weight)), kd_(chain), q_(chain.num_joints()) {
     set_num_residuals(6);
     mutable_parameter_block_sizes()->push_back(chain.num_modules());
-    mutable_parameter_block_sizes()->push_back(chain.num_joints());
+    if (chain.num_joints() > 0) mutable_parameter_block_sizes()->push_back(chain.num_joints());  // none: a rigid chain
   }
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const int M = chain_.num_modules(), nq = chain_.num_joints();
     const double* L = parameters[0];
-    const double* x = parameters[1];
+    const double* x = nq > 0 ? parameters[1] : nullptr;
     const JointParametrisation p{chain_};
     for (int j = 0; j < nq; ++j) q_[j] = p.q(j, L, x);
     const std::span<const double> lengths(L, static_cast<std::size_t>(M));
-    const bool derivatives = jacobians != nullptr && (jacobians[0] != nullptr || jacobians[1] != nullptr);
+    const bool derivatives = jacobians != nullptr && (jacobians[0] != nullptr || (nq > 0 && jacobians[1] != nullptr));
     if (derivatives) {
       model::compute_pose_error_derivatives(chain_, lengths, q_, target_, kd_);
     } else {
@@ -59,7 +59,7 @@ class TargetResidual final : public ceres::CostFunction {
         if (p.proportional(j)) JL.col(chain_.joint_module(j)) += scale_ * x[j] * kd_.de_dq.col(j);
       }
     }
-    if (jacobians[1] != nullptr) {
+    if (nq > 0 && jacobians[1] != nullptr) {
       Eigen::Map<RowMajor> Jx(jacobians[1], 6, nq);
       for (int j = 0; j < nq; ++j) {
         Jx.col(j) = scale_ * (p.proportional(j) ? L[chain_.joint_module(j)] : 1.0) * kd_.de_dq.col(j);
@@ -289,6 +289,10 @@ class SparseJointSolve {
     }
     ordering_ = std::make_shared<ceres::ParameterBlockOrdering>();
     for (std::size_t t = 0; t < T(); ++t) {
+      if (nq() == 0) {
+        cp.AddResidualBlock(residuals_[t].get(), nullptr, L_.data());
+        continue;
+      }
       cp.AddParameterBlock(x(t), nq());
       std::vector<int> fixed;
       for (int j = 0; j < nq(); ++j) {
@@ -303,7 +307,7 @@ class SparseJointSolve {
       ordering_->AddElementToGroup(x(t), 0);
       cp.AddResidualBlock(residuals_[t].get(), nullptr, L_.data(), x(t));
     }
-    ordering_->AddElementToGroup(L_.data(), 1);
+    ordering_->AddElementToGroup(L_.data(), nq() > 0 ? 1 : 0);
   }
 
   void hold(ceres::Problem& cp, double* block, int size, const std::vector<int>& fixed) {
@@ -322,6 +326,10 @@ class SparseJointSolve {
     so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
     so.preconditioner_type = ceres::SCHUR_JACOBI;
     so.linear_solver_ordering = ordering_;
+    if (nq() == 0) {  // a rigid chain: nothing to eliminate, the lengths alone
+      so.linear_solver_type = ceres::DENSE_QR;
+      so.linear_solver_ordering = nullptr;
+    }
     so.max_num_iterations = o_.max_iterations;
     so.function_tolerance = o_.function_tolerance;
     so.gradient_tolerance = o_.gradient_tolerance;
@@ -472,7 +480,6 @@ JointSolution solve_joint_sparse(const JointProblem& problem, const JointStart& 
       std::any_of(start.q.begin(), start.q.end(), [nq](const Eigen::VectorXd& q) { return q.size() != nq; })) {
     throw std::invalid_argument("solve_joint_sparse: sizes do not match the chain and targets");
   }
-  if (nq == 0) throw std::invalid_argument("solve_joint_sparse: the chain has no joints");
   SparseJointSolve solve(problem, start, o);
   return solve.run();
 }

@@ -109,6 +109,11 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
        "--nlp-tolerance: must be a finite number > 0, got '-1'"},
       {"design --problem problems/arm.yaml --modules \"P F O F O F\" --length-sum nan",
        "--length-sum: must be a finite number > 0, got 'nan'"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --nlp dense",
+       "--nlp must be auto, ipopt or sparse, got 'dense'"},
+      {"design --problem problems/arm.yaml --modules \"P F O F O F\" --threads -1", "--threads must be from 1 to 256"},
+      {"solve --problem problems/arm.yaml --structures 5 --nlp fast --out " + scratch("nlp").string(),
+       "--nlp must be auto, ipopt or sparse, got 'fast'"},
   };
   for (const auto& [args, expected] : cases) {
     const CommandRun r = run_rdopt(args);

@@ -334,6 +334,13 @@ TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
   kill_and_resume("hy", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2", 150000);
 }
 
+// The hybrid on the sparse path (Ceres's least squares in the worker
+// processes), its --nlp kept in run.sqlite for the resume.
+TEST(Cli, AKilledSparsePathHybridRunResumesToTheUninterruptedFront) {
+  kill_and_resume("hy-sparse", "solve --problem problems/arm.yaml --structures 40 --seed 4 --workers 2 --nlp sparse",
+                  150000);
+}
+
 TEST(Cli, ACompleteBlackboxRunExtendsToTheLargerBudgetsFront) {
   extend_run("bb-extend", "solve --method blackbox --problem problems/arm.yaml --seed 3 --workers 2", "--trials 1500",
              "--trials 3000");

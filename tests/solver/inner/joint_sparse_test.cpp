@@ -151,6 +151,24 @@ TEST(JointSparse, SameResultOnAnyThread) {
   }
 }
 
+// A chain without joints (a gap fill of a rigid structure): the lengths
+// alone, fitted to a reachable target in the least squares sense.
+TEST(JointSparse, ARigidChainFitsItsLengthsAlone) {
+  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("F F", {0.1, 0.2}),
+                       Eigen::Isometry3d::Identity(), model::ChainAxis::kPlusZ);
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
+  model::Design rd{s.reduced, {}};
+  for (auto t : s.reduced) rd.lengths.push_back(rdopt::testing::length_bounds(t).lower);
+  const model::Chain chain = rdopt::testing::paper_chain(rd, D.X_WB(), D.axis());
+  ASSERT_EQ(chain.num_joints(), 0);
+  const std::vector<model::Target> targets = as_targets(reachable_targets(D, 1, 3));
+  const JointProblem problem{&chain, targets, s.reduced_bounds, {}};
+  const std::vector<double> L0(s.reduced.size(), 0.15);
+  const JointSolution sol = solve_joint_sparse(problem, JointStart{L0, {Eigen::VectorXd(0)}, kInf, {}});
+  EXPECT_LT(sol.objective, 1e-16);
+  EXPECT_NEAR(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), 0.3, 1e-8);
+}
+
 TEST(JointSparse, BadSizesAndOptionsAreRefused) {
   const Fixture f(3);
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{{0.1}, f.q_true, kInf, {}}), std::invalid_argument);
