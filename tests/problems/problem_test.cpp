@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <set>
 
 namespace rdopt::problems {
 namespace {
@@ -43,6 +45,41 @@ TEST(Problems, LegMatchesTheSpec) {
   for (int i = 0; i < 8; ++i) {
     EXPECT_EQ(p.targets[i].X_WT.translation(), Eigen::Vector3d(pos[i][0], pos[i][1], pos[i][2]));
     EXPECT_TRUE(p.targets[i].X_WT.linear().isIdentity(1e-15));
+  }
+}
+
+// The shipped large tasks: ARM's box as a 9 x 9 x 9 grid in ARM's frame and
+// orientation (every grid point once), and a foot path in LEG's frame (flat,
+// closed, no step between neighbours longer than 2 cm).
+TEST(Problems, TheLargeTasksAreArmsGridAndAClosedFootPath) {
+  const Problem grid = load_problem(kDir + "arm-grid.yaml");
+  const Problem arm = load_problem(kDir + "arm.yaml");
+  EXPECT_EQ(grid.axis, arm.axis);
+  EXPECT_TRUE(grid.X_WB.isApprox(arm.X_WB));
+  ASSERT_EQ(grid.targets.size(), 729u);
+  std::set<std::array<int, 3>> cells;
+  for (const Target& t : grid.targets) {
+    const Eigen::Vector3d x = t.X_WT.translation();
+    const std::array<int, 3> cell = {static_cast<int>(std::lround((x[0] - 0.3) / 0.0375)),
+                                     static_cast<int>(std::lround((x[1] + 0.2) / 0.05)),
+                                     static_cast<int>(std::lround(-x[2] / 0.0375))};
+    for (int d = 0; d < 3; ++d) EXPECT_TRUE(cell[d] >= 0 && cell[d] <= 8) << x.transpose();
+    EXPECT_LT((x - Eigen::Vector3d(0.3 + 0.0375 * cell[0], -0.2 + 0.05 * cell[1], -0.0375 * cell[2])).norm(), 1e-6);
+    EXPECT_LT((t.X_WT.linear() - arm.targets[0].X_WT.linear()).norm(), 1e-8);
+    cells.insert(cell);
+  }
+  EXPECT_EQ(cells.size(), 729u);
+
+  const Problem step = load_problem(kDir + "leg-step.yaml");
+  EXPECT_EQ(step.axis, model::ChainAxis::kMinusZ);
+  ASSERT_EQ(step.targets.size(), 200u);
+  for (std::size_t i = 0; i < step.targets.size(); ++i) {
+    const Eigen::Isometry3d& X = step.targets[i].X_WT;
+    const Eigen::Isometry3d& next = step.targets[(i + 1) % step.targets.size()].X_WT;
+    EXPECT_TRUE(X.linear().isIdentity(1e-12));
+    EXPECT_LT((next.translation() - X.translation()).norm(), 0.02) << i;
+    EXPECT_GE(X.translation().z(), -0.75 - 1e-9);
+    EXPECT_LE(X.translation().z(), -0.60 + 1e-9);
   }
 }
 
