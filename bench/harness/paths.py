@@ -14,5 +14,12 @@ def problem_file(task):
     return os.path.join(ROOT, "problems", task + ".yaml")
 
 
+def paper_catalog(task):
+    """Whether the task's problem file uses the paper's six module types (no
+    `catalog:` of its own): the Optuna peer samples those only."""
+    with open(problem_file(task)) as f:
+        return not any(line.startswith("catalog:") for line in f)
+
+
 def reference_file(task):
     return os.path.join(ROOT, "bench", "reference", task + ".json")

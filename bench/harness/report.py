@@ -200,15 +200,19 @@ def plot(task, curves, ref, path):
 
 def task_section(s, task):
     ref = runs.reference_hv(task)
-    lines = [f"\n## Target-{task.upper()}\n",
+    paper = paths.paper_catalog(task)
+    lines = [f"\n## Target-{task.upper()}\n" if paper else f"\n## {task}\n",
              f"Reference HV: {ref:.4f} (bench/reference/{task}.json)\n" if ref else
              f"No reference front yet (bench/reference/{task}.json): absolute HV quoted.\n"]
     header = "| method | " + " | ".join(f"{b:g} s" for b in s.budgets) + (" | trial budget" if not s.quick else "") + \
              (" | time to 95 % | time to 99 % |" if ref else " |")
     lines += [header, "|" + "---|" * (header.count("|") - 1)]
-    all_runs = [collect(s, method, task) for method in s.methods]
+    all_runs = [collect(s, method, task) for method in s.methods if paper or method != "optuna"]
     lines += [row(s, m, ref) for m in all_runs]
     lines.append("\n" + seeds_line(all_runs) + "\n")
+    if not paper and "optuna" in s.methods:
+        lines.append("No Optuna peer here: it samples the paper's six module types (bench/optuna_peer.py), and "
+                     "this task has a catalog of its own.\n")
     missing = [x for m in all_runs for x in m.missing]
     if missing:
         lines.append("Not run (--no-run), so not in this table: " + ", ".join(missing) + ".\n")
