@@ -16,7 +16,10 @@ def problem_file(task):
 
 def paper_catalog(task):
     """Whether the task's problem file uses the paper's six module types (no
-    `catalog:` of its own): the Optuna peer samples those only."""
+    `catalog:` of its own): the Optuna peer samples those only. A task without
+    a problem file here (the harness's tests) counts as the paper's."""
+    if not os.path.exists(problem_file(task)):
+        return True
     with open(problem_file(task)) as f:
         return not any(line.startswith("catalog:") for line in f)
 
