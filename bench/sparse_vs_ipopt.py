@@ -6,14 +6,16 @@ per point, every target's joints eliminated onto the lengths), on the grids of
 bench/large_targets.py (ARM's pose on n x n x n points over ARM's box). Every
 repetition runs both paths back to back; prints a markdown table of medians.
 
-The fronts are compared two ways: the hypervolume of each in (E_length,
-E_task) from a common reference point (1.1 x the worst of both), as the
-sparse front's relative gain; and point by point, each point's E_task against
-the other front's at the same E_length, linear between its points - an upper
-bound: on a convex front the chord lies above the curve, and the adaptive
-points of the two sweeps sit at different budgets.
+The two fronts' points sit at different budgets (each sweep places its points
+from its own unconstrained end, and where E_task is flat along some lengths
+the two ends differ), so the paths are compared at equal budgets: at every
+E_length of either front, `rdopt design --length-sum X` on both paths, and
+the largest relative E_task difference (sparse minus Ipopt, over Ipopt; the
+signed extremes). The hypervolumes of the two fronts (from 1.1 x the worst
+of both) are given as well.
 
   /usr/bin/python3 bench/sparse_vs_ipopt.py --grid 3 5 7 9 10 --reps 3
+  /usr/bin/python3 bench/sparse_vs_ipopt.py --grid --problem problems/leg-step.yaml --modules "R P F P F P"
 """
 import argparse
 import json
@@ -46,14 +48,23 @@ def at(front, x):
     return front[0][1] if abs(x - front[0][0]) < 1e-12 else None
 
 
-def largest_difference(a, b):
-    worst = 0.0
-    for p, q in ((a, b), (b, a)):
-        for x, y in p:
-            other = at(q, x)
-            if other is not None:
-                worst = max(worst, abs(y - other) / max(abs(other), 1e-300))
-    return worst
+def at_budget(a, problem, path, x, tmp):
+    out_json = os.path.join(tmp, "at.json")
+    subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", a.modules, "--nlp", path,
+                    "--threads", str(a.threads), "--length-sum", repr(x), "--json", out_json, *a.extra],
+                   capture_output=True, text=True, check=True)
+    with open(out_json) as f:  # the best within the budget (two may tie in E_design to rounding)
+        return min(d["e_task"] for d in json.load(f)["designs"] if d["e_length"] <= x + 1e-9)
+
+
+def at_equal_budgets(a, problem, fronts, tmp):
+    """(lowest, highest) of (E_task sparse - E_task Ipopt) / E_task Ipopt over the budgets of both fronts."""
+    budgets = sorted({x for f in fronts.values() for x, _ in f})
+    diffs = []
+    for x in budgets:
+        ipopt, sparse = at_budget(a, problem, "ipopt", x, tmp), at_budget(a, problem, "sparse", x, tmp)
+        diffs.append((sparse - ipopt) / max(abs(ipopt), 1e-300))
+    return min(diffs), max(diffs)
 
 
 def hypervolume(front, ref):
@@ -70,7 +81,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rdopt", default="build/cli/rdopt")
     ap.add_argument("--modules", default="Y P S F F P")
-    ap.add_argument("--grid", type=int, nargs="+", default=[3, 5, 7, 9, 10])
+    ap.add_argument("--grid", type=int, nargs="*", default=[3, 5, 7, 9, 10])
+    ap.add_argument("--problem", nargs="*", default=[], help="problem files besides the grids")
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--extra", nargs="*", default=[], help="further `rdopt design` arguments for both paths")
@@ -79,9 +91,13 @@ def main():
           "IK refinement ms | total ms (median) | Ipopt / sparse | HV, sparse vs Ipopt | largest E_task difference |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
+        tasks = []
         for n in a.grid:
-            problem = os.path.join(tmp, f"grid{n ** 3}.yaml")
-            grid_problem(n, problem)
+            tasks.append((str(n ** 3), os.path.join(tmp, f"grid{n ** 3}.yaml")))
+            grid_problem(n, tasks[-1][1])
+        for p in a.problem:
+            tasks.append((os.path.splitext(os.path.basename(p))[0], p))
+        for label, problem in tasks:
             runs = {"ipopt": [], "sparse": []}
             fronts = {}
             for _ in range(a.reps):
@@ -100,13 +116,14 @@ def main():
             both = fronts["ipopt"] + fronts["sparse"]
             ref = (1.1 * max(x for x, _ in both), 1.1 * max(y for _, y in both))
             gain = hypervolume(fronts["sparse"], ref) / hypervolume(fronts["ipopt"], ref) - 1
-            diff = f"{gain:+.1e} | {largest_difference(fronts['ipopt'], fronts['sparse']):.1e}"
+            lo, hi = at_equal_budgets(a, problem, fronts, tmp)
+            diff = f"{gain:+.1e} | {lo:+.1e} to {hi:+.1e}"
             for p, r in runs.items():
                 m = r[0]
                 sparse = f"{m.group('sparse')}, {m.group('lm_it')} ({med(r, 'lm_ms'):.0f})" if m.group("sparse") else ""
                 ratio = f"{total['ipopt'] / total['sparse']:.1f}x" if p == "sparse" else ""
                 ipopt = f"{m.group('ipopt_it')} ({med(r, 'ipopt_ms'):.0f})" if m.group("ipopt_it") else ""
-                print(f"| {n ** 3} | {p} | {m.group('points')} | {ipopt} | "
+                print(f"| {label} | {p} | {m.group('points')} | {ipopt} | "
                       f"{sparse} | {med(r, 'ik_ms'):.0f} | {total[p]:.0f} | {ratio} | "
                       f"{diff if p == 'sparse' else ' | '} |", flush=True)
 

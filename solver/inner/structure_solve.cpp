@@ -68,6 +68,18 @@ StructureFront StructureSolver::run_at(double length_sum, const std::vector<Solu
   }
   std::vector<State> init = initial(warm);
   init.resize(std::min<std::size_t>(init.size(), static_cast<std::size_t>(std::max(1, o_.top_starts))));
+  // Levenberg-Marquardt stays in the basin of its start, and a cold start
+  // scaled onto a tight budget puts every length near its lower bound, where
+  // the first steps pick which lengths grow (an interior point's barrier
+  // starts it inside): the sparse path also starts from the unconstrained
+  // optimum shrunk to the budget, as the sweep does.
+  if (sparse()) {
+    const std::size_t before = all_.size();
+    const State unconstrained = top(warm);
+    all_.resize(before);  // longer than length_sum: not points of this solve
+    out_.reaches_all = false;
+    init.push_back(shrunk(unconstrained, length_sum, kPointStart));
+  }
   const std::vector<double> eps(init.size(), length_sum);
   for (const State& st : solve_ls(std::move(init), eps, kAtLengthRounds, o_.nlp_tolerance)) add(st);
   return finish();
