@@ -40,14 +40,6 @@ def front_of(path):
     return sorted((d["e_length"], d["e_task"]) for d in designs)
 
 
-def at(front, x):
-    """The front's E_task at E_length x: linear between its points, None outside."""
-    for (x0, y0), (x1, y1) in zip(front, front[1:]):
-        if x0 <= x <= x1:
-            return y0 if x1 == x0 else y0 + (y1 - y0) * (x - x0) / (x1 - x0)
-    return front[0][1] if abs(x - front[0][0]) < 1e-12 else None
-
-
 def at_budget(a, problem, path, x, tmp):
     out_json = os.path.join(tmp, "at.json")
     subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", a.modules, "--nlp", path,
@@ -88,7 +80,7 @@ def main():
     ap.add_argument("--extra", nargs="*", default=[], help="further `rdopt design` arguments for both paths")
     a = ap.parse_args()
     print("| targets | path | points | Ipopt iterations (ms) | sparse solves, Ceres iterations (ms) | "
-          "IK refinement ms | total ms (median) | Ipopt / sparse | HV, sparse vs Ipopt | largest E_task difference |")
+          "IK refinement ms | total ms (median) | Ipopt / sparse | HV, sparse vs Ipopt | E_task at equal budgets, sparse vs Ipopt |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         tasks = []
