@@ -47,7 +47,7 @@ UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:str
 
 echo "check: TSan threaded tests" >&2
 build tsan solver_tests
-threaded='ThreadPool.*:Ik.*:BlackBox.*'
+threaded='ThreadPool.*:Ik.*:BlackBox.*:JointSparse.SameResultOnAnyThread:StructureSolve.TheFrontDoesNotDependOnTheThreads'
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/solver_tests --gtest_filter="$threaded" \
   --gtest_brief=1
 
