@@ -102,10 +102,10 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   }
 }
 
-int resolve_workers(int requested) {
+int resolve_workers(int requested, const std::string& option) {
   constexpr int kMaxWorkers = 256;
   if (requested < 0 || requested > kMaxWorkers) {
-    throw UserError("--workers must be from 1 to " + std::to_string(kMaxWorkers) + " (0: one per core), got " +
+    throw UserError(option + " must be from 1 to " + std::to_string(kMaxWorkers) + " (0: one per core), got " +
                     std::to_string(requested));
   }
   if (requested > 0) return requested;

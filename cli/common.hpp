@@ -35,9 +35,9 @@ enum class Durability { kSynced, kUnsynced };
 void write_file_atomic(const std::filesystem::path& path, const std::string& text,
                        Durability durability = Durability::kSynced);
 
-/// --workers: 0 means one per core; otherwise 1..256 (each is a process with
-/// its own pipes); throws UserError.
-int resolve_workers(int requested);
+/// --workers (or `option`, e.g. --threads): 0 means one per core; otherwise
+/// 1..256; throws UserError naming the option.
+int resolve_workers(int requested, const std::string& option = "--workers");
 
 /// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
 solver::IkBackend parse_ik_backend(const std::string& text);

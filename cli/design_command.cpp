@@ -51,10 +51,7 @@ void run_design(const DesignArgs& a) {
   o.ipopt_print_level = a.solve.ipopt_print_level;
   o.ipopt_options = a.solve.ipopt_options;
   o.nlp = parse_nlp_path(a.nlp);
-  if (a.threads < 0 || a.threads > 256) {
-    throw UserError("--threads must be from 1 to 256 (0: one per core), got " + std::to_string(a.threads));
-  }
-  o.threads = resolve_workers(a.threads);
+  o.threads = resolve_workers(a.threads, "--threads");
   for (const std::string& item : o.ipopt_options) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {

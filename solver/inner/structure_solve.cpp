@@ -165,15 +165,6 @@ StructureFront StructureSolver::run_rigid() {
   return finish();
 }
 
-const char* to_string(NlpPath p) {
-  switch (p) {
-    case NlpPath::kIpopt: return "ipopt";
-    case NlpPath::kSparse: return "sparse";
-    case NlpPath::kAuto: break;
-  }
-  return "auto";
-}
-
 void StructureSolveOptions::validate() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("StructureSolveOptions: ") + what);

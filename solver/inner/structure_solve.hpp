@@ -38,7 +38,6 @@ namespace rdopt::solver {
 /// batch in one NLP) or the sparse Levenberg-Marquardt (joint_sparse.hpp, one
 /// problem per point); kAuto picks by the number of targets.
 enum class NlpPath { kAuto, kIpopt, kSparse };
-const char* to_string(NlpPath p);
 
 struct StructureSolveOptions {
   int sweep_points = 8;     ///< epsilon values below the long end (first batch)
