@@ -204,6 +204,11 @@ class SparseJointSolve {
     held_L_.assign(static_cast<std::size_t>(M()), 0);
     held_x_.assign(T(), std::vector<char>(static_cast<std::size_t>(nq()), 0));
     JointSolution out;
+    if (o_.algorithm == SparseAlgorithm::kProjectedLm) {
+      projected_lm(out);
+      solution(out);
+      return out;
+    }
     bool binding = budgeted() && cost(L_) >= start_.length_budget - o_.budget_tolerance;
     for (int round = 0; round < o_.active_set_rounds; ++round) {
       if (binding) {
@@ -241,6 +246,267 @@ class SparseJointSolve {
     double sum = 0;
     for (int m = 0; m < M(); ++m) sum += c_[m] * L[m];
     return sum;
+  }
+
+  // Residuals and Jacobians of every target at (L, xs), in target order:
+  // r_t (6), dr_t/dL (6 x M) and dr_t/dx_t (6 x nq), row-major; f = 1/2 sum |r_t|^2.
+  struct Evaluation {
+    std::vector<double> r, JL, Jx;
+    double f = 0;
+  };
+  bool evaluate(const std::vector<double>& L, const std::vector<double>& xs, Evaluation& e) const {
+    const std::size_t m = static_cast<std::size_t>(M()), n = static_cast<std::size_t>(nq());
+    e.r.resize(6 * T());
+    e.JL.resize(6 * m * T());
+    e.Jx.resize(6 * n * T());
+    e.f = 0;
+    for (std::size_t t = 0; t < T(); ++t) {
+      const double* params[] = {L.data(), xs.data() + t * n};
+      double* jacobians[] = {e.JL.data() + 6 * m * t, e.Jx.data() + 6 * n * t};
+      if (!residuals_[t]->Evaluate(params, e.r.data() + 6 * t, jacobians)) return false;
+      e.f += 0.5 * Eigen::Map<const model::Vector6d>(e.r.data() + 6 * t).squaredNorm();
+    }
+    return std::isfinite(e.f);
+  }
+
+  // rdopt's projected Levenberg-Marquardt. Each iteration: the gradient; the
+  // active sets, as in Bertsekas's projected Newton method (a variable within
+  // `near` of a bound - the size of the projected gradient, so the sets
+  // settle as it vanishes - that the gradient pushes outwards is put on the
+  // bound and left out of the step; the budget binds while the lengths sit on
+  // it and its multiplier is not negative); the damped Gauss-Newton system
+  // over the free variables with every target's joint block eliminated onto
+  // the lengths (a Schur complement of M x M, with the budget as an equality
+  // where it binds); the step projected onto the boxes and the budget, taken
+  // if the decrease is at least 1e-3 of the model's (Nielsen's damping).
+  void projected_lm(JointSolution& out) {
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    using ConstMap = Eigen::Map<const RowMajor>;
+    const int m_count = M(), n = nq();
+    const std::size_t Ms = static_cast<std::size_t>(m_count), ns = static_cast<std::size_t>(n);
+    const double eps = start_.length_budget;
+    Evaluation cur, trial;
+    if (!evaluate(L_, xs_, cur)) {
+      out.status = JointStatus::kFailed;
+      return;
+    }
+    Eigen::VectorXd gL(m_count), bL(m_count), dL(m_count), diagL(m_count);
+    std::vector<double> gx(ns * T()), dx(ns * T()), Lt(Ms), xt(ns * T());
+    std::vector<char> fixL(Ms), fixX(ns * T());
+    std::vector<Eigen::LLT<Eigen::MatrixXd>> blocks(T(), Eigen::LLT<Eigen::MatrixXd>(n));
+    std::vector<Eigen::MatrixXd> coupling(T());  // B_t = dr/dL^T dr/dx_t with the held columns zeroed
+    Eigen::MatrixXd S(m_count, m_count), A(n, n);
+    double lambda = 1e-4, nu = 2;  // Ceres's first trust region, radius 1e4
+    constexpr double kNear = 1e-6;  // of a variable's range: on its bound (further, the step's projection moves it)
+    out.status = JointStatus::kIterationLimit;
+    const auto range = [](const model::Interval& b) { return b.upper - b.lower; };
+    const auto at = [&](double v, const model::Interval& b, double pull, double near) {
+      return (v <= b.lower + near && pull >= 0) ? -1 : (v >= b.upper - near && pull <= 0) ? 1 : 0;
+    };
+    for (int it = 0; it < o_.max_iterations; ++it) {
+      ++out.iterations;
+      gL.setZero();
+      for (std::size_t t = 0; t < T(); ++t) {
+        const Eigen::Map<const model::Vector6d> r(cur.r.data() + 6 * t);
+        gL.noalias() += ConstMap(cur.JL.data() + 6 * Ms * t, 6, m_count).transpose() * r;
+        Eigen::Map<Eigen::VectorXd>(gx.data() + ns * t, n).noalias() =
+            ConstMap(cur.Jx.data() + 6 * ns * t, 6, n).transpose() * r;
+      }
+      const bool on_budget = budgeted() && cost(L_) >= eps - o_.budget_tolerance;
+      double mu = 0;  // the budget's multiplier, from g + mu c = 0 over the lengths off their bounds
+      if (on_budget) {
+        double cg = 0, cc = 0;
+        for (int m = 0; m < m_count; ++m) {
+          const model::Interval& b = p_.length_bounds[m];
+          if (at_lower(L_[m], b) || at_upper(L_[m], b)) continue;
+          cg += c_[m] * gL[m], cc += c_[m] * c_[m];
+        }
+        mu = cc > 0 ? std::max(0.0, -cg / cc) : 0.0;
+      }
+      // The projected gradient's size: done once it vanishes; it also sets
+      // how near a bound counts as on it.
+      double w = 0;
+      for (int m = 0; m < m_count; ++m) {
+        const model::Interval& b = p_.length_bounds[m];
+        if (b.lower < b.upper) w = std::max(w, std::abs(L_[m] - std::clamp(L_[m] - gL[m] - mu * c_[m], b.lower, b.upper)));
+      }
+      for (std::size_t t = 0; t < T(); ++t) {
+        for (int j = 0; j < n; ++j) {
+          const double v = x(t)[j];
+          w = std::max(w, std::abs(v - std::clamp(v - gx[ns * t + j], box_[j].lower, box_[j].upper)));
+        }
+      }
+      if (w <= o_.gradient_tolerance) {
+        out.status = JointStatus::kSolved;
+        break;
+      }
+      // The active sets; a variable near its bound is put on it (and the
+      // point evaluated anew) before the step.
+      bool snapped = false;
+      for (int m = 0; m < m_count; ++m) {
+        const model::Interval& b = p_.length_bounds[m];
+        const int side = b.lower < b.upper ? at(L_[m], b, gL[m] + mu * c_[m], std::min(kNear * range(b), w)) : 2;
+        fixL[m] = side != 0;
+        if (side == -1 || side == 1) {
+          const double bound = side < 0 ? b.lower : b.upper;
+          snapped |= L_[m] != bound;
+          L_[m] = bound;
+        }
+      }
+      for (std::size_t t = 0; t < T(); ++t) {
+        for (int j = 0; j < n; ++j) {
+          const model::Interval& b = box_[j];
+          const int side = at(x(t)[j], b, gx[ns * t + j], std::min(kNear * range(b), w));
+          fixX[ns * t + j] = side != 0;
+          if (side != 0) {
+            const double bound = side < 0 ? b.lower : b.upper;
+            snapped |= x(t)[j] != bound;
+            x(t)[j] = bound;
+          }
+        }
+      }
+      if (snapped) {
+        if (budgeted() && cost(L_) > eps) BudgetManifold(p_.length_bounds, c_, eps, fixL).project(L_.data());
+        if (!evaluate(L_, xs_, cur)) {
+          out.status = JointStatus::kFailed;
+          return;
+        }
+        continue;  // the gradient anew at the snapped point (counted as an iteration)
+      }
+      // The damped system, every joint block eliminated onto the lengths.
+      S.setZero();
+      bL = -gL;
+      diagL.setZero();
+      bool factored = true;
+      for (std::size_t t = 0; t < T() && factored; ++t) {
+        const ConstMap JL(cur.JL.data() + 6 * Ms * t, 6, m_count);
+        S.noalias() += JL.transpose() * JL;
+        if (n == 0) continue;
+        const ConstMap Jx(cur.Jx.data() + 6 * ns * t, 6, n);
+        A.noalias() = Jx.transpose() * Jx;
+        Eigen::MatrixXd& B = coupling[t];
+        B.noalias() = JL.transpose() * Jx;
+        Eigen::Map<Eigen::VectorXd> g(gx.data() + ns * t, n);
+        for (int j = 0; j < n; ++j) {
+          if (fixX[ns * t + j]) {
+            A.row(j).setZero();
+            A.col(j).setZero();
+            A(j, j) = 1;
+            B.col(j).setZero();
+            g[j] = 0;
+          } else {
+            A(j, j) += lambda * std::clamp(A(j, j), 1e-6, 1e32);
+          }
+        }
+        blocks[t].compute(A);
+        if (blocks[t].info() != Eigen::Success) {
+          factored = false;
+          break;
+        }
+        const Eigen::MatrixXd K = blocks[t].solve(B.transpose());  // A^-1 B^T
+        S.noalias() -= B * K;
+        bL.noalias() += K.transpose() * g;
+      }
+      for (std::size_t t = 0; t < T() && factored; ++t) {
+        const ConstMap JL(cur.JL.data() + 6 * Ms * t, 6, m_count);
+        diagL += JL.colwise().squaredNorm().transpose();
+      }
+      std::vector<int> free;
+      for (int m = 0; m < m_count; ++m) {
+        if (!fixL[m]) free.push_back(m);
+      }
+      dL.setZero();
+      if (factored && !free.empty()) {
+        const int F = static_cast<int>(free.size());
+        Eigen::MatrixXd Sf(F, F);
+        Eigen::VectorXd bf(F), cf(F);
+        for (int i = 0; i < F; ++i) {
+          for (int k = 0; k < F; ++k) Sf(i, k) = S(free[i], free[k]);
+          Sf(i, i) += lambda * std::clamp(diagL[free[i]], 1e-6, 1e32);
+          bf[i] = bL[free[i]];
+          cf[i] = c_[free[i]];
+        }
+        Eigen::VectorXd d;
+        bool solved = false;
+        if (on_budget) {  // the budget as an equality; released if its multiplier is negative
+          Eigen::MatrixXd K = Eigen::MatrixXd::Zero(F + 1, F + 1);
+          K.topLeftCorner(F, F) = Sf;
+          K.topRightCorner(F, 1) = cf;
+          K.bottomLeftCorner(1, F) = cf.transpose();
+          Eigen::VectorXd rhs(F + 1);
+          rhs << bf, eps - cost(L_);
+          const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+          if (sol.allFinite() && sol[F] >= 0) {
+            d = sol.head(F);
+            solved = true;
+          }
+        }
+        if (!solved) {
+          const Eigen::LLT<Eigen::MatrixXd> llt(Sf);
+          factored = llt.info() == Eigen::Success;
+          if (factored) d = llt.solve(bf);
+        }
+        if (factored) {
+          for (int i = 0; i < F; ++i) dL[free[i]] = d[i];
+        }
+      }
+      if (!factored || !dL.allFinite()) {
+        lambda *= nu, nu *= 2;
+        if (lambda > 1e32) break;
+        continue;
+      }
+      // The step, projected; the model's decrease along the projected step.
+      for (int m = 0; m < m_count; ++m) {
+        const model::Interval& b = p_.length_bounds[m];
+        Lt[m] = std::clamp(L_[m] + dL[m], b.lower, b.upper);
+      }
+      if (budgeted() && cost(Lt) > eps) BudgetManifold(p_.length_bounds, c_, eps, fixL).project(Lt.data());
+      for (int m = 0; m < m_count; ++m) dL[m] = Lt[m] - L_[m];
+      double predicted = -gL.dot(dL), step2 = dL.squaredNorm(), norm2 = 0;
+      for (double v : L_) norm2 += v * v;
+      for (std::size_t t = 0; t < T(); ++t) {
+        Eigen::Map<Eigen::VectorXd> d(dx.data() + ns * t, n);
+        if (n > 0) {
+          Eigen::VectorXd g = Eigen::Map<const Eigen::VectorXd>(gx.data() + ns * t, n);
+          d = -blocks[t].solve(g + coupling[t].transpose() * dL);
+        }
+        for (int j = 0; j < n; ++j) {
+          const std::size_t i = ns * t + j;
+          const double v = x(t)[j];
+          xt[i] = fixX[i] ? v : std::clamp(v + d[j], box_[j].lower, box_[j].upper);
+          d[j] = xt[i] - v;
+          step2 += d[j] * d[j];
+          norm2 += v * v;
+        }
+        // gx is the full gradient here except at held joints, whose step is 0.
+        predicted -= Eigen::Map<const Eigen::VectorXd>(gx.data() + ns * t, n).dot(d);
+        const model::Vector6d Jd = ConstMap(cur.JL.data() + 6 * Ms * t, 6, m_count) * dL +
+                                   ConstMap(cur.Jx.data() + 6 * ns * t, 6, n) * d;
+        predicted -= 0.5 * Jd.squaredNorm();
+      }
+      const bool evaluated = evaluate(Lt, xt, trial);
+      const double decrease = cur.f - trial.f;
+      if (evaluated && predicted > 0 && decrease > 1e-3 * predicted) {
+        const double rho = decrease / predicted;
+        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        nu = 2;
+        const double before = cur.f;
+        std::swap(cur, trial);
+        L_ = Lt;
+        xs_ = xt;
+        if (decrease <= o_.decrease_tolerance * before ||
+            std::sqrt(step2) <= o_.parameter_tolerance * (std::sqrt(norm2) + o_.parameter_tolerance)) {
+          out.status = JointStatus::kSolved;
+          break;
+        }
+      } else {
+        lambda *= nu, nu *= 2;
+        if (lambda > 1e32) {
+          out.status = JointStatus::kSolved;  // no step decreases f: a minimum to rounding
+          break;
+        }
+      }
+    }
   }
 
   // L clamped into its bounds and scaled onto the budget (as the Ipopt path
@@ -462,7 +728,7 @@ void SparseJointOptions::validate() const {
     if (!ok) throw std::invalid_argument("SparseJointOptions: " + what);
   };
   require(max_iterations >= 1, "max_iterations must be at least 1");
-  require(function_tolerance >= 0 && gradient_tolerance >= 0 && parameter_tolerance >= 0,
+  require(decrease_tolerance >= 0 && function_tolerance >= 0 && gradient_tolerance >= 0 && parameter_tolerance >= 0,
           "the tolerances must not be negative");
   require(active_set_rounds >= 1, "active_set_rounds must be at least 1");
   require(budget_tolerance > 0, "budget_tolerance must be > 0");

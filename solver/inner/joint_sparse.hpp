@@ -5,18 +5,24 @@
 //   s.t. sum c L <= length_budget, L in bounds, q_t in limits (q <= b L, a L <= q
 //        for ranges proportional to L),
 //
-// solved by Ceres's Levenberg-Marquardt with bundle adjustment's structure:
-// each target's joint vector couples only with itself and the few lengths, so
-// a Schur complement eliminates every target's block onto the lengths (the
+// solved by Levenberg-Marquardt with bundle adjustment's structure: each
+// target's joint vector couples only with itself and the few lengths, so a
+// Schur complement eliminates every target's block onto the lengths (the
 // targets are the points, the lengths the one camera). A joint whose range is
 // proportional to its module's length is solved as the fraction u = q / L in
 // [a, b], which makes its limits a box. The length budget, the one coupled
-// constraint, is exact: where it binds, the lengths move on the manifold
+// constraint, is exact: where it binds, the lengths move on the hyperplane
 // sum c L = budget within their bounds (a step is projected back onto them);
 // where it does not (its multiplier would be negative), the lengths keep
-// their boxes alone. Bounds are active sets over a few solves (see
-// SparseJointOptions::active_set_rounds). Thread-safe (Ceres; one problem per
-// call).
+// their boxes alone.
+//
+// Two minimisers: rdopt's projected Levenberg-Marquardt (the default), which
+// updates the active sets of the bounds and the budget at every iteration and
+// forms the M x M Schur complement itself; and Ceres's, whose steps are
+// projected onto the boxes and stall at a bound the objective pushes against,
+// so its active sets change over a few solves (active_set_rounds) - 5-10x
+// the iterations on the grids of bench/README.md. Thread-safe (one problem
+// per call).
 #pragma once
 
 #include <vector>
@@ -32,15 +38,30 @@ enum class SchurSolver {
   kIterative,  ///< ITERATIVE_SCHUR with the SCHUR_JACOBI preconditioner
 };
 
+/// Who minimises: rdopt's projected Levenberg-Marquardt on the arrowhead
+/// system, or Ceres's (bounds as boxes, the active sets over rounds).
+enum class SparseAlgorithm {
+  kProjectedLm,  ///< rdopt's: the active sets updated at every iteration, the Schur complement by hand
+  kCeres,        ///< Ceres's Levenberg-Marquardt with a Schur linear solver
+};
+
 struct SparseJointOptions {
-  SchurSolver linear_solver = SchurSolver::kSparse;
-  int max_iterations = 100;       ///< Levenberg-Marquardt iterations per round
-  /// Ceres's convergence tests. Tight: a front's E_task moves with the
-  /// lengths at first order, and looser tests left points short of Ipopt's.
+  SparseAlgorithm algorithm = SparseAlgorithm::kProjectedLm;
+  SchurSolver linear_solver = SchurSolver::kSparse;  ///< kCeres's
+  int max_iterations = 100;  ///< Levenberg-Marquardt iterations (kCeres: per round)
+  /// kProjectedLm stops once a step decreases the objective by less than this
+  /// fraction of it (or moves less than parameter_tolerance): Gauss-Newton
+  /// converges linearly where targets stay unreached, and the objective then
+  /// lies a few times this above its minimum.
+  double decrease_tolerance = 1e-10;
+  /// Convergence tests: Ceres's (kProjectedLm uses the gradient's, on the
+  /// projected gradient, and the parameters'). Tight: a front's E_task moves
+  /// with the lengths at first order, and looser tests left Ceres's points
+  /// short of Ipopt's.
   double function_tolerance = 1e-15;
   double gradient_tolerance = 1e-15;
   double parameter_tolerance = 1e-12;
-  /// Levenberg-Marquardt solves, each on fixed active sets (the variables
+  /// kCeres: Levenberg-Marquardt solves, each on fixed active sets (the variables
   /// held at their bounds, the budget binding or not), each correcting the
   /// sets the last one ended with; done once they stay. Ceres projects steps
   /// onto boxes, which stalls at a bound the objective pushes against: held

@@ -76,9 +76,14 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
   const Fixture f(300);
   std::vector<double> L = f.L_true;
   for (std::size_t m = 0; m < L.size(); ++m) L[m] *= m % 2 ? 0.97 : 1.03;
-  for (SchurSolver ls : {SchurSolver::kSparse, SchurSolver::kDense, SchurSolver::kIterative}) {
-    SCOPED_TRACE(static_cast<int>(ls));
-    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, kInf, {}}, {.linear_solver = ls});
+  const std::vector<SparseJointOptions> options = {
+      {.algorithm = SparseAlgorithm::kProjectedLm},
+      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kSparse},
+      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kDense},
+      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kIterative}};
+  for (const SparseJointOptions& o : options) {
+    SCOPED_TRACE(static_cast<int>(o.algorithm) * 10 + static_cast<int>(o.linear_solver));
+    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, kInf, {}}, o);
     EXPECT_EQ(sol.status, JointStatus::kSolved);
     EXPECT_LT(sol.objective, 1e-16);
     EXPECT_LT(f.worst_error(sol), 1e-8);
@@ -94,14 +99,16 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
 // convex; 1.3e-6 apart here), where a budget handled wrongly is 80 % off.
 TEST(JointSparse, ABindingBudgetHoldsExactlyAtIpoptsOptimum) {
   const Fixture f(12);
+  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres})
   for (const std::vector<double>& costs : {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
-    SCOPED_TRACE(costs.size());
+    SCOPED_TRACE(static_cast<int>(algorithm) * 10 + static_cast<int>(costs.size()));
     ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
     const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
     double full = 0;
     for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m];
     const double budget = 0.6 * full;
-    const JointSolution sparse = solve_joint_sparse(f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
+    const JointSolution sparse =
+        solve_joint_sparse(f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}}, {.algorithm = algorithm});
     JointNlpOptions no;
     no.length_budget = budget;
     no.tolerance = 1e-12;
@@ -124,10 +131,13 @@ TEST(JointSparse, ASlackBudgetIsLeft) {
   std::vector<double> L = f.L_true;
   for (double& l : L) l *= 1.02;
   const double budget = 1.5 * std::accumulate(f.L_true.begin(), f.L_true.end(), 0.0);
-  const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, budget, {}});
-  EXPECT_LT(sol.objective, 1e-16);
-  EXPECT_LT(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), budget - 1e-3);
-  f.expect_feasible(sol);
+  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres}) {
+    SCOPED_TRACE(static_cast<int>(algorithm));
+    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, budget, {}}, {.algorithm = algorithm});
+    EXPECT_LT(sol.objective, 1e-16);
+    EXPECT_LT(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), budget - 1e-3);
+    f.expect_feasible(sol);
+  }
 }
 
 // Ceres orders the eliminated blocks by address; the joint vectors' one
@@ -164,9 +174,13 @@ TEST(JointSparse, ARigidChainFitsItsLengthsAlone) {
   const std::vector<model::Target> targets = as_targets(reachable_targets(D, 1, 3));
   const JointProblem problem{&chain, targets, s.reduced_bounds, {}};
   const std::vector<double> L0(s.reduced.size(), 0.15);
-  const JointSolution sol = solve_joint_sparse(problem, JointStart{L0, {Eigen::VectorXd(0)}, kInf, {}});
-  EXPECT_LT(sol.objective, 1e-16);
-  EXPECT_NEAR(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), 0.3, 1e-8);
+  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres}) {
+    SCOPED_TRACE(static_cast<int>(algorithm));
+    const JointSolution sol =
+        solve_joint_sparse(problem, JointStart{L0, {Eigen::VectorXd(0)}, kInf, {}}, {.algorithm = algorithm});
+    EXPECT_LT(sol.objective, 1e-16);
+    EXPECT_NEAR(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), 0.3, 1e-8);
+  }
 }
 
 TEST(JointSparse, BadSizesAndOptionsAreRefused) {
@@ -176,6 +190,8 @@ TEST(JointSparse, BadSizesAndOptionsAreRefused) {
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.max_iterations = 0}),
                std::invalid_argument);
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.active_set_rounds = 0}),
+               std::invalid_argument);
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.decrease_tolerance = -1}),
                std::invalid_argument);
 }
 
