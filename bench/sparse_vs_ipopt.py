@@ -30,7 +30,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from large_targets import grid_problem  # noqa: E402
 
 SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, (?:\d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
-                   r"(?P<ipopt_ms>[0-9.]+) ms\), )?(?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) Ceres iterations, "
+                   r"(?P<ipopt_ms>[0-9.]+) ms\), )?(?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) (?:LM|Ceres) iterations, "
                    r"(?P<lm_ms>[0-9.]+) ms\), )?IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all", re.M)
 
 
@@ -79,7 +79,7 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--extra", nargs="*", default=[], help="further `rdopt design` arguments for both paths")
     a = ap.parse_args()
-    print("| targets | path | points | Ipopt iterations (ms) | sparse solves, Ceres iterations (ms) | "
+    print("| targets | path | points | Ipopt iterations (ms) | sparse solves, LM iterations (ms) | "
           "IK refinement ms | total ms (median) | Ipopt / sparse | HV, sparse vs Ipopt | E_task at equal budgets, sparse vs Ipopt |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:

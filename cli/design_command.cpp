@@ -83,7 +83,7 @@ void run_design(const DesignArgs& a) {
                 sum.nlp_time_s * 1e3);
   }
   if (sum.sparse_solves > 0) {
-    std::printf("%d sparse solves (%d Ceres iterations, %.1f ms), ", sum.sparse_solves, sum.sparse_iterations,
+    std::printf("%d sparse solves (%d LM iterations, %.1f ms), ", sum.sparse_solves, sum.sparse_iterations,
                 sum.sparse_time_s * 1e3);
   }
   std::printf("IK refinement %.1f ms, %.1f ms in all%s\n\n", sum.ik_time_s * 1e3, sum.wall_time_s * 1e3,

@@ -15,7 +15,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(rdopt_solver
   core/structure.cpp core/thread_pool.cpp
   front/pareto.cpp front/result.cpp front/search_result.cpp front/verify.cpp
-  inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp inner/structure_solve.cpp inner/structure_solver.cpp inner/warm_start.cpp
+  inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_solve.cpp inner/structure_solver.cpp inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp)
