@@ -84,17 +84,17 @@ def main():
         bb = [history(runs.run("blackbox", task, s, trials=70000)) for s in a.bb_seeds]
         bb_hv = statistics.median(h[-1][1] for h in bb)
         bb_t = statistics.median(h[-1][0] for h in bb)
-        runs = {label: [] for label in a.labels}
+        made = {label: [] for label in a.labels}
         for s in a.seeds:
             for label, binary in zip(a.labels, (a.a, a.b)):
-                runs[label].append(solve_hybrid(binary, task, s, a.time,
+                made[label].append(solve_hybrid(binary, task, s, a.time,
                                                 os.path.join(ROOT, "runs", "ab", f"{label}-{task}-{s}")))
         print(f"\n{task.upper()}: black box 70,000 trials ({len(bb)} seeds): HV {bb_hv:.4f} = "
               f"{100 * bb_hv / ref:.2f} % of the reference, {bb_t:.1f} s (median)")
         print(f"| build | 10 s | {a.time:g} s | time to the black box's 70,000-trial HV |")
         print("|---|---|---|---|")
         for label in a.labels:
-            hs = [history(r) for r in runs[label]]
+            hs = [history(r) for r in made[label]]
             cells = []
             for t in (10.0, a.time):
                 v = [100 * hv_by(h, t) / ref for h in hs]
@@ -107,7 +107,7 @@ def main():
                 reach = f"{m:.2f} s median ({reach}): {bb_t / m:.1f}x less than the black box, {18000 / m:.0f}x less than the paper"
             print(f"| {label} | " + " | ".join(cells) + f" | {reach} |")
         if a.bands:
-            order = [(label, r) for label in a.labels for r in runs[label]]
+            order = [(label, r) for label in a.labels for r in made[label]]
             print("\nHV short of the reference per E_design band: " + ", ".join(
                 f"{label} seed {a.seeds[k % len(a.seeds)]}" for k, (label, _) in enumerate(order)))
             for lo, vals in bands(ref_front, [r for _, r in order]):
