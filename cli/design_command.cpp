@@ -157,7 +157,7 @@ void add_design_command(CLI::App& app) {
   cmd->add_option("--ipopt-option", args->solve.ipopt_options,
                   "An Ipopt option NAME=VALUE over rdopt's own, e.g. mumps_pivot_order=2 (repeatable)");
   cmd->add_option("--nlp", args->nlp,
-                  "The sweep's least-squares solver: ipopt, sparse (Ceres, Schur complement) or auto (by targets)")
+                  "The sweep's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt (one NLP per batch) or auto (sparse: measured faster at every target count)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Threads of the per-pose refinement and the sparse solves (0: one per core; same result on any)")

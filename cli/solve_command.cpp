@@ -379,7 +379,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
   cmd->add_option("--nlp", args->nlp,
-                  "The hybrid's least-squares solver: ipopt, sparse (Ceres, Schur complement) or auto (by targets)")
+                  "The hybrid's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt (one NLP per batch) or auto (sparse: measured faster at every target count)")
       ->capture_default_str();
   cmd->footer(
       "Examples:\n"

@@ -117,6 +117,9 @@ void JointNlpOptions::validate() const {
     require(eq != std::string::npos && eq > 0 && eq + 1 < item.size(),
             "an Ipopt option is 'name=value', got '" + item + "'");
   }
+  // Checked against Ipopt's registry here, not first where a solve applies
+  // them: on the sparse path a structure may never reach Ipopt.
+  for (const std::string& item : ipopt_options) set_ipopt_option(application(), item);
 }
 
 std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, const std::vector<JointStart>& starts,

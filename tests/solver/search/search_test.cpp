@@ -63,6 +63,11 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { StructureSolveOptions{.sweep_points = 0}.validate(); }, "sweep_points");
   expect_refused([] { StructureSolveOptions{.ik = {.max_iterations = 0}}.validate(); }, "max_iterations");
   expect_refused([] { StructureSolveOptions{.ipopt_options = {"tol"}}.validate(); }, "name=value");
+  // Against Ipopt's registry, whichever path the solve takes (the sparse one
+  // may never call Ipopt).
+  expect_refused([] { StructureSolveOptions{.ipopt_options = {"mumps_order=2"}}.validate(); }, "unknown Ipopt option");
+  expect_refused([] { StructureSolveOptions{.ipopt_options = {"tol=abc"}}.validate(); }, "not allowed");
+  StructureSolveOptions{.ipopt_options = {"tol=1e-7", "mumps_pivot_order=2"}}.validate();
   expect_refused([] { JointNlpOptions{.print_level = 13}.validate(); }, "print_level");
   expect_refused([] { Nsga2Options{.population_size = 1}.validate(); }, "population_size");
   expect_refused([] { Nsga2Options{.mutation_prob = 1.5}.validate(); }, "mutation_prob");
