@@ -36,7 +36,7 @@ class ProjectedLm {
       : v_(v), o_(o), M_(v.M()), n_(v.nq()), Ms_(static_cast<std::size_t>(M_)), ns_(static_cast<std::size_t>(n_)),
         eps_(v.start.length_budget), gL_(M_), bL_(M_), dL_(M_), diagL_(M_), S_(M_, M_), A_(n_, n_),
         gx_(ns_ * v.T()), dx_(ns_ * v.T()), Lt_(Ms_), xt_(ns_ * v.T()), fixL_(Ms_), fixX_(ns_ * v.T()),
-        blocks_(v.T(), Eigen::LLT<Eigen::MatrixXd>(n_)), coupling_(v.T()) {}
+        blocks_(v.T()), coupling_(v.T()) {}
 
   void run(JointSolution& out) {
     out.status = JointStatus::kIterationLimit;
