@@ -233,8 +233,6 @@ class CeresRounds {
     return true;
   }
 
-  static bool at_lower(double v, const model::Interval& b) { return v <= b.lower + 1e-9 * (1.0 + b.upper - b.lower); }
-  static bool at_upper(double v, const model::Interval& b) { return v >= b.upper - 1e-9 * (1.0 + b.upper - b.lower); }
 
   // The objective's gradient in L and in every x_t at the current point.
   void gradients() {
@@ -258,7 +256,7 @@ class CeresRounds {
     double cg = 0, cc = 0;
     for (int m = 0; m < M(); ++m) {
       const model::Interval& b = p_.length_bounds[m];
-      if (held_L_[m] || at_lower(L_[m], b) || at_upper(L_[m], b)) continue;
+      if (held_L_[m] || on_a_bound(L_[m], b)) continue;
       cg += c_[m] * g_L_[m], cc += c_[m] * c_[m];
     }
     return cc > 0 ? -cg / cc : 0.0;

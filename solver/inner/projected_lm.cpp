@@ -129,9 +129,7 @@ class ProjectedLm {
     if (!on_budget_) return;
     double cg = 0, cc = 0;
     for (int m = 0; m < M_; ++m) {
-      const model::Interval& b = v_.p.length_bounds[m];
-      const double tol = 1e-9 * (1.0 + b.upper - b.lower);
-      if (v_.L[m] <= b.lower + tol || v_.L[m] >= b.upper - tol) continue;
+      if (on_a_bound(v_.L[m], v_.p.length_bounds[m])) continue;
       cg += v_.c[m] * gL_[m], cc += v_.c[m] * v_.c[m];
     }
     mu_ = cc > 0 ? std::max(0.0, -cg / cc) : 0.0;

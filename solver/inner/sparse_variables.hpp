@@ -42,6 +42,13 @@ class TargetResidual final : public ceres::CostFunction {
   mutable Eigen::VectorXd q_;
 };
 
+/// v within 1e-9 of the range (plus 1e-9) of b's lower or upper bound: a
+/// length there is not free to move for the budget's multiplier.
+inline bool on_a_bound(double v, const model::Interval& b) {
+  const double tol = 1e-9 * (1.0 + b.upper - b.lower);
+  return v <= b.lower + tol || v >= b.upper - tol;
+}
+
 /// y's lengths that are neither fixed (lower = upper) nor held moved along c
 /// onto sum c y = budget within their bounds: the exact root of the
 /// piecewise-linear sum c clamp(y - lambda c) = budget (all at a bound if the
