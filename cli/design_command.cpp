@@ -164,6 +164,14 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  cmd->add_option("--ik-starts", args->solve.ik.max_starts, "Per-pose refinement: IK starts per pose at most")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--large-task-starts", args->solve.large_task_starts,
+                  "Per-pose refinement: IK starts per pose at most on tasks of " +
+                      std::to_string(solver::StructureSolveOptions{}.large_task_targets) + " targets or more")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->footer(
       "Examples:\n"
       "  rdopt design --problem problems/wide.yaml --modules \"Y P F F S F\"\n"

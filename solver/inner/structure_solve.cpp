@@ -171,6 +171,8 @@ void StructureSolveOptions::validate() const {
   };
   require(sweep_points >= 1, "sweep_points must be at least 1");
   require(sparse_from_targets >= 1, "sparse_from_targets must be at least 1");
+  require(large_task_targets >= 1, "large_task_targets must be at least 1");
+  require(large_task_starts >= 1, "large_task_starts must be at least 1");
   require(threads >= 1 && threads <= 256, "threads must be from 1 to 256");
   require(adaptive_points >= 0, "adaptive_points must not be negative");
   require(reweight_rounds >= 0, "reweight_rounds must not be negative");

@@ -72,6 +72,14 @@ struct StructureSolveOptions {
   /// which a loose tolerance stops short of.
   double top_tolerance = 1e-10;
   IkOptions ik = {.max_starts = 6};  ///< per-pose refinement policy
+  /// On tasks of `large_task_targets` targets or more the refinement runs at
+  /// most `large_task_starts` starts per pose: the least squares' own q, the
+  /// previous point's and q = 0 (ik.max_starts still caps it). There the
+  /// least squares' q was the best of six starts on 99 % of the poses or more
+  /// and the starts were 75-80 % of the solve (bench/README.md, "The
+  /// refinement's starts on large tasks").
+  int large_task_targets = 100;
+  int large_task_starts = 3;
   /// Wall-clock limit of the whole solve (nullopt: none).
   std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
   std::uint64_t seed = 0;
@@ -104,6 +112,7 @@ void fields(V& v, T& o) {
   v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
   v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.time_budget, o.seed, o.rigid_points);
   v(o.ipopt_print_level, o.ipopt_options, o.nlp, o.sparse_from_targets, o.threads);
+  v(o.large_task_targets, o.large_task_starts);
 }
 
 /// What a structure solve did.

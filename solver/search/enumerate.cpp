@@ -22,6 +22,7 @@ StructureSolveOptions thorough_solve_options() {
   o.branch_rounds = 3;
   o.branch_alternatives = 4;
   o.ik.max_starts = 12;
+  o.large_task_starts = o.ik.max_starts;  // thorough on every task
   return o;
 }
 

@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""The per-pose refinement's starts on large tasks: one structure's front
+(`rdopt design`) with up to 6 IK starts per pose against up to 3
+(`--large-task-starts`), on the shipped large tasks (LEG-STEP, 200 poses;
+ARM-GRID, 729) and several structures of their fronts. Every repetition runs
+all settings back to back; prints a markdown table of median times and each
+front's hypervolume (the task's reference point; higher is better).
+
+  /usr/bin/python3 bench/refine_starts.py --reps 3
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import tempfile
+
+SOLVE = re.compile(r"IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all")
+REFERENCE = re.compile(r"^reference_point: \[([0-9.eE+-]+), ([0-9.eE+-]+)\]", re.M)
+
+TASKS = {
+    "problems/leg-step.yaml": ["R R F P S P", "F P S F F P", "Y F F P P Y", "R P F P F P", "Y R P R F S"],
+    "problems/arm-grid.yaml": ["Y P S F F P", "R F F F P Y", "P R F R P F", "Y R P R F S", "F F F P F F"],
+}
+
+
+def hypervolume(points, ref_task, ref_design):
+    """Area dominated by (E_design, E_task) points inside the reference box."""
+    hv, best_task = 0.0, ref_task
+    for design, task in sorted(p for p in points if p[0] < ref_design and p[1] < ref_task):
+        if task < best_task:
+            hv += (best_task - task) * (ref_design - design)
+            best_task = task
+    return hv
+
+
+def run(a, problem, modules, starts, out_json):
+    p = subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", modules, "--threads", str(a.threads),
+                        "--large-task-starts", str(starts), "--json", out_json],
+                       capture_output=True, text=True, check=True)
+    m = SOLVE.search(p.stdout)
+    with open(out_json) as f:
+        designs = json.load(f)["designs"]
+    return float(m["total_ms"]), float(m["ik_ms"]), [(d["e_design"], d["e_task"]) for d in designs]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--rdopt", default="build/cli/rdopt")
+    ap.add_argument("--starts", type=int, nargs="+", default=[6, 3])
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args()
+    cols = " | ".join(f"{s} starts: ms (refinement ms), HV" for s in a.starts)
+    print(f"| task | structure | {cols} | time {a.starts[-1]} / {a.starts[0]} | HV {a.starts[-1]} vs {a.starts[0]} |")
+    print("|---|---|" + "---|" * (len(a.starts) + 2))
+    with tempfile.TemporaryDirectory() as tmp:
+        for problem, structures in TASKS.items():
+            with open(problem) as f:
+                ref_task, ref_design = (float(v) for v in REFERENCE.search(f.read()).groups())
+            for modules in structures:
+                times = {s: [] for s in a.starts}
+                iks = {s: [] for s in a.starts}
+                hv = {}
+                for _ in range(a.reps):
+                    for s in a.starts:
+                        total, ik, points = run(a, problem, modules, s, os.path.join(tmp, "front.json"))
+                        times[s].append(total)
+                        iks[s].append(ik)
+                        hv[s] = hypervolume(points, ref_task, ref_design)  # the same every repetition
+                first, last = a.starts[0], a.starts[-1]
+                cells = " | ".join(f"{statistics.median(times[s]):.0f} ({statistics.median(iks[s]):.0f}), {hv[s]:.4f}"
+                                   for s in a.starts)
+                ratio = statistics.median(times[last]) / statistics.median(times[first])
+                rel = (hv[last] - hv[first]) / hv[first] if hv[first] > 0 else float("nan")
+                print(f"| {os.path.basename(problem)[:-5]} | {modules} | {cells} | {ratio:.2f} | {rel:+.1e} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
