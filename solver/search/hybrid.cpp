@@ -95,7 +95,7 @@ class HybridSearch {
       : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.elapsed_offset_s),
         runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance)),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
-        screening_(problem, o.ik, o.seed),
+        screening_(problem, screening_ik(problem, o_), o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
 
   SearchResult run() {
@@ -137,6 +137,15 @@ class HybridSearch {
     record_history(out);
     out.sampling_time_s += seconds_since(t_take);
     return true;
+  }
+
+  // The screening's per-pose IK: o.ik, with fewer starts on large tasks.
+  static IkOptions screening_ik(const problems::Problem& problem, const HybridOptions& o) {
+    IkOptions ik = o.ik;
+    if (static_cast<int>(problem.targets.size()) >= o.solve.large_task_targets) {
+      ik.max_starts = std::min(ik.max_starts, o.large_task_screen_starts);
+    }
+    return ik;
   }
 
   // Every solve's per-pose IK is o.ik. A run without a time budget has no
@@ -374,6 +383,7 @@ void HybridOptions::validate() const {
   require(batch >= 0, "batch must not be negative");
   require(crossover_prob >= 0 && crossover_prob <= 1, "crossover_prob must be in [0, 1]");
   require(screen_factor >= 1, "screen_factor must be at least 1");
+  require(large_task_screen_starts >= 1, "large_task_screen_starts must be at least 1");
   require(prescreen_max_dof >= 0, "prescreen_max_dof must not be negative");
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");

@@ -73,6 +73,12 @@ struct HybridOptions {
   /// The per-pose IK of the screening and of every structure solve (it
   /// replaces the `ik` of the three solve options below).
   IkOptions ik = {.max_starts = 6};
+  /// The screening's IK starts per pose on tasks of solve.large_task_targets
+  /// targets or more (at most ik.max_starts): a screen only ranks
+  /// structures, and there its starts took most of the workers' time (one
+  /// start, q = 0: 2-6x more structures solved in a minute, bench/README.md
+  /// "Screening on large tasks").
+  int large_task_screen_starts = 1;
   /// The solve of a new structure: lean (gap filling densifies later). The
   /// solves' time budgets apply to runs with a time budget only.
   StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0,
