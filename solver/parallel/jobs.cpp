@@ -35,7 +35,10 @@ std::string run_screen(const problems::Problem& problem, const ScreenJob& job) {
     if (job.deadline && Clock::now() >= *job.deadline) break;
     const model::Structure types = StructureSpace(problem.catalog, problem.types).parse(job.canonical[i]).types;
     reply.emplace_back();
-    for (const auto& L : job.lengths[i]) reply.back().push_back(solve_task(problem.make_chain({types, L}), targets, job.ik).q);
+    for (const auto& L : job.lengths[i]) {
+      const model::Design d{types, L};
+      reply.back().push_back(recompute(problem, d, solve_task(problem.make_chain(d), targets, job.ik).q).e_task);
+    }
   }
   return encode_record(reply);
 }
@@ -98,7 +101,13 @@ std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, c
     if (reply[i].size() != job.lengths[i].size()) throw std::runtime_error("decode_screen: a structure's designs");
     const model::Structure types = StructureSpace(problem.catalog, problem.types).parse(job.canonical[i]).types;
     out.emplace_back();
-    for (std::size_t k = 0; k < reply[i].size(); ++k) out[i].push_back(recompute(problem, {types, job.lengths[i][k]}, reply[i][k]));
+    for (std::size_t k = 0; k < reply[i].size(); ++k) {
+      DesignResult r;
+      r.design = {types, job.lengths[i][k]};
+      r.e_task = reply[i][k];
+      r.e_design = model::e_design(*problem.catalog, r.design);
+      out[i].push_back(std::move(r));
+    }
   }
   return out;
 }

@@ -18,7 +18,9 @@
 
 namespace rdopt::solver {
 
-enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 2 };
+/// (Kind 2 was the screen job whose reply carried every joint vector; a
+/// store holding such replies is not read by this kind.)
+enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 3 };
 
 struct StructureJob {
   std::string canonical;
@@ -67,9 +69,11 @@ void fields(V& v, T& r) {
 }
 
 /// The reply of a screen job: per structure screened (the job's first ones,
-/// all unless its deadline passed), per length vector, the joint vector of
-/// every target.
-using ScreenReply = std::vector<std::vector<std::vector<Eigen::VectorXd>>>;
+/// all unless its deadline passed), per length vector, E_task - recomputed
+/// by FK from the joint vectors the IK found, in the worker (the same
+/// function as the parent's). A screen only ranks structures, so its
+/// designs' joint vectors (most of a large task's store) do not travel.
+using ScreenReply = std::vector<std::vector<double>>;
 
 std::string encode(const StructureJob& job);
 std::string encode(const ScreenJob& job);
@@ -82,7 +86,8 @@ ScreenJob decode_screen_job(const std::string& bytes);
 std::string encode(const StructureFront& front);
 /// The reply of a job on structure s; every point's errors are recomputed by FK.
 StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s);
-/// The designs of a screen job's reply, errors recomputed by FK.
+/// The designs of a screen job's reply: each design with its E_task and
+/// E_design, no per-target results.
 std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
                                                      const ScreenJob& job);
 

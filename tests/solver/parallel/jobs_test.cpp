@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fixtures/problems.hpp"
+#include "solver/inner/ik.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -14,8 +15,8 @@ using namespace rdopt::testing;
 
 // Screening under a deadline: a worker screens no structure once the deadline
 // has passed and the reply holds the ones screened (none here); without one,
-// every structure, each design FK-recomputed; the store key ignores the
-// deadline.
+// every structure, each design's E_task that of its IK's joint vectors by FK
+// and its E_design the catalog's; the store key ignores the deadline.
 TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   ScreenJob job;
@@ -26,9 +27,17 @@ TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
   }
   const auto all = decode_screen(run_job(arm, encode(job)), arm, job);
   ASSERT_EQ(all.size(), 3u);
-  for (const auto& per_structure : all) {
-    ASSERT_EQ(per_structure.size(), 2u);
-    EXPECT_GT(per_structure[0].e_task, 0.0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    ASSERT_EQ(all[i].size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const model::Design d{paper_space().parse(job.canonical[i]).types, job.lengths[i][k]};
+      const TaskSolution ik = solve_task(arm.make_chain(d), arm.target_poses(), job.ik);
+      EXPECT_EQ(all[i][k].design.lengths, d.lengths);
+      EXPECT_EQ(all[i][k].e_task, recompute(arm, d, ik.q).e_task);
+      EXPECT_NEAR(all[i][k].e_task, ik.e_task, 1e-12);  // the IK's own errors
+      EXPECT_EQ(all[i][k].e_design, model::e_design(*arm.catalog, d));
+      EXPECT_GT(all[i][k].e_task, 0.0);
+    }
   }
   const std::string key = job_key(encode(job));
   job.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
