@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""The best-known front of a task from run folders: the non-dominated union of
+their fronts, its hypervolume (the problem's reference point) and each run's
+HV as a share of it. For tasks without a reference front (the large tasks,
+whose exhaustive enumeration takes hours or days): a share of the union says
+how close a run came to everything found so far, not to the optimum.
+
+  /usr/bin/python3 bench/best_known.py --problem problems/leg-step.yaml RUN [RUN ...]
+
+Prints a markdown table (run, designs, HV, % of the union) and the union's
+size and HV.
+"""
+import argparse
+import json
+import os
+import re
+
+REFERENCE = re.compile(r"^reference_point: \[([0-9.eE+-]+), ([0-9.eE+-]+)\]", re.M)
+
+
+def points_of(run):
+    path = run if run.endswith(".json") else os.path.join(run, "front.json")
+    with open(path) as f:
+        return [(d["e_design"], d["e_task"]) for d in json.load(f)["designs"]]
+
+
+def nondominated(points):
+    """(E_design, E_task) points no other point weakly dominates, by E_design."""
+    out, best_task = [], float("inf")
+    for design, task in sorted(set(points)):
+        if task < best_task:
+            out.append((design, task))
+            best_task = task
+    return out
+
+
+def hypervolume(points, ref_task, ref_design):
+    hv, best_task = 0.0, ref_task
+    for design, task in nondominated(p for p in points if p[0] < ref_design and p[1] < ref_task):
+        hv += (best_task - task) * (ref_design - design)
+        best_task = task
+    return hv
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--problem", required=True)
+    ap.add_argument("runs", nargs="+", help="run folders (or front.json files)")
+    a = ap.parse_args()
+    with open(a.problem) as f:
+        ref_task, ref_design = (float(v) for v in REFERENCE.search(f.read()).groups())
+    fronts = {run: points_of(run) for run in a.runs}
+    union = nondominated(p for pts in fronts.values() for p in pts)
+    union_hv = hypervolume(union, ref_task, ref_design)
+    print("| run | designs | HV | % of the best known |")
+    print("|---|---|---|---|")
+    for run, pts in fronts.items():
+        hv = hypervolume(pts, ref_task, ref_design)
+        print(f"| {run.rstrip('/')} | {len(pts)} | {hv:.4f} | {100 * hv / union_hv:.3f} % |")
+    print(f"\nbest known: {len(union)} points, HV {union_hv:.4f} (reference point {ref_task:g}, {ref_design:g})")
+
+
+if __name__ == "__main__":
+    main()
