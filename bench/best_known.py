@@ -18,6 +18,12 @@ import re
 REFERENCE = re.compile(r"^reference_point: \[([0-9.eE+-]+), ([0-9.eE+-]+)\]", re.M)
 
 
+def reference_point(problem):
+    """(E_task, E_design) of a problem file's reference_point."""
+    with open(problem) as f:
+        return tuple(float(v) for v in REFERENCE.search(f.read()).groups())
+
+
 def points_of(run):
     path = run if run.endswith(".json") else os.path.join(run, "front.json")
     with open(path) as f:
@@ -35,6 +41,7 @@ def nondominated(points):
 
 
 def hypervolume(points, ref_task, ref_design):
+    """Area the (E_design, E_task) points dominate inside the reference box."""
     hv, best_task = 0.0, ref_task
     for design, task in nondominated(p for p in points if p[0] < ref_design and p[1] < ref_task):
         hv += (best_task - task) * (ref_design - design)
@@ -47,8 +54,7 @@ def main():
     ap.add_argument("--problem", required=True)
     ap.add_argument("runs", nargs="+", help="run folders (or front.json files)")
     a = ap.parse_args()
-    with open(a.problem) as f:
-        ref_task, ref_design = (float(v) for v in REFERENCE.search(f.read()).groups())
+    ref_task, ref_design = reference_point(a.problem)
     fronts = {run: points_of(run) for run in a.runs}
     union = nondominated(p for pts in fronts.values() for p in pts)
     union_hv = hypervolume(union, ref_task, ref_design)

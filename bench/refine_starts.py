@@ -14,25 +14,18 @@ import os
 import re
 import statistics
 import subprocess
+import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from best_known import hypervolume, reference_point  # noqa: E402
+
 SOLVE = re.compile(r"IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all")
-REFERENCE = re.compile(r"^reference_point: \[([0-9.eE+-]+), ([0-9.eE+-]+)\]", re.M)
 
 TASKS = {
     "problems/leg-step.yaml": ["R R F P S P", "F P S F F P", "Y F F P P Y", "R P F P F P", "Y R P R F S"],
     "problems/arm-grid.yaml": ["Y P S F F P", "R F F F P Y", "P R F R P F", "Y R P R F S", "F F F P F F"],
 }
-
-
-def hypervolume(points, ref_task, ref_design):
-    """Area dominated by (E_design, E_task) points inside the reference box."""
-    hv, best_task = 0.0, ref_task
-    for design, task in sorted(p for p in points if p[0] < ref_design and p[1] < ref_task):
-        if task < best_task:
-            hv += (best_task - task) * (ref_design - design)
-            best_task = task
-    return hv
 
 
 def run(a, problem, modules, starts, out_json):
@@ -57,8 +50,7 @@ def main():
     print("|---|---|" + "---|" * (len(a.starts) + 2))
     with tempfile.TemporaryDirectory() as tmp:
         for problem, structures in TASKS.items():
-            with open(problem) as f:
-                ref_task, ref_design = (float(v) for v in REFERENCE.search(f.read()).groups())
+            ref_task, ref_design = reference_point(problem)
             for modules in structures:
                 times = {s: [] for s in a.starts}
                 iks = {s: [] for s in a.starts}

@@ -21,6 +21,7 @@
 
 #include <chrono>
 #include <concepts>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -101,6 +102,10 @@ struct StructureSolveOptions {
   /// Threads of the per-pose refinement and of the sparse solves (Ipopt's
   /// stay on the calling thread). The result does not depend on them.
   int threads = 1;
+
+  /// Whether a task of this many targets gets the large tasks' settings
+  /// (here and in the hybrid's screening).
+  bool large_task(std::size_t targets) const { return targets >= static_cast<std::size_t>(large_task_targets); }
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

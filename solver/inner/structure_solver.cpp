@@ -65,9 +65,7 @@ StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L
   const model::Design d{s_.types, expand_lengths(s_, L)};
   const model::Chain chain = problem_.make_chain(d);
   IkOptions ik = o_.ik;
-  if (targets_.size() >= static_cast<std::size_t>(o_.large_task_targets)) {
-    ik.max_starts = std::min(ik.max_starts, o_.large_task_starts);
-  }
+  if (o_.large_task(targets_.size())) ik.max_starts = std::min(ik.max_starts, o_.large_task_starts);
   ik.seed = mix_seed(rng_seed(), stream);
   ik.start_from_zero = false;
   State st;

@@ -142,9 +142,7 @@ class HybridSearch {
   // The screening's per-pose IK: o.ik, with fewer starts on large tasks.
   static IkOptions screening_ik(const problems::Problem& problem, const HybridOptions& o) {
     IkOptions ik = o.ik;
-    if (static_cast<int>(problem.targets.size()) >= o.solve.large_task_targets) {
-      ik.max_starts = std::min(ik.max_starts, o.large_task_screen_starts);
-    }
+    if (o.solve.large_task(problem.targets.size())) ik.max_starts = std::min(ik.max_starts, o.large_task_screen_starts);
     return ik;
   }
 

@@ -62,6 +62,8 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { IkOptions{.max_starts = 0}.validate(); }, "max_starts");
   expect_refused([] { StructureSolveOptions{.sweep_points = 0}.validate(); }, "sweep_points");
   expect_refused([] { StructureSolveOptions{.large_task_starts = 0}.validate(); }, "large_task_starts");
+  EXPECT_FALSE(StructureSolveOptions{.large_task_targets = 100}.large_task(99));
+  EXPECT_TRUE(StructureSolveOptions{.large_task_targets = 100}.large_task(100));
   expect_refused([] { StructureSolveOptions{.ik = {.max_iterations = 0}}.validate(); }, "max_iterations");
   expect_refused([] { StructureSolveOptions{.ipopt_options = {"tol"}}.validate(); }, "name=value");
   // Against Ipopt's registry, whichever path the solve takes (the sparse one
