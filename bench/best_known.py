@@ -11,6 +11,7 @@ Prints a markdown table (run, designs, HV, % of the union) and the union's
 size and HV.
 """
 import argparse
+import csv
 import json
 import os
 import re
@@ -25,9 +26,18 @@ def reference_point(problem):
 
 
 def points_of(run):
+    """(E_design, E_task) of a run folder's front, a result file, or a CSV front (bench/merge_fronts.py)."""
+    if run.endswith(".csv"):
+        with open(run, newline="") as f:
+            return [(float(r["e_design"]), float(r["e_task"])) for r in csv.DictReader(f)]
     path = run if run.endswith(".json") else os.path.join(run, "front.json")
     with open(path) as f:
         return [(d["e_design"], d["e_task"]) for d in json.load(f)["designs"]]
+
+
+def csv_front_hypervolume(path, problem):
+    """The hypervolume of a CSV front from the problem file's reference point."""
+    return hypervolume(points_of(path), *reference_point(problem))
 
 
 def nondominated(points):

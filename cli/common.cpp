@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include "problems/text_file.hpp"
+#include "solver/front/pareto.hpp"
 
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -161,6 +163,47 @@ std::string format_vector(const Eigen::VectorXd& v, int digits) {
   return s + "]";
 }
 
+namespace {
+
+// The hypervolume of a front given as CSV (bench/merge_fronts.py: a header
+// row naming e_task and e_design, then one row per design), from its points.
+std::optional<double> csv_front_hypervolume(const std::string& text, const solver::Point2& reference) {
+  std::istringstream in(text);
+  std::string line;
+  const auto split = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  if (!std::getline(in, line)) return std::nullopt;
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t task = column("e_task"), design = column("e_design");
+  if (task >= header.size() || design >= header.size()) return std::nullopt;
+  std::vector<solver::Point2> points;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) return std::nullopt;
+    try {
+      std::size_t used_task = 0, used_design = 0;
+      const double t = std::stod(cells[task], &used_task), d = std::stod(cells[design], &used_design);
+      if (used_task != cells[task].size() || used_design != cells[design].size()) return std::nullopt;
+      if (!std::isfinite(t) || !std::isfinite(d)) return std::nullopt;
+      points.push_back({t, d});
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  const double hv = solver::hypervolume(points, reference);
+  return hv > 0 ? std::optional<double>(hv) : std::nullopt;
+}
+
+}  // namespace
+
 std::optional<double> reference_hypervolume(const problems::Problem& problem) {
   if (problem.reference_front.empty()) return std::nullopt;
   std::string text;
@@ -168,6 +211,11 @@ std::optional<double> reference_hypervolume(const problems::Problem& problem) {
     text = problems::read_regular_file(problem.reference_front, problems::kMaxResultBytes);
   } catch (const problems::FileError&) {
     return std::nullopt;  // a run is then quoted without a percentage
+  }
+  // A front of points only (a large task's, whose joint vectors would not fit
+  // a repository): its hypervolume from the problem's reference point.
+  if (std::filesystem::path(problem.reference_front).extension() == ".csv") {
+    return csv_front_hypervolume(text, {problem.reference_point[0], problem.reference_point[1]});
   }
   try {
     const nlohmann::json j = nlohmann::json::parse(text);

@@ -25,4 +25,7 @@ def paper_catalog(task):
 
 
 def reference_file(task):
-    return os.path.join(ROOT, "bench", "reference", task + ".json")
+    """The task's reference front: a result file (<task>.json), or for a large
+    task a CSV of its points (<task>.csv, bench/merge_fronts.py)."""
+    base = os.path.join(ROOT, "bench", "reference", task)
+    return base + ".csv" if os.path.exists(base + ".csv") and not os.path.exists(base + ".json") else base + ".json"

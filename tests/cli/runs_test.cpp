@@ -406,6 +406,28 @@ TEST(Cli, RunsQuoteTheirHypervolumeAsAPercentOfTheReferenceFront) {
   EXPECT_NE(run_rdopt("show " + run.string()).out.find(pct), std::string::npos) << pct;
 }
 
+// A large task's reference is a CSV of its front's points (bench/merge_fronts.py):
+// its hypervolume comes from the points and the problem's reference point.
+TEST(Cli, ACsvReferenceFrontIsQuotedByTheHypervolumeOfItsPoints) {
+  const fs::path problem = small_problem("two-csv-ref", 2), run = scratch("bb-two-csv-ref");
+  fs::remove_all(run);
+  // Against the default reference point (E_task 6, E_design 8): (4, 1) adds
+  // (6 - 4) (8 - 1) = 14, (1, 3) adds (4 - 1) (8 - 3) = 15, (5, 3.5) is dominated.
+  std::ofstream(scratch("two-csv-ref.csv")) << "modules,dof,L1,L2,e_task,e_design,e_length\n"
+                                            << "R F,1,0.1,0.1,4.0,1.0,0.2\n"
+                                            << "R R,2,0.5,0.5,1.0,3.0,1.0\n"
+                                            << "R R,2,0.7,0.8,5.0,3.5,1.5\n";
+  std::ofstream(problem, std::ios::app) << "reference_front: two-csv-ref.csv\n";
+  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --trials 100 --seed 1 --out " +
+                                 run.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double hv_run = nlohmann::json::parse(slurp(run / "front.json")).at("hypervolume").get<double>();
+  char pct[64];
+  std::snprintf(pct, sizeof pct, "%.2f %% of the reference front's 29.0000", 100.0 * hv_run / 29.0);
+  EXPECT_NE(r.out.find(pct), std::string::npos) << pct << "\n" << r.out;
+  EXPECT_NE(run_rdopt("show " + run.string()).out.find(pct), std::string::npos) << pct;
+}
+
 TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   const fs::path problem = small_problem("three", 3), whole = scratch("enum-whole"), cut = scratch("enum-cut");
   fs::remove_all(whole);

@@ -243,6 +243,27 @@ class Harness(unittest.TestCase):
         self.assertIn("Not run (--no-run), so not in this table: blackbox 60 s seed 1, blackbox 60 s seed 2, "
                       "blackbox 70,000 trials seed 1, blackbox 70,000 trials seed 2, optuna 60 s seed 4.", text)
 
+    def test_a_csv_reference_front_counts_by_the_hypervolume_of_its_points(self):
+        with tempfile.TemporaryDirectory() as root:
+            saved = paths.ROOT
+            paths.ROOT = root
+            try:
+                os.makedirs(os.path.join(root, "problems"))
+                os.makedirs(os.path.join(root, "bench", "reference"))
+                with open(os.path.join(root, "problems", "big.yaml"), "w") as f:
+                    f.write("name: big\nreference_point: [10.0, 8.0]\n")
+                with open(os.path.join(root, "bench", "reference", "big.csv"), "w") as f:
+                    # (E_task 4, E_design 2) adds (10 - 4) (8 - 2) = 36, (1, 5) adds (4 - 1) (8 - 5) = 9;
+                    # (6, 6) is dominated.
+                    f.write("modules,dof,L1,e_task,e_design,e_length\nR,1,0.5,4.0,2.0,0.5\n"
+                            "R R,2,0.5,1.0,5.0,1.0\nR R,2,0.9,6.0,6.0,1.5\n")
+                ref = harness_runs.reference_hv("big")
+                missing = harness_runs.reference_hv("none")
+            finally:
+                paths.ROOT = saved
+        self.assertAlmostEqual(ref, 45.0, places=12)
+        self.assertIsNone(missing)
+
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
             held = harness_runs.lock_runs(runs)
