@@ -65,6 +65,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="bench/fronts", description=__doc__.split("\n\n")[0])
     ap.add_argument("--rdopt", default=paths.RDOPT, help="the binary (default: build/cli/rdopt)")
     ap.add_argument("--tasks", nargs="+", default=["arm", "leg", "wide"])
+    ap.add_argument("--suite", action="store_true", help="the benchmark suite's tasks (bench/suite/) instead of --tasks")
     ap.add_argument("--methods", nargs="+", default=list(BUDGETS))
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     ap.add_argument("--out", help="run folders (default: runs/fronts/<commit>); existing fronts are not rerun")
@@ -75,8 +76,9 @@ def main(argv=None):
     source = runs.source_commit()
     out = a.out or os.path.join(paths.ROOT, "runs", "fronts", source)
     rows = {}
+    tasks = paths.suite_tasks() if a.suite else a.tasks
     for seed in a.seeds:
-        for task in a.tasks:
+        for task in tasks:
             for method in a.methods:
                 name = name_of(task, method, seed)
                 rows[name] = digest(solve(a.rdopt, task, method, seed, os.path.join(out, name)))

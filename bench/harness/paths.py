@@ -11,7 +11,10 @@ METHODS = ["hybrid", "blackbox", "optuna"]
 
 
 def problem_file(task):
-    return os.path.join(ROOT, "problems", task + ".yaml")
+    """problems/<task>.yaml, or the benchmark suite's bench/suite/tasks/<task>.yaml."""
+    shipped = os.path.join(ROOT, "problems", task + ".yaml")
+    suite = os.path.join(ROOT, "bench", "suite", "tasks", task + ".yaml")
+    return suite if not os.path.exists(shipped) and os.path.exists(suite) else shipped
 
 
 def paper_catalog(task):
@@ -25,7 +28,18 @@ def paper_catalog(task):
 
 
 def reference_file(task):
-    """The task's reference front: a result file (<task>.json), or for a large
-    task a CSV of its points (<task>.csv, bench/merge_fronts.py)."""
+    """The task's reference front: a result file (bench/reference/<task>.json), or
+    a CSV of its points (<task>.csv there or in bench/suite/reference/,
+    bench/merge_fronts.py)."""
     base = os.path.join(ROOT, "bench", "reference", task)
-    return base + ".csv" if os.path.exists(base + ".csv") and not os.path.exists(base + ".json") else base + ".json"
+    for path in (base + ".json", base + ".csv", os.path.join(ROOT, "bench", "suite", "reference", task + ".csv")):
+        if os.path.exists(path):
+            return path
+    return base + ".json"
+
+
+def suite_tasks():
+    """The benchmark suite: the paper's three tasks, then bench/suite/tasks/ by name."""
+    folder = os.path.join(ROOT, "bench", "suite", "tasks")
+    names = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")) if os.path.isdir(folder) else []
+    return ["arm", "leg", "wide"] + names

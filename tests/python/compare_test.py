@@ -264,6 +264,38 @@ class Harness(unittest.TestCase):
         self.assertAlmostEqual(ref, 45.0, places=12)
         self.assertIsNone(missing)
 
+    def test_the_suite_table_puts_the_worst_task_first_with_medians_of_seeds(self):
+        from harness import suite
+        with tempfile.TemporaryDirectory() as root:
+            saved = paths.ROOT
+            paths.ROOT = root
+            try:
+                os.makedirs(os.path.join(root, "problems"))
+                os.makedirs(os.path.join(root, "bench", "reference"))
+                for task in ("easy", "hard"):
+                    with open(os.path.join(root, "problems", task + ".yaml"), "w") as f:
+                        f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n  - {position: [1, 0, 0]}\n")
+                    with open(os.path.join(root, "bench", "reference", task + ".json"), "w") as f:
+                        json.dump({"hypervolume": 100.0}, f)
+                runs = os.path.join(root, "runs", "suite")
+                # easy: seeds reach 99.95 % at 1.5 / 3 / 0.5 s; hard: 90 % by 10 s, one seed 99.9 % at 50 s (median 90).
+                make_run(runs, "easy-hybrid-60s-1", [(0.5, 90.0), (1.5, 99.95)])
+                make_run(runs, "easy-hybrid-60s-2", [(3.0, 99.95)])
+                make_run(runs, "easy-hybrid-60s-3", [(0.5, 99.95)])
+                make_run(runs, "hard-hybrid-60s-1", [(9.0, 90.0), (50.0, 99.9)])
+                make_run(runs, "hard-hybrid-60s-2", [(9.0, 90.0)])
+                make_run(runs, "hard-hybrid-60s-3", [(9.0, 90.0)])
+                with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
+                    suite.main(["--tasks", "easy", "hard", "--methods", "hybrid", "--seeds", "1", "2", "3",
+                                "--runs", "runs/suite", "--no-run"])
+            finally:
+                paths.ROOT = saved
+        rows = [line for line in out.getvalue().splitlines() if line.startswith("| ")]
+        self.assertEqual(rows[1], "| hard | 2 | hybrid | 0.000 | 0.000 | 0.000 | 90.000 | 90.000 | > 60 | > 60 |")
+        # 1 s: seeds at 90, 0 and 99.95 % -> 90; 2 s: 99.95, 0, 99.95 -> 99.95; to 99 %: 1.5, 3, 0.5 -> 1.5.
+        self.assertEqual(rows[2], "| easy | 2 | hybrid | 90.000 | 99.950 | 99.950 | 99.950 | 99.950 | 1.5 | 1.5 |")
+        self.assertEqual(rows[4], "| **worst of 2 tasks** | | hybrid | 0.000 | 0.000 | 0.000 | 90.000 | 90.000 | > 60 | > 60 |")
+
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
             held = harness_runs.lock_runs(runs)

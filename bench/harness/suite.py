@@ -1,0 +1,126 @@
+"""The benchmark suite's table (bench/suite/): for every task, the hybrid's and
+the black box's hypervolume at 1, 2, 5, 10 and 60 s as a share of the task's
+reference front, and the time to 99 % and 99.9 % of it; medians over seeds,
+the worst task first. Runs are made where missing (60-s wall budgets, 2
+workers, into runs/suite/) and reused when present: a run's history up to
+any time is what a shorter run would have reached (runs.longest_run)."""
+import os
+import statistics
+import sys
+
+from . import paths, runs, stats
+
+BUDGETS = [1, 2, 5, 10, 60]
+TARGETS = [0.99, 0.999]
+
+
+def targets_of(task):
+    with open(paths.problem_file(task)) as f:
+        text = f.read()
+    if "targets_csv:" in text:
+        return None
+    return sum(1 for line in text.splitlines() if line.lstrip().startswith("- ") and "position" in line)
+
+
+def measure(task, method, seeds, horizon, runs_dir, start):
+    """[(seed, history)] of a method's finished runs on a task (made first where missing, if start)."""
+    out = []
+    for seed in seeds:
+        longer = runs.longest_run(method, task, seed, horizon, runs_dir)
+        d = longer[0] if longer else runs.run(method, task, seed, budget_s=horizon, runs=runs_dir, start=start)
+        if d:
+            out.append((seed, runs.history(d)))
+    return out
+
+
+def median_share(histories, t, ref):
+    vals = [stats.hv_by(h, t) / ref for _, h in histories]
+    return statistics.median(vals) if vals else None
+
+
+def median_time(histories, share, ref, horizon):
+    """Median time to `share` of the reference; seeds that never got there count as beyond the horizon."""
+    ts = [stats.time_to(h, share * ref) for _, h in histories]
+    ts = [t if t is not None else float("inf") for t in ts]
+    if not ts:
+        return None
+    return statistics.median(ts)
+
+
+def fmt_share(v):
+    return "-" if v is None else f"{100 * v:.3f}"
+
+
+def fmt_time(t, horizon):
+    if t is None:
+        return "-"
+    return f"> {horizon:g}" if t == float("inf") else f"{t:.1f}"
+
+
+def table(rows, horizon):
+    head = ("| task | targets | method | " + " | ".join(f"{b:g} s" for b in BUDGETS) + " | " +
+            " | ".join(f"to {100 * s:g} %" for s in TARGETS) + " |")
+    lines = [head, "|" + "---|" * (3 + len(BUDGETS) + len(TARGETS))]
+    # Worst task first: by the hybrid's median share at 10 s (or the horizon, if shorter).
+    key = max(b for b in BUDGETS if b <= max(horizon, BUDGETS[0]))
+    order = sorted(rows, key=lambda task: rows[task].get("hybrid", {}).get(key) or 0.0)
+    for task in order:
+        for method, r in rows[task].items():
+            cells = [fmt_share(r.get(b)) for b in BUDGETS] + [fmt_time(r.get(s), horizon) for s in TARGETS]
+            lines.append(f"| {task} | {r['targets'] if r['targets'] is not None else '-'} | {method} | " +
+                         " | ".join(cells) + " |")
+    methods = sorted({m for r in rows.values() for m in r})
+    for method in methods:
+        for agg, name in ((statistics.median, "median"), (min, "worst")):
+            cells = []
+            for b in BUDGETS:
+                vals = [rows[t][method][b] for t in rows if method in rows[t] and rows[t][method].get(b) is not None]
+                cells.append(fmt_share(agg(vals)) if vals else "-")
+            for s in TARGETS:
+                vals = [rows[t][method][s] for t in rows if method in rows[t] and rows[t][method].get(s) is not None]
+                pick = statistics.median if agg is statistics.median else max
+                cells.append(fmt_time(pick(vals), horizon) if vals else "-")
+            lines.append(f"| **{name} of {len(rows)} tasks** | | {method} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(prog="bench/suite/run", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--tasks", nargs="+", help="default: the whole suite (paths.suite_tasks())")
+    ap.add_argument("--methods", nargs="+", default=["hybrid", "blackbox"])
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    ap.add_argument("--horizon", type=float, default=60, help="the runs' wall budget, s (default 60)")
+    ap.add_argument("--runs", default="runs/suite", help="run folders, relative to the repository (default runs/suite)")
+    ap.add_argument("--no-run", action="store_true", help="tabulate the finished runs only")
+    ap.add_argument("--out", help="write the table here as well (e.g. bench/suite/RESULTS.md)")
+    a = ap.parse_args(argv)
+    tasks = a.tasks or paths.suite_tasks()
+    rows, unreferenced = {}, []
+    for task in tasks:
+        ref = runs.reference_hv(task)
+        if not ref:
+            unreferenced.append(task)
+            continue
+        rows[task] = {}
+        for method in a.methods:
+            hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run)
+            if not hs:
+                continue
+            r = {"targets": targets_of(task), "seeds": len(hs)}
+            for b in BUDGETS:
+                r[b] = median_share(hs, b, ref) if b <= a.horizon else None
+            for s in TARGETS:
+                r[s] = median_time(hs, s, ref, a.horizon)
+            rows[task][method] = r
+        print(task, {m: {k: v for k, v in r.items()} for m, r in rows[task].items()}, file=sys.stderr, flush=True)
+    text = (f"Median of seeds {' '.join(map(str, a.seeds))} ({a.horizon:g}-s runs, --workers 2), % of each task's "
+            f"reference hypervolume at each time; the time (s) to 99 % and 99.9 % of it ('> {a.horizon:g}': the median "
+            "seed never got there). Worst task (by the hybrid at 10 s) first.\n\n" + table(rows, a.horizon))
+    if unreferenced:
+        text += f"\nNo reference front yet (not in the table): {', '.join(unreferenced)}.\n"
+    print(text)
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write(text)
+    return 0
