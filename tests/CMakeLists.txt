@@ -55,6 +55,11 @@ if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
                    $<TARGET_FILE:rdopt>)
   set_tests_properties(Python.ModuleMatchesTheCliAndThePeerFrontVerifies PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
+  # The benchmark suite's tasks: their seeded generator's output, loadable, reachable.
+  add_test(NAME Python.SuiteTasksAreTheGeneratorsAndReachable
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/suite_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.SuiteTasksAreTheGeneratorsAndReachable PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   # The black box's NSGA-II survival against Optuna 3.1's own _select_elite_population.
   add_test(NAME Python.Nsga2SurvivalMatchesOptuna
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/nsga2_optuna_test.py)
