@@ -91,10 +91,12 @@ def main(argv=None):
     ap.add_argument("--methods", nargs="+", default=["hybrid", "blackbox"])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     ap.add_argument("--horizon", type=float, default=60, help="the runs' wall budget, s (default 60)")
+    ap.add_argument("--rdopt", default=paths.RDOPT, help="the binary (default: build/cli/rdopt)")
     ap.add_argument("--runs", default="runs/suite", help="run folders, relative to the repository (default runs/suite)")
     ap.add_argument("--no-run", action="store_true", help="tabulate the finished runs only")
     ap.add_argument("--out", help="write the table here as well (e.g. bench/suite/RESULTS.md)")
     a = ap.parse_args(argv)
+    paths.RDOPT = a.rdopt
     tasks = a.tasks or paths.suite_tasks()
     rows, unreferenced = {}, []
     for task in tasks:

@@ -230,7 +230,8 @@ class HybridSearch {
     }
     std::vector<const CanonicalStructure*> list;
     for (const CanonicalStructure& c : prescreened_) list.push_back(&c);
-    screen(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out);
+    screen(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
+           o_.prescreen_starts);
   }
 
   // The bred candidates and the pre-screened structures not solved yet,
@@ -249,7 +250,8 @@ class HybridSearch {
     std::vector<const CanonicalStructure*> bred_list, pending;  // pending: pre-screened, left unscreened by a deadline
     for (std::size_t i = 0; i < candidates.size(); ++i) (i < bred_count ? bred_list : pending).push_back(&candidates[i].structure);
     screen(bred_list, [this](const CanonicalStructure& s) { return bred_lengths(s); }, deadline, generation, out);
-    screen(pending, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out);
+    screen(pending, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
+           o_.prescreen_starts);
     // Only screened candidates can be ranked.
     std::erase_if(candidates, [&](const Candidate& c) { return !screening_.screened(c.structure.key()); });
     std::size_t ranked_bred = 0;
@@ -267,9 +269,9 @@ class HybridSearch {
   }
 
   void screen(const std::vector<const CanonicalStructure*>& structures, const Screening::LengthsOf& lengths_of,
-              std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+              std::optional<Clock::time_point> deadline, int generation, SearchResult& out, int max_starts = 0) {
     screening_.screen(structures, lengths_of, deadline, budget_.stop_at(), generation, runner_,
-                      [this] { return budget_.elapsed(); }, out);
+                      [this] { return budget_.elapsed(); }, out, max_starts);
   }
 
   // A bred child is screened at its relative's lengths and at lengths scaled
@@ -384,6 +386,7 @@ void HybridOptions::validate() const {
   require(large_task_screen_starts >= 1, "large_task_screen_starts must be at least 1");
   require(prescreen_max_dof >= 0, "prescreen_max_dof must not be negative");
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
+  require(prescreen_starts >= 0, "prescreen_starts must not be negative");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(elapsed_offset_s >= 0, "elapsed_offset_s must not be negative");
   require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");

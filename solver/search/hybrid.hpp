@@ -67,6 +67,10 @@ struct HybridOptions {
   long long prescreen_max_structures = 30000;
   /// The generation that runs the pre-screen (>= 1).
   int prescreen_generation = 1;
+  /// The pre-screen's IK starts per pose (0: ik.max_starts). It only ranks
+  /// structures; with 2 instead of 6 the suite's tasks reach 99 % of their
+  /// reference in 1.8 s instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
+  int prescreen_starts = 2;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;

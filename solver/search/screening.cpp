@@ -12,7 +12,8 @@ namespace rdopt::solver {
 
 void Screening::screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
                        std::optional<Clock::time_point> deadline, std::optional<Clock::time_point> stop_at,
-                       int generation, JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out) {
+                       int generation, JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out,
+                       int max_starts) {
   std::vector<const CanonicalStructure*> todo;
   std::set<std::string> seen;
   for (const CanonicalStructure* s : structures) {
@@ -29,6 +30,7 @@ void Screening::screen(const std::vector<const CanonicalStructure*>& structures,
   std::vector<std::string> jobs;
   for (ScreenJob& j : sj) {
     j.ik = ik_;
+    if (max_starts > 0) j.ik.max_starts = std::min(j.ik.max_starts, max_starts);
     j.ik.seed = mix_seed(seed_, streams::kScreening + static_cast<std::uint64_t>(generation));
     j.deadline = deadline;
     jobs.push_back(encode(j));

@@ -33,10 +33,11 @@ class Screening {
   /// vectors `lengths_of` gives it, in jobs on `runner` (two per worker).
   /// Past `deadline` the workers screen no more: the rest stay unscreened;
   /// at the run's `stop_at` the runner stops (PoolStopped). Every screened
-  /// design becomes a trial of `out` (at `elapsed()`).
+  /// design becomes a trial of `out` (at `elapsed()`). `max_starts` > 0
+  /// caps the IK's starts per pose below the policy's.
   void screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
               std::optional<Clock::time_point> deadline, std::optional<Clock::time_point> stop_at, int generation,
-              JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out);
+              JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out, int max_starts = 0);
 
   bool screened(const std::string& key) const { return designs_.count(key) != 0; }
   /// The additive epsilon of a screened structure's best design to a front
