@@ -232,6 +232,29 @@ class HybridSearch {
     for (const CanonicalStructure& c : prescreened_) list.push_back(&c);
     screen(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
            o_.prescreen_starts);
+    rescreen_best(deadline, generation, out);
+  }
+
+  // The prescreen_rescreen best pre-screened structures of each DOF level
+  // (by epsilon to the front) screened again with the IK policy's starts: few
+  // starts rank most structures well enough, but can miss the one IK branch
+  // that makes a structure the best of its level.
+  void rescreen_best(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+    if (o_.prescreen_rescreen <= 0 || o_.prescreen_starts == 0 || o_.prescreen_starts >= o_.ik.max_starts) return;
+    const std::vector<Point2> front = sorted_front(known_.archive());
+    std::map<int, std::vector<std::pair<double, const CanonicalStructure*>>> by_dof;
+    for (const CanonicalStructure& c : prescreened_) {
+      if (screening_.screened(c.key())) by_dof[c.dof()].push_back({screening_.epsilon(c.key(), front), &c});
+    }
+    std::vector<const CanonicalStructure*> best;
+    for (auto& [dof, list] : by_dof) {
+      std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (std::size_t i = 0; i < list.size() && i < static_cast<std::size_t>(o_.prescreen_rescreen); ++i) {
+        screening_.forget(list[i].second->key());
+        best.push_back(list[i].second);
+      }
+    }
+    screen(best, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out);
   }
 
   // The bred candidates and the pre-screened structures not solved yet,
@@ -387,6 +410,7 @@ void HybridOptions::validate() const {
   require(prescreen_max_dof >= 0, "prescreen_max_dof must not be negative");
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
   require(prescreen_starts >= 0, "prescreen_starts must not be negative");
+  require(prescreen_rescreen >= 0, "prescreen_rescreen must not be negative");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(elapsed_offset_s >= 0, "elapsed_offset_s must not be negative");
   require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");

@@ -71,6 +71,9 @@ struct HybridOptions {
   /// structures; with 2 instead of 6 the suite's tasks reach 99 % of their
   /// reference in 1.8 s instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
   int prescreen_starts = 2;
+  /// Then the best this many of each DOF level are screened again with
+  /// ik.max_starts (when prescreen_starts is below it).
+  int prescreen_rescreen = 16;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;

@@ -40,6 +40,8 @@ class Screening {
               JobRunner& runner, const std::function<double()>& elapsed, SearchResult& out, int max_starts = 0);
 
   bool screened(const std::string& key) const { return designs_.count(key) != 0; }
+  /// Drops a structure's screen, so the next screen() screens it anew.
+  void forget(const std::string& key) { designs_.erase(key); }
   /// The additive epsilon of a screened structure's best design to a front
   /// sorted by E_design (epsilon_to_front).
   double epsilon(const std::string& key, const std::vector<Point2>& sorted_front) const;
