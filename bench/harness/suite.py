@@ -109,13 +109,13 @@ def main(argv=None):
             hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run)
             if not hs:
                 continue
-            r = {"targets": targets_of(task), "seeds": len(hs)}
+            r = {"targets": targets_of(task)}
             for b in BUDGETS:
                 r[b] = median_share(hs, b, ref) if b <= a.horizon else None
             for s in TARGETS:
                 r[s] = median_time(hs, s, ref, a.horizon)
             rows[task][method] = r
-        print(task, {m: {k: v for k, v in r.items()} for m, r in rows[task].items()}, file=sys.stderr, flush=True)
+        print(task, rows[task], file=sys.stderr, flush=True)
     text = (f"Median of seeds {' '.join(map(str, a.seeds))} ({a.horizon:g}-s runs, --workers 2), % of each task's "
             f"reference hypervolume at each time; the time (s) to 99 % and 99.9 % of it ('> {a.horizon:g}': the median "
             "seed never got there). Worst task (by the hybrid at 10 s) first.\n\n" + table(rows, a.horizon))

@@ -68,8 +68,9 @@ struct HybridOptions {
   /// The generation that runs the pre-screen (>= 1).
   int prescreen_generation = 1;
   /// The pre-screen's IK starts per pose (0: ik.max_starts). It only ranks
-  /// structures; with 2 instead of 6 the suite's tasks reach 99 % of their
-  /// reference in 1.8 s instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
+  /// structures: with 2 instead of 6 (and the re-screen below), ARM, LEG,
+  /// WIDE and ring-floor reach 99 % of their reference in a median 1.6 s
+  /// instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
   int prescreen_starts = 2;
   /// Then the best this many of each DOF level are screened again with
   /// ik.max_starts (when prescreen_starts is below it).

@@ -17,6 +17,20 @@ sys.path.insert(0, os.path.join(ROOT, "bench"))
 from harness import paths, report, runs as harness_runs, stats  # noqa: E402
 
 
+@contextlib.contextmanager
+def scratch_root():
+    """A temporary repository root (paths.ROOT) with problems/ and bench/reference/, restored after."""
+    with tempfile.TemporaryDirectory() as root:
+        saved = paths.ROOT
+        paths.ROOT = root
+        try:
+            os.makedirs(os.path.join(root, "problems"))
+            os.makedirs(os.path.join(root, "bench", "reference"))
+            yield root
+        finally:
+            paths.ROOT = saved
+
+
 def make_run(runs, name, rows):
     d = os.path.join(runs, name)
     os.makedirs(d)
@@ -244,52 +258,38 @@ class Harness(unittest.TestCase):
                       "blackbox 70,000 trials seed 1, blackbox 70,000 trials seed 2, optuna 60 s seed 4.", text)
 
     def test_a_csv_reference_front_counts_by_the_hypervolume_of_its_points(self):
-        with tempfile.TemporaryDirectory() as root:
-            saved = paths.ROOT
-            paths.ROOT = root
-            try:
-                os.makedirs(os.path.join(root, "problems"))
-                os.makedirs(os.path.join(root, "bench", "reference"))
-                with open(os.path.join(root, "problems", "big.yaml"), "w") as f:
-                    f.write("name: big\nreference_point: [10.0, 8.0]\n")
-                with open(os.path.join(root, "bench", "reference", "big.csv"), "w") as f:
-                    # (E_task 4, E_design 2) adds (10 - 4) (8 - 2) = 36, (1, 5) adds (4 - 1) (8 - 5) = 9;
-                    # (6, 6) is dominated.
-                    f.write("modules,dof,L1,e_task,e_design,e_length\nR,1,0.5,4.0,2.0,0.5\n"
-                            "R R,2,0.5,1.0,5.0,1.0\nR R,2,0.9,6.0,6.0,1.5\n")
-                ref = harness_runs.reference_hv("big")
-                missing = harness_runs.reference_hv("none")
-            finally:
-                paths.ROOT = saved
+        with scratch_root() as root:
+            with open(os.path.join(root, "problems", "big.yaml"), "w") as f:
+                f.write("name: big\nreference_point: [10.0, 8.0]\n")
+            with open(os.path.join(root, "bench", "reference", "big.csv"), "w") as f:
+                # (E_task 4, E_design 2) adds (10 - 4) (8 - 2) = 36, (1, 5) adds (4 - 1) (8 - 5) = 9;
+                # (6, 6) is dominated.
+                f.write("modules,dof,L1,e_task,e_design,e_length\nR,1,0.5,4.0,2.0,0.5\n"
+                        "R R,2,0.5,1.0,5.0,1.0\nR R,2,0.9,6.0,6.0,1.5\n")
+            ref = harness_runs.reference_hv("big")
+            missing = harness_runs.reference_hv("none")
         self.assertAlmostEqual(ref, 45.0, places=12)
         self.assertIsNone(missing)
 
     def test_the_suite_table_puts_the_worst_task_first_with_medians_of_seeds(self):
         from harness import suite
-        with tempfile.TemporaryDirectory() as root:
-            saved = paths.ROOT
-            paths.ROOT = root
-            try:
-                os.makedirs(os.path.join(root, "problems"))
-                os.makedirs(os.path.join(root, "bench", "reference"))
-                for task in ("easy", "hard"):
-                    with open(os.path.join(root, "problems", task + ".yaml"), "w") as f:
-                        f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n  - {position: [1, 0, 0]}\n")
-                    with open(os.path.join(root, "bench", "reference", task + ".json"), "w") as f:
-                        json.dump({"hypervolume": 100.0}, f)
-                runs = os.path.join(root, "runs", "suite")
-                # easy: seeds reach 99.95 % at 1.5 / 3 / 0.5 s; hard: 90 % by 10 s, one seed 99.9 % at 50 s (median 90).
-                make_run(runs, "easy-hybrid-60s-1", [(0.5, 90.0), (1.5, 99.95)])
-                make_run(runs, "easy-hybrid-60s-2", [(3.0, 99.95)])
-                make_run(runs, "easy-hybrid-60s-3", [(0.5, 99.95)])
-                make_run(runs, "hard-hybrid-60s-1", [(9.0, 90.0), (50.0, 99.9)])
-                make_run(runs, "hard-hybrid-60s-2", [(9.0, 90.0)])
-                make_run(runs, "hard-hybrid-60s-3", [(9.0, 90.0)])
-                with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
-                    suite.main(["--tasks", "easy", "hard", "--methods", "hybrid", "--seeds", "1", "2", "3",
-                                "--runs", "runs/suite", "--no-run"])
-            finally:
-                paths.ROOT = saved
+        with scratch_root() as root:
+            for task in ("easy", "hard"):
+                with open(os.path.join(root, "problems", task + ".yaml"), "w") as f:
+                    f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n  - {position: [1, 0, 0]}\n")
+                with open(os.path.join(root, "bench", "reference", task + ".json"), "w") as f:
+                    json.dump({"hypervolume": 100.0}, f)
+            runs = os.path.join(root, "runs", "suite")
+            # easy: seeds reach 99.95 % at 1.5 / 3 / 0.5 s; hard: 90 % by 10 s, one seed 99.9 % at 50 s (median 90).
+            make_run(runs, "easy-hybrid-60s-1", [(0.5, 90.0), (1.5, 99.95)])
+            make_run(runs, "easy-hybrid-60s-2", [(3.0, 99.95)])
+            make_run(runs, "easy-hybrid-60s-3", [(0.5, 99.95)])
+            make_run(runs, "hard-hybrid-60s-1", [(9.0, 90.0), (50.0, 99.9)])
+            make_run(runs, "hard-hybrid-60s-2", [(9.0, 90.0)])
+            make_run(runs, "hard-hybrid-60s-3", [(9.0, 90.0)])
+            with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
+                suite.main(["--tasks", "easy", "hard", "--methods", "hybrid", "--seeds", "1", "2", "3",
+                            "--runs", "runs/suite", "--no-run"])
         rows = [line for line in out.getvalue().splitlines() if line.startswith("| ")]
         self.assertEqual(rows[1], "| hard | 2 | hybrid | 0.000 | 0.000 | 0.000 | 90.000 | 90.000 | > 60 | > 60 |")
         # 1 s: seeds at 90, 0 and 99.95 % -> 90; 2 s: 99.95, 0, 99.95 -> 99.95; to 99 %: 1.5, 3, 0.5 -> 1.5.
