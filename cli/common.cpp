@@ -23,7 +23,15 @@ namespace rdopt::cli {
 
 namespace {
 std::atomic<int> g_stop_signal{0};
-extern "C" void request_stop(int sig) { g_stop_signal = sig; }
+char g_exit_line[1024] = {0};  // exit_at_once's line: written by the handler (async-signal-safe calls only)
+std::size_t g_exit_line_size = 0;
+extern "C" void request_stop(int sig) {
+  if (g_exit_line_size > 0) {
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, g_exit_line, g_exit_line_size);
+    ::_exit(128 + sig);
+  }
+  g_stop_signal = sig;
+}
 }  // namespace
 
 StopOnSignal::StopOnSignal() {
@@ -35,6 +43,16 @@ StopOnSignal::StopOnSignal() {
 StopOnSignal::~StopOnSignal() {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+}
+
+void StopOnSignal::exit_at_once(const std::string& line) {
+  g_exit_line_size = 0;
+  const std::size_t n = std::min(line.size(), sizeof g_exit_line - 2);
+  std::memcpy(g_exit_line, line.data(), n);
+  g_exit_line[n] = '\n';
+  g_exit_line_size = n + 1;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
 }
 
 bool StopOnSignal::requested() { return g_stop_signal.load() != 0; }

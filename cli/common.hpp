@@ -84,6 +84,10 @@ class StopOnSignal {
   /// The shell's code for the signal that stopped the run (130: SIGINT, 143:
   /// SIGTERM), 0 if none did: rdopt exits with it, its results written.
   static int exit_code();
+  /// From now on a signal prints `line` and exits at once with that code: an
+  /// MPI launcher kills rank 0 a moment after its SIGTERM (when a rank dies,
+  /// say), too soon for a clean stop; the store has every reply already.
+  static void exit_at_once(const std::string& line);
 };
 
 /// Fixed-point with `digits` decimals.

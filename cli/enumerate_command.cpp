@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mpi.hpp"
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
@@ -27,6 +28,7 @@ struct EnumerateArgs {
   bool fast = false;
   int batch = 32;
   int fill_rounds = 50;
+  bool mpi = false;  // the workers are the MPI job's other ranks
 };
 
 void run_enumerate(const EnumerateArgs& a) {
@@ -70,6 +72,15 @@ void run_enumerate(const EnumerateArgs& a) {
 
   solver::EnumerateOptions o;
   o.workers = resolve_workers(a.workers);
+  std::unique_ptr<solver::mpi::MpiPool> pool;
+  if (a.mpi) {
+    StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
+                               "every reply received is in " + a.out + "/run.sqlite: 'mpirun ... rdopt enumerate "
+                               "--problem " + a.problem + " --out " + a.out + " --resume --mpi' continues it");
+    pool = make_mpi_pool(a.problem, o.worker_silence_limit_s);
+    o.workers = pool->size();
+    o.pool = pool.get();
+  }
   o.seed = a.seed;
   o.batch = a.batch;
   o.fill_rounds = a.fill_rounds;
@@ -132,6 +143,7 @@ void run_enumerate(const EnumerateArgs& a) {
   std::printf("\n");
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
   std::printf("wrote        %s/{front.json,history.csv,structures.csv,trials.csv,run.sqlite}\n", a.out.c_str());
+  if (pool) print_mpi_stats(*pool, r.search.wall_time_s);
 }
 
 }  // namespace
@@ -145,16 +157,21 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_option("--workers", args->workers, "Worker processes, 1-256 (default: one per core)");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
+  cmd->add_flag("--mpi", args->mpi, "Run under mpirun: rank 0 enumerates, ranks 1..K-1 are its workers");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
   cmd->add_option("--batch", args->batch, "Structures per batch (one store transaction each)")->capture_default_str();
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"
       "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference\n"
-      "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference --resume\n");
+      "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference --resume\n"
+      "  mpirun -np 9 rdopt enumerate --problem problems/arm.yaml --out runs/arm-reference --mpi\n");
   cmd->callback([args] {
     if (args->batch < 1) throw UserError("--batch must be at least 1");
     resolve_workers(args->workers);  // before the run folder is made
+    if (args->mpi && args->workers != 0) {
+      throw UserError("--workers: under --mpi the workers are the MPI job's ranks 1..K-1; give mpirun -np K instead");
+    }
     if (args->fill_rounds < 0) throw UserError("--fill-rounds must not be negative");
     run_enumerate(*args);
   });

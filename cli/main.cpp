@@ -3,10 +3,12 @@
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mpi.hpp"
 #include "model/version.hpp"
 
 namespace {
@@ -34,6 +36,15 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Declared first, so MPI ends after the error line is printed.
+  std::unique_ptr<rdopt::solver::mpi::Session> mpi;
+  if (rdopt::cli::wants_mpi(argc, argv)) {
+    try {
+      if (rdopt::cli::start_mpi(argc, argv, mpi)) return 0;  // a worker rank, done serving
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+  }
   CLI::App app{
       "rdopt - robot design optimisation with rotational and prismatic joint modules.\n"
       "Finds serial robots built from R P Y O S F modules that trade task error (E_task)\n"

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mpi.hpp"
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
@@ -34,6 +35,7 @@ struct SolveArgs {
   std::string ik_backend = "lm";
   std::string nlp = "auto";
   std::string resume;  // a run folder to continue
+  bool mpi = false;    // the workers are the MPI job's other ranks
   std::vector<std::string> given;  // the options given on the command line
 };
 
@@ -183,7 +185,7 @@ T stored(const RunState& run, const std::string& dir, const char* key, Parse par
 RunState resume_settings(SolveArgs& a) {
   if (!a.out.empty() && a.out != a.resume) throw UserError("--resume DIR continues DIR; give no --out");
   for (const std::string& o : a.given) {
-    if (o != "--resume" && o != "--out" && o != "--trials" && o != "--structures" && o != "--time") {
+    if (o != "--resume" && o != "--out" && o != "--trials" && o != "--structures" && o != "--time" && o != "--mpi") {
       throw UserError("--resume continues the run with the settings it was started with; give no " + o);
     }
   }
@@ -280,7 +282,7 @@ void open_store(const SolveArgs& a, RunState& run) {
 // or more (a killed run keeps its last one) and Ctrl-C / SIGTERM stopping it
 // after the generation in flight.
 solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a, int workers, RunState& run,
-                            solver::EvaluationStore& evaluations) {
+                            solver::EvaluationStore& evaluations, solver::WorkerPool* pool) {
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
   solver::SearchOptions o;
@@ -295,6 +297,7 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
   o.ik_backend = parse_ik_backend(a.ik_backend);
   o.nlp = parse_nlp_path(a.nlp);
   o.store = &evaluations;
+  o.pool = pool;
   o.elapsed_offset_s = run.offset_s;
   o.on_progress = [&](const solver::SearchProgress& p) {
     progress.update(p.elapsed_s, progress_line(a, p));
@@ -342,15 +345,39 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
               a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");
 }
 
+// Under --mpi the workers are the MPI job's other ranks, as many as a
+// local run's --workers (so both give the same front); a resumed run needs
+// as many as it started with.
+std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, bool resumed) {
+  if (!a.mpi) return nullptr;
+  const int ranks = mpi_session()->size() - 1;
+  if (resumed && a.workers != ranks) {
+    throw UserError("--resume --mpi: the run in " + a.resume + " was started with " + std::to_string(a.workers) +
+                    " workers; resume it under mpirun -np " + std::to_string(a.workers + 1) +
+                    " (or without --mpi, on local workers)");
+  }
+  if (!resumed && a.workers != 0) {
+    throw UserError("--workers: under --mpi the workers are the MPI job's ranks 1..K-1; give mpirun -np K instead");
+  }
+  a.workers = ranks;
+  StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
+                             "every reply received is in " + a.out + "/run.sqlite: 'mpirun -np " +
+                             std::to_string(ranks + 1) + " rdopt solve --resume " + a.out +
+                             " --mpi' (or 'rdopt solve --resume " + a.out + "') continues it");
+  return make_mpi_pool(a.problem, solver::ProcessPool::kDefaultSilenceLimitS);
+}
+
 void run_solve(SolveArgs a) {
   RunState run = a.resume.empty() ? RunState{} : resume_settings(a);
   check_settings(a);
   const problems::Problem problem = load_problem_or_fail(a.problem);
+  std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, !a.resume.empty());
   const int workers = resolve_workers(a.workers);
   open_store(a, run);
   SqliteEvaluationStore evaluations(*run.store, run.offset_s);
-  solver::SearchResult s = search(problem, a, workers, run, evaluations);
+  solver::SearchResult s = search(problem, a, workers, run, evaluations, pool.get());
   finish_run(problem, a, workers, run, s, evaluations);
+  if (pool) print_mpi_stats(*pool, s.wall_time_s);
 }
 
 }  // namespace
@@ -378,6 +405,8 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
+  cmd->add_flag("--mpi", args->mpi,
+               "Run under mpirun: rank 0 searches, ranks 1..K-1 are its workers (the front of --workers K-1)");
   cmd->add_option("--nlp", args->nlp,
                   "The hybrid's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt (one NLP per batch) or auto (sparse: measured faster at every target count)")
       ->capture_default_str();
@@ -387,7 +416,8 @@ void add_solve_command(CLI::App& app) {
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
       "              --out runs/arm-bb\n"
       "  rdopt solve --resume runs/arm\n"
-      "  rdopt solve --resume runs/arm-bb --trials 100000\n");
+      "  rdopt solve --resume runs/arm-bb --trials 100000\n"
+      "  mpirun -np 3 rdopt solve --problem problems/arm.yaml --structures 300 --out runs/arm-mpi --mpi\n");
   cmd->callback([args, cmd, trials, time, structures] {
     args->given.clear();
     for (const CLI::Option* o : cmd->get_options()) {

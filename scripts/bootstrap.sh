@@ -15,6 +15,7 @@ packages=(
   libsqlite3-dev pybind11-dev python3-dev python3-optuna python3-numpy
   librsvg2-bin chromium python3-matplotlib
   clang libclang-rt-14-dev faketime
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -3,7 +3,7 @@
 #   core/      the structure space (canonical forms), seeded random numbers, a thread pool
 #   front/     Pareto tools, hypervolume, result files, verification
 #   inner/     the solve of one structure: per-pose IK, the joint NLP, its front
-#   parallel/  thread and process pools, the jobs workers run, the store interface
+#   parallel/  thread, process and MPI pools, the jobs workers run, the store interface
 #   search/    the searches over structures: hybrid, black box, enumeration
 # Ceres and Ipopt stay inside the .cpp files.
 find_package(Ceres REQUIRED)
@@ -22,3 +22,9 @@ add_library(rdopt_solver
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)
+
+# The MPI worker pool, apart: only the command line links MPI (the C API,
+# found through CMake's CXX component), so the library and Python do not.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(rdopt_mpi STATIC parallel/mpi_pool.cpp)
+target_link_libraries(rdopt_mpi PUBLIC rdopt_solver PRIVATE MPI::MPI_CXX)

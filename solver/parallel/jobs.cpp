@@ -43,6 +43,19 @@ std::string run_screen(const problems::Problem& problem, const ScreenJob& job) {
   return encode_record(reply);
 }
 
+// Per design evaluated: its joint vector at every target.
+using TrialsReply = std::vector<std::vector<Eigen::VectorXd>>;
+
+std::string run_trials(const problems::Problem& problem, const TrialsJob& job) {
+  TrialsReply reply;
+  const auto targets = problem.target_poses();
+  for (std::size_t i = 0; i < job.types.size(); ++i) {
+    if (job.deadline && Clock::now() >= *job.deadline) break;
+    reply.push_back(solve_task(problem.make_chain({job.types[i], job.lengths.at(i)}), targets, job.ik).q);
+  }
+  return encode_record(reply);
+}
+
 std::string run_structure(const problems::Problem& problem, StructureJob job) {
   if (job.deadline) {
     const std::chrono::duration<double> left =
@@ -60,17 +73,19 @@ std::string run_structure(const problems::Problem& problem, StructureJob job) {
 
 std::string encode(const StructureJob& job) { return encode_job(JobKind::kStructure, job); }
 std::string encode(const ScreenJob& job) { return encode_job(JobKind::kScreen, job); }
+std::string encode(const TrialsJob& job) { return encode_job(JobKind::kTrials, job); }
 
 JobKind job_kind(const std::string& bytes) {
   Decoder d(bytes);
   JobKind kind{};
   d(kind);
-  if (kind != JobKind::kStructure && kind != JobKind::kScreen) throw std::runtime_error("decode: not a job");
+  if (kind != JobKind::kStructure && kind != JobKind::kScreen && kind != JobKind::kTrials) throw std::runtime_error("decode: not a job");
   return kind;
 }
 
 StructureJob decode_structure_job(const std::string& bytes) { return decode_job<StructureJob>(JobKind::kStructure, bytes); }
 ScreenJob decode_screen_job(const std::string& bytes) { return decode_job<ScreenJob>(JobKind::kScreen, bytes); }
+TrialsJob decode_trials_job(const std::string& bytes) { return decode_job<TrialsJob>(JobKind::kTrials, bytes); }
 
 std::string encode(const StructureFront& front) {
   FrontReply reply{{}, front.reaches_all, front.summary};
@@ -112,7 +127,21 @@ std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, c
   return out;
 }
 
+std::vector<DesignResult> decode_trials(const std::string& bytes, const problems::Problem& problem,
+                                        const TrialsJob& job) {
+  const TrialsReply reply = decode_record<TrialsReply>(bytes);
+  if (reply.size() > job.types.size()) throw std::runtime_error("decode_trials: more designs than asked");
+  std::vector<DesignResult> out;
+  for (std::size_t i = 0; i < reply.size(); ++i) out.push_back(recompute(problem, {job.types[i], job.lengths[i]}, reply[i]));
+  return out;
+}
+
 std::string job_key(const std::string& bytes) {
+  if (job_kind(bytes) == JobKind::kTrials) {
+    TrialsJob job = decode_trials_job(bytes);
+    job.deadline = std::nullopt;
+    return encode(job);
+  }
   if (job_kind(bytes) == JobKind::kScreen) {
     ScreenJob job = decode_screen_job(bytes);
     job.deadline = std::nullopt;
@@ -125,6 +154,7 @@ std::string job_key(const std::string& bytes) {
 }
 
 std::string run_job(const problems::Problem& problem, const std::string& bytes) {
+  if (job_kind(bytes) == JobKind::kTrials) return run_trials(problem, decode_trials_job(bytes));
   if (job_kind(bytes) == JobKind::kScreen) return run_screen(problem, decode_screen_job(bytes));
   return run_structure(problem, decode_structure_job(bytes));
 }

@@ -1,6 +1,6 @@
 // The jobs a worker process runs and their replies: a structure solve (its
-// whole front, or points at given total lengths) or a screening (designs by
-// per-pose IK only). A job's record starts with its kind; every struct here
+// whole front, or points at given total lengths), a screening (designs by
+// per-pose IK only, to rank structures) or a batch of black-box trials. A job's record starts with its kind; every struct here
 // crosses the process boundary as its field list (byte_codec.hpp).
 #pragma once
 
@@ -20,7 +20,7 @@ namespace rdopt::solver {
 
 /// (Kind 2 was the screen job whose reply carried every joint vector; a
 /// store holding such replies is not read by this kind.)
-enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 3 };
+enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 3, kTrials = 4 };
 
 struct StructureJob {
   std::string canonical;
@@ -55,6 +55,22 @@ void fields(V& v, T& j) {
   v(j.canonical, j.lengths, j.ik, j.deadline);
 }
 
+/// Black-box trials (on an MPI pool; locally they run on threads): designs
+/// evaluated by per-pose IK, each as evaluate_design does.
+struct TrialsJob {
+  std::vector<model::Structure> types;        ///< per design
+  std::vector<std::vector<double>> lengths;  ///< per design
+  IkOptions ik;
+  /// The worker starts no design after this instant; the ones left are not
+  /// in the reply. Not part of the job's store key.
+  std::optional<Clock::time_point> deadline = std::nullopt;
+};
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, TrialsJob>
+void fields(V& v, T& j) {
+  v(j.types, j.lengths, j.ik, j.deadline);
+}
+
 /// The reply of a structure job: the points as the worker found them (the
 /// parent recomputes every error by FK), and what the solve did.
 struct FrontReply {
@@ -77,11 +93,13 @@ using ScreenReply = std::vector<std::vector<double>>;
 
 std::string encode(const StructureJob& job);
 std::string encode(const ScreenJob& job);
+std::string encode(const TrialsJob& job);
 /// The kind of an encoded job.
 JobKind job_kind(const std::string& bytes);
 /// Throws std::runtime_error if `bytes` is not a job of that kind.
 StructureJob decode_structure_job(const std::string& bytes);
 ScreenJob decode_screen_job(const std::string& bytes);
+TrialsJob decode_trials_job(const std::string& bytes);
 
 std::string encode(const StructureFront& front);
 /// The reply of a job on structure s; every point's errors are recomputed by FK.
@@ -91,11 +109,16 @@ StructureFront decode_front(const std::string& bytes, const problems::Problem& p
 std::vector<std::vector<DesignResult>> decode_screen(const std::string& bytes, const problems::Problem& problem,
                                                      const ScreenJob& job);
 
+/// The results of a trials job's reply: its first designs (all unless its
+/// deadline passed), every error recomputed by FK from the joint vectors.
+std::vector<DesignResult> decode_trials(const std::string& bytes, const problems::Problem& problem,
+                                        const TrialsJob& job);
+
 /// The key of a job for an EvaluationStore: the job without its time limits
 /// (they depend on how much of the run was left, which a replay does not repeat).
 std::string job_key(const std::string& job);
 
-/// What a worker does with a job of either kind.
+/// What a worker does with a job of any kind.
 std::string run_job(const problems::Problem& problem, const std::string& job);
 
 }  // namespace rdopt::solver

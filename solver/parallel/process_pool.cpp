@@ -145,10 +145,13 @@ void ProcessPool::release() {
 }
 
 std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
-                                          std::optional<Clock::time_point> stop_at) {
+                                          std::optional<Clock::time_point> stop_at, const OnReply& on_reply) {
   std::vector<std::string> results(jobs.size());
   if (workers_ < 2) {
-    for (std::size_t i = 0; i < jobs.size(); ++i) results[i] = work_(jobs[i]);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      results[i] = work_(jobs[i]);
+      if (on_reply) on_reply(i, results[i]);
+    }
     return results;
   }
   if (children_.empty()) throw std::runtime_error("ProcessPool: its workers were killed");
@@ -211,8 +214,13 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
       if (got == Io::kClosed || reply.empty()) {
         throw std::runtime_error("ProcessPool: a worker died (job " + std::to_string(running[w]) + ")");
       }
-      if (reply[0] != '\1' && error.empty()) error = reply.substr(1);
-      results[static_cast<std::size_t>(running[w])] = reply.substr(1);
+      const auto job = static_cast<std::size_t>(running[w]);
+      results[job] = reply.substr(1);
+      if (reply[0] != '\1') {
+        if (error.empty()) error = results[job];
+      } else if (on_reply) {
+        on_reply(job, results[job]);
+      }
       running[w] = -1;
       ++done;
       dispatch(w);

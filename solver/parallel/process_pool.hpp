@@ -18,21 +18,11 @@
 #include <vector>
 
 #include "solver/core/clock.hpp"
+#include "solver/parallel/worker_pool.hpp"
 
 namespace rdopt::solver {
 
-/// run() was stopped at its stop time; the running jobs' workers were killed.
-class PoolStopped : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-/// A worker was silent on one job for longer than the silence limit: killed.
-class WorkerHung : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-class ProcessPool {
+class ProcessPool final : public WorkerPool {
  public:
   using Work = std::function<std::string(const std::string& job)>;
   /// The default silence limit: far longer than any job of rdopt takes (a
@@ -47,13 +37,12 @@ class ProcessPool {
   ProcessPool(const ProcessPool&) = delete;
   ProcessPool& operator=(const ProcessPool&) = delete;
 
-  int size() const { return workers_; }
-  /// Runs every job, at most one per worker at a time; throws
-  /// std::runtime_error if a worker dies or fails, WorkerHung if one is
-  /// silent past the silence limit, PoolStopped if `stop_at` passes first.
-  /// After either of the last two the pool has no workers left.
+  int size() const override { return workers_; }
+  /// WorkerPool::run; after WorkerHung or PoolStopped the pool has no
+  /// workers left (the running jobs' workers were killed).
   std::vector<std::string> run(const std::vector<std::string>& jobs,
-                               std::optional<Clock::time_point> stop_at = std::nullopt);
+                               std::optional<Clock::time_point> stop_at = std::nullopt,
+                               const OnReply& on_reply = nullptr) override;
 
  private:
   struct Worker {

@@ -9,6 +9,7 @@
 
 #include "solver/core/thread_pool.hpp"
 #include "solver/parallel/byte_codec.hpp"
+#include "solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 
@@ -98,7 +99,7 @@ class BlackBoxSearch {
       : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
         sampler_(std::vector<int>(problem.num_modules, static_cast<int>(problem.types.size())),
                  problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, streams::kBlackBoxSampler))),
-        pool_(o.workers) {
+        pool_(o.pool ? 1 : o.workers) {
     out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
   }
 
@@ -179,14 +180,52 @@ class BlackBoxSearch {
     // Under a time budget no trial starts past its end (a generation of a
     // large target set takes seconds); the generation is then cut short.
     std::vector<char> done(g.computed.size(), 0);
-    pool_.run(g.computed.size(), [&](std::size_t c, int) {
-      if (o_.budget.seconds && elapsed() >= *o_.budget.seconds) return;
-      const std::size_t k = g.computed[c];
-      g.results[k] = evaluate_design(problem_, decode_genome(problem_, g.genomes[g.fresh[k]]), ik_);
-      g.done_at[k] = elapsed();
-      done[c] = 1;
-    });
+    if (o_.pool) {
+      evaluate_on_pool(g, done);
+    } else {
+      pool_.run(g.computed.size(), [&](std::size_t c, int) {
+        if (o_.budget.seconds && elapsed() >= *o_.budget.seconds) return;
+        const std::size_t k = g.computed[c];
+        g.results[k] = evaluate_design(problem_, decode_genome(problem_, g.genomes[g.fresh[k]]), ik_);
+        g.done_at[k] = elapsed();
+        done[c] = 1;
+      });
+    }
     if (std::find(done.begin(), done.end(), 0) != done.end()) cut_at_first_missing(g, done);
+  }
+
+  // The computed trials as jobs of a few designs each (about four per
+  // worker, so that rank 0 sends few messages), each job's designs starting
+  // no later than the budget's end.
+  void evaluate_on_pool(Generation& g, std::vector<char>& done) {
+    const std::size_t n = g.computed.size(), workers = static_cast<std::size_t>(o_.pool->size());
+    const std::size_t per_job = std::max<std::size_t>(1, (n + 4 * workers - 1) / (4 * workers));
+    std::optional<Clock::time_point> deadline;
+    if (o_.budget.seconds) {
+      deadline = start_ + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(*o_.budget.seconds - o_.elapsed_offset_s));
+    }
+    std::vector<TrialsJob> jobs;
+    std::vector<std::string> bytes;
+    for (std::size_t c0 = 0; c0 < n; c0 += per_job) {
+      TrialsJob job{{}, {}, ik_, deadline};
+      for (std::size_t c = c0; c < std::min(n, c0 + per_job); ++c) {
+        const model::Design d = decode_genome(problem_, g.genomes[g.fresh[g.computed[c]]]);
+        job.types.push_back(d.types);
+        job.lengths.push_back(d.lengths);
+      }
+      bytes.push_back(encode(job));
+      jobs.push_back(std::move(job));
+    }
+    o_.pool->run(bytes, std::nullopt, [&](std::size_t j, const std::string& reply) {
+      const std::vector<DesignResult> results = decode_trials(reply, problem_, jobs[j]);
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const std::size_t c = j * per_job + i;
+        g.results[g.computed[c]] = results[i];
+        g.done_at[g.computed[c]] = elapsed();
+        done[c] = 1;
+      }
+    });
   }
 
   // Keeps the generation's trials before its first fresh genome left
@@ -280,6 +319,7 @@ class BlackBoxSearch {
 void BlackBoxOptions::validate() const {
   budget.validate();
   if (workers < 1 || workers > 256) throw std::invalid_argument("BlackBoxOptions: workers must be from 1 to 256");
+  if (pool && pool->size() != workers) throw std::invalid_argument("BlackBoxOptions: workers must be the pool's size");
   if (elapsed_offset_s < 0) throw std::invalid_argument("BlackBoxOptions: elapsed_offset_s must not be negative");
   nsga2.validate();
   ik.validate();

@@ -12,6 +12,7 @@
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/parallel/evaluation_store.hpp"
+#include "solver/parallel/worker_pool.hpp"
 #include "solver/search/budget.hpp"
 #include "solver/search/nsga2.hpp"
 #include "solver/search/progress.hpp"
@@ -35,6 +36,9 @@ struct BlackBoxOptions {
   /// Wall time already spent by earlier sessions of a resumed run (counts
   /// against the budget).
   double elapsed_offset_s = 0;
+  /// The trials run as jobs on this pool (an MPI pool of `workers` workers)
+  /// instead of on `workers` threads; the front is the same.
+  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

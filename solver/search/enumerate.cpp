@@ -37,6 +37,7 @@ void EnumerateOptions::validate() const {
     if (!ok) throw std::invalid_argument(std::string("EnumerateOptions: ") + what);
   };
   require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
+  require(pool == nullptr || pool->size() == workers, "workers must be the pool's size");
   require(batch >= 1, "batch must be at least 1");
   require(fill_rounds >= 0, "fill_rounds must not be negative");
   require(fill_jobs >= 1, "fill_jobs must be at least 1");
@@ -52,7 +53,7 @@ class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
       : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance)) {
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance)) {
     out_.total = all_.size();
   }
 

@@ -45,6 +45,9 @@ struct EnumerateOptions {
   /// A worker silent this long on one job is killed and the enumeration
   /// throws WorkerHung (it stays resumable).
   double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
+  /// The jobs run on this pool (an MPI pool of `workers` workers; it
+  /// outlives the enumeration) instead of on `workers` forked processes.
+  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

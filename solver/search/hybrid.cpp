@@ -93,7 +93,7 @@ class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
       : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.elapsed_offset_s),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance)),
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance)),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, screening_ik(problem, o_), o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
@@ -402,6 +402,7 @@ void HybridOptions::validate() const {
     if (!ok) throw std::invalid_argument(std::string("HybridOptions: ") + what);
   };
   require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
+  require(pool == nullptr || pool->size() == workers, "workers must be the pool's size");
   require(population >= 1, "population must be at least 1");
   require(batch >= 0, "batch must not be negative");
   require(crossover_prob >= 0 && crossover_prob <= 1, "crossover_prob must be in [0, 1]");

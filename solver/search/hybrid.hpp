@@ -109,6 +109,9 @@ struct HybridOptions {
   /// budget, the jobs still running half a second past its end are killed and
   /// the search ends with what it has.
   double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
+  /// The jobs run on this pool (an MPI pool of `workers` workers; it
+  /// outlives the search) instead of on `workers` forked processes.
+  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -27,6 +27,7 @@ SearchResult run_search(const problems::Problem& problem, const SearchOptions& o
     b.ik.backend = o.ik_backend;
     b.on_progress = o.on_progress;
     b.store = o.store;
+    b.pool = o.pool;
     b.elapsed_offset_s = o.elapsed_offset_s;
     return run_blackbox(problem, b);
   }
@@ -39,6 +40,7 @@ SearchResult run_search(const problems::Problem& problem, const SearchOptions& o
   for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = o.nlp;
   h.on_progress = o.on_progress;
   h.store = o.store;
+  h.pool = o.pool;
   h.elapsed_offset_s = o.elapsed_offset_s;
   return run_hybrid(problem, h);
 }

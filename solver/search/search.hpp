@@ -8,6 +8,7 @@
 #include "solver/inner/ik.hpp"
 #include "solver/inner/structure_solve.hpp"
 #include "solver/parallel/evaluation_store.hpp"
+#include "solver/parallel/worker_pool.hpp"
 #include "solver/search/budget.hpp"
 #include "solver/search/progress.hpp"
 
@@ -27,6 +28,9 @@ struct SearchOptions {
   NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_solve.hpp)
   ProgressCallback on_progress = nullptr;
   EvaluationStore* store = nullptr;
+  /// Where the jobs run instead of local processes or threads (an MPI pool
+  /// of `workers` workers), or nullptr.
+  WorkerPool* pool = nullptr;
   double elapsed_offset_s = 0;
 
   /// Throws std::invalid_argument naming the first bad field.

@@ -17,6 +17,8 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 namespace rdopt::testing::cli {
 
 namespace fs = std::filesystem;

@@ -182,5 +182,40 @@ TEST(FrontReply, CarriesThePointsAndTheSummary) {
   EXPECT_EQ(back.summary.timed_out, f.summary.timed_out);
 }
 
+// Black-box trials as a job (an MPI pool's): every design's result is
+// evaluate_design's, to the bit (the reply's joint vectors, recomputed by
+// FK); a passed deadline leaves the reply empty and is not in the key; every
+// field crosses the codec.
+TEST(TrialsJob, EachDesignIsEvaluateDesignsResultAndTheDeadlineIsNotInTheKey) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  TrialsJob job;
+  job.ik = IkOptions{.max_starts = 3, .seed = 17};
+  for (const char* m : {"P F O F O F", "F P S F F P", "R F P F Y F"}) {
+    job.types.push_back(rdopt::testing::parse_structure(m));
+    job.lengths.push_back({0.1, 0.12, 0.2, 0.1, 0.15, 0.1});
+  }
+  const std::string bytes = encode(job);
+  ASSERT_EQ(job_kind(bytes), JobKind::kTrials);
+  const TrialsJob back = decode_trials_job(bytes);
+  EXPECT_EQ(back.types, job.types);
+  EXPECT_EQ(back.lengths, job.lengths);
+  expect_same(back.ik, job.ik);
+  EXPECT_THROW(decode_screen_job(bytes), std::runtime_error);
+  const std::vector<DesignResult> got = decode_trials(run_job(arm, bytes), arm, job);
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const DesignResult want = evaluate_design(arm, {job.types[i], job.lengths[i]}, job.ik);
+    EXPECT_EQ(got[i].e_task, want.e_task);
+    EXPECT_EQ(got[i].e_design, want.e_design);
+    ASSERT_EQ(got[i].targets.size(), want.targets.size());
+    for (std::size_t t = 0; t < want.targets.size(); ++t) EXPECT_EQ(got[i].targets[t].q, want.targets[t].q);
+  }
+  const std::string key = job_key(bytes);
+  job.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_TRUE(decode_trials(run_job(arm, encode(job)), arm, job).empty());
+  EXPECT_EQ(job_key(encode(job)), key);
+  EXPECT_EQ(decode_trials_job(encode(job)).deadline, job.deadline);
+}
+
 }  // namespace
 }  // namespace rdopt::solver

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -60,6 +61,25 @@ TEST(ProcessPool, PropagatesAWorkersException) {
   ProcessPool pool(2, square);
   EXPECT_THROW(pool.run({job_of(1), job_of(-1), job_of(2)}), std::runtime_error);
   EXPECT_EQ(ByteReader(pool.run({job_of(4)}).front()).f64(), 16.0);  // still usable
+}
+
+// Each successful reply is handed to on_reply as it arrives, before run()
+// returns or throws (a failed job's is not): what a store keeps of a batch
+// that ends in an error.
+TEST(ProcessPool, OnReplySeesEverySuccessfulReplyBeforeRunThrows) {
+  for (int workers : {1, 2}) {
+    ProcessPool pool(workers, square);
+    std::map<std::size_t, double> seen;
+    const auto keep = [&](std::size_t job, const std::string& reply) { seen[job] = ByteReader(reply).f64(); };
+    const std::vector<std::string> jobs = {job_of(1), job_of(2), job_of(-1), job_of(3)};
+    if (workers == 1) {
+      EXPECT_THROW(pool.run(jobs, std::nullopt, keep), std::runtime_error);  // in process: stops at the failure
+      EXPECT_EQ(seen, (std::map<std::size_t, double>{{0, 1.0}, {1, 4.0}}));
+    } else {
+      EXPECT_THROW(pool.run(jobs, std::nullopt, keep), std::runtime_error);
+      EXPECT_EQ(seen, (std::map<std::size_t, double>{{0, 1.0}, {1, 4.0}, {3, 9.0}}));
+    }
+  }
 }
 
 // Out of file descriptors part-way (a low RLIMIT_NOFILE, in a child process

@@ -1,0 +1,77 @@
+#include "cli/mpi.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/common.hpp"
+#include "cli/run_files.hpp"
+#include "solver/parallel/jobs.hpp"
+
+namespace rdopt::cli {
+
+namespace {
+
+solver::mpi::Session* g_session = nullptr;
+
+// A worker rank's work: the problem rank 0 names ("path\nhash"), loaded here.
+solver::ProcessPool::Work prepare_worker(const std::string& setup) {
+  const std::size_t cut = setup.find('\n');
+  const std::string path = setup.substr(0, cut), hash = cut == std::string::npos ? "" : setup.substr(cut + 1);
+  if (problem_hash(path) != hash) {
+    throw UserError(path + " differs on this rank's machine from rank 0's (its content hash); the ranks need the "
+                    "same files (a shared file system)");
+  }
+  auto problem = std::make_shared<const problems::Problem>(load_problem_or_fail(path));
+  return [problem](const std::string& job) { return solver::run_job(*problem, job); };
+}
+
+}  // namespace
+
+bool wants_mpi(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) == "--mpi") return true;
+  }
+  return false;
+}
+
+bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& session) {
+  if (!solver::mpi::launched()) {
+    throw UserError("--mpi: this process was not started by an MPI launcher; run 'mpirun -np K rdopt ... --mpi' "
+                    "(K >= 2: rank 0 searches, ranks 1..K-1 are its workers), or drop --mpi for local workers");
+  }
+  session = std::make_unique<solver::mpi::Session>(&argc, &argv);
+  if (session->size() < 2) {
+    throw UserError("--mpi: the MPI job has 1 rank, so no workers; start it with mpirun -np 2 or more");
+  }
+  if (session->rank() > 0) {
+    solver::mpi::serve(prepare_worker);
+    return true;
+  }
+  g_session = session.get();
+  return false;
+}
+
+solver::mpi::Session* mpi_session() { return g_session; }
+
+std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const std::string& problem_file, double silence_limit_s) {
+  auto pool = std::make_unique<solver::mpi::MpiPool>(*g_session, silence_limit_s);
+  const std::string path = std::filesystem::absolute(problem_file).string();
+  try {
+    pool->start(path + "\n" + problem_hash(path));
+  } catch (const std::runtime_error& e) {
+    throw UserError(std::string("--mpi: a worker rank cannot run this problem: ") + e.what());
+  }
+  return pool;
+}
+
+void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s) {
+  const auto& s = pool.stats();
+  const double busy = wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - s.wait_s / wall_s) : 0.0;
+  std::printf("mpi          %d ranks (rank 0 + %d workers): %lld messages (%.0f/s), %.1f MB; rank 0 busy %.1f %% of %.1f s\n",
+              pool.size() + 1, pool.size(), s.messages, wall_s > 0 ? static_cast<double>(s.messages) / wall_s : 0.0,
+              static_cast<double>(s.bytes) / 1e6, busy, wall_s);
+}
+
+}  // namespace rdopt::cli

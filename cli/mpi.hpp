@@ -1,0 +1,32 @@
+// `--mpi`: rdopt solve and enumerate as an MPI job. main starts MPI before the
+// command line is parsed; the worker ranks never parse it: they wait for rank
+// 0's setup (the problem file, which each loads itself and checks by its
+// content hash), serve its jobs and exit when it is done.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "solver/parallel/mpi_pool.hpp"
+
+namespace rdopt::cli {
+
+/// Whether the arguments ask for MPI (--mpi after the subcommand).
+bool wants_mpi(int argc, char** argv);
+
+/// MPI for a command with --mpi: throws UserError when the process was not
+/// started by an MPI launcher or the job has one rank. On a worker rank it
+/// serves rank 0 until told to quit and returns true (main then exits 0).
+bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& session);
+
+/// Rank 0's session, once start_mpi made it (nullptr without --mpi).
+solver::mpi::Session* mpi_session();
+
+/// Rank 0: the other ranks as a pool that runs jobs on the problem file.
+std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const std::string& problem_file, double silence_limit_s);
+
+/// One line: ranks, messages per second, bytes, rank 0's busy share of `wall_s`.
+void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s);
+
+}  // namespace rdopt::cli

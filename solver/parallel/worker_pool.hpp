@@ -1,0 +1,48 @@
+// Where a search's jobs run: worker processes forked on this machine
+// (ProcessPool) or the ranks of an MPI job (MpiPool, solver/parallel/mpi_pool.hpp).
+// A pool runs a batch of byte-string jobs, at most one per worker at a time,
+// and returns the replies in job order, so a search's result does not depend
+// on which worker ran which job, nor on the kind of pool.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/core/clock.hpp"
+
+namespace rdopt::solver {
+
+/// run() was stopped at its stop time; the running jobs were abandoned.
+class PoolStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// A worker was silent on one job for longer than the silence limit.
+class WorkerHung : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class WorkerPool {
+ public:
+  /// Called with a job's index and its reply as each arrives (before run()
+  /// returns), e.g. to store it at once: a run that dies mid-batch keeps it.
+  using OnReply = std::function<void(std::size_t job, const std::string& reply)>;
+
+  virtual ~WorkerPool() = default;
+  /// Workers (1: the jobs run in this process).
+  virtual int size() const = 0;
+  /// Runs every job; throws std::runtime_error if a worker dies or fails,
+  /// WorkerHung if one is silent past the silence limit, PoolStopped if
+  /// `stop_at` passes first. After either of the last two the pool takes no
+  /// more jobs. `on_reply` sees the successful replies only.
+  virtual std::vector<std::string> run(const std::vector<std::string>& jobs,
+                                       std::optional<Clock::time_point> stop_at = std::nullopt,
+                                       const OnReply& on_reply = nullptr) = 0;
+};
+
+}  // namespace rdopt::solver
