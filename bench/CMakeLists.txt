@@ -10,3 +10,6 @@ target_compile_definitions(kinematics_bench PRIVATE RDOPT_SOURCE_DIR="${PROJECT_
 add_executable(structure_solve_bench structure_solve_bench.cpp)
 target_link_libraries(structure_solve_bench PRIVATE rdopt::solver benchmark::benchmark)
 target_compile_definitions(structure_solve_bench PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mpi_pool_bench mpi_pool_bench.cpp)
+target_link_libraries(mpi_pool_bench PRIVATE rdopt_mpi)

@@ -1,6 +1,7 @@
 #include "cli/mpi.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -62,6 +63,13 @@ std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const std::string& problem_f
     pool->start(path + "\n" + problem_hash(path));
   } catch (const std::runtime_error& e) {
     throw UserError(std::string("--mpi: a worker rank cannot run this problem: ") + e.what());
+  }
+  // RDOPT_MPI_TRACE=FILE: a line per job, for bench/mpi_scaling.py.
+  if (const char* trace = std::getenv("RDOPT_MPI_TRACE")) {
+    static std::FILE* file = std::fopen(trace, "w");
+    if (file == nullptr) throw UserError(std::string("RDOPT_MPI_TRACE: cannot write ") + trace);
+    std::fprintf(file, "batch,job,kind,rank,sent_s,replied_s,job_bytes,reply_bytes\n");
+    pool->trace_to(file);
   }
   return pool;
 }

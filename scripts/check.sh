@@ -39,11 +39,20 @@ slow+='|Cli\.ACatalogsTask'
 # not hold a 5-s run past 9 s; a 1,200-target black box ends near its 3 s):
 # sanitized, one evaluation can take longer than the margin.
 slow+='|Cli\.AStoppedWorker|Cli\.ATimedBlackbox'
+# Under mpirun, one MPI front comparison and the resume checks run sanitized
+# (below); the black box's, the enumeration's and the killed rank's are
+# the repeated-search kind.
+slow+='|Mpi\.TheBlackBox|Mpi\.TheEnumeration|Mpi\.AKilled'
 
 echo "check: ASan + UBSan suite (all but the repeated-search tests)" >&2
 build sanitize
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "$slow"
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "$slow|Mpi\."
+# The MPI tests without leak checking: Open MPI's runtime itself leaks by
+# LeakSanitizer's count (its plugins, hwloc, opal: 122 kB in 3,360
+# allocations in a 10-structure run); memory errors and UB are still fatal.
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -R "Mpi\." -E "$slow"
 
 echo "check: TSan threaded tests" >&2
 build tsan solver_tests

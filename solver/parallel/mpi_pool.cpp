@@ -1,6 +1,7 @@
 #include "solver/parallel/mpi_pool.hpp"
 
 #include <mpi.h>
+#include <sys/prctl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -36,7 +37,7 @@ std::string receive(const MPI_Status& probe) {
 }
 
 // Waits for a message from `source` (or any) with `tag` (or any), until
-// `until`: polled with a sleep that grows from 10 us to 0.5 ms, so that an
+// `until`: polled with a sleep that grows from 10 us to 0.1 ms, so that an
 // idle rank leaves its core to the busy ones (blocking MPI calls spin, which
 // on an oversubscribed machine takes a worker's core). Its envelope, or none.
 std::optional<MPI_Status> wait_for(int source, int tag, std::optional<Clock::time_point> until, double* waited) {
@@ -55,7 +56,7 @@ std::optional<MPI_Status> wait_for(int source, int tag, std::optional<Clock::tim
       return std::nullopt;
     }
     std::this_thread::sleep_for(nap);
-    nap = std::min(nap * 2, std::chrono::microseconds(500));
+    nap = std::min(nap * 2, std::chrono::microseconds(100));
   }
 }
 
@@ -73,6 +74,8 @@ Session::Session(int* argc, char*** argv) {
   if (PMPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
     throw std::runtime_error("MPI_Init failed");
   }
+  // Naps of 10-100 us (wait_for) would each last 50 us longer by the default timer slack.
+  ::prctl(PR_SET_TIMERSLACK, 1UL);
   PMPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   PMPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
@@ -167,6 +170,12 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
     busy_[w] = false;
     ++done;
     const std::size_t job = running[w];
+    if (trace_) {
+      const auto at = [&](Clock::time_point t) { return std::chrono::duration<double>(t - started_).count(); };
+      std::fprintf(trace_, "%lld,%zu,%d,%zu,%.6f,%.6f,%zu,%zu\n", batches_, job,
+                   jobs[job].empty() ? -1 : static_cast<int>(static_cast<unsigned char>(jobs[job][0])), w + 1,
+                   at(since[w]), at(Clock::now()), jobs[job].size(), reply.size());
+    }
     results[job] = reply.empty() ? std::string() : reply.substr(1);
     if (reply.empty() || reply[0] != '\1') {
       if (error.empty()) error = reply.empty() ? std::string("an empty reply") : results[job];
@@ -175,6 +184,7 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
     }
     dispatch(w);
   }
+  ++batches_;
   if (!error.empty()) throw std::runtime_error("worker: " + error);
   return results;
 }

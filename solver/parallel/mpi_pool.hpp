@@ -8,6 +8,7 @@
 // reply as it arrives), so the run resumes from it.
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -72,6 +73,11 @@ class MpiPool final : public WorkerPool {
                                std::optional<Clock::time_point> stop_at = std::nullopt,
                                const OnReply& on_reply = nullptr) override;
   const Stats& stats() const { return stats_; }
+  /// From now on one line per job to `file` (kept open by the caller):
+  /// batch, job, kind (its first byte), rank, sent and replied [s since the
+  /// pool started], job and reply bytes. bench/mpi_scaling.py models larger
+  /// pools from it.
+  void trace_to(std::FILE* file) { trace_ = file; }
 
  private:
   Session& session_;
@@ -79,6 +85,9 @@ class MpiPool final : public WorkerPool {
   bool closed_ = false;                  // stopped or hung: takes no more jobs
   std::vector<bool> busy_;               // per worker (rank - 1): a job is out
   Stats stats_;
+  std::FILE* trace_ = nullptr;
+  long long batches_ = 0;
+  Clock::time_point started_ = Clock::now();
 };
 
 /// A worker rank's life: waits for rank 0's setup, gets its work function
