@@ -21,7 +21,7 @@ last reply; then rank 0's serial work for the generation, which grows with
 the structures it takes (its measured time per structure). Job durations
 are drawn from the trace's (seeded, with replacement).
 
-It prints structures solved per second, the speed-up over one worker, the
+It prints structure jobs (solves, fills, polishes) per second, the speed-up over one worker, the
 efficiency and rank 0's busy share for each K, and where the curve bends
 (efficiency below 50 %).
 
@@ -104,7 +104,7 @@ def main():
     print(f"rank 0 serial {1e3 * serial:.2f} ms per structure solved; screening {1e3 * screens:.2f} ms of "
           f"worker time per structure solved; {a.message_us:.0f} us per message, {a.latency_us:.0f} us latency")
     print()
-    print("| workers | structures/s | speed-up | efficiency | rank 0 busy |")
+    print("| workers | structure jobs/s | speed-up | efficiency | rank 0 busy |")
     print("|---:|---:|---:|---:|---:|")
     base = None
     bend = None

@@ -1,0 +1,25 @@
+#!/bin/bash
+# ARM, --structures 300, seed 1: local --workers 1/2 vs mpirun -np 2/3,
+# interleaved, 3 rounds; per run: command and search wall time [s], the mpi
+# line's messages/s and rank-0 busy %, the digest of front.json without its
+# wall time (bench/README.md, "MPI").
+cd "$(dirname "$0")/.."
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+R=build/cli/rdopt
+A="solve --problem problems/arm.yaml --structures 300 --seed 1"
+for round in 1 2 3; do
+  for cfg in w1 np2 w2 np3; do
+    d=/tmp/mb-$cfg-$round; rm -rf $d
+    t0=$(date +%s.%N)
+    case $cfg in
+      w1) $R $A --workers 1 --out $d > $d.log 2>/dev/null ;;
+      w2) $R $A --workers 2 --out $d > $d.log 2>/dev/null ;;
+      np2) mpirun -np 2 --oversubscribe $R $A --out $d --mpi > $d.log 2>/dev/null ;;
+      np3) mpirun -np 3 --oversubscribe $R $A --out $d --mpi > $d.log 2>/dev/null ;;
+    esac
+    t1=$(date +%s.%N)
+    wall=$(python3 -c "import json;print(json.load(open('$d/front.json'))['wall_time_s'])")
+    mpi=$(grep "^mpi" $d.log | sed 's/.*messages (\([0-9]*\)\/s).*busy \([0-9.]*\) %.*/\1 \2/')
+    echo "$cfg $round command $(python3 -c "print(round($t1-$t0,2))") search $wall $mpi $(grep -v wall_time_s $d/front.json | md5sum | cut -c1-8)"
+  done
+done
