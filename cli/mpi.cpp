@@ -28,6 +28,16 @@ solver::ProcessPool::Work prepare_worker(const std::string& setup) {
   return [problem](const std::string& job) { return solver::run_job(*problem, job); };
 }
 
+// Whether this process was started by an MPI launcher (mpirun, mpiexec,
+// srun): its environment names its rank. (MPI_Init without one would start a
+// one-rank job, or fail, depending on the MPI.)
+bool launched() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK", "MPI_LOCALNRANKS"}) {
+    if (std::getenv(v) != nullptr) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool wants_mpi(int argc, char** argv) {
@@ -38,7 +48,7 @@ bool wants_mpi(int argc, char** argv) {
 }
 
 bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& session) {
-  if (!solver::mpi::launched()) {
+  if (!launched()) {
     throw UserError("--mpi: this process was not started by an MPI launcher; run 'mpirun -np K rdopt ... --mpi' "
                     "(K >= 2: rank 0 searches, ranks 1..K-1 are its workers), or drop --mpi for local workers");
   }

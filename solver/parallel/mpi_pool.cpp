@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -61,13 +60,6 @@ std::optional<MPI_Status> wait_for(int source, int tag, std::optional<Clock::tim
 }
 
 }  // namespace
-
-bool launched() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK", "MPI_LOCALNRANKS"}) {
-    if (std::getenv(v) != nullptr) return true;
-  }
-  return false;
-}
 
 Session::Session(int* argc, char*** argv) {
   int provided = 0;

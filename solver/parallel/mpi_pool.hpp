@@ -19,10 +19,6 @@
 
 namespace rdopt::solver::mpi {
 
-/// Whether this process was started by an MPI launcher (mpirun, mpiexec,
-/// srun): its environment names its rank. MPI is not initialised by this.
-bool launched();
-
 /// MPI_Init at construction, MPI_Finalize at destruction; on rank 0, first a
 /// quit message to every worker rank that is still serving. One per process.
 class Session {

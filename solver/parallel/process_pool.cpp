@@ -144,16 +144,19 @@ void ProcessPool::release() {
   children_.clear();
 }
 
+std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& jobs, const OnReply& on_reply) {
+  std::vector<std::string> results(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    results[i] = work_(jobs[i]);
+    if (on_reply) on_reply(i, results[i]);
+  }
+  return results;
+}
+
 std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
                                           std::optional<Clock::time_point> stop_at, const OnReply& on_reply) {
+  if (workers_ < 2) return run_here(jobs, on_reply);
   std::vector<std::string> results(jobs.size());
-  if (workers_ < 2) {
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      results[i] = work_(jobs[i]);
-      if (on_reply) on_reply(i, results[i]);
-    }
-    return results;
-  }
   if (children_.empty()) throw std::runtime_error("ProcessPool: its workers were killed");
   std::vector<long long> running(children_.size(), -1);
   std::vector<Clock::time_point> since(children_.size());

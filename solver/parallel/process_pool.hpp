@@ -50,6 +50,7 @@ class ProcessPool final : public WorkerPool {
     int to_child = -1;
     int from_child = -1;
   };
+  std::vector<std::string> run_here(const std::vector<std::string>& jobs, const OnReply& on_reply);  // one worker
   void release();  // EOF to every worker, then reap them
   void kill_all();  // SIGKILL to every worker, then reap them
   int workers_;
