@@ -159,7 +159,7 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
   cmd->add_flag("--mpi", args->mpi, "Run under mpirun: rank 0 enumerates, ranks 1..K-1 are its workers");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
-  cmd->add_option("--batch", args->batch, "Structures per batch (one store transaction each)")->capture_default_str();
+  cmd->add_option("--batch", args->batch, "Structures per batch (on more than 8 workers give 4 per worker, or workers idle)")->capture_default_str();
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"
