@@ -123,19 +123,28 @@ TEST(Mpi, AKilledWorkerRankEndsTheRunAndItResumesToTheUninterruptedFront) {
   EXPECT_EQ(designs_of(cut / "front.json"), designs_of(whole / "front.json"));
 }
 
-// A resumed MPI run needs as many workers as it started with; --workers has
-// no meaning under --mpi.
-TEST(Mpi, AResumeNeedsTheRunsWorkerCountAndWorkersIsRefused) {
-  const fs::path d = scratch("mpi-workers");
+// A run resumed under mpirun needs as many workers as it started with (one
+// line otherwise), and then extends to the front of a run started with the
+// larger budget; --workers has no meaning under --mpi.
+TEST(Mpi, AResumeUnderMpirunNeedsTheRunsWorkerCountAndExtendsTheRun) {
+  const std::string args = "solve --problem problems/arm.yaml --seed 2";
+  const fs::path d = scratch("mpi-resume"), direct = scratch("mpi-resume-direct");
   fs::remove_all(d);
-  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 8 --seed 2 --workers 3 --time 0.5 --out " +
-                      d.string()).code, 0);
+  fs::remove_all(direct);
+  ASSERT_EQ(run_rdopt(args + " --structures 8 --workers 2 --out " + d.string()).code, 0);
+  ASSERT_EQ(run_rdopt(args + " --structures 16 --workers 2 --out " + direct.string()).code, 0);
+  const std::string four = std::string(kMpirun).replace(kMpirun.find("-np 3"), 5, "-np 4");
+  const CommandRun refused = run_rdopt(four + "solve --resume " + d.string() + " --structures 16 --mpi",
+                                       RDOPT_SOURCE_DIR, false);
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.err.find("was started with 2 workers; resume it under mpirun -np 3"), std::string::npos)
+      << refused.err;
   const CommandRun resumed = run_rdopt(kMpirun + "solve --resume " + d.string() + " --structures 16 --mpi",
                                        RDOPT_SOURCE_DIR, false);
-  EXPECT_NE(resumed.code, 0);
-  EXPECT_NE(resumed.err.find("was started with 3 workers; resume it under mpirun -np 4"), std::string::npos)
-      << resumed.err;
-  const CommandRun workers = run_rdopt(kMpirun + "solve --problem problems/arm.yaml --structures 8 --workers 2 --out " +
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("taken from run.sqlite"), std::string::npos) << resumed.out;
+  EXPECT_EQ(designs_of(d / "front.json"), designs_of(direct / "front.json"));
+  const CommandRun workers = run_rdopt(kMpirun + args + " --structures 8 --workers 2 --out " +
                                        scratch("mpi-workers-2").string() + " --mpi", RDOPT_SOURCE_DIR, false);
   EXPECT_NE(workers.code, 0);
   EXPECT_NE(workers.err.find("--workers: under --mpi the workers are the MPI job's ranks"), std::string::npos)
