@@ -217,14 +217,20 @@ class BlackBoxSearch {
       bytes.push_back(encode(job));
       jobs.push_back(std::move(job));
     }
+    // Each reply is stored at once, joint vectors and all (book() replaces
+    // the records of designs the archive refuses with their objectives): a
+    // rank that dies mid-generation loses none of it.
     o_.pool->run(bytes, std::nullopt, [&](std::size_t j, const std::string& reply) {
       const std::vector<DesignResult> results = decode_trials(reply, problem_, jobs[j]);
+      std::vector<std::pair<std::string, std::string>> records;
       for (std::size_t i = 0; i < results.size(); ++i) {
         const std::size_t c = j * per_job + i;
         g.results[g.computed[c]] = results[i];
         g.done_at[g.computed[c]] = elapsed();
         done[c] = 1;
+        records.emplace_back(g.keys[g.fresh[g.computed[c]]], encode_design_result(results[i], true));
       }
+      if (o_.store && !records.empty()) o_.store->store(records);
     });
   }
 
