@@ -31,6 +31,15 @@ from best_known import hypervolume, reference_point  # noqa: E402
 
 
 def load(run):
+    """A front: a run folder, its front.json, or a CSV of points (this script's -o X.csv: no joint vectors)."""
+    if run.endswith(".csv"):
+        with open(run, newline="") as f:
+            rows = list(csv.DictReader(f))
+        designs = [{"modules": r["modules"], "dof": int(r["dof"]),
+                    "lengths": [float(r[k]) for k in r if k.startswith("L") and k[1:].isdigit() and r[k] != ""],
+                    "e_task": float(r["e_task"]), "e_design": float(r["e_design"]),
+                    "e_length": float(r["e_length"])} for r in rows]
+        return {"designs": designs, "csv": True}
     path = run if run.endswith(".json") else os.path.join(run, "front.json")
     with open(path) as f:
         return json.load(f)
@@ -100,19 +109,22 @@ def main():
     ap.add_argument("--max-designs", type=int, default=1 << 30, help="thin further until at most this many remain")
     ap.add_argument("--method", default="best known", help="the file's method field")
     ap.add_argument("-o", "--out", required=True)
-    ap.add_argument("runs", nargs="+", help="run folders or front files of the same task")
+    ap.add_argument("runs", nargs="+", help="run folders, front files or front CSVs of the same task")
     a = ap.parse_args()
+    if not a.out.endswith(".csv") and any(r.endswith(".csv") for r in a.runs):
+        sys.exit("merge_fronts.py: a CSV front has no joint vectors, so the union can only be a CSV (-o X.csv)")
     ref_task, ref_design = reference_point(a.problem)
     union, problems, wall, evaluations, total, head = [], set(), 0.0, 0, 0, None
     for run in a.runs:  # one front in memory at a time: a large task's is hundreds of MB
         f = load(run)
-        problems.add(f["problem"])
+        if not f.get("csv"):
+            problems.add(f["problem"])
         wall += f.get("wall_time_s", 0)
         evaluations += f.get("evaluations", 0)
         total += len(f["designs"])
         head = head or {k: v for k, v in f.items() if k in ("problem", "problem_file", "catalog")}
         union = nondominated_designs(union + [d for d in f["designs"] if d.get("pareto", True)], ref_task, ref_design)
-    if len(problems) != 1:
+    if len(problems) > 1:
         sys.exit(f"merge_fronts.py: the fronts are of different problems: {sorted(problems)}")
     hv_union = hypervolume([(d["e_design"], d["e_task"]) for d in union], ref_task, ref_design)
     keep, lost = thin(union, ref_task, ref_design, a.max_loss * hv_union, a.max_designs)

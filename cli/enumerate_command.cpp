@@ -29,7 +29,30 @@ struct EnumerateArgs {
   int batch = 32;
   int fill_rounds = 50;
   bool mpi = false;  // the workers are the MPI job's other ranks
+  std::string part;  // "K/N": part K (1-based) of N; empty: the whole enumeration
+  int part_index = 0, parts = 1;
 };
+
+// "K/N" with 1 <= K <= N <= 100000 into (K - 1, N).
+void parse_part(EnumerateArgs& a) {
+  if (a.part.empty()) return;
+  std::size_t k_end = 0, n_end = 0;
+  const std::size_t slash = a.part.find('/');
+  bool ok = slash != std::string::npos && slash > 0 && slash + 1 < a.part.size();
+  long k = 0, n = 0;
+  if (ok) {
+    try {
+      k = std::stol(a.part.substr(0, slash), &k_end);
+      n = std::stol(a.part.substr(slash + 1), &n_end);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  ok = ok && k_end == slash && n_end == a.part.size() - slash - 1 && n >= 1 && n <= 100000 && k >= 1 && k <= n;
+  if (!ok) throw UserError("--part: '" + a.part + "' is not K/N with 1 <= K <= N <= 100000 (e.g. 3/8)");
+  a.part_index = static_cast<int>(k - 1);
+  a.parts = static_cast<int>(n);
+}
 
 void run_enumerate(const EnumerateArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
@@ -39,7 +62,8 @@ void run_enumerate(const EnumerateArgs& a) {
   }
   namespace fs = std::filesystem;
   const fs::path dir = a.out;
-  const std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
+  std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
+  if (a.parts > 1) settings += " part " + a.part;
   const std::string hash = problem_hash(a.problem);
   if (a.resume) {  // checked on the store read-only: a refused resume touches nothing
     const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
@@ -82,6 +106,8 @@ void run_enumerate(const EnumerateArgs& a) {
     o.pool = pool.get();
   }
   o.seed = a.seed;
+  o.part = a.part_index;
+  o.parts = a.parts;
   o.batch = a.batch;
   o.fill_rounds = a.fill_rounds;
   if (a.fast) {
@@ -129,12 +155,14 @@ void run_enumerate(const EnumerateArgs& a) {
   front.wall_time_s = before + r.search.wall_time_s;
   write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
     write_run_files(dir, front, r.search);
-    write_report(dir, problem, front, r.search.trials, {"enumerate", "every canonical structure", a.seed, std::nullopt});
+    const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
+    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt});
   });
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
-  std::printf("structures   %zu canonical: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
-              r.total, r.solved, r.resumed, r.pruned);
+  if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
+  std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
+              r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");
   std::printf("gap filling  %d rounds (of at most %d), %zu front structures polished", r.fill_rounds, o.fill_rounds,
@@ -158,6 +186,9 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
   cmd->add_flag("--mpi", args->mpi, "Run under mpirun: rank 0 enumerates, ranks 1..K-1 are its workers");
+  cmd->add_option("--part", args->part,
+                  "Enumerate part K of N only (every N-th structure, from the K-th); the union of the N parts' fronts "
+                  "is the reference (bench/merge_fronts.py)");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
   cmd->add_option("--batch", args->batch, "Structures per batch (on more than 8 workers give 4 per worker, or workers idle)")->capture_default_str();
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
@@ -165,9 +196,11 @@ void add_enumerate_command(CLI::App& app) {
       "Examples:\n"
       "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference\n"
       "  rdopt enumerate --problem problems/arm.yaml --workers 2 --out runs/arm-reference --resume\n"
-      "  mpirun -np 9 rdopt enumerate --problem problems/arm.yaml --out runs/arm-reference --mpi\n");
+      "  mpirun -np 9 rdopt enumerate --problem problems/arm.yaml --out runs/arm-reference --mpi\n"
+      "  rdopt enumerate --problem problems/arm7.yaml --workers 2 --part 3/8 --out runs/arm7-part3\n");
   cmd->callback([args] {
     if (args->batch < 1) throw UserError("--batch must be at least 1");
+    parse_part(*args);
     resolve_workers(args->workers);  // before the run folder is made
     if (args->mpi && args->workers != 0) {
       throw UserError("--workers: under --mpi the workers are the MPI job's ranks 1..K-1; give mpirun -np K instead");

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <sstream>
 
 #include <sqlite3.h>
 
@@ -24,11 +25,15 @@ std::string RunStore::resume_command(const fs::path& dir) {
   };
   if (get("complete") == "1") return "";
   if (get("kind") == "solve") return "rdopt solve --resume " + dir.string();
-  if (get("kind") == "enumerate") {  // its settings are "fast seed 1", "thorough seed 7", ...
-    const std::string settings = get("settings");
-    std::string flags = settings.rfind("fast", 0) == 0 ? " --fast" : "";
-    const std::size_t seed = settings.find(" seed ");
-    if (seed != std::string::npos && settings.substr(seed + 6) != "1") flags += " --seed " + settings.substr(seed + 6);
+  if (get("kind") == "enumerate") {  // its settings are "fast seed 1", "thorough seed 7 part 3/8", ...
+    std::istringstream settings(get("settings"));
+    std::string inner, word, value, flags;
+    settings >> inner;
+    if (inner == "fast") flags += " --fast";
+    while (settings >> word >> value) {
+      if (word == "seed" && value != "1") flags += " --seed " + value;
+      if (word == "part") flags += " --part " + value;
+    }
     return "rdopt enumerate --problem " + get("problem_file") + flags + " --out " + dir.string() + " --resume";
   }
   return "";

@@ -39,6 +39,7 @@ void EnumerateOptions::validate() const {
   require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
   require(pool == nullptr || pool->size() == workers, "workers must be the pool's size");
   require(batch >= 1, "batch must be at least 1");
+  require(parts >= 1 && part >= 0 && part < parts, "part must be from 0 to parts - 1");
   require(fill_rounds >= 0, "fill_rounds must not be negative");
   require(fill_jobs >= 1, "fill_jobs must be at least 1");
   require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
@@ -52,9 +53,10 @@ namespace {
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
+      : problem_(problem), o_(untimed(o)), all_(part_of(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules), o)),
         runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance)) {
-    out_.total = all_.size();
+    out_.total = total_;
+    out_.in_part = all_.size();
   }
 
   EnumerationResult run() {
@@ -153,6 +155,18 @@ class Enumeration {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+  // The structures of part o.part of o.parts (every structure for one part);
+  // total_ becomes the count of all.
+  std::vector<CanonicalStructure> part_of(std::vector<CanonicalStructure> all, const EnumerateOptions& o) {
+    total_ = all.size();
+    if (o.parts == 1) return all;
+    std::vector<CanonicalStructure> mine;
+    for (std::size_t i = static_cast<std::size_t>(o.part); i < all.size(); i += static_cast<std::size_t>(o.parts)) {
+      mine.push_back(std::move(all[i]));
+    }
+    return mine;
+  }
+
   // An enumeration is bounded in work alone: no solve of it has a wall-clock
   // limit, so the reference front is the same on any machine.
   static EnumerateOptions untimed(EnumerateOptions o) {
@@ -162,7 +176,8 @@ class Enumeration {
 
   const problems::Problem& problem_;
   const EnumerateOptions o_;
-  const std::vector<CanonicalStructure> all_;
+  std::size_t total_ = 0;  // canonical structures of every part (set while all_ is made)
+  const std::vector<CanonicalStructure> all_;  // this part's
   JobRunner runner_;
   KnownStructures known_;
   FillMemory memory_;

@@ -5,7 +5,10 @@
 // between its neighbours are small, each also polishing the unconstrained end
 // of every front structure not polished yet (the hybrid's plan_polish).
 // Structures are solved in batches on worker processes; with a store, every
-// batch's replies are kept and a resumed run takes them.
+// batch's replies are kept and a resumed run takes them. An enumeration may be
+// split into parts (every parts-th structure each) that run independently,
+// e.g. as the tasks of a cluster's array job; the non-dominated union of the
+// parts' fronts is then the reference.
 #pragma once
 
 #include <cstddef>
@@ -35,6 +38,13 @@ struct EnumerateOptions {
   StructureSolveOptions solve = thorough_solve_options();
   StructureSolveOptions polish = thorough_polish_options();
   std::uint64_t seed = 1;
+  /// This run enumerates part `part` of `parts` (0 <= part < parts): the
+  /// canonical structures at positions part, part + parts, part + 2 parts, ...
+  /// of the enumeration order (by DOF, then shortest total length), so every
+  /// part holds structures of every DOF. Each part prunes by its own front
+  /// and fills its own gaps; the parts' union covers every structure once.
+  int part = 0;
+  int parts = 1;
   /// Job replies kept for resuming (nullptr: none): a resumed run replays
   /// the enumeration from the start, takes every stored reply, and ends with
   /// the front of an uninterrupted run.
@@ -55,7 +65,8 @@ struct EnumerateOptions {
 
 struct EnumerationResult {
   SearchResult search;            ///< archive, structures (one record each), history
-  std::size_t total = 0;          ///< canonical structures
+  std::size_t total = 0;          ///< canonical structures (of every part)
+  std::size_t in_part = 0;        ///< canonical structures of this part (total when there is one part)
   std::size_t solved = 0;         ///< structures solved in this run
   std::size_t resumed = 0;        ///< structures whose front came from the store
   std::size_t fills_resumed = 0;  ///< gap-filling jobs taken from the store

@@ -96,5 +96,41 @@ TEST(Enumerate, AResumedRunTakesItsStoredRepliesAndEndsWithTheUninterruptedFront
   }
 }
 
+// An enumeration in three parts solves or prunes every canonical structure in
+// exactly one part, and the union of the parts' fronts is the whole
+// enumeration's front (the same hypervolume to 1e-6 relative).
+TEST(Enumerate, ItsPartsCoverEveryStructureOnceAndTheirUnionIsTheWholeFront) {
+  const problems::Problem p = testing::two_module_problem();
+  EnumerateOptions o;
+  o.workers = 2;
+  const EnumerationResult whole = enumerate_structures(p, o);
+  ASSERT_TRUE(whole.complete);
+  EXPECT_EQ(whole.in_part, whole.total);
+
+  ParetoArchive<DesignResult> merged(whole.search.archive.tolerance());
+  std::set<std::string> seen;
+  std::size_t in_parts = 0, pruned = 0;
+  for (int part = 0; part < 3; ++part) {
+    o.part = part;
+    o.parts = 3;
+    const EnumerationResult r = enumerate_structures(p, o);
+    ASSERT_TRUE(r.complete);
+    EXPECT_EQ(r.total, whole.total);
+    EXPECT_EQ(r.in_part, (whole.total + 2 - static_cast<std::size_t>(part)) / 3) << part;
+    in_parts += r.in_part;
+    pruned += r.pruned;
+    EXPECT_EQ(r.search.structures.size() + r.pruned, r.in_part) << part;
+    for (const auto& s : r.search.structures) EXPECT_TRUE(seen.insert(s.canonical).second) << s.canonical;
+    for (const auto& e : r.search.archive.entries()) merged.offer(e.point, e.value);
+  }
+  EXPECT_EQ(in_parts, whole.total);
+  EXPECT_EQ(seen.size() + pruned, whole.total);
+  const double hv = whole.search.archive.hypervolume(p.reference_point);
+  EXPECT_NEAR(merged.hypervolume(p.reference_point), hv, 1e-6 * hv);
+
+  o.part = 3;
+  EXPECT_THROW(enumerate_structures(p, o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rdopt::solver
