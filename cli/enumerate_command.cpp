@@ -161,7 +161,7 @@ void run_enumerate(const EnumerateArgs& a) {
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
   if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
-  std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated)\n",
+  std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or outside the reference box)\n",
               r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");

@@ -61,6 +61,7 @@ inline constexpr std::uint64_t kScreening = 0x5343;         ///< "SC" + generati
 inline constexpr std::uint64_t kBlackBoxSampler = 0x4e534741;  ///< "NSGA": the black box's NSGA-II
 inline constexpr std::uint64_t kBlackBoxIk = 0x494b;           ///< "IK": the black box's per-pose IK
 inline constexpr std::uint64_t kPolish = 0x504f4c;             ///< "POL" + structure: a polish solve
+inline constexpr std::uint64_t kProbe = 0x50524f;              ///< "PRO" + structure: a segment probe
 inline constexpr std::uint64_t kBranches = 0x4252414e4348;     ///< "BRANCH": IK branches of a pose
 }  // namespace streams
 

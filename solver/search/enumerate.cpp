@@ -54,7 +54,7 @@ class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
       : problem_(problem), o_(untimed(o)), all_(part_of(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules), o)),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance)) {
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
     out_.total = total_;
     out_.in_part = all_.size();
   }

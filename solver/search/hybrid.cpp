@@ -93,7 +93,7 @@ class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
       : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.elapsed_offset_s),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance)),
+        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, screening_ik(problem, o_), o.seed),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
@@ -209,41 +209,53 @@ class HybridSearch {
   // pre-screened structures not solved yet compete with them (choose_screened).
   std::vector<Candidate> screened_children(std::size_t count, int generation, SearchResult& out) {
     const std::optional<Clock::time_point> deadline = budget_.screen_deadline();
-    if (generation == o_.prescreen_generation) prescreen(deadline, generation, out);
+    if (generation >= o_.prescreen_generation) {
+      const int step = generation - o_.prescreen_generation;  // generations since the pre-screen began
+      if (o_.prescreen_by_level) {
+        prescreen(2 + step, 2 + step, deadline, generation, out);
+      } else if (step == 0) {
+        prescreen(2, o_.prescreen_max_dof, deadline, generation, out);
+      }
+    }
     std::vector<Candidate> bred = breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor)));
     return choose(std::move(bred), count, deadline, generation, out);
   }
 
-  // Every canonical structure with 2..prescreen_max_dof joint variables,
-  // screened at lengths scaled to 0.8, 1.15 and 1.5 times the farthest
-  // target's distance; the unsolved ones wait in prescreened_ (and those a
-  // deadline left unscreened are screened by the next generations).
-  void prescreen(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+  // Every canonical structure with lo..hi joint variables (at most
+  // prescreen_max_dof, fewer on long chains), screened at lengths scaled to
+  // 0.8, 1.15 and 1.5 times the farthest target's distance; the unsolved ones
+  // wait in prescreened_ (and those a deadline left unscreened are screened
+  // by the next generations).
+  void prescreen(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     if (o_.prescreen_max_dof < 2) return;
     int max_dof = o_.prescreen_max_dof;
     while (max_dof > 1 && space_.canonical_structure_count(problem_.num_modules, max_dof) > o_.prescreen_max_structures) {
       --max_dof;
     }
-    for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, max_dof)) {
-      if (c.dof() < 2 || known_.contains(c.key()) || ruled_out_.count(c.key()) || known_.dominated_by_bound(c)) continue;
+    hi = std::min(hi, max_dof);
+    if (lo > hi) return;
+    std::vector<const CanonicalStructure*> list;
+    const std::size_t before = prescreened_.size();
+    for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, hi)) {
+      if (c.dof() < lo || known_.contains(c.key()) || ruled_out_.count(c.key()) || known_.dominated_by_bound(c)) continue;
       prescreened_.push_back(c);
     }
-    std::vector<const CanonicalStructure*> list;
-    for (const CanonicalStructure& c : prescreened_) list.push_back(&c);
+    for (std::size_t i = before; i < prescreened_.size(); ++i) list.push_back(&prescreened_[i]);
     screen(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
            o_.prescreen_starts);
-    rescreen_best(deadline, generation, out);
+    rescreen_best(lo, hi, deadline, generation, out);
   }
 
   // The prescreen_rescreen best pre-screened structures of each DOF level
   // (by epsilon to the front) screened again with the IK policy's starts: few
   // starts rank most structures well enough, but can miss the one IK branch
   // that makes a structure the best of its level.
-  void rescreen_best(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+  void rescreen_best(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     if (o_.prescreen_rescreen <= 0 || o_.prescreen_starts == 0 || o_.prescreen_starts >= o_.ik.max_starts) return;
     const std::vector<Point2> front = sorted_front(known_.archive());
     std::map<int, std::vector<std::pair<double, const CanonicalStructure*>>> by_dof;
     for (const CanonicalStructure& c : prescreened_) {
+      if (c.dof() < lo || c.dof() > hi) continue;
       if (screening_.screened(c.key())) by_dof[c.dof()].push_back({screening_.epsilon(c.key(), front), &c});
     }
     std::vector<const CanonicalStructure*> best;
@@ -318,6 +330,11 @@ class HybridSearch {
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
     plan.fills = plan_gap_fills(known_.archive(), problem_, ids, fills_.tried, max_jobs, o_.fill, o_.seed,
                                 known_.own_length_costs());
+    for (StructureJob& j : plan_segment_probes(known_.archive(), problem_, known_, fills_.tried,
+                                               static_cast<std::size_t>(o_.probe_jobs), o_.probe_min_width, o_.fill,
+                                               o_.seed)) {
+      plan.fills.push_back(std::move(j));
+    }
     std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, fills_.polished, max_jobs,
                                                    known_.archive().tolerance()[0], o_.polish, o_.seed);
     plan.polishes = polish.size();
@@ -413,6 +430,8 @@ void HybridOptions::validate() const {
   require(prescreen_starts >= 0, "prescreen_starts must not be negative");
   require(prescreen_rescreen >= 0, "prescreen_rescreen must not be negative");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
+  require(probe_jobs >= 0, "probe_jobs must not be negative");
+  require(probe_min_width > 0, "probe_min_width must be > 0");
   require(elapsed_offset_s >= 0, "elapsed_offset_s must not be negative");
   require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
   ik.validate();

@@ -17,9 +17,10 @@
 //    is evaluated cheaply by per-pose IK at its relative's lengths and at
 //    lengths scaled to the targets, and only those whose screened designs are
 //    closest to the front (additive epsilon) get the structure solve;
-//  - pre-screening: after the first generation every canonical structure
+//  - pre-screening: from the second generation on, every canonical structure
 //    with 2..prescreen_max_dof joint variables is screened once (IK at
-//    lengths scaled to the targets); the unsolved ones compete with each
+//    lengths scaled to the targets), one DOF level per generation; the
+//    unsolved ones compete with each
 //    generation's bred children for at most half of the structure solves, by the
 //    same measure;
 //  - polishing: the most accurate front point of each structure on the front
@@ -67,6 +68,10 @@ struct HybridOptions {
   long long prescreen_max_structures = 30000;
   /// The generation that runs the pre-screen (>= 1).
   int prescreen_generation = 1;
+  /// Pre-screen one DOF level per generation (2 in prescreen_generation, 3
+  /// in the next, ...), so the best of a level are solved while the next is
+  /// screened, instead of every level in prescreen_generation.
+  bool prescreen_by_level = true;
   /// The pre-screen's IK starts per pose (0: ik.max_starts). It only ranks
   /// structures: with 2 instead of 6 (and the re-screen below), ARM, LEG,
   /// WIDE and ring-floor reach 99 % of their reference in a median 1.6 s
@@ -78,6 +83,12 @@ struct HybridOptions {
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;
+  /// Segment probes per generation (plan_segment_probes; 0: none): stretches
+  /// between a structure's own points, on the front or behind it, that could
+  /// still add to the front, re-solved at their middles. Stretches narrower
+  /// than probe_min_width (E_design) are not probed.
+  int probe_jobs = 2;
+  double probe_min_width = 1e-3;
   /// The per-pose IK of the screening and of every structure solve (it
   /// replaces the `ik` of the three solve options below).
   IkOptions ik = {.max_starts = 6};

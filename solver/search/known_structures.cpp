@@ -83,6 +83,7 @@ std::optional<std::size_t> KnownStructures::find(const std::string& key) const {
 
 bool KnownStructures::dominated_by_bound(const CanonicalStructure& s) const {
   const Point2 bound = {0.0, s.min_design_cost()};
+  if (!(bound[1] < reference_[1])) return true;
   for (const auto& e : archive_.entries()) {
     if (dominates(e.point, bound, archive_.tolerance()) || ties(e.point, bound, archive_.tolerance())) return true;
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -35,8 +36,10 @@ std::vector<Point2> sorted_front(const StructureArchive& archive);
 
 class KnownStructures {
  public:
-  /// Structures of `catalog`'s types; `tolerance` the front's (task_tolerance).
-  KnownStructures(model::CatalogPtr catalog, Point2 tolerance) : catalog_(std::move(catalog)), archive_(tolerance) {}
+  /// Structures of `catalog`'s types; `tolerance` the front's (task_tolerance);
+  /// `reference` the hypervolume's reference point (E_task, E_design).
+  KnownStructures(model::CatalogPtr catalog, Point2 tolerance, Point2 reference = {kInf, kInf})
+      : catalog_(std::move(catalog)), archive_(tolerance), reference_(reference) {}
 
   /// Takes a new structure's front: its points are offered to the archive
   /// and recorded as trials of `out`, the structure as a record. Returns its id.
@@ -52,7 +55,9 @@ class KnownStructures {
   const StructureArchive& archive() const { return archive_; }
 
   /// Whether the front dominates (or ties) the best point structure s could
-  /// have, (0, DOF + its shortest total length): solving it cannot help.
+  /// have, (0, DOF + its shortest total length), or that point lies beyond
+  /// the reference point's E_design: solving it cannot add to the front's
+  /// hypervolume.
   bool dominated_by_bound(const CanonicalStructure& s) const;
   /// The solutions of s's nearest solved relative (fewest differing modules,
   /// the first solved on ties) mapped onto s: its most accurate point and,
@@ -71,6 +76,8 @@ class KnownStructures {
   std::unordered_map<std::string, std::size_t> id_of_;
   model::CatalogPtr catalog_;
   StructureArchive archive_;
+  Point2 reference_;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace rdopt::solver

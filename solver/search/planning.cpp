@@ -92,6 +92,78 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
   return out;
 }
 
+std::vector<StructureJob> plan_segment_probes(const StructureArchive& archive, const problems::Problem& problem,
+                                              const KnownStructures& known,
+                                              std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
+                                              double min_width, const StructureSolveOptions& options,
+                                              std::uint64_t seed) {
+  const std::vector<Point2> front = sorted_front(archive);
+  const Point2 ref = problem.reference_point;
+  // The area the point c = (E_task, E_design) alone adds to the front's
+  // (0 where the front dominates it): the front is a staircase by E_design
+  // ascending, E_task descending.
+  auto gain = [&](const Point2& c) {
+    if (!(c[0] < ref[0] && c[1] < ref[1]) || additive_epsilon(c, front) >= 0 || !archive.accepts(c)) return 0.0;
+    auto it = std::upper_bound(front.begin(), front.end(), c[1], [](double d, const Point2& f) { return d < f[1]; });
+    double level = it == front.begin() ? ref[0] : std::min(ref[0], (it - 1)->at(0));  // E_task ceiling at c
+    double x = c[1], area = 0;
+    for (; it != front.end() && level > c[0]; ++it) {
+      const double next = std::min((*it)[1], ref[1]);
+      area += (next - x) * (level - c[0]);
+      x = next;
+      level = std::min(level, (*it)[0]);
+    }
+    if (level > c[0]) area += (ref[1] - x) * (level - c[0]);
+    return area;
+  };
+  struct Probe {
+    double gain;
+    std::size_t id;
+    const DesignResult* longer;
+    double length_cost;
+  };
+  std::set<std::size_t> on_front;  // their stretches are gap filling's
+  for (const auto& e : archive.entries()) on_front.insert(e.value.second);
+  std::vector<Probe> probes;
+  for (std::size_t id = 0; id < known.size(); ++id) {
+    if (on_front.count(id)) continue;
+    std::vector<const DesignResult*> own;  // the structure's staircase, by E_design
+    for (const DesignResult& p : known[id].points) own.push_back(&p);
+    std::sort(own.begin(), own.end(), [](auto* a, auto* b) {
+      return a->e_design != b->e_design ? a->e_design < b->e_design : a->e_task < b->e_task;
+    });
+    std::vector<const DesignResult*> stairs;
+    for (const DesignResult* p : own) {
+      if (stairs.empty() || p->e_task < stairs.back()->e_task) stairs.push_back(p);
+    }
+    Probe best{0.0, id, nullptr, 0.0};
+    for (std::size_t k = 0; k + 1 < stairs.size(); ++k) {
+      const DesignResult &a = *stairs[k], &b = *stairs[k + 1];
+      if (b.e_design - a.e_design < min_width) continue;
+      const double g = gain({b.e_task, a.e_design});
+      if (!(g > best.gain)) continue;
+      const double mid = 0.5 * (model::length_cost(*problem.catalog, a.design) + model::length_cost(*problem.catalog, b.design));
+      if (tried.count(id) && tried.at(id).count(std::llround(mid * 1e4))) continue;
+      best = {g, id, &b, mid};
+    }
+    if (best.longer != nullptr) probes.push_back(best);
+  }
+  std::stable_sort(probes.begin(), probes.end(), [](const Probe& a, const Probe& b) { return a.gain > b.gain; });
+  if (probes.size() > max_jobs) probes.resize(max_jobs);
+  std::vector<StructureJob> out;
+  for (const Probe& p : probes) {
+    tried[p.id].insert(std::llround(p.length_cost * 1e4));
+    StructureJob job;
+    job.canonical = known[p.id].structure.key();
+    job.length_sums = {p.length_cost};
+    job.warm = {warm_of(*p.longer)};
+    job.options = options;
+    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kProbe);
+    out.push_back(std::move(job));
+  }
+  return out;
+}
+
 std::vector<StructureJob> plan_polish(const StructureArchive& archive, const problems::Problem& problem,
                                       const std::vector<CanonicalStructure>& structure_of_id,
                                       std::set<std::size_t>& polished, std::size_t max_jobs, double task_tol,

@@ -42,6 +42,26 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
                                          const StructureSolveOptions& options, std::uint64_t seed,
                                          const std::vector<std::vector<double>>& own_length_costs = {});
 
+/// Segment probes: a structure's solves sample its curve at a few length
+/// costs; between two consecutive points of its own staircase, (d1, t1) and
+/// (d2, t2) with d1 < d2 (E_design) and t1 > t2 (E_task), a curve that never
+/// worsens with length lies at or above t2, so the corner (d1, t2) bounds what
+/// the unsampled stretch could add to the front. Where the front does not
+/// dominate that corner, for a structure with no point on the front (gap
+/// filling samples the others) whose lean sweep may have stepped over the
+/// one stretch that counts, the stretch is re-solved at its middle,
+/// warm-started from the longer point;
+/// the new point splits it, so a stretch that keeps its promise is bisected
+/// over generations. Stretches by the area their corner alone would add to
+/// the front, largest first; shorter than `min_width` in E_design, or tried
+/// (`tried`, shared with gap filling), they are not probed. At most
+/// `max_jobs` jobs of one point each, from different structures.
+std::vector<StructureJob> plan_segment_probes(const StructureArchive& archive, const problems::Problem& problem,
+                                              const KnownStructures& known,
+                                              std::map<std::size_t, std::set<long long>>& tried, std::size_t max_jobs,
+                                              double min_width, const StructureSolveOptions& options,
+                                              std::uint64_t seed);
+
 /// Polishing: the most accurate front point of each structure on the front
 /// (not yet in `polished`) that misses a target (E_task above `task_tol`) is
 /// re-solved at unlimited length from itself with the reweighted rounds of

@@ -132,5 +132,33 @@ TEST(Enumerate, ItsPartsCoverEveryStructureOnceAndTheirUnionIsTheWholeFront) {
   EXPECT_THROW(enumerate_structures(p, o), std::invalid_argument);
 }
 
+// A structure whose best conceivable point lies beyond the reference point's
+// E_design cannot add to the hypervolume: the enumeration prunes every one
+// (counted here from the structure space), and its front's hypervolume is
+// the unpruned enumeration's (no gap filling in either: the structure pass
+// solves the same structures below the box's edge, in the same order).
+TEST(Enumerate, PrunesTheStructuresWhoseBestPointLiesOutsideTheReferenceBox) {
+  problems::Problem p = testing::two_module_problem();
+  EnumerateOptions o;
+  o.workers = 2;
+  o.fill_rounds = 0;
+  const EnumerationResult whole = enumerate_structures(p, o);
+  p.reference_point = {6.0, 2.5};
+  const EnumerationResult boxed = enumerate_structures(p, o);
+  std::size_t outside = 0;
+  for (const CanonicalStructure& c : rdopt::testing::paper_space().all_canonical_structures(2)) {
+    outside += c.min_design_cost() >= 2.5;
+  }
+  ASSERT_GT(outside, 0u);
+  EXPECT_GE(boxed.pruned, outside);
+  EXPECT_EQ(boxed.solved + boxed.pruned, whole.solved + whole.pruned);
+  const auto inside = std::count_if(whole.search.structures.begin(), whole.search.structures.end(),
+                                    [](const StructureRecord& s) { return s.dof <= 2; });
+  EXPECT_EQ(boxed.solved, static_cast<std::size_t>(inside));
+  for (const auto& s : boxed.search.structures) EXPECT_LE(s.dof, 2) << s.canonical;
+  EXPECT_DOUBLE_EQ(boxed.search.archive.hypervolume(p.reference_point),
+                   whole.search.archive.hypervolume(p.reference_point));
+}
+
 }  // namespace
 }  // namespace rdopt::solver

@@ -60,10 +60,10 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
 
 TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  // 40 structures: past the first generation, so the pre-screen, the
-  // screening of bred children, gap filling and polishing all take part.
+  // 48 structures: generations 0-3, so the pre-screen of all three levels,
+  // the screening of bred children, gap filling and polishing all take part.
   auto run = [&](int workers, std::uint64_t seed) {
-    const SearchResult h = run_hybrid(arm, {.budget = {.count = 40}, .workers = workers, .seed = seed});
+    const SearchResult h = run_hybrid(arm, {.budget = {.count = 48}, .workers = workers, .seed = seed});
     EXPECT_GT(h.screened, 2000);  // every canonical structure with 2..4 joints (2,418)
     EXPECT_GT(h.polished, 0);
     EXPECT_GT(h.gap_fills, 0);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "fixtures/problems.hpp"
+#include "solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -91,5 +92,61 @@ TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
   EXPECT_NEAR(*second, Lb - 0.25 * (Lb - 0.40), 1e-12);
 }
 
+// Segment probes: the stretch between two of a structure's own points whose
+// corner (the shorter's E_design, the longer's E_task) the front does not
+// dominate is re-solved at its middle, for structures with no point on the
+// front, largest claimed area first; tried middles, narrow stretches and
+// dominated corners are not probed.
+TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDominate) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  auto front_of = [](const char* modules, std::vector<std::pair<double, double>> task_and_length) {
+    StructureFront f;
+    f.structure = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure(modules));
+    for (const auto& [task, length] : task_and_length) {
+      DesignResult r;
+      r.design = rdopt::testing::make_design(modules, std::vector<double>(6, length / 6));
+      r.targets.resize(7);
+      r.e_task = task;
+      r.e_design = 3.0 + length;  // as for 3 joint variables
+      f.points.push_back(r);
+    }
+    return f;
+  };
+  KnownStructures known(arm.catalog, {1e-6, 0.0});
+  SearchResult out;
+  // A makes the front, (E_task, E_design) (0.9, 4.0) and (0.1, 5.0); its own
+  // corner (0.1, 4.0) is gap filling's.
+  known.add_structure("A", front_of("P R F F O F", {{0.9, 1.0}, {0.1, 2.0}}), 0, 0, out);
+  // B and D lie behind it, but their corners (0.2, 4.1) and (0.15, 4.05) do not.
+  known.add_structure("B", front_of("R R Y F F F", {{1.0, 1.1}, {0.2, 2.1}}), 0, 0, out);
+  known.add_structure("D", front_of("P R Y F F F", {{0.95, 1.05}, {0.15, 2.05}}), 0, 0, out);
+  // C's corner (1.0, 4.5) is behind the front point (0.9, 4.0).
+  known.add_structure("C", front_of("R P R F F F", {{1.5, 1.5}, {1.0, 2.5}}), 0, 0, out);
+  ASSERT_EQ(known.size(), 4u);
+  ASSERT_EQ(known.archive().size(), 2u);
+
+  // The areas, by hand (reference point (6, 8)): D's corner adds
+  // (5.0 - 4.05) x (0.9 - 0.15) = 0.7125, B's (5.0 - 4.1) x (0.9 - 0.2) = 0.63.
+  std::map<std::size_t, std::set<long long>> tried;
+  const StructureSolveOptions inner{.reweight_rounds = 3};
+  const std::vector<StructureJob> one = plan_segment_probes(known.archive(), arm, known, tried, 1, 1e-3, inner, 1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].canonical, known[2].structure.key());
+  ASSERT_EQ(one[0].length_sums.size(), 1u);
+  EXPECT_NEAR(one[0].length_sums[0], 1.55, 1e-12);
+  ASSERT_EQ(one[0].warm.size(), 1u);
+  EXPECT_EQ(one[0].warm[0].lengths, std::vector<double>(6, 2.05 / 6));  // from the longer point
+  EXPECT_EQ(one[0].options.reweight_rounds, 3);
+
+  const std::vector<StructureJob> more = plan_segment_probes(known.archive(), arm, known, tried, 4, 1e-3, inner, 1);
+  ASSERT_EQ(more.size(), 1u) << "D's middle is tried, A is on the front, C's corner is dominated";
+  EXPECT_EQ(more[0].canonical, known[1].structure.key());
+  EXPECT_NEAR(more[0].length_sums.at(0), 1.6, 1e-12);
+  EXPECT_TRUE(plan_segment_probes(known.archive(), arm, known, tried, 4, 1e-3, inner, 1).empty());
+
+  std::map<std::size_t, std::set<long long>> fresh;
+  EXPECT_TRUE(plan_segment_probes(known.archive(), arm, known, fresh, 4, 1.01, inner, 1).empty()) << "too narrow";
+  EXPECT_EQ(plan_segment_probes(known.archive(), arm, known, fresh, 4, 0.99, inner, 1).size(), 2u);
+}
 }  // namespace
 }  // namespace rdopt::solver
