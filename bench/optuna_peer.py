@@ -9,7 +9,7 @@ SPEC's layout, trials.csv, history.csv), so one script compares the two:
   PYTHONPATH=build/python /usr/bin/python3 bench/optuna_peer.py \
       --problem problems/arm.yaml --trials 5000 --seed 1 --out runs/arm-optuna-1
 
-Parameters as the paper's encoding (SPEC.md): J1..JN categorical over
+Parameters as the paper's encoding (docs/spec.md): J1..JN categorical over
 R P Y O S F, C1..CN uniform in [0, 1], L_i = L_min + (L_max - L_min) C_i.
 Trials run one at a time (Optuna's sampler is the bottleneck, not evaluation).
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Every design the paper published (SPEC.md's table) against rdopt's fronts:
+"""Every design the paper published (docs/spec.md's table) against rdopt's fronts:
 does the front hold a point at least as good in both objectives (with 0.01
 slack in each, for the reconstruction)? Prints a markdown table.
 

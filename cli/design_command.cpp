@@ -124,7 +124,7 @@ void add_design_command(CLI::App& app) {
   CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: E_design's length part (sum of length cost x length; "
                                 "the total length in m with the paper's costs) at most this")
       ->check(kPositive);
-  cmd->add_option("--json", args->json, "Also write the points in SPEC.md's JSON layout");
+  cmd->add_option("--json", args->json, "Also write the points in docs/spec.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--thorough", args->thorough,
                 "The reference fronts' settings (rdopt enumerate): more starts and sweep points; "

@@ -170,7 +170,7 @@ void run_enumerate(const EnumerateArgs& a) {
   if (r.fills_resumed > 0) std::printf(", %zu jobs from the store", r.fills_resumed);
   std::printf("\n");
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
-  std::printf("wrote        %s/{front.json,history.csv,structures.csv,trials.csv,run.sqlite}\n", a.out.c_str());
+  std::printf("wrote        %s\n", written_outputs(a.out).c_str());
   if (pool) print_mpi_stats(*pool, r.search.wall_time_s);
 }
 

@@ -1,5 +1,6 @@
 // rdopt eval: E_task and E_design of one design on a problem, with the IK
 // solution of every target.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -43,10 +44,12 @@ void run_eval(const EvalArgs& a) {
               problem.source.c_str(), problem.targets.size(), model::to_string(problem.axis).c_str());
   std::printf("design    %s  lengths", problem.format(design.types).c_str());
   for (double l : design.lengths) std::printf(" %s", fixed(l, 3).c_str());
-  std::printf("\n\n%-7s %9s %9s %9s  %s\n", "target", "error", "pos [m]", "ang [rad]", "q");
+  int name_width = 7;  // the column fits the longest target name
+  for (const problems::Target& t : problem.targets) name_width = std::max(name_width, static_cast<int>(t.name.size()));
+  std::printf("\n\n%-*s %9s %9s %9s  %s\n", name_width, "target", "error", "pos [m]", "ang [rad]", "q");
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const solver::TargetResult& t = r.targets[i];
-    std::printf("%-7s %9.6f %9.6f %9.6f  %s\n", problem.targets[i].name.c_str(), t.error,
+    std::printf("%-*s %9.6f %9.6f %9.6f  %s\n", name_width, problem.targets[i].name.c_str(), t.error,
                 t.position_error, t.angle_error, format_vector(t.q, 4).c_str());
   }
   std::printf("\nE_task    %.6f\n", r.e_task);
@@ -79,7 +82,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--problem", args->problem, "Problem file (YAML, see problems/README.md)")->required();
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();
   cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
-  cmd->add_option("--json", args->json, "Also write the result in SPEC.md's JSON layout to this file");
+  cmd->add_option("--json", args->json, "Also write the result in docs/spec.md's JSON layout to this file");
   cmd->add_option("--seed", args->seed, "Seed of the IK's random restarts")->check(kSeed)->capture_default_str();
   cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
       ->check(CLI::Range(1, 10000))

@@ -187,7 +187,13 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   const double cu = 0.5 * (umin + umax), cv = 0.5 * (vmin + vmax);
   const double scale = (panel - 16) / span;
   const double head = 34, gap = 8, labelw = 150;
-  const double W = labelw + shown.size() * (panel + gap), H = head + panel + 40;
+  // The legend's one row (a type 92 px, the root 60 px, then the note at
+  // ~0.6 em a character) sets the least width: with few targets the panels
+  // alone are narrower than it.
+  const std::string note = "target: bold x/y/z = red/green/blue, end effector: thin";
+  double legend = 60 + 0.6 * 11 * static_cast<double>(note.size());
+  for (model::ModuleType type : problem.types) legend += (*problem.catalog)[type].dof() == 0 ? 0 : 92;
+  const double W = std::max(labelw + shown.size() * (panel + gap), labelw + legend + 8), H = head + panel + 40;
   Svg s(W, H);
   s.rect(0, 0, W, H, "white");
   s.text(8, head + panel / 2 - 6, label, 20, "#c00", "start", "font-weight=\"bold\"");
@@ -278,7 +284,7 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   }
   s.rect(lx, ly - 9, 10, 10, "#444");
   s.text(lx + 14, ly, "root", 11, "#333");
-  s.text(lx + 60, ly, "target: bold x/y/z = red/green/blue, end effector: thin", 11, "#333");
+  s.text(lx + 60, ly, note, 11, "#333");
   return s.str();
 }
 

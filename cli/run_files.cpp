@@ -105,6 +105,20 @@ void write_run_files(const fs::path& dir, const solver::RunResult& front,
   write_file_atomic(dir / "front.json", solver::to_json(front));
 }
 
+std::string written_outputs(const fs::path& dir) {
+  std::string list;
+  for (const char* name : {"front.json", "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
+                           "front.png", "designs/", "urdf/", "run.sqlite"}) {
+    std::string entry = name;
+    const bool folder = entry.back() == '/';
+    if (folder) entry.pop_back();
+    std::error_code ec;
+    if (folder ? !fs::is_directory(dir / entry, ec) : !fs::is_regular_file(dir / entry, ec)) continue;
+    list += (list.empty() ? "" : ",") + std::string(name);
+  }
+  return dir.string() + "/{" + list + "}";
+}
+
 std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file) {
   std::vector<solver::HistoryPoint> out;
   std::error_code ec;

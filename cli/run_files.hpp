@@ -26,6 +26,10 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
 void write_run_files(const std::filesystem::path& dir, const solver::RunResult& front,
                      const solver::SearchResult& search);
 
+/// "DIR/{front.json,trials.csv,...}": the outputs of a run that `dir` holds
+/// (files, and folders with a trailing /), for the "wrote" line.
+std::string written_outputs(const std::filesystem::path& dir);
+
 /// The whole file; throws UserError if it cannot be opened.
 std::string read_text(const std::filesystem::path& file);
 

@@ -341,8 +341,7 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
     write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem)});
   });
   print_summary(problem, a, s, front, workers);
-  std::printf("\nwrote        %s/{front.json,trials.csv,history.csv%s,report.html,front.svg,designs/,urdf/}\n",
-              a.out.c_str(), s.structures.empty() ? "" : ",structures.csv");
+  std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());
 }
 
 // Under --mpi the workers are the MPI job's other ranks, as many as a

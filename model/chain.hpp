@@ -1,5 +1,5 @@
 // An immutable kinematic chain: a design attached to a root frame, growing along
-// the root's +z or -z (SPEC.md, "Frames").
+// the root's +z or -z (docs/spec.md, "Frames").
 //
 // Notation (Drake's monogram): X_WB is the pose of the root B in the world W,
 // X_WE the pose of the end effector E (distal end of the last module, with the

@@ -11,7 +11,7 @@
 //          velocity of frame E per unit joint rate.
 //   dp_WE_dL 3 x N: derivative of p_WE with respect to each module length
 //          (rotations do not depend on lengths).
-// Pose error of a target T (SPEC.md): e = [p_WT - p_WE; log(R_WT R_WE^T)], and
+// Pose error of a target T (docs/spec.md): e = [p_WT - p_WE; log(R_WT R_WE^T)], and
 //   de/dq = [-J_v; -Jr^-1(r) J_w], de/dL = [-dp_WE_dL; 0]
 // with Jr^-1 the inverse right Jacobian of SO(3) at r = log(R_WT R_WE^T) (exact,
 // not the small-angle approximation). Position and axis targets: model/target.hpp;

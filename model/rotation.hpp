@@ -1,4 +1,4 @@
-// Roll-pitch-yaw as SPEC.md and URDF use it: R = Rz(yaw) Ry(pitch) Rx(roll)
+// Roll-pitch-yaw as docs/spec.md and URDF use it: R = Rz(yaw) Ry(pitch) Rx(roll)
 // (fixed world axes x, then y, then z).
 #pragma once
 

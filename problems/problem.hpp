@@ -1,6 +1,6 @@
 // A task: the poses the end effector must reach, the root frame, the chain axis,
 // the number of modules, the module catalog designs are built from and the
-// hypervolume reference point (SPEC.md, docs/spec.md).
+// hypervolume reference point (docs/spec.md, docs/spec.md).
 #pragma once
 
 #include <Eigen/Geometry>

@@ -32,7 +32,7 @@ target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/mpi_test.cpp cli/runs_test.cpp)
+add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp)
 target_link_libraries(cli_tests PRIVATE rdopt::solver nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              RDOPT_BINARY="$<TARGET_FILE:rdopt>")

@@ -1,4 +1,4 @@
-// Results in SPEC.md's layout: every design with its lengths, the joint vector
+// Results in docs/spec.md's layout: every design with its lengths, the joint vector
 // used at every target and the errors, so anyone can recompute them by FK.
 #pragma once
 
@@ -48,7 +48,7 @@ struct RunResult {
 DesignResult recompute(const problems::Problem& problem, const model::Design& design,
                        const std::vector<Eigen::VectorXd>& q);
 
-/// SPEC.md's JSON (pretty-printed, numbers in shortest round-trip form).
+/// docs/spec.md's JSON (pretty-printed, numbers in shortest round-trip form).
 std::string to_json(const RunResult& run);
 /// Parses a result file; throws std::invalid_argument ("what is wrong",
 /// with the JSON path of the culprit) on malformed input.

@@ -1,5 +1,5 @@
 // Inverse kinematics for one pose: the joint vector q within the chain's limits
-// minimising ||e(q)||, e = [p_WT - p_WE; log(R_WT R_WE^T)] (SPEC.md).
+// minimising ||e(q)||, e = [p_WT - p_WE; log(R_WT R_WE^T)] (docs/spec.md).
 //
 // Local solvers (minimise 1/2 ||e||^2, equivalent to ||e|| for one pose):
 //  - kLevenbergMarquardt: a bound-constrained Levenberg-Marquardt of our own

@@ -1,6 +1,6 @@
 // The paper's method, the black-box baseline: Optuna 3.1's NSGA-II (see
 // nsga2.hpp) over N categorical module types J_i and N reals C_i in [0, 1],
-// L_i = L_min + (L_max - L_min) C_i with the bounds of type J_i (SPEC.md); a
+// L_i = L_min + (L_max - L_min) C_i with the bounds of type J_i (docs/spec.md); a
 // trial evaluates its design by per-pose IK (solve_task). Genomes already seen
 // are not evaluated again. A generation's trials are evaluated in parallel on
 // `workers` threads; every evaluation is a pure function of the genome, so the

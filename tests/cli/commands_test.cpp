@@ -238,40 +238,6 @@ TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
   EXPECT_EQ(by_file.out.substr(by_file.out.find('\n')), shown.out.substr(shown.out.find('\n')));
 }
 
-// A picture of a design on many targets has at most 16 panels, at evenly
-// spaced targets (the first and the last among them), and says so; on ARM's
-// 7 targets, one panel each.
-TEST(Cli, DrawShowsAtMostSixteenPanels) {
-  const fs::path many = scratch("forty.yaml");
-  {
-    std::ofstream f(many);
-    f << "name: forty\nroot:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]\nchain_axis: -z\nmodules: 6\n"
-         "reference_point: [40, 8]\ntargets:\n";
-    for (int t = 0; t < 40; ++t) f << "  - {position: [0.3, " << 0.01 * t - 0.2 << ", -0.1], rpy: [0, -pi/2, 0]}\n";
-  }
-  auto panels = [](const std::string& svg) {
-    std::vector<int> numbers;  // the panel numbers, as drawn
-    std::size_t at = 0;
-    const std::string mark = "fill=\"#111\" text-anchor=\"middle\" >";
-    while ((at = svg.find(mark, at)) != std::string::npos) {
-      at += mark.size();
-      numbers.push_back(std::stoi(svg.substr(at, svg.find('<', at) - at)));
-    }
-    return numbers;
-  };
-  const fs::path svg = scratch("forty.svg");
-  const std::string design = " --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o ";
-  ASSERT_EQ(run_rdopt("draw --problem " + many.string() + design + svg.string()).code, 0);
-  const std::string s40 = slurp(svg);
-  const std::vector<int> expect = {1, 4, 6, 9, 11, 14, 17, 19, 22, 24, 27, 30, 32, 35, 37, 40};  // round(1 + 39 k / 15)
-  EXPECT_EQ(panels(s40), expect);
-  EXPECT_NE(s40.find("16 of 40 targets shown"), std::string::npos);
-  ASSERT_EQ(run_rdopt("draw --problem problems/arm.yaml" + design + svg.string()).code, 0);
-  const std::string s7 = slurp(svg);
-  EXPECT_EQ(panels(s7), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
-  EXPECT_EQ(s7.find("targets shown"), std::string::npos);
-}
-
 // The report of a real run renders in headless Chromium without script
 // errors: the sort script ran (data-ready) and the designs table is there.
 TEST(Cli, ReportRendersInHeadlessChromium) {
@@ -466,7 +432,26 @@ TEST(Cli, AxisTargetsAreReachedWithoutTheFreeRotationAndVerify) {
   const CommandRun e = run_rdopt(
       "eval --problem problems/servo-pick.yaml --modules \"Tw Hy K Hy K Hy\" --lengths 0.09,0.075,0.2,0.075,0.2,0.075");
   ASSERT_EQ(e.code, 0) << e.err;
-  EXPECT_NE(e.out.find("bin-left  0.000000"), std::string::npos) << e.out;
+  // The table's columns line up past the longest target name (right-high, 10 characters).
+  std::istringstream table(e.out);
+  std::size_t error_end = std::string::npos;
+  bool bin_left = false;
+  int rows = 0;
+  for (std::string row; std::getline(table, row);) {
+    if (row.rfind("target ", 0) == 0) {
+      error_end = row.find("error") + 5;
+      continue;
+    }
+    if (error_end == std::string::npos) continue;
+    if (row.empty()) break;  // the table's end
+    ++rows;
+    ASSERT_GT(row.size(), error_end) << row;
+    EXPECT_EQ(row[error_end], ' ') << row;
+    EXPECT_NE(row[error_end - 1], ' ') << row;
+    if (row.rfind("bin-left ", 0) == 0) bin_left = row.substr(error_end - 8, 8) == "0.000000";
+  }
+  EXPECT_EQ(rows, 6) << e.out;
+  EXPECT_TRUE(bin_left) << e.out;
   const fs::path out = scratch("servo-pick");
   fs::remove_all(out);
   const CommandRun r = run_rdopt("solve --problem problems/servo-pick.yaml --structures 30 --seed 1 --out " + out.string());

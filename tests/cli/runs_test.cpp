@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli_fixture.hpp"
 #include "fixtures/problems.hpp"
@@ -363,6 +365,23 @@ TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   EXPECT_EQ(run_rdopt("verify " + (out / "front.json").string() + " --problem " + problem.string()).code, 0);
+  // The "wrote" line names every output the folder holds (not the lock or SQLite's side files).
+  std::string listed;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string n = e.path().filename().string();
+    if (n == "run.lock" || n.find("run.sqlite-") == 0) continue;
+    names.push_back(n + (e.is_directory() ? "/" : ""));
+  }
+  const std::size_t at = r.out.find("wrote        " + out.string() + "/{");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::size_t open = r.out.find("/{", at) + 2, close = r.out.find('}', open);
+  std::istringstream row(r.out.substr(open, close - open));
+  std::vector<std::string> wrote;
+  for (std::string n; std::getline(row, n, ',');) wrote.push_back(n);
+  std::sort(names.begin(), names.end());
+  std::sort(wrote.begin(), wrote.end());
+  EXPECT_EQ(wrote, names) << r.out;
   const CommandRun again = run_rdopt("enumerate --problem " + problem.string() + " --fast --out " + out.string() + " --resume");
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;

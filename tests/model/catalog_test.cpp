@@ -1,4 +1,4 @@
-// Catalogs: the paper's as SPEC.md fixes it, and random catalogs whose forward
+// Catalogs: the paper's as docs/spec.md fixes it, and random catalogs whose forward
 // kinematics and derivatives are checked against an independent product of
 // transforms and finite differences.
 #include "model/catalog.hpp"

@@ -74,7 +74,7 @@ TEST(Design, RejectsWrongCountOutOfBoundsAndNonFiniteLengthsWithTheValues) {
   EXPECT_NO_THROW(rdopt::testing::make_design("Y F", {0.01, 0.5}));  // bounds are inclusive
 }
 
-// The 16 designs the paper published (SPEC.md), with their DOF counted by
+// The 16 designs the paper published (docs/spec.md), with their DOF counted by
 // hand from the letters: the E_design of each, given lengths that sum to the
 // published E_length = E_design - DOF, is the published value.
 struct Published {

@@ -21,7 +21,7 @@ struct HandCase {
   const char* modules;
   ChainAxis axis;
   std::vector<double> q;
-  Eigen::Vector3d p;  // worked out by hand from SPEC.md
+  Eigen::Vector3d p;  // worked out by hand from docs/spec.md
   Eigen::Matrix3d R;
 };
 

@@ -13,7 +13,7 @@ using namespace rdopt::testing;
 
 const std::string kDir = std::string(RDOPT_SOURCE_DIR) + "/problems/";
 
-// SPEC.md's numbers, typed from its tables.
+// docs/spec.md's numbers, typed from its tables.
 TEST(Problems, ArmMatchesTheSpec) {
   const Problem p = load_problem(kDir + "arm.yaml");
   EXPECT_EQ(p.name, "arm");
