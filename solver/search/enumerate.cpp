@@ -53,9 +53,10 @@ namespace {
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(untimed(o)), all_(part_of(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules), o)),
+      : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
         runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
-    out_.total = total_;
+    out_.total = all_.size();
+    keep_part(all_, o);
     out_.in_part = all_.size();
   }
 
@@ -155,16 +156,14 @@ class Enumeration {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-  // The structures of part o.part of o.parts (every structure for one part);
-  // total_ becomes the count of all.
-  std::vector<CanonicalStructure> part_of(std::vector<CanonicalStructure> all, const EnumerateOptions& o) {
-    total_ = all.size();
-    if (o.parts == 1) return all;
+  // Keeps the structures of part o.part of o.parts (all of them for one part).
+  static void keep_part(std::vector<CanonicalStructure>& all, const EnumerateOptions& o) {
+    if (o.parts == 1) return;
     std::vector<CanonicalStructure> mine;
     for (std::size_t i = static_cast<std::size_t>(o.part); i < all.size(); i += static_cast<std::size_t>(o.parts)) {
       mine.push_back(std::move(all[i]));
     }
-    return mine;
+    all = std::move(mine);
   }
 
   // An enumeration is bounded in work alone: no solve of it has a wall-clock
@@ -176,8 +175,7 @@ class Enumeration {
 
   const problems::Problem& problem_;
   const EnumerateOptions o_;
-  std::size_t total_ = 0;  // canonical structures of every part (set while all_ is made)
-  const std::vector<CanonicalStructure> all_;  // this part's
+  std::vector<CanonicalStructure> all_;  // this part's (set once, in the constructor)
   JobRunner runner_;
   KnownStructures known_;
   FillMemory memory_;

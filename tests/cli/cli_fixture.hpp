@@ -74,6 +74,23 @@ inline pid_t spawn_rdopt(const std::string& args, const fs::path& log) {
   return pid;
 }
 
+// Waits until a spawned run has committed some batches (its store's
+// write-ahead log holds `wal_bytes`; at most 60 s), then kills it with
+// SIGKILL. Its wait status.
+inline int kill_once_stored(pid_t pid, const fs::path& run_folder, std::uintmax_t wal_bytes) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path wal = run_folder / "run.sqlite-wal";
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    std::error_code ec;
+    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= wal_bytes) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
 // Waits for a spawned run to end, at most `seconds`: one still going then is
 // killed, so that a test fails instead of hanging. Its wait status, or none.
 inline std::optional<int> wait_for_exit(pid_t pid, double seconds) {

@@ -6,11 +6,9 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <thread>
 
 #include "cli_fixture.hpp"
 
@@ -25,16 +23,7 @@ TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 4 --fill-rounds 0 --out ";
   ASSERT_EQ(run_rdopt(args + whole.string()).code, 0);
   const pid_t pid = spawn_rdopt(args + cut.string(), scratch("enum-cut.log"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path wal = cut / "run.sqlite-wal";
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
-    std::error_code ec;
-    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= 60000) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = kill_once_stored(pid, cut, 60000);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the enumeration finished before it was killed";
   const CommandRun shown = run_rdopt("show " + cut.string());
   EXPECT_NE((shown.out + shown.err).find(problem.string() + " --fast --out " + cut.string() + " --resume' continues it"),
@@ -68,16 +57,7 @@ TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
   EXPECT_EQ(in1, (all1 + 1) / 2);
 
   const pid_t pid = spawn_rdopt(args + "--part 1/2 --out " + cut.string(), scratch("enum-part-cut.log"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path wal = cut / "run.sqlite-wal";
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
-    std::error_code ec;
-    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= 40000) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = kill_once_stored(pid, cut, 40000);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the part finished before it was killed";
   const CommandRun shown = run_rdopt("show " + cut.string());
   const std::string resume = "rdopt enumerate --problem " + problem.string() + " --fast --part 1/2 --out " + cut.string() +

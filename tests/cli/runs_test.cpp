@@ -29,17 +29,7 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   fs::remove_all(cut);
   ASSERT_EQ(run_rdopt(args + " --out " + whole.string()).code, 0);
   const pid_t pid = spawn_rdopt(args + " --out " + cut.string(), scratch(name + "-cut.log"));
-  // Wait until some batches are committed (the write-ahead log grows), then kill -9.
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path wal = cut / "run.sqlite-wal";
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
-    std::error_code ec;
-    if (fs::exists(wal, ec) && fs::file_size(wal, ec) >= wal_bytes) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = kill_once_stored(pid, cut, wal_bytes);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; kill it sooner";
   ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
   // show says how to continue it, whether or not a snapshot was written (every 10 s).
