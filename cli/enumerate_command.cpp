@@ -21,6 +21,7 @@ namespace {
 
 struct EnumerateArgs {
   std::string problem;
+  std::string urdf = "representatives";
   std::string out;
   int workers = 0;
   std::uint64_t seed = 1;
@@ -156,7 +157,7 @@ void run_enumerate(const EnumerateArgs& a) {
   write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
     write_run_files(dir, front, r.search);
     const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
-    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt});
+    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf)});
   });
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);
@@ -184,6 +185,9 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "Run folder (must not hold a run unless --resume)")->required();
   cmd->add_option("--workers", args->workers, "Worker processes, 1-256 (default: one per core)");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
+  cmd->add_option("--urdf", args->urdf, "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
+      ->check(CLI::IsMember({"all", "representatives", "none"}))
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
   cmd->add_flag("--mpi", args->mpi, "Run under mpirun: rank 0 enumerates, ranks 1..K-1 are its workers");
   cmd->add_option("--part", args->part,

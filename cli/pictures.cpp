@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/svg.hpp"
 #include "model/kinematics.hpp"
+#include "model/robot_model.hpp"
 
 namespace rdopt::cli {
 
@@ -36,15 +37,6 @@ double nice_step(double range, int ticks) {
 }
 
 }  // namespace
-
-std::string module_colour(const model::Catalog& catalog, model::ModuleType t) {
-  const model::ModuleSpec& m = catalog[t];
-  if (!m.colour.empty()) return m.colour;
-  if (m.dof() == 0) return "#888888";
-  static const char* const kPalette[] = {"#1f4fd8", "#2ca02c", "#ff7f0e", "#8e44ad", "#b01919",
-                                         "#17becf", "#bcbd22", "#e377c2", "#8c564b", "#7f7f7f"};
-  return kPalette[static_cast<std::size_t>(model::index(t)) % std::size(kPalette)];
-}
 
 std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<solver::TrialRecord>& trials,
                            const solver::RunResult& front, const std::vector<std::size_t>& reps,
@@ -254,7 +246,7 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
     // Joints, coloured by type; a module whose last joint slides drawn as a block on its sliding part.
     for (std::size_t m = 0; m < poses[k].size(); ++m) {
       const model::ModuleSpec& spec = chain.module(static_cast<int>(m));
-      const std::string colour = module_colour(chain.catalog(), chain.types()[m]);
+      const std::string colour = model::module_colour(chain.catalog(), chain.types()[m]);
       const auto& f = poses[k][m];
       if (spec.dof() == 0) continue;
       if (!spec.is_revolute(spec.dof() - 1)) {
@@ -278,7 +270,7 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   for (model::ModuleType type : problem.types) {
     const model::ModuleSpec& spec = (*problem.catalog)[type];
     if (spec.dof() == 0) continue;
-    s.circle(lx + 5, ly - 4, 5, module_colour(*problem.catalog, type));
+    s.circle(lx + 5, ly - 4, 5, model::module_colour(*problem.catalog, type));
     s.text(lx + 14, ly, spec.name + (spec.description.empty() ? "" : " " + spec.description), 11, "#333");
     lx += 92;
   }

@@ -32,8 +32,4 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
 /// spaced ones (the first and the last among them).
 std::vector<std::size_t> panel_targets(std::size_t targets, std::size_t max_panels);
 
-/// Colour of a module type's joint marker: the catalog's (the paper's: R blue,
-/// P green, Y orange, O purple, S red), else one of a palette by type.
-std::string module_colour(const model::Catalog& catalog, model::ModuleType type);
-
 }  // namespace rdopt::cli

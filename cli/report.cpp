@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "cli/common.hpp"
 #include "cli/pictures.hpp"
@@ -54,6 +55,12 @@ const char* kScript = R"(<script>
 
 }  // namespace
 
+const std::map<std::string, UrdfFiles>& urdf_files_names() {
+  static const std::map<std::string, UrdfFiles> names = {
+      {"all", UrdfFiles::kAll}, {"representatives", UrdfFiles::kRepresentatives}, {"none", UrdfFiles::kNone}};
+  return names;
+}
+
 void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
                   const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
   const std::vector<std::size_t> reps = solver::representatives(front);
@@ -75,19 +82,23 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     pictures.push_back(robot_svg(problem, front.designs[reps[k]], "(" + label + ")"));
     write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back(), Durability::kUnsynced);
   }
-  // Every Pareto design inside the box gets its URDF.
   std::vector<int> rep_of(front.designs.size(), -1);
   for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
+  std::set<std::string> urdfs;  // the files written now
   std::string rows;
   std::size_t inside = 0;
   for (std::size_t i = 0; i < front.designs.size(); ++i) {
     const auto& d = front.designs[i];
     if (!(d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1])) continue;
     ++inside;
-    model::UrdfOptions uo;
-    uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
-    write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo),
-                      Durability::kUnsynced);
+    const bool urdf = info.urdf == UrdfFiles::kAll || (info.urdf == UrdfFiles::kRepresentatives && rep_of[i] >= 0);
+    if (urdf) {
+      model::ExportOptions uo;
+      uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
+      write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo),
+                        Durability::kUnsynced);
+      urdfs.insert(urdf_name(i));
+    }
     std::string lengths, errors;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";
@@ -97,7 +108,13 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
             "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
             "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) + "</td><td data-v=\"" +
             model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) + "</td><td class=\"l\">" + errors +
-            "</td><td class=\"l\"><a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a></td></tr>\n";
+            "</td><td class=\"l\">" +
+            (urdf ? "<a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a>"
+                  : "<code>rdopt export . --index " + std::to_string(i) + " -o " + urdf_name(i) + "</code>") +
+            "</td></tr>\n";
+  }
+  for (const auto& entry : fs::directory_iterator(dir / "urdf")) {  // an earlier report's
+    if (entry.path().extension() == ".urdf" && !urdfs.count(entry.path().filename().string())) fs::remove(entry.path());
   }
   std::string summary;
   auto row = [&](const std::string& k, const std::string& v) { summary += "<tr><td>" + k + "</td><td class=\"l\">" + v + "</td></tr>\n"; };
@@ -118,8 +135,11 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
   std::string pics;
   for (std::size_t k = 0; k < pictures.size(); ++k) {
     pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) +
-            "<br><a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" + solver::representative_label(k) +
-            ")</a> &middot; <a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
+            "<br>" +
+            (urdfs.count(urdf_name(reps[k])) ? "<a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" +
+                                                   solver::representative_label(k) + ")</a> &middot; "
+                                             : "") +
+            "<a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
   }
   const std::string html =
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rdopt: " + Svg::escape(title) +

@@ -1,10 +1,11 @@
 // report.html: one self-contained page per run folder (inline SVG, no
 // network) - the summary, the front plot, the representative designs drawn
 // in every target pose, and a sortable table of the Pareto designs with a
-// link to each one's URDF, written beside it.
+// link to each one's URDF written beside it (or the command that writes it).
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -14,16 +15,25 @@
 
 namespace rdopt::cli {
 
+/// Which Pareto designs inside the reference box get a URDF file beside the
+/// report (`rdopt export` writes any other).
+enum class UrdfFiles { kAll, kRepresentatives, kNone };
+
+/// "all", "representatives", "none" (a CLI::Transformer's map).
+const std::map<std::string, UrdfFiles>& urdf_files_names();
+
 struct ReportInfo {
   std::string method;
   std::string budget;  ///< e.g. "60 s", "70000 trials"
   std::uint64_t seed = 0;
   std::optional<double> reference_hypervolume;  ///< the best known front's, where one exists
+  UrdfFiles urdf = UrdfFiles::kRepresentatives;
 };
 
 /// Writes front.svg (and front.png where rsvg-convert is present),
 /// designs/<label>.svg for the representatives, urdf/dNNNN.urdf for the
-/// Pareto designs inside the reference box, and report.html, into `dir`.
+/// Pareto designs inside the reference box that info.urdf names (removing
+/// other URDFs an earlier report left there), and report.html, into `dir`.
 void write_report(const std::filesystem::path& dir, const problems::Problem& problem, const solver::RunResult& front,
                   const std::vector<solver::TrialRecord>& trials, const ReportInfo& info);
 

@@ -1,4 +1,5 @@
-// rdopt draw / show / export: look at designs and at finished or interrupted runs.
+// rdopt draw / show / export: look at designs and at finished or interrupted runs, export them.
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -102,11 +103,29 @@ void run_show(const ShowArgs& a) {
 }
 
 struct ExportArgs {
-  std::string dir, problem, label, output;
+  std::string dir, problem, label, output, format;
   int index = -1;
 };
 
+// The format --format names, else the one the output's extension implies.
+std::string export_format(const ExportArgs& a) {
+  if (!a.format.empty()) return a.format;
+  const std::string ext = fs::path(a.output).extension().string();
+  if (ext == ".urdf") return "urdf";
+  if (ext == ".xml" || ext == ".mjcf") return "mjcf";
+  if (ext == ".srdf") return "srdf";
+  throw UserError("-o " + a.output + ": give --format urdf|mjcf|srdf (or end the file in .urdf, .xml, .mjcf, .srdf)");
+}
+
+// A target's name as a state name: as it is if it starts with a letter, else
+// prefixed, "target_1".
+std::string state_name(const std::string& target) {
+  const bool letter = !target.empty() && (std::isalpha(static_cast<unsigned char>(target[0])) || target[0] == '_');
+  return letter ? target : "target_" + target;
+}
+
 void run_export(const ExportArgs& a) {
+  const std::string format = export_format(a);
   const Front front = load_front(a.dir, a.problem);
   const solver::RunResult& run = front.run;
   const problems::Problem& problem = front.problem;
@@ -130,15 +149,24 @@ void run_export(const ExportArgs& a) {
     if (!found) throw UserError("--label " + a.label + ": the run's representatives are " + known);
   }
   const auto& d = run.designs[i];
-  model::UrdfOptions uo;
-  uo.robot_name = "rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label);
+  model::ExportOptions o;
+  o.robot_name = "rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label);
+  std::vector<model::NamedState> states;
+  for (std::size_t t = 0; t < d.targets.size(); ++t) states.push_back({state_name(problem.targets[t].name), d.targets[t].q});
+  std::string text;
   try {
-    write_file_atomic(a.output, model::to_urdf(problem.make_chain(d.design), uo));
+    const model::Chain chain = problem.make_chain(d.design);
+    text = format == "urdf"   ? model::to_urdf(chain, o)
+           : format == "mjcf" ? model::to_mjcf(chain, states, o)
+                              : model::to_srdf(chain, states, o);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
-  std::printf("wrote %s: %s, E_task %.6f, E_design %.6f\n", a.output.c_str(), problem.format(d.design.types).c_str(),
-              d.e_task, d.e_design);
+  write_file_atomic(a.output, text);
+  std::printf("wrote %s (%s): %s, E_task %.6f, E_design %.6f", a.output.c_str(), format.c_str(),
+              problem.format(d.design.types).c_str(), d.e_task, d.e_design);
+  if (format != "urdf") std::printf(", %zu %s", states.size(), format == "mjcf" ? "keyframes" : "group states");
+  std::printf("\n");
 }
 
 }  // namespace
@@ -161,15 +189,24 @@ void add_show_commands(CLI::App& app) {
   s->callback([show] { run_show(*show); });
 
   auto ex = std::make_shared<ExportArgs>();
-  CLI::App* e = app.add_subcommand("export", "Write the URDF of one of a run's designs");
+  CLI::App* e = app.add_subcommand("export", "Write one of a run's designs as URDF, MJCF (MuJoCo) or SRDF (MoveIt)");
   e->add_option("dir", ex->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
   CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
   CLI::Option* index =
       e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")->check(CLI::Range(0, 1 << 30));
   label->excludes(index);
   e->add_option("--problem", ex->problem, "Problem file (default: the one the run names)");
-  e->add_option("-o,--output", ex->output, "Output URDF")->required();
-  e->footer("Example:\n  rdopt export runs/arm --label B -o robot.urdf\n");
+  e->add_option("--format", ex->format,
+                "urdf, mjcf (with a keyframe per target) or srdf (a group state per target); "
+                "default: from the output's extension")
+      ->check(CLI::IsMember({"urdf", "mjcf", "srdf"}));
+  e->add_option("-o,--output", ex->output, "Output file")->required();
+  e->footer(
+      "Example:\n"
+      "  rdopt export runs/arm --label B -o robot.urdf\n"
+      "  rdopt export runs/arm --label B -o robot.xml     # MJCF\n"
+      "  rdopt export runs/arm --label B -o robot.srdf\n"
+      "A target's state is named after it: as it is if it starts with a letter, else target_<name>.\n");
   e->callback([ex, label, index] {
     if (label->count() == 0 && index->count() == 0) throw UserError("give --label or --index");
     run_export(*ex);

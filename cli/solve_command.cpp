@@ -23,6 +23,7 @@ namespace {
 
 struct SolveArgs {
   std::string method = "hybrid";
+  std::string urdf = "representatives";
   std::string problem;
   std::string out;
   long long trials = 0;      // 0: not given
@@ -338,7 +339,7 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, "rdopt solve --resume " + a.out, [&] {
     write_run_files(a.out, front, s);
-    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem)});
+    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf)});
   });
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());
@@ -398,6 +399,9 @@ void add_solve_command(CLI::App& app) {
   CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)")
                                 ->check(kCount);
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
+  cmd->add_option("--urdf", args->urdf, "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
+      ->check(CLI::IsMember({"all", "representatives", "none"}))
+      ->capture_default_str();
   cmd->add_option("--workers", args->workers, "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
       ->check(CLI::Range(1, 10000))

@@ -42,7 +42,7 @@ void run_urdf(const UrdfArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
-  model::UrdfOptions o;
+  model::ExportOptions o;
   o.robot_name = a.name;
   const std::string xml = model::to_urdf(model::Chain(catalog, design, X_WB, axis), o);
   write_file_atomic(a.output, xml);

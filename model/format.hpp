@@ -14,6 +14,21 @@ inline std::string format_number(double x) {
   return std::string(buf, r.ptr);
 }
 
+/// "x y z" of a vector's entries.
+template <typename Vector>
+std::string format_vector(const Vector& v) {
+  std::string out;
+  for (int i = 0; i < static_cast<int>(v.size()); ++i) out += (i ? " " : "") + format_number(v[i]);
+  return out;
+}
+
+/// A colour "#rrggbb" as the "r g b 1" of URDF and MJCF (no checks: catalogs validate colours).
+inline std::string rgba_text(const std::string& hex) {
+  std::string out;
+  for (int c = 0; c < 3; ++c) out += format_number(std::stoi(hex.substr(1 + 2 * c, 2), nullptr, 16) / 255.0) + " ";
+  return out + "1";
+}
+
 /// Text as XML character data or a double-quoted attribute value (URDF, SVG).
 inline std::string xml_escape(std::string_view s) {
   std::string out;

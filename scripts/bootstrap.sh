@@ -16,6 +16,7 @@ packages=(
   librsvg2-bin chromium python3-matplotlib
   clang libclang-rt-14-dev faketime
   libopenmpi-dev openmpi-bin
+  libmujoco-dev libmujoco-samples
 )
 
 missing=()

@@ -7,9 +7,20 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_executable(model_tests
   model/design_test.cpp model/catalog_test.cpp model/kinematics_test.cpp model/jacobian_test.cpp model/target_test.cpp
-  model/urdf_test.cpp)
+  model/robot_model_test.cpp model/urdf_test.cpp)
 target_link_libraries(model_tests PRIVATE rdopt::model rdopt::problems PkgConfig::URDFDOM GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+
+# The exports read by parsers unrelated to rdopt: MuJoCo (MJCF and URDF), TinyXML and urdfdom (SRDF).
+# (Not find_package(mujoco): Debian 12's config names a missing qhull include folder.)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+add_executable(export_tests model/mjcf_test.cpp model/srdf_test.cpp)
+target_include_directories(export_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(export_tests PRIVATE rdopt::model rdopt::problems ${MUJOCO_LIBRARY} PkgConfig::URDFDOM
+                                           PkgConfig::TINYXML GTest::gtest_main)
+gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp problems/targets_test.cpp)
 target_link_libraries(problems_tests PRIVATE rdopt::problems GTest::gtest_main)
@@ -32,8 +43,10 @@ target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp)
-target_link_libraries(cli_tests PRIVATE rdopt::solver nlohmann_json::nlohmann_json GTest::gtest_main)
+add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp)
+target_include_directories(cli_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(cli_tests PRIVATE rdopt::solver nlohmann_json::nlohmann_json ${MUJOCO_LIBRARY} PkgConfig::TINYXML
+                                        GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              RDOPT_BINARY="$<TARGET_FILE:rdopt>")
 add_dependencies(cli_tests rdopt)

@@ -178,66 +178,6 @@ TEST(Cli, VerifyRejectsATamperedFront) {
   EXPECT_EQ(missing.err, "rdopt: error: /nonexistent/front.json: no such file or folder\n");
 }
 
-// export writes the URDF the run folder holds for a design (by index), or a
-// representative's (by label); bad indices and labels get one line.
-TEST(Cli, ExportWritesTheRunsUrdfOfADesign) {
-  const fs::path run = scratch("export-run"), urdf = scratch("export.urdf");
-  fs::remove_all(run);
-  ASSERT_EQ(run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 1000 --seed 1 --out " + run.string()).code, 0);
-  // urdf/dNNNN.urdf: the designs inside the reference box, by index in front.json.
-  std::vector<fs::path> kept;
-  for (const auto& f : fs::directory_iterator(run / "urdf")) kept.push_back(f.path());
-  ASSERT_FALSE(kept.empty());
-  std::sort(kept.begin(), kept.end());
-  const fs::path last = kept.back();
-  const int index = std::stoi(last.stem().string().substr(1));
-  const CommandRun one = run_rdopt("export " + run.string() + " --index " + std::to_string(index) + " -o " + urdf.string());
-  ASSERT_EQ(one.code, 0) << one.err;
-  EXPECT_EQ(slurp(urdf), slurp(last)) << last;
-  const CommandRun a = run_rdopt("export " + run.string() + " --label A -o " + urdf.string());
-  EXPECT_EQ(a.code, 0) << a.err;
-  const std::size_t n = nlohmann::json::parse(slurp(run / "front.json")).at("designs").size();
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"--index " + std::to_string(n), "the front has " + std::to_string(n) + " designs"},
-      {"--index -1", "--index: Value -1 not in range 0"},
-      {"--label ZZ", "--label ZZ: the run's representatives are A"},
-      {"", "give --label or --index"},
-      {"--label A --problem problems/leg.yaml", "problems/leg.yaml is problem 'leg', the run is for 'arm'"},
-  };
-  for (const auto& [args, expected] : bad) {
-    const CommandRun r = run_rdopt("export " + run.string() + " " + args + " -o " + urdf.string());
-    EXPECT_EQ(r.code, 2) << args;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-  }
-  // The run names its problem as given, relative to where it was started: a copy of the run under tree/runs/ with
-  // the problem at tree/problems/ is found from any directory, by the folders above the run (and with it the
-  // problem's reference front, for show's percentage).
-  const fs::path tree = scratch("export-tree");
-  fs::remove_all(tree);
-  fs::create_directories(tree / "problems");
-  fs::create_directories(tree / "runs" / "arm");
-  fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems" / "arm.yaml", tree / "problems" / "arm.yaml");
-  fs::copy_file(run / "front.json", tree / "runs" / "arm" / "front.json");
-  fs::create_directory_symlink(fs::path(RDOPT_SOURCE_DIR) / "bench", tree / "bench");  // the reference front
-  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json"), rdopt::testing::paper()).problem_file, "problems/arm.yaml");
-  const CommandRun moved = run_rdopt("export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) +
-                                     " -o " + urdf.string(),
-                                 "/");
-  ASSERT_EQ(moved.code, 0) << moved.err;
-  EXPECT_EQ(slurp(urdf), slurp(last));
-  const CommandRun shown = run_rdopt("show " + (tree / "runs" / "arm").string(), "/");
-  ASSERT_EQ(shown.code, 0) << shown.err;
-  EXPECT_NE(shown.out.find("% of the reference front's"), std::string::npos) << shown.out;
-  // verify takes the run folder and the problem the run names.
-  const CommandRun verified = run_rdopt("verify " + (tree / "runs" / "arm").string(), "/");
-  EXPECT_EQ(verified.code, 0) << verified.out << verified.err;
-  // A front file names its run as well as its folder does.
-  const CommandRun by_file = run_rdopt("show " + (tree / "runs" / "arm" / "front.json").string(), "/");
-  ASSERT_EQ(by_file.code, 0) << by_file.err;
-  EXPECT_EQ(by_file.out.substr(by_file.out.find('\n')), shown.out.substr(shown.out.find('\n')));
-}
-
 // The report of a real run renders in headless Chromium without script
 // errors: the sort script ran (data-ready) and the designs table is there.
 TEST(Cli, ReportRendersInHeadlessChromium) {

@@ -1,5 +1,6 @@
 // The exported URDF parsed back with urdfdom: its joints' origins and axes,
 // composed independently here, give rdopt's forward kinematics.
+// (tests/model/mjcf_test.cpp reads it with MuJoCo as well.)
 #include "model/urdf.hpp"
 
 #include <gtest/gtest.h>
@@ -148,8 +149,15 @@ TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
   EXPECT_DOUBLE_EQ(slide->axis.z, -1.0);  // the chain grows along -z
   EXPECT_DOUBLE_EQ(yaw->limits->upper, 2 * M_PI);
   EXPECT_TRUE(model->getJoint("m3_to_m4"));
-  // The cross link of O is massless; every link with geometry has an inertial.
-  EXPECT_FALSE(model->getLink("m1_cross")->inertial);
+  // The cross link of O is a joint housing: a sphere with a mass; every link
+  // with geometry has an inertial and its module type's colour.
+  const auto cross = model->getLink("m1_cross");
+  ASSERT_TRUE(cross->inertial && cross->visual);
+  EXPECT_GT(cross->inertial->mass, 0.0);
+  EXPECT_NE(dynamic_cast<const urdf::Sphere*>(cross->visual->geometry.get()), nullptr);
+  ASSERT_TRUE(model->getMaterial("rdopt_O"));
+  EXPECT_NEAR(model->getMaterial("rdopt_O")->color.r, 0x8e / 255.0, 1e-6);  // problems/modules/paper.yaml
+  EXPECT_EQ(cross->visual->material_name, "rdopt_O");
   for (const char* name : {"m1_proximal", "m1_distal", "m2_base", "m2_slider", "m4_link"}) {
     const auto link = model->getLink(name);
     ASSERT_TRUE(link) << name;
@@ -167,7 +175,7 @@ TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
 // The robot name is free text: markup characters in it are escaped, and urdfdom reads the name back as given.
 TEST(Urdf, TheRobotNameIsEscaped) {
   const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("R F", {0.1, 0.1}), Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
-  UrdfOptions o;
+  ExportOptions o;
   o.robot_name = "arm <v2> & \"B\"";
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain, o));
   ASSERT_TRUE(model);
