@@ -12,7 +12,7 @@ if(NOT pybind11_FOUND)
 endif()
 # NO_EXTRAS: no link-time optimisation (its serial-LTRANS note is a warning)
 # and no stripping.
-pybind11_add_module(rdopt_python MODULE NO_EXTRAS rdopt_module.cpp)
+pybind11_add_module(rdopt_python MODULE NO_EXTRAS rdopt_module.cpp results.cpp functions.cpp solve.cpp)
 set_target_properties(rdopt_python PROPERTIES OUTPUT_NAME rdopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(rdopt_python PRIVATE rdopt::solver)
 

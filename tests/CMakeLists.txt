@@ -68,6 +68,12 @@ if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
                    $<TARGET_FILE:rdopt>)
   set_tests_properties(Python.ModuleMatchesTheCliAndThePeerFrontVerifies PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python" SKIP_REGULAR_EXPRESSION "SKIP:")
+  # numpy results, docstrings, the progress callback, Ctrl-C's front.
+  add_test(NAME Python.ApiIsNumpyDocumentedAndCtrlCKeepsTheFront
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/api_test.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:rdopt>)
+  set_tests_properties(Python.ApiIsNumpyDocumentedAndCtrlCKeepsTheFront PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   # The benchmark suite's tasks: their seeded generator's output, loadable, reachable.
   add_test(NAME Python.SuiteTasksAreTheGeneratorsAndReachable
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/suite_test.py ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,150 @@
+// Problem, TargetResult, DesignResult and Front: what the module's functions
+// return, with numpy arrays for vectors and matrices.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "model/format.hpp"
+#include "problems/problem.hpp"
+#include "python/bindings.hpp"
+
+namespace rdopt::python {
+
+std::vector<PyDesign> with_catalog(std::vector<solver::DesignResult> results, const model::CatalogPtr& catalog) {
+  std::vector<PyDesign> out;
+  for (auto& r : results) out.push_back({std::move(r), catalog});
+  return out;
+}
+
+namespace {
+
+Eigen::VectorXd to_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+void bind_problem(py::module_& m) {
+  py::class_<problems::Problem>(m, "Problem", "A task: its targets, module catalog, module count and reference point.")
+      .def_readonly("name", &problems::Problem::name, "The problem's name (its file's, unless the file names it).")
+      .def_readonly("num_modules", &problems::Problem::num_modules, "Modules per design.")
+      .def_readonly("reference_point", &problems::Problem::reference_point,
+                    "(E_task, E_design) bounding the hypervolume.")
+      .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); },
+                             "Number of target poses.")
+      .def_property_readonly(
+          "target_names", [](const problems::Problem& p) {
+            std::vector<std::string> names;
+            for (const auto& t : p.targets) names.push_back(t.name);
+            return names;
+          },
+          "The targets' names, in order (\"1\", \"2\", ... unless the file names them).")
+      .def_property_readonly("module_types", [](const problems::Problem& p) { return p.catalog->format(p.types); },
+                             "The module types a design may use, e.g. \"R P Y O S F\".")
+      .def("__repr__", [](const problems::Problem& p) {
+        return "<rdopt.Problem '" + p.name + "': " + std::to_string(p.targets.size()) + " targets, " +
+               std::to_string(p.num_modules) + " modules>";
+      });
+}
+
+void bind_design_results(py::module_& m) {
+  py::class_<solver::TargetResult>(m, "TargetResult", "One target of a design: the joint vector used and its error.")
+      .def_property_readonly("q", [](const solver::TargetResult& t) { return t.q; },
+                             "Joint vector (numpy, radians and metres; module order, O gives two values).")
+      .def_readonly("error", &solver::TargetResult::error, "Pose error |e| = sqrt(|dp|^2 + angle^2).")
+      .def_readonly("position_error", &solver::TargetResult::position_error, "|dp|, metres.")
+      .def_readonly("angle_error", &solver::TargetResult::angle_error, "Rotation angle error, radians.")
+      .def("__repr__", [](const solver::TargetResult& t) {
+        return "<rdopt.TargetResult error " + model::format_number(t.error) + ", " + std::to_string(t.q.size()) +
+               " joint values>";
+      });
+
+  py::class_<PyDesign>(m, "DesignResult", "A design (module types and lengths) with its joint vectors and errors.")
+      .def_property_readonly("modules", [](const PyDesign& d) { return d.catalog->format(d.result.design.types); },
+                             "Module types root to tip, e.g. \"P F O F O F\".")
+      .def_property_readonly("lengths", [](const PyDesign& d) { return to_vector(d.result.design.lengths); },
+                             "Module lengths root to tip (numpy, metres).")
+      .def_property_readonly("e_task", [](const PyDesign& d) { return d.result.e_task; },
+                             "E_task: the sum of the target errors.")
+      .def_property_readonly("e_design", [](const PyDesign& d) { return d.result.e_design; },
+                             "E_design: joint and length costs (the paper's: DOF + total length).")
+      .def_property_readonly("dof", [](const PyDesign& d) { return d.catalog->joint_count(d.result.design.types); },
+                             "Number of joint variables.")
+      .def_property_readonly("targets", [](const PyDesign& d) { return d.result.targets; },
+                             "A TargetResult per target, in the problem's order.")
+      .def_property_readonly(
+          "q", [](const PyDesign& d) {
+            Eigen::MatrixXd q(static_cast<Eigen::Index>(d.result.targets.size()),
+                              d.catalog->joint_count(d.result.design.types));
+            for (std::size_t t = 0; t < d.result.targets.size(); ++t) q.row(static_cast<Eigen::Index>(t)) = d.result.targets[t].q;
+            return q;
+          },
+          "The joint vectors, one row per target (numpy, targets x joints).")
+      .def_property_readonly(
+          "errors", [](const PyDesign& d) {
+            Eigen::VectorXd e(static_cast<Eigen::Index>(d.result.targets.size()));
+            for (std::size_t t = 0; t < d.result.targets.size(); ++t) e[static_cast<Eigen::Index>(t)] = d.result.targets[t].error;
+            return e;
+          },
+          "The error at each target (numpy); their sum is e_task.")
+      .def("__repr__", [](const PyDesign& d) {
+        return "<rdopt.DesignResult " + d.catalog->format(d.result.design.types) + ": E_task " +
+               model::format_number(d.result.e_task) + ", E_design " + model::format_number(d.result.e_design) + ">";
+      });
+}
+
+PyDesign design_at(const PyFront& f, long i) {
+  const long n = static_cast<long>(f.run.designs.size());
+  if (i < 0) i += n;
+  if (i < 0 || i >= n) throw py::index_error("front index out of range");
+  return {f.run.designs[static_cast<std::size_t>(i)], f.run.catalog};
+}
+
+void bind_front(py::module_& m) {
+  py::class_<PyFront>(m, "Front",
+                      "A search's Pareto front: a sequence of DesignResults by E_task, with the points as an (n, 2) "
+                      "array and how the search ended.")
+      .def("__len__", [](const PyFront& f) { return f.run.designs.size(); })
+      .def("__getitem__", &design_at, py::arg("index"), "The index-th design (by E_task; negative from the end).")
+      .def(
+          "__iter__", [](const PyFront& f) { return py::iter(py::cast(with_catalog(f.run.designs, f.run.catalog))); },
+          "The designs by E_task.")
+      .def_property_readonly("designs", [](const PyFront& f) { return with_catalog(f.run.designs, f.run.catalog); },
+                             "The designs as a list, by E_task.")
+      .def_property_readonly(
+          "points", [](const PyFront& f) {
+            Eigen::MatrixXd p(static_cast<Eigen::Index>(f.run.designs.size()), 2);
+            for (std::size_t i = 0; i < f.run.designs.size(); ++i) {
+              p(static_cast<Eigen::Index>(i), 0) = f.run.designs[i].e_task;
+              p(static_cast<Eigen::Index>(i), 1) = f.run.designs[i].e_design;
+            }
+            return p;
+          },
+          "(E_task, E_design) of every design (numpy, n x 2).")
+      .def_property_readonly("hypervolume", [](const PyFront& f) { return f.run.hypervolume; },
+                             "Area the front dominates within the problem's reference point.")
+      .def_property_readonly("reference_point", [](const PyFront& f) { return f.run.reference_point; },
+                             "The hypervolume's reference point (E_task, E_design).")
+      .def_property_readonly("method", [](const PyFront& f) { return f.run.method; }, "\"hybrid\" or \"blackbox\".")
+      .def_property_readonly("seed", [](const PyFront& f) { return f.run.seed; }, "The search's seed.")
+      .def_property_readonly("wall_time_s", [](const PyFront& f) { return f.run.wall_time_s; },
+                             "Seconds the search ran.")
+      .def_property_readonly("evaluations", [](const PyFront& f) { return f.run.evaluations; },
+                             "Structures solved (hybrid) or designs evaluated (black box).")
+      .def_readonly("interrupted", &PyFront::interrupted, "True if Ctrl-C stopped the search (rdopt.Interrupted).")
+      .def_readonly("stopped_early", &PyFront::stopped_early, "True if the progress callback stopped the search.")
+      .def("to_json", [](const PyFront& f) { return solver::to_json(f.run); },
+           "front.json text in docs/spec.md's layout (rdopt verify, rdopt show and rdopt export read it).")
+      .def("__repr__", [](const PyFront& f) {
+        return "<rdopt.Front " + f.run.method + " on '" + f.run.problem + "': " + std::to_string(f.run.designs.size()) +
+               " designs, hypervolume " + model::format_number(f.run.hypervolume) +
+               (f.interrupted ? ", interrupted" : f.stopped_early ? ", stopped early" : "") + ">";
+      });
+}
+
+}  // namespace
+
+void bind_results(py::module_& m) {
+  bind_problem(m);
+  bind_design_results(m);
+  bind_front(m);
+}
+
+}  // namespace rdopt::python

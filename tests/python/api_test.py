@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""The Python module as a Python user meets it: numpy results, docstrings on
+everything public, a progress callback that can stop the search, and Ctrl-C
+(SIGINT to the whole process group, as a terminal sends it) that stops solve
+and hands back a front `rdopt verify` accepts. Run by ctest with PYTHONPATH
+at the module: api_test.py ROOT RDOPT."""
+import inspect
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import numpy as np
+
+import rdopt
+
+ROOT, RDOPT = sys.argv[1], sys.argv[2]
+ARM = os.path.join(ROOT, "problems", "arm.yaml")
+LENGTHS = [0.1, 0.05, 0.2, 0.1, 0.15, 0.045]
+
+
+class Numpy(unittest.TestCase):
+    def test_design_results_are_arrays(self):
+        p = rdopt.load_problem(ARM)
+        r = rdopt.evaluate(p, "P F O F O F", LENGTHS)
+        self.assertIsInstance(r.lengths, np.ndarray)
+        np.testing.assert_array_equal(r.lengths, LENGTHS)
+        self.assertEqual(r.q.shape, (7, 5))
+        for t, target in enumerate(r.targets):
+            self.assertIsInstance(target.q, np.ndarray)
+            np.testing.assert_array_equal(r.q[t], target.q)
+        self.assertEqual(r.errors.shape, (7,))
+        self.assertAlmostEqual(r.errors.sum(), r.e_task, places=12)
+        self.assertEqual(r.dof, 5)
+        # The pose at q is a 4x4 array: at q = 0 the chain hangs straight down -z by its total length.
+        X = rdopt.forward_kinematics(p, "P F O F O F", LENGTHS, np.zeros(5))
+        self.assertEqual(X.shape, (4, 4))
+        np.testing.assert_allclose(X[:3, 3], [0, 0, -sum(LENGTHS)], atol=1e-15)
+        lower, upper = rdopt.joint_limits(p, "P F O F O F", LENGTHS)
+        np.testing.assert_allclose(upper, np.full(5, 0.75 * np.pi))
+
+    def test_a_front_is_a_sequence_with_an_n_by_2_array(self):
+        p = rdopt.load_problem(ARM)
+        front = rdopt.solve(p, budget=12, seed=3, workers=1)
+        self.assertIsInstance(front, rdopt.Front)
+        self.assertEqual(front.points.shape, (len(front), 2))
+        self.assertEqual([(d.e_task, d.e_design) for d in front], [tuple(row) for row in front.points])
+        self.assertEqual(front[-1].modules, front.designs[len(front) - 1].modules)
+        self.assertTrue(np.all(np.diff(front.points[:, 0]) >= 0), "by E_task")
+        self.assertEqual(front.hypervolume, rdopt.hypervolume(front.points.tolist(), p.reference_point))
+        self.assertFalse(front.interrupted or front.stopped_early)
+        with self.assertRaises(IndexError):
+            front[len(front)]
+
+
+class Docs(unittest.TestCase):
+    def test_every_public_function_class_and_property_has_a_docstring(self):
+        self.assertRegex(rdopt.__version__, r"^\d+\.\d+\.\d+")
+        self.assertTrue(rdopt.__doc__)
+        for name, obj in vars(rdopt).items():
+            if name.startswith("_"):
+                continue
+            self.assertTrue((obj.__doc__ or "").strip(), f"rdopt.{name} has no docstring")
+            if not inspect.isclass(obj):
+                continue
+            for attr, member in vars(obj).items():
+                if attr.startswith("_"):
+                    continue
+                self.assertTrue((getattr(member, "__doc__", "") or "").strip(), f"rdopt.{name}.{attr} has no docstring")
+        self.assertIn("progress", rdopt.solve.__doc__)
+
+
+class Progress(unittest.TestCase):
+    def test_the_callback_sees_each_generation_and_false_stops_the_search(self):
+        p = rdopt.load_problem(ARM)
+        seen = []
+        front = rdopt.solve(p, budget=200, seed=3, workers=1, progress=lambda s: seen.append(s.trials) or s.trials < 20)
+        self.assertTrue(front.stopped_early)
+        self.assertGreaterEqual(seen[-1], 20)
+        self.assertLess(seen[-1], 200)
+        self.assertEqual(seen, sorted(seen))
+        self.assertLess(front.evaluations, 200)
+
+    def test_an_exception_in_the_callback_stops_the_search_and_is_raised(self):
+        p = rdopt.load_problem(ARM)
+
+        def bad(s):
+            raise RuntimeError("from the callback")
+        with self.assertRaisesRegex(RuntimeError, "from the callback"):
+            rdopt.solve(p, method="blackbox", budget=500, seed=1, workers=1, progress=bad)
+        with self.assertRaises(TypeError):
+            rdopt.solve(p, budget=5, progress=3)
+
+
+CHILD = """
+import sys, rdopt
+p = rdopt.load_problem(sys.argv[1])
+print("ready", flush=True)
+try:
+    rdopt.solve(p, method=sys.argv[3], time=120, seed=1, workers=2)
+    print("finished", flush=True)
+except rdopt.Interrupted as e:
+    assert isinstance(e, KeyboardInterrupt) and e.front.interrupted
+    open(sys.argv[2], "w").write(e.front.to_json())
+    print("interrupted", len(e.front), flush=True)
+"""
+
+
+class CtrlC(unittest.TestCase):
+    def test_sigint_stops_solve_and_the_front_so_far_verifies(self):
+        for method in ("hybrid", "blackbox"):
+            with tempfile.TemporaryDirectory() as d:
+                out = os.path.join(d, "front.json")
+                child = subprocess.Popen(["/usr/bin/python3", "-c", CHILD, ARM, out, method], stdout=subprocess.PIPE,
+                                         text=True, start_new_session=True, env=dict(os.environ))
+                self.assertEqual(child.stdout.readline().strip(), "ready")
+                time.sleep(4)
+                sent = time.monotonic()
+                os.killpg(child.pid, signal.SIGINT)
+                rest = child.communicate(timeout=60)[0]
+                latency = time.monotonic() - sent
+                print(f"{method}: SIGINT to exit {latency:.2f} s; {rest.strip()}", file=sys.stderr)
+                self.assertEqual(child.returncode, 0, rest)
+                self.assertTrue(rest.startswith("interrupted"), rest)
+                self.assertLess(latency, 30, "stopped long before the 120-s budget")
+                v = subprocess.run([RDOPT, "verify", out, "--problem", ARM], capture_output=True, text=True)
+                self.assertEqual(v.returncode, 0, v.stdout + v.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])
