@@ -157,7 +157,7 @@ void run_enumerate(const EnumerateArgs& a) {
   write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
     write_run_files(dir, front, r.search);
     const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
-    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf)});
+    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete, RunStore::resume_command(dir)});
   });
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.workers);

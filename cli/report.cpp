@@ -6,6 +6,8 @@
 
 #include "cli/common.hpp"
 #include "cli/pictures.hpp"
+#include "cli/report/assets.hpp"
+#include "cli/report_data.hpp"
 #include "cli/svg.hpp"
 #include "model/format.hpp"
 #include "model/urdf.hpp"
@@ -19,12 +21,6 @@ namespace {
 std::string strip_prolog(const std::string& svg) {
   const auto at = svg.find("<svg");
   return at == std::string::npos ? svg : svg.substr(at);
-}
-
-std::string urdf_name(std::size_t i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "d%04zu.urdf", i);
-  return buf;
 }
 
 const char* kStyle = R"(body{font-family:DejaVu Sans,Arial,sans-serif;margin:24px;color:#222;max-width:1500px}
@@ -141,21 +137,48 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                                              : "") +
             "<a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
   }
+  const std::string banner =
+      info.complete ? ""
+                    : "<div class=\"banner\" id=\"interrupted\"><b>This run was interrupted</b>: what follows is its last "
+                      "snapshot, not a finished front. <code>" + Svg::escape(info.resume_command) +
+                          "</code> continues it.</div>\n";
+  const std::string explorer =
+      "<h2>Explore the front</h2>\n<p class=\"note\">Hover a point for its numbers; click it for the design, its "
+      "errors and a 3-D view in every target pose; wheel to zoom, drag to pan; the boxes filter by DOF and family. "
+      "Every design of the front is here (black rings: the representatives); a table row selects its design too.</p>\n"
+      "<div id=\"explorer\"><div class=\"left\"><div id=\"front-filters\"></div><svg id=\"front-plot\" "
+      "xmlns=\"http://www.w3.org/2000/svg\"></svg><div class=\"small\"><span id=\"front-count\"></span> &middot; "
+      "double-click the plot or <button id=\"front-reset\">reset the zoom</button></div></div>\n"
+      "<div id=\"detail\"><h3 id=\"detail-title\"></h3><table class=\"summary\">"
+      "<tr><td>E_task</td><td class=\"l\" id=\"detail-etask\"></td></tr>"
+      "<tr><td>E_design</td><td class=\"l\" id=\"detail-edesign\"></td></tr>"
+      "<tr><td>DOF</td><td class=\"l\" id=\"detail-dof\"></td></tr>"
+      "<tr><td>lengths [m]</td><td class=\"l\" id=\"detail-lengths\"></td></tr>"
+      "<tr><td>error per target</td><td class=\"l\" id=\"detail-errors\"></td></tr>"
+      "<tr><td>URDF</td><td class=\"l\" id=\"detail-urdf\"></td></tr></table>\n"
+      "<div id=\"detail-targets\"></div><div id=\"detail-3d\"></div><p class=\"small\" id=\"detail-3d-note\"></p>"
+      "</div></div>\n<div id=\"front-tip\"></div>\n";
+  const std::string scripts = "<script type=\"application/json\" id=\"rdopt-data\">" +
+                              report_data_json(problem, front, reps, urdfs) + "</script>\n<script>" +
+                              assets::three_js() + "</script>\n<script>" + assets::orbit_controls_js() +
+                              "</script>\n<script>" + assets::app_js() + "</script>\n";
   const std::string html =
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rdopt: " + Svg::escape(title) +
-      "</title><style>" + kStyle + "</style></head>\n<body>\n<h1>rdopt run: " + Svg::escape(title) + "</h1>\n" +
+      "</title><style>" + kStyle + assets::app_css() + "</style></head>\n<body>\n" + banner + "<h1>rdopt run: " +
+      Svg::escape(title) + "</h1>\n" +
       "<p class=\"note\">Designs trade the task error E_task (sum over the targets of the pose error |e| = "
       "sqrt(|dp|^2 + angle^2), metres and radians) against the design cost E_design (degrees of freedom + total "
       "length in metres). Both are minimised; the front holds the designs no other design beats in both.</p>\n"
-      "<table class=\"summary\">" + summary + "</table>\n<h2>Front</h2>\n" + strip_prolog(plot) +
+      "<table class=\"summary\">" + summary + "</table>\n" + explorer + "<h2>Front and every evaluated design</h2>\n" +
+      strip_prolog(plot) +
       "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
       "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
       "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" + pics +
-      "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">Click a column to sort. Lengths "
-      "in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
+      "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">Click a column to sort, a row to "
+      "explore its design. Lengths in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
       "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
       "<th>E_design</th><th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +
-      rows + "</tbody></table>\n" + kScript + "\n</body></html>\n";
+      rows + "</tbody></table>\n" + kScript + "\n" + scripts + "</body></html>\n";
   write_file_atomic(dir / "report.html", html);
 }
 

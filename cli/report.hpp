@@ -1,7 +1,10 @@
-// report.html: one self-contained page per run folder (inline SVG, no
-// network) - the summary, the front plot, the representative designs drawn
-// in every target pose, and a sortable table of the Pareto designs with a
-// link to each one's URDF written beside it (or the command that writes it).
+// report.html: one self-contained page per run folder (inline SVG, scripts
+// and data, no network) - the summary; the front explorer (cli/report/app.js:
+// hover, click, zoom and filter the front, any design's numbers and a 3-D view
+// of it in every target pose); the front plot with every evaluated design; the
+// representative designs drawn in every target pose; and a sortable table of
+// the Pareto designs with a link to each one's URDF written beside it (or the
+// command that writes it).
 #pragma once
 
 #include <filesystem>
@@ -28,6 +31,8 @@ struct ReportInfo {
   std::uint64_t seed = 0;
   std::optional<double> reference_hypervolume;  ///< the best known front's, where one exists
   UrdfFiles urdf = UrdfFiles::kRepresentatives;
+  bool complete = true;        ///< false: the page says at its top that the run was interrupted
+  std::string resume_command;  ///< what continues an interrupted run
 };
 
 /// Writes front.svg (and front.png where rsvg-convert is present),

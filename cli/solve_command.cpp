@@ -339,7 +339,7 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, "rdopt solve --resume " + a.out, [&] {
     write_run_files(a.out, front, s);
-    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf)});
+    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf), !s.stopped_early, "rdopt solve --resume " + a.out});
   });
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());

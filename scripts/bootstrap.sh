@@ -16,8 +16,11 @@ packages=(
   librsvg2-bin chromium python3-matplotlib
   clang libclang-rt-14-dev faketime
   libopenmpi-dev openmpi-bin
-  libmujoco-dev libmujoco-samples
+  libmujoco-dev libmujoco-samples libjs-three
 )
+# Node for the report's browser test: Debian's, unless a node and npm are there already.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -74,6 +77,17 @@ if ((${#missing[@]})); then
     }
   fi
   say "packages installed"
+fi
+
+# puppeteer-core (npm) drives Debian's chromium in the report's test.
+if [[ ! -d build/npm/node_modules/puppeteer-core ]]; then
+  say "installing puppeteer-core from npm into build/npm (~10 MB, ~1 min)"
+  mkdir -p build/npm
+  npm install --prefix build/npm --no-audit --no-fund --loglevel=error puppeteer-core@23.9.0 >/tmp/rdopt-npm.log 2>&1 || {
+    tail -20 /tmp/rdopt-npm.log >&2
+    echo "bootstrap: npm install puppeteer-core failed (log: /tmp/rdopt-npm.log)" >&2
+    exit 2
+  }
 fi
 
 # The build's log kept in build/; a line on stderr at every tenth of it.

@@ -55,6 +55,17 @@ if(RDOPT_SANITIZE)
 endif()
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
+# report.html in headless Chromium with real clicks (puppeteer-core from npm,
+# installed by scripts/bootstrap.sh into build/npm).
+find_program(NODE_EXECUTABLE node)
+set(RDOPT_NODE_MODULES ${PROJECT_SOURCE_DIR}/build/npm/node_modules CACHE PATH "Where bootstrap.sh put puppeteer-core")
+if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
+  add_test(NAME Report.AClickOnAFrontPointShowsThatDesign
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.js $<TARGET_FILE:rdopt> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Report.AClickOnAFrontPointShowsThatDesign PROPERTIES
+                       ENVIRONMENT "NODE_PATH=${RDOPT_NODE_MODULES}" TIMEOUT 300)
+endif()
+
 # The benchmark harness (bench/harness/): which run serves which budget, the verdicts, the report.
 if(EXISTS /usr/bin/python3)
   add_test(NAME Python.BenchmarkHarness

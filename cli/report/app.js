@@ -1,0 +1,308 @@
+// report.html's front explorer: the front plot (hover for a design's numbers,
+// click to select it, wheel to zoom, drag to pan, filters by DOF and family),
+// the selected design's numbers and a 3-D view of it in every target pose.
+// Reads the JSON in #rdopt-data (cli/report_data.cpp); draws with three.js
+// (THREE, THREE.OrbitControls), inlined before this script. No network.
+(function () {
+  'use strict';
+  const D = JSON.parse(document.getElementById('rdopt-data').textContent);
+  const SVG = 'http://www.w3.org/2000/svg';
+  const $ = (id) => document.getElementById(id);
+  const DOF_COLOURS = ['#7f7f7f', '#1f77b4', '#2ca02c', '#ff7f0e', '#9467bd', '#d62728', '#17becf', '#8c564b',
+                       '#e377c2', '#bcbd22'];
+  const dofColour = (n) => DOF_COLOURS[n % DOF_COLOURS.length];
+  const names = D.catalog.map((m) => m.name);
+  const modules = (d) => d.t.map((t) => names[t]).join(' ');
+  const fmt = (x, n) => Number(x).toFixed(n);
+  const family = (d) => d.dof + (d.prismatic ? ' with prismatic' : ' revolute only');
+
+  // ---- forward kinematics: model/module.hpp's steps, root to tip ----------
+  const mul = (A, B) => {
+    const C = new Array(9).fill(0);
+    for (let r = 0; r < 3; ++r)
+      for (let c = 0; c < 3; ++c)
+        for (let k = 0; k < 3; ++k) C[3 * r + c] += A[3 * r + k] * B[3 * k + c];
+    return C;
+  };
+  const apply = (R, v) => [0, 1, 2].map((r) => R[3 * r] * v[0] + R[3 * r + 1] * v[1] + R[3 * r + 2] * v[2]);
+  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+  const axisAngle = (a, q) => {
+    const c = Math.cos(q), s = Math.sin(q), t = 1 - c, [x, y, z] = a;
+    return [t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+            t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+            t * x * z - s * y, t * y * z + s * x, t * z * z + c];
+  };
+
+  // The design's links (segments) and joints at joint vector q, in the world.
+  function chain(d, q) {
+    const s = D.problem.sign;
+    let R = D.problem.R_WB.slice(), p = D.problem.p_WB.slice(), j = 0;
+    const segments = [], joints = [];
+    d.t.forEach((type, m) => {
+      const mod = D.catalog[type], L = d.L[m];
+      for (const st of mod.steps) {
+        if (st.k === 'r') {
+          R = mul(R, st.R);
+        } else if (st.k === 'R') {
+          joints.push({p: p, kind: 'R', colour: mod.colour});
+          R = mul(R, axisAngle(st.a, q[j++]));
+        } else {
+          const v = st.k === 't' ? [0, 0, s * st.f * L]
+                  : st.k === 'o' ? [st.v[0], st.v[1], s * st.v[2]]
+                                 : [q[j] * st.a[0], q[j] * st.a[1], q[j] * s * st.a[2]];
+          if (st.k === 'P') { joints.push({p: p, kind: 'P', colour: mod.colour}); ++j; }
+          const next = add(p, apply(R, v));
+          segments.push({a: p, b: next, colour: mod.colour, slider: st.k === 'P'});
+          p = next;
+        }
+      }
+    });
+    return {segments: segments, joints: joints, p: p, R: R};
+  }
+
+  // ---- the front plot -------------------------------------------------------
+  const plot = $('front-plot'), tip = $('front-tip');
+  const W = 640, H = 420, M = {l: 62, r: 16, t: 14, b: 46};
+  const inBox = D.designs.filter((d) => d.et < D.reference_point[0] && d.ed < D.reference_point[1]);
+  const shown = inBox.length ? inBox : D.designs;
+  const full = {x0: 0, x1: Math.max(1e-9, ...shown.map((d) => d.et)) * 1.04,
+                y0: Math.min(...shown.map((d) => d.ed)) * 0.96, y1: Math.max(...shown.map((d) => d.ed)) * 1.02};
+  let view = Object.assign({}, full), selected = -1;
+  const hidden = new Set();  // filter keys switched off: "dof:N", "prismatic", "revolute"
+  const X = (x) => M.l + (x - view.x0) / (view.x1 - view.x0) * (W - M.l - M.r);
+  const Y = (y) => H - M.b - (y - view.y0) / (view.y1 - view.y0) * (H - M.t - M.b);
+  const el = (tag, attrs, parent) => {
+    const e = document.createElementNS(SVG, tag);
+    for (const k in attrs) e.setAttribute(k, attrs[k]);
+    if (parent) parent.appendChild(e);
+    return e;
+  };
+  plot.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const axes = el('g', {}, plot);
+  el('clipPath', {id: 'front-clip'}, plot).appendChild(
+      el('rect', {x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b}));
+  const dots = el('g', {'clip-path': 'url(#front-clip)'}, plot);
+  const ring = el('circle', {r: 7, fill: 'none', stroke: '#000', 'stroke-width': 2, visibility: 'hidden'}, plot);
+  const circles = D.designs.map((d) => el('circle', {r: d.rep ? 4.5 : 3, fill: dofColour(d.dof),
+      stroke: d.rep ? '#000' : 'none', 'data-i': d.i, class: 'pt'}, dots));
+
+  function ticks(a, b) {
+    const step = Math.pow(10, Math.floor(Math.log10((b - a) / 5))), n = (b - a) / step;
+    const s = n > 10 ? step * 2 : n < 4 ? step / 2 : step, out = [];
+    for (let v = Math.ceil(a / s) * s; v <= b + 1e-12; v += s) out.push(v);
+    return out;
+  }
+  function drawAxes() {
+    axes.innerHTML = '';
+    el('rect', {x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, fill: '#fafafa', stroke: '#999'}, axes);
+    for (const v of ticks(view.x0, view.x1)) {
+      el('line', {x1: X(v), x2: X(v), y1: M.t, y2: H - M.b, stroke: '#e6e6e6'}, axes);
+      el('text', {x: X(v), y: H - M.b + 16, 'text-anchor': 'middle', 'font-size': 11}, axes).textContent = +v.toFixed(6);
+    }
+    for (const v of ticks(view.y0, view.y1)) {
+      el('line', {x1: M.l, x2: W - M.r, y1: Y(v), y2: Y(v), stroke: '#e6e6e6'}, axes);
+      el('text', {x: M.l - 6, y: Y(v) + 4, 'text-anchor': 'end', 'font-size': 11}, axes).textContent = +v.toFixed(6);
+    }
+    el('text', {x: (M.l + W - M.r) / 2, y: H - 8, 'text-anchor': 'middle', 'font-size': 13}, axes).textContent =
+        'E_task (sum of pose errors)';
+    el('text', {x: 16, y: (M.t + H - M.b) / 2, 'text-anchor': 'middle', 'font-size': 13,
+                transform: `rotate(-90 16 ${(M.t + H - M.b) / 2})`}, axes).textContent = 'E_design (DOF + length)';
+  }
+  const visible = (d) => !hidden.has('dof:' + d.dof) && !hidden.has(d.prismatic ? 'prismatic' : 'revolute');
+  function draw() {
+    drawAxes();
+    D.designs.forEach((d, k) => {
+      const c = circles[k];
+      c.setAttribute('cx', X(d.et));
+      c.setAttribute('cy', Y(d.ed));
+      c.style.display = visible(d) ? '' : 'none';
+    });
+    if (selected >= 0) {
+      const d = D.designs[selected];
+      ring.setAttribute('cx', X(d.et));
+      ring.setAttribute('cy', Y(d.ed));
+      ring.setAttribute('visibility', visible(d) ? 'visible' : 'hidden');
+    }
+    $('front-count').textContent = D.designs.filter(visible).length + ' of ' + D.designs.length + ' designs shown';
+  }
+
+  // Filters: one box per DOF on the front, one per family kind.
+  const filters = $('front-filters');
+  const box = (key, text) => {
+    const label = document.createElement('label');
+    label.innerHTML = `<input type="checkbox" checked data-key="${key}"> ${text}`;
+    label.firstChild.addEventListener('change', (e) => {
+      if (e.target.checked) hidden.delete(key); else hidden.add(key);
+      draw();
+    });
+    filters.appendChild(label);
+  };
+  [...new Set(D.designs.map((d) => d.dof))].sort((a, b) => a - b).forEach((n) => box('dof:' + n, n + ' DOF'));
+  box('revolute', 'revolute only');
+  box('prismatic', 'with a prismatic joint');
+
+  // Hover, click, wheel zoom about the cursor, drag to pan, double-click resets.
+  const plotPoint = (e) => {
+    const r = plot.getBoundingClientRect();
+    return [(e.clientX - r.left) * W / r.width, (e.clientY - r.top) * H / r.height];
+  };
+  plot.addEventListener('mousemove', (e) => {
+    const i = e.target.getAttribute && e.target.getAttribute('data-i');
+    if (i === null || i === undefined) { tip.style.display = 'none'; return; }
+    const d = D.designs[+i];
+    tip.innerHTML = `#${d.i}${d.rep ? ' (' + d.rep + ')' : ''} ${modules(d)}<br>E_task ${fmt(d.et, 6)}<br>` +
+                    `E_design ${fmt(d.ed, 6)}<br>${d.dof} DOF`;
+    tip.style.display = 'block';
+    tip.style.left = (e.pageX + 12) + 'px';
+    tip.style.top = (e.pageY + 12) + 'px';
+  });
+  plot.addEventListener('mouseleave', () => { tip.style.display = 'none'; });
+  let drag = null;
+  plot.addEventListener('mousedown', (e) => { drag = {at: plotPoint(e), view: Object.assign({}, view), moved: false}; });
+  window.addEventListener('mouseup', () => { setTimeout(() => { drag = null; }, 0); });
+  plot.addEventListener('mousemove', (e) => {
+    if (!drag || !(e.buttons & 1)) return;
+    const [px, py] = plotPoint(e), dx = px - drag.at[0], dy = py - drag.at[1];
+    if (Math.abs(dx) + Math.abs(dy) < 3 && !drag.moved) return;
+    drag.moved = true;
+    const sx = (drag.view.x1 - drag.view.x0) / (W - M.l - M.r), sy = (drag.view.y1 - drag.view.y0) / (H - M.t - M.b);
+    view = {x0: drag.view.x0 - dx * sx, x1: drag.view.x1 - dx * sx, y0: drag.view.y0 + dy * sy, y1: drag.view.y1 + dy * sy};
+    draw();
+  });
+  plot.addEventListener('click', (e) => {
+    if (drag && drag.moved) return;
+    const i = e.target.getAttribute && e.target.getAttribute('data-i');
+    if (i !== null && i !== undefined) select(+i);
+  });
+  plot.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const [px, py] = plotPoint(e), f = e.deltaY > 0 ? 1.25 : 0.8;
+    const cx = view.x0 + (px - M.l) / (W - M.l - M.r) * (view.x1 - view.x0);
+    const cy = view.y0 + (H - M.b - py) / (H - M.t - M.b) * (view.y1 - view.y0);
+    view = {x0: cx - (cx - view.x0) * f, x1: cx + (view.x1 - cx) * f, y0: cy - (cy - view.y0) * f, y1: cy + (view.y1 - cy) * f};
+    draw();
+  }, {passive: false});
+  plot.addEventListener('dblclick', () => { view = Object.assign({}, full); draw(); });
+  $('front-reset').addEventListener('click', () => { view = Object.assign({}, full); draw(); });
+
+  // ---- the selected design ------------------------------------------------
+  let target = -1;  // -1: every target pose at once
+  function select(i) {
+    selected = i;
+    const d = D.designs[i];
+    $('detail').style.display = 'block';
+    $('detail-title').textContent = `Design #${d.i}${d.rep ? ' (' + d.rep + ')' : ''}: ${modules(d)}`;
+    $('detail-etask').textContent = fmt(d.et, 6);
+    $('detail-edesign').textContent = fmt(d.ed, 6);
+    $('detail-dof').textContent = d.dof + ' (' + family(d) + ')';
+    $('detail-lengths').textContent = d.L.map((l) => fmt(l, 4)).join(' ');
+    $('detail-errors').innerHTML = d.err.map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`).join('<br>');
+    const dir = 'rdopt export . --index ' + d.i + ' -o robot.urdf   (or robot.xml for MuJoCo, robot.srdf for MoveIt)';
+    $('detail-urdf').innerHTML = d.urdf ? `<a href="${d.urdf}">${d.urdf}</a>` : `<code>${dir}</code>`;
+    const buttons = $('detail-targets');
+    buttons.innerHTML = '';
+    [-1, ...D.problem.targets.keys()].forEach((t) => {
+      const b = document.createElement('button');
+      b.textContent = t < 0 ? 'all targets' : 'target ' + D.problem.targets[t].name;
+      b.addEventListener('click', () => { target = t; scene3d(); });
+      buttons.appendChild(b);
+    });
+    draw();
+    scene3d();
+    if (history.replaceState) history.replaceState(null, '', '#design-' + d.i);
+  }
+
+  // ---- 3-D view (three.js) -------------------------------------------------
+  let three = null;
+  function initThree() {
+    const host = $('detail-3d');
+    try {
+      const renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+      renderer.setSize(host.clientWidth || 560, 420);
+      renderer.setClearColor(0xf4f4f0);
+      host.appendChild(renderer.domElement);
+      const camera = new THREE.PerspectiveCamera(40, (host.clientWidth || 560) / 420, 0.001, 100);
+      camera.up.set(0, 0, 1);
+      const controls = new THREE.OrbitControls(camera, renderer.domElement);
+      const scene = new THREE.Scene();
+      scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+      const sun = new THREE.DirectionalLight(0xffffff, 0.6);
+      sun.position.set(1, -1, 2);
+      scene.add(sun);
+      three = {renderer: renderer, camera: camera, controls: controls, scene: scene, robot: null, frames: 0};
+      controls.addEventListener('change', render);
+    } catch (err) {
+      host.textContent = '3-D view unavailable: ' + err.message;
+      three = {failed: true};
+    }
+  }
+  function render() {
+    three.renderer.render(three.scene, three.camera);
+    three.frames += 1;
+  }
+  const vec = (p) => new THREE.Vector3(p[0], p[1], p[2]);
+  function rod(a, b, radius, colour, group) {
+    const A = vec(a), B = vec(b), len = A.distanceTo(B);
+    if (len < 1e-9) return;
+    const mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, len, 12),
+                                new THREE.MeshLambertMaterial({color: colour}));
+    mesh.position.copy(A.clone().add(B).multiplyScalar(0.5));
+    mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), B.clone().sub(A).normalize());
+    group.add(mesh);
+  }
+  function frame(p, R, size, group) {  // a target or end-effector frame: x red, y green, z blue
+    ['#d62728', '#2ca02c', '#1f77b4'].forEach((c, k) => {
+      rod(p, add(p, [R[k] * size, R[3 + k] * size, R[6 + k] * size]), size / 14, c, group);
+    });
+  }
+  function scene3d() {
+    if (!three) initThree();
+    if (three.failed) return;
+    const d = D.designs[selected];
+    if (three.robot) three.scene.remove(three.robot);
+    const group = new THREE.Group(), pts = [];
+    const note = $('detail-3d-note');
+    if (!d.q) {
+      note.textContent = 'The report holds the joint vectors of the representatives only (a large front): ' +
+                         '"rdopt export . --index ' + d.i + ' -o robot.xml" gives this design with its target poses.';
+    } else {
+      note.textContent = 'Drag to turn, wheel to zoom, right-drag to pan. Links in their module type\'s colour; ' +
+                         'target frames (x red, y green, z blue) where the end effector should be.';
+      const ts = target < 0 ? [...D.problem.targets.keys()] : [target];
+      for (const t of ts) {
+        const c = chain(d, d.q[t]);
+        for (const s of c.segments) { rod(s.a, s.b, s.slider ? 0.007 : 0.011, s.colour, group); pts.push(s.a, s.b); }
+        for (const j of c.joints) {
+          const m = new THREE.Mesh(j.kind === 'R' ? new THREE.SphereGeometry(0.018, 14, 10)
+                                                  : new THREE.BoxGeometry(0.03, 0.03, 0.03),
+                                   new THREE.MeshLambertMaterial({color: j.colour}));
+          m.position.copy(vec(j.p));
+          group.add(m);
+        }
+        const T = D.problem.targets[t];
+        frame(T.p, T.R, 0.05, group);
+        pts.push(T.p);
+      }
+    }
+    pts.push(D.problem.p_WB);
+    three.robot = group;
+    three.scene.add(group);
+    const bb = new THREE.Box3().setFromPoints(pts.map(vec)), centre = bb.getCenter(new THREE.Vector3());
+    const size = Math.max(0.2, bb.getSize(new THREE.Vector3()).length());
+    three.controls.target.copy(centre);
+    three.camera.position.copy(centre.clone().add(new THREE.Vector3(0.5, -0.7, 0.35).multiplyScalar(size)));
+    three.controls.update();
+    render();
+  }
+
+  // Rows of the designs table select too; a #design-N address opens that design.
+  document.querySelectorAll('#designs tbody tr').forEach((tr) => {
+    tr.addEventListener('click', () => { select(+tr.cells[0].textContent); $('explorer').scrollIntoView(); });
+  });
+  draw();
+  const m = /^#design-(\d+)$/.exec(location.hash);
+  if (m && +m[1] < D.designs.length) select(+m[1]);
+  window.rdoptReport = {data: D, select: select, chain: chain, view: () => Object.assign({}, view),
+                        frames: () => (three && !three.failed ? three.frames : 0)};
+  document.body.setAttribute('data-app-ready', '1');
+})();

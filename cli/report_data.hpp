@@ -1,0 +1,29 @@
+// The interactive report's data: the problem (root, chain axis, targets), the
+// catalog's module geometry (so the page draws any design by the same forward
+// kinematics as rdopt) and every design of the front, as one JSON text.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "problems/problem.hpp"
+#include "solver/front/result.hpp"
+
+namespace rdopt::cli {
+
+struct ReportDataOptions {
+  /// Most joint values the page carries; past it, only the representatives'
+  /// joint vectors are in (the page says so; rdopt export gives any design's).
+  std::size_t max_joint_values = 1500000;
+};
+
+/// The URDF file name of front.json's i-th design beside a report: d0042.urdf.
+std::string urdf_name(std::size_t i);
+
+/// `urdfs`: the urdf/ file names written beside the report.
+std::string report_data_json(const problems::Problem& problem, const solver::RunResult& front,
+                             const std::vector<std::size_t>& reps, const std::set<std::string>& urdfs,
+                             const ReportDataOptions& options = {});
+
+}  // namespace rdopt::cli

@@ -1,0 +1,151 @@
+// report.html in headless Chromium (puppeteer-core driving Debian's chromium)
+// with real mouse events: hovering a front point shows its numbers, clicking
+// it shows that design's numbers (checked against front.json), its 3-D view
+// renders and the page's forward kinematics puts the end effector where
+// front.json's position errors say; the filters hide points, the wheel zooms,
+// a table row selects its design; an interrupted run's report says so.
+//   node tests/cli/report_test.js RDOPT SOURCE_DIR   (NODE_PATH: puppeteer-core)
+'use strict';
+const assert = require('assert');
+const child = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+
+let puppeteer;
+try {
+  puppeteer = require('puppeteer-core');
+} catch (e) {
+  console.error('puppeteer-core is not installed: run scripts/bootstrap.sh (npm install into build/npm)');
+  process.exit(1);
+}
+
+const [rdopt, root] = process.argv.slice(2);
+const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'rdopt-report-'));
+const arm = path.join(root, 'problems', 'arm.yaml');
+
+function solve(out, extra) {
+  child.execFileSync(rdopt, ['solve', '--problem', arm, '--out', out, ...extra], {stdio: 'ignore'});
+}
+
+// A timed run stopped by SIGINT after its first snapshot: its report is the interrupted one.
+function interruptedRun(out) {
+  return new Promise((resolve, reject) => {
+    const p = child.spawn(rdopt, ['solve', '--problem', arm, '--out', out, '--time', '120', '--seed', '2'],
+                          {stdio: 'ignore'});
+    setTimeout(() => p.kill('SIGINT'), 4000);
+    p.on('exit', (code) => (code === 130 ? resolve() : reject(new Error('exit ' + code))));
+  });
+}
+
+async function open(browser, file) {
+  const page = await browser.newPage();
+  await page.setViewport({width: 1400, height: 1000});
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('file://' + file);
+  await page.waitForSelector('body[data-app-ready="1"]', {timeout: 30000});
+  assert.deepStrictEqual(errors, [], 'script errors');
+  return page;
+}
+
+// A design whose point is on top at its centre (a real click there hits it).
+async function clickable(page, front) {
+  const n = front.designs.length;
+  for (let step = 0; step < n; ++step) {
+    const k = (Math.floor(n / 2) + step) % n;
+    const at = await page.evaluate((k) => {
+      const c = document.querySelector(`#front-plot circle[data-i="${k}"]`);
+      const r = c.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;
+      return document.elementFromPoint(x, y) === c ? {x: x, y: y} : null;
+    }, k);
+    if (at) return {k: k, at: at};
+  }
+  throw new Error('no front point is clickable');
+}
+
+async function main() {
+  const run = path.join(scratch, 'run'), stopped = path.join(scratch, 'stopped');
+  solve(run, ['--structures', '12', '--workers', '2', '--seed', '3']);
+  await interruptedRun(stopped);
+  const front = JSON.parse(fs.readFileSync(path.join(run, 'front.json'), 'utf8'));
+  const browser = await puppeteer.launch({
+    executablePath: '/usr/bin/chromium', headless: true,
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-dev-shm-usage'],
+  });
+  try {
+    const page = await open(browser, path.join(run, 'report.html'));
+    assert.strictEqual(await page.$('#interrupted'), null, 'a complete run has no interruption banner');
+    const count = await page.$$eval('#front-plot circle.pt', (cs) => cs.length);
+    assert.strictEqual(count, front.designs.length, 'every design of the front is a point');
+
+    // Hover, then click, a design that is not necessarily a representative.
+    const {k, at} = await clickable(page, front);
+    const d = front.designs[k];
+    await page.mouse.move(at.x, at.y);
+    const tip = await page.$eval('#front-tip', (e) => (e.style.display === 'block' ? e.textContent : ''));
+    assert.ok(tip.includes('#' + k + ' ') && tip.includes('E_task ' + d.e_task.toFixed(6)), 'hover: ' + tip);
+    await page.mouse.click(at.x, at.y);
+    const shown = await page.evaluate(() => ({
+      title: document.getElementById('detail-title').textContent,
+      etask: document.getElementById('detail-etask').textContent,
+      edesign: document.getElementById('detail-edesign').textContent,
+      lengths: document.getElementById('detail-lengths').textContent,
+      errors: document.getElementById('detail-errors').innerText,
+    }));
+    assert.ok(shown.title.startsWith('Design #' + k) && shown.title.endsWith(d.modules), shown.title);
+    assert.strictEqual(shown.etask, d.e_task.toFixed(6));
+    assert.strictEqual(shown.edesign, d.e_design.toFixed(6));
+    assert.strictEqual(shown.lengths, d.lengths.map((l) => l.toFixed(4)).join(' '));
+    const targets = Array.isArray(d.targets) ? d.targets : [d.targets];
+    assert.strictEqual(shown.errors.trim(), targets.map((t, i) => `${i + 1}: ${t.error.toFixed(6)}`).join('\n'));
+
+    // The 3-D view rendered, and its kinematics reaches the targets as front.json says.
+    assert.ok(await page.evaluate(() => window.rdoptReport.frames()) > 0, 'the 3-D view rendered');
+    const gaps = await page.evaluate((k) => {
+      const R = window.rdoptReport, d = R.data.designs[k];
+      return d.q.map((q, t) => {
+        const p = R.chain(d, q).p, T = R.data.problem.targets[t].p;
+        return Math.hypot(p[0] - T[0], p[1] - T[1], p[2] - T[2]);
+      });
+    }, k);
+    targets.forEach((t, i) => assert.ok(Math.abs(gaps[i] - t.position_error) < 1e-4,
+                                        `target ${i + 1}: page ${gaps[i]} vs front.json ${t.position_error}`));
+    await page.click('#detail-targets button:nth-child(2)');  // one target pose
+    assert.ok(await page.evaluate(() => window.rdoptReport.frames()) > 1);
+
+    // Filter the design's DOF off and on; zoom with the wheel; reset.
+    const key = `input[data-key="dof:${d.dof}"]`;
+    await page.click(key);
+    assert.strictEqual(await page.$eval(`#front-plot circle[data-i="${k}"]`, (c) => c.style.display), 'none');
+    await page.click(key);
+    assert.strictEqual(await page.$eval(`#front-plot circle[data-i="${k}"]`, (c) => c.style.display), '');
+    const before = await page.evaluate(() => window.rdoptReport.view());
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.wheel({deltaY: -400});
+    const after = await page.evaluate(() => window.rdoptReport.view());
+    assert.ok(after.x1 - after.x0 < before.x1 - before.x0, 'the wheel zooms in');
+    await page.click('#front-reset');
+    assert.deepStrictEqual(await page.evaluate(() => window.rdoptReport.view()), before);
+
+    // A table row selects its design.
+    const row = await page.$('#designs tbody tr:last-child');
+    const index = Number(await row.$eval('td', (td) => td.textContent));
+    await row.click();
+    assert.ok((await page.$eval('#detail-title', (e) => e.textContent)).startsWith('Design #' + index));
+    await page.close();
+
+    const interrupted = await open(browser, path.join(stopped, 'report.html'));
+    const banner = await interrupted.$eval('#interrupted', (e) => e.textContent);
+    assert.ok(banner.includes('This run was interrupted') && banner.includes('rdopt solve --resume'), banner);
+  } finally {
+    await browser.close();
+  }
+  fs.rmSync(scratch, {recursive: true, force: true});
+  console.log('report: hover, click, 3-D view, filters, zoom, table and the interrupted banner checked');
+}
+
+main().catch((e) => {
+  console.error(e.stack || e.message);
+  process.exit(1);
+});
