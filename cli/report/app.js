@@ -288,9 +288,11 @@
     three.robot = group;
     three.scene.add(group);
     const bb = new THREE.Box3().setFromPoints(pts.map(vec)), centre = bb.getCenter(new THREE.Vector3());
-    const size = Math.max(0.2, bb.getSize(new THREE.Vector3()).length());
+    // The bounding sphere in view: at distance r / sin(fov / 2) it just fits.
+    const radius = Math.max(0.1, bb.getSize(new THREE.Vector3()).length() / 2);
+    const distance = 0.8 * radius / Math.sin(three.camera.fov * Math.PI / 360);
     three.controls.target.copy(centre);
-    three.camera.position.copy(centre.clone().add(new THREE.Vector3(0.5, -0.7, 0.35).multiplyScalar(size)));
+    three.camera.position.copy(centre.clone().add(new THREE.Vector3(0.55, -0.75, 0.38).normalize().multiplyScalar(distance)));
     three.controls.update();
     render();
   }
