@@ -35,6 +35,10 @@ slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
 # The catalog task end to end (a hybrid and a black-box run, ~280 s sanitized);
 # its catalog code runs sanitized in the model, problems and structure tests.
 slow+='|Cli\.ACatalogsTask'
+# Every representative of the paper's fronts through rdopt export and
+# mujoco-compile (~150 s sanitized); the writers run sanitized in export_tests,
+# rdopt export in CliExport.ExportWritesTheRunsUrdfOfADesign.
+slow+='|CliExport\.MujocoLoads'
 # Nor the two that assert a release build's wall time (a stopped worker does
 # not hold a 5-s run past 9 s; a 1,200-target black box ends near its 3 s):
 # sanitized, one evaluation can take longer than the margin.
