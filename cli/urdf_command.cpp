@@ -1,5 +1,6 @@
-// rdopt urdf: the URDF of a design.
+// rdopt urdf: the URDF (or MJCF) of a design given by its modules and lengths.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -17,6 +18,7 @@ struct UrdfArgs {
   std::string axis = "+z";
   std::string output;
   std::string name = "rdopt_robot";
+  std::string format;  // empty: from the output's extension
 };
 
 void run_urdf(const UrdfArgs& a) {
@@ -42,11 +44,13 @@ void run_urdf(const UrdfArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
+  const std::string ext = std::filesystem::path(a.output).extension().string();
+  const std::string format = !a.format.empty() ? a.format : (ext == ".xml" || ext == ".mjcf") ? "mjcf" : "urdf";
   model::ExportOptions o;
   o.robot_name = a.name;
-  const std::string xml = model::to_urdf(model::Chain(catalog, design, X_WB, axis), o);
-  write_file_atomic(a.output, xml);
-  std::printf("wrote %s: %s, %d joints, chain axis %s\n", a.output.c_str(),
+  const model::Chain chain(catalog, design, X_WB, axis);
+  write_file_atomic(a.output, format == "mjcf" ? model::to_mjcf(chain, {}, o) : model::to_urdf(chain, o));
+  std::printf("wrote %s (%s): %s, %d joints, chain axis %s\n", a.output.c_str(), format.c_str(),
               catalog->format(design.types).c_str(), catalog->joint_count(design.types),
               model::to_string(axis).c_str());
 }
@@ -55,17 +59,22 @@ void run_urdf(const UrdfArgs& a) {
 
 void add_urdf_command(CLI::App& app) {
   auto args = std::make_shared<UrdfArgs>();
-  CLI::App* cmd = app.add_subcommand("urdf", "Write the URDF of a design");
+  CLI::App* cmd = app.add_subcommand("urdf", "Write the URDF (or MuJoCo's MJCF) of a design");
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();
   cmd->add_option("--lengths", args->lengths, "Module lengths in metres, comma separated")->required();
   cmd->add_option("--problem", args->problem, "Take the root pose, chain axis and module count from this problem");
   cmd->add_option("--axis", args->axis, "Chain axis +z or -z (without --problem)")->capture_default_str();
   cmd->add_option("--name", args->name, "Robot name in the URDF")->capture_default_str();
+  cmd->add_option("--format", args->format, "urdf or mjcf (default: mjcf for a .xml or .mjcf output, else urdf)")
+      ->check(CLI::IsMember({"urdf", "mjcf"}));
   cmd->add_option("-o,--output", args->output, "Output file")->required();
   cmd->footer(
       "Example:\n"
       "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" \\\n"
-      "             --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.urdf\n");
+      "             --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.urdf\n"
+      "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" \\\n"
+      "             --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.xml     # MJCF\n"
+      "A run's designs, with their joint vectors as MJCF keyframes and SRDF states: rdopt export.\n");
   cmd->callback([args] { run_urdf(*args); });
 }
 

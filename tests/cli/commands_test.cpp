@@ -57,6 +57,17 @@ TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
   ASSERT_TRUE(fs::exists(urdf));
   const int status = std::system(("check_urdf " + urdf.string() + " >/dev/null 2>&1").c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "check_urdf rejected " << urdf;
+  // A .xml output (or --format mjcf) is MuJoCo's MJCF, which mujoco-compile takes (its output says so; it exits 0 either way).
+  const fs::path mjcf = scratch("robot.xml"), compiled = scratch("robot-compiled.xml");
+  fs::remove(compiled);
+  const CommandRun m = run_rdopt("urdf " + kArmA + " -o " + mjcf.string());
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.out.find("(mjcf)"), std::string::npos) << m.out;
+  EXPECT_NE(slurp(mjcf).find("<mujoco model=\"rdopt_robot\">"), std::string::npos);
+  const CommandRun c = run_rdopt("mujoco-compile " + mjcf.string() + " " + compiled.string() + " </dev/null",
+                                 RDOPT_SOURCE_DIR, false);
+  EXPECT_NE(c.out.find("Done"), std::string::npos) << c.out;
+  EXPECT_EQ(run_rdopt("urdf " + kArmA + " --format sdf -o " + mjcf.string()).code, 2);
 }
 
 TEST(Cli, HelpShowsARealExampleForEveryCommand) {
