@@ -224,14 +224,22 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
                "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
       }
     };
+    // The other targets: faint marks; past the panels' count, grey dots as
+    // one path of zero-length round-capped segments (a 729-target picture was
+    // 1.1 MB as a circle each).
+    std::string dots;
     for (std::size_t o = 0; o < T; ++o) {
       if (o == t) continue;
       if (all_shown) {
         mark(problem.targets[o], 0.05, 1.2, 0.35);
       } else {
         const Eigen::Vector2d c = P(problem.targets[o].X_WT.translation());
-        s.circle(c.x(), c.y(), 1.6, "#888");
+        dots += "M" + Svg::num(c.x()) + " " + Svg::num(c.y()) + "h0";
       }
+    }
+    if (!dots.empty()) {
+      s.raw("<path class=\"other-targets\" d=\"" + dots +
+            "\" fill=\"none\" stroke=\"#888\" stroke-width=\"3.2\" stroke-linecap=\"round\"/>\n");
     }
     mark(problem.targets[t], 0.07, 2.4, 1.0);
     // Links: root -> joint -> distal of every module, thick grey.

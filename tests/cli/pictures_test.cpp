@@ -41,6 +41,18 @@ TEST(Cli, DrawShowsAtMostSixteenPanels) {
   const std::vector<int> expect = {1, 4, 6, 9, 11, 14, 17, 19, 22, 24, 27, 30, 32, 35, 37, 40};  // round(1 + 39 k / 15)
   EXPECT_EQ(panels(s40), expect);
   EXPECT_NE(s40.find("16 of 40 targets shown"), std::string::npos);
+  // Each panel draws the 39 other targets as dots of one path.
+  std::size_t at = 0;
+  int paths = 0;
+  while ((at = s40.find("<path class=\"other-targets\" d=\"", at)) != std::string::npos) {
+    const std::size_t end = s40.find('"', s40.find("d=\"", at) + 3);
+    int dots = 0;
+    for (std::size_t i = at; i < end; ++i) dots += s40[i] == 'M';
+    EXPECT_EQ(dots, 39);
+    ++paths;
+    at = end;
+  }
+  EXPECT_EQ(paths, 16);
   ASSERT_EQ(run_rdopt("draw --problem problems/arm.yaml" + design + svg.string()).code, 0);
   const std::string s7 = slurp(svg);
   EXPECT_EQ(panels(s7), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
