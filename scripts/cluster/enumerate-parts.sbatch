@@ -1,7 +1,8 @@
 #!/bin/bash
 # A Slurm array job: an enumeration in N independent parts (`rdopt enumerate
 # --part K/N`), array task K running part K on one node's cores as local
-# workers, resumed where an earlier job of the same part stopped. No MPI:
+# workers, resumed where an earlier job of the same part stopped (a part
+# already complete is left alone, so the same array can be resubmitted). No MPI:
 # the parts share nothing until their fronts are merged, so they start and
 # finish whenever the scheduler finds nodes. The union of the parts' fronts
 # is the reference:
@@ -22,5 +23,12 @@ k=${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=1-$n ...}
 cd "${SLURM_SUBMIT_DIR:-.}"
 out=$prefix-part-$k-of-$n
 resume=()
-[ -f "$out/run.sqlite" ] && resume=(--resume)
+if [ -f "$out/run.sqlite" ]; then
+  # A part finished by an earlier job is left as it is (a resubmitted array reruns only the others).
+  if build/cli/rdopt show "$out" 2>/dev/null | grep -q "the run is complete"; then
+    echo "rdopt enumerate part $k/$n: $out is complete"
+    exit 0
+  fi
+  resume=(--resume)
+fi
 build/cli/rdopt enumerate --problem "$problem" --part "$k/$n" --out "$out" --workers "${SLURM_CPUS_ON_NODE:-0}" "${resume[@]}"
