@@ -1,5 +1,4 @@
 // MJCF: MuJoCo's model format (mujoco.readthedocs.io, "XML Reference").
-#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -34,13 +33,8 @@ class MjcfWriter {
         << "  <compiler angle=\"radian\"/>\n"
         << "  <default>\n    <geom contype=\"1\" conaffinity=\"0\"/>\n  </default>\n"
         << "  <asset>\n";
-    std::vector<std::string> materials;
-    for (int m = 0; m < chain_.num_modules(); ++m) {
-      const std::string name = material(m);
-      if (std::find(materials.begin(), materials.end(), name) != materials.end()) continue;
-      materials.push_back(name);
-      os_ << "    <material name=\"" << xml_escape(name) << "\" rgba=\""
-          << rgba_text(module_colour(chain_.catalog(), chain_.types()[m])) << "\"/>\n";
+    for (const RobotMaterial& m : robot_.materials) {
+      os_ << "    <material name=\"" << xml_escape(m.name) << "\" rgba=\"" << rgba_text(m.colour) << "\"/>\n";
     }
     os_ << "  </asset>\n  <worldbody>\n";
     for (std::size_t b = 1; b < robot_.bodies.size(); ++b) open_body(robot_.bodies[b], static_cast<int>(b) + 1);
@@ -62,8 +56,6 @@ class MjcfWriter {
   }
 
  private:
-  std::string material(int module) const { return "rdopt_" + chain_.catalog()[chain_.types()[module]].name; }
-
   void open_body(const RobotBody& b, int depth) {
     const std::string pad(2 * depth, ' ');
     os_ << pad << "<body name=\"" << b.name << "\" " << pose_attributes(b.X_PB.translation(), b.X_PB.linear()) << ">\n";
@@ -78,10 +70,10 @@ class MjcfWriter {
     }
     if (b.shape == RobotBody::Shape::kCylinder) {
       os_ << pad << "  <geom type=\"cylinder\" fromto=\"0 0 0 " << format_vector(b.segment) << "\" size=\""
-          << num(b.radius) << "\" material=\"" << xml_escape(material(b.module)) << "\"/>\n";
+          << num(b.radius) << "\" material=\"" << xml_escape(robot_.materials[b.material].name) << "\"/>\n";
     } else if (b.shape == RobotBody::Shape::kSphere) {
       os_ << pad << "  <geom type=\"sphere\" size=\"" << num(b.radius) << "\" material=\""
-          << xml_escape(material(b.module)) << "\"/>\n";
+          << xml_escape(robot_.materials[b.material].name) << "\"/>\n";
     }
     if (b.name == "ee_link") os_ << pad << "  <site name=\"ee\" size=\"" << num(0.5 * o_.robot.link_radius) << "\"/>\n";
   }

@@ -115,6 +115,7 @@ class Builder {
     };
     const std::string last = dof == 0 ? i + "_link" : spec.is_revolute(dof - 1) ? i + "_distal" : i + "_slider";
     const std::size_t first_body = model_.bodies.size();
+    const int material = material_of(chain_.types()[m]);
     add_body(dof == 0 ? last : link_before(0), joint_name, RobotBody::Joint::kFixed, origin, m);
     Segment g;
     int k = 0;
@@ -140,7 +141,18 @@ class Builder {
     }
     shape_link(model_.bodies.back(), g.p, spec, dof, l);
     spread_mass(spec, l, first_body);
+    for (std::size_t b = first_body; b < model_.bodies.size(); ++b) model_.bodies[b].material = material;
     return g.isometry();
+  }
+
+  // The index of a module type's material, added at its first use.
+  int material_of(ModuleType type) {
+    const std::string name = "rdopt_" + chain_.catalog()[type].name;
+    for (std::size_t i = 0; i < model_.materials.size(); ++i) {
+      if (model_.materials[i].name == name) return static_cast<int>(i);
+    }
+    model_.materials.push_back({name, module_colour(chain_.catalog(), type)});
+    return static_cast<int>(model_.materials.size()) - 1;
   }
 
   // The shape of a link ending at `to` (its frame), with `joints_before` of its

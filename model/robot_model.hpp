@@ -58,6 +58,7 @@ struct RobotBody {
   Interval limits{0.0, 0.0};                                ///< the joint's range
   int q_index = -1;  ///< the joint's entry in q; -1 when fixed
   int module = -1;   ///< the module the body belongs to; -1 for base_link and ee_link
+  int material = -1; ///< index into RobotModel::materials (its module type's); -1 for base_link and ee_link
 
   Shape shape = Shape::kNone;
   Eigen::Vector3d segment = Eigen::Vector3d::Zero();  ///< cylinder: from the frame origin to this point
@@ -73,8 +74,15 @@ struct RobotBody {
   Eigen::Vector3d principal_inertia() const;
 };
 
+/// A module type's look: "rdopt_<type name>" in its colour.
+struct RobotMaterial {
+  std::string name;
+  std::string colour;  ///< "#rrggbb"
+};
+
 struct RobotModel {
   std::vector<RobotBody> bodies;  ///< base_link first, every body after its parent, ee_link last
+  std::vector<RobotMaterial> materials;  ///< one per module type of the chain, in order of first use
 
   /// The body's index by name; -1 if none.
   int find(const std::string& name) const;

@@ -1,6 +1,5 @@
 #include "model/urdf.hpp"
 
-#include <algorithm>
 #include <sstream>
 
 #include "model/format.hpp"
@@ -17,11 +16,7 @@ std::string origin(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   return "<origin xyz=\"" + format_vector(p) + "\" rpy=\"" + format_vector(rpy) + "\"/>";
 }
 
-std::string material_name(const Chain& chain, int module) {
-  return "rdopt_" + chain.catalog()[chain.types()[module]].name;
-}
-
-void write_link(std::ostream& os, const Chain& chain, const RobotBody& b) {
+void write_link(std::ostream& os, const RobotModel& robot, const RobotBody& b) {
   if (b.shape == RobotBody::Shape::kNone) {
     os << "  <link name=\"" << b.name << "\"/>\n";
     return;
@@ -34,7 +29,7 @@ void write_link(std::ostream& os, const Chain& chain, const RobotBody& b) {
   const Eigen::Vector3d I = b.principal_inertia();
   os << "  <link name=\"" << b.name << "\">\n"
      << "    <visual>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n"
-     << "      <material name=\"" << xml_escape(material_name(chain, b.module)) << "\"/>\n    </visual>\n"
+     << "      <material name=\"" << xml_escape(robot.materials[b.material].name) << "\"/>\n    </visual>\n"
      << "    <collision>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n    </collision>\n"
      << "    <inertial>\n      " << at << "\n      <mass value=\"" << num(b.mass) << "\"/>\n"
      << "      <inertia ixx=\"" << num(I.x()) << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << num(I.y()) << "\" iyz=\"0\" izz=\""
@@ -67,16 +62,11 @@ std::string to_urdf(const Chain& chain, const ExportOptions& options) {
   for (double l : chain.lengths()) os << ' ' << num(l);
   os << ", chain axis " << to_string(chain.axis()) << " -->\n";
   os << "<robot name=\"" << xml_escape(options.robot_name) << "\">\n";
-  std::vector<std::string> materials;
-  for (int m = 0; m < chain.num_modules(); ++m) {
-    const std::string name = material_name(chain, m);
-    if (std::find(materials.begin(), materials.end(), name) != materials.end()) continue;
-    materials.push_back(name);
-    os << "  <material name=\"" << xml_escape(name) << "\"><color rgba=\""
-       << rgba_text(module_colour(chain.catalog(), chain.types()[m])) << "\"/></material>\n";
+  for (const RobotMaterial& m : robot.materials) {
+    os << "  <material name=\"" << xml_escape(m.name) << "\"><color rgba=\"" << rgba_text(m.colour) << "\"/></material>\n";
   }
   for (const RobotBody& b : robot.bodies) {
-    write_link(os, chain, b);
+    write_link(os, robot, b);
     if (b.parent >= 0) write_joint(os, robot.bodies[b.parent], b, options.robot);
   }
   os << "</robot>\n";

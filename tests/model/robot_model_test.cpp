@@ -71,6 +71,12 @@ TEST(RobotModel, AJointWithoutExtentGetsAHousingSphere) {
   EXPECT_DOUBLE_EQ(distal.principal_inertia().x(), 0.2 * (3 * 0.015 * 0.015 + 0.01) / 12);
   EXPECT_DOUBLE_EQ(distal.principal_inertia().z(), 0.2 * 0.015 * 0.015 / 2);
   EXPECT_EQ(robot.find("nothing"), -1);
+  // One material per module type in order of first use, the catalog's colour (problems/modules/paper.yaml).
+  ASSERT_EQ(robot.materials.size(), 2u);
+  EXPECT_EQ(robot.materials[0].name, "rdopt_O");
+  EXPECT_EQ(robot.materials[0].colour, "#8e44ad");
+  EXPECT_EQ(robot.materials[cross.material].name, "rdopt_O");
+  EXPECT_EQ(robot.materials[robot.bodies[robot.find("m2_link")].material].name, "rdopt_F");
 }
 
 TEST(RobotModel, ACatalogMassIsSpreadOverTheModulesBodiesHousingIncluded) {
