@@ -223,7 +223,8 @@ class HybridSearch {
 
   // Every canonical structure with lo..hi joint variables (at most
   // prescreen_max_dof, fewer on long chains), screened at lengths scaled to
-  // 0.8, 1.15 and 1.5 times the farthest target's distance; the unsolved ones
+  // 0.8, 1.15 and 1.5 times the farthest target's distance (up to
+  // prescreen_relative_max_dof also at the nearest solved relative's); the unsolved ones
   // wait in prescreened_ (and those a deadline left unscreened are screened
   // by the next generations).
   void prescreen(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
@@ -310,7 +311,8 @@ class HybridSearch {
   }
 
   // A bred child is screened at its relative's lengths and at lengths scaled
-  // to the targets; a pre-screened structure at three scales.
+  // to the targets; a pre-screened structure at three scales (and, on the
+  // small levels, at its relative's lengths too).
   std::vector<std::vector<double>> bred_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
     for (const Solution& w : known_.warm_starts(s, true)) L.push_back(w.lengths);
@@ -319,6 +321,9 @@ class HybridSearch {
   }
   std::vector<std::vector<double>> prescreen_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
+    if (s.dof() <= o_.prescreen_relative_max_dof) {
+      for (const Solution& w : known_.warm_starts(s, false)) L.push_back(w.lengths);
+    }
     for (double scale : {0.8, 1.15, 1.5}) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
     return L;
   }
@@ -429,6 +434,7 @@ void HybridOptions::validate() const {
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
   require(prescreen_starts >= 0, "prescreen_starts must not be negative");
   require(prescreen_rescreen >= 0, "prescreen_rescreen must not be negative");
+  require(prescreen_relative_max_dof >= 0, "prescreen_relative_max_dof must not be negative");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(probe_jobs >= 0, "probe_jobs must not be negative");
   require(probe_min_width > 0, "probe_min_width must be > 0");

@@ -19,8 +19,8 @@
 //    closest to the front (additive epsilon) get the structure solve;
 //  - pre-screening: from the second generation on, every canonical structure
 //    with 2..prescreen_max_dof joint variables is screened once (IK at
-//    lengths scaled to the targets), one DOF level per generation; the
-//    unsolved ones compete with each
+//    lengths scaled to the targets, and on the small levels at its
+//    relative's), one DOF level per generation; the unsolved ones compete with each
 //    generation's bred children for at most half of the structure solves, by the
 //    same measure;
 //  - polishing: the most accurate front point of each structure on the front
@@ -80,6 +80,12 @@ struct HybridOptions {
   /// Then the best this many of each DOF level are screened again with
   /// ik.max_starts (when prescreen_starts is below it).
   int prescreen_rescreen = 16;
+  /// Pre-screened structures of at most this many joint variables are also
+  /// screened at their nearest solved relative's lengths (the bred
+  /// children's first screen point): the uniform scales can rank a
+  /// structure far from its own optimum. Larger levels (the servo catalog's
+  /// 4-DOF one: 4,131 structures) would wait longer for their solves.
+  int prescreen_relative_max_dof = 3;
   /// Gap-filling rounds after the structure budget is spent (or every
   /// structure is solved), while time remains.
   int final_fill_rounds = 4;
