@@ -28,6 +28,7 @@ struct EnumerateArgs {
   bool resume = false;
   bool fast = false;
   int batch = 32;
+  bool no_spares = false;
   int fill_rounds = 50;
   bool mpi = false;  // the workers are the MPI job's other ranks
   std::string part;  // "K/N": part K (1-based) of N; empty: the whole enumeration
@@ -110,6 +111,7 @@ void run_enumerate(const EnumerateArgs& a) {
   o.part = a.part_index;
   o.parts = a.parts;
   o.batch = a.batch;
+  o.spares = !a.no_spares;
   o.fill_rounds = a.fill_rounds;
   if (a.fast) {
     o.solve = solver::HybridOptions{}.solve;
@@ -164,6 +166,10 @@ void run_enumerate(const EnumerateArgs& a) {
   if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
   std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or outside the reference box)\n",
               r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
+  if (r.spares_run > 0) {
+    std::printf("spares       %lld structures solved ahead by otherwise idle workers, %lld of them used\n", r.spares_run,
+                r.spares_used);
+  }
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");
   std::printf("gap filling  %d rounds (of at most %d), %zu front structures polished", r.fill_rounds, o.fill_rounds,
@@ -195,6 +201,8 @@ void add_enumerate_command(CLI::App& app) {
                   "is the reference (bench/merge_fronts.py)");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
   cmd->add_option("--batch", args->batch, "Structures per batch (on more than 8 workers give 4 per worker, or workers idle)")->capture_default_str();
+  cmd->add_flag("--no-spares", args->no_spares,
+                "Idle workers wait for a batch's slowest structure instead of solving the next batch's ahead (same front)");
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"

@@ -1,5 +1,6 @@
 #include "solver/parallel/job_runner.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "solver/parallel/jobs.hpp"
@@ -14,23 +15,46 @@ JobRunner::JobRunner(const problems::Problem& problem, int workers, EvaluationSt
       pool_(pool ? pool : own_.get()),
       store_(store) {}
 
-std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at) {
-  if (store_ == nullptr) return pool_->run(jobs, stop_at);
-  std::vector<std::string> replies(jobs.size()), keys(jobs.size()), todo;
+std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                                        const std::vector<std::string>& spares) {
+  std::vector<std::string> replies(jobs.size()), todo, keys;  // keys: of todo's jobs
   std::vector<std::size_t> where;
+  const std::map<std::string, std::string> ahead = std::move(ahead_);  // only the last batch's spares are kept
+  ahead_.clear();
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    keys[i] = job_key(jobs[i]);
-    if (auto stored = store_->find(keys[i])) {
+    std::string key = job_key(jobs[i]);
+    if (const auto a = ahead.find(key); a != ahead.end()) {
+      replies[i] = a->second;
+      if (store_ != nullptr) store_->store({{key, replies[i]}});
+      ++spares_used_;
+    } else if (auto stored = store_ != nullptr ? store_->find(key) : std::nullopt) {
       replies[i] = std::move(*stored);
       ++from_store_;
     } else {
       todo.push_back(jobs[i]);
+      keys.push_back(std::move(key));
       where.push_back(i);
     }
   }
-  const std::vector<std::string> computed =
-      pool_->run(todo, stop_at, [&](std::size_t k, const std::string& reply) { store_->store({{keys[where[k]], reply}}); });
-  for (std::size_t k = 0; k < where.size(); ++k) replies[where[k]] = computed[k];
+  const std::size_t required = todo.size();
+  for (const std::string& job : spares) {
+    std::string key = job_key(job);
+    if (std::find(keys.begin(), keys.end(), key) != keys.end() || (store_ != nullptr && store_->find(key))) continue;
+    todo.push_back(job);
+    keys.push_back(std::move(key));
+  }
+  const std::vector<std::string> computed = pool_->run(
+      todo, stop_at,
+      [&](std::size_t k, const std::string& reply) {
+        if (k >= required) {
+          ahead_[keys[k]] = reply;
+          ++spares_run_;
+        } else if (store_ != nullptr) {
+          store_->store({{keys[k], reply}});
+        }
+      },
+      required);
+  for (std::size_t k = 0; k < required; ++k) replies[where[k]] = computed[k];
   return replies;
 }
 

@@ -4,8 +4,15 @@
 // under their keys (job_key: the job without its time limits). Each new reply
 // is stored as it arrives, so a run killed mid-batch (or whose MPI job ends
 // with a dead rank) keeps every reply it received.
+//
+// Spares: a batch may name the jobs the next batch will probably hold; the
+// workers that would wait for the batch's last long job run them instead
+// (WorkerPool::run), and the next batch takes their replies for the jobs it
+// does hold (a job's reply depends on the job alone, so the results are
+// those of a run without spares; mispredicted spares are wasted work only).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,16 +37,24 @@ class JobRunner {
   int workers() const { return pool_->size(); }
   /// The replies, in job order. Past `stop_at` the running jobs are abandoned
   /// and PoolStopped is thrown (the replies received so far are stored).
+  /// `spares`: the next batch's likely jobs, run by otherwise idle workers.
   std::vector<std::string> run(const std::vector<std::string>& jobs,
-                               std::optional<Clock::time_point> stop_at = std::nullopt);
+                               std::optional<Clock::time_point> stop_at = std::nullopt,
+                               const std::vector<std::string>& spares = {});
   /// Replies taken from the store so far.
   long long from_store() const { return from_store_; }
+  /// Spares run so far, and those of them a later batch used.
+  long long spares_run() const { return spares_run_; }
+  long long spares_used() const { return spares_used_; }
 
  private:
   std::unique_ptr<ProcessPool> own_;  // when no pool was given
   WorkerPool* pool_;
   EvaluationStore* store_;
   long long from_store_ = 0;
+  long long spares_run_ = 0;
+  long long spares_used_ = 0;
+  std::map<std::string, std::string> ahead_;  // the last batch's spares' replies, by job key
 };
 
 }  // namespace rdopt::solver

@@ -113,25 +113,27 @@ void MpiPool::start(const std::string& setup) {
 }
 
 std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
-                                      const OnReply& on_reply) {
+                                      const OnReply& on_reply, std::size_t required) {
   if (closed_) throw std::runtime_error("MpiPool: stopped; it takes no more jobs");
+  required = std::min(required, jobs.size());
   std::vector<std::string> results(jobs.size());
   std::vector<std::size_t> running(busy_.size(), 0);
   std::vector<Clock::time_point> since(busy_.size());
   const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
-  std::size_t next = 0, done = 0;
+  std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size()) return;
+    if (next >= jobs.size() || (next >= required && required_done == required)) return;  // spares only beside a required job
     send(jobs[next], static_cast<int>(w) + 1, kJob);
     ++stats_.messages;
     stats_.bytes += static_cast<long long>(jobs[next].size());
     busy_[w] = true;
     running[w] = next++;
     since[w] = Clock::now();
+    ++active;
   };
   for (std::size_t w = 0; w < busy_.size(); ++w) dispatch(w);
   std::string error;
-  while (done < jobs.size()) {
+  while (required_done < required || active > 0) {
     // Wait at most until the stop time or the first worker's silence limit.
     Clock::time_point wake = Clock::now() + std::chrono::hours(1);
     if (stop_at) wake = std::min(wake, *stop_at);
@@ -160,8 +162,9 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
     ++stats_.messages;
     stats_.bytes += static_cast<long long>(reply.size());
     busy_[w] = false;
-    ++done;
+    --active;
     const std::size_t job = running[w];
+    if (job < required) ++required_done;
     if (trace_) {
       const auto at = [&](Clock::time_point t) { return std::chrono::duration<double>(t - started_).count(); };
       std::fprintf(trace_, "%lld,%zu,%d,%zu,%.6f,%.6f,%zu,%zu\n", batches_, job,
@@ -170,7 +173,8 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
     }
     results[job] = reply.empty() ? std::string() : reply.substr(1);
     if (reply.empty() || reply[0] != '\1') {
-      if (error.empty()) error = reply.empty() ? std::string("an empty reply") : results[job];
+      if (job < required && error.empty()) error = reply.empty() ? std::string("an empty reply") : results[job];
+      if (job >= required) results[job].clear();
     } else if (on_reply) {
       on_reply(job, results[job]);
     }

@@ -67,7 +67,7 @@ class MpiPool final : public WorkerPool {
   int size() const override { return session_.size() - 1; }
   std::vector<std::string> run(const std::vector<std::string>& jobs,
                                std::optional<Clock::time_point> stop_at = std::nullopt,
-                               const OnReply& on_reply = nullptr) override;
+                               const OnReply& on_reply = nullptr, std::size_t required = kAllRequired) override;
   const Stats& stats() const { return stats_; }
   /// From now on one line per job to `file` (kept open by the caller):
   /// batch, job, kind (its first byte), rank, sent and replied [s since the

@@ -144,9 +144,10 @@ void ProcessPool::release() {
   children_.clear();
 }
 
-std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& jobs, const OnReply& on_reply) {
+std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& jobs, const OnReply& on_reply,
+                                               std::size_t required) {
   std::vector<std::string> results(jobs.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(required, jobs.size()); ++i) {  // one worker never waits: no spares
     results[i] = work_(jobs[i]);
     if (on_reply) on_reply(i, results[i]);
   }
@@ -154,8 +155,10 @@ std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& j
 }
 
 std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
-                                          std::optional<Clock::time_point> stop_at, const OnReply& on_reply) {
-  if (workers_ < 2) return run_here(jobs, on_reply);
+                                          std::optional<Clock::time_point> stop_at, const OnReply& on_reply,
+                                          std::size_t required) {
+  if (workers_ < 2) return run_here(jobs, on_reply, required);
+  required = std::min(required, jobs.size());
   std::vector<std::string> results(jobs.size());
   if (children_.empty()) throw std::runtime_error("ProcessPool: its workers were killed");
   std::vector<long long> running(children_.size(), -1);
@@ -178,18 +181,19 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
     if (stop_at && Clock::now() >= *stop_at) throw stop();
     throw hung(w);
   };
-  std::size_t next = 0, done = 0;
+  std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size()) return;
+    if (next >= jobs.size() || (next >= required && required_done == required)) return;  // spares only beside a required job
     since[w] = Clock::now();
     const Io sent = send(children_[w].to_child, jobs[next], until(since[w] + silence));
     if (sent == Io::kTimedOut) timed_out(w);
     if (sent == Io::kClosed) throw std::runtime_error("ProcessPool: a worker died");
     running[w] = static_cast<long long>(next++);
+    ++active;
   };
   for (std::size_t w = 0; w < children_.size(); ++w) dispatch(w);
   std::string error;
-  while (done < jobs.size()) {
+  while (required_done < required || active > 0) {
     // Wait at most until the stop time or the first worker's silence limit.
     const Clock::time_point now = Clock::now();
     if (stop_at && now >= *stop_at) throw stop();
@@ -220,12 +224,14 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
       const auto job = static_cast<std::size_t>(running[w]);
       results[job] = reply.substr(1);
       if (reply[0] != '\1') {
-        if (error.empty()) error = results[job];
+        if (job < required && error.empty()) error = results[job];
+        if (job >= required) results[job].clear();
       } else if (on_reply) {
         on_reply(job, results[job]);
       }
       running[w] = -1;
-      ++done;
+      --active;
+      if (job < required) ++required_done;
       dispatch(w);
     }
   }

@@ -42,7 +42,7 @@ class ProcessPool final : public WorkerPool {
   /// workers left (the running jobs' workers were killed).
   std::vector<std::string> run(const std::vector<std::string>& jobs,
                                std::optional<Clock::time_point> stop_at = std::nullopt,
-                               const OnReply& on_reply = nullptr) override;
+                               const OnReply& on_reply = nullptr, std::size_t required = kAllRequired) override;
 
  private:
   struct Worker {
@@ -50,7 +50,8 @@ class ProcessPool final : public WorkerPool {
     int to_child = -1;
     int from_child = -1;
   };
-  std::vector<std::string> run_here(const std::vector<std::string>& jobs, const OnReply& on_reply);  // one worker
+  std::vector<std::string> run_here(const std::vector<std::string>& jobs, const OnReply& on_reply,
+                                    std::size_t required);  // one worker
   void release();  // EOF to every worker, then reap them
   void kill_all();  // SIGKILL to every worker, then reap them
   int workers_;

@@ -85,14 +85,12 @@ class Enumeration {
         ++out_.pruned;
         continue;
       }
-      StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
-      job.options.seed = mix_seed(o_.seed, stable_hash(job.canonical));
       batch.push_back(&s);
-      jobs.push_back(encode(job));
+      jobs.push_back(structure_job(s));
     }
     if (batch.empty()) return true;
     const long long stored_before = runner_.from_store();
-    const std::vector<std::string> replies = runner_.run(jobs);
+    const std::vector<std::string> replies = runner_.run(jobs, std::nullopt, likely_next_batch());
     const auto resumed = static_cast<std::size_t>(runner_.from_store() - stored_before);
     out_.resumed += resumed;
     out_.solved += batch.size() - resumed;
@@ -101,6 +99,23 @@ class Enumeration {
       known_.add_structure(key, decode_front(replies[k], problem_, *batch[k]), batch_no_, elapsed(), out_.search);
     }
     return finish_batch();
+  }
+
+  std::string structure_job(const CanonicalStructure& s) const {
+    StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
+    job.options.seed = mix_seed(o_.seed, stable_hash(job.canonical));
+    return encode(job);
+  }
+
+  // The next batch as the front before this one's results would make it: its
+  // jobs differ only where this batch's results prune a structure or give it
+  // a nearer relative to start from.
+  std::vector<std::string> likely_next_batch() const {
+    std::vector<std::string> jobs;
+    for (std::size_t i = next_; o_.spares && i < all_.size() && jobs.size() < static_cast<std::size_t>(o_.batch); ++i) {
+      if (!known_.dominated_by_bound(all_[i])) jobs.push_back(structure_job(all_[i]));
+    }
+    return jobs;
   }
 
   // Gap fills on the front's structures and the polish of every front
@@ -151,6 +166,8 @@ class Enumeration {
     out_.search.archive = known_.front();
     out_.search.evaluations = static_cast<long long>(out_.search.structures.size());
     out_.search.from_store = runner_.from_store();
+    out_.spares_run = runner_.spares_run();
+    out_.spares_used = runner_.spares_used();
     out_.search.wall_time_s = elapsed();
   }
 

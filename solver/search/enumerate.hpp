@@ -33,6 +33,10 @@ StructureSolveOptions thorough_polish_options();
 struct EnumerateOptions {
   int workers = 2;
   int batch = 32;             ///< structures per batch
+  /// While a batch's last jobs run, idle workers solve the structures the
+  /// next batch will probably hold (JobRunner's spares): the same results,
+  /// less waiting for a batch's slowest structure.
+  bool spares = true;
   int fill_rounds = 50;       ///< gap-filling rounds at the end, at most (they stop when no gap is left)
   int fill_jobs = 24;         ///< structures re-solved per gap-filling round
   StructureSolveOptions solve = thorough_solve_options();
@@ -72,6 +76,8 @@ struct EnumerationResult {
   std::size_t fills_resumed = 0;  ///< gap-filling jobs taken from the store
   std::size_t pruned = 0;         ///< dominated by the bound, not solved
   std::size_t polished = 0;       ///< front structures re-solved at unlimited length (plan_polish)
+  long long spares_run = 0;       ///< structure jobs solved ahead by idle workers
+  long long spares_used = 0;      ///< of them, those a later batch held
   int fill_rounds = 0;            ///< gap-filling rounds run
   bool complete = false;          ///< every structure solved or pruned, gaps filled
 };

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -203,6 +204,53 @@ TEST(ProcessPool, WorkersDieWithTheirParent) {
   EXPECT_LT(seconds_since(t0), 1.0);
   ::close(ready[0]);
   ::close(ready[1]);
+}
+
+// Spares (jobs from index `required` on) run on a worker that would wait
+// while a required job still runs. The required job here waits until a
+// flag file exists, which on_reply creates once every spare has replied:
+// it returns "1" only if all spares ran beside it. A failed spare is no
+// error; spares never start without a required job running; one worker
+// (in process) runs none.
+TEST(ProcessPool, SparesRunOnlyBesideARequiredJobAndTheirFailuresAreNoErrors) {
+  const std::string flag = ::testing::TempDir() + "rdopt_spares_flag_" + std::to_string(::getpid());
+  std::remove(flag.c_str());
+  auto work = [flag](const std::string& job) {
+    if (ByteReader(job).f64() != 1000) return square(job);
+    bool seen = false;
+    for (int i = 0; i < 2000 && !seen; ++i) {  // at most 20 s
+      seen = std::ifstream(flag).good();
+      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ByteWriter w;
+    w.f64(seen ? 1 : 0);
+    return w.bytes();
+  };
+  ProcessPool pool(2, work);
+  const std::vector<std::string> jobs = {job_of(1000), job_of(2), job_of(-1), job_of(3), job_of(4)};
+  std::set<std::size_t> replied;
+  const auto on_reply = [&](std::size_t job, const std::string&) {
+    replied.insert(job);
+    if (replied == std::set<std::size_t>{1, 3, 4}) std::ofstream(flag) << "go";
+  };
+  const std::vector<std::string> r = pool.run(jobs, std::nullopt, on_reply, 1);
+  std::remove(flag.c_str());
+  ASSERT_EQ(r.size(), jobs.size());
+  EXPECT_EQ(ByteReader(r[0]).f64(), 1.0) << "the spares did not all run beside the required job";
+  EXPECT_EQ(ByteReader(r[1]).f64(), 4.0);
+  EXPECT_TRUE(r[2].empty());  // the failed spare
+  EXPECT_EQ(ByteReader(r[3]).f64(), 9.0);
+  EXPECT_EQ(ByteReader(r[4]).f64(), 16.0);
+
+  replied.clear();
+  const std::vector<std::string> none = pool.run({job_of(2), job_of(3)}, std::nullopt, on_reply, 0);
+  EXPECT_TRUE(none[0].empty() && none[1].empty());
+  EXPECT_TRUE(replied.empty());
+
+  ProcessPool inline_pool(1, square);
+  const std::vector<std::string> one = inline_pool.run({job_of(2), job_of(3)}, std::nullopt, nullptr, 1);
+  EXPECT_EQ(ByteReader(one[0]).f64(), 4.0);
+  EXPECT_TRUE(one[1].empty());
 }
 
 }  // namespace

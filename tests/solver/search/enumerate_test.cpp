@@ -9,6 +9,8 @@
 #include <string>
 
 #include "solver/front/search_result.hpp"
+#include "solver/parallel/jobs.hpp"
+#include "solver/parallel/process_pool.hpp"
 #include "solver/core/structure.hpp"
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
@@ -46,6 +48,68 @@ TEST(Enumerate, TheFirstFillRoundPolishesEveryFrontStructureThatMissesATarget) {
   EXPECT_EQ(filled.polished, missing);
   EXPECT_EQ(filled.solved, bare.solved);
   EXPECT_GE(filled.search.archive.hypervolume(p.reference_point), bare.search.archive.hypervolume(p.reference_point));
+}
+
+// A pool that runs every spare a batch offers (as if every batch ended on a
+// long job), beside the ones it must run.
+class EverySpareRuns final : public WorkerPool {
+ public:
+  explicit EverySpareRuns(const problems::Problem& p)
+      : inner_(2, [&p](const std::string& job) { return run_job(p, job); }) {}
+  int size() const override { return inner_.size(); }
+  std::vector<std::string> run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                               const OnReply& on_reply, std::size_t required) override {
+    spares += static_cast<long long>(jobs.size() - std::min(required, jobs.size()));
+    return inner_.run(jobs, stop_at, on_reply);
+  }
+  long long spares = 0;
+
+ private:
+  ProcessPool inner_;
+};
+
+// Spares change when structures are solved, never what is solved: with every
+// spare run, and with none, the same structures are solved and pruned, the
+// store holds the same jobs and the front is the same; the spares of one
+// batch are used by the next where its front left the jobs unchanged.
+TEST(Enumerate, SparesSolvedAheadLeaveTheFrontAndTheStoreAsWithout) {
+  const problems::Problem p = testing::two_module_problem();
+  EnumerateOptions o;
+  o.workers = 2;
+  o.batch = 4;  // several batches on 2 modules' structures
+  o.fill_rounds = 2;
+  o.spares = false;
+  testing::MapStore plain_store;
+  o.store = &plain_store;
+  const EnumerationResult plain = enumerate_structures(p, o);
+  ASSERT_TRUE(plain.complete);
+  EXPECT_EQ(plain.spares_run, 0);
+
+  o.spares = true;
+  EverySpareRuns pool(p);
+  o.pool = &pool;
+  testing::MapStore store;
+  o.store = &store;
+  const EnumerationResult ahead = enumerate_structures(p, o);
+  ASSERT_TRUE(ahead.complete);
+  EXPECT_GT(pool.spares, 0);
+  EXPECT_EQ(ahead.spares_run, pool.spares);
+  EXPECT_GT(ahead.spares_used, 0);
+  EXPECT_LE(ahead.spares_used, ahead.spares_run);
+  EXPECT_EQ(ahead.solved, plain.solved);
+  EXPECT_EQ(ahead.pruned, plain.pruned);
+  EXPECT_EQ(ahead.resumed, 0u);
+  std::set<std::string> keys, plain_keys;
+  for (const auto& [key, reply] : store.rows) keys.insert(key);
+  for (const auto& [key, reply] : plain_store.rows) plain_keys.insert(key);
+  EXPECT_EQ(keys, plain_keys);
+  const auto& a = plain.search.archive.entries();
+  const auto& b = ahead.search.archive.entries();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].point, b[i].point) << i;
+    EXPECT_EQ(a[i].value.design.lengths, b[i].value.design.lengths) << i;
+  }
 }
 
 // A run stopped after its second gap-filling round, resumed from its store,
