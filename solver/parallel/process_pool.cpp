@@ -154,6 +154,13 @@ std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& j
   return results;
 }
 
+WorkerHung ProcessPool::hung_worker(std::size_t w) {
+  const std::string what = "a worker (process " + std::to_string(children_[w].pid) + ") was silent for " +
+                           std::to_string(static_cast<long long>(silence_limit_s_)) + " s on one job; killed it";
+  kill_all();
+  return WorkerHung(what);
+}
+
 std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
                                           std::optional<Clock::time_point> stop_at, const OnReply& on_reply,
                                           std::size_t required) {
@@ -164,12 +171,6 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   std::vector<long long> running(children_.size(), -1);
   std::vector<Clock::time_point> since(children_.size());
   const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
-  auto hung = [&](std::size_t w) {
-    const std::string what = "a worker (process " + std::to_string(children_[w].pid) + ") was silent for " +
-                             std::to_string(static_cast<long long>(silence_limit_s_)) + " s on one job; killed it";
-    kill_all();
-    return WorkerHung(what);
-  };
   // A transfer waits until the worker's silence limit or the stop time,
   // whichever is first (a stopped worker's pipe fills up on a large job).
   auto until = [&](Clock::time_point limit) { return stop_at ? std::min(limit, *stop_at) : limit; };
@@ -179,7 +180,7 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   };
   auto timed_out = [&](std::size_t w) {
     if (stop_at && Clock::now() >= *stop_at) throw stop();
-    throw hung(w);
+    throw hung_worker(w);
   };
   std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
@@ -200,7 +201,7 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
     Clock::time_point wake = stop_at.value_or(now + std::chrono::hours(1));
     for (std::size_t w = 0; w < children_.size(); ++w) {
       if (running[w] < 0) continue;
-      if (now - since[w] >= silence) throw hung(w);
+      if (now - since[w] >= silence) throw hung_worker(w);
       wake = std::min(wake, since[w] + silence);
     }
     const double wait_ms = std::chrono::duration<double, std::milli>(wake - now).count();
