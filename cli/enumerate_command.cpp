@@ -128,9 +128,12 @@ void run_enumerate(const EnumerateArgs& a) {
   o.store = &evaluations;
   ProgressPrinter progress(0.5, 30.0);
   o.on_progress = [&](const solver::SearchProgress& p) {
-    char line[160];
-    std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld  front %zu  HV %.4f", p.elapsed_s, p.trials,
-                  p.max_trials, p.front_size, p.hypervolume);
+    // A resumed run replays its stored structures first: say so, or a slow log looks like a run solving anew.
+    const long long stored = p.state != nullptr ? p.state->from_store : 0;
+    const std::string from_store = stored > 0 ? " (" + std::to_string(stored) + " from the store)" : "";
+    char line[200];
+    std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld%s  front %zu  HV %.4f", p.elapsed_s, p.trials,
+                  p.max_trials, from_store.c_str(), p.front_size, p.hypervolume);
     progress.update(p.elapsed_s, line);
     return !StopOnSignal::requested();
   };
