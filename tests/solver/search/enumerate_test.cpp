@@ -19,6 +19,23 @@ namespace rdopt::solver {
 namespace {
 using namespace rdopt::testing;
 
+std::set<std::string> keys_of(const testing::MapStore& store) {
+  std::set<std::string> keys;
+  for (const auto& [key, reply] : store.rows) keys.insert(key);
+  return keys;
+}
+
+// The same front points, in the same order, from the same lengths.
+void expect_same_front(const EnumerationResult& x, const EnumerationResult& y) {
+  const auto& a = x.search.archive.entries();
+  const auto& b = y.search.archive.entries();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].point, b[i].point) << i;
+    EXPECT_EQ(a[i].value.design.lengths, b[i].value.design.lengths) << i;
+  }
+}
+
 // The first gap-filling round polishes exactly the structures of the front the
 // structure pass left that miss a target (counted here from a run without gap
 // filling: the structure pass is the same), and filling only adds points.
@@ -99,17 +116,8 @@ TEST(Enumerate, SparesSolvedAheadLeaveTheFrontAndTheStoreAsWithout) {
   EXPECT_EQ(ahead.solved, plain.solved);
   EXPECT_EQ(ahead.pruned, plain.pruned);
   EXPECT_EQ(ahead.resumed, 0u);
-  std::set<std::string> keys, plain_keys;
-  for (const auto& [key, reply] : store.rows) keys.insert(key);
-  for (const auto& [key, reply] : plain_store.rows) plain_keys.insert(key);
-  EXPECT_EQ(keys, plain_keys);
-  const auto& a = plain.search.archive.entries();
-  const auto& b = ahead.search.archive.entries();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].point, b[i].point) << i;
-    EXPECT_EQ(a[i].value.design.lengths, b[i].value.design.lengths) << i;
-  }
+  EXPECT_EQ(keys_of(store), keys_of(plain_store));
+  expect_same_front(plain, ahead);
 }
 
 // A run stopped after its second gap-filling round, resumed from its store,
@@ -145,19 +153,8 @@ TEST(Enumerate, AResumedRunTakesItsStoredRepliesAndEndsWithTheUninterruptedFront
   EXPECT_GT(resumed.fills_resumed, 0u);
   EXPECT_EQ(resumed.resumed + resumed.fills_resumed, stored_before);
   EXPECT_EQ(resumed.fill_rounds, whole.fill_rounds);
-  auto keys = [](const testing::MapStore& s) {
-    std::set<std::string> k;
-    for (const auto& [key, reply] : s.rows) k.insert(key);
-    return k;
-  };
-  EXPECT_EQ(keys(store), keys(whole_store));
-  const auto& a = whole.search.archive.entries();
-  const auto& b = resumed.search.archive.entries();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].point, b[i].point) << i;
-    EXPECT_EQ(a[i].value.design.lengths, b[i].value.design.lengths) << i;
-  }
+  EXPECT_EQ(keys_of(store), keys_of(whole_store));
+  expect_same_front(whole, resumed);
 }
 
 // An enumeration in three parts solves or prunes every canonical structure in
