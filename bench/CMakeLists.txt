@@ -13,3 +13,6 @@ target_compile_definitions(structure_solve_bench PRIVATE RDOPT_SOURCE_DIR="${PRO
 
 add_executable(mpi_pool_bench mpi_pool_bench.cpp)
 target_link_libraries(mpi_pool_bench PRIVATE rdopt_mpi)
+
+add_executable(screen_probe screen_probe.cpp)
+target_link_libraries(screen_probe PRIVATE rdopt::solver)
