@@ -14,6 +14,11 @@ BUDGETS = [1, 2, 5, 10, 60]
 TARGETS = [0.99, 0.999]
 
 
+def budgets(horizon):
+    """The table's times: BUDGETS, and the horizon where it lies beyond them (a 600-s run's 600 s)."""
+    return BUDGETS + ([horizon] if horizon > BUDGETS[-1] else [])
+
+
 def targets_of(task):
     with open(paths.problem_file(task)) as f:
         text = f.read()
@@ -58,22 +63,23 @@ def fmt_time(t, horizon):
 
 
 def table(rows, horizon):
-    head = ("| task | targets | method | " + " | ".join(f"{b:g} s" for b in BUDGETS) + " | " +
+    times = budgets(horizon)
+    head = ("| task | targets | method | " + " | ".join(f"{b:g} s" for b in times) + " | " +
             " | ".join(f"to {100 * s:g} %" for s in TARGETS) + " |")
-    lines = [head, "|" + "---|" * (3 + len(BUDGETS) + len(TARGETS))]
+    lines = [head, "|" + "---|" * (3 + len(times) + len(TARGETS))]
     # Worst task first: by the hybrid's median share at 10 s (or the horizon, if shorter).
-    key = max(b for b in BUDGETS if b <= max(horizon, BUDGETS[0]))
+    key = max(b for b in BUDGETS if b <= max(min(horizon, 10), BUDGETS[0]))
     order = sorted(rows, key=lambda task: rows[task].get("hybrid", {}).get(key) or 0.0)
     for task in order:
         for method, r in rows[task].items():
-            cells = [fmt_share(r.get(b)) for b in BUDGETS] + [fmt_time(r.get(s), horizon) for s in TARGETS]
+            cells = [fmt_share(r.get(b)) for b in times] + [fmt_time(r.get(s), horizon) for s in TARGETS]
             lines.append(f"| {task} | {r['targets'] if r['targets'] is not None else '-'} | {method} | " +
                          " | ".join(cells) + " |")
     methods = sorted({m for r in rows.values() for m in r})
     for method in methods:
         for agg, name in ((statistics.median, "median"), (min, "worst")):
             cells = []
-            for b in BUDGETS:
+            for b in times:
                 vals = [rows[t][method][b] for t in rows if method in rows[t] and rows[t][method].get(b) is not None]
                 cells.append(fmt_share(agg(vals)) if vals else "-")
             for s in TARGETS:
@@ -110,7 +116,7 @@ def main(argv=None):
             if not hs:
                 continue
             r = {"targets": targets_of(task)}
-            for b in BUDGETS:
+            for b in budgets(a.horizon):
                 r[b] = median_share(hs, b, ref) if b <= a.horizon else None
             for s in TARGETS:
                 r[s] = median_time(hs, s, ref, a.horizon)

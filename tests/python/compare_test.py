@@ -296,6 +296,24 @@ class Harness(unittest.TestCase):
         self.assertEqual(rows[2], "| easy | 2 | hybrid | 90.000 | 99.950 | 99.950 | 99.950 | 99.950 | 1.5 | 1.5 |")
         self.assertEqual(rows[4], "| **worst of 2 tasks** | | hybrid | 0.000 | 0.000 | 0.000 | 90.000 | 90.000 | > 60 | > 60 |")
 
+    def test_the_suite_table_of_longer_runs_has_their_horizon_as_a_column(self):
+        from harness import suite
+        self.assertEqual(suite.budgets(60), [1, 2, 5, 10, 60])
+        self.assertEqual(suite.budgets(600), [1, 2, 5, 10, 60, 600])
+        with scratch_root() as root:
+            with open(os.path.join(root, "problems", "t.yaml"), "w") as f:
+                f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n")
+            with open(os.path.join(root, "bench", "reference", "t.json"), "w") as f:
+                json.dump({"hypervolume": 100.0}, f)
+            runs = os.path.join(root, "runs", "suite")
+            make_run(runs, "t-hybrid-600s-1", [(5.0, 90.0), (300.0, 99.5)])
+            with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
+                suite.main(["--tasks", "t", "--methods", "hybrid", "--seeds", "1", "--horizon", "600",
+                            "--runs", "runs/suite", "--no-run"])
+        rows = [line for line in out.getvalue().splitlines() if line.startswith("| ")]
+        self.assertEqual(rows[0], "| task | targets | method | 1 s | 2 s | 5 s | 10 s | 60 s | 600 s | to 99 % | to 99.9 % |")
+        self.assertEqual(rows[1], "| t | 1 | hybrid | 0.000 | 0.000 | 90.000 | 90.000 | 90.000 | 99.500 | 300.0 | > 600 |")
+
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
             held = harness_runs.lock_runs(runs)
