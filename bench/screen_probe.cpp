@@ -76,7 +76,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--lean")) o.lean = true;
     else if (!std::strcmp(argv[i], "--adapt") && i + 1 < argc) o.adapt = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--unconstrained")) o.unconstrained = true;
-    else return std::fprintf(stderr, "screen_probe: unknown argument %s\n", argv[i]), 2;
+    else {
+      std::fprintf(stderr, "screen_probe: unknown argument %s\n", argv[i]);
+      return 2;
+    }
   }
   const problems::Problem p = problems::load_problem(argv[1]);
   const int dof = std::atoi(argv[2]);
