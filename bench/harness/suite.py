@@ -3,7 +3,9 @@ the black box's hypervolume at 1, 2, 5, 10 and 60 s as a share of the task's
 reference front, and the time to 99 % and 99.9 % of it; medians over seeds,
 the worst task first. Runs are made where missing (60-s wall budgets, 2
 workers, into runs/suite/) and reused when present: a run's history up to
-any time is what a shorter run would have reached (runs.longest_run)."""
+any time is what a shorter run would have reached (runs.longest_run).
+With --archive DIR every run used is kept there as well (its thinned history,
+runs.keep), so a table can be made over sessions whose runs/ is lost."""
 import os
 import statistics
 import sys
@@ -27,12 +29,14 @@ def targets_of(task):
     return sum(1 for line in text.splitlines() if line.lstrip().startswith("- ") and "position" in line)
 
 
-def measure(task, method, seeds, horizon, runs_dir, start):
-    """[(seed, history)] of a method's finished runs on a task (made first where missing, if start)."""
+def measure(task, method, seeds, horizon, runs_dir, start, archive=None):
+    """[(seed, history)] of a method's finished runs on a task (made first where missing, if start),
+    from runs_dir or the archive (None: runs_dir only), each kept in the archive."""
     out = []
     for seed in seeds:
-        longer = runs.longest_run(method, task, seed, horizon, runs_dir)
-        d = longer[0] if longer else runs.run(method, task, seed, budget_s=horizon, runs=runs_dir, start=start)
+        longer = runs.longest_run(method, task, seed, horizon, runs_dir, archive)
+        d = longer[0] if longer else runs.run(method, task, seed, budget_s=horizon, runs=runs_dir, archive=archive,
+                                               start=start)
         if d:
             out.append((seed, runs.history(d)))
     return out
@@ -100,6 +104,7 @@ def main(argv=None):
     ap.add_argument("--rdopt", default=paths.RDOPT, help="the binary (default: build/cli/rdopt)")
     ap.add_argument("--runs", default="runs/suite", help="run folders, relative to the repository (default runs/suite)")
     ap.add_argument("--no-run", action="store_true", help="tabulate the finished runs only")
+    ap.add_argument("--archive", help="keep every run used here too, and use the runs kept here (e.g. bench/suite/runs)")
     ap.add_argument("--out", help="write the table here as well (e.g. bench/suite/RESULTS.md)")
     a = ap.parse_args(argv)
     paths.RDOPT = a.rdopt
@@ -112,7 +117,8 @@ def main(argv=None):
             continue
         rows[task] = {}
         for method in a.methods:
-            hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run)
+            archive = os.path.join(paths.ROOT, a.archive) if a.archive else None
+            hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run, archive)
             if not hs:
                 continue
             r = {"targets": targets_of(task)}

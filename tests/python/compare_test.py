@@ -7,6 +7,7 @@ import contextlib
 import io
 import json
 import os
+import shutil
 import sqlite3
 import sys
 import tempfile
@@ -313,6 +314,28 @@ class Harness(unittest.TestCase):
         rows = [line for line in out.getvalue().splitlines() if line.startswith("| ")]
         self.assertEqual(rows[0], "| task | targets | method | 1 s | 2 s | 5 s | 10 s | 60 s | 600 s | to 99 % | to 99.9 % |")
         self.assertEqual(rows[1], "| t | 1 | hybrid | 0.000 | 0.000 | 90.000 | 90.000 | 90.000 | 99.500 | 300.0 | > 600 |")
+
+    def test_the_suite_table_comes_back_from_its_archive_once_the_runs_are_gone(self):
+        from harness import suite
+        with scratch_root() as root:
+            with open(os.path.join(root, "problems", "t.yaml"), "w") as f:
+                f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n")
+            with open(os.path.join(root, "bench", "reference", "t.json"), "w") as f:
+                json.dump({"hypervolume": 100.0}, f)
+            runs = os.path.join(root, "runs", "suite")
+            make_run(runs, "t-hybrid-60s-1", [(0.5, 10.0), (0.7, 5.0), (1.5, 99.5), (30.0, 99.95)])
+            args = ["--tasks", "t", "--methods", "hybrid", "--seeds", "1", "--runs", "runs/suite", "--no-run",
+                    "--archive", "bench/suite/runs"]
+            tables = []
+            for _ in range(2):
+                with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
+                    suite.main(args)
+                tables.append([line for line in out.getvalue().splitlines() if line.startswith("| t ")])
+                shutil.rmtree(runs, ignore_errors=True)  # the second table has only the archive
+            kept = os.path.exists(os.path.join(root, "bench", "suite", "runs", "t-hybrid-60s-1", "kept.json"))
+        self.assertTrue(kept)
+        self.assertEqual(tables[0], ["| t | 1 | hybrid | 10.000 | 99.500 | 99.500 | 99.500 | 99.950 | 1.5 | 30.0 |"])
+        self.assertEqual(tables[1], tables[0])
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
