@@ -109,6 +109,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     paths.RDOPT = a.rdopt
     tasks = a.tasks or paths.suite_tasks()
+    archive = os.path.join(paths.ROOT, a.archive) if a.archive else None
     rows, unreferenced = {}, []
     for task in tasks:
         ref = runs.reference_hv(task)
@@ -117,7 +118,6 @@ def main(argv=None):
             continue
         rows[task] = {}
         for method in a.methods:
-            archive = os.path.join(paths.ROOT, a.archive) if a.archive else None
             hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run, archive)
             if not hs:
                 continue
