@@ -32,6 +32,14 @@ def scratch_root():
             paths.ROOT = saved
 
 
+def one_target_task(root, name):
+    """A task of one target whose reference front has hypervolume 100."""
+    with open(os.path.join(root, "problems", name + ".yaml"), "w") as f:
+        f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n")
+    with open(os.path.join(root, "bench", "reference", name + ".json"), "w") as f:
+        json.dump({"hypervolume": 100.0}, f)
+
+
 def make_run(runs, name, rows):
     d = os.path.join(runs, name)
     os.makedirs(d)
@@ -302,10 +310,7 @@ class Harness(unittest.TestCase):
         self.assertEqual(suite.budgets(60), [1, 2, 5, 10, 60])
         self.assertEqual(suite.budgets(600), [1, 2, 5, 10, 60, 600])
         with scratch_root() as root:
-            with open(os.path.join(root, "problems", "t.yaml"), "w") as f:
-                f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n")
-            with open(os.path.join(root, "bench", "reference", "t.json"), "w") as f:
-                json.dump({"hypervolume": 100.0}, f)
+            one_target_task(root, "t")
             runs = os.path.join(root, "runs", "suite")
             make_run(runs, "t-hybrid-600s-1", [(5.0, 90.0), (300.0, 99.5)])
             with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.redirect_stderr(io.StringIO()):
@@ -318,10 +323,7 @@ class Harness(unittest.TestCase):
     def test_the_suite_table_comes_back_from_its_archive_once_the_runs_are_gone(self):
         from harness import suite
         with scratch_root() as root:
-            with open(os.path.join(root, "problems", "t.yaml"), "w") as f:
-                f.write("name: x\ntargets:\n  - {position: [0, 0, 0]}\n")
-            with open(os.path.join(root, "bench", "reference", "t.json"), "w") as f:
-                json.dump({"hypervolume": 100.0}, f)
+            one_target_task(root, "t")
             runs = os.path.join(root, "runs", "suite")
             make_run(runs, "t-hybrid-60s-1", [(0.5, 10.0), (0.7, 5.0), (1.5, 99.5), (30.0, 99.95)])
             args = ["--tasks", "t", "--methods", "hybrid", "--seeds", "1", "--runs", "runs/suite", "--no-run",
