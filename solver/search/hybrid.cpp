@@ -1,6 +1,7 @@
 #include "solver/search/hybrid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
@@ -241,10 +242,37 @@ class HybridSearch {
       if (c.dof() < lo || known_.contains(c.key()) || ruled_out_.count(c.key()) || known_.dominated_by_bound(c)) continue;
       prescreened_.push_back(c);
     }
-    for (std::size_t i = before; i < prescreened_.size(); ++i) list.push_back(&prescreened_[i]);
-    screen(list, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
-           o_.prescreen_starts);
+    for (std::size_t i = before; i < prescreened_.size(); ++i) {
+      list.push_back(&prescreened_[i]);
+      ++level_size_[prescreened_[i].dof()];
+    }
+    screen_prescreened(list, deadline, generation, out);
     rescreen_best(lo, hi, deadline, generation, out);
+  }
+
+  // Pre-screened structures, each level with its own IK starts.
+  void screen_prescreened(const std::vector<const CanonicalStructure*>& structures,
+                          std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+    std::map<int, std::vector<const CanonicalStructure*>> by_dof;
+    for (const CanonicalStructure* c : structures) by_dof[c->dof()].push_back(c);
+    for (const auto& [dof, level] : by_dof) {
+      screen(level, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
+             level_starts(dof));
+    }
+  }
+
+  // The pre-screen's IK starts per pose on one DOF level: prescreen_starts on
+  // the levels that also take the relative's lengths; above them as many as
+  // prescreen_level_pose_solves pays for (three scales at every target of
+  // every structure of the level), at most the policy's: a small level can
+  // afford the starts that rank it right.
+  int level_starts(int dof) const {
+    const int least = o_.prescreen_starts == 0 ? o_.ik.max_starts : std::min(o_.prescreen_starts, o_.ik.max_starts);
+    const auto it = level_size_.find(dof);
+    if (o_.prescreen_level_pose_solves == 0 || dof <= o_.prescreen_relative_max_dof || it == level_size_.end()) return least;
+    const double per_start = 3.0 * static_cast<double>(it->second) * static_cast<double>(problem_.targets.size());
+    const double affordable = std::floor(static_cast<double>(o_.prescreen_level_pose_solves) / per_start);
+    return static_cast<int>(std::clamp(affordable, static_cast<double>(least), static_cast<double>(o_.ik.max_starts)));
   }
 
   // The prescreen_rescreen best pre-screened structures of each DOF level
@@ -252,11 +280,11 @@ class HybridSearch {
   // starts rank most structures well enough, but can miss the one IK branch
   // that makes a structure the best of its level.
   void rescreen_best(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
-    if (o_.prescreen_rescreen <= 0 || o_.prescreen_starts == 0 || o_.prescreen_starts >= o_.ik.max_starts) return;
+    if (o_.prescreen_rescreen <= 0) return;
     const std::vector<Point2> front = sorted_front(known_.archive());
     std::map<int, std::vector<std::pair<double, const CanonicalStructure*>>> by_dof;
     for (const CanonicalStructure& c : prescreened_) {
-      if (c.dof() < lo || c.dof() > hi) continue;
+      if (c.dof() < lo || c.dof() > hi || level_starts(c.dof()) >= o_.ik.max_starts) continue;
       if (screening_.screened(c.key())) by_dof[c.dof()].push_back({screening_.epsilon(c.key(), front), &c});
     }
     std::vector<const CanonicalStructure*> best;
@@ -286,8 +314,7 @@ class HybridSearch {
     std::vector<const CanonicalStructure*> bred_list, pending;  // pending: pre-screened, left unscreened by a deadline
     for (std::size_t i = 0; i < candidates.size(); ++i) (i < bred_count ? bred_list : pending).push_back(&candidates[i].structure);
     screen(bred_list, [this](const CanonicalStructure& s) { return bred_lengths(s); }, deadline, generation, out);
-    screen(pending, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
-           o_.prescreen_starts);
+    screen_prescreened(pending, deadline, generation, out);
     // Only screened candidates can be ranked.
     std::erase_if(candidates, [&](const Candidate& c) { return !screening_.screened(c.structure.key()); });
     std::size_t ranked_bred = 0;
@@ -411,6 +438,7 @@ class HybridSearch {
   std::set<std::string> ruled_out_;  // structures whose best conceivable point the front dominates
   Screening screening_;
   std::vector<CanonicalStructure> prescreened_;       // pre-screened, not solved yet
+  std::map<int, std::size_t> level_size_;             // pre-screened structures of each DOF level
   FillMemory fills_;
   std::size_t batch_;
   bool exhausted_ = false;  // breeding finds no unsolved structure any more
@@ -434,6 +462,7 @@ void HybridOptions::validate() const {
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
   require(prescreen_starts >= 0, "prescreen_starts must not be negative");
   require(prescreen_rescreen >= 0, "prescreen_rescreen must not be negative");
+  require(prescreen_level_pose_solves >= 0, "prescreen_level_pose_solves must not be negative");
   require(prescreen_relative_max_dof >= 0, "prescreen_relative_max_dof must not be negative");
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(probe_jobs >= 0, "probe_jobs must not be negative");

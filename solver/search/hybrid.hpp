@@ -77,8 +77,16 @@ struct HybridOptions {
   /// WIDE and ring-floor reach 99 % of their reference in a median 1.6 s
   /// instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
   int prescreen_starts = 2;
-  /// Then the best this many of each DOF level are screened again with
-  /// ik.max_starts (when prescreen_starts is below it).
+  /// A DOF level above prescreen_relative_max_dof (screened at the three
+  /// scales only) takes more starts than prescreen_starts, up to
+  /// ik.max_starts, while its pose solves (three scales at every target of
+  /// every structure of the level) stay within this many (0: never). Two
+  /// starts misrank structures that the level's best depend on (fk-stand5's
+  /// `R R Y P F F`: 34th of 1,783 with 2, 8th with 4); the servo catalog's
+  /// 4,131 4-DOF structures on 6 targets cost 148,716 at 2 starts.
+  long long prescreen_level_pose_solves = 150000;
+  /// Then the best this many of each DOF level screened with fewer than
+  /// ik.max_starts are screened again with them.
   int prescreen_rescreen = 16;
   /// Pre-screened structures of at most this many joint variables are also
   /// screened at their nearest solved relative's lengths (the bred

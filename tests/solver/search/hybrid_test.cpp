@@ -76,6 +76,29 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   EXPECT_NE(a, run(2, 5));
 }
 
+// The pre-screen's starts on a DOF level above prescreen_relative_max_dof
+// follow its pose budget: ARM's 4-DOF level (at most 1,783 structures, three
+// scales, 7 targets: 37,443 pose solves a start) takes all 6 starts within
+// 224,658 and is then not re-screened; within 100,000 it takes 2, as with
+// no budget. The 2- and 3-DOF levels keep 2 starts and their re-screen.
+TEST(Hybrid, APrescreenLevelTakesTheStartsItsPoseBudgetPaysFor) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  auto run = [&](long long level_pose_solves) {
+    HybridOptions o{.budget = {.count = 48}, .seed = 2};
+    o.prescreen_level_pose_solves = level_pose_solves;
+    const SearchResult h = run_hybrid(arm, o);
+    RunResult r = h.to_run_result(arm, "hybrid", 2);
+    r.wall_time_s = 0;
+    return std::make_pair(h.screened, to_json(r));
+  };
+  const auto two = run(0);
+  const auto six = run(224'658);
+  EXPECT_EQ(six.first, two.first - 16);  // no re-screen of the 4-DOF level
+  EXPECT_NE(six.second, two.second);
+  EXPECT_EQ(run(1'000'000'000), six);
+  EXPECT_EQ(run(100'000), two);
+}
+
 // A work budget gives the same front on any machine: with the clock running
 // 100x fast (every solve looks 100x slower: a 50-ms solve would pass the 5-s
 // cap a timed run gives a structure), a structure-budget run ends with the

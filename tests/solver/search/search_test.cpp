@@ -79,6 +79,7 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { HybridOptions{.large_task_screen_starts = 0}.validate(); }, "large_task_screen_starts");
   expect_refused([] { HybridOptions{.prescreen_starts = -1}.validate(); }, "prescreen_starts");
   expect_refused([] { HybridOptions{.prescreen_rescreen = -1}.validate(); }, "prescreen_rescreen");
+  expect_refused([] { HybridOptions{.prescreen_level_pose_solves = -1}.validate(); }, "prescreen_level_pose_solves");
   expect_refused([] { HybridOptions{.prescreen_relative_max_dof = -1}.validate(); }, "prescreen_relative_max_dof");
   expect_refused([] { HybridOptions{.fill = {.adaptive_points = -1}}.validate(); }, "adaptive_points");
   expect_refused([] { BlackBoxOptions{.budget = {}}.validate(); }, "time or a work limit");
