@@ -1,6 +1,7 @@
 #include "solver/search/hybrid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -89,6 +90,9 @@ class RunBudget {
   double offset_s_;
   Clock::time_point start_ = Clock::now();
 };
+
+// The pre-screen's uniform length scales (times the farthest target's distance).
+constexpr std::array<double, 3> kPrescreenScales = {0.8, 1.15, 1.5};
 
 class HybridSearch {
  public:
@@ -270,7 +274,7 @@ class HybridSearch {
     const int least = o_.prescreen_starts == 0 ? o_.ik.max_starts : std::min(o_.prescreen_starts, o_.ik.max_starts);
     const auto it = level_size_.find(dof);
     if (o_.prescreen_level_pose_solves == 0 || dof <= o_.prescreen_relative_max_dof || it == level_size_.end()) return least;
-    const double per_start = 3.0 * static_cast<double>(it->second) * static_cast<double>(problem_.targets.size());
+    const double per_start = static_cast<double>(kPrescreenScales.size() * it->second * problem_.targets.size());
     const double affordable = std::floor(static_cast<double>(o_.prescreen_level_pose_solves) / per_start);
     return static_cast<int>(std::clamp(affordable, static_cast<double>(least), static_cast<double>(o_.ik.max_starts)));
   }
@@ -351,7 +355,7 @@ class HybridSearch {
     if (s.dof() <= o_.prescreen_relative_max_dof) {
       for (const Solution& w : known_.warm_starts(s, false)) L.push_back(w.lengths);
     }
-    for (double scale : {0.8, 1.15, 1.5}) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
+    for (double scale : kPrescreenScales) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
     return L;
   }
 
