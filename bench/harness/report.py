@@ -10,7 +10,7 @@ import statistics
 import sys
 from dataclasses import dataclass, field
 
-from . import paths, runs, stats
+from . import paths, runs, stats, suite
 
 
 @dataclass
@@ -32,6 +32,7 @@ class Settings:
     out: str = ""
     note: str = ""
     cmdline: str = "bench/compare"
+    suite: bool = False  # append the benchmark suite's table, from its kept runs (bench/suite/runs)
 
     def seeds_of(self, method):
         return {"optuna": self.peer_seeds, "blackbox": self.bb_seeds}.get(method, self.seeds)
@@ -252,6 +253,19 @@ def header_lines(s):
     return lines
 
 
+def suite_section():
+    """The benchmark suite's table (bench/suite/run --no-run --archive bench/suite/runs), seeds 1-5."""
+    archive = os.path.join(paths.ROOT, "bench", "suite", "runs")
+    seeds = [1, 2, 3, 4, 5]
+    rows, unreferenced = suite.tabulate(paths.suite_tasks(), ["hybrid", "blackbox"], seeds, suite.BUDGETS[-1],
+                                        "runs/suite", False, archive)
+    return ["\n## The benchmark suite (bench/suite/)\n",
+            "Every task of the suite (bench/suite/README.md: the paper's three and 13 generated ones), from the runs "
+            "kept in bench/suite/runs/ (`bench/suite/run --no-run --archive bench/suite/runs`; earlier tables and "
+            "the builds that made them: bench/suite/RESULTS.md).\n",
+            suite.text(rows, unreferenced, seeds, suite.BUDGETS[-1])]
+
+
 def write(s):
     """Writes the report (atomically) and returns its path."""
     os.makedirs(os.path.dirname(os.path.abspath(s.out)), exist_ok=True)
@@ -259,6 +273,8 @@ def write(s):
     lines = header_lines(s)
     for task in s.tasks:
         lines += task_section(s, task)
+    if s.suite:
+        lines += suite_section()
     with open(s.out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(s.out + ".tmp", s.out)
@@ -284,6 +300,8 @@ def main(argv=None):
     ap.add_argument("--trial-seeds-for", nargs="+", default=[], metavar="METHOD[:TASK]=S,S",
                     help="seeds of METHOD's trial-budget runs (default: its wall-budget seeds)")
     ap.add_argument("--out", help="default: BENCHMARKS.md (--quick: runs/compare-quick/BENCHMARKS.md)")
+    ap.add_argument("--suite", action="store_true",
+                    help="append the benchmark suite's table, from the runs kept in bench/suite/runs (runs nothing)")
     ap.add_argument("--note", default="", help="a paragraph for the header")
     ap.add_argument("--no-run", action="store_true", help="report the kept runs only; missing ones are listed")
     ap.add_argument("--archive", action="store_true",
@@ -308,6 +326,6 @@ def main(argv=None):
                  archive=None if a.quick else paths.ARCHIVE,
                  out=a.out or (os.path.join(paths.ROOT, "runs", "compare-quick", "BENCHMARKS.md") if a.quick
                                else os.path.join(paths.ROOT, "BENCHMARKS.md")),
-                 note=a.note, cmdline=("bench/compare " + " ".join(argv_shown)).strip())
+                 note=a.note, suite=a.suite, cmdline=("bench/compare " + " ".join(argv_shown)).strip())
     print("wrote", write(s))
     return 0

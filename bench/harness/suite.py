@@ -94,6 +94,70 @@ def table(rows, horizon):
     return "\n".join(lines) + "\n"
 
 
+# The issue's goals for the hybrid (bench/suite/README.md): a share of the
+# reference by a time, and the time to 99 %.
+SHARE_GOALS = [(10, 0.999), (60, 0.9999)]
+TIME_GOAL = (0.99, 2.0)
+
+
+def goal_lines(rows, method="hybrid"):
+    """Per goal, the tasks whose median misses it and by how much, worst first."""
+    lines = []
+    have = {t: r[method] for t, r in rows.items() if method in r}
+    for b, share in SHARE_GOALS:
+        vals = {t: r[b] for t, r in have.items() if r.get(b) is not None}
+        if not vals:
+            continue
+        miss = sorted((v, t) for t, v in vals.items() if v < share)
+        text = ", ".join(f"{t} {100 * v:.4f} % ({100 * (share - v):.4f} points short)" for v, t in miss)
+        lines.append(f"- {method}, >= {100 * share:g} % at {b:g} s: met on {len(vals) - len(miss)} of {len(vals)} "
+                     f"tasks" + (f"; missed on {text}" if miss else "") + ".")
+    share, limit = TIME_GOAL
+    vals = {t: r[share] for t, r in have.items() if r.get(share) is not None}
+    if vals:
+        miss = sorted(((v, t) for t, v in vals.items() if v > limit), reverse=True)
+        text = ", ".join(f"{t} {v:.2f} s" if v != float("inf") else f"{t} never" for v, t in miss)
+        lines.append(f"- {method}, time to {100 * share:g} % <= {limit:g} s: met on {len(vals) - len(miss)} of "
+                     f"{len(vals)} tasks" + (f"; missed on {text}" if miss else "") + ".")
+    return lines
+
+
+def tabulate(tasks, methods, seeds, horizon, runs_dir, start, archive):
+    """({task: {method: {time or share: median}}}, tasks without a reference front)."""
+    rows, unreferenced = {}, []
+    for task in tasks:
+        ref = runs.reference_hv(task)
+        if not ref:
+            unreferenced.append(task)
+            continue
+        rows[task] = {}
+        for method in methods:
+            hs = measure(task, method, seeds, horizon, runs_dir, start, archive)
+            if not hs:
+                continue
+            r = {"targets": targets_of(task)}
+            for b in budgets(horizon):
+                r[b] = median_share(hs, b, ref) if b <= horizon else None
+            for s in TARGETS:
+                r[s] = median_time(hs, s, ref, horizon)
+            rows[task][method] = r
+        print(task, rows[task], file=sys.stderr, flush=True)
+    return rows, unreferenced
+
+
+def text(rows, unreferenced, seeds, horizon):
+    """The table with its caption and, for the hybrid, which goals it misses where."""
+    out = (f"Median of seeds {' '.join(map(str, seeds))} ({horizon:g}-s runs, --workers 2), % of each task's "
+           f"reference hypervolume at each time; the time (s) to 99 % and 99.9 % of it ('> {horizon:g}': the median "
+           "seed never got there). Worst task (by the hybrid at 10 s) first.\n\n" + table(rows, horizon))
+    goals = goal_lines(rows)
+    if goals:
+        out += "\nThe goals (bench/suite/README.md), on the medians above:\n\n" + "\n".join(goals) + "\n"
+    if unreferenced:
+        out += f"\nNo reference front yet (not in the table): {', '.join(unreferenced)}.\n"
+    return out
+
+
 def main(argv=None):
     import argparse
     ap = argparse.ArgumentParser(prog="bench/suite/run", description=__doc__.split("\n\n")[0])
@@ -108,33 +172,12 @@ def main(argv=None):
     ap.add_argument("--out", help="write the table here as well (e.g. bench/suite/RESULTS.md)")
     a = ap.parse_args(argv)
     paths.RDOPT = a.rdopt
-    tasks = a.tasks or paths.suite_tasks()
     archive = os.path.join(paths.ROOT, a.archive) if a.archive else None
-    rows, unreferenced = {}, []
-    for task in tasks:
-        ref = runs.reference_hv(task)
-        if not ref:
-            unreferenced.append(task)
-            continue
-        rows[task] = {}
-        for method in a.methods:
-            hs = measure(task, method, a.seeds, a.horizon, a.runs, not a.no_run, archive)
-            if not hs:
-                continue
-            r = {"targets": targets_of(task)}
-            for b in budgets(a.horizon):
-                r[b] = median_share(hs, b, ref) if b <= a.horizon else None
-            for s in TARGETS:
-                r[s] = median_time(hs, s, ref, a.horizon)
-            rows[task][method] = r
-        print(task, rows[task], file=sys.stderr, flush=True)
-    text = (f"Median of seeds {' '.join(map(str, a.seeds))} ({a.horizon:g}-s runs, --workers 2), % of each task's "
-            f"reference hypervolume at each time; the time (s) to 99 % and 99.9 % of it ('> {a.horizon:g}': the median "
-            "seed never got there). Worst task (by the hybrid at 10 s) first.\n\n" + table(rows, a.horizon))
-    if unreferenced:
-        text += f"\nNo reference front yet (not in the table): {', '.join(unreferenced)}.\n"
-    print(text)
+    rows, unreferenced = tabulate(a.tasks or paths.suite_tasks(), a.methods, a.seeds, a.horizon, a.runs,
+                                  not a.no_run, archive)
+    out = text(rows, unreferenced, a.seeds, a.horizon)
+    print(out)
     if a.out:
         with open(a.out, "w") as f:
-            f.write(text)
+            f.write(out)
     return 0

@@ -339,6 +339,17 @@ class Harness(unittest.TestCase):
         self.assertEqual(tables[0], ["| t | 1 | hybrid | 10.000 | 99.500 | 99.500 | 99.500 | 99.950 | 1.5 | 30.0 |"])
         self.assertEqual(tables[1], tables[0])
 
+    def test_the_suite_names_each_goal_a_task_misses_and_by_how_much(self):
+        from harness import suite
+        rows = {"a": {"hybrid": {10: 0.9995, 60: 1.0, 0.99: 1.5}},
+                "b": {"hybrid": {10: 0.99894, 60: 0.99995, 0.99: float("inf")}, "blackbox": {10: 0.5}},
+                "c": {"hybrid": {10: 0.95, 60: 0.9999, 0.99: 2.25}}}
+        self.assertEqual(suite.goal_lines(rows), [
+            "- hybrid, >= 99.9 % at 10 s: met on 1 of 3 tasks; missed on c 95.0000 % (4.9000 points short), "
+            "b 99.8940 % (0.0060 points short).",
+            "- hybrid, >= 99.99 % at 60 s: met on 3 of 3 tasks.",
+            "- hybrid, time to 99 % <= 2 s: met on 1 of 3 tasks; missed on b never, c 2.25 s."])
+
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
             held = harness_runs.lock_runs(runs)
