@@ -116,7 +116,7 @@ def goal_lines(rows, method="hybrid"):
     vals = {t: r[share] for t, r in have.items() if r.get(share) is not None}
     if vals:
         miss = sorted(((v, t) for t, v in vals.items() if v > limit), reverse=True)
-        text = ", ".join(f"{t} {v:.2f} s" if v != float("inf") else f"{t} never" for v, t in miss)
+        text = ", ".join(f"{t} {v:.2f} s" if v != float("inf") else f"{t} not reached" for v, t in miss)
         lines.append(f"- {method}, time to {100 * share:g} % <= {limit:g} s: met on {len(vals) - len(miss)} of "
                      f"{len(vals)} tasks" + (f"; missed on {text}" if miss else "") + ".")
     return lines

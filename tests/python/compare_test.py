@@ -348,7 +348,7 @@ class Harness(unittest.TestCase):
             "- hybrid, >= 99.9 % at 10 s: met on 1 of 3 tasks; missed on c 95.0000 % (4.9000 points short), "
             "b 99.8940 % (0.0060 points short).",
             "- hybrid, >= 99.99 % at 60 s: met on 3 of 3 tasks.",
-            "- hybrid, time to 99 % <= 2 s: met on 1 of 3 tasks; missed on b never, c 2.25 s."])
+            "- hybrid, time to 99 % <= 2 s: met on 1 of 3 tasks; missed on b not reached, c 2.25 s."])
 
     def test_one_harness_at_a_time_on_a_runs_folder(self):
         with tempfile.TemporaryDirectory() as runs:
