@@ -254,16 +254,15 @@ def header_lines(s):
 
 
 def suite_section():
-    """The benchmark suite's table (bench/suite/run --no-run --archive bench/suite/runs), seeds 1-5."""
+    """The benchmark suite's table with its defaults (bench/suite/run --no-run --archive bench/suite/runs)."""
     archive = os.path.join(paths.ROOT, "bench", "suite", "runs")
-    seeds = [1, 2, 3, 4, 5]
-    rows, unreferenced = suite.tabulate(paths.suite_tasks(), ["hybrid", "blackbox"], seeds, suite.BUDGETS[-1],
+    rows, unreferenced = suite.tabulate(paths.suite_tasks(), ["hybrid", "blackbox"], suite.SEEDS, suite.HORIZON,
                                         "runs/suite", False, archive)
     return ["\n## The benchmark suite (bench/suite/)\n",
             "Every task of the suite (bench/suite/README.md: the paper's three and 13 generated ones), from the runs "
             "kept in bench/suite/runs/ (`bench/suite/run --no-run --archive bench/suite/runs`; earlier tables and "
             "the builds that made them: bench/suite/RESULTS.md).\n",
-            suite.text(rows, unreferenced, seeds, suite.BUDGETS[-1])]
+            suite.text(rows, unreferenced, suite.SEEDS, suite.HORIZON)]
 
 
 def write(s):

@@ -14,6 +14,8 @@ from . import paths, runs, stats
 
 BUDGETS = [1, 2, 5, 10, 60]
 TARGETS = [0.99, 0.999]
+SEEDS = [1, 2, 3, 4, 5]
+HORIZON = 60  # the runs' wall budget, s
 
 
 def budgets(horizon):
@@ -163,8 +165,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="bench/suite/run", description=__doc__.split("\n\n")[0])
     ap.add_argument("--tasks", nargs="+", help="default: the whole suite (paths.suite_tasks())")
     ap.add_argument("--methods", nargs="+", default=["hybrid", "blackbox"])
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
-    ap.add_argument("--horizon", type=float, default=60, help="the runs' wall budget, s (default 60)")
+    ap.add_argument("--seeds", type=int, nargs="+", default=SEEDS)
+    ap.add_argument("--horizon", type=float, default=HORIZON, help=f"the runs' wall budget, s (default {HORIZON})")
     ap.add_argument("--rdopt", default=paths.RDOPT, help="the binary (default: build/cli/rdopt)")
     ap.add_argument("--runs", default="runs/suite", help="run folders, relative to the repository (default runs/suite)")
     ap.add_argument("--no-run", action="store_true", help="tabulate the finished runs only")
