@@ -2,7 +2,13 @@
 find_package(CLI11 REQUIRED)
 add_library(rdopt_cli_lib STATIC common.cpp run_files.cpp eval_command.cpp urdf_command.cpp solve_command.cpp verify_command.cpp design_command.cpp
   enumerate_command.cpp mpi.cpp run_store.cpp svg.cpp pictures.cpp report.cpp report_data.cpp show_command.cpp
-  report/assets.cpp)
+  report/assets.cpp ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
+# The commit --version names: rewritten by every build (only when it changes).
+add_custom_target(rdopt_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp VERBATIM)
+add_dependencies(rdopt_cli_lib rdopt_build_commit)
 # report.html inlines three.js from Debian's libjs-three and the explorer's own
 # script and style (cli/report/assets.cpp: .incbin, so a change rebuilds it).
 find_file(RDOPT_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "solver/search/enumerate.hpp"
@@ -100,6 +101,7 @@ void run_design(const DesignArgs& a) {
     run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "design";
+    run.made_by = "rdopt " + build_description();
     run.seed = a.seed;
     run.wall_time_s = f.summary.wall_time_s;
     run.evaluations = f.summary.nlp_solves;

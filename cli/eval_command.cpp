@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "solver/front/pareto.hpp"
@@ -63,6 +64,7 @@ void run_eval(const EvalArgs& a) {
     run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "eval";
+    run.made_by = "rdopt " + build_description();
     run.seed = a.seed;
     run.wall_time_s = seconds;
     run.evaluations = 1;

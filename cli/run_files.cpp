@@ -1,19 +1,17 @@
 #include "cli/run_files.hpp"
 
-#include <cstdio>
-
-#include "solver/core/random.hpp"
-
 #include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "cli/build_commit.hpp"
 #include "cli/common.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
 #include "problems/text_file.hpp"
+#include "solver/core/random.hpp"
 
 namespace rdopt::cli {
 
@@ -97,8 +95,8 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
   return s;
 }
 
-void write_run_files(const fs::path& dir, const solver::RunResult& front,
-                     const solver::SearchResult& search) {
+void write_run_files(const fs::path& dir, solver::RunResult front, const solver::SearchResult& search) {
+  front.made_by = "rdopt " + build_description();
   write_file_atomic(dir / "trials.csv", trials_csv(*front.catalog, search.trials));
   write_file_atomic(dir / "history.csv", history_csv(search.history));
   if (!search.structures.empty()) write_file_atomic(dir / "structures.csv", structures_csv(search.structures));

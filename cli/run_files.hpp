@@ -22,9 +22,9 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
 std::string structures_csv(const std::vector<solver::StructureRecord>& structures);
 
 /// Writes front.json, trials.csv, history.csv (and structures.csv when the
-/// search solved structures) atomically.
-void write_run_files(const std::filesystem::path& dir, const solver::RunResult& front,
-                     const solver::SearchResult& search);
+/// search solved structures) atomically; front.json names this build
+/// (made_by).
+void write_run_files(const std::filesystem::path& dir, solver::RunResult front, const solver::SearchResult& search);
 
 /// "DIR/{front.json,trials.csv,...}": the outputs of a run that `dir` holds
 /// (files, and folders with a trailing /), for the "wrote" line.

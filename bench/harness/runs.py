@@ -10,6 +10,7 @@ import fcntl
 import json
 import os
 import platform
+import re
 import shutil
 import sqlite3
 import subprocess
@@ -87,6 +88,17 @@ def source_commit():
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
     return rev + ("+changes" if dirty else "")
+
+
+def build_commit(binary):
+    """The commit an rdopt binary was built from (its --version says), else the
+    source tree's (a binary built before --version named it)."""
+    try:
+        version = subprocess.run([binary, "--version"], capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        version = ""
+    found = re.search(r"\(commit ([^)]+)\)", version)
+    return found.group(1) if found else source_commit()
 
 
 def keep(out, archive):
@@ -203,7 +215,8 @@ def run(method, task, seed, budget_s=None, trials=None, runs="runs/compare", arc
     set_aside(out)
     cmd, env = command(method, task, seed, out, budget_s, trials)
     print("+", " ".join(cmd), file=sys.stderr, flush=True)
-    provenance = {"command": cmd, "source": source_commit(), "machine": machine(),
+    source = source_commit() if method == "optuna" else build_commit(cmd[0])
+    provenance = {"command": cmd, "source": source, "machine": machine(),
                   "started": datetime.datetime.now().isoformat(timespec="seconds")}
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
     with open(os.path.join(out, "provenance.json"), "w") as f:

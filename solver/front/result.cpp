@@ -82,6 +82,7 @@ std::string to_json(const RunResult& run) {
   if (!run.problem_file.empty()) j["problem_file"] = run.problem_file;
   if (run.catalog != problems::paper_catalog()) j["catalog"] = run.catalog->source();
   j["method"] = run.method;
+  if (!run.made_by.empty()) j["made_by"] = run.made_by;
   j["seed"] = run.seed;
   j["wall_time_s"] = run.wall_time_s;
   j["evaluations"] = run.evaluations;
@@ -140,6 +141,7 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
   r.problem = str("problem");
   if (j.contains("problem_file") && j["problem_file"].is_string()) r.problem_file = j["problem_file"].get<std::string>();
   r.method = str("method");
+  if (j.contains("made_by") && j["made_by"].is_string()) r.made_by = j["made_by"].get<std::string>();
   if (j.contains("seed") && j["seed"].is_number_unsigned()) r.seed = j["seed"].get<std::uint64_t>();
   if (j.contains("wall_time_s")) r.wall_time_s = number(j["wall_time_s"], "wall_time_s");
   if (j.contains("evaluations")) r.evaluations = static_cast<long long>(number(j["evaluations"], "evaluations"));

@@ -35,6 +35,7 @@ struct RunResult {
   std::string problem;
   std::string problem_file;  ///< where the problem was read from (optional)
   std::string method;
+  std::string made_by;  ///< the program that wrote it, e.g. "rdopt 0.1.0 (commit 6126686)" (optional)
   std::uint64_t seed = 0;
   double wall_time_s = 0;
   long long evaluations = 0;

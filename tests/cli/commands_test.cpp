@@ -49,6 +49,24 @@ TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
   EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
 }
 
+// --version and every result file name the commit the binary was built
+// from (git's own answer for the source tree), so a kept result says which
+// build made it.
+TEST(Cli, VersionAndResultFilesNameTheBuildsCommit) {
+  const CommandRun git = run_rdopt(std::string("git -C ") + RDOPT_SOURCE_DIR + " rev-parse --short=7 HEAD",
+                                   RDOPT_SOURCE_DIR, false);
+  const std::string commit = git.code == 0 ? git.out.substr(0, git.out.find('\n')) : "unknown";
+  const CommandRun v = run_rdopt("--version");
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_EQ(v.out.rfind("rdopt 0.", 0), 0u) << v.out;
+  EXPECT_NE(v.out.find("(commit " + commit), std::string::npos) << v.out << " vs git's " << commit;
+  const fs::path json = scratch("made-by.json");
+  fs::remove(json);
+  ASSERT_EQ(run_rdopt("eval " + kArmA + " --json " + json.string()).code, 0);
+  const auto run = rdopt::solver::run_result_from_json(slurp(json), rdopt::testing::paper());
+  EXPECT_EQ(run.made_by + "\n", v.out);
+}
+
 TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
   const fs::path urdf = scratch("robot.urdf");
   fs::remove(urdf);

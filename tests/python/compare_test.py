@@ -386,6 +386,19 @@ class Provenance(unittest.TestCase):
             self.assertIn("hybrid: 1 run of abc1234 on box (2 cores, x86_64), finished ", line)
             self.assertIn("hybrid: 1 run of build not recorded on ", line)
 
+    def test_a_runs_build_is_the_binarys_own_commit(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            def binary(name, version):
+                path = os.path.join(tmp, name)
+                with open(path, "w") as f:
+                    f.write(f"#!/bin/sh\necho '{version}'\n")
+                os.chmod(path, 0o755)
+                return path
+            self.assertEqual(harness_runs.build_commit(binary("new", "rdopt 0.1.0 (commit abc1234+changes)")),
+                             "abc1234+changes")
+            # A binary whose --version names no commit: the source tree's.
+            self.assertEqual(harness_runs.build_commit(binary("old", "rdopt 0.1.0")), harness_runs.source_commit())
+
 
 class Fronts(unittest.TestCase):
     def test_a_digest_leaves_out_the_wall_time_only(self):
