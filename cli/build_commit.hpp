@@ -1,5 +1,5 @@
 // Which source this binary was built from, for `rdopt --version` and the
-// "rdopt" field of the result files it writes.
+// "made_by" field of the result files it writes.
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@ namespace rdopt::cli {
 /// files differed from it; "unknown" when built outside git).
 const char* build_commit();
 
-/// "0.1.0 (commit 6126686)": the version and build_commit().
+/// "rdopt 0.1.0 (commit 6126686)": the program, its version and build_commit().
 std::string build_description();
 
 }  // namespace rdopt::cli

@@ -101,7 +101,7 @@ void run_design(const DesignArgs& a) {
     run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "design";
-    run.made_by = "rdopt " + build_description();
+    run.made_by = build_description();
     run.seed = a.seed;
     run.wall_time_s = f.summary.wall_time_s;
     run.evaluations = f.summary.nlp_solves;

@@ -64,7 +64,7 @@ void run_eval(const EvalArgs& a) {
     run.catalog = problem.catalog;
     run.problem = problem.name;
     run.method = "eval";
-    run.made_by = "rdopt " + build_description();
+    run.made_by = build_description();
     run.seed = a.seed;
     run.wall_time_s = seconds;
     run.evaluations = 1;

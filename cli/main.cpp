@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       "against design cost (E_design = DOF + total length)."};
   app.name("rdopt");
   app.require_subcommand(1);
-  app.set_version_flag("--version", "rdopt " + rdopt::cli::build_description());
+  app.set_version_flag("--version", rdopt::cli::build_description());
   app.footer(
       "Examples:\n"
       "  rdopt eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045\n"

@@ -96,7 +96,7 @@ std::string structures_csv(const std::vector<solver::StructureRecord>& structure
 }
 
 void write_run_files(const fs::path& dir, solver::RunResult front, const solver::SearchResult& search) {
-  front.made_by = "rdopt " + build_description();
+  front.made_by = build_description();
   write_file_atomic(dir / "trials.csv", trials_csv(*front.catalog, search.trials));
   write_file_atomic(dir / "history.csv", history_csv(search.history));
   if (!search.structures.empty()) write_file_atomic(dir / "structures.csv", structures_csv(search.structures));
