@@ -100,6 +100,7 @@ void run_design(const DesignArgs& a) {
     solver::RunResult run;
     run.catalog = problem.catalog;
     run.problem = problem.name;
+    run.problem_file = problem.source;
     run.method = "design";
     run.made_by = build_description();
     run.seed = a.seed;

@@ -63,6 +63,7 @@ void run_eval(const EvalArgs& a) {
     solver::RunResult run;
     run.catalog = problem.catalog;
     run.problem = problem.name;
+    run.problem_file = problem.source;
     run.method = "eval";
     run.made_by = build_description();
     run.seed = a.seed;

@@ -41,11 +41,11 @@ void run_draw(const DrawArgs& a) {
 }
 
 struct ShowArgs {
-  std::string dir;
+  std::string dir, problem;
 };
 
 void run_show(const ShowArgs& a) {
-  const Front front = load_front(a.dir);
+  const Front front = load_front(a.dir, a.problem);
   const solver::RunResult& run = front.run;
   const fs::path& dir = front.dir;
   std::size_t inside = 0;
@@ -53,6 +53,7 @@ void run_show(const ShowArgs& a) {
   std::printf("run          %s\n", a.dir.c_str());
   std::printf("problem      %s%s\n", run.problem.c_str(), run.problem_file.empty() ? "" : (" (" + run.problem_file + ")").c_str());
   std::printf("method       %s, seed %llu\n", run.method.c_str(), static_cast<unsigned long long>(run.seed));
+  if (!run.made_by.empty()) std::printf("made by      %s\n", run.made_by.c_str());
   std::printf("evaluations  %lld in %.1f s\n", run.evaluations, run.wall_time_s);
   // The last history row tells how far an interrupted run got.
   if (fs::exists(dir / "history.csv")) {
@@ -185,6 +186,7 @@ void add_show_commands(CLI::App& app) {
   auto show = std::make_shared<ShowArgs>();
   CLI::App* s = app.add_subcommand("show", "Summary of a finished or interrupted run");
   s->add_option("dir", show->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
+  s->add_option("--problem", show->problem, "Problem file (default: the one the run names)");
   s->footer("Example:\n  rdopt show runs/arm\n");
   s->callback([show] { run_show(*show); });
 

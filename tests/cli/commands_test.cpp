@@ -51,7 +51,7 @@ TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
 
 // --version and every result file name the commit the binary was built
 // from (git's own answer for the source tree), so a kept result says which
-// build made it.
+// build made it; show prints it.
 TEST(Cli, VersionAndResultFilesNameTheBuildsCommit) {
   const CommandRun git = run_rdopt(std::string("git -C ") + RDOPT_SOURCE_DIR + " rev-parse --short=7 HEAD",
                                    RDOPT_SOURCE_DIR, false);
@@ -65,6 +65,9 @@ TEST(Cli, VersionAndResultFilesNameTheBuildsCommit) {
   ASSERT_EQ(run_rdopt("eval " + kArmA + " --json " + json.string()).code, 0);
   const auto run = rdopt::solver::run_result_from_json(slurp(json), rdopt::testing::paper());
   EXPECT_EQ(run.made_by + "\n", v.out);
+  const CommandRun shown = run_rdopt("show " + json.string());
+  EXPECT_NE(shown.out.find("made by      " + run.made_by + "\n"), std::string::npos) << shown.out << shown.err;
+  EXPECT_EQ(run.problem_file, "problems/arm.yaml");  // so show and export find the problem by themselves
 }
 
 TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
