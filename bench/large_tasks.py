@@ -14,6 +14,7 @@ reads only.
 import argparse
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -22,7 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TASKS = ["leg-step", "arm-grid"]
 METHODS = ["hybrid", "blackbox"]
 HV = re.compile(r"^front +(?P<designs>\d+) designs.*hypervolume (?P<hv>[0-9.]+)", re.M)
-SHARE = re.compile(r"(?P<share>[0-9.]+) % of the reference front's (?P<ref>[0-9.]+)")
+SHARE = re.compile(r"% of the reference front's (?P<ref>[0-9.]+)")
 WORK = re.compile(r"^(?:structures +(?P<structures>\d+) solved, (?P<screened>\d+) screened|trials +(?P<trials>\d+) )", re.M)
 
 
@@ -36,29 +37,43 @@ def folder_mb(path):
     return sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(path) for f in fs) / 1e6
 
 
-def finished(out):
-    log = out + ".log"
-    return os.path.exists(os.path.join(out, "front.json")) and os.path.exists(log) and "\nwrote " in open(log).read()
+def folder(task, method, budget, seed):
+    return os.path.join(ROOT, "runs", "large", f"{task}-{method}-{budget}s-{seed}")
 
 
-def run(rdopt, task, method, budget, seed):
-    """The run's summary (None if it is not there and --no-run)."""
-    out = os.path.join(ROOT, "runs", "large", f"{task}-{method}-{budget}s-{seed}")
-    if not finished(out) and rdopt:
-        subprocess.run(["rm", "-rf", out], check=True)
-        os.makedirs(os.path.dirname(out), exist_ok=True)
-        print(f"+ {task} {method} {budget} s seed {seed}", file=sys.stderr, flush=True)
-        with open(out + ".log", "w") as log:
-            subprocess.run([rdopt, "solve", "--method", method, "--problem", f"problems/{task}.yaml", "--time",
-                            str(budget), "--seed", str(seed), "--workers", "2", "--out", out],
-                           cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, check=True)
-    if not finished(out):
+def log_text(out):
+    """The run's output if the run finished (it names the files it wrote), else None."""
+    if not os.path.exists(os.path.join(out, "front.json")) or not os.path.exists(out + ".log"):
         return None
-    text = open(out + ".log").read()
+    with open(out + ".log") as f:
+        text = f.read()
+    return text if "\nwrote " in text else None
+
+
+def make(rdopt, task, method, budget, seed):
+    """Runs the run unless it has finished (an unfinished folder is started again)."""
+    out = folder(task, method, budget, seed)
+    if log_text(out) is not None:
+        return
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    print(f"+ {task} {method} {budget} s seed {seed}", file=sys.stderr, flush=True)
+    with open(out + ".log", "w") as log:
+        subprocess.run([rdopt, "solve", "--method", method, "--problem", f"problems/{task}.yaml", "--time",
+                        str(budget), "--seed", str(seed), "--workers", "2", "--out", out],
+                       cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, check=True)
+
+
+def summary(task, method, budget, seed):
+    """A finished run's figures from its output and its files (None if it has not finished)."""
+    out = folder(task, method, budget, seed)
+    text = log_text(out)
+    if text is None:
+        return None
     front, share, work = HV.search(text), SHARE.search(text), WORK.search(text)
     sizes = [os.path.getsize(os.path.join(out, f)) / 1e6 for f in ["run.sqlite", "front.json", "report.html"]]
-    return {"hv": float(front["hv"]), "designs": int(front["designs"]), "share": float(share["share"]),
-            "ref": float(share["ref"]), "seed": seed, "sizes": sizes, "folder": folder_mb(out),
+    return {"hv": float(front["hv"]), "designs": int(front["designs"]), "ref": float(share["ref"]), "seed": seed,
+            "sizes": sizes, "folder": folder_mb(out),
             "work": (f"{int(work['structures']):,} structures solved, {int(work['screened']):,} screened"
                      if work["structures"] else f"{int(work['trials']):,} trials")}
 
@@ -82,20 +97,19 @@ def main():
                     help="BUDGET:SEED,SEED,... (default: 60:1,2,3 600:1)")
     ap.add_argument("--no-run", action="store_true", help="read the finished runs only")
     a = ap.parse_args()
-    rdopt = None if a.no_run else os.path.abspath(a.rdopt)
-    if rdopt:  # every run of a budget before the next budget's
+    if not a.no_run:  # every run of a budget before the next budget's
         for budget, seeds in a.plan:
             for seed in seeds:
                 for task in TASKS:
                     for method in METHODS:
-                        run(rdopt, task, method, budget, seed)
+                        make(os.path.abspath(a.rdopt), task, method, budget, seed)
     print("| task | method, time | seeds | work (the median run) | front | HV (median) | % of the reference (range) "
           "| run.sqlite, front.json, report.html; folder |")
     print("|---|---|---|---|---|---|---|---|")
     for task in TASKS:
         for budget, seeds in a.plan:
             for method in METHODS:
-                runs = [r for r in (run(None, task, method, budget, s) for s in seeds) if r]
+                runs = [r for r in (summary(task, method, budget, s) for s in seeds) if r]
                 if runs:
                     print(row(task, method, budget, runs))
 
