@@ -90,6 +90,19 @@ class StopOnSignal {
   static void exit_at_once(const std::string& line);
 };
 
+/// `word` as the shell reads it back unchanged: as it is when it holds only
+/// characters no shell treats specially (letters, digits, `_-./+:=@%,`),
+/// otherwise in single quotes (a quote inside as '\''). For the commands
+/// rdopt prints to be copied and pasted ("rdopt solve --resume DIR").
+std::string shell_quote(const std::string& word);
+/// The words joined by blanks, each shell-quoted.
+std::string command_line(const std::vector<std::string>& words);
+
+/// Runs a program (looked up on PATH) with `args`, no shell involved, its
+/// stdout and stderr discarded; its exit status, or -1 if it could not be
+/// started.
+int run_program(const std::string& program, const std::vector<std::string>& args);
+
 /// Fixed-point with `digits` decimals.
 std::string fixed(double x, int digits);
 /// "[0.1, -0.2]" with `digits` decimals.

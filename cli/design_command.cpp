@@ -6,6 +6,7 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
+#include "solver/front/search_result.hpp"
 #include "cli/common.hpp"
 #include "solver/search/enumerate.hpp"
 #include "solver/front/pareto.hpp"
@@ -97,16 +98,10 @@ void run_design(const DesignArgs& a) {
                 lengths.c_str());
   }
   if (!a.json.empty()) {
-    solver::RunResult run;
-    run.catalog = problem.catalog;
-    run.problem = problem.name;
-    run.problem_file = problem.source;
-    run.method = "design";
+    solver::RunResult run = solver::run_result_of(problem, "design", a.seed);
     run.made_by = build_description();
-    run.seed = a.seed;
     run.wall_time_s = f.summary.wall_time_s;
     run.evaluations = f.summary.nlp_solves;
-    run.reference_point = problem.reference_point;
     run.designs = f.points;
     std::vector<solver::Point2> pts;
     for (const auto& p : f.points) pts.push_back({p.e_task, p.e_design});

@@ -9,6 +9,7 @@
 #include "cli/mpi.hpp"
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
+#include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
 #include "solver/parallel/process_pool.hpp"
 #include "solver/search/enumerate.hpp"
@@ -66,7 +67,7 @@ void run_enumerate(const EnumerateArgs& a) {
   const fs::path dir = a.out;
   std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
   if (a.parts > 1) settings += " part " + a.part;
-  const std::string hash = problem_hash(a.problem);
+  const std::string& hash = problem.content_hash;
   if (a.resume) {  // checked on the store read-only: a refused resume touches nothing
     const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
     if (!meta) throw UserError("--resume: " + dir.string() + " holds no run (no readable run.sqlite)");
@@ -81,14 +82,15 @@ void run_enumerate(const EnumerateArgs& a) {
                       "restore it, or start a new run");
     }
     if (get("complete") == "1") {
-      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with 'rdopt show " +
-                      dir.string() + "'");
+      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with: " +
+                      command_line({"rdopt", "show", dir.string()}));
     }
     if (get("settings") != settings) {
       throw UserError("--resume: the run was started with settings '" + get("settings") + "', not '" + settings + "'");
     }
   } else {
     prepare_run_folder(dir);
+    keep_problem_files(dir, problem);
   }
   RunStore store(dir);
   if (!a.resume) {
@@ -101,9 +103,10 @@ void run_enumerate(const EnumerateArgs& a) {
   std::unique_ptr<solver::mpi::MpiPool> pool;
   if (a.mpi) {
     StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                               "every reply received is in " + a.out + "/run.sqlite: 'mpirun ... rdopt enumerate "
-                               "--problem " + a.problem + " --out " + a.out + " --resume --mpi' continues it");
-    pool = make_mpi_pool(a.problem, o.worker_silence_limit_s);
+                               "every reply received is in " + a.out + "/run.sqlite; continue it with: mpirun ... " +
+                               command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume",
+                                             "--mpi"}));
+    pool = make_mpi_pool(problem, "", o.worker_silence_limit_s);
     o.workers = pool->size();
     o.pool = pool.get();
   }
@@ -142,8 +145,8 @@ void run_enumerate(const EnumerateArgs& a) {
     StopOnSignal stop;
     r = solver::enumerate_structures(problem, o);
   } catch (const solver::WorkerHung& e) {
-    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable: '" +
-                    RunStore::resume_command(dir) + "'");
+    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable (" +
+                    RunStore::resume_command(dir) + " continues it)");
   }
   progress.finish();
 

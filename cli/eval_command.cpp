@@ -7,6 +7,7 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
+#include "solver/front/search_result.hpp"
 #include "cli/common.hpp"
 #include "solver/front/pareto.hpp"
 #include "solver/front/result.hpp"
@@ -60,16 +61,10 @@ void run_eval(const EvalArgs& a) {
               static_cast<unsigned long long>(a.seed), seconds * 1e3);
 
   if (!a.json.empty()) {
-    solver::RunResult run;
-    run.catalog = problem.catalog;
-    run.problem = problem.name;
-    run.problem_file = problem.source;
-    run.method = "eval";
+    solver::RunResult run = solver::run_result_of(problem, "eval", a.seed);
     run.made_by = build_description();
-    run.seed = a.seed;
     run.wall_time_s = seconds;
     run.evaluations = 1;
-    run.reference_point = problem.reference_point;
     run.hypervolume = solver::hypervolume({{r.e_task, r.e_design}}, problem.reference_point);
     run.designs.push_back(std::move(r));
     write_file_atomic(a.json, solver::to_json(run));

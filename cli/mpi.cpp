@@ -4,10 +4,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli/common.hpp"
 #include "cli/run_files.hpp"
+#include "cli/run_inputs.hpp"
 #include "solver/parallel/jobs.hpp"
 
 namespace rdopt::cli {
@@ -16,15 +19,20 @@ namespace {
 
 solver::mpi::Session* g_session = nullptr;
 
-// A worker rank's work: the problem rank 0 names ("path\nhash"), loaded here.
+// A worker rank's work: the problem rank 0 names ("path\nhash\nrun folder":
+// a resumed run's own copy, if the folder is given), loaded here.
 solver::ProcessPool::Work prepare_worker(const std::string& setup) {
-  const std::size_t cut = setup.find('\n');
-  const std::string path = setup.substr(0, cut), hash = cut == std::string::npos ? "" : setup.substr(cut + 1);
-  if (problem_hash(path) != hash) {
+  std::istringstream in(setup);
+  std::string path, hash, run_dir;
+  std::getline(in, path);
+  std::getline(in, hash);
+  std::getline(in, run_dir);
+  std::optional<problems::Problem> kept = run_dir.empty() ? std::nullopt : load_kept_problem(run_dir);
+  auto problem = std::make_shared<const problems::Problem>(kept ? std::move(*kept) : load_problem_or_fail(path));
+  if (problem->content_hash != hash) {
     throw UserError(path + " differs on this rank's machine from rank 0's (its content hash); the ranks need the "
                     "same files (a shared file system)");
   }
-  auto problem = std::make_shared<const problems::Problem>(load_problem_or_fail(path));
   return [problem](const std::string& job) { return solver::run_job(*problem, job); };
 }
 
@@ -66,11 +74,13 @@ bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& s
 
 solver::mpi::Session* mpi_session() { return g_session; }
 
-std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const std::string& problem_file, double silence_limit_s) {
+std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const problems::Problem& problem, const std::string& run_dir,
+                                                    double silence_limit_s) {
   auto pool = std::make_unique<solver::mpi::MpiPool>(*g_session, silence_limit_s);
-  const std::string path = std::filesystem::absolute(problem_file).string();
+  const std::string path = std::filesystem::absolute(problem.source).string();
+  const std::string kept = run_dir.empty() ? "" : std::filesystem::absolute(run_dir).string();
   try {
-    pool->start(path + "\n" + problem_hash(path));
+    pool->start(path + "\n" + problem.content_hash + "\n" + kept);
   } catch (const std::runtime_error& e) {
     throw UserError(std::string("--mpi: a worker rank cannot run this problem: ") + e.what());
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "problems/problem.hpp"
 #include "solver/parallel/mpi_pool.hpp"
 
 namespace rdopt::cli {
@@ -23,8 +24,11 @@ bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& s
 /// Rank 0's session, once start_mpi made it (nullptr without --mpi).
 solver::mpi::Session* mpi_session();
 
-/// Rank 0: the other ranks as a pool that runs jobs on the problem file.
-std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const std::string& problem_file, double silence_limit_s);
+/// Rank 0: the other ranks as a pool that runs jobs on `problem`: each rank
+/// loads its file (`run_dir` given: that run folder's own copy) and checks its
+/// content hash.
+std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const problems::Problem& problem, const std::string& run_dir,
+                                                    double silence_limit_s);
 
 /// One line: ranks, messages per second, bytes, rank 0's busy share of `wall_s`.
 void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s);

@@ -64,11 +64,15 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                             std::to_string(info.seed) + ")";
   const std::string plot = front_plot_svg(problem, trials, front, reps, "Front of " + title);
   write_file_atomic(dir / "front.svg", plot);
-  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
-    const std::string cmd = "rsvg-convert -o '" + (dir / "front.png").string() + ".tmp' '" +
-                            (dir / "front.svg").string() + "' && mv '" + (dir / "front.png").string() + ".tmp' '" +
-                            (dir / "front.png").string() + "'";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
+  // front.png by rsvg-convert (librsvg's tool), if the machine has it; no shell in between.
+  const fs::path png = dir / "front.png", png_tmp = dir / "front.png.tmp";
+  const int converted = run_program("rsvg-convert", {"-o", png_tmp.string(), (dir / "front.svg").string()});
+  std::error_code ec;
+  if (converted == 0) {
+    fs::rename(png_tmp, png, ec);
+  } else {
+    fs::remove(png_tmp, ec);
+    if (converted > 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
   }
   fs::create_directories(dir / "designs");
   fs::create_directories(dir / "urdf");
@@ -100,7 +104,7 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";
     const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
-            "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + problem.format(d.design.types) +
+            "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + Svg::escape(problem.format(d.design.types)) +
             "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
             "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) + "</td><td data-v=\"" +
             model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) + "</td><td class=\"l\">" + errors +

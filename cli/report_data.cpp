@@ -125,9 +125,17 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
                      {"reference_point", {front.reference_point[0], front.reference_point[1]}},
                      {"all_joint_vectors", all_q},
                      {"designs", designs}};
-  // In a <script> element: "</" must not appear as such.
-  std::string text = data.dump();
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");
+  // In a <script> element no "</script" or "<!--" may appear: '<', '>' and
+  // '&' (in JSON only inside strings) are written as \u escapes.
+  const std::string raw = data.dump();
+  std::string text;
+  text.reserve(raw.size());
+  for (char c : raw) {
+    if (c == '<') text += "\\u003c";
+    else if (c == '>') text += "\\u003e";
+    else if (c == '&') text += "\\u0026";
+    else text += c;
+  }
   return text;
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/common.hpp"
+#include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
 #include "problems/text_file.hpp"
@@ -23,15 +24,6 @@ std::string read_text(const fs::path& p) {
   } catch (const problems::FileError& e) {
     throw UserError(e.what());
   }
-}
-
-std::string problem_hash(const std::filesystem::path& file) {
-  std::string text = read_text(file);
-  const problems::Problem p = load_problem_or_fail(file.string());
-  for (const std::string& f : p.inputs) text += "\n-- " + f + "\n" + read_text(f);  // the catalog, the targets
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(solver::stable_hash(text)));
-  return hex;
 }
 
 void prepare_run_folder(const fs::path& dir) {
@@ -106,7 +98,7 @@ void write_run_files(const fs::path& dir, solver::RunResult front, const solver:
 std::string written_outputs(const fs::path& dir) {
   std::string list;
   for (const char* name : {"front.json", "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
-                           "front.png", "designs/", "urdf/", "run.sqlite"}) {
+                           "front.png", "designs/", "urdf/", "problem/", "run.sqlite"}) {
     std::string entry = name;
     const bool folder = entry.back() == '/';
     if (folder) entry.pop_back();
@@ -133,7 +125,7 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
   return out;
 }
 
-Front load_front(const std::string& given, const std::string& problem_file) {
+Front load_front(const std::string& given, const std::string& problem_file, OtherProblem other) {
   if (given.empty()) throw UserError("give a run folder or a front.json");
   std::error_code ec;
   const bool file = fs::is_regular_file(given, ec);
@@ -146,23 +138,45 @@ Front load_front(const std::string& given, const std::string& problem_file) {
       throw UserError(given + ": no front.json yet: the run (process " + *pid + ") writes its first snapshot 10 s in");
     }
     if (const std::string resume = RunStore::resume_command(dir); !resume.empty()) {
-      throw UserError(given + ": no front.json yet (the run was stopped before its first snapshot); '" + resume +
-                      "' continues it");
+      throw UserError(given + ": no front.json yet (the run was stopped before its first snapshot); continue it with: " +
+                      resume);
     }
     throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
   }
   const fs::path folder = dir.empty() ? fs::path(".") : dir;
   const std::string text = read_text(f);
-  std::string named;
+  solver::ProblemReference named;
   try {
-    named = solver::result_problem_file(text);
+    named = solver::result_problem(text);
   } catch (const std::invalid_argument& e) {
     throw UserError(f.string() + ": " + e.what());
   }
-  if (problem_file.empty() && named.empty()) throw UserError(f.string() + ": the run does not name its problem file; pass --problem");
-  solver::RunResult probe;
-  probe.problem_file = named;
-  Front out{folder, {}, load_problem_or_fail(problem_file.empty() ? locate_problem_file(probe, folder) : problem_file)};
+  Front out{folder, {}, {}, "", ""};
+  // The run folder's own copy, if it has one and the front is of it.
+  std::optional<problems::Problem> kept = load_kept_problem(folder);
+  if (kept && !named.hash.empty() && named.hash != kept->content_hash) kept.reset();
+  const std::string expected = kept ? kept->content_hash : named.hash;
+  if (!problem_file.empty()) {
+    out.problem = load_problem_or_fail(problem_file);
+  } else if (kept) {
+    out.problem = std::move(*kept);
+    out.kept_copy = kept_problem_folder(folder).string();
+  } else {
+    if (named.file.empty()) throw UserError(f.string() + ": the run does not name its problem file; pass --problem");
+    solver::RunResult probe;
+    probe.problem_file = named.file;
+    out.problem = load_problem_or_fail(locate_problem_file(probe, folder));
+  }
+  // Another root or chain axis would give wrong poses silently.
+  std::string mismatch;
+  if (!named.name.empty() && out.problem.name != named.name) {
+    mismatch = out.problem.source + " is problem '" + out.problem.name + "', the run is for '" + named.name + "'";
+  } else if (!expected.empty() && out.problem.content_hash != expected) {
+    mismatch = problem_mismatch(out.problem, f.string(), expected) +
+               (problem_file.empty() ? "; pass the problem it was solved on with --problem" : "");
+  }
+  if (!mismatch.empty() && (other == OtherProblem::kRefuse || problem_file.empty())) throw UserError(mismatch);
+  out.note = mismatch;
   try {
     out.run = solver::run_result_from_json(text, out.problem.catalog);
   } catch (const std::invalid_argument& e) {

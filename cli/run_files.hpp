@@ -33,23 +33,27 @@ std::string written_outputs(const std::filesystem::path& dir);
 /// The whole file; throws UserError if it cannot be opened.
 std::string read_text(const std::filesystem::path& file);
 
-/// A hash of a problem file's content and of the files it names (its catalog,
-/// its targets_csv; 64-bit FNV-1a, hex), stored with a run so that a resumed
-/// run refuses an edited problem.
-std::string problem_hash(const std::filesystem::path& file);
-
 /// A run's front: from a run folder (its front.json) or from any front file in SPEC's layout (a run's front.json,
 /// bench/reference/arm.json, eval --json's output).
 struct Front {
   std::filesystem::path dir;  ///< the run folder, or the file's folder
   solver::RunResult run;
   problems::Problem problem;  ///< the problem (`problem_file`), whose catalog names the modules
+  std::string kept_copy;      ///< where `problem` was read: the run folder's own copy (DIR/problem), or ""
+  std::string note;           ///< OtherProblem::kNote: why the given problem is not the run's ("" if it is)
 };
-/// The front of a run folder or file, with its problem: `problem_file` (the
-/// one the front names, found as locate_problem_file does) unless given.
-/// Throws UserError if there is no front there, it does not parse, or the
-/// problem cannot be found or read.
-Front load_front(const std::string& folder_or_file, const std::string& problem_file = "");
+/// What load_front does with a --problem that is not the one the front was
+/// solved on: refuse it (show, export), or take it with a note (verify: the
+/// errors it then finds say how the two differ).
+enum class OtherProblem { kRefuse, kNote };
+/// The front of a run folder or file, with its problem: `problem_file` if
+/// given; otherwise the run folder's own copy (run_inputs.hpp) if it keeps
+/// one, or the file the front names, found as locate_problem_file does.
+/// Throws UserError if there is no front there, it does not parse, the
+/// problem cannot be found or read, or it is not the one the front was
+/// solved on (its content hash differs from the front's or the copy's).
+Front load_front(const std::string& folder_or_file, const std::string& problem_file = "",
+                 OtherProblem other = OtherProblem::kRefuse);
 
 /// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
 /// started in, which is not known: it is tried from the current directory, then from the run folder and each folder

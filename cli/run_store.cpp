@@ -24,17 +24,19 @@ std::string RunStore::resume_command(const fs::path& dir) {
     return it == meta->end() ? "" : it->second;
   };
   if (get("complete") == "1") return "";
-  if (get("kind") == "solve") return "rdopt solve --resume " + dir.string();
+  if (get("kind") == "solve") return command_line({"rdopt", "solve", "--resume", dir.string()});
   if (get("kind") == "enumerate") {  // its settings are "fast seed 1", "thorough seed 7 part 3/8", ...
     std::istringstream settings(get("settings"));
-    std::string inner, word, value, flags;
+    std::string inner, word, value;
+    std::vector<std::string> words = {"rdopt", "enumerate", "--problem", get("problem_file")};
     settings >> inner;
-    if (inner == "fast") flags += " --fast";
+    if (inner == "fast") words.push_back("--fast");
     while (settings >> word >> value) {
-      if (word == "seed" && value != "1") flags += " --seed " + value;
-      if (word == "part") flags += " --part " + value;
+      if (word == "seed" && value != "1") words.insert(words.end(), {"--seed", value});
+      if (word == "part") words.insert(words.end(), {"--part", value});
     }
-    return "rdopt enumerate --problem " + get("problem_file") + flags + " --out " + dir.string() + " --resume";
+    words.insert(words.end(), {"--out", dir.string(), "--resume"});
+    return command_line(words);
   }
   return "";
 }
@@ -236,8 +238,8 @@ void write_outputs_then_mark_complete(RunStore& store, const fs::path& dir, bool
   try {
     write();
   } catch (const UserError& e) {
-    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable: '" + resume_command +
-                    "' writes its files again");
+    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable (" + resume_command +
+                    " writes its files again)");
   }
   if (complete) store.put_meta({{"complete", "1"}});
 }

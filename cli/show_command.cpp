@@ -4,6 +4,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "cli/commands.hpp"
@@ -71,7 +72,7 @@ void run_show(const ShowArgs& a) {
     if (const auto pid = RunStore::running(dir)) {
       std::printf("store        run.sqlite: running (process %s); this is its last snapshot\n", pid->c_str());
     } else if (!resume.empty()) {
-      std::printf("store        run.sqlite: interrupted; '%s' continues it\n", resume.c_str());
+      std::printf("store        run.sqlite: interrupted; continue it with: %s\n", resume.c_str());
     } else if (meta && meta->count("complete") && meta->at("complete") == "1") {
       std::printf("store        run.sqlite: the run is complete\n");
     } else {
@@ -118,11 +119,23 @@ std::string export_format(const ExportArgs& a) {
   throw UserError("-o " + a.output + ": give --format urdf|mjcf|srdf (or end the file in .urdf, .xml, .mjcf, .srdf)");
 }
 
-// A target's name as a state name: as it is if it starts with a letter, else
-// prefixed, "target_1".
-std::string state_name(const std::string& target) {
-  const bool letter = !target.empty() && (std::isalpha(static_cast<unsigned char>(target[0])) || target[0] == '_');
-  return letter ? target : "target_" + target;
+// The targets' names as state names: as they are if they start with a
+// letter, else prefixed, "target_1"; unique (a prefixed name that another
+// target already has gets "_2", "_3", ...), as MJCF keyframes must be.
+std::vector<std::string> state_names(const std::vector<problems::Target>& targets) {
+  std::vector<std::string> out;
+  std::set<std::string> taken;
+  for (const problems::Target& t : targets) taken.insert(t.name);
+  for (const problems::Target& t : targets) {
+    const bool letter = !t.name.empty() && (std::isalpha(static_cast<unsigned char>(t.name[0])) || t.name[0] == '_');
+    std::string name = letter ? t.name : "target_" + t.name;
+    if (!letter) {
+      for (int k = 2; taken.count(name); ++k) name = "target_" + t.name + "_" + std::to_string(k);
+      taken.insert(name);
+    }
+    out.push_back(name);
+  }
+  return out;
 }
 
 void run_export(const ExportArgs& a) {
@@ -130,9 +143,6 @@ void run_export(const ExportArgs& a) {
   const Front front = load_front(a.dir, a.problem);
   const solver::RunResult& run = front.run;
   const problems::Problem& problem = front.problem;
-  if (problem.name != run.problem) {  // another root pose or chain axis would give a wrong URDF silently
-    throw UserError(problem.source + " is problem '" + problem.name + "', the run is for '" + run.problem + "'");
-  }
   std::size_t i = 0;
   if (a.index >= 0) {
     if (a.index >= static_cast<int>(run.designs.size())) {
@@ -152,11 +162,15 @@ void run_export(const ExportArgs& a) {
   const auto& d = run.designs[i];
   model::ExportOptions o;
   o.robot_name = "rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label);
+  const std::vector<std::string> names = state_names(problem.targets);
   std::vector<model::NamedState> states;
-  for (std::size_t t = 0; t < d.targets.size(); ++t) states.push_back({state_name(problem.targets[t].name), d.targets[t].q});
   std::string text;
   try {
     const model::Chain chain = problem.make_chain(d.design);
+    // A design without joints has one pose: no keyframes, no group states.
+    for (std::size_t t = 0; t < d.targets.size() && chain.num_joints() > 0; ++t) {
+      states.push_back({names.at(t), d.targets[t].q});
+    }
     text = format == "urdf"   ? model::to_urdf(chain, o)
            : format == "mjcf" ? model::to_mjcf(chain, states, o)
                               : model::to_srdf(chain, states, o);
@@ -166,7 +180,14 @@ void run_export(const ExportArgs& a) {
   write_file_atomic(a.output, text);
   std::printf("wrote %s (%s): %s, E_task %.6f, E_design %.6f", a.output.c_str(), format.c_str(),
               problem.format(d.design.types).c_str(), d.e_task, d.e_design);
-  if (format != "urdf") std::printf(", %zu %s", states.size(), format == "mjcf" ? "keyframes" : "group states");
+  if (format != "urdf") {
+    const char* what = format == "mjcf" ? "keyframes" : "group states";
+    if (states.empty()) {
+      std::printf(", no %s (the design has no joints)", what);
+    } else {
+      std::printf(", %zu %s", states.size(), what);
+    }
+  }
   std::printf("\n");
 }
 

@@ -11,6 +11,7 @@
 #include "cli/mpi.hpp"
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
+#include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
 #include "solver/parallel/process_pool.hpp"
@@ -39,6 +40,9 @@ struct SolveArgs {
   bool mpi = false;    // the workers are the MPI job's other ranks
   std::vector<std::string> given;  // the options given on the command line
 };
+
+// The command that continues the run in `dir`, ready to paste into a shell.
+std::string resume_hint(const std::string& dir) { return command_line({"rdopt", "solve", "--resume", dir}); }
 
 // The run's settings, as stored in its run.sqlite (so --resume needs no other option).
 std::map<std::string, std::string> settings_of(const SolveArgs& a) {
@@ -217,8 +221,8 @@ RunState resume_settings(SolveArgs& a) {
   raise_budget(asked, a);
   run.extend = asked.trials_given || asked.structures_given || asked.time_given;
   if (!run.extend && run.meta["complete"] == "1") {
-    throw UserError("--resume: the run in " + a.resume + " is complete; look at it with 'rdopt show " + a.resume +
-                    "' (or give a larger budget to extend it)");
+    throw UserError("--resume: the run in " + a.resume + " is complete (look at it with: " +
+                    command_line({"rdopt", "show", a.resume}) + "; or give a larger budget to extend it)");
   }
   a.trials_given = a.trials > 0;
   a.structures_given = a.structures > 0;
@@ -260,8 +264,8 @@ void check_settings(const SolveArgs& a) {
 // larger budget of an extended one; written once the problem loaded (a failed
 // extension leaves the run as it was). The problem file's content is hashed:
 // a resumed run refuses an edited one.
-void open_store(const SolveArgs& a, RunState& run) {
-  const std::string hash = problem_hash(a.problem);
+void open_store(const SolveArgs& a, const problems::Problem& problem, RunState& run) {
+  const std::string& hash = problem.content_hash;
   if (!run.meta.empty() && run.meta.count("problem_hash") && run.meta.at("problem_hash") != hash) {
     throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
                     "restore it, or start a new run");
@@ -269,7 +273,10 @@ void open_store(const SolveArgs& a, RunState& run) {
   std::map<std::string, std::string> meta = settings_of(a);
   meta["complete"] = "0";
   meta["problem_hash"] = hash;
-  if (run.meta.empty()) prepare_run_folder(a.out);
+  if (run.meta.empty()) {
+    prepare_run_folder(a.out);
+    keep_problem_files(a.out, problem);
+  }
   run.store = std::make_unique<RunStore>(a.out);
   if (run.meta.empty()) {
     meta["elapsed_s"] = "0";
@@ -317,8 +324,8 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
     StopOnSignal stop;
     s = solver::run_search(problem, o);
   } catch (const solver::WorkerHung& e) {
-    throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable: 'rdopt solve --resume " +
-                    a.out + "'");
+    throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable (" +
+                    resume_hint(a.out) + " continues it)");
   }
   progress.finish();
   return s;
@@ -337,18 +344,31 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
   }
   run.store->put_meta({{"elapsed_s", fixed(evaluations.elapsed(), 3)}});
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
-  write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, "rdopt solve --resume " + a.out, [&] {
+  write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, resume_hint(a.out), [&] {
     write_run_files(a.out, front, s);
-    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf), !s.stopped_early, "rdopt solve --resume " + a.out});
+    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf), !s.stopped_early, resume_hint(a.out)});
   });
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());
 }
 
+// A resumed run's problem: the run folder's own copy (a run made before
+// runs kept one: the file it names), unless the user has edited the
+// original since.
+problems::Problem resumed_problem(const SolveArgs& a) {
+  std::optional<problems::Problem> kept = load_kept_problem(a.resume);
+  if (!kept) return load_problem_or_fail(a.problem);
+  if (const std::string changed = changed_original(a.resume); !changed.empty()) {
+    throw UserError("--resume: " + changed + " has changed since the run started (the run keeps its copy in " +
+                    kept_problem_folder(a.resume).string() + "); restore it, or start a new run");
+  }
+  return *kept;
+}
+
 // Under --mpi the workers are the MPI job's other ranks, as many as a
 // local run's --workers (so both give the same front); a resumed run needs
 // as many as it started with.
-std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, bool resumed) {
+std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, const problems::Problem& problem, bool resumed) {
   if (!a.mpi) return nullptr;
   const int ranks = mpi_session()->size() - 1;
   if (resumed && a.workers != ranks) {
@@ -361,19 +381,20 @@ std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, bool resumed) {
   }
   a.workers = ranks;
   StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                             "every reply received is in " + a.out + "/run.sqlite: 'mpirun -np " +
-                             std::to_string(ranks + 1) + " rdopt solve --resume " + a.out +
-                             " --mpi' (or 'rdopt solve --resume " + a.out + "') continues it");
-  return make_mpi_pool(a.problem, solver::ProcessPool::kDefaultSilenceLimitS);
+                             "every reply received is in " + a.out + "/run.sqlite; continue it with: " +
+                             command_line({"mpirun", "-np", std::to_string(ranks + 1), "rdopt", "solve", "--resume",
+                                           a.out, "--mpi"}) +
+                             " (or on local workers: " + resume_hint(a.out) + ")");
+  return make_mpi_pool(problem, resumed ? a.resume : "", solver::ProcessPool::kDefaultSilenceLimitS);
 }
 
 void run_solve(SolveArgs a) {
   RunState run = a.resume.empty() ? RunState{} : resume_settings(a);
   check_settings(a);
-  const problems::Problem problem = load_problem_or_fail(a.problem);
-  std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, !a.resume.empty());
+  const problems::Problem problem = a.resume.empty() ? load_problem_or_fail(a.problem) : resumed_problem(a);
+  std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, problem, !a.resume.empty());
   const int workers = resolve_workers(a.workers);
-  open_store(a, run);
+  open_store(a, problem, run);
   SqliteEvaluationStore evaluations(*run.store, run.offset_s);
   solver::SearchResult s = search(problem, a, workers, run, evaluations, pool.get());
   finish_run(problem, a, workers, run, s, evaluations);

@@ -23,13 +23,10 @@ class VerifyFailed : public std::runtime_error {
 };
 
 void run_verify(const VerifyArgs& a) {
-  const Front front = load_front(a.file, a.problem);
+  const Front front = load_front(a.file, a.problem, OtherProblem::kNote);
   const solver::RunResult& run = front.run;
   const problems::Problem& problem = front.problem;
-  if (run.problem != problem.name) {
-    std::printf("note: %s is for problem '%s', checking against '%s'\n", a.file.c_str(),
-                run.problem.c_str(), problem.name.c_str());
-  }
+  if (!front.note.empty()) std::printf("note: %s; checking against it\n", front.note.c_str());
   const solver::VerifyReport rep = solver::verify(run, problem, a.tolerance);
   if (rep.ok()) {
     std::printf("verified %s: %zu design%s (%zu pareto), %zu target%s each; errors, e_task, e_design, "

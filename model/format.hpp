@@ -44,4 +44,17 @@ inline std::string xml_escape(std::string_view s) {
   return out;
 }
 
+/// Text inside an XML comment, which must not hold "--" nor end in '-':
+/// every '-' after a '-', and a last '-', is written as the reference "&#45;"
+/// (a comment's text is not parsed, so a reader sees the reference; names of
+/// a catalog's modules stay recognisable, and no name can end the comment).
+inline std::string xml_comment_text(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool dash = s[i] == '-';
+    out += dash && ((i > 0 && s[i - 1] == '-') || i + 1 == s.size()) ? std::string("&#45;") : std::string(1, s[i]);
+  }
+  return out;
+}
+
 }  // namespace rdopt::model

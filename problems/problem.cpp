@@ -12,27 +12,36 @@
 #include <cmath>
 #include <fstream>
 #include <locale>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
 
+#include "model/hash.hpp"
 #include "model/rotation.hpp"
 
 namespace rdopt::problems {
 
 namespace {
 
+// The default InputReader: the file from disk.
+std::string read_from_disk(const InputFile& f) { return read_regular_file(f.path, kMaxProblemBytes); }
+
 class Parser {
  public:
-  explicit Parser(std::string source) : r_(source), source_(std::move(source)) {}
+  Parser(std::string source, InputReader read)
+      : r_(source), source_(std::move(source)), read_(read ? std::move(read) : InputReader(read_from_disk)) {}
 
   Problem parse(std::string_view text) {
     const YAML::Node root = r_.load(text, "problem file");
+    hash_.update(text);
     r_.check_keys(root, "the problem",
                   {"name", "description", "root", "chain_axis", "modules", "catalog", "types", "angle_weight",
                    "reference_point", "reference_front", "targets", "targets_csv"});
     Problem p;
     p.source = source_;
+    p.files.push_back({"problem", std::filesystem::path(source_).filename().string(), source_, model::fnv1a(text),
+                       text.size()});
     if (auto n = r_.optional(root, "name"); n.IsDefined()) {
       if (!n.IsScalar()) r_.fail(n, "name must be a string");
       p.name = n.Scalar();
@@ -86,30 +95,47 @@ class Parser {
       r_.fail(root, "give the targets either as 'targets' (a list) or as 'targets_csv' (a file), one of them");
     }
     if (csv.IsDefined()) {
-      if (!csv.IsScalar() || csv.Scalar().empty()) r_.fail(csv, "targets_csv must be a file name");
-      std::filesystem::path path(csv.Scalar());
-      if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
-      p.targets = load_targets_csv(path.lexically_normal());
-      p.inputs.push_back(path.lexically_normal().string());
-      return p;
+      const std::string text = input(csv, "targets_csv", "targets", p);
+      p.targets = parse_targets_csv(text, p.files.back().path);
+    } else {
+      if (!targets.IsSequence()) r_.fail(targets, "targets must be a list");
+      if (targets.size() == 0) r_.fail(targets, "targets is empty: give at least one target pose");
+      for (std::size_t i = 0; i < targets.size(); ++i) p.targets.push_back(target(targets[i], i));
+      unique_names(p.targets, [&](std::size_t i, const std::string& what) { r_.fail(targets[i], what); });
     }
-    if (!targets.IsSequence()) r_.fail(targets, "targets must be a list");
-    if (targets.size() == 0) r_.fail(targets, "targets is empty: give at least one target pose");
-    for (std::size_t i = 0; i < targets.size(); ++i) p.targets.push_back(target(targets[i], i));
+    p.content_hash = hash_.hex();
     return p;
   }
 
  private:
   // The catalog the file names (relative to the file), the paper's if none,
   // and the types the searches may use.
-  void catalog(const YAML::Node& root, Problem& p) const {
+  // The content of the file `node` names (key `role`), read through the
+  // InputReader and recorded in p.files and the content hash; a file that
+  // cannot be read fails at `node`, naming it.
+  std::string input(const YAML::Node& node, const std::string& role, const std::string& what, Problem& p) {
+    if (!node.IsScalar() || node.Scalar().empty()) r_.fail(node, role + " must be a file name");
+    std::filesystem::path path(node.Scalar());
+    if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+    InputFile f{role, node.Scalar(), path.lexically_normal().string()};
+    std::string text;
+    try {
+      text = read_(f);
+    } catch (const FileError& e) {
+      r_.fail(node, role + " " + f.path + ": " + input_file_problem(f.path, e, what));
+    }
+    f.hash = model::fnv1a(text);
+    f.bytes = text.size();
+    p.files.push_back(f);
+    hash_.update("\n-- " + f.named + "\n").update(text);
+    return text;
+  }
+
+  void catalog(const YAML::Node& root, Problem& p) {
     p.catalog = paper_catalog();
     if (auto c = r_.optional(root, "catalog"); c.IsDefined()) {
-      if (!c.IsScalar() || c.Scalar().empty()) r_.fail(c, "catalog must be a file name");
-      std::filesystem::path path(c.Scalar());
-      if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
-      p.catalog = load_catalog(path.lexically_normal());
-      p.inputs.push_back(path.lexically_normal().string());
+      const std::string text = input(c, "catalog", "catalog", p);
+      p.catalog = parse_catalog(text, p.files.back().path);
     }
     p.types.clear();
     const YAML::Node types = r_.optional(root, "types");
@@ -174,8 +200,8 @@ class Parser {
       if (t.tolerance < 0) r_.fail(tol, where + " tolerance must not be negative");
     }
     if (auto n = r_.optional(node, "name"); n.IsDefined()) {
-      if (!n.IsScalar()) r_.fail(n, where + " name must be a string");
-      t.name = n.Scalar();
+      t.name = r_.text(n, where + " name");
+      if (t.name.empty()) r_.fail(n, where + " name is empty");
     } else {
       t.name = std::to_string(i + 1);
     }
@@ -184,9 +210,23 @@ class Parser {
 
   YamlReader r_;
   std::string source_;
+  InputReader read_;
+  model::Fnv1a hash_;
 };
 
 }  // namespace
+
+void unique_names(const std::vector<Target>& targets, const std::function<void(std::size_t, const std::string&)>& fail) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const auto [at, fresh] = seen.emplace(targets[i].name, i);
+    if (!fresh) {
+      fail(i, "target " + std::to_string(i + 1) + " is named '" + targets[i].name + "' as target " +
+                  std::to_string(at->second + 1) + " is: target names must be unique (they name the exports' "
+                  "keyframes and group states)");
+    }
+  }
+}
 
 model::Chain Problem::make_chain(const model::Design& design) const {
   model::validate(*catalog, design, num_modules);
@@ -215,13 +255,19 @@ std::vector<model::Target> Problem::target_poses() const {
   return out;
 }
 
-Problem parse_problem(std::string_view yaml, const std::string& source) {
-  return Parser(source).parse(yaml);
+Problem parse_problem(std::string_view yaml, const std::string& source, const InputReader& read) {
+  return Parser(source, read).parse(yaml);
 }
 
-Problem load_problem(const std::filesystem::path& file) {
-  const std::string text = read_input_file(file, "problem");
-  return parse_problem(text, file.string());
+Problem load_problem(const std::filesystem::path& file, const InputReader& read) {
+  const std::string source = file.string();
+  std::string text;
+  try {
+    text = (read ? read : InputReader(read_from_disk))({"problem", file.filename().string(), source});
+  } catch (const FileError& e) {
+    throw ProblemError(source + ": " + input_file_problem(file, e, "problem"));
+  }
+  return parse_problem(text, source, read);
 }
 
 }  // namespace rdopt::problems

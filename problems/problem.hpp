@@ -5,7 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -34,6 +36,21 @@ struct Target {
   }
 };
 
+/// A file a problem was read from: the problem file itself, its catalog, its
+/// targets_csv.
+struct InputFile {
+  std::string role;   ///< "problem", "catalog" or "targets_csv"
+  std::string named;  ///< as the problem file names it ("modules/servo.yaml"); the problem file's own: its file name
+  std::string path;   ///< the file read (a catalog's and a CSV's: `named` against the problem file's folder)
+  std::uint64_t hash = 0;   ///< 64-bit FNV-1a of its bytes
+  std::uintmax_t bytes = 0;
+};
+
+/// Reads the file `f` names (f.role, f.named, f.path are set): its whole
+/// content, or throws ProblemError / FileError. The default reads f.path
+/// from disk; a run folder's own copy of its problem maps `named` to the copy.
+using InputReader = std::function<std::string(const InputFile& f)>;
+
 struct Problem {
   std::string name;
   std::string description;
@@ -50,8 +67,15 @@ struct Problem {
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
   std::string source;  ///< file it was read from
-  /// The other files it was read from: its catalog, its targets_csv.
-  std::vector<std::string> inputs;
+  /// Every file it was read from, the problem file first, then its catalog
+  /// and its targets_csv (those it names).
+  std::vector<InputFile> files;
+  /// The content of all its files in one hash (16 hex digits): FNV-1a over
+  /// the problem file's bytes, then for each other file "\n-- NAMED\n" and
+  /// its bytes. The same wherever the files are, so that a moved run, or one
+  /// resumed by another path, still matches; a run refuses a problem edited
+  /// since it started.
+  std::string content_hash;
   /// The best known front of this problem (SPEC's result layout, e.g. from
   /// `rdopt enumerate`), resolved against the problem file's folder; empty if
   /// the file names none. Runs quote their hypervolume as a % of its.
@@ -70,9 +94,16 @@ struct Problem {
   double reach() const;
 };
 
-/// Reads a problem file (format: problems/README.md). Throws ProblemError.
-Problem load_problem(const std::filesystem::path& file);
-/// Parses problem text; `source` names it in error messages.
-Problem parse_problem(std::string_view yaml, const std::string& source);
+/// Reads a problem file (format: problems/README.md), and the files it names
+/// through `read` (default: from disk). Throws ProblemError.
+Problem load_problem(const std::filesystem::path& file, const InputReader& read = {});
+/// Parses problem text; `source` names it in error messages, and the files
+/// it names are read through `read` relative to its folder.
+Problem parse_problem(std::string_view yaml, const std::string& source, const InputReader& read = {});
+
+/// Fails (calls `fail(i, what)` for the first target i whose name an earlier
+/// target has) unless the names are unique: a name is a key in every export
+/// (MJCF keyframes, SRDF group states).
+void unique_names(const std::vector<Target>& targets, const std::function<void(std::size_t, const std::string&)>& fail);
 
 }  // namespace rdopt::problems

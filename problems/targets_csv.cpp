@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "model/rotation.hpp"
+#include "problems/problem.hpp"
 #include "problems/text_file.hpp"
 #include "problems/yaml_reader.hpp"
 
@@ -35,9 +36,12 @@ class CsvParser {
   explicit CsvParser(std::string source) : source_(std::move(source)) {}
 
   std::vector<Target> parse(std::string_view text) {
+    // A spreadsheet's UTF-8 export may start with a byte-order mark: it is not part of the first column's name.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     std::istringstream in{std::string(text)};
     std::string line;
     std::vector<Target> out;
+    std::vector<int> lines;  // of each target's row
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
@@ -48,9 +52,11 @@ class CsvParser {
         continue;
       }
       out.push_back(row(split(t), n, out.size()));
+      lines.push_back(n);
     }
     if (column_.empty()) fail(std::max(n, 1), "no header row (x, y, z, ...)");
     if (out.empty()) fail(std::max(n, 1), "no targets: give at least one row after the header");
+    unique_names(out, [&](std::size_t i, const std::string& what) { fail(lines[i], what); });
     return out;
   }
 
@@ -120,6 +126,9 @@ class CsvParser {
     }
     Target t;
     t.name = cell(cells, "name") ? *cell(cells, "name") : std::to_string(index + 1);
+    if (std::any_of(t.name.begin(), t.name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; })) {
+      fail(line, "the name must not hold control characters");
+    }
     if (const std::string* k = cell(cells, "kind")) {
       if (*k == "position") {
         t.kind = model::TargetKind::kPosition;

@@ -44,17 +44,19 @@ std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t 
 }
 
 std::string read_input_file(const std::filesystem::path& file, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    throw ProblemError(file.string() + ":1: is a directory, not a " + what + " file");
-  }
   try {
     return read_regular_file(file, kMaxProblemBytes);
   } catch (const FileError& e) {
-    const std::string message = e.what();
-    const std::string reason = message.substr(std::min(message.size(), file.string().size() + 2));
-    throw ProblemError(file.string() + ":1: " + (reason.rfind("cannot open", 0) == 0 ? "cannot open the " + what + " file" : reason));
+    throw ProblemError(file.string() + ": " + input_file_problem(file, e, what));
   }
+}
+
+std::string input_file_problem(const std::filesystem::path& file, const FileError& e, const std::string& what) {
+  const std::string message = e.what();
+  std::string reason = message.substr(std::min(message.size(), file.string().size() + 2));
+  if (reason.rfind("cannot open: ", 0) == 0) return "cannot open the " + what + " file: " + reason.substr(13);
+  if (reason == "is a directory, not a file") return "is a directory, not a " + what + " file";
+  return reason;
 }
 
 }  // namespace rdopt::problems

@@ -26,8 +26,13 @@ inline constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{2} << 30;
 std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
 
 /// The content of an input file of a problem (`what`: "problem", "catalog",
-/// "targets"), at most kMaxProblemBytes. Throws ProblemError ("file:1: cannot
-/// open the catalog file", "file:1: is a directory, not a catalog file", ...).
+/// "targets"), at most kMaxProblemBytes. Throws ProblemError ("file: cannot
+/// open the catalog file: No such file or directory", "file: is a directory,
+/// not a catalog file", ...).
 std::string read_input_file(const std::filesystem::path& file, const std::string& what);
+/// What read_regular_file's error `e` for `file` says, for an input file of
+/// kind `what`, without the file's name ("cannot open the catalog file: No
+/// such file or directory").
+std::string input_file_problem(const std::filesystem::path& file, const FileError& e, const std::string& what);
 
 }  // namespace rdopt::problems

@@ -14,6 +14,14 @@
   const names = D.catalog.map((m) => m.name);
   const modules = (d) => d.t.map((t) => names[t]).join(' ');
   const fmt = (x, n) => Number(x).toFixed(n);
+  // Names come from the user's catalog and problem: they reach the page as text, never as markup.
+  const lines = (parent, texts) => {
+    parent.replaceChildren();
+    texts.forEach((t, k) => {
+      if (k > 0) parent.appendChild(document.createElement('br'));
+      parent.appendChild(document.createTextNode(t));
+    });
+  };
   const family = (d) => d.dof + (d.prismatic ? ' with prismatic' : ' revolute only');
 
   // ---- forward kinematics: model/module.hpp's steps, root to tip ----------
@@ -85,6 +93,8 @@
   const ring = el('circle', {r: 7, fill: 'none', stroke: '#000', 'stroke-width': 2, visibility: 'hidden'}, plot);
   const circles = D.designs.map((d) => el('circle', {r: d.rep ? 4.5 : 3, fill: dofColour(d.dof),
       stroke: d.rep ? '#000' : 'none', 'data-i': d.i, class: 'pt'}, dots));
+  // The representatives on top: a click on a ringed dot opens that design, not a neighbour drawn later.
+  circles.forEach((c, k) => { if (D.designs[k].rep) dots.appendChild(c); });
 
   function ticks(a, b) {
     const step = Math.pow(10, Math.floor(Math.log10((b - a) / 5))), n = (b - a) / step;
@@ -93,7 +103,7 @@
     return out;
   }
   function drawAxes() {
-    axes.innerHTML = '';
+    axes.replaceChildren();
     el('rect', {x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, fill: '#fafafa', stroke: '#999'}, axes);
     for (const v of ticks(view.x0, view.x1)) {
       el('line', {x1: X(v), x2: X(v), y1: M.t, y2: H - M.b, stroke: '#e6e6e6'}, axes);
@@ -129,9 +139,12 @@
   // Filters: one box per DOF on the front, one per family kind.
   const filters = $('front-filters');
   const box = (key, text) => {
-    const label = document.createElement('label');
-    label.innerHTML = `<input type="checkbox" checked data-key="${key}"> ${text}`;
-    label.firstChild.addEventListener('change', (e) => {
+    const label = document.createElement('label'), input = document.createElement('input');
+    input.type = 'checkbox';
+    input.checked = true;
+    input.setAttribute('data-key', key);
+    label.append(input, ' ' + text);
+    input.addEventListener('change', (e) => {
       if (e.target.checked) hidden.delete(key); else hidden.add(key);
       draw();
     });
@@ -150,8 +163,8 @@
     const i = e.target.getAttribute && e.target.getAttribute('data-i');
     if (i === null || i === undefined) { tip.style.display = 'none'; return; }
     const d = D.designs[+i];
-    tip.innerHTML = `#${d.i}${d.rep ? ' (' + d.rep + ')' : ''} ${modules(d)}<br>E_task ${fmt(d.et, 6)}<br>` +
-                    `E_design ${fmt(d.ed, 6)}<br>${d.dof} DOF`;
+    lines(tip, [`#${d.i}${d.rep ? ' (' + d.rep + ')' : ''} ${modules(d)}`, `E_task ${fmt(d.et, 6)}`,
+                `E_design ${fmt(d.ed, 6)}`, `${d.dof} DOF`]);
     tip.style.display = 'block';
     tip.style.left = (e.pageX + 12) + 'px';
     tip.style.top = (e.pageY + 12) + 'px';
@@ -196,11 +209,14 @@
     $('detail-edesign').textContent = fmt(d.ed, 6);
     $('detail-dof').textContent = d.dof + ' (' + family(d) + ')';
     $('detail-lengths').textContent = d.L.map((l) => fmt(l, 4)).join(' ');
-    $('detail-errors').innerHTML = d.err.map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`).join('<br>');
+    lines($('detail-errors'), d.err.map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`));
     const dir = 'rdopt export . --index ' + d.i + ' -o robot.urdf   (or robot.xml for MuJoCo, robot.srdf for MoveIt)';
-    $('detail-urdf').innerHTML = d.urdf ? `<a href="${d.urdf}">${d.urdf}</a>` : `<code>${dir}</code>`;
+    const link = document.createElement(d.urdf ? 'a' : 'code');
+    if (d.urdf) link.setAttribute('href', d.urdf);
+    link.textContent = d.urdf || dir;
+    $('detail-urdf').replaceChildren(link);
     const buttons = $('detail-targets');
-    buttons.innerHTML = '';
+    buttons.replaceChildren();
     [-1, ...D.problem.targets.keys()].forEach((t) => {
       const b = document.createElement('button');
       b.textContent = t < 0 ? 'all targets' : 'target ' + D.problem.targets[t].name;

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "model/hash.hpp"
+
 namespace rdopt::solver {
 
 class Rng {
@@ -43,15 +45,8 @@ inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
 
 /// A hash of a string that is the same with every compiler and standard
 /// library (std::hash is not, so seeds derived from it would give other
-/// fronts elsewhere): 64-bit FNV-1a (Fowler, Noll, Vo).
-constexpr std::uint64_t stable_hash(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+/// fronts elsewhere): 64-bit FNV-1a (model/hash.hpp).
+constexpr std::uint64_t stable_hash(std::string_view text) { return model::fnv1a(text); }
 
 /// The tags that give each random component of a run its own stream:
 /// mix_seed(run seed, tag), the tags spelling their names in ASCII.

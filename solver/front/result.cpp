@@ -80,6 +80,7 @@ std::string to_json(const RunResult& run) {
   if (!run.catalog) throw std::invalid_argument("to_json: the run has no catalog");
   j["problem"] = run.problem;
   if (!run.problem_file.empty()) j["problem_file"] = run.problem_file;
+  if (!run.problem_hash.empty()) j["problem_hash"] = run.problem_hash;
   if (run.catalog != problems::paper_catalog()) j["catalog"] = run.catalog->source();
   j["method"] = run.method;
   if (!run.made_by.empty()) j["made_by"] = run.made_by;
@@ -122,10 +123,12 @@ json parse_json(std::string_view text) {
 
 }  // namespace
 
-std::string result_problem_file(std::string_view text) {
+ProblemReference result_problem(std::string_view text) {
   const json j = parse_json(text);
-  return j.is_object() && j.contains("problem_file") && j["problem_file"].is_string() ? j["problem_file"].get<std::string>()
-                                                                                       : std::string();
+  const auto text_of = [&](const char* key) {
+    return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+  };
+  return {text_of("problem"), text_of("problem_file"), text_of("problem_hash")};
 }
 
 RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog) {
@@ -140,6 +143,7 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
   };
   r.problem = str("problem");
   if (j.contains("problem_file") && j["problem_file"].is_string()) r.problem_file = j["problem_file"].get<std::string>();
+  if (j.contains("problem_hash") && j["problem_hash"].is_string()) r.problem_hash = j["problem_hash"].get<std::string>();
   r.method = str("method");
   if (j.contains("made_by") && j["made_by"].is_string()) r.made_by = j["made_by"].get<std::string>();
   if (j.contains("seed") && j["seed"].is_number_unsigned()) r.seed = j["seed"].get<std::uint64_t>();

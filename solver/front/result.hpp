@@ -34,6 +34,7 @@ struct RunResult {
   model::CatalogPtr catalog;  ///< the problem's: its names of the module types
   std::string problem;
   std::string problem_file;  ///< where the problem was read from (optional)
+  std::string problem_hash;  ///< the problem's content hash (problems::Problem::content_hash; optional)
   std::string method;
   std::string made_by;  ///< the program that wrote it, e.g. "rdopt 0.1.0 (commit 6126686)" (optional)
   std::uint64_t seed = 0;
@@ -54,8 +55,14 @@ std::string to_json(const RunResult& run);
 /// Parses a result file; throws std::invalid_argument ("what is wrong",
 /// with the JSON path of the culprit) on malformed input.
 RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog);
-/// The "problem_file" a result file names ("" if none); throws
-/// std::invalid_argument if the text is not JSON.
-std::string result_problem_file(std::string_view text);
+/// The problem a result file names: its "problem", "problem_file" and "problem_hash"
+/// ("" where it gives none); throws std::invalid_argument if the text is not
+/// JSON.
+struct ProblemReference {
+  std::string name;  ///< "problem"
+  std::string file;
+  std::string hash;
+};
+ProblemReference result_problem(std::string_view text);
 
 }  // namespace rdopt::solver

@@ -17,6 +17,10 @@ namespace rdopt::solver {
 /// times the number of targets are ties (below the solver's precision).
 Point2 task_tolerance(const problems::Problem& problem, double ik_tolerance);
 
+/// A result's header for `problem`: its name, file and content hash, the
+/// catalog, the reference point, `method` and `seed` (no designs yet).
+RunResult run_result_of(const problems::Problem& problem, const std::string& method, std::uint64_t seed);
+
 /// The representative designs of a front, as the paper picks them: one per
 /// family (DOF count, has a prismatic joint), the one with the best E_task,
 /// among the designs inside the reference box. Indices into run.designs,

@@ -112,7 +112,7 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
       {"eval --modules \"P F\" --lengths 0.1,0.1", "--problem"},
       {"eval --problem " + bad.string() + " --modules \"P F O F O F\" --lengths 0.1,0.1,0.1,0.1,0.1,0.1",
        bad.string() + ":3: unknown key 'colour'"},
-      {"eval --problem problems/nope.yaml --modules P --lengths 0.1", "problems/nope.yaml:1: cannot open"},
+      {"eval --problem problems/nope.yaml --modules P --lengths 0.1", "problems/nope.yaml: cannot open the problem file: No such file or directory"},
       {"eval --problem problems/arm.yaml --modules \"P F X F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045",
        "unknown module type 'X'"},
       {"eval --problem problems/arm.yaml --modules \"P F O F O\" --lengths 0.1,0.05,0.2,0.1,0.15",

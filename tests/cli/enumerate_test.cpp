@@ -26,7 +26,7 @@ TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   const int status = kill_once_stored(pid, cut, 60000);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the enumeration finished before it was killed";
   const CommandRun shown = run_rdopt("show " + cut.string());
-  EXPECT_NE((shown.out + shown.err).find(problem.string() + " --fast --out " + cut.string() + " --resume' continues it"),
+  EXPECT_NE((shown.out + shown.err).find(problem.string() + " --fast --out " + cut.string() + " --resume"),
             std::string::npos)
       << shown.out << shown.err;
   const CommandRun resumed = run_rdopt(args + cut.string() + " --resume");

@@ -152,6 +152,10 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
       for (const char* ext : {"urdf", "xml", "srdf"}) {
         const CommandRun r = run_rdopt("export " + file + " --label " + label + " -o " + scratch(std::string("d.") + ext).string());
         ASSERT_EQ(r.code, 0) << what << ": " << r.err;
+        if (std::string(ext) == "urdf") continue;
+        const std::string count = chain.num_joints() == 0 ? "no " : std::to_string(d.targets.size()) + " ";
+        EXPECT_NE(r.out.find(", " + count + (std::string(ext) == "xml" ? "keyframes" : "group states")),
+                  std::string::npos) << what << ": " << r.out;
       }
       for (const char* ext : {"urdf", "xml"}) {
         const std::string verdict = mujoco_compile(scratch(std::string("d.") + ext));
@@ -190,7 +194,8 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
         }
         EXPECT_EQ(j, d.targets[t].q.size()) << what;
       }
-      EXPECT_EQ(t, d.targets.size()) << what;
+      // A design without joints has one pose: no group states (and no keyframes).
+      EXPECT_EQ(t, chain.num_joints() > 0 ? d.targets.size() : 0u) << what;
     }
   }
   EXPECT_GT(with_o, 0) << "no O module among " << designs << " representatives";

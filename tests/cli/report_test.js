@@ -3,7 +3,9 @@
 // it shows that design's numbers (checked against front.json), its 3-D view
 // renders and the page's forward kinematics puts the end effector where
 // front.json's position errors say; the filters hide points, the wheel zooms,
-// a table row selects its design; an interrupted run's report says so.
+// a table row selects its design; an interrupted run's report says so; names
+// written as an attacker would (tests/fixtures/hostile/) are shown as text and
+// run no script.
 //   node tests/cli/report_test.js RDOPT SOURCE_DIR   (NODE_PATH: puppeteer-core)
 'use strict';
 const assert = require('assert');
@@ -38,11 +40,14 @@ function interruptedRun(out) {
   });
 }
 
+const dialogs = [];  // alert(), confirm(), ... opened by any page: a name ran as script
+
 async function open(browser, file) {
   const page = await browser.newPage();
   await page.setViewport({width: 1400, height: 1000});
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
+  page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
   await page.goto('file://' + file);
   await page.waitForSelector('body[data-app-ready="1"]', {timeout: 30000});
   assert.deepStrictEqual(errors, [], 'script errors');
@@ -64,9 +69,35 @@ async function clickable(page, front) {
   throw new Error('no front point is clickable');
 }
 
+// The hostile catalog's and problem's names: in the tooltip, the detail panel
+// and the table as the text they are; no dialog opened, no element injected.
+async function hostileNames(browser, run) {
+  const front = JSON.parse(fs.readFileSync(path.join(run, 'front.json'), 'utf8'));
+  const page = await open(browser, path.join(run, 'report.html'));
+  const {k, at} = await clickable(page, front);
+  await page.mouse.move(at.x, at.y);
+  const tip = await page.$eval('#front-tip', (e) => e.textContent);
+  assert.ok(tip.includes(front.designs[k].modules), 'the tooltip shows the names as text: ' + tip);
+  await page.mouse.click(at.x, at.y);
+  const errors = await page.$eval('#detail-errors', (e) => e.innerText);
+  for (const name of ['<svg/onload=alert(2)>', 'a</script><script>alert(3)</script>', '<!--<script>', 't&3 "q" \'r\'']) {
+    assert.ok(errors.includes(name + ': '), 'the detail panel shows target ' + name + ': ' + errors);
+  }
+  const cells = await page.$$eval('#designs tbody tr td:nth-child(3)', (tds) => tds.map((td) => td.textContent));
+  assert.deepStrictEqual(new Set(cells), new Set(front.designs.filter((d) => d.e_task < 6 && d.e_design < 8)
+                                                               .map((d) => d.modules)));
+  assert.strictEqual(await page.evaluate(() => document.querySelectorAll('img, x, #front-tip *:not(br)').length), 0,
+                     'no element made of a name');
+  assert.deepStrictEqual(dialogs, [], 'no name ran as script');
+  await page.close();
+}
+
 async function main() {
   const run = path.join(scratch, 'run'), stopped = path.join(scratch, 'stopped');
+  const hostile = path.join(scratch, 'hostile');
   solve(run, ['--structures', '12', '--workers', '2', '--seed', '3']);
+  child.execFileSync(rdopt, ['solve', '--problem', path.join(root, 'tests', 'fixtures', 'hostile', 'problem.yaml'),
+                             '--out', hostile, '--structures', '8', '--workers', '1'], {stdio: 'ignore'});
   await interruptedRun(stopped);
   const front = JSON.parse(fs.readFileSync(path.join(run, 'front.json'), 'utf8'));
   const browser = await puppeteer.launch({
@@ -134,6 +165,8 @@ async function main() {
     await row.click();
     assert.ok((await page.$eval('#detail-title', (e) => e.textContent)).startsWith('Design #' + index));
     await page.close();
+
+    await hostileNames(browser, hostile);
 
     const interrupted = await open(browser, path.join(stopped, 'report.html'));
     const banner = await interrupted.$eval('#interrupted', (e) => e.textContent);

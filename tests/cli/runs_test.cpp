@@ -34,7 +34,7 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   ASSERT_TRUE(fs::exists(cut / "run.sqlite"));
   // show says how to continue it, whether or not a snapshot was written (every 10 s).
   const CommandRun shown = run_rdopt("show " + cut.string());
-  EXPECT_NE((shown.out + shown.err).find("'rdopt solve --resume " + cut.string() + "' continues it"), std::string::npos)
+  EXPECT_NE((shown.out + shown.err).find("continue it with: rdopt solve --resume " + cut.string()), std::string::npos)
       << shown.out << shown.err;
   // Other settings are not taken silently: the run keeps those it started with.
   const CommandRun changed = run_rdopt("solve --resume " + cut.string() + " --seed 5");
@@ -196,10 +196,10 @@ TEST(Cli, AFailedFinalWriteLeavesTheRunResumable) {
   EXPECT_EQ(failed.code, 2);
   EXPECT_EQ(failed.err.find("rdopt: error:"), failed.err.rfind("rdopt: error:")) << failed.err;  // one error line
   EXPECT_NE(failed.err.find("cannot write " + (d / "report.html").string()), std::string::npos) << failed.err;
-  EXPECT_NE(failed.err.find("kept resumable: 'rdopt solve --resume " + d.string() + "'"), std::string::npos)
+  EXPECT_NE(failed.err.find("kept resumable (rdopt solve --resume " + d.string() + " writes"), std::string::npos)
       << failed.err;
   const CommandRun shown = run_rdopt("show " + d.string());
-  EXPECT_NE(shown.out.find("'rdopt solve --resume " + d.string() + "' continues it"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("continue it with: rdopt solve --resume " + d.string()), std::string::npos) << shown.out;
   fs::remove_all(d / "report.html");
   const CommandRun again = run_rdopt("solve --resume " + d.string());
   ASSERT_EQ(again.code, 0) << again.err;
@@ -246,7 +246,7 @@ TEST(Cli, ALiveRunIsLockedAndASignalStopsItWith128PlusTheSignal) {
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     EXPECT_TRUE(fs::exists(d / "front.json"));
-    EXPECT_NE(run_rdopt("show " + d.string()).out.find("interrupted; 'rdopt solve --resume " + d.string()),
+    EXPECT_NE(run_rdopt("show " + d.string()).out.find("interrupted; continue it with: rdopt solve --resume " + d.string()),
               std::string::npos);
     EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string()).code, 0);
   }

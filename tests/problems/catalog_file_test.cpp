@@ -107,8 +107,10 @@ TEST(CatalogFile, AProblemNamesItsCatalogRelativeToItselfAndRestrictsTypes) {
       << load_error(dir / "bad.yaml");
   std::ofstream(dir / "gone.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/none.yaml\n"
                                       "targets:\n  - position: [0, 0, 0.4]\n    rpy: [0, 0, 0]\n";
-  EXPECT_NE(load_error(dir / "gone.yaml").find("none.yaml:1: cannot open the catalog file"), std::string::npos)
-      << load_error(dir / "gone.yaml");
+  // A missing catalog is reported at the line of the problem that names it.
+  EXPECT_EQ(load_error(dir / "gone.yaml"), (dir / "gone.yaml").string() + ":3: catalog " +
+                                               (dir / "modules" / "none.yaml").string() +
+                                               ": cannot open the catalog file: No such file or directory");
   std::filesystem::remove_all(dir);
 }
 

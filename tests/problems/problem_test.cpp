@@ -212,13 +212,14 @@ TEST(Problems, ReportsAMissingFile) {
     load_problem("/nonexistent/x.yaml");
     FAIL();
   } catch (const ProblemError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml:1: cannot open the problem file");
+    // No line number for a file that cannot be read; the system's reason.
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml: cannot open the problem file: No such file or directory");
   }
   try {
     load_problem(std::string(RDOPT_SOURCE_DIR) + "/problems");  // a directory opens as an empty stream
     FAIL();
   } catch (const ProblemError& e) {
-    EXPECT_EQ(std::string(e.what()), std::string(RDOPT_SOURCE_DIR) + "/problems:1: is a directory, not a problem file");
+    EXPECT_EQ(std::string(e.what()), std::string(RDOPT_SOURCE_DIR) + "/problems: is a directory, not a problem file");
   }
 }
 

@@ -68,11 +68,18 @@ TEST(Targets, ReadFromACsvNextToTheProblem) {
   EXPECT_EQ(p.targets[0].kind, model::TargetKind::kAxis);
   EXPECT_EQ(p.targets[1].weight, 0.5);
   EXPECT_EQ(p.targets[1].X_WT.translation(), Eigen::Vector3d(0.2, 0, -0.5));
-  EXPECT_EQ(p.inputs.size(), 1u);
+  ASSERT_EQ(p.files.size(), 2u);  // the problem file, then its targets_csv as it names it
+  EXPECT_EQ(p.files[1].role, "targets_csv");
+  EXPECT_EQ(p.files[1].named, "path.csv");
+  EXPECT_EQ(p.files[1].path, (dir / "path.csv").string());
   const auto q = parse_targets_csv("x,y,z,qw,qx,qy,qz\n0,0,1,0.7071068,0,0.7071068,0\n", "q.csv");
   EXPECT_LT((q[0].X_WT.linear() - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))).norm(), 1e-6);
   const auto r = parse_targets_csv("x,y,z,roll,pitch,yaw,name\n0,0,1,0,pi/2,0,top\n", "r.csv");
   EXPECT_EQ(r[0].name, "top");
+  // A spreadsheet's UTF-8 export starts with a byte-order mark, and ends its lines with CR LF.
+  const auto bom = parse_targets_csv("\xEF\xBB\xBFx,y,z,kind\r\n0.1,0.2,0.3,position\r\n", "bom.csv");
+  ASSERT_EQ(bom.size(), 1u);
+  EXPECT_EQ(bom[0].X_WT.translation(), Eigen::Vector3d(0.1, 0.2, 0.3));
   std::filesystem::remove_all(dir);
 }
 
@@ -89,7 +96,15 @@ TEST(Targets, BadTargetsAndCsvFilesGetFileLineAndReason) {
       {std::string(kHead) + "angle_weight: 0\ntargets:\n  - {position: [0, 0, 1], rpy: [0, 0, 0]}\n",
        "t.yaml:3: angle_weight must be positive"},
       {std::string(kHead), "t.yaml:1: give the targets either as 'targets'"},
-      {std::string(kHead) + "targets_csv: none.csv\n", "none.csv:1: cannot open the targets file"},
+      {std::string(kHead) + "targets_csv: none.csv\n", "t.yaml:3: targets_csv "},
+      // Target names key the exports' keyframes and group states, and reach terminals and XML.
+      {t + "  - {position: [0, 0, 1], kind: position, name: a}\n  - {position: [0, 0, 2], kind: position, name: a}\n",
+       "t.yaml:5: target 2 is named 'a' as target 1 is: target names must be unique"},
+      {t + "  - {position: [0, 0, 1], kind: position}\n  - {position: [0, 0, 2], kind: position, name: '1'}\n",
+       "t.yaml:5: target 2 is named '1' as target 1 is"},
+      {t + "  - {position: [0, 0, 1], kind: position, name: \"a\\eb\"}\n",
+       "t.yaml:4: target 1 name must not hold control characters"},
+      {t + "  - {position: [0, 0, 1], kind: position, name: ''}\n", "t.yaml:4: target 1 name is empty"},
   };
   for (const auto& [text, expected] : yaml) {
     const std::string e = error_of(text);
@@ -109,6 +124,8 @@ TEST(Targets, BadTargetsAndCsvFilesGetFileLineAndReason) {
       {"# nothing\n", "t.csv:1: no header row"},
       {"x,y,z,kind\n", "t.csv:1: no targets"},
       {"x,y,z,kind\n0,0,.inf,position\n", "t.csv:2: column 'z' is not finite"},
+      {"x,y,z,kind,name\n0,0,1,position,a\n0,0,2,position,a\n", "t.csv:3: target 2 is named 'a' as target 1 is"},
+      {"x,y,z,kind,name\n0,0,1,position,a\x1b[31m\n", "t.csv:2: the name must not hold control characters"},
   };
   for (const auto& [text, expected] : csv) {
     const std::string e = csv_error(text);
