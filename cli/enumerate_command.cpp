@@ -93,6 +93,7 @@ void run_enumerate(const EnumerateArgs& a) {
     keep_problem_files(dir, problem);
   }
   RunStore store(dir);
+  if (a.resume) store.check_integrity();
   if (!a.resume) {
     store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
                     {"settings", settings}, {"problem_hash", hash}});
@@ -147,6 +148,9 @@ void run_enumerate(const EnumerateArgs& a) {
   } catch (const solver::WorkerHung& e) {
     throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable (" +
                     RunStore::resume_command(dir) + " continues it)");
+  } catch (const StoreDamaged& e) {
+    throw StoreDamaged(std::string(e.what()) + " (the enumeration of problem '" + problem.name +
+                       "'); the resume stopped there");
   }
   progress.finish();
 

@@ -11,13 +11,40 @@
 #include <sqlite3.h>
 
 #include "cli/common.hpp"
+#include "model/hash.hpp"
 
 namespace rdopt::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+// A column's text or bytes; "" for NULL (a tampered store may hold one).
+std::string column_text(sqlite3_stmt* st, int col) {
+  const unsigned char* t = sqlite3_column_text(st, col);
+  return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
+}
+std::string column_blob(sqlite3_stmt* st, int col) {
+  const void* b = sqlite3_column_blob(st, col);
+  const int n = sqlite3_column_bytes(st, col);
+  return b == nullptr || n <= 0 ? std::string() : std::string(static_cast<const char*>(b), static_cast<std::size_t>(n));
+}
+
+std::string read_pid(int fd) {
+  char buf[32] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  std::string pid(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() ? "unknown" : pid;
+}
+}  // namespace
+
 std::string RunStore::resume_command(const fs::path& dir) {
-  const auto meta = read_meta(dir);
+  std::optional<std::map<std::string, std::string>> meta;
+  try {
+    meta = read_meta(dir);
+  } catch (const StoreDamaged&) {
+    return "";
+  }
   if (!meta) return "";
   const auto get = [&](const char* k) -> std::string {
     const auto it = meta->find(k);
@@ -56,9 +83,7 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
     sqlite3_busy_timeout(db_, 5000);
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=NORMAL");
-    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-    // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
-    exec("CREATE TABLE IF NOT EXISTS evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL) WITHOUT ROWID");
+    create_or_check_schema();
   } catch (...) {
     release();  // the destructor does not run when a constructor throws
     throw;
@@ -67,6 +92,61 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
 
 RunStore::~RunStore() { release(); }
 
+namespace {
+// PRAGMA user_version of a store with checksummed rows.
+constexpr int kSchemaVersion = 2;
+
+// A row's checksum: FNV-1a of key, a zero byte, value; as SQLite's signed 64-bit integer.
+sqlite3_int64 checksum(std::string_view key, std::string_view value) {
+  model::Fnv1a h;
+  h.update(key).update(std::string_view("\0", 1)).update(value);
+  return static_cast<sqlite3_int64>(h.value());
+}
+
+int single_int(sqlite3* db, const char* sql) {
+  sqlite3_stmt* st = nullptr;
+  int v = -1;
+  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+    v = sqlite3_column_int(st, 0);
+  }
+  sqlite3_finalize(st);
+  return v;
+}
+}  // namespace
+
+void RunStore::create_or_check_schema() {
+  const int tables = single_int(db_, "SELECT COUNT(*) FROM sqlite_master");
+  if (tables < 0) damaged(sqlite3_errmsg(db_));
+  if (tables == 0) {
+    exec("BEGIN IMMEDIATE");
+    exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL, fnv1a INTEGER NOT NULL)");
+    // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
+    exec("CREATE TABLE evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL, fnv1a INTEGER NOT NULL) WITHOUT ROWID");
+    exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
+    exec("COMMIT");
+  } else if (single_int(db_, "PRAGMA user_version") != kSchemaVersion) {
+    damaged("it was written by an rdopt from before checksummed stores, and this one does not resume it (rdopt show "
+            "still reads the run's files); start a new run");
+  }
+}
+
+void RunStore::damaged(const std::string& why) const {
+  throw StoreDamaged(path_.string() + " is damaged: " + why);
+}
+
+void RunStore::check_integrity() const {
+  sqlite3_stmt* st = nullptr;
+  std::string first;
+  if (sqlite3_prepare_v2(db_, "PRAGMA quick_check(1)", -1, &st, nullptr) == SQLITE_OK &&
+      sqlite3_step(st) == SQLITE_ROW) {
+    first = column_text(st, 0);
+  } else {
+    first = sqlite3_errmsg(db_);
+  }
+  sqlite3_finalize(st);
+  if (first != "ok") damaged("SQLite's quick_check says: " + first);
+}
+
 void RunStore::release() {
   sqlite3_close(db_);
   db_ = nullptr;
@@ -74,26 +154,6 @@ void RunStore::release() {
   lock_fd_ = -1;
 }
 
-namespace {
-// A column's text or bytes; "" for NULL (a tampered store may hold one).
-std::string column_text(sqlite3_stmt* st, int col) {
-  const unsigned char* t = sqlite3_column_text(st, col);
-  return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
-}
-std::string column_blob(sqlite3_stmt* st, int col) {
-  const void* b = sqlite3_column_blob(st, col);
-  const int n = sqlite3_column_bytes(st, col);
-  return b == nullptr || n <= 0 ? std::string() : std::string(static_cast<const char*>(b), static_cast<std::size_t>(n));
-}
-
-std::string read_pid(int fd) {
-  char buf[32] = {};
-  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
-  std::string pid(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
-  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-  return pid.empty() ? "unknown" : pid;
-}
-}  // namespace
 
 void RunStore::lock(const fs::path& dir) {
   const fs::path file = dir / "run.lock";
@@ -132,19 +192,26 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
   if (!fs::is_regular_file(path)) return std::nullopt;
   sqlite3* db = nullptr;
   std::optional<std::map<std::string, std::string>> out;
+  std::string bad;  // the first row that fails its checksum
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    // A store from before checksums has no fnv1a column: its rows are read as they are, for show.
+    const bool summed = single_int(db, "PRAGMA user_version") == kSchemaVersion;
     sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT key, value FROM meta", -1, &st, nullptr) == SQLITE_OK) {
+    const char* sql = summed ? "SELECT key, value, fnv1a FROM meta" : "SELECT key, value FROM meta";
+    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK) {
       out.emplace();
       int rc = 0;
       while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-        (*out)[column_text(st, 0)] = column_text(st, 1);
+        const std::string key = column_text(st, 0), value = column_text(st, 1);
+        if (summed && sqlite3_column_int64(st, 2) != checksum(key, value) && bad.empty()) bad = key;
+        (*out)[key] = value;
       }
       if (rc != SQLITE_DONE) out.reset();
     }
     sqlite3_finalize(st);
   }
   sqlite3_close(db);
+  if (!bad.empty()) throw StoreDamaged(path.string() + " is damaged: its setting '" + bad + "' fails its checksum");
   return out;
 }
 
@@ -159,11 +226,19 @@ void RunStore::exec(const std::string& sql) const {
 
 std::optional<std::string> RunStore::meta(const std::string& key) const {
   sqlite3_stmt* st = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT value FROM meta WHERE key = ?", -1, &st, nullptr);
+  sqlite3_prepare_v2(db_, "SELECT value, fnv1a FROM meta WHERE key = ?", -1, &st, nullptr);
   sqlite3_bind_text(st, 1, key.c_str(), -1, SQLITE_TRANSIENT);
   std::optional<std::string> v;
-  if (sqlite3_step(st) == SQLITE_ROW) v = column_text(st, 0);
+  const int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    v = column_text(st, 0);
+    if (sqlite3_column_int64(st, 1) != checksum(key, *v)) {
+      sqlite3_finalize(st);
+      damaged("its setting '" + key + "' fails its checksum");
+    }
+  }
   sqlite3_finalize(st);
+  if (rc != SQLITE_ROW && rc != SQLITE_DONE) damaged(sqlite3_errmsg(db_));
   return v;
 }
 
@@ -172,7 +247,7 @@ std::optional<std::string> RunStore::meta(const std::string& key) const {
 template <typename Rows>
 void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob) {
   sqlite3_stmt* st = nullptr;
-  const std::string sql = "INSERT OR REPLACE INTO " + table + "(key, value) VALUES (?, ?)";
+  const std::string sql = "INSERT OR REPLACE INTO " + table + "(key, value, fnv1a) VALUES (?, ?, ?)";
   sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr);
   for (const auto& [k, v] : rows) {
     if (blob) {
@@ -182,6 +257,7 @@ void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob
       sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
     }
+    sqlite3_bind_int64(st, 3, checksum(k, v));
     if (sqlite3_step(st) != SQLITE_DONE) {
       const std::string msg = sqlite3_errmsg(db_);
       sqlite3_finalize(st);
@@ -201,13 +277,14 @@ void RunStore::put_meta(const std::map<std::string, std::string>& rows) {
 
 std::optional<std::string> RunStore::find_evaluation(const std::string& key) const {
   sqlite3_stmt* st = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT value FROM evaluations WHERE key = ?", -1, &st, nullptr);
+  sqlite3_prepare_v2(db_, "SELECT value, fnv1a FROM evaluations WHERE key = ?", -1, &st, nullptr);
   sqlite3_bind_blob(st, 1, key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
   std::optional<std::string> v;
-  if (sqlite3_step(st) == SQLITE_ROW) {
-    v = column_blob(st, 0);
-  }
+  const int rc = sqlite3_step(st);
+  const bool summed = rc == SQLITE_ROW && (v = column_blob(st, 0), sqlite3_column_int64(st, 1) == checksum(key, *v));
   sqlite3_finalize(st);
+  if (rc == SQLITE_ROW && !summed) damaged("a stored evaluation fails its checksum (" + std::to_string(v->size()) + " bytes)");
+  if (rc != SQLITE_ROW && rc != SQLITE_DONE) damaged(sqlite3_errmsg(db_));
   return v;
 }
 

@@ -1,6 +1,9 @@
 // A run's durable state: an SQLite database in the run folder (WAL mode, one
 // transaction per batch), so an interrupted run - even by kill -9 - loses at
-// most the batch in flight and can be resumed.
+// most the batch in flight and can be resumed. Every row carries a checksum
+// (64-bit FNV-1a of its key and value) checked whenever it is read, and a
+// resume first runs SQLite's quick_check: a store damaged after it was
+// written (a disk, a copy) is refused with one line naming it, never taken.
 #pragma once
 
 #include <chrono>
@@ -19,6 +22,13 @@ struct sqlite3;
 
 namespace rdopt::cli {
 
+/// A run.sqlite that fails a check: a row's checksum, SQLite's own, or a
+/// store from before checksums.
+class StoreDamaged : public UserError {
+ public:
+  using UserError::UserError;
+};
+
 class RunStore {
  public:
   /// Opens (creating if needed) DIR/run.sqlite and locks the run folder
@@ -36,8 +46,12 @@ class RunStore {
   /// The one-line refusal for a folder a live run (process PID) holds.
   static UserError in_use(const std::filesystem::path& dir, const std::string& pid);
   /// The meta rows of DIR/run.sqlite, opened read-only (nothing is created or
-  /// changed); nullopt if it cannot be read.
+  /// changed); nullopt if it cannot be read. Throws StoreDamaged if a row
+  /// fails its checksum.
   static std::optional<std::map<std::string, std::string>> read_meta(const std::filesystem::path& dir);
+  /// Runs SQLite's quick_check on the store; throws StoreDamaged with its
+  /// first finding.
+  void check_integrity() const;
   /// The command that continues the interrupted run in DIR ("rdopt solve
   /// --resume DIR"); "" if DIR holds no run's store or its run is complete.
   static std::string resume_command(const std::filesystem::path& dir);
@@ -46,7 +60,8 @@ class RunStore {
   /// Meta rows (the run's settings and state) written in one transaction.
   void put_meta(const std::map<std::string, std::string>& rows);
 
-  /// Binary-keyed evaluations (table "evaluations").
+  /// Binary-keyed evaluations (table "evaluations"). Throws StoreDamaged if
+  /// the row fails its checksum or SQLite cannot read it.
   std::optional<std::string> find_evaluation(const std::string& key) const;
   /// Stores evaluations and meta rows in one transaction.
   void store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
@@ -55,6 +70,8 @@ class RunStore {
 
  private:
   void exec(const std::string& sql) const;
+  void create_or_check_schema();
+  [[noreturn]] void damaged(const std::string& why) const;
   void lock(const std::filesystem::path& dir);
   void release();
   template <typename Rows>

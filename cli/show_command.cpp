@@ -68,8 +68,16 @@ void run_show(const ShowArgs& a) {
   }
   if (RunStore::exists(dir)) {
     const std::string resume = RunStore::resume_command(dir);
-    const auto meta = RunStore::read_meta(dir);
-    if (const auto pid = RunStore::running(dir)) {
+    std::optional<std::map<std::string, std::string>> meta;
+    std::string damaged;
+    try {
+      meta = RunStore::read_meta(dir);
+    } catch (const StoreDamaged& e) {
+      damaged = e.what();
+    }
+    if (!damaged.empty()) {
+      std::printf("store        %s\n", damaged.c_str());
+    } else if (const auto pid = RunStore::running(dir)) {
       std::printf("store        run.sqlite: running (process %s); this is its last snapshot\n", pid->c_str());
     } else if (!resume.empty()) {
       std::printf("store        run.sqlite: interrupted; continue it with: %s\n", resume.c_str());

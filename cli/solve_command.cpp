@@ -278,6 +278,7 @@ void open_store(const SolveArgs& a, const problems::Problem& problem, RunState& 
     keep_problem_files(a.out, problem);
   }
   run.store = std::make_unique<RunStore>(a.out);
+  if (!run.meta.empty()) run.store->check_integrity();
   if (run.meta.empty()) {
     meta["elapsed_s"] = "0";
     run.store->put_meta(meta);
@@ -326,6 +327,9 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
   } catch (const solver::WorkerHung& e) {
     throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable (" +
                     resume_hint(a.out) + " continues it)");
+  } catch (const StoreDamaged& e) {
+    throw StoreDamaged(std::string(e.what()) + " (the " + a.method + " run of problem '" + problem.name +
+                       "'); the resume stopped there");
   }
   progress.finish();
   return s;

@@ -1,7 +1,8 @@
 // libFuzzer target: what a run's store gives back - the binary records of jobs
 // and replies (the first byte picks the type) and run.sqlite itself (its meta
 // rows, read as show and --resume read them). A record either decodes or is
-// refused with std::runtime_error; a database file never crashes the reader.
+// refused with std::runtime_error; a database file is read or refused as
+// damaged, and never crashes the reader.
 #include <unistd.h>
 
 #include <cstddef>
@@ -37,7 +38,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           std::filesystem::temp_directory_path() / ("rdopt_store_fuzz_" + std::to_string(::getpid()));
       std::filesystem::create_directories(dir);
       std::ofstream(dir / "run.sqlite", std::ios::binary | std::ios::trunc) << bytes;
-      (void)rdopt::cli::RunStore::read_meta(dir);
+      try {
+        (void)rdopt::cli::RunStore::read_meta(dir);
+      } catch (const rdopt::cli::StoreDamaged&) {  // a row that fails its checksum: refused by name
+      }
       (void)rdopt::cli::RunStore::resume_command(dir);
       (void)rdopt::cli::RunStore::running(dir);
     }
