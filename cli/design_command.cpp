@@ -23,7 +23,8 @@ struct DesignArgs {
   bool length_sum_given = false;
   std::string json;
   std::uint64_t seed = 0;
-  solver::StructureSolveOptions solve;
+  // The single instance's sweep ends at its shortest exact reach (the searches' solves do not bisect).
+  solver::StructureSolveOptions solve = {.reach_bisections = 8};
   std::string ik_backend = "lm";
   bool thorough = false;
   int threads = 0;
@@ -49,6 +50,7 @@ void run_design(const DesignArgs& a) {
                                       [](double c) { return c == 1.0; });
   solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
   o.seed = a.seed;
+  o.reach_bisections = a.solve.reach_bisections;
   o.ik.backend = parse_ik_backend(a.ik_backend);
   o.ipopt_print_level = a.solve.ipopt_print_level;
   o.ipopt_options = a.solve.ipopt_options;
@@ -94,7 +96,7 @@ void run_design(const DesignArgs& a) {
   for (const auto& p : f.points) {
     std::string lengths;
     for (double l : p.design.lengths) lengths += fixed(l, 4) + " ";
-    std::printf("  %-9.4f %-9.6f %-9.4f  %s\n", model::total_length(p.design), p.e_task, p.e_design,
+    std::printf("  %-9.4f %-9.6f %-9.4f  %s\n", model::length_cost(*problem.catalog, p.design), p.e_task, p.e_design,
                 lengths.c_str());
   }
   if (!a.json.empty()) {
@@ -137,6 +139,10 @@ void add_design_command(CLI::App& app) {
       ->check(CLI::Range(-1, 100))
       ->capture_default_str();
   cmd->add_option("--adaptive-points", args->solve.adaptive_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->add_option("--reach-bisections", args->solve.reach_bisections,
+                  "Bisections towards the shortest length that reaches every target (the sweep's end)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--nlp-tolerance", args->solve.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
   cmd->add_option("--nlp-iterations", args->solve.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))

@@ -7,6 +7,7 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
+#include "model/format.hpp"
 #include "solver/front/search_result.hpp"
 #include "cli/common.hpp"
 #include "solver/front/pareto.hpp"
@@ -55,8 +56,15 @@ void run_eval(const EvalArgs& a) {
                 t.position_error, t.angle_error, format_vector(t.q, 4).c_str());
   }
   std::printf("\nE_task    %.6f\n", r.e_task);
-  std::printf("E_design  %.6f  (E_joint %d + E_length %.6f)\n", r.e_design,
-              problem.catalog->joint_count(design.types), model::total_length(design));
+  // E_design's two terms as the catalog prices them; the metres beside them where the costs make them differ.
+  const double joint_term = problem.catalog->joint_cost(design.types), length_term = model::length_cost(*problem.catalog, design);
+  std::printf("E_design  %.6f  (E_joint %s + E_length %.6f", r.e_design, model::format_number(joint_term).c_str(),
+              length_term);
+  if (length_term != model::total_length(design) || joint_term != problem.catalog->joint_count(design.types)) {
+    std::printf("; %d joints, total length %.6f m", problem.catalog->joint_count(design.types),
+                model::total_length(design));
+  }
+  std::printf(")\n");
   std::printf("IK        %d starts per target at most, seed %llu, %.2f ms\n", a.starts,
               static_cast<unsigned long long>(a.seed), seconds * 1e3);
 

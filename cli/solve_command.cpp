@@ -87,7 +87,10 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f (reference point %g, %g)\n",
               front.designs.size(), inside, front.hypervolume, front.reference_point[0],
               front.reference_point[1]);
-  if (const auto ref = reference_hypervolume(problem)) {
+  if (front.designs.empty()) {
+    std::printf("             (no %s finished within the %.1f s it ran: give a longer --time)\n",
+                s.structures.empty() ? "trial" : "structure solve", s.wall_time_s);
+  } else if (const auto ref = reference_hypervolume(problem)) {
     std::printf("             %.2f %% of the reference front's %.4f (%s)\n", 100.0 * front.hypervolume / *ref, *ref,
                 problem.reference_front.c_str());
   }

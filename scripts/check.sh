@@ -32,6 +32,9 @@ build() {  # preset [targets...]
 # the silence limit, the enumeration and the hybrid against it).
 slow='Hybrid\.SameSeed|Hybrid\.AHungWorker|Hybrid\.AStructureBudgets|Enumerate\.AResumed|Enumerate\.TheFirstFill'
 slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
+# 16 resumes of a damaged store per method; its checks run sanitized in
+# Cli.ATamperedStoreIsRefusedNotACrash and the store fuzzer.
+slow+='|Store\.ADamaged'
 # The catalog task end to end (a hybrid and a black-box run, ~280 s sanitized);
 # its catalog code runs sanitized in the model, problems and structure tests.
 slow+='|Cli\.ACatalogsTask'

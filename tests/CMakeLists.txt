@@ -33,7 +33,8 @@ add_executable(solver_tests
   solver/front/pareto_test.cpp solver/front/result_test.cpp
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
-  solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/process_pool_test.cpp
+  solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
+  solver/parallel/process_pool_test.cpp
   solver/core/thread_pool_test.cpp
   solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
   solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp
@@ -44,7 +45,7 @@ gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
-  cli/hostile_names_test.cpp cli/run_folder_test.cpp)
+  cli/hostile_names_test.cpp cli/run_folder_test.cpp cli/store_test.cpp)
 target_include_directories(cli_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(cli_tests PRIVATE rdopt::solver nlohmann_json::nlohmann_json ${MUJOCO_LIBRARY} PkgConfig::TINYXML
                                         GTest::gtest_main)

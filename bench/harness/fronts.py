@@ -30,20 +30,21 @@ def solve(binary, task, method, seed, out):
 
 
 def digest(run):
-    """(designs, hypervolume, hash) of a run's front.json; the hash leaves out the
-    wall time and the problem file's name as it was given (not part of the front)."""
+    """(designs, hypervolume, hash) of a run's front.json; the hash leaves out what
+    is not part of the front: the wall time, the problem file's name as it was
+    given, its content hash and the program that wrote it."""
     with open(os.path.join(run, "front.json")) as f:
         text = f.read()
     front = json.loads(text)
-    kept = "".join(line for line in text.splitlines(keepends=True)
-                   if '"wall_time_s"' not in line and '"problem_file"' not in line)
+    meta = ('"wall_time_s"', '"problem_file"', '"problem_hash"', '"made_by"')
+    kept = "".join(line for line in text.splitlines(keepends=True) if not any(m in line for m in meta))
     return len(front["designs"]), f"{front['hypervolume']:.7f}", hashlib.sha256(kept.encode()).hexdigest()[:16]
 
 
 def table(rows, source):
     lines = ["# Fronts of fixed work budgets\n",
              f"Written by `bench/fronts` for {source}: the hybrid at --structures 150, the black box at --trials "
-             "20000, --workers 2. `hash` is SHA-256 of front.json without its wall_time_s and problem_file lines "
+             "20000, --workers 2. `hash` is SHA-256 of front.json without its wall_time_s, problem_file, problem_hash and made_by lines "
              "(first 16 hex digits). `bench/fronts --check` reruns them and compares.\n",
              "| run | designs | hypervolume | hash |", "|---|---|---|---|"]
     lines += [f"| {name} | {n} | {hv} | {h} |" for name, (n, hv, h) in sorted(rows.items())]

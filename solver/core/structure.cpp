@@ -83,16 +83,21 @@ StructureSpace::StructureSpace(model::CatalogPtr catalog, model::Structure types
     r.mergeable = m.dof() == 0 && f && std::all_of(m.steps.begin(), m.steps.end(), [](const Step& s) {
                     return s.kind == Step::Kind::kTranslate;
                   });
-    // Redundant when a second one is: one joint, a full turn or (the paper's convention) a slide.
-    const bool full_turn = m.dof() == 1 && revolute && m.steps[m.joint_steps()[0]].range.upper -
-                                                                m.steps[m.joint_steps()[0]].range.lower >= kTwoPi;
-    const bool slide = m.dof() == 1 && prismatic;
+    // Redundant when a second one is: one joint, a full turn (Rz(a) Rz(b) =
+    // Rz(a + b)) or (the paper's convention) a slide proportional to L; a
+    // slide of a fixed stroke is not (two strokes reach twice as far).
+    const Step* joint = m.dof() == 1 ? &m.steps[m.joint_steps()[0]] : nullptr;
+    const bool full_turn = joint && revolute && joint->range.upper - joint->range.lower >= kTwoPi;
+    const bool slide = joint && prismatic && joint->proportional;
     if (!(full_turn || slide) || !f) continue;
     for (ModuleType l : types_) {
       const model::ModuleSpec& link = (*catalog_)[l];
       const auto lf = plain_fraction(link);
+      // The link must cost no more than the module at any of its lengths:
+      // c_link L <= joint_cost + c L up to the module's upper bound.
+      const bool cheaper = link.length_cost * m.length.upper <= m.joint_cost + m.length_cost * m.length.upper;
       if (link.dof() == 0 && lf && *lf == *f && link.length.lower <= m.length.lower &&
-          link.length.upper >= m.length.upper && link.length_cost <= m.length_cost && is_axial(link)) {
+          link.length.upper >= m.length.upper && cheaper && is_axial(link)) {
         r.limited = true;
         r.replacement = l;
         break;

@@ -97,7 +97,7 @@ std::string to_json(const RunResult& run) {
     jd["e_task"] = d.e_task;
     jd["e_design"] = d.e_design;
     jd["dof"] = run.catalog->joint_count(d.design.types);
-    jd["e_length"] = model::total_length(d.design);
+    jd["e_length"] = model::length_cost(*run.catalog, d.design);  // E_design's length term (docs/spec.md)
     jd["pareto"] = d.pareto;
     jd["targets"] = json::array();
     for (const TargetResult& t : d.targets) {

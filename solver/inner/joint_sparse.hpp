@@ -71,6 +71,10 @@ struct SparseJointOptions {
   /// scaling removes the rest).
   double budget_tolerance = 1e-9;
   int threads = 1;  ///< Ceres's threads for one problem
+  /// kProjectedLm stops at its first iteration past this wall-clock time
+  /// (kTimeLimit, the best point so far); none: iterations and tolerances
+  /// alone end it, the same on every machine.
+  std::optional<Clock::time_point> deadline = std::nullopt;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -45,6 +45,10 @@ class ProjectedLm {
       return;
     }
     for (int it = 0; it < o_.max_iterations; ++it) {
+      if (o_.deadline && Clock::now() > *o_.deadline) {
+        out.status = JointStatus::kTimeLimit;
+        return;
+      }
       ++out.iterations;
       gradient();
       const double w = projected_gradient();

@@ -30,9 +30,10 @@ StructureFront StructureSolver::run(const std::vector<Solution>& warm) {
       starts.push_back(shrunk(end, eps.back(), kSweepStart + k));
     }
     std::vector<State> first = solve_ls(std::move(starts), eps, kSweepRounds, o_.nlp_tolerance);
+    for (const State& st : first) add(st);
+    if (end.e_task < reach_tol_ && o_.reach_bisections > 0) end = bisect_reach_end(first, end);
     std::vector<State> points = first;
     points.push_back(end);
-    for (const State& st : first) add(st);
     if (o_.adaptive_points > 0 && !out_of_time()) add_adaptive_points(points);
   }
   return finish();
@@ -98,6 +99,32 @@ StructureSolver::State StructureSolver::top(const std::vector<Solution>& warm) {
     return a.e_task < b.e_task || (a.e_task == b.e_task && cost(a.L) < cost(b.L));
   });
   return switch_branches(best, std::numeric_limits<double>::infinity());
+}
+
+// The shortest exact reach between the sweep's points: the interval from
+// the longest point that misses a target to the shortest that reaches all
+// (the exact-reach end, or a sweep point below it), halved reach_bisections
+// times by solves at its middle, each from the reaching end shrunk there.
+// Returns the shortest state that reaches every target.
+StructureSolver::State StructureSolver::bisect_reach_end(const std::vector<State>& points, State end) {
+  double lo = lower_cost();
+  for (const State& p : points) {
+    if (p.e_task < reach_tol_ && cost(p.L) < cost(end.L)) end = p;
+  }
+  for (const State& p : points) {
+    if (p.e_task >= reach_tol_ && cost(p.L) < cost(end.L)) lo = std::max(lo, cost(p.L));
+  }
+  for (int i = 0; i < o_.reach_bisections && !out_of_time(); ++i) {
+    const double mid = 0.5 * (lo + cost(end.L));
+    std::vector<State> st = solve_ls({shrunk(end, mid, kReachBisection + i)}, {mid}, kReachRounds, o_.nlp_tolerance);
+    add(st.front());
+    if (st.front().e_task < reach_tol_) {
+      end = std::move(st.front());
+    } else {
+      lo = mid;
+    }
+  }
+  return end;
 }
 
 // The adaptive batch: new budgets inside the intervals between sweep points
@@ -170,6 +197,7 @@ void StructureSolveOptions::validate() const {
     if (!ok) throw std::invalid_argument(std::string("StructureSolveOptions: ") + what);
   };
   require(sweep_points >= 1, "sweep_points must be at least 1");
+  require(reach_bisections >= 0, "reach_bisections must not be negative");
   require(sparse_from_targets >= 1, "sparse_from_targets must be at least 1");
   require(large_task_targets >= 1, "large_task_targets must be at least 1");
   require(large_task_starts >= 1, "large_task_starts must be at least 1");

@@ -43,6 +43,11 @@ enum class NlpPath { kAuto, kIpopt, kSparse };
 struct StructureSolveOptions {
   int sweep_points = 8;     ///< epsilon values below the long end (first batch)
   int adaptive_points = 6;  ///< points of the adaptive second batch (0: none)
+  /// Bisections of the length cost between the sweep's last point that
+  /// misses a target and its shortest one that reaches them all: the
+  /// exact-reach solve is a local optimum, a sweep point shrunk to a budget
+  /// can reach every target at a shorter length. 0 (the searches'): none.
+  int reach_bisections = 0;
   int reweight_rounds = 1;  ///< IRLS rounds after the first least-squares solve
   /// IRLS rounds of the unconstrained solves (eps = infinity; -1: reweight_rounds).
   /// That point bounds a structure's front below over the widest range of
@@ -117,7 +122,7 @@ void fields(V& v, T& o) {
   v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
   v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.time_budget, o.seed, o.rigid_points);
   v(o.ipopt_print_level, o.ipopt_options, o.nlp, o.sparse_from_targets, o.threads);
-  v(o.large_task_targets, o.large_task_starts);
+  v(o.large_task_targets, o.large_task_starts, o.reach_bisections);
 }
 
 /// What a structure solve did.

@@ -157,6 +157,7 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
     if (sparse()) {
       SparseJointOptions so;
       so.max_iterations = o_.nlp_max_iterations;
+      so.deadline = deadline_;
       sol.resize(starts.size());
       pool_->run(starts.size(), [&](std::size_t i, int) { sol[i] = solve_joint_sparse(jp_, starts[i], so); });
     } else {

@@ -59,11 +59,14 @@ class StructureSolver {
     kBranchIk = 5000,       ///< + round: the IK branches of a branch-switching round
     kBranchRounds = 6000,   ///< + round: that round's solves
     kExactReach = 7777,     ///< the refinement of the exact-reach solve
+    kReachBisection = 7800, ///< + i: bisection i's shrunk start (its solve: kReachRounds)
+    kReachRounds = 11,      ///< the bisections' solves
   };
 
   // The sweeps' parts (structure_solve.cpp).
   State top(const std::vector<Solution>& warm);
   void add_adaptive_points(std::vector<State> points);
+  State bisect_reach_end(const std::vector<State>& points, State end);
   StructureFront run_rigid();
 
   // The building blocks (structure_solver.cpp).

@@ -43,17 +43,29 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, st
     todo.push_back(job);
     keys.push_back(std::move(key));
   }
-  const std::vector<std::string> computed = pool_->run(
-      todo, stop_at,
-      [&](std::size_t k, const std::string& reply) {
-        if (k >= required) {
-          ahead_[keys[k]] = reply;
-          ++spares_run_;
-        } else if (store_ != nullptr) {
-          store_->store({{keys[k], reply}});
-        }
-      },
-      required);
+  std::vector<char> got(jobs.size(), 0);
+  for (std::size_t i = 0; i < jobs.size(); ++i) got[i] = 1;
+  for (std::size_t i : where) got[i] = 0;
+  const WorkerPool::OnReply on_reply = [&](std::size_t k, const std::string& reply) {
+    if (k >= required) {
+      ahead_[keys[k]] = reply;
+      ++spares_run_;
+      return;
+    }
+    if (store_ != nullptr) store_->store({{keys[k], reply}});
+    replies[where[k]] = reply;
+    got[where[k]] = 1;
+  };
+  std::vector<std::string> computed;
+  try {
+    computed = pool_->run(todo, stop_at, on_reply, required);
+  } catch (const PoolStopped& e) {
+    std::vector<std::optional<std::string>> partial(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (got[i]) partial[i] = std::move(replies[i]);
+    }
+    throw BatchStopped(e.what(), std::move(partial));
+  }
   for (std::size_t k = 0; k < required; ++k) replies[where[k]] = computed[k];
   return replies;
 }

@@ -25,6 +25,15 @@
 
 namespace rdopt::solver {
 
+/// A batch stopped at its stop time, with the replies it did get (in job
+/// order; empty where a job was abandoned): a timed search keeps them.
+class BatchStopped : public PoolStopped {
+ public:
+  BatchStopped(const std::string& what, std::vector<std::optional<std::string>> replies)
+      : PoolStopped(what), replies(std::move(replies)) {}
+  std::vector<std::optional<std::string>> replies;
+};
+
 class JobRunner {
  public:
   /// Runs the jobs on `pool` if given (an MpiPool, say: it must outlive the
@@ -36,7 +45,7 @@ class JobRunner {
 
   int workers() const { return pool_->size(); }
   /// The replies, in job order. Past `stop_at` the running jobs are abandoned
-  /// and PoolStopped is thrown (the replies received so far are stored).
+  /// and BatchStopped is thrown with the replies received (also stored).
   /// `spares`: the next batch's likely jobs, run by otherwise idle workers.
   std::vector<std::string> run(const std::vector<std::string>& jobs,
                                std::optional<Clock::time_point> stop_at = std::nullopt,

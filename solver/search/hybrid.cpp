@@ -113,7 +113,7 @@ class HybridSearch {
       try {
         if (!run_generation(generation, fill_only, out)) break;
       } catch (const PoolStopped&) {
-        break;  // the time is up: the generation in flight is dropped
+        break;  // the time is up: the replies received were taken, the jobs still running abandoned
       }
       if (!report_progress(out)) {
         out.stopped_early = true;
@@ -134,7 +134,15 @@ class HybridSearch {
     const std::vector<std::string> jobs = encode_jobs(plan);
     out.sampling_time_s += seconds_since(t_plan);
     const auto t_eval = Clock::now();
-    const std::vector<std::string> replies = runner_.run(jobs, budget_.stop_at());
+    std::vector<std::optional<std::string>> replies;
+    try {
+      for (std::string& r : runner_.run(jobs, budget_.stop_at())) replies.emplace_back(std::move(r));
+    } catch (const BatchStopped& stopped) {  // the time is up: what came back counts
+      out.evaluation_time_s += seconds_since(t_eval);
+      take(plan, stopped.replies, generation, budget_.elapsed(), out);
+      record_history(out);
+      throw;
+    }
     out.evaluation_time_s += seconds_since(t_eval);
     const auto t_take = Clock::now();
     take(plan, replies, generation, budget_.elapsed(), out);
@@ -394,16 +402,20 @@ class HybridSearch {
 
   // ---- taking the replies ----------------------------------------------------
 
-  void take(const GenerationPlan& plan, const std::vector<std::string>& replies, int generation, double done_at,
-            SearchResult& out) {
+  // The replies of a generation's jobs (a stopped one's: those that came back).
+  void take(const GenerationPlan& plan, const std::vector<std::optional<std::string>>& replies, int generation,
+            double done_at, SearchResult& out) {
     for (std::size_t k = 0; k < plan.children.size(); ++k) {
+      if (!replies[k]) continue;
       const Candidate& c = plan.children[k];
-      known_.add_structure(problem_.format(c.genome), decode_front(replies[k], problem_, c.structure),
+      known_.add_structure(problem_.format(c.genome), decode_front(*replies[k], problem_, c.structure),
                            generation, done_at, out);
     }
     for (std::size_t k = 0; k < plan.fills.size(); ++k) {
+      const std::optional<std::string>& reply = replies[plan.children.size() + k];
+      if (!reply) continue;
       const std::size_t id = *known_.find(plan.fills[k].canonical);
-      const StructureFront f = decode_front(replies[plan.children.size() + k], problem_, known_[id].structure);
+      const StructureFront f = decode_front(*reply, problem_, known_[id].structure);
       (k + plan.polishes < plan.fills.size() ? out.gap_fills : out.polished) += 1;
       known_.add_points(id, f, generation, done_at, out);
     }

@@ -35,9 +35,21 @@ void Screening::screen(const std::vector<const CanonicalStructure*>& structures,
     j.deadline = deadline;
     jobs.push_back(encode(j));
   }
-  const std::vector<std::string> replies = runner.run(jobs, stop_at);
-  for (std::size_t c = 0; c < chunks; ++c) {
-    const auto results = decode_screen(replies[c], problem_, sj[c]);
+  std::vector<std::optional<std::string>> replies;
+  try {
+    for (std::string& r : runner.run(jobs, stop_at)) replies.emplace_back(std::move(r));
+  } catch (const BatchStopped& stopped) {  // the time is up: the chunks that came back count
+    take(sj, stopped.replies, generation, elapsed, out);
+    throw;
+  }
+  take(sj, replies, generation, elapsed, out);
+}
+
+void Screening::take(const std::vector<ScreenJob>& sj, const std::vector<std::optional<std::string>>& replies,
+                     int generation, const std::function<double()>& elapsed, SearchResult& out) {
+  for (std::size_t c = 0; c < sj.size(); ++c) {
+    if (!replies[c]) continue;
+    const auto results = decode_screen(*replies[c], problem_, sj[c]);
     for (std::size_t i = 0; i < results.size(); ++i) {
       for (const DesignResult& r : results[i]) out.trials.push_back(make_trial(r, out.trials, generation, elapsed()));
       designs_[sj[c].canonical[i]] = results[i];

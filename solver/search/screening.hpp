@@ -18,6 +18,7 @@
 #include "solver/front/search_result.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/parallel/job_runner.hpp"
+#include "solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 
@@ -32,7 +33,8 @@ class Screening {
   /// Screens those of `structures` not screened yet, each at the length
   /// vectors `lengths_of` gives it, in jobs on `runner` (two per worker).
   /// Past `deadline` the workers screen no more: the rest stay unscreened;
-  /// at the run's `stop_at` the runner stops (PoolStopped). Every screened
+  /// at the run's `stop_at` the runner stops (BatchStopped, after the chunks
+  /// that came back were taken). Every screened
   /// design becomes a trial of `out` (at `elapsed()`). `max_starts` > 0
   /// caps the IK's starts per pose below the policy's.
   void screen(const std::vector<const CanonicalStructure*>& structures, const LengthsOf& lengths_of,
@@ -47,6 +49,10 @@ class Screening {
   double epsilon(const std::string& key, const std::vector<Point2>& sorted_front) const;
 
  private:
+  // The designs of the chunks that came back (replies[c] for chunk sj[c]).
+  void take(const std::vector<ScreenJob>& sj, const std::vector<std::optional<std::string>>& replies, int generation,
+            const std::function<double()>& elapsed, SearchResult& out);
+
   const problems::Problem& problem_;
   IkOptions ik_;
   std::uint64_t seed_;

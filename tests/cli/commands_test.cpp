@@ -377,6 +377,16 @@ TEST(Cli, DesignAndEnumeratePriceACatalogsLengthCosts) {
   const CommandRun v = run_rdopt("verify " + out.string());
   EXPECT_EQ(v.code, 0) << v.out << v.err;
   EXPECT_NE(slurp(out / "front.json").find("\"H K\""), std::string::npos);
+  // E_design's terms as the catalog prices them add up: 1 joint + (3 x 0.1 + 0.3) of length cost, 0.4 m.
+  const CommandRun one = run_rdopt("eval --problem " + problem + " --modules \"H K\" --lengths 0.1,0.3");
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(one.out.find("E_design  1.600000  (E_joint 1 + E_length 0.600000; 1 joints, total length 0.400000 m)"),
+            std::string::npos) << one.out;
+  // front.json's e_length is that term: e_design = joint cost + e_length for every design.
+  for (const auto& design : nlohmann::json::parse(slurp(out / "front.json")).at("designs")) {
+    const double joints = design.at("dof").get<double>();  // every joint costs 1 here
+    EXPECT_NEAR(design.at("e_design").get<double>(), joints + design.at("e_length").get<double>(), 1e-12);
+  }
 }
 
 TEST(Cli, ABadCatalogGetsOneLineAndExitCode2) {

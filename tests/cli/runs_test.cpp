@@ -318,6 +318,21 @@ TEST(Cli, ATimedBlackboxRunStopsInsideAGeneration) {
   EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string() + " --problem " + problem.string()).code, 0);
 }
 
+// A short --time on a task whose slowest structure solves take seconds
+// (leg-step, 200 targets): the solves end at the run's end (the sparse
+// path's deadline) and every reply that came back counts, so the front is
+// never empty; one that is says why.
+TEST(Cli, AShortTimedHybridRunKeepsTheStructuresItSolved) {
+  const fs::path d = scratch("short-leg-step");
+  fs::remove_all(d);
+  const CommandRun r = run_rdopt("solve --problem problems/leg-step.yaml --time 2 --workers 2 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json front = nlohmann::json::parse(slurp(d / "front.json"));
+  EXPECT_GT(front.at("designs").size(), 0u) << r.out;
+  EXPECT_GT(front.at("evaluations").get<long long>(), 0) << r.out;
+  EXPECT_EQ(run_rdopt("verify " + d.string()).code, 0);
+}
+
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
   kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
 }
@@ -343,57 +358,6 @@ TEST(Cli, ACompleteBlackboxRunExtendsToTheLargerBudgetsFront) {
 
 TEST(Cli, ACompleteHybridRunExtendsToTheLargerBudgetsFront) {
   extend_run("hy-extend", "solve --problem problems/arm.yaml --seed 2 --workers 2", "--structures 8", "--structures 16");
-}
-
-// A run.sqlite damaged after it was written (a bit flipped anywhere in the
-// file, 16 seeded places per method) is refused by --resume with one line
-// naming it, or - a flip in unused space - resumes to exactly the front of
-// the undamaged store; never to another front, never with another message.
-void resume_after_bit_flips(const std::string& name, const std::string& args, const std::string& larger) {
-  const fs::path run = scratch(name + "-flips"), copy = scratch(name + "-flipped"), clean = scratch(name + "-clean");
-  fs::remove_all(run);
-  ASSERT_EQ(run_rdopt(args + " --out " + run.string()).code, 0);
-  fs::remove_all(clean);
-  fs::copy(run, clean, fs::copy_options::recursive);
-  ASSERT_EQ(run_rdopt("solve --resume " + clean.string() + " " + larger).code, 0);
-  const std::string expected = designs_of(clean / "front.json");
-  const std::string bytes = slurp(run / "run.sqlite");
-  ASSERT_GT(bytes.size(), 4096u);
-  std::uint64_t state = 0x5eed;
-  int refused = 0;
-  for (int k = 0; k < 16; ++k) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    const std::size_t at = static_cast<std::size_t>((state >> 17) % bytes.size());
-    std::string damaged = bytes;
-    damaged[at] = static_cast<char>(damaged[at] ^ (1 << ((state >> 11) % 8)));
-    fs::remove_all(copy);
-    fs::copy(run, copy, fs::copy_options::recursive);
-    std::ofstream(copy / "run.sqlite", std::ios::binary | std::ios::trunc) << damaged;
-    const CommandRun r = run_rdopt("solve --resume " + copy.string() + " " + larger);
-    if (r.code == 0) {
-      EXPECT_EQ(designs_of(copy / "front.json"), expected) << "byte " << at << ": resumed to another front";
-      continue;
-    }
-    ++refused;
-    EXPECT_EQ(r.code, 2) << "byte " << at << ": " << r.err;
-    EXPECT_EQ(r.err.find("rdopt: error:"), r.err.rfind("rdopt: error:")) << "byte " << at << ": " << r.err;
-    EXPECT_NE(r.err.find("rdopt: error: " + (copy / "run.sqlite").string() + " is damaged: "), std::string::npos)
-        << "byte " << at << ": " << r.err;
-  }
-  EXPECT_GT(refused, 0) << "no flip was caught: the test tells nothing";
-  std::printf("%s: %d of 16 flips refused, the others resumed to the same front\n", name.c_str(), refused);
-  fs::remove_all(copy);
-  fs::remove_all(clean);
-}
-
-TEST(Cli, ADamagedHybridStoreIsRefusedOrResumesToTheSameFront) {
-  resume_after_bit_flips("hybrid", "solve --problem problems/arm.yaml --structures 30 --workers 2 --seed 4",
-                         "--structures 31");
-}
-
-TEST(Cli, ADamagedBlackboxStoreIsRefusedOrResumesToTheSameFront) {
-  resume_after_bit_flips("blackbox", "solve --method blackbox --problem problems/arm.yaml --trials 400 --seed 4",
-                         "--trials 450");
 }
 
 TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {

@@ -7,7 +7,9 @@
 #include <set>
 #include <string>
 
+#include "model/design.hpp"
 #include "model/kinematics.hpp"
+#include "problems/catalog_file.hpp"
 #include "solver/core/random.hpp"
 #include "fixtures/catalogs.hpp"
 
@@ -35,10 +37,12 @@ TEST(Canonicalize, ReplacesRedundantYawsAndSlidesByFixedModules) {
   EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S F S")).key(), "S F F");
 }
 
-// A redundant yaw or slide becomes a plain link only if that costs no more per
-// metre: with F dearer than Y and S, "Y Y" and "S S" are kept as they are.
+// A redundant yaw or slide becomes a plain link only if the link costs no
+// more than the module at any of the module's lengths: c_F L <= 1 + c_Y L
+// (its joint and its length) up to Y's and S's 0.5 m, i.e. c_F <= 3. With F
+// at 3.5 per metre, "Y Y" and "S S" are kept as they are.
 TEST(Canonicalize, ReplacesRedundantModulesOnlyByLinksThatCostNoMore) {
-  for (double f_cost : {2.0, 1.0, 0.5}) {
+  for (double f_cost : {3.5, 3.0, 2.0, 1.0, 0.5}) {
     SCOPED_TRACE(f_cost);
     std::vector<model::ModuleSpec> specs = rdopt::testing::paper()->modules();
     for (auto& m : specs) {
@@ -47,14 +51,46 @@ TEST(Canonicalize, ReplacesRedundantModulesOnlyByLinksThatCostNoMore) {
     const auto cat = std::make_shared<const model::Catalog>(specs, "dear links");
     const StructureSpace space(cat, cat->types());
     const CanonicalStructure yy = space.parse("P Y Y P"), ss = space.parse("S F S");
-    EXPECT_EQ(yy.redundant, f_cost <= 1.0);
-    EXPECT_EQ(yy.key(), f_cost <= 1.0 ? "P Y F P" : "P Y Y P");
-    EXPECT_EQ(ss.key(), f_cost <= 1.0 ? "S F F" : "S S F");
+    const bool merged = f_cost * 0.5 <= 1.0 + 1.0 * 0.5;
+    EXPECT_EQ(yy.redundant, merged);
+    EXPECT_EQ(yy.key(), merged ? "P Y F P" : "P Y Y P");
+    EXPECT_EQ(ss.key(), merged ? "S F F" : "S S F");
+    // Merged, the canonical design never costs more than the genome's at the same lengths.
+    if (merged) {
+      for (double l : {0.01, 0.2, 0.5}) {
+        const model::Design genome{space.catalog().parse("P Y Y P"), {0.2, 0.3, l, 0.2}};
+        const model::Design canonical{space.catalog().parse("P Y F P"), {0.2, 0.3, l, 0.2}};
+        EXPECT_LE(model::e_design(*cat, canonical), model::e_design(*cat, genome) + 1e-15) << l;
+      }
+    }
     const CanonicalStructure fff = space.parse("P F F F O F");
     EXPECT_EQ(fff.reduced_length_costs, (std::vector<double>{1.0, f_cost, 1.0, f_cost}));
     EXPECT_NEAR(fff.min_length_cost(), 0.1 + 3 * 0.01 * f_cost + 0.1 + 0.01 * f_cost, 1e-15);
     EXPECT_NEAR(fff.length_cost({0.2, 0.9, 0.3, 0.05}), 0.2 + 0.9 * f_cost + 0.3 + 0.05 * f_cost, 1e-15);
   }
+}
+
+// Issue 45's catalog: a twist servo (a full turn) at 0.5 per metre and a link
+// at 0.7: "Tw Tw" is "Tw Ln" (the link costs 0.7 L <= 1 + 0.5 L); a slider
+// of a fixed 0.2-m stroke is never merged (two strokes reach 0.4 m, one
+// 0.2), one proportional to its length is (the paper's convention).
+TEST(Canonicalize, MergesATwistIntoADearerLinkAndNoFixedStrokeSlider) {
+  const model::CatalogPtr cat = problems::parse_catalog(R"(name: costed
+modules:
+  - {name: Tw, length: [0.05, 0.3], length_cost: 0.5, steps: [{translate: 1}, {revolute: {axis: [0, 0, 1], range: [-pi, pi]}}]}
+  - {name: Sl, length: [0.05, 0.3], steps: [{translate: 1}, {prismatic: {axis: [0, 0, 1], range: [0, 0.2]}}]}
+  - {name: Sp, length: [0.05, 0.3], steps: [{translate: 1}, {prismatic: {axis: [0, 0, 1], range: [0, 1], proportional: true}}]}
+  - {name: Ln, length: [0.01, 0.5], length_cost: 0.7, steps: [{translate: 1}]}
+)", "costed.yaml");
+  const StructureSpace space(cat, cat->types());
+  const CanonicalStructure tt = space.parse("Tw Tw"), ss = space.parse("Sl Sl"), pp = space.parse("Sp Sp");
+  EXPECT_TRUE(tt.redundant);
+  EXPECT_EQ(tt.key(), "Tw Ln");
+  EXPECT_EQ(tt.reduced_length_costs, (std::vector<double>{0.5, 0.7}));  // the link priced as the link
+  EXPECT_FALSE(ss.redundant);
+  EXPECT_EQ(ss.key(), "Sl Sl");
+  EXPECT_TRUE(pp.redundant);
+  EXPECT_EQ(pp.key(), "Sp Ln");
 }
 
 TEST(Canonicalize, MergesFixedRunsIntoOneLengthVariable) {

@@ -79,6 +79,28 @@ TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
 // Past its deadline a structure still returns a complete design: its first
 // initial state (lengths at 1.15x the farthest target, every module scaled
 // alike) with one local IK solve per pose from q = 0, not the multi-start.
+// The exact-reach solve is a local optimum: for ARM's F F O S P Y it ends at
+// 0.4667 m, where a single-point solve at 0.4657 m reaches every target too.
+// With reach_bisections the sweep ends no longer than the shortest length
+// (on a 1e-4 m grid below the end without them) at which a single-point
+// solve reaches every target.
+TEST(StructureSolve, ReachBisectionsEndTheSweepAtTheShortestExactReach) {
+  const problems::Problem& arm = rdopt::testing::shipped_problem("arm");
+  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F F O S P Y"));
+  const double tol = StructureSolveOptions{}.ik.tolerance * static_cast<double>(arm.targets.size());  // the solve's
+  const StructureFront plain = solve_structure(arm, s);
+  const StructureFront bisected = solve_structure(arm, s, {.reach_bisections = 8});
+  ASSERT_LT(plain.points.back().e_task, tol);
+  ASSERT_LT(bisected.points.back().e_task, tol);
+  const double end = s.length_cost(reduce_lengths(s, plain.points.back().design.lengths));
+  double shortest = end;
+  for (double L = end - 1e-4; L > end - 3e-3; L -= 1e-4) {
+    if (solve_structure_at_length(arm, s, L).points.front().e_task < tol) shortest = L;
+  }
+  ASSERT_LT(shortest, end - 5e-4) << "the exact-reach end is the shortest already: the test tells nothing";
+  EXPECT_LE(s.length_cost(reduce_lengths(s, bisected.points.back().design.lengths)), shortest + 1e-4);
+}
+
 TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R P R P P"));
