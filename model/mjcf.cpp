@@ -1,4 +1,5 @@
 // MJCF: MuJoCo's model format (mujoco.readthedocs.io, "XML Reference").
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,8 +47,9 @@ class MjcfWriter {
     }
     if (!states.empty() && chain_.num_joints() > 0) {  // MuJoCo reads an empty qpos as an error
       os_ << "  <keyframe>\n";
-      for (const NamedState& s : states) {
-        os_ << "    <key name=\"" << xml_escape(s.name) << "\" qpos=\"" << format_vector(s.q) << "\"/>\n";
+      for (const NamedState& s : states) {  // the servos' targets are the pose: loading a key holds it
+        os_ << "    <key name=\"" << xml_escape(s.name) << "\" qpos=\"" << format_vector(s.q) << "\" ctrl=\""
+            << format_vector(s.q) << "\"/>\n";
       }
       os_ << "  </keyframe>\n";
     }
@@ -62,7 +64,8 @@ class MjcfWriter {
     if (b.joint != RobotBody::Joint::kFixed) {
       os_ << pad << "  <joint name=\"" << b.joint_name << "\" type=\""
           << (b.joint == RobotBody::Joint::kRevolute ? "hinge" : "slide") << "\" axis=\"" << format_vector(b.axis)
-          << "\" limited=\"true\" range=\"" << num(b.limits.lower) << " " << num(b.limits.upper) << "\"/>\n";
+          << "\" limited=\"true\" range=\"" << num(b.limits.lower) << " " << num(b.limits.upper) << "\" armature=\""
+          << num(kArmature) << "\" damping=\"" << num(damping()) << "\"/>\n";
     }
     if (b.mass > 0) {
       os_ << pad << "  <inertial " << pose_attributes(b.com(), b.principal_axes()) << " mass=\"" << num(b.mass)
@@ -78,6 +81,15 @@ class MjcfWriter {
     if (b.name == "ee_link") os_ << pad << "  <site name=\"ee\" size=\"" << num(0.5 * o_.robot.link_radius) << "\"/>\n";
   }
 
+  // The servos, stable at MuJoCo's default 2-ms step whatever the links
+  // weigh: each joint carries a motor's reflected inertia (armature, kg m^2
+  // or kg), so its natural frequency is at most sqrt(kp / armature) = 100
+  // rad/s (0.2 rad per step); the joint damping (which MuJoCo integrates
+  // implicitly) makes the servo critically damped on the armature alone.
+  static constexpr double kArmature = 0.01;
+  double kp() const { return 10 * o_.robot.joint_effort; }
+  double damping() const { return 2 * std::sqrt(kp() * kArmature); }
+
   // A position servo per joint, its force bounded by the joint effort.
   void actuators() {
     if (chain_.num_joints() == 0) return;
@@ -85,7 +97,7 @@ class MjcfWriter {
     for (const RobotBody& b : robot_.bodies) {
       if (b.joint == RobotBody::Joint::kFixed) continue;
       os_ << "    <position name=\"" << b.joint_name << "\" joint=\"" << b.joint_name << "\" kp=\""
-          << num(10 * o_.robot.joint_effort) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(b.limits.lower) << " "
+          << num(kp()) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(b.limits.lower) << " "
           << num(b.limits.upper) << "\" forcelimited=\"true\" forcerange=\"" << num(-o_.robot.joint_effort) << " "
           << num(o_.robot.joint_effort) << "\"/>\n";
     }

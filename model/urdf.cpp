@@ -62,6 +62,9 @@ std::string to_urdf(const Chain& chain, const ExportOptions& options) {
   for (double l : chain.lengths()) os << ' ' << num(l);
   os << ", chain axis " << to_string(chain.axis()) << " -->\n";
   os << "<robot name=\"" << xml_escape(options.robot_name) << "\">\n";
+  // MuJoCo's URDF import fuses fixed links into their parents unless told not
+  // to, and ee_link (the tool frame) would vanish; URDF readers ignore it.
+  os << "  <mujoco><compiler fusestatic=\"false\"/></mujoco>\n";
   for (const RobotMaterial& m : robot.materials) {
     os << "  <material name=\"" << xml_escape(m.name) << "\"><color rgba=\"" << rgba_text(m.colour) << "\"/></material>\n";
   }

@@ -164,7 +164,7 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
       }
       MujocoModel mjcf(slurp(scratch("d.xml")));
       ASSERT_TRUE(mjcf.ok()) << what << ": " << mjcf.error();
-      MujocoModel urdf(urdf_keeping_fixed_links(slurp(scratch("d.urdf"))), ".urdf");
+      MujocoModel urdf(slurp(scratch("d.urdf")), ".urdf");  // as exported: ee_link kept
       ASSERT_TRUE(urdf.ok()) << what << ": " << urdf.error();
       ASSERT_EQ(mjcf.model().nkey, chain.num_joints() > 0 ? static_cast<int>(d.targets.size()) : 0) << what;
       for (std::size_t t = 0; t < d.targets.size(); ++t) {

@@ -113,7 +113,7 @@ TEST_F(HostileNames, ReachEveryExportAsText) {
     const std::string& name = kTargets[static_cast<std::size_t>(k)];  // prefixed where it starts with no letter
     EXPECT_EQ(std::string(mj_id2name(&m.model(), mjOBJ_KEY, k)), std::isalpha(name[0]) ? name : "target_" + name);
   }
-  MujocoModel u(urdf_keeping_fixed_links(slurp(urdf)), ".urdf");
+  MujocoModel u(slurp(urdf), ".urdf");
   EXPECT_TRUE(u.ok()) << u.error();
   const std::string states = slurp(srdf);
   EXPECT_NE(states.find("name=\"t&amp;3 &quot;q&quot; 'r'\""), std::string::npos) << states;

@@ -56,14 +56,56 @@ TEST(Mjcf, MujocoCompilesItAndItsFkIsRdopts) {
   }
 }
 
+// Loading a keyframe (as MuJoCo's viewer does) holds its pose: every key
+// carries its joint vector as the servos' ctrl; with gravity off the arm stays
+// where the key puts it, exactly; with gravity on MuJoCo's default 2-ms step
+// is stable: no warning, the joints within their limits and no faster than
+// 10 rad/s or 1 m/s (an arm too heavy for the default 10 N m efforts sinks,
+// but does not blow up; holding a pose under load is the payload issue's).
+// 4 simulated seconds of each chain's keyframe.
+TEST(Mjcf, AKeyframeHoldsItsPoseInSimulationAtTheDefaultStep) {
+  std::mt19937_64 rng(23);
+  int simulated = 0;
+  for (const Chain& chain : chains(rng)) {
+    if (chain.num_joints() == 0) continue;
+    const std::string what = chain.catalog().format(chain.types());
+    const Eigen::VectorXd key = random_q(rng, chain);
+    MujocoModel mj(to_mjcf(chain, {{"key", key}}));
+    ASSERT_TRUE(mj.ok()) << what << ": " << mj.error();
+    mjModel& m = mj.mutable_model();
+    mjData& d = mj.data();
+    ASSERT_EQ(m.opt.timestep, 0.002) << "MuJoCo's default step";
+    EXPECT_EQ(mj.key_ctrl(0), key) << what;
+    const mjtNum gravity[3] = {m.opt.gravity[0], m.opt.gravity[1], m.opt.gravity[2]};
+    for (bool with_gravity : {false, true}) {
+      for (int i = 0; i < 3; ++i) m.opt.gravity[i] = with_gravity ? gravity[i] : 0.0;
+      mj_resetDataKeyframe(&m, &d, 0);
+      for (int step = 0; step < 2000; ++step) mj_step(&m, &d);
+      for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d.warning[w].number, 0) << what << ": MuJoCo warning " << w;
+      const Eigen::Map<const Eigen::VectorXd> q(d.qpos, m.nq), v(d.qvel, m.nv);
+      ASSERT_TRUE(q.allFinite() && v.allFinite()) << what;
+      if (!with_gravity) {
+        EXPECT_LT((q - key).cwiseAbs().maxCoeff(), 1e-12) << what << ": without gravity the key holds exactly";
+        continue;
+      }
+      for (int j = 0; j < m.nq; ++j) {
+        const double slack = 0.02;  // MuJoCo's soft limits let a joint pressed by gravity pass its range a little
+        EXPECT_GE(q[j], m.jnt_range[2 * j] - slack) << what << " joint " << j;
+        EXPECT_LE(q[j], m.jnt_range[2 * j + 1] + slack) << what << " joint " << j;
+        EXPECT_LT(std::abs(v[j]), m.jnt_type[j] == mjJNT_SLIDE ? 1.0 : 10.0) << what << " joint " << j;
+      }
+    }
+    ++simulated;
+  }
+  EXPECT_GT(simulated, 30);
+}
+
 TEST(Mjcf, MujocoReadsTheUrdfWithTheSameFk) {
   std::mt19937_64 rng(18);
   for (const Chain& chain : chains(rng)) {
     const std::string what = chain.catalog().format(chain.types());
-    const std::string urdf = to_urdf(chain);
-    MujocoModel as_is(urdf, ".urdf");  // MuJoCo's defaults: fixed links fused into their parents
-    ASSERT_TRUE(as_is.ok()) << what << ": " << as_is.error();
-    MujocoModel mj(urdf_keeping_fixed_links(urdf), ".urdf");
+    // As exported: its <mujoco> element keeps the fixed links (ee_link) as bodies.
+    MujocoModel mj(to_urdf(chain), ".urdf");
     ASSERT_TRUE(mj.ok()) << what << ": " << mj.error();
     ASSERT_EQ(mj.model().nq, chain.num_joints()) << what;
     for (int s = 0; s < 3; ++s) {
