@@ -33,6 +33,12 @@ int fail(const std::string& message) {
   return 2;
 }
 
+// "; see 'rdopt solve --help'": the subcommand's help, where one was named.
+std::string help_hint(int argc, char** argv) {
+  const bool sub = argc > 1 && argv[1][0] != '-';
+  return "; see 'rdopt " + (sub ? std::string(argv[1]) + " " : std::string()) + "--help'";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,8 +84,15 @@ int main(int argc, char** argv) {
     return rdopt::cli::StopOnSignal::exit_code();
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
+  } catch (const CLI::ConversionError& e) {
+    // CLI11 says "Could not convert: --time = abc": the option, then what it could not read.
+    const std::string what = e.what(), head = "Could not convert: ";
+    const std::size_t eq = what.find(" = ");
+    if (what.rfind(head, 0) != 0 || eq == std::string::npos) return fail(what + help_hint(argc, argv));
+    return fail(what.substr(head.size(), eq - head.size()) + ": '" + what.substr(eq + 3) + "' is not a number" +
+                help_hint(argc, argv));
   } catch (const CLI::ParseError& e) {
-    return fail(e.what() + std::string("; see 'rdopt --help'"));
+    return fail(e.what() + help_hint(argc, argv));
   } catch (const std::exception& e) {
     return fail(e.what());
   }

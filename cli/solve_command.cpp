@@ -414,8 +414,8 @@ void add_solve_command(CLI::App& app) {
   auto args = std::make_shared<SolveArgs>();
   CLI::App* cmd = app.add_subcommand("solve", "Find the Pareto front of a problem and write it into a run folder");
   cmd->add_option("--method", args->method,
-                  "Search method: hybrid (genetic search over structures, Ipopt structure solves) or blackbox "
-                  "(the paper's NSGA-II)")
+                  "Search method: hybrid (genetic search over structures, each solved as one least squares over its "
+                  "lengths and every target's joints) or blackbox (the paper's NSGA-II with per-pose IK)")
       ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");

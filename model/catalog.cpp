@@ -70,8 +70,9 @@ Structure Catalog::parse(std::string_view text) const {
     const std::string_view token = text.substr(i, end - i);
     const auto type = find(token);
     if (!type) {
-      throw std::invalid_argument("unknown module type " + quote(token) + " at position " + std::to_string(i + 1) +
-                                  " of \"" + std::string(text) + "\" (expected one of " + names() + ")");
+      throw std::invalid_argument("unknown module type " + quote(token) + " (module " +
+                                  std::to_string(types.size() + 1) + " of \"" + std::string(text) +
+                                  "\"; expected one of " + names() + ")");
     }
     types.push_back(*type);
     i = end;

@@ -64,8 +64,8 @@ class CatalogParser {
     if (m.length.lower > m.length.upper) r_.fail(length, where + ": the length's lower bound is above its upper bound");
     m.joint_cost = non_negative(node, "joint_cost", where, 1.0);
     m.length_cost = non_negative(node, "length_cost", where, 1.0);
-    m.mass = non_negative(node, "mass", where, 0.0);
-    m.mass_per_metre = non_negative(node, "mass_per_metre", where, 0.0);
+    m.mass = non_negative(node, "mass", where, 0.0, "kg");
+    m.mass_per_metre = non_negative(node, "mass_per_metre", where, 0.0, "kg per metre");
     if (auto c = r_.optional(node, "colour"); c.IsDefined()) {
       m.colour = r_.text(c, where + " colour");
       const bool hex = m.colour.size() == 7 && m.colour[0] == '#' &&
@@ -83,11 +83,15 @@ class CatalogParser {
     return m;
   }
 
-  double non_negative(const YAML::Node& node, const std::string& key, const std::string& where, double fallback) {
+  // A cost or a mass: from 0 to 1e6 (beyond it E_design, or an exported
+  // inertia, would overflow to inf).
+  double non_negative(const YAML::Node& node, const std::string& key, const std::string& where, double fallback,
+                      const std::string& unit = "") {
     const YAML::Node v = r_.optional(node, key);
     if (!v.IsDefined()) return fallback;
     const double x = r_.number(v, where + " " + key);
     if (x < 0) r_.fail(v, where + ": " + key + " must not be negative");
+    if (x > 1e6) r_.fail(v, where + ": " + key + " must be at most 1e6" + (unit.empty() ? "" : " " + unit));
     return x;
   }
 
@@ -116,8 +120,8 @@ class CatalogParser {
                                        : std::vector<std::string>{"axis", "range", "proportional"});
       const YAML::Node axis = r_.require(v, "axis", where + " " + kind);
       s.vector = r_.vector(axis, 3, where + " axis");
-      if (s.vector.norm() < 1e-9) r_.fail(axis, where + ": the joint axis is zero");
-      s.vector.normalize();
+      if (s.vector.stableNorm() < 1e-9) r_.fail(axis, where + ": the joint axis is zero");
+      s.vector.stableNormalize();  // no overflow for entries near the largest double
       const YAML::Node range = r_.require(v, "range", where + " " + kind);
       const Eigen::VectorXd b = r_.vector(range, 2, where + " range");
       s.range = {b[0], b[1]};
@@ -141,8 +145,8 @@ class CatalogParser {
     if (quat.IsDefined()) return r_.rotation_quaternion(quat, where);
     if (!axis.IsDefined() || !angle.IsDefined()) r_.fail(v, where + ": rotate by an axis needs both axis and angle");
     Eigen::Vector3d a = r_.vector(axis, 3, where + " axis");
-    if (a.norm() < 1e-9) r_.fail(axis, where + ": the rotation axis is zero");
-    return Eigen::AngleAxisd(r_.number(angle, where + " angle"), a.normalized()).toRotationMatrix();
+    if (a.stableNorm() < 1e-9) r_.fail(axis, where + ": the rotation axis is zero");
+    return Eigen::AngleAxisd(r_.number(angle, where + " angle"), a.stableNormalized()).toRotationMatrix();
   }
 
   YamlReader r_;

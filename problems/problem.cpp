@@ -181,13 +181,14 @@ class Parser {
                      pose ? std::vector<std::string>{"name", "kind", "weight", "tolerance"}
                           : std::vector<std::string>{"name", "kind", "weight", "tolerance", "axis"});
     if (!pose && (r_.optional(node, "rpy").IsDefined() || r_.optional(node, "quaternion").IsDefined())) {
-      r_.fail(node, where + " is a " + kind.Scalar() + " target: it takes no rpy or quaternion");
+      r_.fail(node, where + " is " + (t.kind == model::TargetKind::kAxis ? "an axis" : "a position") +
+                        " target: it takes no rpy or quaternion");
     }
     if (t.kind == model::TargetKind::kAxis) {
       const YAML::Node axis = r_.require(node, "axis", where);
       t.axis = r_.vector(axis, 3, where + " axis");
-      if (t.axis.norm() < 1e-9) r_.fail(axis, where + " axis is zero");
-      t.axis.normalize();
+      if (t.axis.stableNorm() < 1e-9) r_.fail(axis, where + " axis is zero");
+      t.axis.stableNormalize();  // no overflow for entries near the largest double
     } else if (r_.optional(node, "axis").IsDefined()) {
       r_.fail(r_.optional(node, "axis"), where + " axis is for targets of kind axis");
     }

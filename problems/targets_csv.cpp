@@ -156,12 +156,13 @@ class CsvParser {
         fail(line, "a pose target needs roll, pitch, yaw or qw, qx, qy, qz");
       }
     } else if (rpy || quat) {
-      fail(line, "a " + *cell(cells, "kind") + " target takes no orientation");
+      fail(line, std::string(t.kind == model::TargetKind::kAxis ? "an axis" : "a position") +
+                     " target takes no orientation");
     }
     if (t.kind == model::TargetKind::kAxis) {
       t.axis = vector3(cells, "ax", "ay", "az", line);
-      if (t.axis.norm() < 1e-9) fail(line, "the axis is zero");
-      t.axis.normalize();
+      if (t.axis.stableNorm() < 1e-9) fail(line, "the axis is zero");
+      t.axis.stableNormalize();
     } else if (cell(cells, "ax") || cell(cells, "ay") || cell(cells, "az")) {
       fail(line, "ax, ay, az are for targets of kind axis");
     }

@@ -73,6 +73,7 @@ void bind_evaluation(py::module_& m) {
         const solver::CanonicalStructure c = solver::StructureSpace(p.catalog, p.types).canonicalize(types);
         solver::StructureSolveOptions o;
         o.seed = seed;
+        o.reach_bisections = 8;  // as rdopt design: the sweep ends at the shortest exact reach
         py::gil_scoped_release release;
         const solver::StructureFront f =
             length_sum ? solver::solve_structure_at_length(p, c, *length_sum, o) : solver::solve_structure(p, c, o);
@@ -81,7 +82,9 @@ void bind_evaluation(py::module_& m) {
       py::arg("problem"), py::arg("modules"), py::arg("length_sum") = std::nullopt, py::arg("seed") = 0,
       "The single design instance (rdopt design): the structure's front as DesignResults by total length, "
       "or its best design with E_design's length part (sum of length_cost x L: the total length with the "
-      "paper's costs) at most length_sum. Ipopt runs in this process.");
+      "paper's costs) at most length_sum. Each point is one least squares over the lengths and every target's "
+      "joint vector (rdopt's projected Levenberg-Marquardt, the default path), refined pose by pose; Ipopt "
+      "solves the exact-reach end, in this process.");
 }
 
 void bind_kinematics(py::module_& m) {

@@ -21,7 +21,36 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+const char* kind_name(model::TargetKind k) {
+  switch (k) {
+    case model::TargetKind::kPose: return "pose";
+    case model::TargetKind::kPosition: return "position";
+    case model::TargetKind::kAxis: return "axis";
+  }
+  return "pose";
+}
+
 void bind_problem(py::module_& m) {
+  py::class_<problems::Target>(m, "Target", "A target of a problem: what the end effector must reach (docs/spec.md, "
+                                            "\"Targets\"), in the world frame.")
+      .def_readonly("name", &problems::Target::name, "Its name (\"1\", \"2\", ... unless the file names it).")
+      .def_property_readonly("kind", [](const problems::Target& t) { return kind_name(t.kind); },
+                             "\"pose\" (position and orientation), \"position\" or \"axis\" (position and the tool axis).")
+      .def_property_readonly("position", [](const problems::Target& t) { return Eigen::Vector3d(t.X_WT.translation()); },
+                             "p_T, metres (numpy, 3).")
+      .def_property_readonly("rotation", [](const problems::Target& t) { return Eigen::Matrix3d(t.X_WT.linear()); },
+                             "R_T (numpy, 3 x 3; the identity for a position or axis target).")
+      .def_property_readonly("pose", [](const problems::Target& t) { return Eigen::Matrix4d(t.X_WT.matrix()); },
+                             "The target frame as a homogeneous 4 x 4 matrix (numpy).")
+      .def_property_readonly("axis", [](const problems::Target& t) { return Eigen::Vector3d(t.axis); },
+                             "An axis target's tool axis (unit, numpy, 3).")
+      .def_readonly("weight", &problems::Target::weight, "Its factor in E_task.")
+      .def_readonly("tolerance", &problems::Target::tolerance, "An error up to this counts as zero.")
+      .def("__repr__", [](const problems::Target& t) {
+        return "<rdopt.Target '" + t.name + "': " + kind_name(t.kind) + " at " +
+               model::format_vector(t.X_WT.translation()) + ">";
+      });
+
   py::class_<problems::Problem>(m, "Problem", "A task: its targets, module catalog, module count and reference point.")
       .def_readonly("name", &problems::Problem::name, "The problem's name (its file's, unless the file names it).")
       .def_readonly("num_modules", &problems::Problem::num_modules, "Modules per design.")
@@ -29,6 +58,14 @@ void bind_problem(py::module_& m) {
                     "(E_task, E_design) bounding the hypervolume.")
       .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); },
                              "Number of target poses.")
+      .def_readonly("targets", &problems::Problem::targets, "The targets (Target), in order.")
+      .def_property_readonly("root", [](const problems::Problem& p) { return Eigen::Matrix4d(p.X_WB.matrix()); },
+                             "The root frame B in the world, X_WB, as a homogeneous 4 x 4 matrix (numpy).")
+      .def_property_readonly("chain_axis", [](const problems::Problem& p) { return model::to_string(p.axis); },
+                             "\"+z\" or \"-z\": the direction the chain grows in, in the root frame.")
+      .def_readonly("angle_weight", &problems::Problem::angle_weight, "Radians against metres in every pose error.")
+      .def_readonly("content_hash", &problems::Problem::content_hash,
+                    "The content hash of the problem file and the files it names (as front.json's problem_hash).")
       .def_property_readonly(
           "target_names", [](const problems::Problem& p) {
             std::vector<std::string> names;

@@ -3,7 +3,9 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <exception>
+#include <thread>
 
 #include "python/bindings.hpp"
 #include "solver/search/search.hpp"
@@ -77,7 +79,8 @@ PyFront solve(const problems::Problem& p, const std::string& method, std::option
   o.method = *m;
   o.budget = {.seconds = time, .count = budget};
   o.seed = seed;
-  o.workers = workers;
+  // 0, as rdopt solve's --workers 0: one per core.
+  o.workers = workers == 0 ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256) : workers;
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {
@@ -126,10 +129,11 @@ void bind_solve(py::module_& m) {
       });
 
   m.def("solve", &solve, py::arg("problem"), py::arg("method") = "hybrid", py::arg("time") = std::nullopt,
-        py::arg("budget") = 0, py::arg("seed") = 1, py::arg("workers") = 2, py::arg("progress") = py::none(),
+        py::arg("budget") = 0, py::arg("seed") = 1, py::arg("workers") = 0, py::arg("progress") = py::none(),
         "rdopt solve: the Pareto front (a Front: DesignResults by E_task, .points an (n, 2) array) within `time` "
         "seconds and/or `budget` structures (hybrid) or trials (blackbox); neither given: the method's default "
-        "(rdopt solve's: the hybrid 60 s, the black box 70,000 trials). Same seed and work budget, same front.\n\n"
+        "(rdopt solve's: the hybrid 60 s, the black box 70,000 trials). Same seed and work budget, same front, on "
+        "any number of `workers` (processes for the hybrid, threads for the black box; 0: one per core).\n\n"
         "progress(p: Progress) is called after every generation; returning False stops the search (the Front's "
         ".stopped_early is then True). Ctrl-C stops it at the next generation and raises rdopt.Interrupted, whose "
         ".front is the front found so far.");

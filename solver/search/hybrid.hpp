@@ -1,7 +1,9 @@
 // rdopt's gradient-hybrid search: a genetic search over structures (the N
 // module types) whose every evaluation is the structure's whole front from the
-// structure solve (inner/structure_solve.hpp: batched Ipopt joint NLP over
-// lengths and all poses, refined pose by pose).
+// structure solve (inner/structure_solve.hpp: one least squares over the
+// lengths and every target's joint vector per point of its sweep - rdopt's
+// projected Levenberg-Marquardt by default, or Ipopt's batched joint NLP -
+// refined pose by pose).
 //
 //  - structures are canonicalised (structure.hpp) and memoised: each
 //    equivalence class is solved once; a structure whose best conceivable

@@ -61,7 +61,9 @@ TEST(Catalog, ParsesAndFormatsStructuresByName) {
     (void)c.parse("servo X");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown module type 'X' at position 7"), std::string::npos) << e.what();
+    // Counted in modules, not characters.
+    EXPECT_NE(std::string(e.what()).find("unknown module type 'X' (module 2 of \"servo X\""), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("servo S2"), std::string::npos);
   }
 }

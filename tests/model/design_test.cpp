@@ -26,7 +26,7 @@ TEST(Structure, RejectsUnknownLetterNamingIt) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'X'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("position 5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(module 3 of \"P F X F\""), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_structure("p f o"), std::invalid_argument);  // lower case is not a type
   EXPECT_THROW(parse_structure(""), std::invalid_argument);

@@ -132,6 +132,10 @@ TEST(CatalogFile, RejectsBadCatalogsWithFileLineAndReason) {
       {replace(kGood, "  - name: L", "  - name: J"), "cat.yaml:11: module 'J' is defined twice"},
       {replace(kGood, "    joint_cost: 2", "    joint_cost: -2"), "cat.yaml:5: module 'J': joint_cost must not be negative"},
       {replace(kGood, "    joint_cost: 2", "    weight: 2"), "cat.yaml:5: unknown key 'weight' in module 1"},
+      // A mass or cost near the largest double would write inf into an inertia or E_design.
+      {replace(kGood, "    joint_cost: 2", "    mass: 1e308"), "cat.yaml:5: module 'J': mass must be at most 1e6 kg"},
+      {replace(kGood, "    joint_cost: 2", "    length_cost: 2e6"), "cat.yaml:5: module 'J': length_cost must be at most 1e6"},
+      {replace(kGood, "axis: [0, 1, 0]", "axis: [0, 1e-300, 0]"), "cat.yaml:8: module 'J' step 2: the joint axis is zero"},
       {replace(kGood, "      - offset: [0.02, 0, 0.01]", "      - offset: [0.02, 0]"),
        "cat.yaml:9: module 'J' step 3 offset must be a list of 3 numbers"},
       {replace(kGood, "rotate: {rpy: [0, 0, pi/2]}", "rotate: {}"), "cat.yaml:14: module 'L' step 1: rotate takes one of"},

@@ -55,6 +55,12 @@ TEST(Targets, KindsWeightsTolerancesAndTheAngleWeight) {
   EXPECT_DOUBLE_EQ(p.targets[1].counted(0.03), 2 * 0.02);
   EXPECT_EQ(p.targets[0].counted(0.25), 0.25);
   EXPECT_TRUE(std::isnan(p.targets[0].counted(std::nan(""))));
+  // An axis of entries near the largest double is that direction, not a zero (or NaN) one.
+  const Problem big = parse_problem(std::string(kHead) + "targets:\n"
+                                    "  - {position: [0, 0, 0.5], kind: axis, axis: [1e308, 1e308, 0]}\n", "big.yaml");
+  EXPECT_LT((big.targets[0].axis - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-15);
+  const auto csv = parse_targets_csv("x,y,z,kind,ax,ay,az\n0,0,1,axis,-1e308,0,-1e308\n", "big.csv");
+  EXPECT_LT((csv[0].axis - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), 1e-15);
 }
 
 TEST(Targets, ReadFromACsvNextToTheProblem) {
@@ -90,6 +96,9 @@ TEST(Targets, BadTargetsAndCsvFilesGetFileLineAndReason) {
       {t + "  - {position: [0, 0, 1], kind: axis}\n", "t.yaml:4: missing field 'axis' in target 1"},
       {t + "  - {position: [0, 0, 1], kind: axis, axis: [0, 0, 0]}\n", "t.yaml:4: target 1 axis is zero"},
       {t + "  - {position: [0, 0, 1], kind: position, rpy: [0, 0, 0]}\n", "t.yaml:4: target 1 is a position target"},
+      {t + "  - {position: [0, 0, 1], kind: axis, axis: [0, 0, 1], rpy: [0, 0, 0]}\n",
+       "t.yaml:4: target 1 is an axis target: it takes no rpy or quaternion"},
+      {t + "  - {position: [0, 0, 1], kind: axis, axis: [1.0e-300, 0, 0]}\n", "t.yaml:4: target 1 axis is zero"},
       {t + "  - {position: [0, 0, 1], rpy: [0, 0, 0], axis: [0, 0, 1]}\n", "t.yaml:4: unknown key 'axis' in target 1"},
       {t + "  - {position: [0, 0, 1], rpy: [0, 0, 0], weight: -1}\n", "t.yaml:4: target 1 weight must not be negative"},
       {t + "  - {position: [0, 0, 1], rpy: [0, 0, 0], tolerance: -0.1}\n", "t.yaml:4: target 1 tolerance must not be"},

@@ -42,6 +42,35 @@ class Numpy(unittest.TestCase):
         lower, upper = rdopt.joint_limits(p, "P F O F O F", LENGTHS)
         np.testing.assert_allclose(upper, np.full(5, 0.75 * np.pi))
 
+    def test_a_problem_shows_its_targets_root_and_chain_axis(self):
+        # servo-pick.yaml's first target, as its file writes it: an axis target, the gripper pointing down.
+        p = rdopt.load_problem(os.path.join(ROOT, "problems", "servo-pick.yaml"))
+        t = p.targets[0]
+        self.assertEqual((t.name, t.kind), ("bin-left", "axis"))
+        np.testing.assert_array_equal(t.position, [0.25, 0.15, 0.05])
+        np.testing.assert_array_equal(t.axis, [0, 0, -1])
+        np.testing.assert_array_equal(t.pose[:3, 3], t.position)
+        self.assertEqual(p.chain_axis, "+z")
+        np.testing.assert_array_equal(p.root, np.eye(4))
+        self.assertEqual([x.name for x in p.targets], p.target_names)
+        # ARM's: pose targets whose rotation is a proper one; the tool ends there at the design's joint vector.
+        arm = rdopt.load_problem(ARM)
+        self.assertEqual(arm.chain_axis, "-z")
+        R = arm.targets[2].rotation
+        np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-15)
+        self.assertAlmostEqual(np.linalg.det(R), 1.0, places=15)
+        r = rdopt.evaluate(arm, "P F O F O F", LENGTHS)
+        X = rdopt.forward_kinematics(arm, "P F O F O F", LENGTHS, r.q[4])
+        self.assertLess(np.linalg.norm(X[:3, 3] - arm.targets[4].position), 1e-6)  # target 5: error 0 above
+
+    def test_workers_zero_is_one_per_core_as_in_the_cli(self):
+        p = rdopt.load_problem(ARM)
+        one = rdopt.solve(p, budget=12, seed=3, workers=1)
+        every = rdopt.solve(p, budget=12, seed=3, workers=0)
+        self.assertEqual(one.points.tolist(), every.points.tolist())
+        with self.assertRaises(ValueError):
+            rdopt.solve(p, budget=12, workers=-1)
+
     def test_a_front_is_a_sequence_with_an_n_by_2_array(self):
         p = rdopt.load_problem(ARM)
         front = rdopt.solve(p, budget=12, seed=3, workers=1)

@@ -51,7 +51,7 @@ except ValueError:
 check(rdopt.hypervolume([(0.5, 5.0)], (6.0, 8.0)) == 5.5 * 3.0, "one point's hypervolume is its rectangle")
 for what, call in [("a NaN point", lambda: rdopt.hypervolume([(float("nan"), 1.0)], (6.0, 8.0))),
                    ("0 IK starts", lambda: rdopt.evaluate(p, "P F O F O F", lengths, starts=0)),
-                   ("0 workers", lambda: rdopt.solve(p, method="blackbox", budget=10, workers=0)),
+                   ("-1 workers", lambda: rdopt.solve(p, method="blackbox", budget=10, workers=-1)),
                    ("257 workers", lambda: rdopt.solve(p, method="blackbox", budget=10, workers=257))]:
     try:
         call()
