@@ -133,12 +133,44 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   return out;
 }
 
-problems::Problem load_problem_or_fail(const std::string& path) {
+problems::Problem load_problem_or_fail(const std::string& path, const problems::InputReader& read) {
+  // A large targets CSV takes seconds to read: a line every 5 s meanwhile,
+  // and what the targets cost once read.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<bool> done{false};
+  std::thread watch([&] {
+    for (int waited = 0; !done; ++waited) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (waited > 0 && waited % 50 == 0 && !done) {
+        std::fprintf(stderr, "rdopt: reading %s and the files it names (%d s)\n", path.c_str(), waited / 10);
+      }
+    }
+  });
+  const auto stop = [&] {
+    done = true;
+    watch.join();
+  };
+  problems::Problem p;
   try {
-    return problems::load_problem(path);
+    p = problems::load_problem(path, read);
   } catch (const problems::ProblemError& e) {
+    stop();
     throw UserError(e.what());
+  } catch (...) {
+    stop();
+    throw;
   }
+  stop();
+  if (p.targets.size() >= 10000) {
+    std::uintmax_t bytes = 0;
+    for (const problems::InputFile& f : p.files) bytes += f.bytes;
+    // Each target is held as the problem's and once more as the solvers' (model::Target) per evaluation.
+    const double mb = static_cast<double>(p.targets.size() * (sizeof(problems::Target) + sizeof(model::Target))) / 1e6;
+    std::fprintf(stderr, "rdopt: %s: %zu targets (%.1f MB of files) read in %.1f s; they take ~%.0f MB of memory "
+                 "in each process\n", path.c_str(), p.targets.size(), static_cast<double>(bytes) / 1e6,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), mb);
+  }
+  return p;
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text, Durability durability) {

@@ -25,7 +25,9 @@ class UserError : public std::runtime_error {
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 
 /// Loads a problem; ProblemError becomes a UserError with the same "file:line: ..." text.
-problems::Problem load_problem_or_fail(const std::string& path);
+/// Past 5 s it says on stderr that it is still reading; a set of 10,000
+/// targets or more, what it costs in memory.
+problems::Problem load_problem_or_fail(const std::string& path, const problems::InputReader& read = {});
 
 /// Writes `text` to `path` through a temporary file in the same directory and
 /// a rename, so readers never see a partial file. Throws UserError.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <cstdio>
 #include <limits>
 
@@ -226,14 +227,17 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
     };
     // The other targets: faint marks; past the panels' count, grey dots as
     // one path of zero-length round-capped segments (a 729-target picture was
-    // 1.1 MB as a circle each).
+    // 1.1 MB as a circle each), one per 1.5-px cell: the 3.2-px dots cover
+    // their neighbours, and 100,000 targets draw as a few thousand.
     std::string dots;
+    std::set<std::pair<long, long>> cells;
     for (std::size_t o = 0; o < T; ++o) {
       if (o == t) continue;
       if (all_shown) {
         mark(problem.targets[o], 0.05, 1.2, 0.35);
       } else {
         const Eigen::Vector2d c = P(problem.targets[o].X_WT.translation());
+        if (!cells.insert({std::lround(c.x() / 1.5), std::lround(c.y() / 1.5)}).second) continue;
         dots += "M" + Svg::num(c.x()) + " " + Svg::num(c.y()) + "h0";
       }
     }

@@ -1,5 +1,6 @@
 #include "cli/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -48,6 +49,22 @@ const char* kScript = R"(<script>
   document.body.setAttribute('data-ready','1');
 })();
 </script>)";
+
+// The table's errors per target: each of a few targets; of many, the
+// largest and the median (front.json has every one).
+std::string target_errors(const solver::DesignResult& d) {
+  constexpr std::size_t kListed = 12;
+  std::string out;
+  if (d.targets.size() <= kListed) {
+    for (const auto& t : d.targets) out += fixed(t.error, 3) + " ";
+    return out;
+  }
+  std::vector<double> e;
+  for (const auto& t : d.targets) e.push_back(t.error);
+  std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
+  const double median = e[e.size() / 2], largest = *std::max_element(e.begin(), e.end());
+  return "median " + fixed(median, 3) + ", largest " + fixed(largest, 3) + " of " + std::to_string(e.size());
+}
 
 }  // namespace
 
@@ -101,7 +118,7 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     }
     std::string lengths, errors;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
-    for (const auto& t : d.targets) errors += fixed(t.error, 3) + " ";
+    errors = target_errors(d);
     const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
             "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + Svg::escape(problem.format(d.design.types)) +

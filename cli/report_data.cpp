@@ -20,12 +20,12 @@ double rounded(double x) {
   return std::strtod(buf, nullptr);
 }
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec(const Eigen::Vector3d& v) { return json::array({rounded(v.x()), rounded(v.y()), rounded(v.z())}); }
 
 json rows(const Eigen::Matrix3d& R) {
   json out = json::array();
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out.push_back(R(r, c));
+    for (int c = 0; c < 3; ++c) out.push_back(rounded(R(r, c)));
   }
   return out;
 }
@@ -39,16 +39,38 @@ const char* kind_name(model::TargetKind k) {
   return "pose";
 }
 
-json problem_json(const problems::Problem& problem) {
+// The targets the page carries (indices into the problem's): all of them,
+// or of a large set the first ones (the detail panel lists them) and evenly
+// spaced ones up to kCarried (the 3-D view draws some of them at once).
+constexpr std::size_t kCarried = 5000, kListed = 50;
+std::vector<std::size_t> carried_targets(std::size_t T) {
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < T && t < kListed; ++t) out.push_back(t);
+  if (T <= kCarried) {
+    for (std::size_t t = kListed; t < T; ++t) out.push_back(t);
+    return out;
+  }
+  for (std::size_t k = 0; k < kCarried - kListed; ++k) {
+    const std::size_t t = kListed + k * (T - kListed) / (kCarried - kListed);
+    if (t > out.back()) out.push_back(t);
+  }
+  return out;
+}
+
+json problem_json(const problems::Problem& problem, const std::vector<std::size_t>& carried) {
   json targets = json::array();
-  for (const problems::Target& t : problem.targets) {
-    targets.push_back({{"name", t.name}, {"kind", kind_name(t.kind)}, {"p", vec(t.X_WT.translation())},
-                       {"R", rows(t.X_WT.linear())}, {"axis", vec(t.axis)}});
+  for (std::size_t i : carried) {
+    const problems::Target& t = problem.targets[i];
+    json entry = {{"i", i}, {"name", t.name}, {"kind", kind_name(t.kind)}, {"p", vec(t.X_WT.translation())}};
+    if (t.kind == model::TargetKind::kPose) entry["R"] = rows(t.X_WT.linear());
+    if (t.kind == model::TargetKind::kAxis) entry["axis"] = vec(t.axis);
+    targets.push_back(std::move(entry));
   }
   return {{"name", problem.name},
           {"sign", model::axis_sign(problem.axis)},
           {"p_WB", vec(problem.X_WB.translation())},
           {"R_WB", rows(problem.X_WB.linear())},
+          {"target_count", problem.targets.size()},
           {"targets", targets}};
 }
 
@@ -85,11 +107,14 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
                              const ReportDataOptions& options) {
   std::vector<std::string> label(front.designs.size());
   for (std::size_t k = 0; k < reps.size(); ++k) label[reps[k]] = solver::representative_label(k);
-  std::size_t joint_values = 0;
+  const std::vector<std::size_t> carried = carried_targets(problem.targets.size());
+  std::size_t joint_values = 0, error_values = 0;
   for (const auto& d : front.designs) {
-    for (const auto& t : d.targets) joint_values += static_cast<std::size_t>(t.q.size());
+    for (std::size_t t : carried) joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) : 0;
+    error_values += carried.size();
   }
   const bool all_q = joint_values <= options.max_joint_values;
+  const bool all_errors = error_values <= options.max_error_values;
   json designs = json::array();
   for (std::size_t i = 0; i < front.designs.size(); ++i) {
     const solver::DesignResult& d = front.designs[i];
@@ -101,7 +126,9 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
       lengths.push_back(rounded(d.design.lengths[m]));
       for (int k = 0; k < spec.dof(); ++k) prismatic = prismatic || !spec.is_revolute(k);
     }
-    for (const auto& t : d.targets) {
+    for (std::size_t c : carried) {
+      if (c >= d.targets.size()) break;
+      const solver::TargetResult& t = d.targets[c];
       errors.push_back(rounded(t.error));
       json qt = json::array();
       for (Eigen::Index j = 0; j < t.q.size(); ++j) qt.push_back(rounded(t.q[j]));
@@ -114,13 +141,13 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
                   {"ed", d.e_design},
                   {"dof", front.catalog->joint_count(d.design.types)},
                   {"prismatic", prismatic},
-                  {"err", errors},
+                  {"err", all_errors || !label[i].empty() ? errors : json(nullptr)},
                   {"q", all_q || !label[i].empty() ? q : json(nullptr)}};
     if (!label[i].empty()) entry["rep"] = label[i];
     if (urdfs.count(urdf_name(i))) entry["urdf"] = "urdf/" + urdf_name(i);
     designs.push_back(std::move(entry));
   }
-  const json data = {{"problem", problem_json(problem)},
+  const json data = {{"problem", problem_json(problem, carried)},
                      {"catalog", catalog_json(*front.catalog)},
                      {"reference_point", {front.reference_point[0], front.reference_point[1]}},
                      {"all_joint_vectors", all_q},

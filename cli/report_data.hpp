@@ -15,7 +15,11 @@ namespace rdopt::cli {
 struct ReportDataOptions {
   /// Most joint values the page carries; past it, only the representatives'
   /// joint vectors are in (the page says so; rdopt export gives any design's).
-  std::size_t max_joint_values = 1500000;
+  /// With the errors' budget, a report of a large target set stays under
+  /// ~10 MB (a value is ~9 characters).
+  std::size_t max_joint_values = 600000;
+  /// Most per-target errors the page carries; past it, the representatives'.
+  std::size_t max_error_values = 300000;
 };
 
 /// The URDF file name of front.json's i-th design beside a report: d0042.urdf.

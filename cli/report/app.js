@@ -23,6 +23,8 @@
     });
   };
   const family = (d) => d.dof + (d.prismatic ? ' with prismatic' : ' revolute only');
+  const MAX_LISTED = 50;  // targets listed (errors, buttons) in the detail panel
+  const MAX_POSES = 64;   // poses the 3-D view draws at once
 
   // ---- forward kinematics: model/module.hpp's steps, root to tip ----------
   const mul = (A, B) => {
@@ -209,7 +211,12 @@
     $('detail-edesign').textContent = fmt(d.ed, 6);
     $('detail-dof').textContent = d.dof + ' (' + family(d) + ')';
     $('detail-lengths').textContent = d.L.map((l) => fmt(l, 4)).join(' ');
-    lines($('detail-errors'), d.err.map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`));
+    // A large target set: the first of its errors, and where the rest are.
+    // D.problem.targets are the ones the report carries (each's index .i).
+    const T = D.problem.target_count, listed = Math.min(D.problem.targets.length, MAX_LISTED);
+    lines($('detail-errors'), !d.err ? ['in front.json (this report holds the representatives\' per-target errors)']
+        : d.err.slice(0, listed).map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`)
+            .concat(T > listed ? [`... and ${T - listed} more targets (front.json has them all)`] : []));
     const dir = 'rdopt export . --index ' + d.i + ' -o robot.urdf   (or robot.xml for MuJoCo, robot.srdf for MoveIt)';
     const link = document.createElement(d.urdf ? 'a' : 'code');
     if (d.urdf) link.setAttribute('href', d.urdf);
@@ -217,12 +224,28 @@
     $('detail-urdf').replaceChildren(link);
     const buttons = $('detail-targets');
     buttons.replaceChildren();
-    [-1, ...D.problem.targets.keys()].forEach((t) => {
+    [-1, ...D.problem.targets.keys()].slice(0, MAX_LISTED + 1).forEach((t) => {
       const b = document.createElement('button');
-      b.textContent = t < 0 ? 'all targets' : 'target ' + D.problem.targets[t].name;
+      b.textContent = t < 0 ? (D.problem.targets.length > MAX_POSES ? `${MAX_POSES} of the targets` : 'all targets')
+                            : 'target ' + D.problem.targets[t].name;
       b.addEventListener('click', () => { target = t; scene3d(); });
       buttons.appendChild(b);
     });
+    if (T > MAX_LISTED) {  // any target the report carries, by its number
+      const pick = document.createElement('input');
+      Object.assign(pick, {type: 'number', min: 1, max: T, title: 'target number, 1 to ' + T});
+      pick.addEventListener('change', () => {
+        const k = D.problem.targets.findIndex((x) => x.i === Math.round(+pick.value) - 1);
+        if (k >= 0) {
+          target = k;
+          scene3d();
+        } else {
+          $('detail-3d-note').textContent = `Target ${pick.value} is not in this report (it holds ` +
+              `${D.problem.targets.length} of the ${T} targets); rdopt export gives every pose.`;
+        }
+      });
+      buttons.append(' target number ', pick);
+    }
     draw();
     scene3d();
     if (history.replaceState) history.replaceState(null, '', '#design-' + d.i);
@@ -284,7 +307,9 @@
     } else {
       note.textContent = 'Drag to turn, wheel to zoom, right-drag to pan. Links in their module type\'s colour; ' +
                          'target frames (x red, y green, z blue) where the end effector should be.';
-      const ts = target < 0 ? [...D.problem.targets.keys()] : [target];
+      // Every pose at once, or evenly spaced ones of a large target set.
+      const T = D.problem.targets.length, every = Math.max(1, Math.ceil(T / MAX_POSES));
+      const ts = target < 0 ? [...D.problem.targets.keys()].filter((t) => t % every === 0) : [target];
       for (const t of ts) {
         const c = chain(d, d.q[t]);
         for (const s of c.segments) { rod(s.a, s.b, s.slider ? 0.007 : 0.011, s.colour, group); pts.push(s.a, s.b); }
@@ -296,7 +321,7 @@
           group.add(m);
         }
         const T = D.problem.targets[t];
-        frame(T.p, T.R, 0.05, group);
+        frame(T.p, T.R || [1, 0, 0, 0, 1, 0, 0, 0, 1], 0.05, group);  // R: a pose target's only
         pts.push(T.p);
       }
     }

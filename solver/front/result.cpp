@@ -89,8 +89,15 @@ std::string to_json(const RunResult& run) {
   j["evaluations"] = run.evaluations;
   j["hypervolume"] = run.hypervolume;
   j["reference_point"] = {run.reference_point[0], run.reference_point[1]};
-  j["designs"] = json::array();
-  for (const DesignResult& d : run.designs) {
+  // The designs are written one at a time into the header's text (the text
+  // json::dump(1) gives the whole): a DOM of a large front's every joint value
+  // took several times the memory of its text.
+  const std::string placeholder = "\x01" "designs" "\x01";
+  j["designs"] = placeholder;
+  const std::string head = j.dump(1);
+  std::string designs = run.designs.empty() ? "[]" : "[\n";
+  for (std::size_t i = 0; i < run.designs.size(); ++i) {
+    const DesignResult& d = run.designs[i];
     json jd;
     jd["modules"] = run.catalog->format(d.design.types);
     jd["lengths"] = d.design.lengths;
@@ -106,9 +113,18 @@ std::string to_json(const RunResult& run) {
                                {"position_error", t.position_error},
                                {"angle_error", t.angle_error}});
     }
-    j["designs"].push_back(std::move(jd));
+    // Two levels deeper than its own dump: every line indented by two.
+    const std::string text = jd.dump(1);
+    designs += "  ";
+    for (char c : text) {
+      designs += c;
+      if (c == '\n') designs += "  ";
+    }
+    designs += i + 1 < run.designs.size() ? ",\n" : "\n ]";
   }
-  return j.dump(1) + "\n";
+  const std::string quoted = json(placeholder).dump();
+  const std::size_t at = head.find(quoted);
+  return head.substr(0, at) + designs + head.substr(at + quoted.size()) + "\n";
 }
 
 namespace {

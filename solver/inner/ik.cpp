@@ -254,10 +254,15 @@ std::vector<IkLocalResult> IkSolver::local_optima(const model::Target& X_WT, int
   return found;
 }
 
-TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets) {
+TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets,
+                        std::optional<Clock::time_point> deadline) {
   TaskSolution out;
   out.q.reserve(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (deadline && Clock::now() > *deadline) {
+      out.complete = false;
+      break;
+    }
     const IkResult r = solver.solve_pose(targets[i], out.q, i);
     out.q.push_back(r.q);
     out.errors.push_back(r.error);
@@ -269,15 +274,22 @@ TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets
 }
 
 TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets,
-                        const IkOptions& options) {
+                        const IkOptions& options, std::optional<Clock::time_point> deadline) {
   IkSolver solver(chain, options);
-  return solve_task(solver, targets);
+  return solve_task(solver, targets, deadline);
 }
 
 DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design,
                              const IkOptions& options) {
+  return *evaluate_design_until(problem, design, options, std::nullopt);
+}
+
+std::optional<DesignResult> evaluate_design_until(const problems::Problem& problem, const model::Design& design,
+                                                  const IkOptions& options,
+                                                  std::optional<Clock::time_point> deadline) {
   const model::Chain chain = problem.make_chain(design);
-  const TaskSolution s = solve_task(chain, problem.target_poses(), options);
+  const TaskSolution s = solve_task(chain, problem.target_poses(), options, deadline);
+  if (!s.complete) return std::nullopt;
   return recompute(problem, design, s.q);
 }
 

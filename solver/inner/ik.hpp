@@ -131,19 +131,28 @@ struct TaskSolution {
   double e_task = 0;           ///< sum of errors
   int starts = 0;
   int iterations = 0;
+  /// False if a deadline stopped it: q and errors hold the targets before it.
+  bool complete = true;
 };
 
 /// Solves every target in order; each target's seeds are the solutions of the
-/// targets before it. Deterministic for given options.
+/// targets before it. Deterministic for given options. Past `deadline` it
+/// solves no further target (complete = false): a design of a large target
+/// set takes seconds to evaluate, and a timed run must end on time.
 TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets,
-                        const IkOptions& options = {});
+                        const IkOptions& options = {}, std::optional<Clock::time_point> deadline = std::nullopt);
 /// Same, reusing a solver (and its workspace) built for the chain.
-TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets);
+TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets,
+                        std::optional<Clock::time_point> deadline = std::nullopt);
 
 /// Evaluates a design on a problem: IK of every target (solve_task), errors
 /// recomputed by FK from the returned joint vectors. Throws
 /// std::invalid_argument for a design that does not fit the problem.
 DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design,
                              const IkOptions& options = {});
+/// The same, or nullopt if `deadline` passed before every target was solved.
+std::optional<DesignResult> evaluate_design_until(const problems::Problem& problem, const model::Design& design,
+                                                  const IkOptions& options,
+                                                  std::optional<Clock::time_point> deadline);
 
 }  // namespace rdopt::solver

@@ -37,7 +37,13 @@ std::string run_screen(const problems::Problem& problem, const ScreenJob& job) {
     reply.emplace_back();
     for (const auto& L : job.lengths[i]) {
       const model::Design d{types, L};
-      reply.back().push_back(recompute(problem, d, solve_task(problem.make_chain(d), targets, job.ik).q).e_task);
+      const TaskSolution s = solve_task(problem.make_chain(d), targets, job.ik, job.deadline);
+      if (!s.complete) break;
+      reply.back().push_back(recompute(problem, d, s.q).e_task);
+    }
+    if (reply.back().size() < job.lengths[i].size()) {  // the deadline came mid-structure: not screened
+      reply.pop_back();
+      break;
     }
   }
   return encode_record(reply);
@@ -51,7 +57,9 @@ std::string run_trials(const problems::Problem& problem, const TrialsJob& job) {
   const auto targets = problem.target_poses();
   for (std::size_t i = 0; i < job.types.size(); ++i) {
     if (job.deadline && Clock::now() >= *job.deadline) break;
-    reply.push_back(solve_task(problem.make_chain({job.types[i], job.lengths.at(i)}), targets, job.ik).q);
+    TaskSolution s = solve_task(problem.make_chain({job.types[i], job.lengths.at(i)}), targets, job.ik, job.deadline);
+    if (!s.complete) break;  // past the deadline: this design and the rest are not in the reply
+    reply.push_back(std::move(s.q));
   }
   return encode_record(reply);
 }

@@ -140,6 +140,13 @@ class BlackBoxSearch {
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
   double elapsed() const { return o_.elapsed_offset_s + seconds_since(start_); }
 
+  // When the time budget ends, by the steady clock (none without one).
+  std::optional<Clock::time_point> budget_end() const {
+    if (!o_.budget.seconds) return std::nullopt;
+    return start_ + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(*o_.budget.seconds - o_.elapsed_offset_s));
+  }
+
   bool out_of_budget() const {
     if (o_.budget.count > 0 && trials_ >= o_.budget.count) return true;
     return o_.budget.seconds && elapsed() >= *o_.budget.seconds;
@@ -183,10 +190,14 @@ class BlackBoxSearch {
     if (o_.pool) {
       evaluate_on_pool(g, done);
     } else {
+      const std::optional<Clock::time_point> end = budget_end();
       pool_.run(g.computed.size(), [&](std::size_t c, int) {
-        if (o_.budget.seconds && elapsed() >= *o_.budget.seconds) return;
+        if (end && Clock::now() >= *end) return;
         const std::size_t k = g.computed[c];
-        g.results[k] = evaluate_design(problem_, decode_genome(problem_, g.genomes[g.fresh[k]]), ik_);
+        std::optional<DesignResult> r =
+            evaluate_design_until(problem_, decode_genome(problem_, g.genomes[g.fresh[k]]), ik_, end);
+        if (!r) return;  // the budget ended inside it
+        g.results[k] = std::move(*r);
         g.done_at[k] = elapsed();
         done[c] = 1;
       });
@@ -200,11 +211,7 @@ class BlackBoxSearch {
   void evaluate_on_pool(Generation& g, std::vector<char>& done) {
     const std::size_t n = g.computed.size(), workers = static_cast<std::size_t>(o_.pool->size());
     const std::size_t per_job = std::max<std::size_t>(1, (n + 4 * workers - 1) / (4 * workers));
-    std::optional<Clock::time_point> deadline;
-    if (o_.budget.seconds) {
-      deadline = start_ + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(*o_.budget.seconds - o_.elapsed_offset_s));
-    }
+    const std::optional<Clock::time_point> deadline = budget_end();
     std::vector<TrialsJob> jobs;
     std::vector<std::string> bytes;
     for (std::size_t c0 = 0; c0 < n; c0 += per_job) {

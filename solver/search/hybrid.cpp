@@ -135,13 +135,12 @@ class HybridSearch {
     out.sampling_time_s += seconds_since(t_plan);
     const auto t_eval = Clock::now();
     std::vector<std::optional<std::string>> replies;
+    std::optional<BatchStopped> stopped;  // the time is up: what came back counts
     try {
       for (std::string& r : runner_.run(jobs, budget_.stop_at())) replies.emplace_back(std::move(r));
-    } catch (const BatchStopped& stopped) {  // the time is up: what came back counts
-      out.evaluation_time_s += seconds_since(t_eval);
-      take(plan, stopped.replies, generation, budget_.elapsed(), out);
-      record_history(out);
-      throw;
+    } catch (BatchStopped& s) {
+      replies = std::move(s.replies);
+      stopped.emplace(s.what(), std::vector<std::optional<std::string>>{});
     }
     out.evaluation_time_s += seconds_since(t_eval);
     const auto t_take = Clock::now();
@@ -149,6 +148,7 @@ class HybridSearch {
     ranking_ = rank(known_, problem_.reference_point, static_cast<std::size_t>(o_.population));
     record_history(out);
     out.sampling_time_s += seconds_since(t_take);
+    if (stopped) throw *stopped;
     return true;
   }
 

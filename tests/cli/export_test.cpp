@@ -123,6 +123,50 @@ TEST(CliExport, UrdfFilesAreTheRepresentativesByDefaultOrNone) {
   EXPECT_NE(bad.err.find("--urdf: some not in {all,representatives,none}"), std::string::npos) << bad.err;
 }
 
+// A large target set's report stays small and its pictures light: 6,000
+// position targets give a report of the page's share of the targets (the
+// first 50 and evenly spaced ones, 5,000 in all, each with its index) and
+// the representatives' errors and joints at those, a designs table that
+// summarises the per-target errors, and pictures that draw the other
+// targets once per pixel cell. (The explorer on it: tests/cli/report_test.js.)
+TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
+  const fs::path dir = scratch("large-report"), run = dir / "run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "t.csv");
+    csv << "x,y,z,kind\n";
+    for (int i = 0; i < 6000; ++i) {
+      csv << 0.25 + 0.3 * ((i * 37) % 101) / 100.0 << "," << -0.3 + 0.6 * ((i * 53) % 97) / 96.0 << ","
+          << -0.05 - 0.3 * ((i * 71) % 89) / 88.0 << ",position\n";
+    }
+    std::ofstream(dir / "t.yaml") << "chain_axis: -z\nmodules: 6\nreference_point: [6000, 8]\ntargets_csv: t.csv\n";
+  }
+  const CommandRun r = run_rdopt("solve --problem " + (dir / "t.yaml").string() + " --structures 1 --workers 2 --out " +
+                                 run.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = slurp(run / "report.html");
+  EXPECT_LT(html.size(), std::size_t{6} << 20);
+  const std::size_t a = html.find("id=\"rdopt-data\">") + 16, b = html.find("</script>", a);
+  const nlohmann::json data = nlohmann::json::parse(html.substr(a, b - a));
+  EXPECT_EQ(data["problem"]["target_count"], 6000);
+  const auto& carried = data["problem"]["targets"];
+  ASSERT_EQ(carried.size(), 5000u);
+  for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(carried[k]["i"], k);
+  EXPECT_LT(carried.back()["i"].get<int>(), 6000);
+  const nlohmann::json front = nlohmann::json::parse(slurp(run / "front.json"));
+  for (const auto& d : data["designs"]) {
+    if (d["err"].is_null()) continue;  // not a representative's
+    ASSERT_EQ(d["err"].size(), 5000u);
+    const auto& full = front["designs"][d["i"].get<std::size_t>()]["targets"];
+    for (std::size_t k : {0u, 50u, 4999u}) {
+      EXPECT_NEAR(d["err"][k].get<double>(), full[carried[k]["i"].get<std::size_t>()]["error"].get<double>(), 1e-5);
+    }
+  }
+  EXPECT_NE(html.find("median "), std::string::npos);  // the table's errors column: a summary, not 6,000 numbers
+  for (const auto& f : fs::directory_iterator(run / "designs")) EXPECT_LT(fs::file_size(f.path()), 1u << 20) << f.path();
+}
+
 // mujoco-compile's verdict: it exits 0 even when it rejects a model, so its output is read.
 std::string mujoco_compile(const fs::path& in) {
   const fs::path out = scratch("compiled.xml");

@@ -92,6 +92,39 @@ async function hostileNames(browser, run) {
   await page.close();
 }
 
+// A 6,000-target run's explorer: the detail panel lists the first 50
+// targets' errors and says where the rest are; the target-number box shows a
+// target the report carries and names one it does not.
+async function largeTargetSet(browser) {
+  const dir = path.join(scratch, 'large');
+  fs.mkdirSync(dir);
+  let csv = 'x,y,z,kind\n';
+  for (let i = 0; i < 6000; ++i) {
+    csv += `${0.25 + 0.3 * ((i * 37) % 101) / 100},${-0.3 + 0.6 * ((i * 53) % 97) / 96},` +
+           `${-0.05 - 0.3 * ((i * 71) % 89) / 88},position\n`;
+  }
+  fs.writeFileSync(path.join(dir, 't.csv'), csv);
+  fs.writeFileSync(path.join(dir, 't.yaml'), 'chain_axis: -z\nmodules: 6\nreference_point: [6000, 8]\ntargets_csv: t.csv\n');
+  child.execFileSync(rdopt, ['solve', '--problem', path.join(dir, 't.yaml'), '--structures', '1', '--workers', '2',
+                             '--out', path.join(dir, 'run')], {stdio: 'ignore'});
+  const page = await open(browser, path.join(dir, 'run', 'report.html'));
+  const rep = await page.evaluate(() => window.rdoptReport.data.designs.findIndex((d) => d.err !== null));
+  assert.ok(rep >= 0, 'a representative carries its errors');
+  await page.evaluate((k) => window.rdoptReport.select(k), rep);
+  const listed = await page.$eval('#detail-errors', (e) => e.innerText.trim().split('\n'));
+  assert.strictEqual(listed.length, 51, listed.slice(-2).join(' | '));
+  assert.ok(listed[50].includes('5950 more targets'), listed[50]);
+  const carried = await page.evaluate(() => window.rdoptReport.data.problem.targets.map((t) => t.i));
+  const missing = [...Array(6000).keys()].find((i) => !carried.includes(i));
+  const before = await page.evaluate(() => window.rdoptReport.frames());
+  await page.$eval('#detail-targets input', (e, v) => { e.value = v; e.dispatchEvent(new Event('change')); }, carried[4000] + 1);
+  assert.ok(await page.evaluate(() => window.rdoptReport.frames()) > before, 'a carried target is drawn');
+  await page.$eval('#detail-targets input', (e, v) => { e.value = v; e.dispatchEvent(new Event('change')); }, missing + 1);
+  const note = await page.$eval('#detail-3d-note', (e) => e.textContent);
+  assert.ok(note.includes(`Target ${missing + 1} is not in this report`), note);
+  await page.close();
+}
+
 async function main() {
   const run = path.join(scratch, 'run'), stopped = path.join(scratch, 'stopped');
   const hostile = path.join(scratch, 'hostile');
@@ -167,6 +200,7 @@ async function main() {
     await page.close();
 
     await hostileNames(browser, hostile);
+    await largeTargetSet(browser);
 
     const interrupted = await open(browser, path.join(stopped, 'report.html'));
     const banner = await interrupted.$eval('#interrupted', (e) => e.textContent);
