@@ -385,7 +385,8 @@ TEST(Cli, DesignAndEnumeratePriceACatalogsLengthCosts) {
   EXPECT_NE(one.out.find("E_design  1.600000  (E_joint 1 + E_length 0.600000; 1 joints, total length 0.400000 m)"),
             std::string::npos) << one.out;
   // front.json's e_length is that term: e_design = joint cost + e_length for every design.
-  for (const auto& design : nlohmann::json::parse(slurp(out / "front.json")).at("designs")) {
+  const nlohmann::json costed = nlohmann::json::parse(slurp(out / "front.json"));
+  for (const auto& design : costed.at("designs")) {
     const double joints = design.at("dof").get<double>();  // every joint costs 1 here
     EXPECT_NEAR(design.at("e_design").get<double>(), joints + design.at("e_length").get<double>(), 1e-12);
   }
