@@ -31,7 +31,7 @@ void prepare_run_folder(const fs::path& dir) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw UserError("--out " + dir.string() + " exists and is not a folder");
   }
-  for (const char* f : {"front.json", "trials.csv", "history.csv", "structures.csv", "run.sqlite"}) {
+  for (const char* f : {"front.json", kTargetsFile, "trials.csv", "history.csv", "structures.csv", "run.sqlite"}) {
     if (fs::exists(dir / f, ec)) {
       throw UserError("--out " + dir.string() + " already holds a run (" + f +
                       "); choose another folder");
@@ -92,12 +92,27 @@ void write_run_files(const fs::path& dir, solver::RunResult front, const solver:
   write_file_atomic(dir / "trials.csv", trials_csv(*front.catalog, search.trials));
   write_file_atomic(dir / "history.csv", history_csv(search.history));
   if (!search.structures.empty()) write_file_atomic(dir / "structures.csv", structures_csv(search.structures));
-  write_file_atomic(dir / "front.json", solver::to_json(front));
+  // A large front's per-target values go beside it in binary (docs/spec.md):
+  // as JSON text, 100,000 targets of 25 designs were 305 MB.
+  std::size_t values = 0;
+  for (const solver::DesignResult& d : front.designs) {
+    for (const solver::TargetResult& t : d.targets) values += 1 + static_cast<std::size_t>(t.q.size());
+  }
+  std::error_code ec;
+  if (values > kInlineTargetValues) {
+    solver::TargetsFile targets{kTargetsFile, {}};
+    const std::string text = solver::to_json(front, &targets);
+    write_file_atomic(dir / kTargetsFile, targets.bytes);
+    write_file_atomic(dir / "front.json", text);
+  } else {
+    write_file_atomic(dir / "front.json", solver::to_json(front));
+    fs::remove(dir / kTargetsFile, ec);  // an earlier snapshot's
+  }
 }
 
 std::string written_outputs(const fs::path& dir) {
   std::string list;
-  for (const char* name : {"front.json", "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
+  for (const char* name : {"front.json", kTargetsFile, "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
                            "front.png", "designs/", "urdf/", "problem/", "run.sqlite"}) {
     std::string entry = name;
     const bool folder = entry.back() == '/';
@@ -178,7 +193,14 @@ Front load_front(const std::string& given, const std::string& problem_file, Othe
   if (!mismatch.empty() && (other == OtherProblem::kRefuse || problem_file.empty())) throw UserError(mismatch);
   out.note = mismatch;
   try {
-    out.run = solver::run_result_from_json(text, out.problem.catalog);
+    out.run = solver::run_result_from_json(text, out.problem.catalog, [&](const std::string& name) {
+      const fs::path file = f.parent_path() / fs::path(name).filename();  // beside it, never elsewhere
+      try {
+        return problems::read_regular_file(file, problems::kMaxResultBytes);
+      } catch (const problems::FileError& e) {
+        throw std::invalid_argument(e.what());
+      }
+    });
   } catch (const std::invalid_argument& e) {
     throw UserError(f.string() + ": " + e.what());
   }

@@ -10,6 +10,12 @@
 
 namespace rdopt::cli {
 
+/// A front with more per-target values than this (~10 MB as JSON text,
+/// where a target is ~190 characters)
+/// writes them into kTargetsFile beside front.json.
+inline constexpr std::size_t kInlineTargetValues = 200000;
+inline constexpr const char* kTargetsFile = "front.targets.f64";
+
 /// Creates `dir` if needed and checks it is writable and holds no run yet.
 /// Throws UserError (nothing on disk is touched when it throws, apart from
 /// creating an empty folder).

@@ -1,8 +1,13 @@
 #include "solver/front/result.hpp"
 
+#include <cstring>
+
+#include "model/hash.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "model/kinematics.hpp"
@@ -75,7 +80,23 @@ std::vector<double> numbers(const json& v, const std::string& where) {
 
 }  // namespace
 
-std::string to_json(const RunResult& run) {
+namespace {
+
+void put_f64(std::string& out, double x) {
+  char b[8];
+  std::memcpy(b, &x, 8);  // x86-64 and every platform rdopt builds on are little-endian
+  out.append(b, 8);
+}
+
+double get_f64(const std::string& in, std::size_t at) {
+  double x = 0;
+  std::memcpy(&x, in.data() + 8 * at, 8);
+  return x;
+}
+
+}  // namespace
+
+std::string to_json(const RunResult& run, TargetsFile* targets) {
   json j;
   if (!run.catalog) throw std::invalid_argument("to_json: the run has no catalog");
   j["problem"] = run.problem;
@@ -106,12 +127,20 @@ std::string to_json(const RunResult& run) {
     jd["dof"] = run.catalog->joint_count(d.design.types);
     jd["e_length"] = model::length_cost(*run.catalog, d.design);  // E_design's length term (docs/spec.md)
     jd["pareto"] = d.pareto;
-    jd["targets"] = json::array();
-    for (const TargetResult& t : d.targets) {
-      jd["targets"].push_back({{"q", vec(t.q)},
-                               {"error", t.error},
-                               {"position_error", t.position_error},
-                               {"angle_error", t.angle_error}});
+    if (targets != nullptr) {
+      jd["targets_at"] = targets->bytes.size() / 8;
+      for (const TargetResult& t : d.targets) {
+        put_f64(targets->bytes, t.error);
+        for (Eigen::Index k = 0; k < t.q.size(); ++k) put_f64(targets->bytes, t.q[k]);
+      }
+    } else {
+      jd["targets"] = json::array();
+      for (const TargetResult& t : d.targets) {
+        jd["targets"].push_back({{"q", vec(t.q)},
+                                 {"error", t.error},
+                                 {"position_error", t.position_error},
+                                 {"angle_error", t.angle_error}});
+      }
     }
     // Two levels deeper than its own dump: every line indented by two.
     const std::string text = jd.dump(1);
@@ -122,9 +151,17 @@ std::string to_json(const RunResult& run) {
     }
     designs += i + 1 < run.designs.size() ? ",\n" : "\n ]";
   }
+  std::string text = head;
+  if (targets != nullptr) {  // its size and hash are known only now
+    j["targets_file"] = {{"name", targets->name},
+                         {"bytes", targets->bytes.size()},
+                         {"fnv1a", model::Fnv1a::to_hex(model::fnv1a(targets->bytes))},
+                         {"target_count", run.designs.empty() ? 0 : run.designs.front().targets.size()}};
+    text = j.dump(1);
+  }
   const std::string quoted = json(placeholder).dump();
-  const std::size_t at = head.find(quoted);
-  return head.substr(0, at) + designs + head.substr(at + quoted.size()) + "\n";
+  const std::size_t at = text.find(quoted);
+  return text.substr(0, at) + designs + text.substr(at + quoted.size()) + "\n";
 }
 
 namespace {
@@ -147,9 +184,54 @@ ProblemReference result_problem(std::string_view text) {
   return {text_of("problem"), text_of("problem_file"), text_of("problem_hash")};
 }
 
-RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog) {
+namespace {
+
+// A large front's per-target values: the file the result names, its size and hash checked.
+struct TargetValues {
+  std::string bytes;
+  std::size_t target_count = 0;
+};
+TargetValues read_target_values(const json& f, const TargetsReader& read_targets) {
+  if (!f.is_object() || !f.contains("name") || !f["name"].is_string()) bad("targets_file", "expected its name");
+  if (!read_targets) bad("targets_file", "the front's per-target values are in another file, not given");
+  TargetValues out{read_targets(f["name"].get<std::string>()), 0};
+  if (!f.contains("bytes") || !f["bytes"].is_number_unsigned() || f["bytes"].get<std::size_t>() != out.bytes.size()) {
+    bad("targets_file", "its size is not the one the front names");
+  }
+  if (!f.contains("fnv1a") || f["fnv1a"] != model::Fnv1a::to_hex(model::fnv1a(out.bytes))) {
+    bad("targets_file", "its content is not the one the front names (its hash differs)");
+  }
+  if (!f.contains("target_count") || !f["target_count"].is_number_unsigned()) bad("targets_file", "expected target_count");
+  out.target_count = f["target_count"].get<std::size_t>();
+  return out;
+}
+
+// One design's targets from the values, from its "targets_at": [error, q...] per target.
+std::vector<TargetResult> targets_of(const TargetValues& v, const json& at, int joints, const std::string& where) {
+  if (!at.is_number_unsigned()) bad(where + ".targets_at", "expected an index");
+  const std::size_t first = at.get<std::size_t>(), width = 1 + static_cast<std::size_t>(joints), size = v.bytes.size() / 8;
+  if (first > size || v.target_count * width > size - first) bad(where + ".targets_at", "past the end of the targets file");
+  std::vector<TargetResult> out;
+  for (std::size_t t = 0; t < v.target_count; ++t) {
+    TargetResult tr;  // its position and angle errors are not stored: NaN until recomputed by FK
+    tr.position_error = tr.angle_error = std::numeric_limits<double>::quiet_NaN();
+    tr.error = get_f64(v.bytes, first + t * width);
+    tr.q.resize(joints);
+    for (int k = 0; k < joints; ++k) tr.q[k] = get_f64(v.bytes, first + t * width + 1 + static_cast<std::size_t>(k));
+    if (!std::isfinite(tr.error) || !tr.q.allFinite()) bad(where + ".targets_at", "a value is not finite");
+    out.push_back(std::move(tr));
+  }
+  return out;
+}
+
+}  // namespace
+
+RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog,
+                               const TargetsReader& read_targets) {
   if (!catalog) throw std::invalid_argument("run_result_from_json: no catalog");
   const json j = parse_json(text);
+  const bool binary = j.is_object() && j.contains("targets_file");
+  const TargetValues values = binary ? read_target_values(j["targets_file"], read_targets) : TargetValues{};
   RunResult r;
   r.catalog = catalog;
   const auto str = [&](const char* key) {
@@ -188,6 +270,11 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
     if (jd.contains("pareto")) {
       if (!jd["pareto"].is_boolean()) bad(where + ".pareto", "expected true or false");
       d.pareto = jd["pareto"].get<bool>();
+    }
+    if (binary) {
+      d.targets = targets_of(values, field(jd, "targets_at", where), catalog->joint_count(d.design.types), where);
+      r.designs.push_back(std::move(d));
+      continue;
     }
     const json& targets = field(jd, "targets", where);
     if (!targets.is_array()) bad(where + ".targets", "expected a list");

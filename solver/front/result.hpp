@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,11 +51,29 @@ struct RunResult {
 DesignResult recompute(const problems::Problem& problem, const model::Design& design,
                        const std::vector<Eigen::VectorXd>& q);
 
+/// A large front's per-target values, beside its JSON: for every design in
+/// order, for every target, [error, q_1 .. q_J] (J its joint variables) as
+/// little-endian float64 (docs/spec.md, "Result files").
+struct TargetsFile {
+  std::string name;   ///< the file's name, beside the JSON ("front.targets.f64")
+  std::string bytes;  ///< its content
+};
+
 /// docs/spec.md's JSON (pretty-printed, numbers in shortest round-trip form).
-std::string to_json(const RunResult& run);
+/// With `targets` given, every design's per-target values go into
+/// targets->bytes instead (each design's "targets_at", the index of its
+/// first value), and the JSON names the file ("targets_file": name, size,
+/// FNV-1a hash); a reader recomputes the position and angle errors by FK.
+std::string to_json(const RunResult& run, TargetsFile* targets = nullptr);
+/// The bytes of the file a result names (`name`, beside the result);
+/// throws std::invalid_argument if it cannot be read.
+using TargetsReader = std::function<std::string(const std::string& name)>;
 /// Parses a result file; throws std::invalid_argument ("what is wrong",
-/// with the JSON path of the culprit) on malformed input.
-RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog);
+/// with the JSON path of the culprit) on malformed input. A result with a
+/// targets file is read through `read_targets` (its size and hash checked;
+/// no reader: refused).
+RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& catalog,
+                               const TargetsReader& read_targets = {});
 /// The problem a result file names: its "problem", "problem_file" and "problem_hash"
 /// ("" where it gives none); throws std::invalid_argument if the text is not
 /// JSON.

@@ -12,6 +12,7 @@
 #include "fixtures/designs.hpp"
 #include "fixtures/mujoco.hpp"
 #include "model/kinematics.hpp"
+#include "problems/catalog_file.hpp"
 #include "problems/problem.hpp"
 #include "solver/front/result.hpp"
 #include "solver/front/search_result.hpp"
@@ -154,15 +155,27 @@ TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
   ASSERT_EQ(carried.size(), 5000u);
   for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(carried[k]["i"], k);
   EXPECT_LT(carried.back()["i"].get<int>(), 6000);
-  const nlohmann::json front = nlohmann::json::parse(slurp(run / "front.json"));
+  // front.json holds no per-target value: they are in front.targets.f64, and the front reads back whole.
+  const std::string json = slurp(run / "front.json");
+  EXPECT_LT(json.size(), std::size_t{1} << 20);
+  EXPECT_EQ(json.find("\"q\""), std::string::npos);
+  const model::CatalogPtr catalog = problems::paper_catalog();
+  const solver::RunResult front = solver::run_result_from_json(
+      json, catalog, [&](const std::string& name) { return slurp(run / name); });
+  EXPECT_EQ(fs::file_size(run / "front.targets.f64"), [&] {
+    std::size_t values = 0;
+    for (const auto& d : front.designs) values += 6000 * (1 + static_cast<std::size_t>(catalog->joint_count(d.design.types)));
+    return 8 * values;
+  }());
   for (const auto& d : data["designs"]) {
     if (d["err"].is_null()) continue;  // not a representative's
     ASSERT_EQ(d["err"].size(), 5000u);
-    const auto& full = front["designs"][d["i"].get<std::size_t>()]["targets"];
+    const auto& full = front.designs[d["i"].get<std::size_t>()].targets;
     for (std::size_t k : {0u, 50u, 4999u}) {
-      EXPECT_NEAR(d["err"][k].get<double>(), full[carried[k]["i"].get<std::size_t>()]["error"].get<double>(), 1e-5);
+      EXPECT_NEAR(d["err"][k].get<double>(), full[carried[k]["i"].get<std::size_t>()].error, 1e-5);
     }
   }
+  EXPECT_EQ(run_rdopt("verify " + run.string()).code, 0);
   EXPECT_NE(html.find("median "), std::string::npos);  // the table's errors column: a summary, not 6,000 numbers
   for (const auto& f : fs::directory_iterator(run / "designs")) EXPECT_LT(fs::file_size(f.path()), 1u << 20) << f.path();
 }

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+
+#include "fixtures/problems.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -21,6 +24,56 @@ TEST(RunResultFromJson, RefusesANumberOutOfRangeWithItsOwnError) {
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)run_result_from_json(R"({"problem": "arm", "designs": [{"e_task": 1e400}]})", rdopt::testing::paper()),
+               std::invalid_argument);
+}
+
+// A front's per-target values in a targets file read back to the bit, as the
+// inline JSON does (errors and joint vectors; the position and angle errors,
+// not stored, as NaN); a file of another size or content, or none, is refused.
+TEST(RunResultFromJson, ATargetsFileReadsBackAsTheInlineFront) {
+  const problems::Problem& arm = rdopt::testing::shipped_problem("arm");
+  RunResult run;
+  run.catalog = arm.catalog;
+  run.problem = "arm";
+  run.method = "test";
+  for (const char* modules : {"P F O F O F", "F F F F F F", "R S Y P O F"}) {
+    DesignResult d;
+    d.design = model::make_design(*arm.catalog, modules, std::vector<double>(6, 0.15));
+    const int J = arm.catalog->joint_count(d.design.types);
+    for (std::size_t t = 0; t < arm.targets.size(); ++t) {
+      d.targets.push_back({Eigen::VectorXd::LinSpaced(J, -1.0 / (t + 3), 1.0 / 7), 0.1 / (t + 1), 0.05, 0.02});
+    }
+    d.e_task = 1.5;
+    d.e_design = 4.2;
+    run.designs.push_back(d);
+  }
+  TargetsFile file{"front.targets.f64", {}};
+  const std::string text = to_json(run, &file);
+  EXPECT_EQ(text.find("\"q\""), std::string::npos);  // no joint vector in the JSON
+  std::size_t values = 0;
+  for (const auto& d : run.designs) values += d.targets.size() * (1 + d.targets[0].q.size());
+  EXPECT_EQ(file.bytes.size(), 8 * values);
+  const auto reader = [&](const std::string& name) {
+    EXPECT_EQ(name, "front.targets.f64");
+    return file.bytes;
+  };
+  const RunResult back = run_result_from_json(text, arm.catalog, reader);
+  const RunResult inline_back = run_result_from_json(to_json(run), arm.catalog);
+  ASSERT_EQ(back.designs.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_EQ(back.designs[i].targets.size(), arm.targets.size());
+    for (std::size_t t = 0; t < arm.targets.size(); ++t) {
+      EXPECT_EQ(back.designs[i].targets[t].q, inline_back.designs[i].targets[t].q);
+      EXPECT_EQ(back.designs[i].targets[t].error, inline_back.designs[i].targets[t].error);
+      EXPECT_TRUE(std::isnan(back.designs[i].targets[t].position_error));
+    }
+  }
+  EXPECT_THROW((void)run_result_from_json(text, arm.catalog), std::invalid_argument);  // no reader
+  std::string flipped = file.bytes;
+  flipped[17] = static_cast<char>(flipped[17] ^ 4);
+  EXPECT_THROW((void)run_result_from_json(text, arm.catalog, [&](const std::string&) { return flipped; }),
+               std::invalid_argument);
+  EXPECT_THROW((void)run_result_from_json(text, arm.catalog, [&](const std::string&) { return file.bytes.substr(8); }),
                std::invalid_argument);
 }
 
