@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cctype>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <csignal>
 #include <cerrno>
 #include <cmath>
@@ -137,17 +139,21 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
   // A large targets CSV takes seconds to read: a line every 5 s meanwhile,
   // and what the targets cost once read.
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<bool> done{false};
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
   std::thread watch([&] {
-    for (int waited = 0; !done; ++waited) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (waited > 0 && waited % 50 == 0 && !done) {
-        std::fprintf(stderr, "rdopt: reading %s and the files it names (%d s)\n", path.c_str(), waited / 10);
-      }
+    std::unique_lock<std::mutex> lock(m);
+    for (int waited = 5; !cv.wait_for(lock, std::chrono::seconds(5), [&] { return done; }); waited += 5) {
+      std::fprintf(stderr, "rdopt: reading %s and the files it names (%d s)\n", path.c_str(), waited);
     }
   });
-  const auto stop = [&] {
-    done = true;
+  const auto stop = [&] {  // wakes the watcher at once
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      done = true;
+    }
+    cv.notify_one();
     watch.join();
   };
   problems::Problem p;

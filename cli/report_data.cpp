@@ -30,15 +30,6 @@ json rows(const Eigen::Matrix3d& R) {
   return out;
 }
 
-const char* kind_name(model::TargetKind k) {
-  switch (k) {
-    case model::TargetKind::kPose: return "pose";
-    case model::TargetKind::kPosition: return "position";
-    case model::TargetKind::kAxis: return "axis";
-  }
-  return "pose";
-}
-
 // The targets the page carries (indices into the problem's): all of them,
 // or of a large set the first ones (the detail panel lists them) and evenly
 // spaced ones up to kCarried (the 3-D view draws some of them at once).
@@ -61,7 +52,7 @@ json problem_json(const problems::Problem& problem, const std::vector<std::size_
   json targets = json::array();
   for (std::size_t i : carried) {
     const problems::Target& t = problem.targets[i];
-    json entry = {{"i", i}, {"name", t.name}, {"kind", kind_name(t.kind)}, {"p", vec(t.X_WT.translation())}};
+    json entry = {{"i", i}, {"name", t.name}, {"kind", model::to_string(t.kind)}, {"p", vec(t.X_WT.translation())}};
     if (t.kind == model::TargetKind::kPose) entry["R"] = rows(t.X_WT.linear());
     if (t.kind == model::TargetKind::kAxis) entry["axis"] = vec(t.axis);
     targets.push_back(std::move(entry));

@@ -16,6 +16,16 @@ namespace rdopt::model {
 
 enum class TargetKind { kPose, kPosition, kAxis };
 
+/// "pose", "position" or "axis": the kind as problem files and results write it.
+constexpr const char* to_string(TargetKind k) {
+  switch (k) {
+    case TargetKind::kPose: return "pose";
+    case TargetKind::kPosition: return "position";
+    case TargetKind::kAxis: return "axis";
+  }
+  return "pose";
+}
+
 struct Target {
   Target() = default;
   Target(const Eigen::Isometry3d& pose) : X_WT(pose) {}  // NOLINT: a pose is a target

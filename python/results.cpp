@@ -21,20 +21,11 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-const char* kind_name(model::TargetKind k) {
-  switch (k) {
-    case model::TargetKind::kPose: return "pose";
-    case model::TargetKind::kPosition: return "position";
-    case model::TargetKind::kAxis: return "axis";
-  }
-  return "pose";
-}
-
 void bind_problem(py::module_& m) {
   py::class_<problems::Target>(m, "Target", "A target of a problem: what the end effector must reach (docs/spec.md, "
                                             "\"Targets\"), in the world frame.")
       .def_readonly("name", &problems::Target::name, "Its name (\"1\", \"2\", ... unless the file names it).")
-      .def_property_readonly("kind", [](const problems::Target& t) { return kind_name(t.kind); },
+      .def_property_readonly("kind", [](const problems::Target& t) { return model::to_string(t.kind); },
                              "\"pose\" (position and orientation), \"position\" or \"axis\" (position and the tool axis).")
       .def_property_readonly("position", [](const problems::Target& t) { return Eigen::Vector3d(t.X_WT.translation()); },
                              "p_T, metres (numpy, 3).")
@@ -47,7 +38,7 @@ void bind_problem(py::module_& m) {
       .def_readonly("weight", &problems::Target::weight, "Its factor in E_task.")
       .def_readonly("tolerance", &problems::Target::tolerance, "An error up to this counts as zero.")
       .def("__repr__", [](const problems::Target& t) {
-        return "<rdopt.Target '" + t.name + "': " + kind_name(t.kind) + " at " +
+        return "<rdopt.Target '" + t.name + "': " + model::to_string(t.kind) + " at " +
                model::format_vector(t.X_WT.translation()) + ">";
       });
 

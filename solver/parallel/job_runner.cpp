@@ -17,7 +17,23 @@ JobRunner::JobRunner(const problems::Problem& problem, int workers, EvaluationSt
 
 std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
                                         const std::vector<std::string>& spares) {
-  std::vector<std::string> replies(jobs.size()), todo, keys;  // keys: of todo's jobs
+  Batch b = run_batch(jobs, stop_at, spares);
+  if (b.stopped) throw PoolStopped("JobRunner: stopped at its stop time");
+  std::vector<std::string> replies;
+  for (std::optional<std::string>& r : b.replies) replies.push_back(std::move(*r));
+  return replies;
+}
+
+JobRunner::Batch JobRunner::run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at) {
+  return run_batch(jobs, stop_at, {});
+}
+
+JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                                      const std::vector<std::string>& spares) {
+  Batch out;
+  out.replies.resize(jobs.size());
+  std::vector<std::string> todo, keys;  // keys: of todo's jobs
+  auto& replies = out.replies;
   std::vector<std::size_t> where;
   const std::map<std::string, std::string> ahead = std::move(ahead_);  // only the last batch's spares are kept
   ahead_.clear();
@@ -25,7 +41,7 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, st
     std::string key = job_key(jobs[i]);
     if (const auto a = ahead.find(key); a != ahead.end()) {
       replies[i] = a->second;
-      if (store_ != nullptr) store_->store({{key, replies[i]}});
+      if (store_ != nullptr) store_->store({{key, *replies[i]}});
       ++spares_used_;
     } else if (auto stored = store_ != nullptr ? store_->find(key) : std::nullopt) {
       replies[i] = std::move(*stored);
@@ -43,9 +59,7 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, st
     todo.push_back(job);
     keys.push_back(std::move(key));
   }
-  std::vector<char> got(jobs.size(), 0);
-  for (std::size_t i = 0; i < jobs.size(); ++i) got[i] = 1;
-  for (std::size_t i : where) got[i] = 0;
+  // Each reply taken (and stored) as it arrives, so a stopped batch keeps it.
   const WorkerPool::OnReply on_reply = [&](std::size_t k, const std::string& reply) {
     if (k >= required) {
       ahead_[keys[k]] = reply;
@@ -54,20 +68,13 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, st
     }
     if (store_ != nullptr) store_->store({{keys[k], reply}});
     replies[where[k]] = reply;
-    got[where[k]] = 1;
   };
-  std::vector<std::string> computed;
   try {
-    computed = pool_->run(todo, stop_at, on_reply, required);
-  } catch (const PoolStopped& e) {
-    std::vector<std::optional<std::string>> partial(jobs.size());
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      if (got[i]) partial[i] = std::move(replies[i]);
-    }
-    throw BatchStopped(e.what(), std::move(partial));
+    (void)pool_->run(todo, stop_at, on_reply, required);
+  } catch (const PoolStopped&) {
+    out.stopped = true;
   }
-  for (std::size_t k = 0; k < required; ++k) replies[where[k]] = computed[k];
-  return replies;
+  return out;
 }
 
 }  // namespace rdopt::solver

@@ -25,15 +25,6 @@
 
 namespace rdopt::solver {
 
-/// A batch stopped at its stop time, with the replies it did get (in job
-/// order; empty where a job was abandoned): a timed search keeps them.
-class BatchStopped : public PoolStopped {
- public:
-  BatchStopped(const std::string& what, std::vector<std::optional<std::string>> replies)
-      : PoolStopped(what), replies(std::move(replies)) {}
-  std::vector<std::optional<std::string>> replies;
-};
-
 class JobRunner {
  public:
   /// Runs the jobs on `pool` if given (an MpiPool, say: it must outlive the
@@ -45,11 +36,21 @@ class JobRunner {
 
   int workers() const { return pool_->size(); }
   /// The replies, in job order. Past `stop_at` the running jobs are abandoned
-  /// and BatchStopped is thrown with the replies received (also stored).
+  /// and PoolStopped is thrown (the replies received so far are stored).
   /// `spares`: the next batch's likely jobs, run by otherwise idle workers.
   std::vector<std::string> run(const std::vector<std::string>& jobs,
                                std::optional<Clock::time_point> stop_at = std::nullopt,
                                const std::vector<std::string>& spares = {});
+
+  /// A batch's replies in job order: all of them, or, stopped at its stop
+  /// time, those that came back (empty where a job was abandoned).
+  struct Batch {
+    std::vector<std::optional<std::string>> replies;
+    bool stopped = false;
+  };
+  /// As run(), but past `stop_at` it returns what came back (stopped) instead
+  /// of throwing: a timed search keeps every reply it received.
+  Batch run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at);
   /// Replies taken from the store so far.
   long long from_store() const { return from_store_; }
   /// Spares run so far, and those of them a later batch used.
@@ -57,6 +58,9 @@ class JobRunner {
   long long spares_used() const { return spares_used_; }
 
  private:
+  Batch run_batch(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                  const std::vector<std::string>& spares);
+
   std::unique_ptr<ProcessPool> own_;  // when no pool was given
   WorkerPool* pool_;
   EvaluationStore* store_;

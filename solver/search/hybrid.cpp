@@ -134,21 +134,14 @@ class HybridSearch {
     const std::vector<std::string> jobs = encode_jobs(plan);
     out.sampling_time_s += seconds_since(t_plan);
     const auto t_eval = Clock::now();
-    std::vector<std::optional<std::string>> replies;
-    std::optional<BatchStopped> stopped;  // the time is up: what came back counts
-    try {
-      for (std::string& r : runner_.run(jobs, budget_.stop_at())) replies.emplace_back(std::move(r));
-    } catch (BatchStopped& s) {
-      replies = std::move(s.replies);
-      stopped.emplace(s.what(), std::vector<std::optional<std::string>>{});
-    }
+    const JobRunner::Batch batch = runner_.run_until(jobs, budget_.stop_at());  // stopped: what came back counts
     out.evaluation_time_s += seconds_since(t_eval);
     const auto t_take = Clock::now();
-    take(plan, replies, generation, budget_.elapsed(), out);
+    take(plan, batch.replies, generation, budget_.elapsed(), out);
     ranking_ = rank(known_, problem_.reference_point, static_cast<std::size_t>(o_.population));
     record_history(out);
     out.sampling_time_s += seconds_since(t_take);
-    if (stopped) throw *stopped;
+    if (batch.stopped) throw PoolStopped("the run's time is up");
     return true;
   }
 

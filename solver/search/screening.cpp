@@ -35,14 +35,9 @@ void Screening::screen(const std::vector<const CanonicalStructure*>& structures,
     j.deadline = deadline;
     jobs.push_back(encode(j));
   }
-  std::vector<std::optional<std::string>> replies;
-  try {
-    for (std::string& r : runner.run(jobs, stop_at)) replies.emplace_back(std::move(r));
-  } catch (const BatchStopped& stopped) {  // the time is up: the chunks that came back count
-    take(sj, stopped.replies, generation, elapsed, out);
-    throw;
-  }
-  take(sj, replies, generation, elapsed, out);
+  const JobRunner::Batch batch = runner.run_until(jobs, stop_at);  // stopped: the chunks that came back count
+  take(sj, batch.replies, generation, elapsed, out);
+  if (batch.stopped) throw PoolStopped("the run's time is up");
 }
 
 void Screening::take(const std::vector<ScreenJob>& sj, const std::vector<std::optional<std::string>>& replies,

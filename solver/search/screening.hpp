@@ -33,7 +33,7 @@ class Screening {
   /// Screens those of `structures` not screened yet, each at the length
   /// vectors `lengths_of` gives it, in jobs on `runner` (two per worker).
   /// Past `deadline` the workers screen no more: the rest stay unscreened;
-  /// at the run's `stop_at` the runner stops (BatchStopped, after the chunks
+  /// at the run's `stop_at` the runner stops (PoolStopped, after the chunks
   /// that came back were taken). Every screened
   /// design becomes a trial of `out` (at `elapsed()`). `max_starts` > 0
   /// caps the IK's starts per pose below the policy's.

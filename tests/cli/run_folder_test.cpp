@@ -26,6 +26,14 @@ fs::path make_task(const fs::path& tree) {
   return tree / "pick.yaml";
 }
 
+// `run` moved to a scratch folder of that name (anything there before removed).
+fs::path moved_away(const fs::path& run, const std::string& name) {
+  const fs::path to = scratch(name);
+  fs::remove_all(to);
+  fs::rename(run, to);
+  return to;
+}
+
 TEST(RunFolder, KeepsItsProblemFilesAndWorksWhereverItIsMoved) {
   const fs::path tree = scratch("self-contained");
   make_task(tree);
@@ -41,9 +49,7 @@ TEST(RunFolder, KeepsItsProblemFilesAndWorksWhereverItIsMoved) {
 
   // Moved away from the task, used from another folder and from inside it
   // (the report's own hint, "rdopt export . --index N"); the task deleted.
-  const fs::path moved = scratch("self-contained-moved");
-  fs::remove_all(moved);
-  fs::rename(run, moved);
+  const fs::path moved = moved_away(run, "self-contained-moved");
   fs::remove_all(tree);
   const CommandRun shown = run_rdopt("show " + moved.string(), "/");
   ASSERT_EQ(shown.code, 0) << shown.err;
@@ -109,23 +115,19 @@ TEST(RunFolder, AKilledRunOfACatalogTaskResumesAlsoMoved) {
   }
   const int status = kill_once_stored(pid, cut, 60000);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
+  const std::string original = slurp(tree / "pick.csv");
   std::ofstream(tree / "pick.csv", std::ios::app) << "0.1,0.1,0.1,axis,0,0,-1,extra\n";
   const CommandRun refused = run_rdopt("solve --resume " + cut.string());
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("pick.csv has changed since the run started"), std::string::npos) << refused.err;
-  make_task(tree.parent_path() / "resume-catalog-fresh");  // the original back as it was
-  fs::copy_file(tree.parent_path() / "resume-catalog-fresh/pick.csv", tree / "pick.csv",
-                fs::copy_options::overwrite_existing);
-  const fs::path moved = scratch("resume-catalog-moved");
-  fs::remove_all(moved);
-  fs::rename(cut, moved);
+  std::ofstream(tree / "pick.csv", std::ios::trunc) << original;  // the original back as it was
+  const fs::path moved = moved_away(cut, "resume-catalog-moved");
   fs::remove_all(tree);
   const CommandRun resumed = run_rdopt("solve --resume " + moved.string(), "/");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("taken from run.sqlite"), std::string::npos) << resumed.out;
   EXPECT_EQ(run_rdopt("verify " + moved.string(), "/").code, 0);
   fs::remove_all(moved);
-  fs::remove_all(tree.parent_path() / "resume-catalog-fresh");
 }
 
 }  // namespace

@@ -55,20 +55,17 @@ TEST(JobRunner, AStoppedBatchHandsOverTheRepliesThatCameBack) {
   MapStore store;
   JobRunner runner(arm, 2, &store, ProcessPool::kDefaultSilenceLimitS, &pool);
   const auto t0 = Clock::now();
-  try {
-    (void)runner.run(jobs, Clock::now() + std::chrono::seconds(3));
-    FAIL() << "the batch was not stopped";
-  } catch (const BatchStopped& stopped) {
-    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 10.0);
-    ASSERT_EQ(stopped.replies.size(), jobs.size());
-    EXPECT_FALSE(stopped.replies[1].has_value());
-    for (std::size_t i : {0u, 2u, 3u}) {
-      ASSERT_TRUE(stopped.replies[i].has_value()) << i;
-      EXPECT_EQ(e_tasks(arm, jobs[i], *stopped.replies[i]), e_tasks(arm, jobs[i], run_job(arm, jobs[i]))) << i;
-      EXPECT_EQ(store.rows.at(job_key(jobs[i])), *stopped.replies[i]) << i;
-    }
-    EXPECT_EQ(store.rows.count(job_key(slow)), 0u);
+  const JobRunner::Batch stopped = runner.run_until(jobs, Clock::now() + std::chrono::seconds(3));
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 10.0);
+  ASSERT_EQ(stopped.replies.size(), jobs.size());
+  EXPECT_FALSE(stopped.replies[1].has_value());
+  for (std::size_t i : {0u, 2u, 3u}) {
+    ASSERT_TRUE(stopped.replies[i].has_value()) << i;
+    EXPECT_EQ(e_tasks(arm, jobs[i], *stopped.replies[i]), e_tasks(arm, jobs[i], run_job(arm, jobs[i]))) << i;
+    EXPECT_EQ(store.rows.at(job_key(jobs[i])), *stopped.replies[i]) << i;
   }
+  EXPECT_EQ(store.rows.count(job_key(slow)), 0u);
 }
 
 }  // namespace
