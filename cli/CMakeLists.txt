@@ -20,7 +20,9 @@ set_source_files_properties(report/assets.cpp PROPERTIES OBJECT_DEPENDS "${repor
   COMPILE_DEFINITIONS "RDOPT_THREE_JS=\"${RDOPT_THREE_JS}\";RDOPT_ORBIT_CONTROLS_JS=\"${RDOPT_ORBIT_CONTROLS_JS}\";RDOPT_APP_JS=\"${CMAKE_CURRENT_SOURCE_DIR}/report/app.js\";RDOPT_APP_CSS=\"${CMAKE_CURRENT_SOURCE_DIR}/report/app.css\"")
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-target_link_libraries(rdopt_cli_lib PUBLIC rdopt::solver rdopt_mpi CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json PkgConfig::SQLITE3)
+find_package(ZLIB REQUIRED)
+target_link_libraries(rdopt_cli_lib PUBLIC rdopt::solver rdopt_mpi CLI11::CLI11
+                                    PRIVATE nlohmann_json::nlohmann_json PkgConfig::SQLITE3 ZLIB::ZLIB)
 add_executable(rdopt main.cpp)
 target_link_libraries(rdopt PRIVATE rdopt_cli_lib)
 install(TARGETS rdopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

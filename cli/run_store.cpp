@@ -4,11 +4,14 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
+#include <new>
 #include <sstream>
 
 #include <sqlite3.h>
+#include <zlib.h>
 
 #include "cli/common.hpp"
 #include "model/hash.hpp"
@@ -93,8 +96,9 @@ RunStore::RunStore(const fs::path& dir) : path_(dir / "run.sqlite") {
 RunStore::~RunStore() { release(); }
 
 namespace {
-// PRAGMA user_version of a store with checksummed rows.
-constexpr int kSchemaVersion = 2;
+// PRAGMA user_version of a store with checksummed rows, evaluations keyed by
+// their job's SHA-256 and compressed.
+constexpr int kSchemaVersion = 3;
 
 // A row's checksum: FNV-1a of key, a zero byte, value; as SQLite's signed 64-bit integer.
 sqlite3_int64 checksum(std::string_view key, std::string_view value) {
@@ -121,12 +125,13 @@ void RunStore::create_or_check_schema() {
     exec("BEGIN IMMEDIATE");
     exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL, fnv1a INTEGER NOT NULL)");
     // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
-    exec("CREATE TABLE evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL, fnv1a INTEGER NOT NULL) WITHOUT ROWID");
+    exec("CREATE TABLE evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL, size INTEGER NOT NULL, "
+         "fnv1a INTEGER NOT NULL) WITHOUT ROWID");
     exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
     exec("COMMIT");
   } else if (single_int(db_, "PRAGMA user_version") != kSchemaVersion) {
-    damaged("it was written by an rdopt from before checksummed stores, and this one does not resume it (rdopt show "
-            "still reads the run's files); start a new run");
+    damaged("it was written by an older rdopt, in a format this one does not resume (rdopt show still reads the "
+            "run's files); start a new run");
   }
 }
 
@@ -194,8 +199,8 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
   std::optional<std::map<std::string, std::string>> out;
   std::string bad;  // the first row that fails its checksum
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-    // A store from before checksums has no fnv1a column: its rows are read as they are, for show.
-    const bool summed = single_int(db, "PRAGMA user_version") == kSchemaVersion;
+    // A store from before checksums (version 2) has no fnv1a column: its rows are read as they are, for show.
+    const bool summed = single_int(db, "PRAGMA user_version") >= 2;
     sqlite3_stmt* st = nullptr;
     const char* sql = summed ? "SELECT key, value, fnv1a FROM meta" : "SELECT key, value FROM meta";
     if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK) {
@@ -242,21 +247,14 @@ std::optional<std::string> RunStore::meta(const std::string& key) const {
   return v;
 }
 
-// INSERT OR REPLACE of (key, value) rows inside the caller's transaction, bound
-// as blobs (binary evaluation keys) or as text; a failure rolls it back.
-template <typename Rows>
-void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob) {
+// INSERT OR REPLACE of meta rows inside the caller's transaction; a failure
+// rolls it back.
+void RunStore::insert_meta(const std::map<std::string, std::string>& rows) {
   sqlite3_stmt* st = nullptr;
-  const std::string sql = "INSERT OR REPLACE INTO " + table + "(key, value, fnv1a) VALUES (?, ?, ?)";
-  sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr);
+  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta(key, value, fnv1a) VALUES (?, ?, ?)", -1, &st, nullptr);
   for (const auto& [k, v] : rows) {
-    if (blob) {
-      sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
-      sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    } else {
-      sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
-      sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    }
+    sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
     sqlite3_bind_int64(st, 3, checksum(k, v));
     if (sqlite3_step(st) != SQLITE_DONE) {
       const std::string msg = sqlite3_errmsg(db_);
@@ -271,19 +269,58 @@ void RunStore::insert_rows(const std::string& table, const Rows& rows, bool blob
 
 void RunStore::put_meta(const std::map<std::string, std::string>& rows) {
   exec("BEGIN IMMEDIATE");
-  insert_rows("meta", rows, false);
+  insert_meta(rows);
   exec("COMMIT");
 }
 
+namespace {
+// An evaluation's key in the table: its job's SHA-256 (a job carries its warm
+// starts, kilobytes per target set; the digest is 32 bytes).
+std::string digest(const std::string& job) {
+  const std::array<unsigned char, 32> d = model::sha256(job);
+  return std::string(reinterpret_cast<const char*>(d.data()), d.size());
+}
+
+// A reply as stored: zlib's deflate at level 1 (a structure's front points
+// halve; a faster level would not save more time than the disk does).
+std::string deflated(const std::string& reply) {
+  uLongf n = compressBound(static_cast<uLong>(reply.size()));
+  std::string out(n, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(reply.data()),
+                static_cast<uLong>(reply.size()), 1) != Z_OK) {
+    throw std::bad_alloc();  // zlib's only failure with a bound-sized buffer
+  }
+  out.resize(n);
+  return out;
+}
+
+// The reply of `size` bytes back; nullopt if the bytes do not inflate to it.
+std::optional<std::string> inflated(const std::string& stored, sqlite3_int64 size) {
+  if (size < 0 || size > (sqlite3_int64{1} << 34)) return std::nullopt;
+  std::string out(static_cast<std::size_t>(size), '\0');
+  uLongf n = static_cast<uLongf>(size);
+  if (uncompress(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(stored.data()),
+                 static_cast<uLong>(stored.size())) != Z_OK || n != static_cast<uLongf>(size)) {
+    return std::nullopt;
+  }
+  return out;
+}
+}  // namespace
+
 std::optional<std::string> RunStore::find_evaluation(const std::string& key) const {
+  const std::string k = digest(key);
   sqlite3_stmt* st = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT value, fnv1a FROM evaluations WHERE key = ?", -1, &st, nullptr);
-  sqlite3_bind_blob(st, 1, key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
+  sqlite3_prepare_v2(db_, "SELECT value, size, fnv1a FROM evaluations WHERE key = ?", -1, &st, nullptr);
+  sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
   std::optional<std::string> v;
   const int rc = sqlite3_step(st);
-  const bool summed = rc == SQLITE_ROW && (v = column_blob(st, 0), sqlite3_column_int64(st, 1) == checksum(key, *v));
+  bool summed = false;
+  if (rc == SQLITE_ROW) {
+    v = inflated(column_blob(st, 0), sqlite3_column_int64(st, 1));
+    summed = v && sqlite3_column_int64(st, 2) == checksum(k, *v);
+  }
   sqlite3_finalize(st);
-  if (rc == SQLITE_ROW && !summed) damaged("a stored evaluation fails its checksum (" + std::to_string(v->size()) + " bytes)");
+  if (rc == SQLITE_ROW && !summed) damaged("a stored evaluation fails its checksum");
   if (rc != SQLITE_ROW && rc != SQLITE_DONE) damaged(sqlite3_errmsg(db_));
   return v;
 }
@@ -291,8 +328,25 @@ std::optional<std::string> RunStore::find_evaluation(const std::string& key) con
 void RunStore::store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
                                  const std::map<std::string, std::string>& meta) {
   exec("BEGIN IMMEDIATE");
-  insert_rows("evaluations", batch, true);
-  insert_rows("meta", meta, false);
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO evaluations(key, value, size, fnv1a) VALUES (?, ?, ?, ?)", -1, &st,
+                     nullptr);
+  for (const auto& [job, reply] : batch) {
+    const std::string k = digest(job), v = deflated(reply);
+    sqlite3_bind_blob(st, 1, k.data(), static_cast<int>(k.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_int64(st, 3, static_cast<sqlite3_int64>(reply.size()));
+    sqlite3_bind_int64(st, 4, checksum(k, reply));
+    if (sqlite3_step(st) != SQLITE_DONE) {
+      const std::string msg = sqlite3_errmsg(db_);
+      sqlite3_finalize(st);
+      exec("ROLLBACK");
+      throw UserError(path_.string() + ": " + msg);
+    }
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  insert_meta(meta);
   exec("COMMIT");
 }
 

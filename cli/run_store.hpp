@@ -1,6 +1,7 @@
 // A run's durable state: an SQLite database in the run folder (WAL mode, one
 // transaction per batch), so an interrupted run - even by kill -9 - loses at
-// most the batch in flight and can be resumed. Every row carries a checksum
+// most the batch in flight and can be resumed. An evaluation is stored under
+// its job's SHA-256, its reply deflated (zlib). Every row carries a checksum
 // (64-bit FNV-1a of its key and value) checked whenever it is read, and a
 // resume first runs SQLite's quick_check: a store damaged after it was
 // written (a disk, a copy) is refused with one line naming it, never taken.
@@ -23,7 +24,7 @@ struct sqlite3;
 namespace rdopt::cli {
 
 /// A run.sqlite that fails a check: a row's checksum, SQLite's own, or a
-/// store from before checksums.
+/// store of an older format.
 class StoreDamaged : public UserError {
  public:
   using UserError::UserError;
@@ -74,8 +75,7 @@ class RunStore {
   [[noreturn]] void damaged(const std::string& why) const;
   void lock(const std::filesystem::path& dir);
   void release();
-  template <typename Rows>
-  void insert_rows(const std::string& table, const Rows& rows, bool blob);
+  void insert_meta(const std::map<std::string, std::string>& rows);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
   int lock_fd_ = -1;

@@ -1,7 +1,8 @@
 # rdopt::model - modules, designs, chains, kinematics, URDF, MJCF and SRDF text. Eigen only.
 configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/model/version.hpp @ONLY)
 add_library(rdopt_model
-  module.cpp catalog.cpp design.cpp chain.cpp kinematics.cpp rotation.cpp robot_model.cpp urdf.cpp mjcf.cpp srdf.cpp)
+  module.cpp catalog.cpp design.cpp chain.cpp hash.cpp kinematics.cpp rotation.cpp robot_model.cpp urdf.cpp mjcf.cpp
+  srdf.cpp)
 add_library(rdopt::model ALIAS rdopt_model)
 target_include_directories(rdopt_model PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>

@@ -1,9 +1,11 @@
-// A hash of bytes that is the same with every compiler and standard library
-// (std::hash is not): 64-bit FNV-1a (Fowler, Noll, Vo). Seeds derived from
+// Hashes of bytes that are the same with every compiler and standard library
+// (std::hash is not). 64-bit FNV-1a (Fowler, Noll, Vo): seeds derived from
 // text, the content hash of a problem's files, the checksum of stored
-// evaluations.
+// evaluations. SHA-256 (FIPS 180-4): where a collision must not happen, as
+// the key of a stored evaluation, which stands for the whole job.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -35,5 +37,8 @@ class Fnv1a {
 };
 
 constexpr std::uint64_t fnv1a(std::string_view bytes) { return Fnv1a().update(bytes).value(); }
+
+/// The 32-byte SHA-256 digest of `bytes`.
+std::array<unsigned char, 32> sha256(std::string_view bytes);
 
 }  // namespace rdopt::model

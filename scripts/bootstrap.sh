@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libceres-dev libsuitesparse-dev
   liburdfdom-dev liburdfdom-tools libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  libsqlite3-dev pybind11-dev python3-dev python3-optuna python3-numpy
+  libsqlite3-dev zlib1g-dev pybind11-dev python3-dev python3-optuna python3-numpy
   librsvg2-bin chromium python3-matplotlib
   clang libclang-rt-14-dev faketime
   libopenmpi-dev openmpi-bin
