@@ -1,7 +1,7 @@
 # rdopt - the command line.
 find_package(CLI11 REQUIRED)
 add_library(rdopt_cli_lib STATIC common.cpp run_files.cpp run_inputs.cpp eval_command.cpp urdf_command.cpp solve_command.cpp verify_command.cpp design_command.cpp
-  enumerate_command.cpp mpi.cpp run_store.cpp svg.cpp pictures.cpp report.cpp report_data.cpp show_command.cpp
+  enumerate_command.cpp compact_command.cpp mpi.cpp run_store.cpp svg.cpp pictures.cpp report.cpp report_data.cpp show_command.cpp
   report/assets.cpp ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
 # The commit --version names: rewritten by every build (only when it changes).
 add_custom_target(rdopt_build_commit

@@ -58,6 +58,7 @@ void add_solve_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_design_command(CLI::App& app);
 void add_enumerate_command(CLI::App& app);
+void add_compact_command(CLI::App& app);
 /// draw, show, export
 void add_show_commands(CLI::App& app);
 

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   rdopt::cli::add_design_command(app);
   rdopt::cli::add_enumerate_command(app);
   rdopt::cli::add_show_commands(app);
+  rdopt::cli::add_compact_command(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -359,6 +359,15 @@ std::size_t RunStore::count_evaluations() const {
   return n;
 }
 
+void RunStore::drop_evaluations() {
+  exec("BEGIN IMMEDIATE");
+  exec("DELETE FROM evaluations");
+  insert_meta({{"compacted", "1"}});
+  exec("COMMIT");
+  exec("VACUUM");
+  exec("PRAGMA wal_checkpoint(TRUNCATE)");
+}
+
 void SqliteEvaluationStore::store(const std::vector<std::pair<std::string, std::string>>& batch) {
   store_.store_evaluations(batch, {{"elapsed_s", fixed(elapsed(), 3)}});
 }

@@ -68,6 +68,9 @@ class RunStore {
   void store_evaluations(const std::vector<std::pair<std::string, std::string>>& batch,
                          const std::map<std::string, std::string>& meta);
   std::size_t count_evaluations() const;
+  /// Deletes every stored evaluation (a complete run's replay data), marks
+  /// the store "compacted" and gives the space back to the file system.
+  void drop_evaluations();
 
  private:
   void exec(const std::string& sql) const;

@@ -82,7 +82,9 @@ void run_show(const ShowArgs& a) {
     } else if (!resume.empty()) {
       std::printf("store        run.sqlite: interrupted; continue it with: %s\n", resume.c_str());
     } else if (meta && meta->count("complete") && meta->at("complete") == "1") {
-      std::printf("store        run.sqlite: the run is complete\n");
+      const bool compacted = meta->count("compacted") && meta->at("compacted") == "1";
+      std::printf("store        run.sqlite: the run is complete%s\n",
+                  compacted ? " (compacted: it can no longer be extended)" : "");
     } else {
       std::printf("store        run.sqlite (unreadable or not a run's)\n");
     }

@@ -223,6 +223,10 @@ RunState resume_settings(SolveArgs& a) {
   (method_of(a) == solver::Method::kBlackBox ? a.trials : a.structures) = in_force.count;
   raise_budget(asked, a);
   run.extend = asked.trials_given || asked.structures_given || asked.time_given;
+  if (run.extend && run.meta.count("compacted") && run.meta["compacted"] == "1") {
+    throw UserError("--resume: the run in " + a.resume + " was compacted (rdopt compact dropped the evaluations a "
+                    "larger budget would replay); start a new run with that budget");
+  }
   if (!run.extend && run.meta["complete"] == "1") {
     throw UserError("--resume: the run in " + a.resume + " is complete (look at it with: " +
                     command_line({"rdopt", "show", a.resume}) + "; or give a larger budget to extend it)");

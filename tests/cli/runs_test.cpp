@@ -36,6 +36,10 @@ void kill_and_resume(const std::string& name, const std::string& args, std::uint
   const CommandRun shown = run_rdopt("show " + cut.string());
   EXPECT_NE((shown.out + shown.err).find("continue it with: rdopt solve --resume " + cut.string()), std::string::npos)
       << shown.out << shown.err;
+  // Its stored evaluations are its resume: compacting it is refused.
+  const CommandRun compacted = run_rdopt("compact " + cut.string());
+  EXPECT_EQ(compacted.code, 2);
+  EXPECT_NE(compacted.err.find("the run is not complete"), std::string::npos) << compacted.err;
   // Other settings are not taken silently: the run keeps those it started with.
   const CommandRun changed = run_rdopt("solve --resume " + cut.string() + " --seed 5");
   EXPECT_EQ(changed.code, 2);

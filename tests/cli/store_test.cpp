@@ -1,6 +1,7 @@
 // A run's store (run.sqlite) damaged after it was written: every row carries
 // a checksum, a resume runs SQLite's quick_check, and a damaged store is
-// refused with one line naming it - never taken into another front.
+// refused with one line naming it - never taken into another front. And a
+// complete run's store compacted for keeping.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -63,6 +64,39 @@ TEST(Store, ADamagedHybridStoreIsRefusedOrResumesToTheSameFront) {
 TEST(Store, ADamagedBlackboxStoreIsRefusedOrResumesToTheSameFront) {
   resume_after_bit_flips("blackbox", "solve --method blackbox --problem problems/arm.yaml --trials 400 --seed 4",
                          "--trials 450");
+}
+
+// rdopt compact drops a complete run's stored evaluations: every result file
+// and every reader of them (show, export, verify) is as before, the store is
+// smaller, and a larger budget is refused instead of replaying nothing.
+TEST(Store, ACompactedRunKeepsEveryResultAndIsNotExtended) {
+  const fs::path run = scratch("compacted");
+  fs::remove_all(run);
+  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --seed 2 --workers 2 --structures 8 --out " + run.string()).code, 0);
+  const std::string front = slurp(run / "front.json"), report = slurp(run / "report.html");
+  const fs::path urdf = scratch("compacted-A.urdf");
+  ASSERT_EQ(run_rdopt("export " + run.string() + " --label A -o " + urdf.string()).code, 0);
+  const std::string exported = slurp(urdf);
+  const std::uintmax_t before = fs::file_size(run / "run.sqlite");
+  const CommandRun done = run_rdopt("compact " + run.string());
+  ASSERT_EQ(done.code, 0) << done.err;
+  EXPECT_NE(done.out.find("stored evaluations dropped"), std::string::npos) << done.out;
+  EXPECT_EQ(done.out.find(" (0 stored"), std::string::npos) << done.out;
+  EXPECT_LT(fs::file_size(run / "run.sqlite"), before);
+  EXPECT_EQ(slurp(run / "front.json"), front);
+  EXPECT_EQ(slurp(run / "report.html"), report);
+  ASSERT_EQ(run_rdopt("export " + run.string() + " --label A -o " + urdf.string()).code, 0);
+  EXPECT_EQ(slurp(urdf), exported);
+  EXPECT_EQ(run_rdopt("verify " + run.string()).code, 0);
+  EXPECT_NE(run_rdopt("show " + run.string()).out.find("complete (compacted: it can no longer be extended)"),
+            std::string::npos);
+  const CommandRun extend = run_rdopt("solve --resume " + run.string() + " --structures 16");
+  EXPECT_EQ(extend.code, 2);
+  EXPECT_NE(extend.err.find("was compacted"), std::string::npos) << extend.err;
+  EXPECT_EQ(slurp(run / "front.json"), front);
+  const CommandRun again = run_rdopt("compact " + run.string());
+  EXPECT_EQ(again.code, 0);
+  EXPECT_NE(again.out.find("is compacted already"), std::string::npos) << again.out;
 }
 
 }  // namespace
