@@ -20,9 +20,10 @@
 #include <string>
 
 #include "problems/problem.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/inner/structure_solve.hpp"
+#include "solver/inner/evaluate.hpp"
 
 using namespace rdopt;
 

@@ -1,7 +1,7 @@
 #include "cli/common.hpp"
 
 #include "problems/text_file.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -6,11 +6,12 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/search_result.hpp"
 #include "cli/common.hpp"
 #include "solver/search/enumerate.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 #include "solver/inner/structure_solve.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

@@ -8,10 +8,11 @@
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
 #include "model/format.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/search_result.hpp"
 #include "cli/common.hpp"
-#include "solver/front/pareto.hpp"
-#include "solver/front/result.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/result.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

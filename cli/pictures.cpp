@@ -10,6 +10,7 @@
 #include "cli/svg.hpp"
 #include "model/kinematics.hpp"
 #include "model/robot_model.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

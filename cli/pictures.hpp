@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/result.hpp"
+#include "solver/types/search_result.hpp"
 
 namespace rdopt::cli {
 

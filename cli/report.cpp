@@ -12,6 +12,7 @@
 #include "cli/svg.hpp"
 #include "model/format.hpp"
 #include "model/urdf.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

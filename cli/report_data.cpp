@@ -4,7 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "model/robot_model.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/search_result.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
 
 namespace rdopt::cli {
 

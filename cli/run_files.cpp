@@ -12,7 +12,8 @@
 #include "cli/run_store.hpp"
 #include "model/format.hpp"
 #include "problems/text_file.hpp"
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

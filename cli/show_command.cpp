@@ -13,8 +13,9 @@
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
 #include "model/urdf.hpp"
-#include "solver/front/result.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/result.hpp"
+#include "solver/types/search_result.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

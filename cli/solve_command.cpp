@@ -16,6 +16,7 @@
 #include "model/format.hpp"
 #include "solver/parallel/process_pool.hpp"
 #include "solver/search/search.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

@@ -5,7 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include "model/catalog.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
 
 namespace rdopt::python {
 

@@ -8,13 +8,14 @@
 #include "model/format.hpp"
 #include "model/kinematics.hpp"
 #include "python/bindings.hpp"
-#include "solver/core/random.hpp"
-#include "solver/core/structure.hpp"
-#include "solver/front/pareto.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/support/random.hpp"
+#include "solver/structure/structure_space.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/search_result.hpp"
 #include "solver/inner/structure_solve.hpp"
 #include "solver/search/blackbox.hpp"
 #include "solver/search/nsga2.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::python {
 

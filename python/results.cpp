@@ -6,6 +6,7 @@
 #include "model/format.hpp"
 #include "problems/problem.hpp"
 #include "python/bindings.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::python {
 

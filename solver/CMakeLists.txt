@@ -1,10 +1,13 @@
 # rdopt::solver - the pipeline from one structure to a whole front, one
 # folder per stage, each using only the stages listed before it:
-#   core/      the structure space (canonical forms), seeded random numbers, a thread pool
-#   front/     Pareto tools, hypervolume, result files, verification
-#   inner/     the solve of one structure: per-pose IK, the joint NLP, its front
-#   parallel/  thread, process and MPI pools, the jobs workers run, the store interface
-#   search/    the searches over structures: hybrid, black box, enumeration
+#   support/    a clock, seeded random numbers, a thread pool
+#   pareto/     dominance, hypervolume, the Pareto archive
+#   types/      the vocabulary: a design's result, a front, a search's records
+#   structure/  the structure space of a catalog and its canonical forms
+#   inner/      the solve of one structure: per-pose IK, the joint NLP, its front; the FK evaluation
+#   parallel/   thread, process and MPI pools, the jobs workers run, the store interface
+#   search/     the searches over structures: hybrid, black box, enumeration
+#   front/      what a search hands over: front files, their verification, representatives
 # Ceres and Ipopt stay inside the .cpp files.
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
@@ -13,12 +16,17 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rdopt_solver
-  core/structure.cpp core/thread_pool.cpp
-  front/pareto.cpp front/result.cpp front/search_result.cpp front/verify.cpp
-  inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_solve.cpp inner/structure_solver.cpp inner/warm_start.cpp
+  support/thread_pool.cpp
+  pareto/pareto.cpp
+  types/search_result.cpp
+  structure/structure_space.cpp
+  inner/evaluate.cpp inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp
+  inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_steps.cpp inner/structure_sweeps.cpp
+  inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
-  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp)
+  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp
+  front/front_file.cpp front/representatives.cpp front/verify.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)

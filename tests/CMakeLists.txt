@@ -30,13 +30,14 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 
 # tests/solver/ mirrors solver/: one folder per stage.
 add_executable(solver_tests
-  solver/core/random_test.cpp solver/core/structure_test.cpp
-  solver/front/pareto_test.cpp solver/front/result_test.cpp
+  solver/support/random_test.cpp solver/support/thread_pool_test.cpp
+  solver/pareto/pareto_test.cpp
+  solver/structure/structure_space_test.cpp
+  solver/front/front_file_test.cpp
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
   solver/parallel/process_pool_test.cpp
-  solver/core/thread_pool_test.cpp
   solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
   solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp
   solver/search/search_test.cpp)

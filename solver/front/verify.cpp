@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "model/kinematics.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 
 namespace rdopt::solver {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
 
 namespace rdopt::solver {
 

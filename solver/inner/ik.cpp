@@ -8,6 +8,7 @@
 
 #include "model/kinematics.hpp"
 #include "solver/inner/ik_ceres.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

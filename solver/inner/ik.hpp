@@ -28,11 +28,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "model/chain.hpp"
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
-#include "solver/core/random.hpp"
+#include "solver/types/result.hpp"
+#include "solver/support/random.hpp"
 
 namespace rdopt::solver {
 

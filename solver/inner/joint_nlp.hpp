@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "model/chain.hpp"
 #include "model/target.hpp"
 

@@ -29,8 +29,8 @@
 
 #include "problems/problem.hpp"
 #include "solver/inner/ik.hpp"
-#include "solver/front/result.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/types/result.hpp"
+#include "solver/structure/structure_space.hpp"
 #include "solver/inner/warm_start.hpp"
 
 namespace rdopt::solver {

@@ -1,7 +1,7 @@
 // Internal to the structure solve (structure_solve.hpp): the solver of one
-// structure's front and its building blocks. structure_solver.cpp holds the
+// structure's front and its building blocks. structure_steps.cpp holds the
 // blocks (per-pose refinement, batched least squares with reweighting, the
-// exact-reach solve, initial states, branch switching); structure_solve.cpp
+// exact-reach solve, initial states, branch switching); structure_sweeps.cpp
 // the sweeps made of them.
 #pragma once
 
@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "problems/problem.hpp"
-#include "solver/core/random.hpp"
-#include "solver/core/thread_pool.hpp"
+#include "solver/support/random.hpp"
+#include "solver/support/thread_pool.hpp"
 #include "solver/inner/joint_nlp.hpp"
 #include "solver/inner/structure_solve.hpp"
 
@@ -27,7 +27,7 @@ class StructureSolver {
  public:
   StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o);
 
-  /// The sweeps (structure_solve.cpp).
+  /// The sweeps (structure_sweeps.cpp).
   StructureFront run(const std::vector<Solution>& warm);
   StructureFront run_points(const std::vector<double>& length_sums, const std::vector<Solution>& warm);
   StructureFront run_at(double length_sum, const std::vector<Solution>& warm);
@@ -63,13 +63,13 @@ class StructureSolver {
     kReachRounds = 11,      ///< the bisections' solves
   };
 
-  // The sweeps' parts (structure_solve.cpp).
+  // The sweeps' parts (structure_sweeps.cpp).
   State top(const std::vector<Solution>& warm);
   void add_adaptive_points(std::vector<State> points);
   State bisect_reach_end(const std::vector<State>& points, State end);
   StructureFront run_rigid();
 
-  // The building blocks (structure_solver.cpp).
+  // The building blocks (structure_steps.cpp).
   bool sparse() const {
     return o_.nlp == NlpPath::kSparse ||
            (o_.nlp == NlpPath::kAuto && static_cast<int>(targets_.size()) >= o_.sparse_from_targets);

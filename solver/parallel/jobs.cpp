@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "solver/parallel/byte_codec.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "problems/problem.hpp"
 #include "solver/inner/structure_solve.hpp"
 

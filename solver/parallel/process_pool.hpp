@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "solver/parallel/worker_pool.hpp"
 
 namespace rdopt::solver {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 
 namespace rdopt::solver {
 

@@ -7,9 +7,10 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "solver/core/thread_pool.hpp"
+#include "solver/support/thread_pool.hpp"
 #include "solver/parallel/byte_codec.hpp"
 #include "solver/parallel/jobs.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

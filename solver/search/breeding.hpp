@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "model/chain.hpp"
-#include "solver/core/random.hpp"
-#include "solver/core/structure.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/support/random.hpp"
+#include "solver/structure/structure_space.hpp"
+#include "solver/pareto/pareto.hpp"
 #include "solver/search/known_structures.hpp"
 
 namespace rdopt::solver {

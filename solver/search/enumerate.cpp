@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 #include "solver/parallel/job_runner.hpp"
 #include "solver/parallel/jobs.hpp"
 #include "solver/search/known_structures.hpp"

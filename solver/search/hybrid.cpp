@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/core/random.hpp"
-#include "solver/front/pareto.hpp"
+#include "solver/support/random.hpp"
+#include "solver/pareto/pareto.hpp"
 #include "solver/parallel/job_runner.hpp"
 #include "solver/parallel/jobs.hpp"
 #include "solver/search/breeding.hpp"

@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "solver/core/structure.hpp"
-#include "solver/front/pareto.hpp"
-#include "solver/front/result.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/structure/structure_space.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/result.hpp"
+#include "solver/types/search_result.hpp"
 #include "solver/inner/structure_solve.hpp"
 
 namespace rdopt::solver {

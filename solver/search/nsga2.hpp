@@ -23,8 +23,8 @@
 #include <optional>
 #include <vector>
 
-#include "solver/front/pareto.hpp"
-#include "solver/core/random.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/support/random.hpp"
 
 namespace rdopt::solver {
 

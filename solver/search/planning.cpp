@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 
 namespace rdopt::solver {
 

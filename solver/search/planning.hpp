@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "problems/problem.hpp"
-#include "solver/core/structure.hpp"
-#include "solver/front/pareto.hpp"
-#include "solver/front/result.hpp"
+#include "solver/structure/structure_space.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/result.hpp"
 #include "solver/parallel/jobs.hpp"
 #include "solver/search/known_structures.hpp"
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <set>
 
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 #include "solver/parallel/jobs.hpp"
 #include "solver/search/known_structures.hpp"
 

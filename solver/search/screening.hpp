@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "problems/problem.hpp"
-#include "solver/core/structure.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/structure/structure_space.hpp"
+#include "solver/types/search_result.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/parallel/job_runner.hpp"
 #include "solver/parallel/jobs.hpp"

@@ -17,7 +17,9 @@
 #include "cli_fixture.hpp"
 #include "fixtures/problems.hpp"
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
+#include "solver/inner/evaluate.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace {
 

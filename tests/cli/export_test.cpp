@@ -14,8 +14,10 @@
 #include "model/kinematics.hpp"
 #include "problems/catalog_file.hpp"
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
-#include "solver/front/search_result.hpp"
+#include "solver/types/result.hpp"
+#include "solver/types/search_result.hpp"
+#include "solver/front/front_file.hpp"
+#include "solver/front/representatives.hpp"
 
 namespace rdopt::testing::cli {
 namespace {

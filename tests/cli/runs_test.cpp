@@ -16,7 +16,7 @@
 #include "cli_fixture.hpp"
 #include "fixtures/problems.hpp"
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
 
 namespace {
 

@@ -14,15 +14,18 @@ set(RDOPT_FUZZ_FLAGS -fsanitize=fuzzer)
 add_executable(fuzz_problem problem_fuzz.cpp)
 target_link_libraries(fuzz_problem PRIVATE rdopt::problems)
 
-add_executable(fuzz_result result_fuzz.cpp ${PROJECT_SOURCE_DIR}/solver/front/result.cpp
-               ${PROJECT_SOURCE_DIR}/solver/front/verify.cpp ${PROJECT_SOURCE_DIR}/solver/front/pareto.cpp)
+add_executable(fuzz_result result_fuzz.cpp ${PROJECT_SOURCE_DIR}/solver/front/front_file.cpp
+               ${PROJECT_SOURCE_DIR}/solver/front/verify.cpp ${PROJECT_SOURCE_DIR}/solver/inner/evaluate.cpp
+               ${PROJECT_SOURCE_DIR}/solver/pareto/pareto.cpp)
 target_link_libraries(fuzz_result PRIVATE rdopt::problems nlohmann_json::nlohmann_json)
 target_compile_definitions(fuzz_result PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(fuzz_store store_fuzz.cpp ${PROJECT_SOURCE_DIR}/solver/parallel/byte_codec.cpp
                ${PROJECT_SOURCE_DIR}/cli/run_store.cpp ${PROJECT_SOURCE_DIR}/cli/common.cpp
-               ${PROJECT_SOURCE_DIR}/solver/front/result.cpp ${PROJECT_SOURCE_DIR}/solver/front/pareto.cpp)
-target_link_libraries(fuzz_store PRIVATE rdopt::problems nlohmann_json::nlohmann_json PkgConfig::FUZZ_SQLITE3)
+               ${PROJECT_SOURCE_DIR}/solver/front/front_file.cpp ${PROJECT_SOURCE_DIR}/solver/inner/evaluate.cpp
+               ${PROJECT_SOURCE_DIR}/solver/pareto/pareto.cpp)
+find_package(ZLIB REQUIRED)
+target_link_libraries(fuzz_store PRIVATE rdopt::problems nlohmann_json::nlohmann_json PkgConfig::FUZZ_SQLITE3 ZLIB::ZLIB)
 
 foreach(t fuzz_problem fuzz_result fuzz_store)
   target_link_options(${t} PRIVATE ${RDOPT_FUZZ_FLAGS})

@@ -6,8 +6,9 @@
 #include <string_view>
 
 #include "problems/problem.hpp"
-#include "solver/front/result.hpp"
+#include "solver/types/result.hpp"
 #include "solver/front/verify.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace {
 const rdopt::problems::Problem& arm() {

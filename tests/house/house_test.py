@@ -2,7 +2,9 @@
 """The house rules that code review would otherwise have to check by eye:
 
 - dependencies point one way: model <- problems <- solver <- cli, and inside
-  solver/ the stages core <- front <- inner <- parallel <- search;
+  solver/ the stages in pipeline order, support <- pareto <- types <-
+  structure <- inner <- parallel <- search <- front, and every folder of
+  solver/ is one of them;
 - no function in model/, problems/ or solver/ over 80 lines, no C++ or Python
   source file anywhere over 500 lines;
 - the library reads no environment variables (configuration flows from the
@@ -18,7 +20,7 @@ import sys
 ROOT = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
 LIBRARY = ["model", "problems", "solver"]
 LAYERS = ["model", "problems", "solver", "cli"]  # python/ sits beside cli/
-STAGES = ["core", "front", "inner", "parallel", "search"]
+STAGES = ["support", "pareto", "types", "structure", "inner", "parallel", "search", "front"]
 MAX_FUNCTION_LINES = 80
 MAX_FILE_LINES = 500
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
@@ -114,6 +116,9 @@ def main():
                 mine, theirs = r.split(os.sep)[1], inc.split("/")[1]
                 if mine in STAGES and theirs in STAGES and STAGES.index(theirs) > STAGES.index(mine):
                     problems.append(f"{r}: includes {inc} (solver's stages are {' <- '.join(STAGES)})")
+    for entry in sorted(os.listdir(os.path.join(ROOT, "solver"))):
+        if os.path.isdir(os.path.join(ROOT, "solver", entry)) and entry not in STAGES:
+            problems.append(f"solver/{entry}/: not a stage (solver's stages are {' <- '.join(STAGES)})")
     # Sizes.
     for path in sources(LIBRARY):
         for start, n in functions(path):

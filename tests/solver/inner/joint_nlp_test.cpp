@@ -7,7 +7,7 @@
 
 #include "fixtures/problems.hpp"
 #include "model/kinematics.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 #include "solver/inner/ik.hpp"
 
 namespace rdopt::solver {

@@ -10,7 +10,7 @@
 #include "fixtures/paper_space.hpp"
 #include "fixtures/problems.hpp"
 #include "model/kinematics.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 #include "solver/inner/joint_tnlp.hpp"
 
 namespace rdopt::solver {

@@ -9,6 +9,7 @@
 #include "fixtures/designs.hpp"
 #include "fixtures/problems.hpp"
 #include "model/kinematics.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "fixtures/problems.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -6,10 +6,11 @@
 #include <map>
 
 #include "fixtures/problems.hpp"
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "fixtures/stores.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::solver {
 namespace {

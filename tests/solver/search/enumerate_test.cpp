@@ -8,10 +8,10 @@
 #include <set>
 #include <string>
 
-#include "solver/front/search_result.hpp"
+#include "solver/types/search_result.hpp"
 #include "solver/parallel/jobs.hpp"
 #include "solver/parallel/process_pool.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
 

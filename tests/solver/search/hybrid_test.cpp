@@ -11,9 +11,10 @@
 
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
-#include "solver/core/clock.hpp"
+#include "solver/support/clock.hpp"
 #include "solver/front/verify.hpp"
 #include "solver/inner/ik.hpp"
+#include "solver/front/front_file.hpp"
 
 namespace rdopt::solver {
 namespace {

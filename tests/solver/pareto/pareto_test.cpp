@@ -1,4 +1,4 @@
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "model/design.hpp"
-#include "solver/front/pareto.hpp"
-#include "solver/front/result.hpp"
+#include "problems/problem.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/result.hpp"
 
 namespace rdopt::solver {
 
@@ -20,15 +21,6 @@ Point2 task_tolerance(const problems::Problem& problem, double ik_tolerance);
 /// A result's header for `problem`: its name, file and content hash, the
 /// catalog, the reference point, `method` and `seed` (no designs yet).
 RunResult run_result_of(const problems::Problem& problem, const std::string& method, std::uint64_t seed);
-
-/// The representative designs of a front, as the paper picks them: one per
-/// family (DOF count, has a prismatic joint), the one with the best E_task,
-/// among the designs inside the reference box. Indices into run.designs,
-/// ordered by E_design descending (label (A) first).
-std::vector<std::size_t> representatives(const RunResult& run);
-
-/// "A", "B", ..., "Z", "AA", ...
-std::string representative_label(std::size_t k);
 
 struct TrialRecord {
   long long number = 0;

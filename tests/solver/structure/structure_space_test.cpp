@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "model/design.hpp"
 #include "model/kinematics.hpp"
 #include "problems/catalog_file.hpp"
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 #include "fixtures/catalogs.hpp"
 
 namespace rdopt::solver {

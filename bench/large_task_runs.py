@@ -9,7 +9,7 @@ file's `reference_front:`), and for the median run its work, its front and
 the sizes of its files. Finished runs are read, not run again; --no-run
 reads only.
 
-  /usr/bin/python3 bench/large_tasks.py --rdopt build/cli/rdopt --plan 60:1,2,3 600:1
+  /usr/bin/python3 bench/large_task_runs.py --rdopt build/cli/rdopt --plan 60:1,2,3 600:1
 """
 import argparse
 import os

@@ -1,4 +1,4 @@
-#include "solver/core/random.hpp"
+#include "solver/support/random.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
-// Results in docs/spec.md's layout: every design with its lengths, the joint vector
+// A front's files in docs/spec.md's layout (front.json and, for a large
+// front, front.targets.f64): every design with its lengths, the joint vector
 // used at every target and the errors, so anyone can recompute them by FK.
 #pragma once
 
@@ -13,43 +14,9 @@
 
 #include "model/design.hpp"
 #include "problems/problem.hpp"
+#include "solver/types/result.hpp"
 
 namespace rdopt::solver {
-
-struct TargetResult {
-  Eigen::VectorXd q;      ///< joint vector used at the target (module order, O gives two)
-  double error = 0;       ///< ||e||
-  double position_error = 0;  ///< ||dp||, m
-  double angle_error = 0;     ///< rad
-};
-
-struct DesignResult {
-  model::Design design;
-  std::vector<TargetResult> targets;
-  double e_task = 0;    ///< sum of the target errors
-  double e_design = 0;  ///< joint and length costs (the paper's: E_joint + E_length)
-  bool pareto = true;
-};
-
-struct RunResult {
-  model::CatalogPtr catalog;  ///< the problem's: its names of the module types
-  std::string problem;
-  std::string problem_file;  ///< where the problem was read from (optional)
-  std::string problem_hash;  ///< the problem's content hash (problems::Problem::content_hash; optional)
-  std::string method;
-  std::string made_by;  ///< the program that wrote it, e.g. "rdopt 0.1.0 (commit 6126686)" (optional)
-  std::uint64_t seed = 0;
-  double wall_time_s = 0;
-  long long evaluations = 0;
-  double hypervolume = 0;
-  std::array<double, 2> reference_point = {6.0, 8.0};
-  std::vector<DesignResult> designs;
-};
-
-/// Rebuilds a DesignResult's errors, e_task and e_design by FK from its
-/// design and joint vectors (the verifier's route, and every search's).
-DesignResult recompute(const problems::Problem& problem, const model::Design& design,
-                       const std::vector<Eigen::VectorXd>& q);
 
 /// A large front's per-target values, beside its JSON: for every design in
 /// order, for every target, [error, q_1 .. q_J] (J its joint variables) as

@@ -1,4 +1,4 @@
-#include "solver/core/structure.hpp"
+#include "solver/structure/structure_space.hpp"
 
 #include <algorithm>
 #include <climits>

@@ -1,4 +1,4 @@
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -5,9 +5,10 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "solver/front/pareto.hpp"
+#include "solver/pareto/pareto.hpp"
 #include "solver/inner/ik.hpp"
 #include "solver/inner/joint_sparse.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

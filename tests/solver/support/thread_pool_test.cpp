@@ -1,4 +1,4 @@
-#include "solver/core/thread_pool.hpp"
+#include "solver/support/thread_pool.hpp"
 
 #include <gtest/gtest.h>
 
