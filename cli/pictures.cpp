@@ -76,15 +76,18 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   s.text(left + pw / 2, H - 14, "E_task (sum of pose errors)", 14, "#111", "middle");
   s.text(20, top + ph / 2, "E_design (DOF + total length)", 14, "#111", "middle",
          "transform=\"rotate(-90 20 " + Svg::num(top + ph / 2) + ")\"");
-  // Every evaluated point, faint, thinned evenly to max_points.
+  // Every evaluated point, faint, thinned evenly to max_points, in the key's
+  // 50 shades from first to last (a path of dots per shade, in order).
   const std::size_t n = trials.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + max_points - 1) / std::max<std::size_t>(1, max_points));
+  constexpr int kShades = 50;
+  std::vector<std::vector<std::pair<double, double>>> shade(kShades);
   for (std::size_t i = 0; i < n; i += stride) {
     const auto& t = trials[i];
     if (t.e_task > xmax || t.e_design > ymax || t.e_design < ymin) continue;
-    s.circle(X(t.e_task), Y(t.e_design), 1.6, blues(0.15 + 0.85 * static_cast<double>(i) / std::max<std::size_t>(1, n - 1)),
-             "none", 0, "fill-opacity=\"0.55\"");
+    shade[static_cast<std::size_t>(i * kShades / n)].emplace_back(X(t.e_task), Y(t.e_design));
   }
+  for (int k = 0; k < kShades; ++k) s.dots(shade[k], 1.6, blues(0.15 + 0.85 * k / (kShades - 1.0)), "stroke-opacity=\"0.55\"");
   // The front: red points joined by its staircase.
   std::vector<const solver::DesignResult*> fr;
   for (const auto& d : front.designs) {
@@ -97,7 +100,9 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
     stair += Svg::num(X(fr[i]->e_task)) + "," + Svg::num(Y(fr[i]->e_design)) + " ";
   }
   if (!stair.empty()) s.polyline(stair, "#d62728", 1.0, "stroke-opacity=\"0.7\"");
-  for (const auto* d : fr) s.circle(X(d->e_task), Y(d->e_design), 2.6, "#d62728");
+  std::vector<std::pair<double, double>> front_dots;
+  for (const auto* d : fr) front_dots.emplace_back(X(d->e_task), Y(d->e_design));
+  s.dots(front_dots, 2.6, "#d62728");
   // Representatives: a ring on the plot and a label box on the right.
   const double bx = left + pw + 24, bw = W - bx - 10;
   const double bh = std::min(58.0, (ph - 10) / std::max<std::size_t>(1, reps.size()));
@@ -117,7 +122,7 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   if (n > 0) {
     const double ky = top + 20, kx = left + pw - 318;
     s.rect(kx - 44, ky - 16, 360, 22, "white", "#ccc", 1, "fill-opacity=\"0.9\"");
-    for (int i = 0; i < 50; ++i) s.rect(kx + i * 3, ky - 10, 3, 8, blues(0.15 + 0.85 * i / 49.0));
+    for (int i = 0; i < kShades; ++i) s.rect(kx + i * 3, ky - 10, 3, 8, blues(0.15 + 0.85 * i / (kShades - 1.0)));
     s.text(kx - 6, ky - 2, "first", 11, "#444", "end");
     s.text(kx + 156, ky - 2, "last evaluated", 11, "#444");
     s.circle(kx + 250, ky - 6, 3, "#d62728");

@@ -67,12 +67,29 @@ std::string target_errors(const solver::DesignResult& d) {
   return "median " + fixed(median, 3) + ", largest " + fixed(largest, 3) + " of " + std::to_string(e.size());
 }
 
+
 }  // namespace
 
 const std::map<std::string, UrdfFiles>& urdf_files_names() {
   static const std::map<std::string, UrdfFiles> names = {
       {"all", UrdfFiles::kAll}, {"representatives", UrdfFiles::kRepresentatives}, {"none", UrdfFiles::kNone}};
   return names;
+}
+
+std::vector<std::size_t> table_rows(const std::vector<std::size_t>& inside, const std::vector<int>& rep_of) {
+  if (inside.size() <= kTableRows) return inside;
+  std::set<std::size_t> pick;
+  std::vector<std::size_t> others;
+  for (std::size_t i : inside) {
+    if (rep_of[i] >= 0) {
+      pick.insert(i);
+    } else {
+      others.push_back(i);
+    }
+  }
+  const std::size_t room = kTableRows > pick.size() ? kTableRows - pick.size() : 0;
+  for (std::size_t k = 0; k < room; ++k) pick.insert(others[k * others.size() / room]);
+  return {pick.begin(), pick.end()};
 }
 
 void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
@@ -103,20 +120,25 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
   std::vector<int> rep_of(front.designs.size(), -1);
   for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
   std::set<std::string> urdfs;  // the files written now
-  std::string rows;
-  std::size_t inside = 0;
+  std::vector<std::size_t> inside_box;
   for (std::size_t i = 0; i < front.designs.size(); ++i) {
     const auto& d = front.designs[i];
     if (!(d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1])) continue;
-    ++inside;
-    const bool urdf = info.urdf == UrdfFiles::kAll || (info.urdf == UrdfFiles::kRepresentatives && rep_of[i] >= 0);
-    if (urdf) {
+    inside_box.push_back(i);
+    if (info.urdf == UrdfFiles::kAll || (info.urdf == UrdfFiles::kRepresentatives && rep_of[i] >= 0)) {
       model::ExportOptions uo;
       uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
       write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo),
                         Durability::kUnsynced);
       urdfs.insert(urdf_name(i));
     }
+  }
+  const std::size_t inside = inside_box.size();
+  const std::vector<std::size_t> listed = table_rows(inside_box, rep_of);
+  std::string rows;
+  for (std::size_t i : listed) {
+    const auto& d = front.designs[i];
+    const bool urdf = urdfs.count(urdf_name(i)) > 0;
     std::string lengths, errors;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     errors = target_errors(d);
@@ -196,7 +218,12 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
       "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
       "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
       "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" + pics +
-      "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">Click a column to sort, a row to "
+      "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">" +
+      (listed.size() < inside ? "The " + std::to_string(listed.size()) + " of these " + std::to_string(inside) +
+                                    " designs listed here are the representatives and evenly spaced others (all "
+                                    "are in the plot above and in front.json). "
+                              : std::string()) +
+      "Click a column to sort, a row to "
       "explore its design. Lengths in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
       "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
       "<th>E_design</th><th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "problems/problem.hpp"
 #include "solver/types/result.hpp"
@@ -39,6 +40,13 @@ struct ReportInfo {
 /// designs/<label>.svg for the representatives, urdf/dNNNN.urdf for the
 /// Pareto designs inside the reference box that info.urdf names (removing
 /// other URDFs an earlier report left there), and report.html, into `dir`.
+/// The designs report.html's table lists (indices into the front, ascending):
+/// every one of `inside` (those inside the reference box), or of more than
+/// kTableRows (a row is some 350 bytes) the representatives (rep_of[i] >= 0)
+/// and evenly spaced others, kTableRows in all.
+constexpr std::size_t kTableRows = 2000;
+std::vector<std::size_t> table_rows(const std::vector<std::size_t>& inside, const std::vector<int>& rep_of);
+
 void write_report(const std::filesystem::path& dir, const problems::Problem& problem, const solver::RunResult& front,
                   const std::vector<solver::TrialRecord>& trials, const ReportInfo& info);
 

@@ -102,7 +102,8 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
   const std::vector<std::size_t> carried = carried_targets(problem.targets.size());
   std::size_t joint_values = 0, error_values = 0;
   for (const auto& d : front.designs) {
-    for (std::size_t t : carried) joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) : 0;
+    // A target's entry costs about one value more than its joints ("[]," of a 0-DOF design).
+    for (std::size_t t : carried) joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) + 1 : 0;
     error_values += carried.size();
   }
   const bool all_q = joint_values <= options.max_joint_values;

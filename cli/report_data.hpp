@@ -13,8 +13,9 @@
 namespace rdopt::cli {
 
 struct ReportDataOptions {
-  /// Most joint values the page carries; past it, only the representatives'
-  /// joint vectors are in (the page says so; rdopt export gives any design's).
+  /// Most joint values the page carries (a target's entry counts one more);
+  /// past it, only the representatives' joint vectors are in (the page says
+  /// so; rdopt export gives any design's).
   /// With the errors' budget, a report of a large target set stays under
   /// ~10 MB (a value is ~9 characters).
   std::size_t max_joint_values = 600000;

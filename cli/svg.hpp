@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rdopt::cli {
 
@@ -20,6 +22,11 @@ class Svg {
   void text(double x, double y, const std::string& s, double size, const std::string& fill = "#222",
             const std::string& anchor = "start", const std::string& extra = "");
   void polyline(const std::string& points, const std::string& stroke, double width, const std::string& extra = "");
+  /// Dots of radius r at `centres` (x, y), all in one path of zero-length
+  /// round-capped strokes: some 15 bytes a dot where a circle takes 110 (a
+  /// front plot draws tens of thousands).
+  void dots(const std::vector<std::pair<double, double>>& centres, double r, const std::string& colour,
+            const std::string& extra = "");
   void raw(const std::string& s) { body_ += s; }
 
   static std::string escape(const std::string& s);
