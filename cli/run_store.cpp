@@ -197,8 +197,11 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
   if (!fs::is_regular_file(path)) return std::nullopt;
   sqlite3* db = nullptr;
   std::optional<std::map<std::string, std::string>> out;
-  std::string bad;  // the first row that fails its checksum
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+  std::string bad;         // the first row that fails its checksum
+  std::string unreadable;  // what SQLite says of a file it cannot read
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    unreadable = db ? sqlite3_errmsg(db) : "out of memory";
+  } else {
     // A store from before checksums (version 2) has no fnv1a column: its rows are read as they are, for show.
     const bool summed = single_int(db, "PRAGMA user_version") >= 2;
     sqlite3_stmt* st = nullptr;
@@ -213,10 +216,12 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
       }
       if (rc != SQLITE_DONE) out.reset();
     }
+    if (!out) unreadable = sqlite3_errmsg(db);
     sqlite3_finalize(st);
   }
   sqlite3_close(db);
   if (!bad.empty()) throw StoreDamaged(path.string() + " is damaged: its setting '" + bad + "' fails its checksum");
+  if (!unreadable.empty()) throw StoreDamaged(path.string() + " is damaged: SQLite cannot read its settings (" + unreadable + ")");
   return out;
 }
 

@@ -47,8 +47,8 @@ class RunStore {
   /// The one-line refusal for a folder a live run (process PID) holds.
   static UserError in_use(const std::filesystem::path& dir, const std::string& pid);
   /// The meta rows of DIR/run.sqlite, opened read-only (nothing is created or
-  /// changed); nullopt if it cannot be read. Throws StoreDamaged if a row
-  /// fails its checksum.
+  /// changed); nullopt if there is no such file. Throws StoreDamaged if a row
+  /// fails its checksum or SQLite cannot read them.
   static std::optional<std::map<std::string, std::string>> read_meta(const std::filesystem::path& dir);
   /// Runs SQLite's quick_check on the store; throws StoreDamaged with its
   /// first finding.

@@ -30,7 +30,7 @@ gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 
 # tests/solver/ mirrors solver/: one folder per stage.
 add_executable(solver_tests
-  solver/support/random_test.cpp solver/support/thread_pool_test.cpp
+  solver/support/clock_test.cpp solver/support/random_test.cpp solver/support/thread_pool_test.cpp
   solver/pareto/pareto_test.cpp
   solver/structure/structure_space_test.cpp
   solver/front/front_file_test.cpp

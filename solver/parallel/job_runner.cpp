@@ -46,6 +46,7 @@ JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std:
     } else if (auto stored = store_ != nullptr ? store_->find(key) : std::nullopt) {
       replies[i] = std::move(*stored);
       ++from_store_;
+      if (clock_ != nullptr) clock_->replayed();
     } else {
       todo.push_back(jobs[i]);
       keys.push_back(std::move(key));
@@ -53,6 +54,7 @@ JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std:
     }
   }
   const std::size_t required = todo.size();
+  if (clock_ != nullptr && required > 0) clock_->computing();
   for (const std::string& job : spares) {
     std::string key = job_key(job);
     if (std::find(keys.begin(), keys.end(), key) != keys.end() || (store_ != nullptr && store_->find(key))) continue;

@@ -53,6 +53,9 @@ class JobRunner {
   Batch run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at);
   /// Replies taken from the store so far.
   long long from_store() const { return from_store_; }
+  /// The run's clock, told of every reply taken from the store and of the
+  /// first job computed (it does not count the replay); nullptr: none.
+  void set_clock(SessionClock* clock) { clock_ = clock; }
   /// Spares run so far, and those of them a later batch used.
   long long spares_run() const { return spares_run_; }
   long long spares_used() const { return spares_used_; }
@@ -64,6 +67,7 @@ class JobRunner {
   std::unique_ptr<ProcessPool> own_;  // when no pool was given
   WorkerPool* pool_;
   EvaluationStore* store_;
+  SessionClock* clock_ = nullptr;
   long long from_store_ = 0;
   long long spares_run_ = 0;
   long long spares_used_ = 0;

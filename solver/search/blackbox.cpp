@@ -139,13 +139,13 @@ class BlackBoxSearch {
     return o;
   }
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-  double elapsed() const { return o_.elapsed_offset_s + seconds_since(start_); }
+  double elapsed() const { return clock_.elapsed(); }
 
   // When the time budget ends, by the steady clock (none without one).
   std::optional<Clock::time_point> budget_end() const {
     if (!o_.budget.seconds) return std::nullopt;
-    return start_ + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(*o_.budget.seconds - o_.elapsed_offset_s));
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(*o_.budget.seconds - elapsed()));
   }
 
   bool out_of_budget() const {
@@ -182,9 +182,11 @@ class BlackBoxSearch {
         continue;
       }
       g.results[k] = decode_design_result(*stored, problem_, decode_genome(problem_, g.genomes[i]));
+      clock_.replayed();
       g.done_at[k] = elapsed();
       ++out_.from_store;
     }
+    if (!g.computed.empty()) clock_.computing();
     // Under a time budget no trial starts past its end (a generation of a
     // large target set takes seconds); the generation is then cut short.
     std::vector<char> done(g.computed.size(), 0);
@@ -325,7 +327,7 @@ class BlackBoxSearch {
   std::unordered_map<std::string, Point2> cache_;  // objectives per genome seen
   SearchResult out_;
   long long trials_ = 0;
-  const Clock::time_point start_ = Clock::now();
+  SessionClock clock_{o_.elapsed_offset_s};
 };
 
 }  // namespace

@@ -48,9 +48,10 @@ struct GenerationPlan {
 /// spent) and structures solved.
 class RunBudget {
  public:
-  RunBudget(const Budget& budget, double offset_s) : budget_(budget), offset_s_(offset_s) {}
+  RunBudget(const Budget& budget, double offset_s) : budget_(budget), clock_(offset_s) {}
 
-  double elapsed() const { return offset_s_ + seconds_since(start_); }
+  double elapsed() const { return clock_.elapsed(); }
+  SessionClock& clock() { return clock_; }
   bool timed() const { return budget_.seconds.has_value(); }
   double seconds() const { return budget_.seconds.value_or(0.0); }
   long long structures() const { return budget_.count; }
@@ -87,8 +88,7 @@ class RunBudget {
 
  private:
   Budget budget_;
-  double offset_s_;
-  Clock::time_point start_ = Clock::now();
+  SessionClock clock_;
 };
 
 // The pre-screen's uniform length scales (times the farthest target's distance).
@@ -101,7 +101,11 @@ class HybridSearch {
         runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
         screening_(problem, screening_ik(problem, o_), o.seed),
-        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {}
+        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {
+    runner_.set_clock(&budget_.clock());
+  }
+  HybridSearch(const HybridSearch&) = delete;  // the runner holds its budget's clock
+  HybridSearch& operator=(const HybridSearch&) = delete;
 
   SearchResult run() {
     SearchResult out;

@@ -37,4 +37,38 @@ class Clock {
   static inline std::atomic<duration::rep> origin_{0};
 };
 
+/// A run's elapsed wall time over its sessions: what earlier sessions spent,
+/// plus this session's, except that a session which begins by replaying
+/// stored evaluations does not count the replay. A resumed or extended run
+/// replays its earlier work from the store before it computes anything new;
+/// that work was paid for by the earlier sessions, and charging it again
+/// cut timed runs short (a 600-s run extended by 2 s spent them replaying a
+/// fifth of its 5,623 stored solves, and ended with a third of its front).
+class SessionClock {
+ public:
+  explicit SessionClock(double offset_s = 0) : offset_s_(offset_s) {}
+
+  double elapsed() const { return offset_s_ + spent_s_ + (running_ ? seconds(Clock::now() - since_) : 0.0); }
+  /// An evaluation was taken from the store: until one is computed, the clock stands.
+  void replayed() {
+    if (computing_ || !running_) return;
+    spent_s_ += seconds(Clock::now() - since_);
+    running_ = false;
+  }
+  /// An evaluation is computed: the replay, if any, is over and the clock runs.
+  void computing() {
+    if (computing_) return;
+    computing_ = true;
+    if (!running_) since_ = Clock::now();
+    running_ = true;
+  }
+
+ private:
+  static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+  double offset_s_;
+  double spent_s_ = 0;
+  bool running_ = true, computing_ = false;
+  Clock::time_point since_ = Clock::now();
+};
+
 }  // namespace rdopt::solver

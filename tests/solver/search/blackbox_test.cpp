@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "fixtures/problems.hpp"
@@ -143,6 +144,25 @@ TEST(BlackBox, ATrialBudgetsFrontDoesNotDependOnTheClock) {
   for (std::size_t i = 0; i < normal.archive.size(); ++i) {
     EXPECT_EQ(normal.archive.entries()[i].point, fast.archive.entries()[i].point);
   }
+}
+
+// A timed run extended by a little replays every stored evaluation first,
+// however long the replay takes (the stored designs 0.6 s or more to read,
+// against an extension of 0.2 s).
+TEST(BlackBox, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
+  testing::MapStore store;
+  BlackBoxOptions o{.budget = {.seconds = 1.0}, .workers = 2, .seed = 4};
+  o.store = &store;
+  const SearchResult first = run_blackbox(arm(), o);
+  const auto stored = static_cast<long long>(store.rows.size());
+  ASSERT_GT(stored, 100);
+  testing::SlowStore slow(store, std::chrono::microseconds(std::max<long long>(300, 600000 / stored)));
+  o.store = &slow;
+  o.budget.seconds = first.wall_time_s + 0.2;
+  o.elapsed_offset_s = first.wall_time_s;
+  const SearchResult extended = run_blackbox(arm(), o);
+  EXPECT_EQ(extended.from_store, stored);
+  EXPECT_GE(extended.trials.size(), first.trials.size());
 }
 
 }  // namespace

@@ -165,5 +165,34 @@ TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
   }
 }
 
+// A timed run extended by a little replays its whole store first, however
+// long the replay takes: with the stored replies taking 0.6 s or more to
+// read, a 0.3-s extension still takes every one and keeps every
+// point of the run's front, up to the archive's ties (the clock stood while
+// it replayed).
+TEST(Hybrid, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  testing::MapStore store;
+  HybridOptions o{.budget = {.seconds = 2.0}, .workers = 2, .seed = 5};
+  o.store = &store;
+  const SearchResult first = run_hybrid(arm, o);
+  const auto stored = static_cast<long long>(store.rows.size());
+  ASSERT_GT(stored, 20);
+  // Each reply 3 ms or more to read, 0.6 s or more in all (against 0.3 s).
+  testing::SlowStore slow(store, std::chrono::microseconds(std::max<long long>(3000, 600000 / stored)));
+  o.store = &slow;
+  o.budget.seconds = first.wall_time_s + 0.3;
+  o.elapsed_offset_s = first.wall_time_s;
+  const SearchResult extended = run_hybrid(arm, o);
+  EXPECT_EQ(extended.from_store, stored);
+  const Point2 tol = extended.archive.tolerance();  // E_task values below the IK's precision are ties
+  for (const auto& e : first.archive.entries()) {
+    const bool kept = std::any_of(extended.archive.entries().begin(), extended.archive.entries().end(), [&](const auto& x) {
+      return ties(x.point, e.point, tol) || dominates(x.point, e.point, tol);
+    });
+    EXPECT_TRUE(kept) << e.point[0] << " " << e.point[1];
+  }
+}
+
 }  // namespace
 }  // namespace rdopt::solver
