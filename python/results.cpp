@@ -3,10 +3,16 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
 #include "model/format.hpp"
 #include "problems/problem.hpp"
+#include "problems/text_file.hpp"
 #include "python/bindings.hpp"
 #include "solver/front/front_file.hpp"
+#include "solver/inner/evaluate.hpp"
 
 namespace rdopt::python {
 
@@ -168,12 +174,65 @@ void bind_front(py::module_& m) {
       });
 }
 
+// A front file read back (a run folder's front.json, or any file in SPEC's
+// layout), with its per-target values file if it names one (from beside it),
+// for `problem`, the one it was solved on (its name and content hash checked).
+// Position and angle errors the file does not hold (a values file holds none)
+// are recomputed by FK.
+PyFront load_front(const std::string& path, const problems::Problem& problem) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file = fs::is_directory(path, ec) ? fs::path(path) / "front.json" : fs::path(path);
+  const auto read = [](const fs::path& f) {
+    try {
+      return problems::read_regular_file(f, problems::kMaxResultBytes);
+    } catch (const problems::FileError& e) {
+      throw py::value_error(e.what());
+    }
+  };
+  const std::string text = read(file);
+  PyFront out;
+  try {
+    const solver::ProblemReference named = solver::result_problem(text);
+    if (!named.name.empty() && named.name != problem.name) {
+      throw py::value_error(file.string() + ": a front of problem '" + named.name + "', not of '" + problem.name + "'");
+    }
+    if (!named.hash.empty() && named.hash != problem.content_hash) {
+      throw py::value_error(file.string() + ": solved on a problem of content hash " + named.hash + ", not " +
+                            problem.source + "'s " + problem.content_hash + " (give the problem it was solved on)");
+    }
+    out.run = solver::run_result_from_json(text, problem.catalog, [&](const std::string& name) {
+      return read(file.parent_path() / fs::path(name).filename());  // beside it, never elsewhere
+    });
+    for (solver::DesignResult& d : out.run.designs) {
+      const bool measured = std::none_of(d.targets.begin(), d.targets.end(), [](const solver::TargetResult& t) {
+        return std::isnan(t.position_error) || std::isnan(t.angle_error);
+      });
+      if (measured) continue;
+      std::vector<Eigen::VectorXd> q;
+      for (const solver::TargetResult& t : d.targets) q.push_back(t.q);
+      const solver::DesignResult fk = solver::recompute(problem, d.design, q);
+      for (std::size_t t = 0; t < d.targets.size(); ++t) {
+        d.targets[t].position_error = fk.targets[t].position_error;
+        d.targets[t].angle_error = fk.targets[t].angle_error;
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(file.string() + ": " + e.what());
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_results(py::module_& m) {
   bind_problem(m);
   bind_design_results(m);
   bind_front(m);
+  m.def("load_front", &load_front, py::arg("path"), py::arg("problem"),
+        "Reads a front back: a run folder (its front.json and, for a large front, front.targets.f64) or a front "
+        "file in docs/spec.md's layout, for `problem`, the Problem it was solved on (a problem of another name or "
+        "content hash raises ValueError, as does a malformed file). Returns a Front.");
 }
 
 }  // namespace rdopt::python

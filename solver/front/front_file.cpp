@@ -257,6 +257,10 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
       const std::vector<double> q = numbers(field(targets[t], "q", tw), tw + ".q");
       tr.q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
       tr.error = number(field(targets[t], "error", tw), tw + ".error");
+      // Optional (eval --json writes them, a hand-made file may not): NaN until recomputed by FK.
+      tr.position_error = tr.angle_error = std::numeric_limits<double>::quiet_NaN();
+      if (targets[t].contains("position_error")) tr.position_error = number(targets[t]["position_error"], tw + ".position_error");
+      if (targets[t].contains("angle_error")) tr.angle_error = number(targets[t]["angle_error"], tw + ".angle_error");
       d.targets.push_back(std::move(tr));
     }
     r.designs.push_back(std::move(d));

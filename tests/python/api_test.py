@@ -5,6 +5,7 @@ everything public, a progress callback that can stop the search, and Ctrl-C
 and hands back a front `rdopt verify` accepts. Run by ctest with PYTHONPATH
 at the module: api_test.py ROOT RDOPT."""
 import inspect
+import json
 import os
 import signal
 import subprocess
@@ -83,6 +84,57 @@ class Numpy(unittest.TestCase):
         self.assertFalse(front.interrupted or front.stopped_early)
         with self.assertRaises(IndexError):
             front[len(front)]
+
+
+def fnv1a_hex(data):
+    h = 0xCBF29CE484222325
+    for byte in data:
+        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return "%016x" % h
+
+
+class ReadBack(unittest.TestCase):
+    """rdopt.load_front on a CLI run's folder, and on the same front in the
+    large-front layout (written here from docs/spec.md: the per-target values
+    as float64 in front.targets.f64)."""
+
+    def test_load_front_reads_a_run_folder_and_a_targets_file(self):
+        p = rdopt.load_problem(ARM)
+        with tempfile.TemporaryDirectory() as d:
+            run = os.path.join(d, "run")
+            subprocess.run([RDOPT, "solve", "--problem", ARM, "--structures", "8", "--workers", "1", "--seed", "2",
+                            "--out", run], check=True, capture_output=True)
+            front = rdopt.load_front(run, p)
+            j = json.load(open(os.path.join(run, "front.json")))
+            self.assertEqual([(x["modules"], x["e_task"], x["e_design"]) for x in j["designs"]],
+                             [(r.modules, r.e_task, r.e_design) for r in front])
+            for x, r in zip(j["designs"], front):
+                np.testing.assert_array_equal(np.array([t["q"] for t in x["targets"]]).reshape(r.q.shape), r.q)
+            values = []
+            for x in j["designs"]:
+                x["targets_at"] = len(values)
+                for t in x.pop("targets"):
+                    values += [t["error"]] + t["q"]
+            blob = np.array(values, dtype="<f8").tobytes()
+            j["targets_file"] = {"name": "front.targets.f64", "bytes": len(blob), "fnv1a": fnv1a_hex(blob),
+                                 "target_count": p.num_targets}
+            big = os.path.join(d, "big")
+            os.mkdir(big)
+            json.dump(j, open(os.path.join(big, "front.json"), "w"))
+            open(os.path.join(big, "front.targets.f64"), "wb").write(blob)
+            again = rdopt.load_front(os.path.join(big, "front.json"), p)
+            self.assertEqual(len(again), len(front))
+            for a, b in zip(front, again):
+                np.testing.assert_array_equal(a.q, b.q)
+                np.testing.assert_array_equal(a.errors, b.errors)
+                for ta, tb in zip(a.targets, b.targets):  # recomputed by FK where the file holds none
+                    self.assertAlmostEqual(ta.position_error, tb.position_error, delta=1e-12)
+                    self.assertAlmostEqual(ta.angle_error, tb.angle_error, delta=1e-12)
+            with self.assertRaisesRegex(ValueError, "not of 'leg'"):
+                rdopt.load_front(run, rdopt.load_problem(os.path.join(ROOT, "problems", "leg.yaml")))
+            open(os.path.join(big, "front.targets.f64"), "wb").write(blob[:-1] + bytes([blob[-1] ^ 1]))
+            with self.assertRaisesRegex(ValueError, "hash differs"):
+                rdopt.load_front(big, p)
 
 
 class Docs(unittest.TestCase):
