@@ -33,13 +33,15 @@ add_executable(solver_tests
   solver/support/clock_test.cpp solver/support/random_test.cpp solver/support/thread_pool_test.cpp
   solver/pareto/pareto_test.cpp
   solver/structure/structure_space_test.cpp
-  solver/front/front_file_test.cpp
+  solver/front/front_file_test.cpp solver/front/verify_test.cpp
   solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_solve_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
   solver/parallel/process_pool_test.cpp
-  solver/search/blackbox_test.cpp solver/search/enumerate_test.cpp solver/search/hybrid_test.cpp
-  solver/search/nsga2_test.cpp solver/search/planning_test.cpp solver/search/screening_test.cpp
+  solver/search/blackbox_test.cpp solver/search/breeding_test.cpp solver/search/enumerate_test.cpp
+  solver/search/hybrid_test.cpp
+  solver/search/known_structures_test.cpp solver/search/nsga2_test.cpp solver/search/planning_test.cpp
+  solver/search/screening_test.cpp
   solver/search/search_test.cpp)
 target_link_libraries(solver_tests PRIVATE rdopt::solver GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

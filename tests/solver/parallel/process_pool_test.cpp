@@ -52,10 +52,23 @@ TEST(ProcessPool, ReturnsResultsInJobOrderFromSeveralProcesses) {
   EXPECT_EQ(ByteReader(pool.run({job_of(3)}).front()).f64(), 9.0);
 }
 
+// One worker runs the jobs in this process (the pid each reply carries is
+// ours), with the replies of forked workers, in job order.
 TEST(ProcessPool, OneWorkerRunsInProcessWithTheSameResults) {
-  ProcessPool inline_pool(1, square);
-  const auto r = inline_pool.run({job_of(5), job_of(6)});
-  EXPECT_EQ(ByteReader(r[1]).f64(), 36.0);
+  ProcessPool inline_pool(1, square), forked(2, square);
+  std::vector<std::string> jobs;
+  for (int i = 0; i < 12; ++i) jobs.push_back(job_of(0.5 * i));
+  const auto in_process = inline_pool.run(jobs), elsewhere = forked.run(jobs);
+  ASSERT_EQ(in_process.size(), jobs.size());
+  ASSERT_EQ(elsewhere.size(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    ByteReader a(in_process[i]), b(elsewhere[i]);
+    const double x = a.f64();
+    EXPECT_EQ(x, 0.25 * static_cast<double>(i * i));
+    EXPECT_EQ(x, b.f64());
+    EXPECT_EQ(a.i64(), ::getpid()) << i;
+    EXPECT_NE(b.i64(), ::getpid()) << i;
+  }
 }
 
 TEST(ProcessPool, PropagatesAWorkersException) {

@@ -1,0 +1,82 @@
+// The verifier against fronts with one planted fault each: every claim of a
+// front file it checks is caught by name, and an honest front passes.
+#include "solver/front/verify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include "fixtures/designs.hpp"
+#include "fixtures/problems.hpp"
+#include "solver/inner/evaluate.hpp"
+#include "solver/inner/ik.hpp"
+#include "solver/pareto/pareto.hpp"
+#include "solver/types/search_result.hpp"
+
+namespace rdopt::solver {
+namespace {
+
+const problems::Problem& arm() { return testing::shipped_problem("arm"); }
+
+// Two designs as a front of them would claim them: a jointed one at the
+// joint vectors IK finds, a rigid one (its q empty) cheaper and less accurate.
+RunResult honest_front() {
+  RunResult run = run_result_of(arm(), "hybrid", 1);
+  run.designs = {evaluate_design(arm(), testing::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}), {}),
+                 recompute(arm(), testing::make_design("F F F F F F", std::vector<double>(6, 0.05)),
+                           std::vector<Eigen::VectorXd>(arm().targets.size()))};
+  std::vector<Point2> points;
+  for (const DesignResult& d : run.designs) points.push_back({d.e_task, d.e_design});
+  run.hypervolume = hypervolume(points, arm().reference_point);
+  return run;
+}
+
+// `fault` planted in an honest front: the report names it with `expected`.
+void caught(const std::function<void(RunResult&)>& fault, const std::string& expected) {
+  RunResult run = honest_front();
+  fault(run);
+  const VerifyReport rep = verify(run, arm());
+  ASSERT_FALSE(rep.ok()) << expected;
+  bool named = false;
+  for (const std::string& p : rep.problems) named = named || p.find(expected) != std::string::npos;
+  EXPECT_TRUE(named) << "'" << expected << "' not in: " << rep.problems.front();
+}
+
+TEST(Verify, AnHonestFrontPasses) {
+  const RunResult run = honest_front();
+  // The two are a front: the jointed one more accurate, the rigid one cheaper.
+  ASSERT_LT(run.designs[0].e_task, run.designs[1].e_task);
+  ASSERT_GT(run.designs[0].e_design, run.designs[1].e_design);
+  const VerifyReport rep = verify(run, arm());
+  EXPECT_TRUE(rep.ok()) << rep.problems.front();
+  EXPECT_EQ(rep.designs, 2u);
+  EXPECT_EQ(rep.pareto_designs, 2u);
+  EXPECT_EQ(rep.max_error_difference, 0.0);
+}
+
+TEST(Verify, CatchesEveryPlantedFault) {
+  caught([](RunResult& r) { r.designs[0].targets[3].error += 1e-6; }, "target 4: error");
+  caught([](RunResult& r) { r.designs[0].e_task += 1e-6; }, "sum of errors by FK");
+  caught([](RunResult& r) { r.designs[1].e_design -= 0.01; }, "from the design");
+  caught([](RunResult& r) { r.designs[0].targets[0].q[1] = 9.0; }, "is outside");
+  caught([](RunResult& r) { r.designs[0].targets[2].q.resize(1); }, "joint values, the design has 5 joints");
+  caught([](RunResult& r) { r.designs[1].targets.pop_back(); }, "6 targets, the problem has 7");
+  caught([](RunResult& r) { r.designs.push_back(r.designs[0]); }, "the same design as designs[0]");
+  caught([](RunResult& r) { r.designs[1].design.lengths[0] = 5.0; }, "designs[1]");
+  caught([](RunResult& r) { r.hypervolume += 1e-6; }, "from the pareto designs");
+  caught([](RunResult& r) { r.reference_point = {6.0, 9.0}; }, "differs from the problem's");
+  // A pareto design that another one dominates: a copy of the rigid one
+  // (its lengths 1e-13 longer) claiming an E_task 1e-10 worse (within the
+  // tolerance of every other check).
+  caught(
+      [](RunResult& r) {
+        r.designs.push_back(r.designs[1]);
+        r.designs.back().design.lengths[0] += 1e-13;
+        r.designs.back().e_task += 1e-10;
+      },
+      "dominates pareto design");
+}
+
+}  // namespace
+}  // namespace rdopt::solver
