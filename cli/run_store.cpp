@@ -252,6 +252,19 @@ std::optional<std::string> RunStore::meta(const std::string& key) const {
   return v;
 }
 
+// Runs a bound statement of the caller's transaction and resets it; a failure
+// finalises it, rolls the transaction back and throws.
+void RunStore::step_or_roll_back(sqlite3_stmt* st) {
+  if (sqlite3_step(st) == SQLITE_DONE) {
+    sqlite3_reset(st);
+    return;
+  }
+  const std::string msg = sqlite3_errmsg(db_);
+  sqlite3_finalize(st);
+  exec("ROLLBACK");
+  throw UserError(path_.string() + ": " + msg);
+}
+
 // INSERT OR REPLACE of meta rows inside the caller's transaction; a failure
 // rolls it back.
 void RunStore::insert_meta(const std::map<std::string, std::string>& rows) {
@@ -261,13 +274,7 @@ void RunStore::insert_meta(const std::map<std::string, std::string>& rows) {
     sqlite3_bind_text(st, 1, k.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_text(st, 2, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
     sqlite3_bind_int64(st, 3, checksum(k, v));
-    if (sqlite3_step(st) != SQLITE_DONE) {
-      const std::string msg = sqlite3_errmsg(db_);
-      sqlite3_finalize(st);
-      exec("ROLLBACK");
-      throw UserError(path_.string() + ": " + msg);
-    }
-    sqlite3_reset(st);
+    step_or_roll_back(st);
   }
   sqlite3_finalize(st);
 }
@@ -342,13 +349,7 @@ void RunStore::store_evaluations(const std::vector<std::pair<std::string, std::s
     sqlite3_bind_blob(st, 2, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
     sqlite3_bind_int64(st, 3, static_cast<sqlite3_int64>(reply.size()));
     sqlite3_bind_int64(st, 4, checksum(k, reply));
-    if (sqlite3_step(st) != SQLITE_DONE) {
-      const std::string msg = sqlite3_errmsg(db_);
-      sqlite3_finalize(st);
-      exec("ROLLBACK");
-      throw UserError(path_.string() + ": " + msg);
-    }
-    sqlite3_reset(st);
+    step_or_roll_back(st);
   }
   sqlite3_finalize(st);
   insert_meta(meta);

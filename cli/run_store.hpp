@@ -20,6 +20,7 @@
 #include "solver/parallel/evaluation_store.hpp"
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace rdopt::cli {
 
@@ -79,6 +80,7 @@ class RunStore {
   void lock(const std::filesystem::path& dir);
   void release();
   void insert_meta(const std::map<std::string, std::string>& rows);
+  void step_or_roll_back(sqlite3_stmt* st);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
   int lock_fd_ = -1;
