@@ -146,16 +146,19 @@ TEST(BlackBox, ATrialBudgetsFrontDoesNotDependOnTheClock) {
   }
 }
 
-// A timed run extended by a little replays every stored evaluation first,
+// A run extended by a little time replays every stored evaluation first,
 // however long the replay takes (the stored designs 0.6 s or more to read,
 // against an extension of 0.2 s).
 TEST(BlackBox, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
   testing::MapStore store;
-  BlackBoxOptions o{.budget = {.seconds = 1.0}, .workers = 2, .seed = 4};
+  // The run a trial budget (its store the same on any machine, a sanitizer's
+  // too), the extension a time budget above its wall time.
+  BlackBoxOptions o{.budget = {.count = 400}, .workers = 2, .seed = 4};
   o.store = &store;
   const SearchResult first = run_blackbox(arm(), o);
   const auto stored = static_cast<long long>(store.rows.size());
   ASSERT_GT(stored, 100);
+  o.budget.count = 0;
   testing::SlowStore slow(store, std::chrono::microseconds(std::max<long long>(300, 600000 / stored)));
   o.store = &slow;
   o.budget.seconds = first.wall_time_s + 0.2;
