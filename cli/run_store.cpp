@@ -202,7 +202,7 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     unreadable = db ? sqlite3_errmsg(db) : "out of memory";
   } else {
-    // A store from before checksums (version 2) has no fnv1a column: its rows are read as they are, for show.
+    // A store from before checksums (before version 2) has no fnv1a column: its rows are read as they are, for show.
     const bool summed = single_int(db, "PRAGMA user_version") >= 2;
     sqlite3_stmt* st = nullptr;
     const char* sql = summed ? "SELECT key, value, fnv1a FROM meta" : "SELECT key, value FROM meta";

@@ -217,7 +217,6 @@ RunState resume_settings(SolveArgs& a) {
   a.workers = stored<int>(run, a.resume, "workers", [](const std::string& v) { return std::stoi(v); });
   a.starts = stored<int>(run, a.resume, "starts", [](const std::string& v) { return std::stoi(v); });
   a.ik_backend = stored<std::string>(run, a.resume, "ik_backend", text);
-  if (!run.meta.count("nlp")) run.meta["nlp"] = "ipopt";  // runs from before --nlp: Ipopt was the only path
   a.nlp = stored<std::string>(run, a.resume, "nlp", text);
   const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
   a.time = in_force.seconds.value_or(a.time);

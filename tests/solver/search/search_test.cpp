@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "fixtures/problems.hpp"
+#include "fixtures/stores.hpp"
 #include "solver/inner/joint_nlp.hpp"
 #include "solver/search/blackbox.hpp"
 #include "solver/search/enumerate.hpp"
@@ -104,6 +106,31 @@ TEST(RunSearch, IsTheSearchWithTheUsersSettings) {
   for (std::size_t i = 0; i < a.archive.size(); ++i) {
     EXPECT_EQ(a.archive.entries()[i].point, b.archive.entries()[i].point);
   }
+}
+
+// The hybrid branch: the user's settings reach the hybrid's options (its IK
+// starts capped at its own), and the store is the one given.
+TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  testing::MapStore store;
+  const SearchResult a = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4, .ik_starts = 2,
+                                          .nlp = NlpPath::kIpopt, .store = &store});
+  HybridOptions h{.budget = {.count = 12}, .seed = 4};
+  h.ik.max_starts = 2;
+  for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = NlpPath::kIpopt;
+  const SearchResult b = run_hybrid(arm, h);
+  EXPECT_FALSE(store.rows.empty());
+  const auto points = [](const SearchResult& r) {
+    std::vector<Point2> p;
+    for (const auto& e : r.archive.entries()) p.push_back(e.point);
+    return p;
+  };
+  EXPECT_EQ(points(a), points(b));
+  // More IK starts than the hybrid's own policy are its own.
+  const SearchResult many = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4, .ik_starts = 50});
+  const SearchResult own = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4});
+  EXPECT_EQ(points(many), points(own));
+  EXPECT_NE(points(a), points(own));  // 2 starts and Ipopt's path do change it: the settings arrived
 }
 
 }  // namespace
