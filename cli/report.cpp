@@ -67,7 +67,6 @@ std::string target_errors(const solver::DesignResult& d) {
   return "median " + fixed(median, 3) + ", largest " + fixed(largest, 3) + " of " + std::to_string(e.size());
 }
 
-
 }  // namespace
 
 const std::map<std::string, UrdfFiles>& urdf_files_names() {

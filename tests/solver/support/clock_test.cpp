@@ -27,11 +27,13 @@ TEST(SessionClock, StandsWhileReplayingAndRunsFromTheFirstComputation) {
   EXPECT_EQ(clock.elapsed(), at_replay);  // the replay is not counted
   clock.replayed();
   EXPECT_EQ(clock.elapsed(), at_replay);
+  const Clock::time_point resumed = Clock::now();
   clock.computing();
   wait_ms(30);
   const double live = clock.elapsed() - at_replay;
+  const double since = std::chrono::duration<double>(Clock::now() - resumed).count();
   EXPECT_GE(live, 0.029);
-  EXPECT_LT(live, 0.039 + 5.0);  // not the 40 ms of replay (a loaded machine may add to the 30)
+  EXPECT_LE(live, since);  // counted from computing(): the 40 ms of replay would put it 0.04 above
   // Once something was computed, a later stored reply does not stop it.
   clock.replayed();
   const double before = clock.elapsed();
