@@ -48,6 +48,23 @@ if(RDOPT_SANITIZE)
   add_link_options(-fsanitize=${RDOPT_SANITIZE})
 endif()
 
+# The include root of the build is the installed one: include/rdopt/<folder>
+# links to each library folder, so sources, tests and consumers alike write
+# #include "rdopt/model/kinematics.hpp" (generated headers: generated/rdopt/).
+foreach(dir model problems solver)
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/rdopt)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/include/rdopt/${dir} SYMBOLIC)
+endforeach()
+
+# Installs a library folder's public headers (an explicit list: the headers
+# marked "Internal to" stay out) under include/rdopt/<folder>/, subfolders kept.
+function(rdopt_install_headers folder)
+  foreach(header ${ARGN})
+    get_filename_component(sub ${header} DIRECTORY)
+    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rdopt/${folder}/${sub})
+  endforeach()
+endfunction()
+
 add_subdirectory(model)
 add_subdirectory(problems)
 add_subdirectory(solver)
@@ -66,14 +83,11 @@ if(RDOPT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
-# The package: libraries, headers (as include/rdopt/{model,problems,solver}/),
-# rdoptConfig.cmake and its version file.
+# The package: libraries, public headers (include/rdopt/{model,problems,solver}/,
+# listed in each folder's CMakeLists.txt), rdoptConfig.cmake and its version file.
 include(CMakePackageConfigHelpers)
 install(TARGETS rdopt_model rdopt_problems rdopt_solver EXPORT rdoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir model problems solver)
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rdopt/${dir} FILES_MATCHING PATTERN "*.hpp")
-endforeach()
 set(RDOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rdopt)
 install(EXPORT rdoptTargets NAMESPACE rdopt:: DESTINATION ${RDOPT_CMAKE_DIR})
 configure_package_config_file(cmake/rdoptConfig.cmake.in ${PROJECT_BINARY_DIR}/rdoptConfig.cmake

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "problems/catalog_file.hpp"
-#include "model/kinematics.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 using namespace rdopt;
 

@@ -3,10 +3,10 @@
 #include <benchmark/benchmark.h>
 #include <cstdio>
 
-#include "problems/catalog_file.hpp"
-#include "model/kinematics.hpp"
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 using namespace rdopt;
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/parallel/mpi_pool.hpp"
+#include "rdopt/solver/parallel/mpi_pool.hpp"
 
 int main(int argc, char** argv) {
   using namespace rdopt::solver;

@@ -19,11 +19,11 @@
 #include <cstring>
 #include <string>
 
-#include "problems/problem.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 using namespace rdopt;
 

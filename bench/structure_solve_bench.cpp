@@ -6,9 +6,9 @@
 
 #include <cstdio>
 
-#include "problems/problem.hpp"
-#include "solver/search/hybrid.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 using namespace rdopt;
 

@@ -9,6 +9,7 @@ add_custom_target(rdopt_build_commit
           -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp VERBATIM)
 add_dependencies(rdopt_cli_lib rdopt_build_commit)
+target_include_directories(rdopt_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})  # "cli/..."
 # report.html inlines three.js from Debian's libjs-three and the explorer's own
 # script and style (cli/report/assets.cpp: .incbin, so a change rebuilds it).
 find_file(RDOPT_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)

@@ -1,7 +1,7 @@
 #include "cli/common.hpp"
 
-#include "problems/text_file.hpp"
-#include "solver/pareto/pareto.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "model/chain.hpp"
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 namespace rdopt::cli {
 

@@ -6,12 +6,12 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
-#include "solver/types/search_result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 #include "cli/common.hpp"
-#include "solver/search/enumerate.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/search/enumerate.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

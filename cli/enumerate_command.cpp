@@ -11,9 +11,9 @@
 #include "cli/run_files.hpp"
 #include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/search/enumerate.hpp"
-#include "solver/search/hybrid.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/search/enumerate.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 
 namespace rdopt::cli {
 

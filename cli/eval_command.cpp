@@ -7,12 +7,12 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
-#include "model/format.hpp"
-#include "solver/types/search_result.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 #include "cli/common.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/result.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

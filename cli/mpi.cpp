@@ -11,7 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_inputs.hpp"
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::cli {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "problems/problem.hpp"
-#include "solver/parallel/mpi_pool.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/parallel/mpi_pool.hpp"
 
 namespace rdopt::cli {
 

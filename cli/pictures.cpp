@@ -8,9 +8,9 @@
 
 #include "cli/common.hpp"
 #include "cli/svg.hpp"
-#include "model/kinematics.hpp"
-#include "model/robot_model.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/robot_model.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

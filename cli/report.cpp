@@ -10,9 +10,9 @@
 #include "cli/report/assets.hpp"
 #include "cli/report_data.hpp"
 #include "cli/svg.hpp"
-#include "model/format.hpp"
-#include "model/urdf.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/model/urdf.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/types/search_result.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::cli {
 

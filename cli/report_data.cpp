@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "model/robot_model.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/robot_model.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

@@ -10,10 +10,10 @@
 #include "cli/common.hpp"
 #include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
-#include "model/format.hpp"
-#include "problems/text_file.hpp"
-#include "solver/support/random.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 

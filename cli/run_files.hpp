@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/types/search_result.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::cli {
 

@@ -5,8 +5,8 @@
 
 #include "cli/common.hpp"
 #include "cli/run_files.hpp"
-#include "model/hash.hpp"
-#include "problems/text_file.hpp"
+#include "rdopt/model/hash.hpp"
+#include "rdopt/problems/text_file.hpp"
 
 namespace rdopt::cli {
 

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 namespace rdopt::cli {
 

@@ -14,7 +14,7 @@
 #include <zlib.h>
 
 #include "cli/common.hpp"
-#include "model/hash.hpp"
+#include "rdopt/model/hash.hpp"
 
 namespace rdopt::cli {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
-#include "solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
 
 struct sqlite3;
 struct sqlite3_stmt;

@@ -12,10 +12,10 @@
 #include "cli/pictures.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_store.hpp"
-#include "model/urdf.hpp"
-#include "solver/types/result.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/urdf.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

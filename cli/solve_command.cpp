@@ -13,10 +13,10 @@
 #include "cli/run_files.hpp"
 #include "cli/run_inputs.hpp"
 #include "cli/run_store.hpp"
-#include "model/format.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/search/search.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/search/search.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::cli {
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "model/format.hpp"
+#include "rdopt/model/format.hpp"
 
 namespace rdopt::cli {
 

@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "model/urdf.hpp"
+#include "rdopt/model/urdf.hpp"
 
 namespace rdopt::cli {
 

@@ -5,7 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/run_files.hpp"
-#include "solver/front/verify.hpp"
+#include "rdopt/solver/front/verify.hpp"
 
 namespace rdopt::cli {
 

@@ -1,4 +1,4 @@
-#include "model/catalog.hpp"
+#include "rdopt/model/catalog.hpp"
 
 #include <cctype>
 #include <sstream>

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/module.hpp"
+#include "rdopt/model/module.hpp"
 
 namespace rdopt::model {
 

@@ -1,4 +1,4 @@
-#include "model/chain.hpp"
+#include "rdopt/model/chain.hpp"
 
 #include <cmath>
 #include <stdexcept>

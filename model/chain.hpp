@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/design.hpp"
+#include "rdopt/model/design.hpp"
 
 namespace rdopt::model {
 

@@ -1,6 +1,6 @@
-#include "model/design.hpp"
+#include "rdopt/model/design.hpp"
 
-#include "model/format.hpp"
+#include "rdopt/model/format.hpp"
 
 #include <cmath>
 #include <numeric>

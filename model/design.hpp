@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/catalog.hpp"
+#include "rdopt/model/catalog.hpp"
 
 namespace rdopt::model {
 

@@ -1,4 +1,4 @@
-#include "model/hash.hpp"
+#include "rdopt/model/hash.hpp"
 
 #include <cstring>
 

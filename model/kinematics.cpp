@@ -1,4 +1,4 @@
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -23,8 +23,8 @@
 #include <span>
 #include <vector>
 
-#include "model/chain.hpp"
-#include "model/target.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/model/target.hpp"
 
 namespace rdopt::model {
 

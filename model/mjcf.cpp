@@ -3,8 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/format.hpp"
-#include "model/urdf.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/model/urdf.hpp"
 
 namespace rdopt::model {
 

@@ -1,4 +1,4 @@
-#include "model/module.hpp"
+#include "rdopt/model/module.hpp"
 
 #include <Eigen/LU>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "model/robot_model.hpp"
+#include "rdopt/model/robot_model.hpp"
 
 #include <cmath>
 #include <iterator>

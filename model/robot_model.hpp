@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "model/chain.hpp"
+#include "rdopt/model/chain.hpp"
 
 namespace rdopt::model {
 

@@ -1,4 +1,4 @@
-#include "model/rotation.hpp"
+#include "rdopt/model/rotation.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "model/urdf.hpp"
+#include "rdopt/model/urdf.hpp"
 
 #include <sstream>
 
-#include "model/format.hpp"
-#include "model/rotation.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/model/rotation.hpp"
 
 namespace rdopt::model {
 

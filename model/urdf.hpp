@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "model/chain.hpp"
-#include "model/robot_model.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/model/robot_model.hpp"
 
 namespace rdopt::model {
 

@@ -8,3 +8,4 @@ add_library(rdopt_problems problem.cpp catalog_file.cpp targets_csv.cpp yaml_rea
 add_library(rdopt::problems ALIAS rdopt_problems)
 target_link_libraries(rdopt_problems PUBLIC rdopt::model PRIVATE yaml-cpp)
 set_target_properties(rdopt_problems PROPERTIES EXPORT_NAME problems)
+rdopt_install_headers(problems catalog_file.hpp problem.hpp problem_error.hpp targets_csv.hpp text_file.hpp)

@@ -1,9 +1,9 @@
-#include "problems/catalog_file.hpp"
+#include "rdopt/problems/catalog_file.hpp"
 
 #include <cmath>
 
-#include "problems/text_file.hpp"
-#include "problems/yaml_reader.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/problems/yaml_reader.hpp"
 
 namespace rdopt::problems {
 

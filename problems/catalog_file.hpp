@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "model/catalog.hpp"
-#include "problems/problem_error.hpp"
+#include "rdopt/model/catalog.hpp"
+#include "rdopt/problems/problem_error.hpp"
 
 namespace rdopt::problems {
 

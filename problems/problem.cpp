@@ -1,9 +1,9 @@
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
-#include "problems/catalog_file.hpp"
-#include "problems/targets_csv.hpp"
-#include "problems/text_file.hpp"
-#include "problems/yaml_reader.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/problems/targets_csv.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/problems/yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -17,8 +17,8 @@
 #include <set>
 #include <sstream>
 
-#include "model/hash.hpp"
-#include "model/rotation.hpp"
+#include "rdopt/model/hash.hpp"
+#include "rdopt/model/rotation.hpp"
 
 namespace rdopt::problems {
 

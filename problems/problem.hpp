@@ -13,10 +13,10 @@
 #include <string_view>
 #include <vector>
 
-#include "model/chain.hpp"
-#include "model/target.hpp"
-#include "problems/catalog_file.hpp"
-#include "problems/problem_error.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/model/target.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/problems/problem_error.hpp"
 
 namespace rdopt::problems {
 

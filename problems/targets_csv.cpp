@@ -1,14 +1,14 @@
-#include "problems/targets_csv.hpp"
+#include "rdopt/problems/targets_csv.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "model/rotation.hpp"
-#include "problems/problem.hpp"
-#include "problems/text_file.hpp"
-#include "problems/yaml_reader.hpp"
+#include "rdopt/model/rotation.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/problems/yaml_reader.hpp"
 
 namespace rdopt::problems {
 

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 namespace rdopt::problems {
 

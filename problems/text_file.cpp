@@ -1,6 +1,6 @@
-#include "problems/text_file.hpp"
+#include "rdopt/problems/text_file.hpp"
 
-#include "problems/problem_error.hpp"
+#include "rdopt/problems/problem_error.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

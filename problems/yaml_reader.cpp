@@ -1,4 +1,4 @@
-#include "problems/yaml_reader.hpp"
+#include "rdopt/problems/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "model/rotation.hpp"
+#include "rdopt/model/rotation.hpp"
 
 namespace rdopt::problems {
 

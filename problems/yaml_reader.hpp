@@ -1,6 +1,6 @@
-// Reading YAML files with "file:line: what is wrong" errors: the problem and
-// catalog loaders share these checks. Internal to rdopt::problems (yaml-cpp
-// is a private dependency).
+// Internal to rdopt::problems (yaml-cpp is a private dependency). Reading
+// YAML files with "file:line: what is wrong" errors: the problem and catalog
+// loaders share these checks.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "problems/problem_error.hpp"
+#include "rdopt/problems/problem_error.hpp"
 
 namespace rdopt::problems {
 

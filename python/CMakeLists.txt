@@ -15,6 +15,7 @@ endif()
 pybind11_add_module(rdopt_python MODULE NO_EXTRAS rdopt_module.cpp results.cpp functions.cpp solve.cpp)
 set_target_properties(rdopt_python PROPERTIES OUTPUT_NAME rdopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(rdopt_python PRIVATE rdopt::solver)
+target_include_directories(rdopt_python PRIVATE ${PROJECT_SOURCE_DIR})  # "python/..."
 
 # lib/python3.X/dist-packages on Debian (where its python3 looks below
 # /usr/local), lib/python3.X/site-packages elsewhere.

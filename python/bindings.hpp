@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "model/catalog.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/model/catalog.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::python {
 

@@ -5,17 +5,17 @@
 
 #include <cmath>
 
-#include "model/format.hpp"
-#include "model/kinematics.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/model/kinematics.hpp"
 #include "python/bindings.hpp"
-#include "solver/support/random.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/search/blackbox.hpp"
-#include "solver/search/nsga2.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/search/blackbox.hpp"
+#include "rdopt/solver/search/nsga2.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::python {
 

@@ -10,7 +10,7 @@
 //   front = rdopt.solve(p, method="hybrid", time=10)  # a Pareto front; front.points is (n, 2)
 #include <pybind11/pybind11.h>
 
-#include "model/version.hpp"
+#include "rdopt/model/version.hpp"
 #include "python/bindings.hpp"
 
 PYBIND11_MODULE(rdopt, m) {

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "model/format.hpp"
-#include "problems/problem.hpp"
-#include "problems/text_file.hpp"
+#include "rdopt/model/format.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/problems/text_file.hpp"
 #include "python/bindings.hpp"
-#include "solver/front/front_file.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/front/front_file.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::python {
 

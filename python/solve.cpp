@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "python/bindings.hpp"
-#include "solver/search/search.hpp"
+#include "rdopt/solver/search/search.hpp"
 
 namespace rdopt::python {
 

@@ -30,9 +30,23 @@ add_library(rdopt_solver
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)
+rdopt_install_headers(solver
+  support/clock.hpp support/random.hpp support/thread_pool.hpp
+  pareto/pareto.hpp
+  types/result.hpp types/search_result.hpp
+  structure/structure_space.hpp
+  inner/evaluate.hpp inner/ik.hpp inner/joint_nlp.hpp inner/joint_sparse.hpp inner/structure_front.hpp
+  inner/warm_start.hpp
+  parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
+  parallel/process_pool.hpp parallel/worker_pool.hpp
+  search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp
+  search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/progress.hpp search/screening.hpp
+  search/search.hpp
+  front/front_file.hpp front/representatives.hpp front/verify.hpp)
 
 # The MPI worker pool, apart: only the command line links MPI (the C API,
-# found through CMake's CXX component), so the library and Python do not.
+# found through CMake's CXX component), so the library and Python do not; it
+# is not installed.
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(rdopt_mpi STATIC parallel/mpi_pool.cpp)
 target_link_libraries(rdopt_mpi PUBLIC rdopt_solver PRIVATE MPI::MPI_CXX)

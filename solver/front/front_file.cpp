@@ -1,8 +1,8 @@
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 #include <cstring>
 
-#include "model/hash.hpp"
+#include "rdopt/model/hash.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::solver {
 

@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "model/design.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/model/design.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 

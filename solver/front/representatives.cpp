@@ -1,4 +1,4 @@
-#include "solver/front/representatives.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 #include <algorithm>
 #include <map>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/types/result.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 

@@ -1,12 +1,12 @@
-#include "solver/front/verify.hpp"
+#include "rdopt/solver/front/verify.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
 
-#include "model/kinematics.hpp"
-#include "solver/pareto/pareto.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 
 namespace rdopt::solver {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 

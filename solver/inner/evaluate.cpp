@@ -1,9 +1,9 @@
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::solver {
 

@@ -6,9 +6,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/design.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/model/design.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 

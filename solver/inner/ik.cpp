@@ -1,4 +1,4 @@
-#include "solver/inner/ik.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -6,9 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "model/kinematics.hpp"
-#include "solver/inner/ik_ceres.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/ik_ceres.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

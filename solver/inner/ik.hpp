@@ -28,11 +28,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "model/chain.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/support/random.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 namespace rdopt::solver {
 

@@ -1,10 +1,10 @@
-#include "solver/inner/ik_ceres.hpp"
+#include "rdopt/solver/inner/ik_ceres.hpp"
 
 #include <ceres/ceres.h>
 
 #include <cmath>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::solver {
 

@@ -1,15 +1,15 @@
-// The reference local IK solver: 1/2 ||e(q)||^2 in a reusable ceres::Problem
-// with box bounds on q, solved by Ceres's trust-region Levenberg-Marquardt with
+// Internal to rdopt::solver; Ceres headers stay in the .cpp. The reference
+// local IK solver: 1/2 ||e(q)||^2 in a reusable ceres::Problem with box
+// bounds on q, solved by Ceres's trust-region Levenberg-Marquardt with
 // DENSE_QR (the sparse default and its preprocessing dominate at this size).
-// Internal to rdopt::solver; Ceres headers stay in the .cpp.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "model/chain.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 namespace rdopt::solver {
 

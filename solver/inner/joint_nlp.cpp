@@ -1,4 +1,4 @@
-#include "solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
 
 #include <IpIpoptApplication.hpp>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <stdexcept>
 
-#include "solver/inner/joint_tnlp.hpp"
+#include "rdopt/solver/inner/joint_tnlp.hpp"
 
 namespace rdopt::solver {
 

@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "model/chain.hpp"
-#include "model/target.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/model/target.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/inner/joint_sparse.hpp"
+#include "rdopt/solver/inner/joint_sparse.hpp"
 
 #include <ceres/ceres.h>
 
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/kinematics.hpp"
-#include "solver/inner/joint_tnlp.hpp"
-#include "solver/inner/sparse_variables.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/joint_tnlp.hpp"
+#include "rdopt/solver/inner/sparse_variables.hpp"
 
 namespace rdopt::solver::sparse {
 

@@ -27,7 +27,7 @@
 
 #include <vector>
 
-#include "solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/inner/joint_tnlp.hpp"
+#include "rdopt/solver/inner/joint_tnlp.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::solver {
 

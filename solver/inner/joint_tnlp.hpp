@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "model/chain.hpp"
-#include "solver/inner/joint_nlp.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
 
 namespace Ipopt {
 class IpoptApplication;

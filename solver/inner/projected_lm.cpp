@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/inner/sparse_variables.hpp"
+#include "rdopt/solver/inner/sparse_variables.hpp"
 
 namespace rdopt::solver::sparse {
 

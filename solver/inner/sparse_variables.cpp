@@ -1,8 +1,8 @@
-#include "solver/inner/sparse_variables.hpp"
+#include "rdopt/solver/inner/sparse_variables.hpp"
 
 #include <algorithm>
 
-#include "solver/inner/joint_tnlp.hpp"
+#include "rdopt/solver/inner/joint_tnlp.hpp"
 
 namespace rdopt::solver::sparse {
 

@@ -1,9 +1,9 @@
-// What the two minimisers of the sparse joint least squares share
-// (joint_sparse.hpp): the variables - the lengths L and every target's x_t,
-// where a joint whose range is proportional to its module's length is the
-// fraction u = q / L, which makes its limits a box - the residual of one
-// target, the projection onto the length budget, and the solution read back.
-// Internal to solver/inner.
+// Internal to solver/inner. What the two minimisers of the sparse joint least
+// squares share (joint_sparse.hpp): the variables - the lengths L and every
+// target's x_t, where a joint whose range is proportional to its module's
+// length is the fraction u = q / L, which makes its limits a box - the
+// residual of one target, the projection onto the length budget, and the
+// solution read back.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "model/kinematics.hpp"
-#include "solver/inner/joint_sparse.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/joint_sparse.hpp"
 
 namespace rdopt::solver::sparse {
 

@@ -1,4 +1,4 @@
-// Internal to the structure solve (structure_solve.hpp): the solver of one
+// Internal to the structure solve (structure_front.hpp): the solver of one
 // structure's front and its building blocks. structure_steps.cpp holds the
 // blocks (per-pose refinement, batched least squares with reweighting, the
 // exact-reach solve, initial states, branch switching); structure_sweeps.cpp
@@ -14,12 +14,12 @@
 #include <optional>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "problems/problem.hpp"
-#include "solver/support/random.hpp"
-#include "solver/support/thread_pool.hpp"
-#include "solver/inner/joint_nlp.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/support/thread_pool.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 namespace rdopt::solver {
 

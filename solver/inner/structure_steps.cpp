@@ -1,14 +1,14 @@
-#include "solver/inner/structure_solver.hpp"
+#include "rdopt/solver/inner/structure_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-#include "solver/pareto/pareto.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/joint_sparse.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/joint_sparse.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

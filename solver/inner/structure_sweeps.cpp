@@ -1,4 +1,4 @@
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/inner/structure_solver.hpp"
+#include "rdopt/solver/inner/structure_solver.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/inner/warm_start.hpp"
+#include "rdopt/solver/inner/warm_start.hpp"
 
 #include <algorithm>
 #include <utility>

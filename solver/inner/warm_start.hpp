@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "model/chain.hpp"
+#include "rdopt/model/chain.hpp"
 
 namespace rdopt::solver {
 

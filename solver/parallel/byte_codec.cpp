@@ -1,4 +1,4 @@
-#include "solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,9 +1,9 @@
-#include "solver/parallel/job_runner.hpp"
+#include "rdopt/solver/parallel/job_runner.hpp"
 
 #include <algorithm>
 #include <utility>
 
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 

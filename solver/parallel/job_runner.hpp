@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "problems/problem.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/parallel/worker_pool.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/parallel/worker_pool.hpp"
 
 namespace rdopt::solver {
 

@@ -1,10 +1,10 @@
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "solver/parallel/byte_codec.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

@@ -12,9 +12,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "problems/problem.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/parallel/mpi_pool.hpp"
+#include "rdopt/solver/parallel/mpi_pool.hpp"
 
 #include <mpi.h>
 #include <sys/prctl.h>

@@ -1,11 +1,12 @@
-// The ranks of an MPI job as a worker pool. Under `mpirun -np K rdopt ...
-// --mpi`, rank 0 runs the search exactly as with a local pool of K-1 workers
-// and ranks 1..K-1 serve its jobs: each job and each reply is one message (the
-// job codec's bytes), one job per worker at a time, replies in job order (so
-// the front is the local pool's, byte for byte). Ipopt stays one solve per
-// process. A rank that dies ends the whole MPI job (the launcher's doing);
-// what rank 0 had received is in its store by then (JobRunner stores every
-// reply as it arrives), so the run resumes from it.
+// Internal to the command line (rdopt_mpi, not installed). The ranks of an
+// MPI job as a worker pool. Under `mpirun -np K rdopt ... --mpi`, rank 0 runs
+// the search exactly as with a local pool of K-1 workers and ranks 1..K-1
+// serve its jobs: each job and each reply is one message (the job codec's
+// bytes), one job per worker at a time, replies in job order (so the front is
+// the local pool's, byte for byte). Ipopt stays one solve per process. A rank
+// that dies ends the whole MPI job (the launcher's doing); what rank 0 had
+// received is in its store by then (JobRunner stores every reply as it
+// arrives), so the run resumes from it.
 #pragma once
 
 #include <cstdio>
@@ -14,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/parallel/process_pool.hpp"
-#include "solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/parallel/worker_pool.hpp"
 
 namespace rdopt::solver::mpi {
 

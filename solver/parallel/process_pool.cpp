@@ -1,4 +1,4 @@
-#include "solver/parallel/process_pool.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/solver/parallel/worker_pool.hpp"
 
 namespace rdopt::solver {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/support/clock.hpp"
+#include "rdopt/solver/support/clock.hpp"
 
 namespace rdopt::solver {
 

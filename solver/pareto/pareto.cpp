@@ -1,4 +1,4 @@
-#include "solver/pareto/pareto.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 
 #include <algorithm>
 #include <limits>

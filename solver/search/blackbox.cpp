@@ -1,4 +1,4 @@
-#include "solver/search/blackbox.hpp"
+#include "rdopt/solver/search/blackbox.hpp"
 
 #include <algorithm>
 #include <concepts>
@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "solver/support/thread_pool.hpp"
-#include "solver/parallel/byte_codec.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/support/thread_pool.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 

@@ -9,13 +9,13 @@
 
 #include <cstdint>
 
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/parallel/worker_pool.hpp"
-#include "solver/search/budget.hpp"
-#include "solver/search/nsga2.hpp"
-#include "solver/search/progress.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/search/budget.hpp"
+#include "rdopt/solver/search/nsga2.hpp"
+#include "rdopt/solver/search/progress.hpp"
 
 namespace rdopt::solver {
 

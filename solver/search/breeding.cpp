@@ -1,4 +1,4 @@
-#include "solver/search/breeding.hpp"
+#include "rdopt/solver/search/breeding.hpp"
 
 #include <algorithm>
 #include <map>

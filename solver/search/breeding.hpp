@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "model/chain.hpp"
-#include "solver/support/random.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/search/known_structures.hpp"
+#include "rdopt/model/chain.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/search/budget.hpp"
+#include "rdopt/solver/search/budget.hpp"
 
 #include <cmath>
 #include <stdexcept>

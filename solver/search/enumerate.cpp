@@ -1,14 +1,14 @@
-#include "solver/search/enumerate.hpp"
+#include "rdopt/solver/search/enumerate.hpp"
 
 #include <chrono>
 #include <stdexcept>
 #include <string>
 
-#include "solver/support/random.hpp"
-#include "solver/parallel/job_runner.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/search/known_structures.hpp"
-#include "solver/search/planning.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/parallel/job_runner.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
+#include "rdopt/solver/search/planning.hpp"
 
 namespace rdopt::solver {
 

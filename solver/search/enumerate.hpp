@@ -14,11 +14,11 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "problems/problem.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/search/progress.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/search/progress.hpp"
 
 namespace rdopt::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/search/hybrid.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,14 +9,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/support/random.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/parallel/job_runner.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/search/breeding.hpp"
-#include "solver/search/known_structures.hpp"
-#include "solver/search/planning.hpp"
-#include "solver/search/screening.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/parallel/job_runner.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/search/breeding.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
+#include "rdopt/solver/search/planning.hpp"
+#include "rdopt/solver/search/screening.hpp"
 
 namespace rdopt::solver {
 

@@ -1,6 +1,6 @@
 // rdopt's gradient-hybrid search: a genetic search over structures (the N
 // module types) whose every evaluation is the structure's whole front from the
-// structure solve (inner/structure_solve.hpp: one least squares over the
+// structure solve (inner/structure_front.hpp: one least squares over the
 // lengths and every target's joint vector per point of its sweep - rdopt's
 // projected Levenberg-Marquardt by default, or Ipopt's batched joint NLP -
 // refined pose by pose).
@@ -40,13 +40,13 @@
 
 #include <cstdint>
 
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/search/budget.hpp"
-#include "solver/search/progress.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/search/budget.hpp"
+#include "rdopt/solver/search/progress.hpp"
 
 namespace rdopt::solver {
 

@@ -1,9 +1,9 @@
-#include "solver/search/known_structures.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 #include <algorithm>
 #include <limits>
 
-#include "model/design.hpp"
+#include "rdopt/model/design.hpp"
 
 namespace rdopt::solver {
 

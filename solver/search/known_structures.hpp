@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "solver/structure/structure_space.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/result.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 namespace rdopt::solver {
 

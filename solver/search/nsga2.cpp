@@ -1,4 +1,4 @@
-#include "solver/search/nsga2.hpp"
+#include "rdopt/solver/search/nsga2.hpp"
 
 #include <algorithm>
 #include <limits>

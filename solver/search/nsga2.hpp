@@ -23,8 +23,8 @@
 #include <optional>
 #include <vector>
 
-#include "solver/pareto/pareto.hpp"
-#include "solver/support/random.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 namespace rdopt::solver {
 

@@ -1,10 +1,10 @@
-#include "solver/search/planning.hpp"
+#include "rdopt/solver/search/planning.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "solver/support/random.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 namespace rdopt::solver {
 

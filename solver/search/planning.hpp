@@ -9,12 +9,12 @@
 #include <utility>
 #include <vector>
 
-#include "problems/problem.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/result.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/search/known_structures.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "solver/types/search_result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::solver {
 

@@ -1,12 +1,12 @@
-#include "solver/search/screening.hpp"
+#include "rdopt/solver/search/screening.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <set>
 
-#include "solver/support/random.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/search/known_structures.hpp"
+#include "rdopt/solver/support/random.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "solver/support/clock.hpp"
-#include "problems/problem.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/parallel/job_runner.hpp"
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/parallel/job_runner.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 

@@ -1,10 +1,10 @@
-#include "solver/search/search.hpp"
+#include "rdopt/solver/search/search.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "solver/search/blackbox.hpp"
-#include "solver/search/hybrid.hpp"
+#include "rdopt/solver/search/blackbox.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 
 namespace rdopt::solver {
 

@@ -4,13 +4,13 @@
 
 #include <cstdint>
 
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/structure_solve.hpp"
-#include "solver/parallel/evaluation_store.hpp"
-#include "solver/parallel/worker_pool.hpp"
-#include "solver/search/budget.hpp"
-#include "solver/search/progress.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/parallel/evaluation_store.hpp"
+#include "rdopt/solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/search/budget.hpp"
+#include "rdopt/solver/search/progress.hpp"
 
 namespace rdopt::solver {
 
@@ -25,7 +25,7 @@ struct SearchOptions {
   /// most its own (HybridOptions::ik).
   int ik_starts = IkOptions{}.max_starts;
   IkBackend ik_backend = IkBackend::kLevenbergMarquardt;
-  NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_solve.hpp)
+  NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_front.hpp)
   ProgressCallback on_progress = nullptr;
   EvaluationStore* store = nullptr;
   /// Where the jobs run instead of local processes or threads (an MPI pool

@@ -1,4 +1,4 @@
-#include "solver/structure/structure_space.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
 
 #include <algorithm>
 #include <climits>

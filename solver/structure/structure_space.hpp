@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "model/chain.hpp"
+#include "rdopt/model/chain.hpp"
 
 namespace rdopt::solver {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "model/hash.hpp"
+#include "rdopt/model/hash.hpp"
 
 namespace rdopt::solver {
 

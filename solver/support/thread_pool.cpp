@@ -1,4 +1,4 @@
-#include "solver/support/thread_pool.hpp"
+#include "rdopt/solver/support/thread_pool.hpp"
 
 #include <algorithm>
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "model/design.hpp"
+#include "rdopt/model/design.hpp"
 
 namespace rdopt::solver {
 

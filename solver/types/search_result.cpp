@@ -1,4 +1,4 @@
-#include "solver/types/search_result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 #include <algorithm>
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "model/design.hpp"
-#include "problems/problem.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/model/design.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 

@@ -16,10 +16,10 @@
 
 #include "cli_fixture.hpp"
 #include "fixtures/problems.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/inner/evaluate.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace {
 

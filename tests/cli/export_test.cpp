@@ -11,13 +11,13 @@
 #include "cli_fixture.hpp"
 #include "fixtures/designs.hpp"
 #include "fixtures/mujoco.hpp"
-#include "model/kinematics.hpp"
-#include "problems/catalog_file.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/types/search_result.hpp"
-#include "solver/front/front_file.hpp"
-#include "solver/front/representatives.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/front/front_file.hpp"
+#include "rdopt/solver/front/representatives.hpp"
 
 namespace rdopt::testing::cli {
 namespace {

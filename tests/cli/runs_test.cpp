@@ -15,8 +15,8 @@
 
 #include "cli_fixture.hpp"
 #include "fixtures/problems.hpp"
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace {
 

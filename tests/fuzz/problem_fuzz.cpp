@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

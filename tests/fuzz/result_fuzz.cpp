@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "problems/problem.hpp"
-#include "solver/types/result.hpp"
-#include "solver/front/verify.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/front/verify.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace {
 const rdopt::problems::Problem& arm() {

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "cli/run_store.hpp"
-#include "solver/parallel/byte_codec.hpp"
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace {
 template <typename T>

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """The house rules that code review would otherwise have to check by eye:
 
+- the library's headers are included as a consumer of the installed package
+  includes them, "rdopt/model/...", and each is either installed (listed in
+  its folder's CMakeLists.txt) or marked "Internal to" in its first line;
 - dependencies point one way: model <- problems <- solver <- cli, and inside
   solver/ the stages in pipeline order, support <- pareto <- types <-
   structure <- inner <- parallel <- search <- front, and every folder of
@@ -109,6 +112,10 @@ def main():
         if top == "python":
             top = "cli"
         for inc in INCLUDE.findall(open(path).read()):
+            if inc.split("/")[0] in LIBRARY:
+                problems.append(f"{r}: includes {inc} (as \"rdopt/{inc}\", the installed spelling)")
+            if inc.startswith("rdopt/"):
+                inc = inc[len("rdopt/"):]
             target = inc.split("/")[0]
             if top in LAYERS and target in LAYERS and LAYERS.index(target) > LAYERS.index(top):
                 problems.append(f"{r}: includes {inc} (the layers are model <- problems <- solver <- cli)")
@@ -119,6 +126,18 @@ def main():
     for entry in sorted(os.listdir(os.path.join(ROOT, "solver"))):
         if os.path.isdir(os.path.join(ROOT, "solver", entry)) and entry not in STAGES:
             problems.append(f"solver/{entry}/: not a stage (solver's stages are {' <- '.join(STAGES)})")
+    # The installed headers.
+    for folder in LIBRARY:
+        cmake = open(os.path.join(ROOT, folder, "CMakeLists.txt")).read()
+        listed = set()
+        for m in re.finditer(r"rdopt_install_headers\(\s*" + folder + r"\b([^)]*)\)", cmake):
+            listed |= set(m.group(1).split())
+        for path in sources([folder], (".hpp",)):
+            header = os.path.relpath(path, os.path.join(ROOT, folder))
+            internal = open(path).readline().startswith("// Internal to")
+            if internal == (header in listed):
+                problems.append(f"{rel(path)}: " + ("marked internal but installed" if internal else
+                                                    f"neither installed (rdopt_install_headers in {folder}/CMakeLists.txt) nor marked \"// Internal to\""))
     # Sizes.
     for path in sources(LIBRARY):
         for start, n in functions(path):

@@ -1,7 +1,7 @@
 // Catalogs: the paper's as docs/spec.md fixes it, and random catalogs whose forward
 // kinematics and derivatives are checked against an independent product of
 // transforms and finite differences.
-#include "model/catalog.hpp"
+#include "rdopt/model/catalog.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::model {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/designs.hpp"
-#include "model/design.hpp"
+#include "rdopt/model/design.hpp"
 
 #include <gtest/gtest.h>
 

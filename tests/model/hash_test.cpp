@@ -1,6 +1,6 @@
 // The hashes against published vectors and, for SHA-256, against coreutils'
 // sha256sum on every length around the padding's block boundaries.
-#include "model/hash.hpp"
+#include "rdopt/model/hash.hpp"
 
 #include <cstdio>
 #include <fstream>

@@ -2,7 +2,7 @@
 // every module type x its position in the chain x chain axis x random states.
 #include <gtest/gtest.h>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 #include "fixtures/designs.hpp"
 
 namespace rdopt::model {

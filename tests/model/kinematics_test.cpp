@@ -1,10 +1,10 @@
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "model/rotation.hpp"
+#include "rdopt/model/rotation.hpp"
 #include "fixtures/designs.hpp"
 
 namespace rdopt::model {

@@ -3,8 +3,8 @@
 // forward kinematics at random joint vectors is rdopt's.
 #include <gtest/gtest.h>
 
-#include "model/kinematics.hpp"
-#include "model/urdf.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/urdf.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 #include "fixtures/mujoco.hpp"

@@ -1,11 +1,11 @@
 // The rigid-body description the exports share: its bodies' frames compose to
 // rdopt's forward kinematics, every moving body weighs something, and a
 // module's catalog mass is all there.
-#include "model/robot_model.hpp"
+#include "rdopt/model/robot_model.hpp"
 
 #include <gtest/gtest.h>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 

@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "model/urdf.hpp"
+#include "rdopt/model/urdf.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 

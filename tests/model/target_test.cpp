@@ -1,7 +1,7 @@
 // Target kinds (model/target.hpp): each kind's error against its definition
 // computed independently, and its derivatives against finite differences, on
 // the paper's modules and random catalogs, both chain axes, two angle weights.
-#include "model/target.hpp"
+#include "rdopt/model/target.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::model {
 namespace {

@@ -1,12 +1,12 @@
 // The exported URDF parsed back with urdfdom: its joints' origins and axes,
 // composed independently here, give rdopt's forward kinematics.
 // (tests/model/mjcf_test.cpp reads it with MuJoCo as well.)
-#include "model/urdf.hpp"
+#include "rdopt/model/urdf.hpp"
 
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 

@@ -1,6 +1,6 @@
 // Catalog files: the shipped paper.yaml, a problem naming a catalog and the
 // types a search may use, and bad catalogs refused with "file:line: what".
-#include "problems/catalog_file.hpp"
+#include "rdopt/problems/catalog_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "fixtures/designs.hpp"
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 namespace rdopt::problems {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/designs.hpp"
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Targets that say what matters: kinds, weights, tolerances, the angle weight,
 // targets from CSV, and their bad inputs refused with file:line.
-#include "problems/targets_csv.hpp"
+#include "rdopt/problems/targets_csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "fixtures/designs.hpp"
-#include "problems/problem.hpp"
+#include "rdopt/problems/problem.hpp"
 
 namespace rdopt::problems {
 namespace {

@@ -1,9 +1,9 @@
 // Evaluates a design on a problem file with the installed rdopt.
 #include <cstdio>
 
-#include "model/version.hpp"
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/model/version.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/types/result.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fixtures/problems.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,6 +1,6 @@
 // The verifier against fronts with one planted fault each: every claim of a
 // front file it checks is caught by name, and an honest front passes.
-#include "solver/front/verify.hpp"
+#include "rdopt/solver/front/verify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 
 #include "fixtures/designs.hpp"
 #include "fixtures/problems.hpp"
-#include "solver/inner/evaluate.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/pareto/pareto.hpp"
-#include "solver/types/search_result.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "fixtures/designs.hpp"
 #include "fixtures/problems.hpp"
-#include "model/kinematics.hpp"
+#include "rdopt/model/kinematics.hpp"
 
 namespace rdopt::solver {
 namespace {

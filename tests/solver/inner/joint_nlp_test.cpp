@@ -1,14 +1,14 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "fixtures/problems.hpp"
-#include "model/kinematics.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/inner/ik.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/inner/ik.hpp"
 
 namespace rdopt::solver {
 namespace {

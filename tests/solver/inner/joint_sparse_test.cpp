@@ -1,4 +1,4 @@
-#include "solver/inner/joint_sparse.hpp"
+#include "rdopt/solver/inner/joint_sparse.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 
 #include "fixtures/paper_space.hpp"
 #include "fixtures/problems.hpp"
-#include "model/kinematics.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/inner/joint_tnlp.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/inner/joint_tnlp.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/inner/warm_start.hpp"
+#include "rdopt/solver/inner/warm_start.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/parallel/job_runner.hpp"
+#include "rdopt/solver/parallel/job_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "fixtures/problems.hpp"
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::solver {
 namespace {

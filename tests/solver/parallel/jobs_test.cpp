@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "fixtures/problems.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 namespace {

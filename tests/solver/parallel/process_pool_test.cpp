@@ -1,4 +1,4 @@
-#include "solver/parallel/process_pool.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -13,7 +13,7 @@
 #include <set>
 #include <thread>
 
-#include "solver/parallel/byte_codec.hpp"
+#include "rdopt/solver/parallel/byte_codec.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/pareto/pareto.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "solver/support/random.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/search/blackbox.hpp"
+#include "rdopt/solver/search/blackbox.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 #include <map>
 
 #include "fixtures/problems.hpp"
-#include "solver/support/clock.hpp"
+#include "rdopt/solver/support/clock.hpp"
 #include "fixtures/stores.hpp"
-#include "solver/front/verify.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/front/verify.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::solver {
 namespace {

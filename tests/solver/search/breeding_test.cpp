@@ -1,6 +1,6 @@
 // The hybrid's genetic operators: random genomes (their joint count uniform
 // in 1..N, as documented), children of ranked parents, and their seeds.
-#include "solver/search/breeding.hpp"
+#include "rdopt/solver/search/breeding.hpp"
 
 #include <gtest/gtest.h>
 

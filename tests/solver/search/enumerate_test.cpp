@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/search/enumerate.hpp"
+#include "rdopt/solver/search/enumerate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <set>
 #include <string>
 
-#include "solver/types/search_result.hpp"
-#include "solver/parallel/jobs.hpp"
-#include "solver/parallel/process_pool.hpp"
-#include "solver/structure/structure_space.hpp"
+#include "rdopt/solver/types/search_result.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
 

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/search/hybrid.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
-#include "solver/support/clock.hpp"
-#include "solver/front/verify.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/front/front_file.hpp"
+#include "rdopt/solver/support/clock.hpp"
+#include "rdopt/solver/front/verify.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,6 +1,6 @@
 // The hybrid's and the enumeration's bookkeeping of solved structures, on
 // fronts whose hypervolumes and distances are worked out by hand here.
-#include "solver/search/known_structures.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 
 #include "fixtures/paper_space.hpp"
 #include "fixtures/problems.hpp"
-#include "solver/inner/evaluate.hpp"
-#include "solver/search/breeding.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/search/breeding.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/search/planning.hpp"
+#include "rdopt/solver/search/planning.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <set>
 
 #include "fixtures/problems.hpp"
-#include "solver/search/known_structures.hpp"
+#include "rdopt/solver/search/known_structures.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/search/screening.hpp"
+#include "rdopt/solver/search/screening.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/search/search.hpp"
+#include "rdopt/solver/search/search.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 
 #include "fixtures/problems.hpp"
 #include "fixtures/stores.hpp"
-#include "solver/inner/joint_nlp.hpp"
-#include "solver/search/blackbox.hpp"
-#include "solver/search/enumerate.hpp"
-#include "solver/search/hybrid.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/search/blackbox.hpp"
+#include "rdopt/solver/search/enumerate.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/structure/structure_space.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <set>
 #include <string>
 
-#include "model/design.hpp"
-#include "model/kinematics.hpp"
-#include "problems/catalog_file.hpp"
-#include "solver/support/random.hpp"
+#include "rdopt/model/design.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/problems/catalog_file.hpp"
+#include "rdopt/solver/support/random.hpp"
 #include "fixtures/catalogs.hpp"
 
 namespace rdopt::solver {

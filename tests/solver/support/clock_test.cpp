@@ -1,6 +1,6 @@
 // The session clock of a resumed run: it stands while the session replays
 // stored evaluations and runs from its first computed one.
-#include "solver/support/clock.hpp"
+#include "rdopt/solver/support/clock.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "solver/support/random.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 #include <gtest/gtest.h>
 

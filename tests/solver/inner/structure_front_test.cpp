@@ -1,5 +1,5 @@
 #include "fixtures/paper_space.hpp"
-#include "solver/inner/structure_solve.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 
 #include "fixtures/designs.hpp"
 #include "fixtures/problems.hpp"
-#include "model/kinematics.hpp"
-#include "solver/inner/evaluate.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::solver {
 namespace {

@@ -27,11 +27,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "problems/problem.hpp"
-#include "solver/inner/ik.hpp"
-#include "solver/types/result.hpp"
-#include "solver/structure/structure_space.hpp"
-#include "solver/inner/warm_start.hpp"
+#include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/structure/structure_space.hpp"
+#include "rdopt/solver/inner/warm_start.hpp"
 
 namespace rdopt::solver {
 
