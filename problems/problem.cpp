@@ -103,6 +103,7 @@ class Parser {
       for (std::size_t i = 0; i < targets.size(); ++i) p.targets.push_back(target(targets[i], i));
       unique_names(p.targets, [&](std::size_t i, const std::string& what) { r_.fail(targets[i], what); });
     }
+    for (Target& t : p.targets) t.angle_weight = p.angle_weight;
     p.content_hash = hash_.hex();
     return p;
   }
@@ -240,21 +241,7 @@ double Problem::reach() const {
   return r;
 }
 
-model::Target Problem::solver_target(std::size_t i) const {
-  const Target& t = targets.at(i);
-  model::Target m(t.X_WT);
-  m.kind = t.kind;
-  m.axis = t.axis;
-  m.angle_weight = angle_weight;
-  return m;
-}
-
-std::vector<model::Target> Problem::target_poses() const {
-  std::vector<model::Target> out;
-  out.reserve(targets.size());
-  for (std::size_t i = 0; i < targets.size(); ++i) out.push_back(solver_target(i));
-  return out;
-}
+std::vector<model::Target> Problem::target_poses() const { return {targets.begin(), targets.end()}; }
 
 Problem parse_problem(std::string_view yaml, const std::string& source, const InputReader& read) {
   return Parser(source, read).parse(yaml);

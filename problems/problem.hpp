@@ -20,11 +20,12 @@
 
 namespace rdopt::problems {
 
-struct Target {
-  std::string name;       ///< "1", "2", ... unless the file names it
-  Eigen::Isometry3d X_WT; ///< pose of the target frame T in the world (position kind: its translation)
-  model::TargetKind kind = model::TargetKind::kPose;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< axis kind: the tool axis wanted (unit, world)
+/// One target of a problem: what the end effector must reach (a
+/// model::Target: its pose, kind, axis, and the problem's angle weight) with
+/// its name and how it counts in E_task. The solvers take it as the
+/// model::Target it is.
+struct Target : model::Target {
+  std::string name;        ///< "1", "2", ... unless the file names it
   double weight = 1.0;     ///< the target's factor in E_task
   double tolerance = 0.0;  ///< an error up to this counts as zero
 
@@ -62,7 +63,8 @@ struct Problem {
   /// The catalog's types the searches use, in catalog order (default: all).
   model::Structure types = paper_catalog()->types();
   std::vector<Target> targets;
-  /// The weight of radians against metres in every target's error (the paper's 1).
+  /// The weight of radians against metres in every target's error (the
+  /// paper's 1): the file's `angle_weight`, which every target carries.
   double angle_weight = 1.0;
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
@@ -84,9 +86,8 @@ struct Problem {
   /// The chain of a design on this problem's root and axis (validates the
   /// design, including its module count; throws std::invalid_argument).
   model::Chain make_chain(const model::Design& design) const;
-  /// Every target as the solvers take it (kind, axis, the angle weight).
+  /// Every target as the solvers take a target set: its model::Target.
   std::vector<model::Target> target_poses() const;
-  model::Target solver_target(std::size_t i) const;
   /// The catalog's name of each type, "P F O F O F".
   std::string format(const model::Structure& s) const { return catalog->format(s); }
   /// The farthest target's distance from the root: the scale of the total

@@ -34,7 +34,8 @@ add_executable(solver_tests
   solver/pareto/pareto_test.cpp
   solver/structure/structure_space_test.cpp
   solver/front/front_file_test.cpp solver/front/verify_test.cpp
-  solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/structure_front_test.cpp
+  solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/ceres_sparse_reference.cpp
+  solver/inner/structure_front_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
   solver/parallel/process_pool_test.cpp
@@ -43,7 +44,9 @@ add_executable(solver_tests
   solver/search/known_structures_test.cpp solver/search/nsga2_test.cpp solver/search/planning_test.cpp
   solver/search/screening_test.cpp
   solver/search/search_test.cpp)
-target_link_libraries(solver_tests PRIVATE rdopt::solver GTest::gtest_main)
+# Ceres for the sparse joint least squares' reference (solver/inner/ceres_sparse_reference.hpp).
+find_package(Ceres REQUIRED)
+target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 

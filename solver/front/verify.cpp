@@ -44,7 +44,7 @@ std::optional<double> verify_targets(const model::Chain& chain, const DesignResu
         }
       }
     }
-    model::compute_pose_error(chain, q, problem.solver_target(t), kd);
+    model::compute_pose_error(chain, q, problem.targets[t], kd);
     const double err = kd.e.norm();
     const double diff = std::abs(err - d.targets[t].error);
     rep.max_error_difference = std::max(rep.max_error_difference, diff);

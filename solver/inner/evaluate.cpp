@@ -26,8 +26,8 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
                                   problem.format(design.types) + "\" has " +
                                   std::to_string(chain.num_joints()) + " joints");
     }
-    model::compute_pose_error(chain, q[i], problem.solver_target(i), kd);
-    const model::PoseErrorNorms n = model::norms(kd.e, problem.angle_weight);
+    model::compute_pose_error(chain, q[i], problem.targets[i], kd);
+    const model::PoseErrorNorms n = model::norms(kd.e, problem.targets[i].angle_weight);
     r.targets.push_back({q[i], n.total, n.position, n.angle});
     r.e_task += problem.targets[i].counted(n.total);
   }

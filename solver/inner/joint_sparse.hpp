@@ -16,13 +16,12 @@
 // where it does not (its multiplier would be negative), the lengths keep
 // their boxes alone.
 //
-// Two minimisers: rdopt's projected Levenberg-Marquardt (the default), which
-// updates the active sets of the bounds and the budget at every iteration and
-// forms the M x M Schur complement itself; and Ceres's, whose steps are
-// projected onto the boxes and stall at a bound the objective pushes against,
-// so its active sets change over a few solves (active_set_rounds) - 5-10x
-// the iterations on the grids of bench/README.md. Thread-safe (one problem
-// per call).
+// The minimiser is rdopt's projected Levenberg-Marquardt (projected_lm.cpp),
+// which updates the active sets of the bounds and the budget at every
+// iteration and forms the M x M Schur complement itself (Ceres's, whose
+// projected steps stall at a bound, took 5-10x the iterations; it stays in
+// the tests as the reference, tests/solver/inner/ceres_sparse_reference.hpp).
+// Thread-safe (one problem per call).
 #pragma once
 
 #include <vector>
@@ -31,47 +30,20 @@
 
 namespace rdopt::solver {
 
-/// Ceres's linear solver for the eliminated system.
-enum class SchurSolver {
-  kSparse,     ///< SPARSE_SCHUR with SuiteSparse's CHOLMOD
-  kDense,      ///< DENSE_SCHUR
-  kIterative,  ///< ITERATIVE_SCHUR with the SCHUR_JACOBI preconditioner
-};
-
-/// Who minimises: rdopt's projected Levenberg-Marquardt on the arrowhead
-/// system, or Ceres's (bounds as boxes, the active sets over rounds).
-enum class SparseAlgorithm {
-  kProjectedLm,  ///< rdopt's: the active sets updated at every iteration, the Schur complement by hand
-  kCeres,        ///< Ceres's Levenberg-Marquardt with a Schur linear solver
-};
-
 struct SparseJointOptions {
-  SparseAlgorithm algorithm = SparseAlgorithm::kProjectedLm;
-  SchurSolver linear_solver = SchurSolver::kSparse;  ///< kCeres's
-  int max_iterations = 100;  ///< Levenberg-Marquardt iterations (kCeres: per round)
-  /// kProjectedLm stops once a step decreases the objective by less than this
+  int max_iterations = 100;  ///< Levenberg-Marquardt iterations
+  /// It stops once a step decreases the objective by less than this
   /// fraction of it (or moves less than parameter_tolerance): Gauss-Newton
   /// converges linearly where targets stay unreached, and the objective then
   /// lies a few times this above its minimum.
   double decrease_tolerance = 1e-10;
-  /// Convergence tests: Ceres's (kProjectedLm uses the gradient's, on the
-  /// projected gradient, and the parameters'). Tight: a front's E_task moves
-  /// with the lengths at first order, and looser tests left Ceres's points
-  /// short of Ipopt's.
-  double function_tolerance = 1e-15;
+  /// ... or once the projected gradient's largest entry is at most this.
   double gradient_tolerance = 1e-15;
   double parameter_tolerance = 1e-12;
-  /// kCeres: Levenberg-Marquardt solves, each on fixed active sets (the variables
-  /// held at their bounds, the budget binding or not), each correcting the
-  /// sets the last one ended with; done once they stay. Ceres projects steps
-  /// onto boxes, which stalls at a bound the objective pushes against: held
-  /// variables leave the step, the others move freely.
-  int active_set_rounds = 8;
   /// The budget binds once sum c L exceeds it by more than this (a final
   /// scaling removes the rest).
   double budget_tolerance = 1e-9;
-  int threads = 1;  ///< Ceres's threads for one problem
-  /// kProjectedLm stops at its first iteration past this wall-clock time
+  /// It stops at its first iteration past this wall-clock time
   /// (kTimeLimit, the best point so far); none: iterations and tolerances
   /// alone end it, the same on every machine.
   std::optional<Clock::time_point> deadline = std::nullopt;

@@ -1,5 +1,5 @@
-// Internal to solver/inner. What the two minimisers of the sparse joint least
-// squares share (joint_sparse.hpp): the variables - the lengths L and every
+// Internal to solver/inner. What the minimiser of the sparse joint least
+// squares (joint_sparse.hpp) and the tests' Ceres reference share: the variables - the lengths L and every
 // target's x_t, where a joint whose range is proportional to its module's
 // length is the fraction u = q / L, which makes its limits a box - the
 // residual of one target, the projection onto the length budget, and the
@@ -90,8 +90,10 @@ struct Variables {
   std::vector<std::unique_ptr<TargetResidual>> residuals;
 };
 
-/// The minimisers, from the variables' start; each leaves its point in `v`.
+/// Throws std::invalid_argument unless the start's and the problem's sizes match the chain.
+void check_sizes(const JointProblem& problem, const JointStart& start);
+
+/// The minimiser, from the variables' start; it leaves its point in `v`.
 void minimize_projected_lm(Variables& v, const SparseJointOptions& o, JointSolution& out);
-void minimize_ceres(Variables& v, const SparseJointOptions& o, JointSolution& out);
 
 }  // namespace rdopt::solver::sparse

@@ -49,7 +49,7 @@ TEST(Targets, KindsWeightsTolerancesAndTheAngleWeight) {
   EXPECT_EQ(p.targets[2].kind, model::TargetKind::kAxis);
   EXPECT_EQ(p.targets[2].axis, Eigen::Vector3d(0, 0, -1));
   EXPECT_EQ(p.targets[2].name, "down");
-  EXPECT_EQ(p.solver_target(2).angle_weight, 0.2);
+  EXPECT_EQ(p.targets[2].angle_weight, 0.2);
   // counted: weight (error - tolerance) above the tolerance, 0 below, NaN kept.
   EXPECT_EQ(p.targets[1].counted(0.005), 0.0);
   EXPECT_DOUBLE_EQ(p.targets[1].counted(0.03), 2 * 0.02);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fixtures/paper_space.hpp"
+#include "solver/inner/ceres_sparse_reference.hpp"
 #include "fixtures/problems.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/solver/structure/structure_space.hpp"
@@ -18,6 +19,26 @@ namespace {
 using namespace rdopt::testing;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// rdopt's minimiser, or the Ceres reference with one of its linear solvers.
+enum class Backend { kProjectedLm, kCeresSparse, kCeresDense, kCeresIterative };
+constexpr Backend kEveryBackend[] = {Backend::kProjectedLm, Backend::kCeresSparse, Backend::kCeresDense,
+                                     Backend::kCeresIterative};
+constexpr Backend kRdoptAndCeres[] = {Backend::kProjectedLm, Backend::kCeresSparse};
+
+JointSolution solve(Backend b, const JointProblem& problem, const JointStart& start) {
+  using testing_reference::CeresSchur;
+  const auto ceres = [&](CeresSchur schur) {
+    return testing_reference::solve_joint_sparse_ceres(problem, start, {.linear_solver = schur});
+  };
+  switch (b) {
+    case Backend::kCeresSparse: return ceres(CeresSchur::kSparse);
+    case Backend::kCeresDense: return ceres(CeresSchur::kDense);
+    case Backend::kCeresIterative: return ceres(CeresSchur::kIterative);
+    case Backend::kProjectedLm: break;
+  }
+  return solve_joint_sparse(problem, start);
+}
 
 // FK targets of a design with a slide (S: q <= L) and a length run (F P ...):
 // the reduced chain, its targets and the generating lengths and joints.
@@ -76,14 +97,9 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
   const Fixture f(300);
   std::vector<double> L = f.L_true;
   for (std::size_t m = 0; m < L.size(); ++m) L[m] *= m % 2 ? 0.97 : 1.03;
-  const std::vector<SparseJointOptions> options = {
-      {.algorithm = SparseAlgorithm::kProjectedLm},
-      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kSparse},
-      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kDense},
-      {.algorithm = SparseAlgorithm::kCeres, .linear_solver = SchurSolver::kIterative}};
-  for (const SparseJointOptions& o : options) {
-    SCOPED_TRACE(static_cast<int>(o.algorithm) * 10 + static_cast<int>(o.linear_solver));
-    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, kInf, {}}, o);
+  for (const Backend b : kEveryBackend) {
+    SCOPED_TRACE(static_cast<int>(b));
+    const JointSolution sol = solve(b, f.problem(), JointStart{L, f.q_true, kInf, {}});
     EXPECT_EQ(sol.status, JointStatus::kSolved);
     EXPECT_LT(sol.objective, 1e-16);
     EXPECT_LT(f.worst_error(sol), 1e-8);
@@ -99,16 +115,15 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
 // convex; 1.3e-6 apart here), where a budget handled wrongly is 80 % off.
 TEST(JointSparse, ABindingBudgetHoldsExactlyAtIpoptsOptimum) {
   const Fixture f(12);
-  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres})
+  for (const Backend b : kRdoptAndCeres)
   for (const std::vector<double>& costs : {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
-    SCOPED_TRACE(static_cast<int>(algorithm) * 10 + static_cast<int>(costs.size()));
+    SCOPED_TRACE(static_cast<int>(b) * 10 + static_cast<int>(costs.size()));
     ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
     const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
     double full = 0;
     for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m];
     const double budget = 0.6 * full;
-    const JointSolution sparse =
-        solve_joint_sparse(f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}}, {.algorithm = algorithm});
+    const JointSolution sparse = solve(b, f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
     JointNlpOptions no;
     no.length_budget = budget;
     no.tolerance = 1e-12;
@@ -131,18 +146,17 @@ TEST(JointSparse, ASlackBudgetIsLeft) {
   std::vector<double> L = f.L_true;
   for (double& l : L) l *= 1.02;
   const double budget = 1.5 * std::accumulate(f.L_true.begin(), f.L_true.end(), 0.0);
-  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres}) {
-    SCOPED_TRACE(static_cast<int>(algorithm));
-    const JointSolution sol = solve_joint_sparse(f.problem(), JointStart{L, f.q_true, budget, {}}, {.algorithm = algorithm});
+  for (const Backend b : kRdoptAndCeres) {
+    SCOPED_TRACE(static_cast<int>(b));
+    const JointSolution sol = solve(b, f.problem(), JointStart{L, f.q_true, budget, {}});
     EXPECT_LT(sol.objective, 1e-16);
     EXPECT_LT(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), budget - 1e-3);
     f.expect_feasible(sol);
   }
 }
 
-// Ceres orders the eliminated blocks by address; the joint vectors' one
-// buffer keeps that order, so a solve gives the same bits on any thread (the
-// main thread's allocator and a worker's differ; this failed before).
+// A solve gives the same bits on any thread (the main thread's allocator and
+// a worker's differ): nothing in it depends on where its buffers lie.
 TEST(JointSparse, SameResultOnAnyThread) {
   const Fixture f(300);
   std::vector<double> L = f.L_true;
@@ -174,10 +188,9 @@ TEST(JointSparse, ARigidChainFitsItsLengthsAlone) {
   const std::vector<model::Target> targets = as_targets(reachable_targets(D, 1, 3));
   const JointProblem problem{&chain, targets, s.reduced_bounds, {}};
   const std::vector<double> L0(s.reduced.size(), 0.15);
-  for (const SparseAlgorithm algorithm : {SparseAlgorithm::kProjectedLm, SparseAlgorithm::kCeres}) {
-    SCOPED_TRACE(static_cast<int>(algorithm));
-    const JointSolution sol =
-        solve_joint_sparse(problem, JointStart{L0, {Eigen::VectorXd(0)}, kInf, {}}, {.algorithm = algorithm});
+  for (const Backend b : kRdoptAndCeres) {
+    SCOPED_TRACE(static_cast<int>(b));
+    const JointSolution sol = solve(b, problem, JointStart{L0, {Eigen::VectorXd(0)}, kInf, {}});
     EXPECT_LT(sol.objective, 1e-16);
     EXPECT_NEAR(std::accumulate(sol.lengths.begin(), sol.lengths.end(), 0.0), 0.3, 1e-8);
   }
@@ -189,7 +202,7 @@ TEST(JointSparse, BadSizesAndOptionsAreRefused) {
   EXPECT_THROW(solve_joint_sparse(f.problem({1.0}), JointStart{f.L_true, f.q_true, kInf, {}}), std::invalid_argument);
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.max_iterations = 0}),
                std::invalid_argument);
-  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.active_set_rounds = 0}),
+  EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.budget_tolerance = 0}),
                std::invalid_argument);
   EXPECT_THROW(solve_joint_sparse(f.problem(), JointStart{f.L_true, f.q_true, kInf, {}}, {.decrease_tolerance = -1}),
                std::invalid_argument);

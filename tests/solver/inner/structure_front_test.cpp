@@ -147,7 +147,7 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
   problems::Problem p = reachable_problem(D, 5, 11);
   Eigen::Isometry3d outlier = p.targets[0].X_WT;
   outlier.translation() += Eigen::Vector3d(0.35, -0.2, 0.1);
-  p.targets.push_back({"outlier", outlier});
+  p.targets.push_back(pose_target("outlier", outlier));
   const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   auto top_end = [&](int rounds) {
@@ -198,7 +198,7 @@ TEST(StructureSolve, LengthCostsPriceTheSweep) {
     p.catalog = catalog;
     p.types = catalog->types();
     p.num_modules = 2;
-    for (double a : {0.3, -0.6, 1.0}) p.targets.push_back({std::to_string(p.targets.size() + 1), turned(a, 0.5)});
+    for (double a : {0.3, -0.6, 1.0}) p.targets.push_back(pose_target(std::to_string(p.targets.size() + 1), turned(a, 0.5)));
     const auto cheapest = [&](double T) {
       double best = 1e9;
       for (int k = 0; k <= 3500; ++k) {
@@ -248,7 +248,7 @@ TEST(StructureSolve, TargetWeightsAndTolerancesShapeTheFront) {
   p.catalog = catalog;
   p.types = catalog->types();
   p.num_modules = 2;
-  p.targets = {{"near", turned(0.4, 0.3)}, {"far", turned(-0.7, 0.6)}};
+  p.targets = {pose_target("near", turned(0.4, 0.3)), pose_target("far", turned(-0.7, 0.6))};
   const auto e_task = [&](double T) {
     double e = 0;
     for (const problems::Target& t : p.targets) e += t.counted(std::abs(T - t.X_WT.translation().norm()));
@@ -296,7 +296,7 @@ problems::Problem grid_problem(int n) {
         Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
         X.translation() << 0.3 + 0.3 * i / (n - 1), -0.2 + 0.4 * j / (n - 1), -0.3 * k / (n - 1);
         X.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-        p.targets.push_back({"", X});
+        p.targets.push_back(pose_target("", X));
       }
     }
   }
