@@ -24,42 +24,18 @@ build() {  # preset [targets...]
   fi
 }
 
-# Left out of the sanitized suite (each over a minute there, 3-9 min for some;
-# the whole suite would take ~45 min on 2 cores): the tests that run whole
-# searches again and again to compare fronts - determinism across workers,
-# the clock, resumes against uninterrupted runs. Their code runs sanitized in
-# the tests kept (every command, a resumed run, a stopped worker killed at
-# the silence limit, the enumeration and the hybrid against it).
-slow='Hybrid\.SameSeed|Hybrid\.AHungWorker|Hybrid\.AStructureBudgets|Enumerate\.AResumed|Enumerate\.TheFirstFill'
-slow+='|Cli\.AnInfiniteTime|Cli\.AKilled|Cli\.AComplete'
-# 16 resumes of a damaged store per method; its checks run sanitized in
-# Cli.ATamperedStoreIsRefusedNotACrash and the store fuzzer.
-slow+='|Store\.ADamaged'
-# The catalog task end to end (a hybrid and a black-box run, ~280 s sanitized);
-# its catalog code runs sanitized in the model, problems and structure tests.
-slow+='|Cli\.ACatalogsTask'
-# Every representative of the paper's fronts through rdopt export and
-# mujoco-compile (~150 s sanitized); the writers run sanitized in export_tests,
-# rdopt export in CliExport.ExportWritesTheRunsUrdfOfADesign.
-slow+='|CliExport\.MujocoLoads'
-# Nor the two that assert a release build's wall time (a stopped worker does
-# not hold a 5-s run past 9 s; a 1,200-target black box ends near its 3 s):
-# sanitized, one evaluation can take longer than the margin.
-slow+='|Cli\.AStoppedWorker|Cli\.ATimedBlackbox'
-# Under mpirun, one MPI front comparison and the resume checks run sanitized
-# (below); the black box's, the enumeration's and the killed rank's are
-# the repeated-search kind.
-slow+='|Mpi\.TheBlackBox|Mpi\.TheEnumeration|Mpi\.AKilled'
-
+# Left out of the sanitized suite: the tests labelled `slow` (repeated whole
+# searches, over a minute each sanitized) and `timing` (a release build's wall
+# time) - the labels and why are in tests/CMakeLists.txt.
 echo "check: ASan + UBSan suite (all but the repeated-search tests)" >&2
 build sanitize
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "$slow|Mpi\."
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE "slow|timing" -E "^Mpi\."
 # The MPI tests without leak checking: Open MPI's runtime itself leaks by
 # LeakSanitizer's count (its plugins, hwloc, opal: 122 kB in 3,360
 # allocations in a 10-structure run); memory errors and UB are still fatal.
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -R "Mpi\." -E "$slow"
+  ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE "slow|timing" -R "^Mpi\."
 
 echo "check: TSan threaded tests" >&2
 build tsan solver_tests

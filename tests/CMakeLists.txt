@@ -3,6 +3,40 @@ include(GoogleTest)
 # Test fixtures: #include "fixtures/..." from every test.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
+# Discovers an executable's tests, labelling the ones that gtest filters
+# match: rdopt_discover_tests(TARGET [LABEL FILTER]...); the rest carry no
+# label. scripts/check.sh runs the sanitized suite by label (ctest -LE).
+function(rdopt_discover_tests target)
+  set(args ${ARGN})
+  set(labelled "")
+  while(args)
+    list(POP_FRONT args label filter)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}" PROPERTIES LABELS ${label})
+    list(APPEND labelled "${filter}")
+  endwhile()
+  list(JOIN labelled ":" excluded)
+  if(excluded)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${excluded}")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# Labels. `slow`: the tests that run whole searches again and again to
+# compare fronts - determinism across workers and the clock, resumes against
+# uninterrupted runs, 16 resumes of a damaged store per method, the catalog
+# task end to end (~280 s sanitized), every representative of the paper's
+# fronts through mujoco-compile (~150 s sanitized), the black box's, the
+# enumeration's and the killed rank's MPI front comparisons. Each takes over a
+# minute sanitized (3-9 min for some): scripts/check.sh leaves them out there,
+# while their code runs sanitized in the tests kept. `timing`: the two that
+# assert a release build's wall time (a stopped worker does not hold a 5-s run
+# past 9 s; a 1,200-target black box ends near its 3 s), which one sanitized
+# evaluation can exceed.
+set(RDOPT_SLOW_SOLVER_TESTS "Hybrid.SameSeed*:Hybrid.AHungWorker*:Hybrid.AStructureBudgets*:Enumerate.AResumed*:Enumerate.TheFirstFill*")
+set(RDOPT_SLOW_CLI_TESTS "Cli.AnInfiniteTime*:Cli.AKilled*:Cli.AComplete*:Store.ADamaged*:Cli.ACatalogsTask*:CliExport.MujocoLoads*:Mpi.TheBlackBox*:Mpi.TheEnumeration*:Mpi.AKilled*")
+set(RDOPT_TIMING_CLI_TESTS "Cli.AStoppedWorker*:Cli.ATimedBlackbox*")
+
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_executable(model_tests
@@ -48,7 +82,7 @@ add_executable(solver_tests
 find_package(Ceres REQUIRED)
 target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+rdopt_discover_tests(solver_tests slow "${RDOPT_SLOW_SOLVER_TESTS}")
 
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
@@ -62,7 +96,7 @@ add_dependencies(cli_tests rdopt)
 if(RDOPT_SANITIZE)
   target_compile_definitions(cli_tests PRIVATE RDOPT_SANITIZED=1)
 endif()
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+rdopt_discover_tests(cli_tests slow "${RDOPT_SLOW_CLI_TESTS}" timing "${RDOPT_TIMING_CLI_TESTS}")
 
 # report.html in headless Chromium with real clicks (puppeteer-core from npm,
 # installed by scripts/bootstrap.sh into build/npm).
