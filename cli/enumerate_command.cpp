@@ -100,18 +100,18 @@ void run_enumerate(const EnumerateArgs& a) {
   }
 
   solver::EnumerateOptions o;
-  o.workers = resolve_workers(a.workers);
+  o.run.workers = resolve_workers(a.workers);
   std::unique_ptr<solver::mpi::MpiPool> pool;
   if (a.mpi) {
     StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
                                "every reply received is in " + a.out + "/run.sqlite; continue it with: mpirun ... " +
                                command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume",
                                              "--mpi"}));
-    pool = make_mpi_pool(problem, "", o.worker_silence_limit_s);
-    o.workers = pool->size();
-    o.pool = pool.get();
+    pool = make_mpi_pool(problem, "", o.run.worker_silence_limit_s);
+    o.run.workers = pool->size();
+    o.run.pool = pool.get();
   }
-  o.seed = a.seed;
+  o.run.seed = a.seed;
   o.part = a.part_index;
   o.parts = a.parts;
   o.batch = a.batch;
@@ -129,9 +129,9 @@ void run_enumerate(const EnumerateArgs& a) {
                     store.meta("elapsed_s").value_or("") + "'");
   }
   SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
-  o.store = &evaluations;
+  o.run.store = &evaluations;
   ProgressPrinter progress(0.5, 30.0);
-  o.on_progress = [&](const solver::SearchProgress& p) {
+  o.run.on_progress = [&](const solver::SearchProgress& p) {
     // A resumed run replays its stored structures first: say so, or a slow log looks like a run solving anew.
     const long long stored = p.state != nullptr ? p.state->from_store : 0;
     const std::string from_store = stored > 0 ? " (" + std::to_string(stored) + " from the store)" : "";
@@ -172,7 +172,7 @@ void run_enumerate(const EnumerateArgs& a) {
     write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete, RunStore::resume_command(dir)});
   });
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
-              a.fast ? "fast" : "thorough", o.workers);
+              a.fast ? "fast" : "thorough", o.run.workers);
   if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
   std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or outside the reference box)\n",
               r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);

@@ -307,15 +307,15 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
   // --time is the whole command's: the search leaves time for writing the
   // run's files and report after it (~1 % of the budget and half a second).
   if (o.budget.seconds) *o.budget.seconds -= std::min(0.5 + 0.01 * *o.budget.seconds, 0.05 * *o.budget.seconds);
-  o.seed = a.seed;
-  o.workers = workers;
+  o.run.seed = a.seed;
+  o.run.workers = workers;
   o.ik_starts = a.starts;
   o.ik_backend = parse_ik_backend(a.ik_backend);
   o.nlp = parse_nlp_path(a.nlp);
-  o.store = &evaluations;
-  o.pool = pool;
-  o.elapsed_offset_s = run.offset_s;
-  o.on_progress = [&](const solver::SearchProgress& p) {
+  o.run.store = &evaluations;
+  o.run.pool = pool;
+  o.run.elapsed_offset_s = run.offset_s;
+  o.run.on_progress = [&](const solver::SearchProgress& p) {
     progress.update(p.elapsed_s, progress_line(a, p));
     // Snapshots take at most ~10% of the time (a long black-box run's trials.csv grows large).
     if (p.elapsed_s - last_snapshot >= snapshot_interval) {

@@ -78,16 +78,16 @@ PyFront solve(const problems::Problem& p, const std::string& method, std::option
   solver::SearchOptions o;
   o.method = *m;
   o.budget = {.seconds = time, .count = budget};
-  o.seed = seed;
+  o.run.seed = seed;
   // 0, as rdopt solve's --workers 0: one per core.
-  o.workers = workers == 0 ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256) : workers;
+  o.run.workers = workers == 0 ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256) : workers;
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }
   Monitor monitor(std::move(progress));
-  o.on_progress = std::ref(monitor);
+  o.run.on_progress = std::ref(monitor);
   solver::SearchResult r;
   {
     py::gil_scoped_release release;

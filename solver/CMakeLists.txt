@@ -25,13 +25,14 @@ add_library(rdopt_solver
   inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
-  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/screening.cpp search/search.cpp
+  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/run_context.cpp search/screening.cpp
+  search/search.cpp
   front/front_file.cpp front/representatives.cpp front/verify.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)
 rdopt_install_headers(solver
-  support/clock.hpp support/random.hpp support/thread_pool.hpp
+  support/clock.hpp support/random.hpp support/require.hpp support/thread_pool.hpp
   pareto/pareto.hpp
   types/result.hpp types/search_result.hpp
   structure/structure_space.hpp
@@ -40,7 +41,8 @@ rdopt_install_headers(solver
   parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
   parallel/process_pool.hpp parallel/worker_pool.hpp
   search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp
-  search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/progress.hpp search/screening.hpp
+  search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/progress.hpp search/run_context.hpp
+  search/screening.hpp
   search/search.hpp
   front/front_file.hpp front/representatives.hpp front/verify.hpp)
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "rdopt/solver/inner/joint_tnlp.hpp"
+#include "rdopt/solver/support/require.hpp"
 
 namespace rdopt::solver {
 
@@ -104,9 +105,7 @@ void scale_onto_budget(const std::vector<model::Interval>& bounds, const std::ve
 }
 
 void JointNlpOptions::validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("JointNlpOptions: " + what);
-  };
+  const Require require("JointNlpOptions");
   require(max_iterations >= 1, "max_iterations must be at least 1");
   require(tolerance > 0, "tolerance must be > 0");
   require(hessian_damping >= 0, "hessian_damping must not be negative");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rdopt/solver/inner/sparse_variables.hpp"
+#include "rdopt/solver/support/require.hpp"
 
 namespace rdopt::solver::sparse {
 
@@ -25,9 +26,7 @@ void check_sizes(const JointProblem& problem, const JointStart& start) {
 namespace rdopt::solver {
 
 void SparseJointOptions::validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("SparseJointOptions: " + what);
-  };
+  const Require require("SparseJointOptions");
   require(max_iterations >= 1, "max_iterations must be at least 1");
   require(decrease_tolerance >= 0 && gradient_tolerance >= 0 && parameter_tolerance >= 0,
           "the tolerances must not be negative");

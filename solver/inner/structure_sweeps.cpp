@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rdopt/solver/inner/structure_solver.hpp"
+#include "rdopt/solver/support/require.hpp"
 
 namespace rdopt::solver {
 
@@ -193,9 +194,7 @@ StructureFront StructureSolver::run_rigid() {
 }
 
 void StructureSolveOptions::validate() const {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("StructureSolveOptions: ") + what);
-  };
+  const Require require("StructureSolveOptions");
   require(sweep_points >= 1, "sweep_points must be at least 1");
   require(reach_bisections >= 0, "reach_bisections must not be negative");
   require(sparse_from_targets >= 1, "sparse_from_targets must be at least 1");

@@ -97,10 +97,10 @@ struct Generation {
 class BlackBoxSearch {
  public:
   BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
-      : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.seed, streams::kBlackBoxIk))),
+      : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.run.seed, streams::kBlackBoxIk))),
         sampler_(std::vector<int>(problem.num_modules, static_cast<int>(problem.types.size())),
-                 problem.num_modules, seeded(o.nsga2, mix_seed(o.seed, streams::kBlackBoxSampler))),
-        pool_(o.pool ? 1 : o.workers) {
+                 problem.num_modules, seeded(o.nsga2, mix_seed(o.run.seed, streams::kBlackBoxSampler))),
+        pool_(o.run.pool ? 1 : o.run.workers) {
     out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
   }
 
@@ -176,7 +176,7 @@ class BlackBoxSearch {
     g.done_at.resize(g.fresh.size());
     for (std::size_t k = 0; k < g.fresh.size(); ++k) {
       const std::size_t i = g.fresh[k];
-      const std::optional<std::string> stored = o_.store ? o_.store->find(g.keys[i]) : std::nullopt;
+      const std::optional<std::string> stored = o_.run.store ? o_.run.store->find(g.keys[i]) : std::nullopt;
       if (!stored) {
         g.computed.push_back(k);
         continue;
@@ -190,7 +190,7 @@ class BlackBoxSearch {
     // Under a time budget no trial starts past its end (a generation of a
     // large target set takes seconds); the generation is then cut short.
     std::vector<char> done(g.computed.size(), 0);
-    if (o_.pool) {
+    if (o_.run.pool) {
       evaluate_on_pool(g, done);
     } else {
       const std::optional<Clock::time_point> end = budget_end();
@@ -212,7 +212,7 @@ class BlackBoxSearch {
   // worker, so that rank 0 sends few messages), each job's designs starting
   // no later than the budget's end.
   void evaluate_on_pool(Generation& g, std::vector<char>& done) {
-    const std::size_t n = g.computed.size(), workers = static_cast<std::size_t>(o_.pool->size());
+    const std::size_t n = g.computed.size(), workers = static_cast<std::size_t>(o_.run.pool->size());
     const std::size_t per_job = std::max<std::size_t>(1, (n + 4 * workers - 1) / (4 * workers));
     const std::optional<Clock::time_point> deadline = budget_end();
     std::vector<TrialsJob> jobs;
@@ -230,7 +230,7 @@ class BlackBoxSearch {
     // Each reply is stored at once, joint vectors and all (book() replaces
     // the records of designs the archive refuses with their objectives): a
     // rank that dies mid-generation loses none of it.
-    o_.pool->run(bytes, std::nullopt, [&](std::size_t j, const std::string& reply) {
+    o_.run.pool->run(bytes, std::nullopt, [&](std::size_t j, const std::string& reply) {
       const std::vector<DesignResult> results = decode_trials(reply, problem_, jobs[j]);
       std::vector<std::pair<std::string, std::string>> records;
       for (std::size_t i = 0; i < results.size(); ++i) {
@@ -240,7 +240,7 @@ class BlackBoxSearch {
         done[c] = 1;
         records.emplace_back(g.keys[g.fresh[g.computed[c]]], encode_design_result(results[i], true));
       }
-      if (o_.store && !records.empty()) o_.store->store(records);
+      if (o_.run.store && !records.empty()) o_.run.store->store(records);
     });
   }
 
@@ -287,12 +287,12 @@ class BlackBoxSearch {
       rec.e_design = g.objectives[i][1];
       out_.trials.push_back(std::move(rec));
     }
-    if (o_.store && !g.computed.empty()) {
+    if (o_.run.store && !g.computed.empty()) {
       std::vector<std::pair<std::string, std::string>> batch;
       for (std::size_t k : g.computed) {
         batch.emplace_back(g.keys[g.fresh[k]], encode_design_result(g.results[k], entered[k]));
       }
-      o_.store->store(batch);
+      o_.run.store->store(batch);
     }
   }
 
@@ -312,11 +312,11 @@ class BlackBoxSearch {
   }
 
   bool report_progress() {
-    if (!o_.on_progress) return true;
+    if (!o_.run.on_progress) return true;
     out_.wall_time_s = elapsed();
     const SearchProgress p{out_.wall_time_s, o_.budget.seconds.value_or(0.0), trials_, o_.budget.count,
                            out_.evaluations, out_.archive.size(), out_.history.back().hypervolume, &out_};
-    return o_.on_progress(p);
+    return o_.run.on_progress(p);
   }
 
   const problems::Problem& problem_;
@@ -327,16 +327,14 @@ class BlackBoxSearch {
   std::unordered_map<std::string, Point2> cache_;  // objectives per genome seen
   SearchResult out_;
   long long trials_ = 0;
-  SessionClock clock_{o_.elapsed_offset_s};
+  SessionClock clock_{o_.run.elapsed_offset_s};
 };
 
 }  // namespace
 
 void BlackBoxOptions::validate() const {
   budget.validate();
-  if (workers < 1 || workers > 256) throw std::invalid_argument("BlackBoxOptions: workers must be from 1 to 256");
-  if (pool && pool->size() != workers) throw std::invalid_argument("BlackBoxOptions: workers must be the pool's size");
-  if (elapsed_offset_s < 0) throw std::invalid_argument("BlackBoxOptions: elapsed_offset_s must not be negative");
+  run.validate();
   nsga2.validate();
   ik.validate();
 }

@@ -11,34 +11,22 @@
 
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/ik.hpp"
-#include "rdopt/solver/parallel/evaluation_store.hpp"
-#include "rdopt/solver/parallel/worker_pool.hpp"
 #include "rdopt/solver/search/budget.hpp"
 #include "rdopt/solver/search/nsga2.hpp"
-#include "rdopt/solver/search/progress.hpp"
+#include "rdopt/solver/search/run_context.hpp"
 
 namespace rdopt::solver {
 
 struct BlackBoxOptions {
   /// Trials and/or wall clock (checked between generations).
   Budget budget = default_budget(Method::kBlackBox);
-  int workers = 2;
-  std::uint64_t seed = 1;
-  /// NSGA-II settings; its seed is derived from `seed`.
+  /// Workers (threads; with a pool, its jobs), seed, store, progress, a
+  /// resumed run's elapsed time.
+  RunContext run = {};
+  /// NSGA-II settings; its seed is derived from run.seed.
   Nsga2Options nsga2 = {};
-  /// IK policy of every trial; its seed is derived from `seed`.
+  /// IK policy of every trial; its seed is derived from run.seed.
   IkOptions ik = {};
-  /// After every generation; returning false stops the search there.
-  ProgressCallback on_progress = nullptr;
-  /// Evaluations kept for resuming (nullptr: none). A run resumed with the
-  /// same options takes the stored ones and reaches the same front.
-  EvaluationStore* store = nullptr;
-  /// Wall time already spent by earlier sessions of a resumed run (counts
-  /// against the budget).
-  double elapsed_offset_s = 0;
-  /// The trials run as jobs on this pool (an MPI pool of `workers` workers)
-  /// instead of on `workers` threads; the front is the same.
-  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

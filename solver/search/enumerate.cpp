@@ -9,6 +9,7 @@
 #include "rdopt/solver/parallel/jobs.hpp"
 #include "rdopt/solver/search/known_structures.hpp"
 #include "rdopt/solver/search/planning.hpp"
+#include "rdopt/solver/support/require.hpp"
 
 namespace rdopt::solver {
 
@@ -33,16 +34,12 @@ StructureSolveOptions thorough_polish_options() {
 }
 
 void EnumerateOptions::validate() const {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("EnumerateOptions: ") + what);
-  };
-  require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
-  require(pool == nullptr || pool->size() == workers, "workers must be the pool's size");
+  run.validate();
+  const Require require("EnumerateOptions");
   require(batch >= 1, "batch must be at least 1");
   require(parts >= 1 && part >= 0 && part < parts, "part must be from 0 to parts - 1");
   require(fill_rounds >= 0, "fill_rounds must not be negative");
   require(fill_jobs >= 1, "fill_jobs must be at least 1");
-  require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
   solve.validate();
   polish.validate();
 }
@@ -54,7 +51,7 @@ class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
       : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
+        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
     out_.total = all_.size();
     keep_part(all_, o);
     out_.in_part = all_.size();
@@ -103,7 +100,7 @@ class Enumeration {
 
   std::string structure_job(const CanonicalStructure& s) const {
     StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
-    job.options.seed = mix_seed(o_.seed, stable_hash(job.canonical));
+    job.options.seed = mix_seed(o_.run.seed, stable_hash(job.canonical));
     return encode(job);
   }
 
@@ -124,9 +121,9 @@ class Enumeration {
     const std::vector<CanonicalStructure> ids = known_.structures();
     std::vector<StructureJob> jobs = plan_gap_fills(known_.archive(), problem_, ids, memory_.tried,
                                                     static_cast<std::size_t>(o_.fill_jobs), o_.solve,
-                                                    o_.seed + round, known_.own_length_costs());
+                                                    o_.run.seed + round, known_.own_length_costs());
     std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, memory_.polished, all_.size(),
-                                                   known_.archive().tolerance()[0], o_.polish, o_.seed + round);
+                                                   known_.archive().tolerance()[0], o_.polish, o_.run.seed + round);
     out_.polished += polish.size();
     for (StructureJob& j : polish) jobs.push_back(std::move(j));
     return jobs;
@@ -154,12 +151,12 @@ class Enumeration {
     s.history.push_back({elapsed(), static_cast<long long>(s.trials.size()), s.evaluations,
                          known_.archive().hypervolume(problem_.reference_point)});
     ++batch_no_;
-    if (!o_.on_progress) return true;
+    if (!o_.run.on_progress) return true;
     sync();
     const SearchProgress p{s.wall_time_s, 0.0, static_cast<long long>(s.structures.size() + out_.pruned),
                            static_cast<long long>(all_.size()), s.evaluations, known_.archive().size(),
                            s.history.back().hypervolume, &s};
-    return o_.on_progress(p);
+    return o_.run.on_progress(p);
   }
 
   void sync() {

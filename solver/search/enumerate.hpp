@@ -16,9 +16,7 @@
 
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
-#include "rdopt/solver/parallel/evaluation_store.hpp"
-#include "rdopt/solver/parallel/process_pool.hpp"
-#include "rdopt/solver/search/progress.hpp"
+#include "rdopt/solver/search/run_context.hpp"
 
 namespace rdopt::solver {
 
@@ -31,7 +29,9 @@ StructureSolveOptions thorough_solve_options();
 StructureSolveOptions thorough_polish_options();
 
 struct EnumerateOptions {
-  int workers = 2;
+  /// Workers, seed, pool, store, progress (after every batch of structures
+  /// or gap-filling round).
+  RunContext run = {};
   int batch = 32;             ///< structures per batch
   /// While a batch's last jobs run, idle workers solve the structures the
   /// next batch will probably hold (JobRunner's spares): the same results,
@@ -41,7 +41,6 @@ struct EnumerateOptions {
   int fill_jobs = 24;         ///< structures re-solved per gap-filling round
   StructureSolveOptions solve = thorough_solve_options();
   StructureSolveOptions polish = thorough_polish_options();
-  std::uint64_t seed = 1;
   /// This run enumerates part `part` of `parts` (0 <= part < parts): the
   /// canonical structures at positions part, part + parts, part + 2 parts, ...
   /// of the enumeration order (by DOF, then shortest total length), so every
@@ -49,19 +48,6 @@ struct EnumerateOptions {
   /// and fills its own gaps; the parts' union covers every structure once.
   int part = 0;
   int parts = 1;
-  /// Job replies kept for resuming (nullptr: none): a resumed run replays
-  /// the enumeration from the start, takes every stored reply, and ends with
-  /// the front of an uninterrupted run.
-  EvaluationStore* store = nullptr;
-  /// After every batch (of structures, or a gap-filling round); returning
-  /// false stops the enumeration there.
-  ProgressCallback on_progress = nullptr;
-  /// A worker silent this long on one job is killed and the enumeration
-  /// throws WorkerHung (it stays resumable).
-  double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
-  /// The jobs run on this pool (an MPI pool of `workers` workers; it
-  /// outlives the enumeration) instead of on `workers` forked processes.
-  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -17,6 +17,7 @@
 #include "rdopt/solver/search/known_structures.hpp"
 #include "rdopt/solver/search/planning.hpp"
 #include "rdopt/solver/search/screening.hpp"
+#include "rdopt/solver/support/require.hpp"
 
 namespace rdopt::solver {
 
@@ -97,11 +98,11 @@ constexpr std::array<double, 3> kPrescreenScales = {0.8, 1.15, 1.5};
 class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
-      : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.elapsed_offset_s),
-        runner_(problem, o.workers, o.store, o.worker_silence_limit_s, o.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
-        breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.seed, streams::kHybridBreeding)),
-        screening_(problem, screening_ik(problem, o_), o.seed),
-        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.workers))) {
+      : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.run.elapsed_offset_s),
+        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
+        breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.run.seed, streams::kHybridBreeding)),
+        screening_(problem, screening_ik(problem, o_), o.run.seed),
+        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.run.workers))) {
     runner_.set_clock(&budget_.clock());
   }
   HybridSearch(const HybridSearch&) = delete;  // the runner holds its budget's clock
@@ -369,15 +370,15 @@ class HybridSearch {
   void plan_fills(GenerationPlan& plan) {
     const std::vector<CanonicalStructure> ids = known_.structures();
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
-    plan.fills = plan_gap_fills(known_.archive(), problem_, ids, fills_.tried, max_jobs, o_.fill, o_.seed,
+    plan.fills = plan_gap_fills(known_.archive(), problem_, ids, fills_.tried, max_jobs, o_.fill, o_.run.seed,
                                 known_.own_length_costs());
     for (StructureJob& j : plan_segment_probes(known_.archive(), problem_, known_, fills_.tried,
                                                static_cast<std::size_t>(o_.probe_jobs), o_.probe_min_width, o_.fill,
-                                               o_.seed)) {
+                                               o_.run.seed)) {
       plan.fills.push_back(std::move(j));
     }
     std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, fills_.polished, max_jobs,
-                                                   known_.archive().tolerance()[0], o_.polish, o_.seed);
+                                                   known_.archive().tolerance()[0], o_.polish, o_.run.seed);
     plan.polishes = polish.size();
     for (StructureJob& j : polish) plan.fills.push_back(std::move(j));
   }
@@ -386,7 +387,7 @@ class HybridSearch {
     std::vector<std::string> jobs;
     for (const Candidate& c : plan.children) {
       StructureJob job{c.structure.key(), known_.warm_starts(c.structure, true), {}, o_.solve};
-      job.options.seed = mix_seed(o_.seed, stable_hash(c.structure.key()));
+      job.options.seed = mix_seed(o_.run.seed, stable_hash(c.structure.key()));
       budget_.cap(job);
       jobs.push_back(encode(job));
     }
@@ -425,11 +426,11 @@ class HybridSearch {
   }
 
   bool report_progress(SearchResult& out) const {
-    if (!o_.on_progress) return true;
+    if (!o_.run.on_progress) return true;
     sync(out);
     const SearchProgress p{out.wall_time_s, budget_.seconds(), out.evaluations, budget_.structures(),
                            out.evaluations, known_.archive().size(), out.history.back().hypervolume, &out};
-    return o_.on_progress(p);
+    return o_.run.on_progress(p);
   }
 
   // The front, the structures' contributions and the clock into the result.
@@ -461,11 +462,8 @@ class HybridSearch {
 
 void HybridOptions::validate() const {
   budget.validate();
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("HybridOptions: ") + what);
-  };
-  require(workers >= 1 && workers <= 256, "workers must be from 1 to 256");
-  require(pool == nullptr || pool->size() == workers, "workers must be the pool's size");
+  run.validate();
+  const Require require("HybridOptions");
   require(population >= 1, "population must be at least 1");
   require(batch >= 0, "batch must not be negative");
   require(crossover_prob >= 0 && crossover_prob <= 1, "crossover_prob must be in [0, 1]");
@@ -480,8 +478,6 @@ void HybridOptions::validate() const {
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(probe_jobs >= 0, "probe_jobs must not be negative");
   require(probe_min_width > 0, "probe_min_width must be > 0");
-  require(elapsed_offset_s >= 0, "elapsed_offset_s must not be negative");
-  require(worker_silence_limit_s > 0, "worker_silence_limit_s must be > 0");
   ik.validate();
   solve.validate();
   polish.validate();

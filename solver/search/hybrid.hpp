@@ -43,18 +43,16 @@
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/ik.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
-#include "rdopt/solver/parallel/evaluation_store.hpp"
-#include "rdopt/solver/parallel/process_pool.hpp"
 #include "rdopt/solver/search/budget.hpp"
-#include "rdopt/solver/search/progress.hpp"
+#include "rdopt/solver/search/run_context.hpp"
 
 namespace rdopt::solver {
 
 struct HybridOptions {
   /// Wall clock and/or structures solved.
   Budget budget = default_budget(Method::kHybrid);
-  int workers = 2;
-  std::uint64_t seed = 1;
+  /// Workers, seed, pool, store, progress, a resumed run's elapsed time.
+  RunContext run = {};
   int population = 24;            ///< structures kept as parents
   int batch = 0;                  ///< structures per generation (0: 4 per worker, at least 8)
   double crossover_prob = 0.5;
@@ -123,22 +121,6 @@ struct HybridOptions {
   StructureSolveOptions polish = {.reweight_rounds = 6, .time_budget = std::chrono::duration<double>(5.0)};
   /// The solve of gap-filling points (reweighted towards the sum of norms).
   StructureSolveOptions fill = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
-  /// After every generation; returning false stops the search there.
-  ProgressCallback on_progress = nullptr;
-  /// Job replies kept for resuming (nullptr: none): a resumed run replays
-  /// the search and takes every stored reply.
-  EvaluationStore* store = nullptr;
-  /// Wall time already spent by earlier sessions of a resumed run (counts
-  /// against the budget).
-  double elapsed_offset_s = 0;
-  /// A worker silent this long on one job is taken for hung: it is killed and
-  /// the search throws WorkerHung (the run stays resumable). Under a time
-  /// budget, the jobs still running half a second past its end are killed and
-  /// the search ends with what it has.
-  double worker_silence_limit_s = ProcessPool::kDefaultSilenceLimitS;
-  /// The jobs run on this pool (an MPI pool of `workers` workers; it
-  /// outlives the search) instead of on `workers` forked processes.
-  WorkerPool* pool = nullptr;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

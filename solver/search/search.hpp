@@ -7,10 +7,8 @@
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/ik.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
-#include "rdopt/solver/parallel/evaluation_store.hpp"
-#include "rdopt/solver/parallel/worker_pool.hpp"
 #include "rdopt/solver/search/budget.hpp"
-#include "rdopt/solver/search/progress.hpp"
+#include "rdopt/solver/search/run_context.hpp"
 
 namespace rdopt::solver {
 
@@ -18,20 +16,14 @@ struct SearchOptions {
   Method method = Method::kHybrid;
   /// Nothing set: default_budget(method).
   Budget budget = {};
-  std::uint64_t seed = 1;
-  /// Processes (hybrid) or threads (black box).
-  int workers = 2;
+  /// Workers (processes for the hybrid, threads for the black box), seed,
+  /// pool, store, progress, a resumed run's elapsed time: the method's own.
+  RunContext run = {};
   /// Most IK starts per target: the black box's policy; the hybrid takes at
   /// most its own (HybridOptions::ik).
   int ik_starts = IkOptions{}.max_starts;
   IkBackend ik_backend = IkBackend::kLevenbergMarquardt;
   NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_front.hpp)
-  ProgressCallback on_progress = nullptr;
-  EvaluationStore* store = nullptr;
-  /// Where the jobs run instead of local processes or threads (an MPI pool
-  /// of `workers` workers), or nullptr.
-  WorkerPool* pool = nullptr;
-  double elapsed_offset_s = 0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -32,7 +32,7 @@ TEST(BlackBox, GenomeEncodingFollowsTheSpec) {
 }
 
 TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
-  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 520}, .workers = 2, .seed = 3});
+  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 520}, .run = {.workers = 2, .seed = 3}});
   ASSERT_EQ(s.trials.size(), 520u);  // the last generation cut to the budget
   EXPECT_EQ(s.trials.back().generation, 10);
   const RunResult run = s.to_run_result(arm(), "blackbox", 3);
@@ -67,9 +67,9 @@ TEST(BlackBox, ItsFrontVerifiesAndItsTrialsAreConsistent) {
 }
 
 TEST(BlackBox, SameSeedSameFrontWithAnyNumberOfWorkers) {
-  const SearchResult a = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 1, .seed = 9});
-  const SearchResult b = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 9});
-  const SearchResult c = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 10});
+  const SearchResult a = run_blackbox(arm(), {.budget = {.count = 300}, .run = {.workers = 1, .seed = 9}});
+  const SearchResult b = run_blackbox(arm(), {.budget = {.count = 300}, .run = {.workers = 2, .seed = 9}});
+  const SearchResult c = run_blackbox(arm(), {.budget = {.count = 300}, .run = {.workers = 2, .seed = 10}});
   ASSERT_EQ(a.trials.size(), b.trials.size());
   for (std::size_t i = 0; i < a.trials.size(); ++i) {
     EXPECT_EQ(a.trials[i].design.lengths, b.trials[i].design.lengths);
@@ -93,7 +93,7 @@ using testing::MapStore;
 
 TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly) {
   MapStore store;
-  const SearchResult first = run_blackbox(arm(), {.budget = {.count = 1500}, .workers = 2, .seed = 5, .store = &store});
+  const SearchResult first = run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
   ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
   // Objectives-only records: no joint vectors (a count of 0) and two doubles.
   // The rest hold joint vectors: as many as the designs that entered the
@@ -104,7 +104,7 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
   EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
   EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";
   // A replay takes every evaluation from the store and ends where the first run did.
-  const SearchResult again = run_blackbox(arm(), {.budget = {.count = 1500}, .workers = 2, .seed = 5, .store = &store});
+  const SearchResult again = run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
   EXPECT_EQ(again.from_store, first.evaluations);
   ASSERT_EQ(again.trials.size(), first.trials.size());
   for (std::size_t i = 0; i < first.trials.size(); ++i) {
@@ -125,20 +125,22 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
 
 TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
   int calls = 0;
-  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 10000}, .workers = 2, .seed = 1,
-                                              .on_progress = [&](const SearchProgress& p) {
-                                                EXPECT_EQ(p.state->trials.size(), static_cast<std::size_t>(p.trials));
-                                                return ++calls < 3;
-                                              }});
+  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 10000},
+                                              .run = {.workers = 2, .seed = 1,
+                                                      .on_progress = [&](const SearchProgress& p) {
+                                                        EXPECT_EQ(p.state->trials.size(),
+                                                                  static_cast<std::size_t>(p.trials));
+                                                        return ++calls < 3;
+                                                      }}});
   EXPECT_TRUE(s.stopped_early);
   EXPECT_EQ(s.trials.size(), 150u);
 }
 
 // A trial budget's front does not depend on the clock either.
 TEST(BlackBox, ATrialBudgetsFrontDoesNotDependOnTheClock) {
-  const SearchResult normal = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 2});
+  const SearchResult normal = run_blackbox(arm(), {.budget = {.count = 300}, .run = {.workers = 2, .seed = 2}});
   Clock::set_rate(100.0);
-  const SearchResult fast = run_blackbox(arm(), {.budget = {.count = 300}, .workers = 2, .seed = 2});
+  const SearchResult fast = run_blackbox(arm(), {.budget = {.count = 300}, .run = {.workers = 2, .seed = 2}});
   Clock::set_rate(1.0);
   ASSERT_EQ(normal.archive.size(), fast.archive.size());
   for (std::size_t i = 0; i < normal.archive.size(); ++i) {
@@ -153,16 +155,16 @@ TEST(BlackBox, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
   testing::MapStore store;
   // The run a trial budget (its store the same on any machine, a sanitizer's
   // too), the extension a time budget above its wall time.
-  BlackBoxOptions o{.budget = {.count = 400}, .workers = 2, .seed = 4};
-  o.store = &store;
+  BlackBoxOptions o{.budget = {.count = 400}, .run = {.workers = 2, .seed = 4}};
+  o.run.store = &store;
   const SearchResult first = run_blackbox(arm(), o);
   const auto stored = static_cast<long long>(store.rows.size());
   ASSERT_GT(stored, 100);
   o.budget.count = 0;
   testing::SlowStore slow(store, std::chrono::microseconds(std::max<long long>(300, 600000 / stored)));
-  o.store = &slow;
+  o.run.store = &slow;
   o.budget.seconds = first.wall_time_s + 0.2;
-  o.elapsed_offset_s = first.wall_time_s;
+  o.run.elapsed_offset_s = first.wall_time_s;
   const SearchResult extended = run_blackbox(arm(), o);
   EXPECT_EQ(extended.from_store, stored);
   EXPECT_GE(extended.trials.size(), first.trials.size());

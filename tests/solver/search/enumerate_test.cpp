@@ -42,7 +42,7 @@ void expect_same_front(const EnumerationResult& x, const EnumerationResult& y) {
 TEST(Enumerate, TheFirstFillRoundPolishesEveryFrontStructureThatMissesATarget) {
   const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
-  o.workers = 2;
+  o.run.workers = 2;
   o.fill_rounds = 0;
   const EnumerationResult bare = enumerate_structures(p, o);
   ASSERT_TRUE(bare.complete);
@@ -92,21 +92,21 @@ class EverySpareRuns final : public WorkerPool {
 TEST(Enumerate, SparesSolvedAheadLeaveTheFrontAndTheStoreAsWithout) {
   const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
-  o.workers = 2;
+  o.run.workers = 2;
   o.batch = 4;  // several batches on 2 modules' structures
   o.fill_rounds = 2;
   o.spares = false;
   testing::MapStore plain_store;
-  o.store = &plain_store;
+  o.run.store = &plain_store;
   const EnumerationResult plain = enumerate_structures(p, o);
   ASSERT_TRUE(plain.complete);
   EXPECT_EQ(plain.spares_run, 0);
 
   o.spares = true;
   EverySpareRuns pool(p);
-  o.pool = &pool;
+  o.run.pool = &pool;
   testing::MapStore store;
-  o.store = &store;
+  o.run.store = &store;
   const EnumerationResult ahead = enumerate_structures(p, o);
   ASSERT_TRUE(ahead.complete);
   EXPECT_GT(pool.spares, 0);
@@ -126,26 +126,26 @@ TEST(Enumerate, SparesSolvedAheadLeaveTheFrontAndTheStoreAsWithout) {
 TEST(Enumerate, AResumedRunTakesItsStoredRepliesAndEndsWithTheUninterruptedFront) {
   const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
-  o.workers = 2;
+  o.run.workers = 2;
   o.fill_rounds = 4;
   o.fill_jobs = 2;
   testing::MapStore whole_store;
-  o.store = &whole_store;
+  o.run.store = &whole_store;
   const EnumerationResult whole = enumerate_structures(p, o);
   ASSERT_TRUE(whole.complete);
   ASSERT_GE(whole.fill_rounds, 3) << "too few fill rounds to stop in between";
   const std::size_t structure_batches = whole.search.history.size() - static_cast<std::size_t>(whole.fill_rounds);
 
   testing::MapStore store;
-  o.store = &store;
+  o.run.store = &store;
   std::size_t batches = 0;
-  o.on_progress = [&](const SearchProgress&) { return ++batches < structure_batches + 2; };
+  o.run.on_progress = [&](const SearchProgress&) { return ++batches < structure_batches + 2; };
   const EnumerationResult stopped = enumerate_structures(p, o);
   EXPECT_FALSE(stopped.complete);
   EXPECT_EQ(stopped.fill_rounds, 2);
   const std::size_t stored_before = store.rows.size();
 
-  o.on_progress = nullptr;
+  o.run.on_progress = nullptr;
   const EnumerationResult resumed = enumerate_structures(p, o);
   EXPECT_TRUE(resumed.complete);
   EXPECT_EQ(resumed.solved, 0u);
@@ -163,7 +163,7 @@ TEST(Enumerate, AResumedRunTakesItsStoredRepliesAndEndsWithTheUninterruptedFront
 TEST(Enumerate, ItsPartsCoverEveryStructureOnceAndTheirUnionIsTheWholeFront) {
   const problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
-  o.workers = 2;
+  o.run.workers = 2;
   const EnumerationResult whole = enumerate_structures(p, o);
   ASSERT_TRUE(whole.complete);
   EXPECT_EQ(whole.in_part, whole.total);
@@ -201,7 +201,7 @@ TEST(Enumerate, ItsPartsCoverEveryStructureOnceAndTheirUnionIsTheWholeFront) {
 TEST(Enumerate, PrunesTheStructuresWhoseBestPointLiesOutsideTheReferenceBox) {
   problems::Problem p = testing::two_module_problem();
   EnumerateOptions o;
-  o.workers = 2;
+  o.run.workers = 2;
   o.fill_rounds = 0;
   const EnumerationResult whole = enumerate_structures(p, o);
   p.reference_point = {6.0, 2.5};

@@ -43,7 +43,7 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
     }
   }
   const double hv_brute = hypervolume(brute, p.reference_point);
-  const SearchResult h = run_hybrid(p, {.budget = {.count = static_cast<long long>(canonical.size())}, .workers = 2, .seed = 3});
+  const SearchResult h = run_hybrid(p, {.budget = {.count = static_cast<long long>(canonical.size())}, .run = {.workers = 2, .seed = 3}});
   EXPECT_EQ(h.structures.size(), canonical.size());
   const double hv_hybrid = h.archive.hypervolume(p.reference_point);
   EXPECT_GE(hv_hybrid, hv_brute - 1e-3) << "hybrid " << hv_hybrid << " brute force " << hv_brute;
@@ -64,7 +64,7 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   // 48 structures: generations 0-3, so the pre-screen of all three levels,
   // the screening of bred children, gap filling and polishing all take part.
   auto run = [&](int workers, std::uint64_t seed) {
-    const SearchResult h = run_hybrid(arm, {.budget = {.count = 48}, .workers = workers, .seed = seed});
+    const SearchResult h = run_hybrid(arm, {.budget = {.count = 48}, .run = {.workers = workers, .seed = seed}});
     EXPECT_GT(h.screened, 2000);  // every canonical structure with 2..4 joints (2,418)
     EXPECT_GT(h.polished, 0);
     EXPECT_GT(h.gap_fills, 0);
@@ -85,7 +85,7 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
 TEST(Hybrid, APrescreenLevelTakesTheStartsItsPoseBudgetPaysFor) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   auto run = [&](long long level_pose_solves) {
-    HybridOptions o{.budget = {.count = 48}, .seed = 2};
+    HybridOptions o{.budget = {.count = 48}, .run = {.seed = 2}};
     o.prescreen_level_pose_solves = level_pose_solves;
     const SearchResult h = run_hybrid(arm, o);
     RunResult r = h.to_run_result(arm, "hybrid", 2);
@@ -108,7 +108,7 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   // The 100x clock would make the workers' 20-min silence limit 12 s, which
   // a job of a sanitizer build can take: the limit is no budget, lift it.
-  const HybridOptions o{.budget = {.count = 40}, .workers = 2, .seed = 7, .worker_silence_limit_s = 1e7};
+  const HybridOptions o{.budget = {.count = 40}, .run = {.workers = 2, .seed = 7, .worker_silence_limit_s = 1e7}};
   const SearchResult normal = run_hybrid(arm, o);
   Clock::set_rate(100.0);
   const SearchResult slow = run_hybrid(arm, o);
@@ -137,17 +137,17 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
 // run that was never interrupted.
 TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const HybridOptions plain{.budget = {.count = 40}, .workers = 2, .seed = 7};
+  const HybridOptions plain{.budget = {.count = 40}, .run = {.workers = 2, .seed = 7}};
   const SearchResult whole = run_hybrid(arm, plain);
   testing::MapStore store;
   HybridOptions o = plain;
-  o.store = &store;
+  o.run.store = &store;
   // A limit well above the slowest job of the whole run (a sanitizer build's
   // jobs are ~20x slower), so only the stopped worker passes it.
   double slowest = 0;
   for (const StructureRecord& r : whole.structures) slowest = std::max(slowest, r.solve_s);
-  o.worker_silence_limit_s = std::max(3.0, 4 * slowest);
-  o.on_progress = [](const SearchProgress&) {
+  o.run.worker_silence_limit_s = std::max(3.0, 4 * slowest);
+  o.run.on_progress = [](const SearchProgress&) {
     std::ifstream in("/proc/" + std::to_string(::getpid()) + "/task/" + std::to_string(::getpid()) + "/children");
     pid_t worker = 0;
     if (in >> worker) ::kill(worker, SIGSTOP);
@@ -155,8 +155,8 @@ TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
   };
   EXPECT_THROW(run_hybrid(arm, o), WorkerHung);
   EXPECT_FALSE(store.rows.empty());
-  o.on_progress = nullptr;
-  o.worker_silence_limit_s = plain.worker_silence_limit_s;
+  o.run.on_progress = nullptr;
+  o.run.worker_silence_limit_s = plain.run.worker_silence_limit_s;
   const SearchResult resumed = run_hybrid(arm, o);
   EXPECT_GT(resumed.from_store, 0);
   ASSERT_EQ(resumed.archive.size(), whole.archive.size());
@@ -173,16 +173,16 @@ TEST(Hybrid, AHungWorkerEndsTheRunResumably) {
 TEST(Hybrid, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   testing::MapStore store;
-  HybridOptions o{.budget = {.seconds = 2.0}, .workers = 2, .seed = 5};
-  o.store = &store;
+  HybridOptions o{.budget = {.seconds = 2.0}, .run = {.workers = 2, .seed = 5}};
+  o.run.store = &store;
   const SearchResult first = run_hybrid(arm, o);
   const auto stored = static_cast<long long>(store.rows.size());
   ASSERT_GT(stored, 20);
   // Each reply 3 ms or more to read, 0.6 s or more in all (against 0.3 s).
   testing::SlowStore slow(store, std::chrono::microseconds(std::max<long long>(3000, 600000 / stored)));
-  o.store = &slow;
+  o.run.store = &slow;
   o.budget.seconds = first.wall_time_s + 0.3;
-  o.elapsed_offset_s = first.wall_time_s;
+  o.run.elapsed_offset_s = first.wall_time_s;
   const SearchResult extended = run_hybrid(arm, o);
   EXPECT_EQ(extended.from_store, stored);
   const Point2 tol = extended.archive.tolerance();  // E_task values below the IK's precision are ties

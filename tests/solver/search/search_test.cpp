@@ -58,7 +58,8 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   Nsga2Options{}.validate();
   HybridOptions{}.validate();
   BlackBoxOptions{}.validate();
-  EnumerateOptions{}.validate();
+  const EnumerateOptions enumerate;  // (not a temporary: GCC 12 takes its std::function for uninitialised)
+  enumerate.validate();
   SearchOptions{}.validate();
   expect_refused([] { IkOptions{.tolerance = 0}.validate(); }, "tolerance");
   expect_refused([] { IkOptions{.max_starts = 0}.validate(); }, "max_starts");
@@ -76,7 +77,7 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { JointNlpOptions{.print_level = 13}.validate(); }, "print_level");
   expect_refused([] { Nsga2Options{.population_size = 1}.validate(); }, "population_size");
   expect_refused([] { Nsga2Options{.mutation_prob = 1.5}.validate(); }, "mutation_prob");
-  expect_refused([] { HybridOptions{.workers = 0}.validate(); }, "workers");
+  expect_refused([] { HybridOptions{.run = {.workers = 0}}.validate(); }, "workers");
   expect_refused([] { HybridOptions{.crossover_prob = 2}.validate(); }, "crossover_prob");
   expect_refused([] { HybridOptions{.large_task_screen_starts = 0}.validate(); }, "large_task_screen_starts");
   expect_refused([] { HybridOptions{.prescreen_starts = -1}.validate(); }, "prescreen_starts");
@@ -85,13 +86,17 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { HybridOptions{.prescreen_relative_max_dof = -1}.validate(); }, "prescreen_relative_max_dof");
   expect_refused([] { HybridOptions{.fill = {.adaptive_points = -1}}.validate(); }, "adaptive_points");
   expect_refused([] { BlackBoxOptions{.budget = {}}.validate(); }, "time or a work limit");
-  expect_refused([] { EnumerateOptions{.batch = 0}.validate(); }, "batch");
-  expect_refused([] { SearchOptions{.workers = 257}.validate(); }, "workers");
+  expect_refused([] {
+    EnumerateOptions o;  // (not a temporary, as above)
+    o.batch = 0;
+    o.validate();
+  }, "batch");
+  expect_refused([] { SearchOptions{.run = {.workers = 257}}.validate(); }, "workers");
   expect_refused([] { SearchOptions{.ik_starts = 0}.validate(); }, "ik_starts");
   // The searches check before they start.
   const problems::Problem& arm = testing::shipped_problem("arm");
   expect_refused([&] { run_hybrid(arm, {.budget = {.seconds = -1.0}}); }, "seconds");
-  expect_refused([&] { run_blackbox(arm, {.workers = -2}); }, "workers");
+  expect_refused([&] { run_blackbox(arm, {.run = {.workers = -2}}); }, "workers");
   expect_refused([&] { run_search(arm, {.method = Method::kBlackBox, .budget = {.count = -1}}); }, "count");
 }
 
@@ -99,8 +104,8 @@ TEST(Options, EveryStructRefusesABadValueByName) {
 // budget when none is given, and the same front as the search called directly.
 TEST(RunSearch, IsTheSearchWithTheUsersSettings) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const SearchResult a = run_search(arm, {.method = Method::kBlackBox, .budget = {.count = 200}, .seed = 4});
-  const SearchResult b = run_blackbox(arm, {.budget = {.count = 200}, .seed = 4});
+  const SearchResult a = run_search(arm, {.method = Method::kBlackBox, .budget = {.count = 200}, .run = {.seed = 4}});
+  const SearchResult b = run_blackbox(arm, {.budget = {.count = 200}, .run = {.seed = 4}});
   ASSERT_EQ(a.trials.size(), 200u);
   ASSERT_EQ(a.archive.size(), b.archive.size());
   for (std::size_t i = 0; i < a.archive.size(); ++i) {
@@ -113,9 +118,9 @@ TEST(RunSearch, IsTheSearchWithTheUsersSettings) {
 TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   testing::MapStore store;
-  const SearchResult a = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4, .ik_starts = 2,
-                                          .nlp = NlpPath::kIpopt, .store = &store});
-  HybridOptions h{.budget = {.count = 12}, .seed = 4};
+  const SearchResult a = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4, .store = &store},
+                                          .ik_starts = 2, .nlp = NlpPath::kIpopt});
+  HybridOptions h{.budget = {.count = 12}, .run = {.seed = 4}};
   h.ik.max_starts = 2;
   for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = NlpPath::kIpopt;
   const SearchResult b = run_hybrid(arm, h);
@@ -127,8 +132,8 @@ TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
   };
   EXPECT_EQ(points(a), points(b));
   // More IK starts than the hybrid's own policy are its own.
-  const SearchResult many = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4, .ik_starts = 50});
-  const SearchResult own = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .seed = 4});
+  const SearchResult many = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4}, .ik_starts = 50});
+  const SearchResult own = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4}});
   EXPECT_EQ(points(many), points(own));
   EXPECT_NE(points(a), points(own));  // 2 starts and Ipopt's path do change it: the settings arrived
 }
