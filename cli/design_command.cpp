@@ -50,7 +50,7 @@ void run_design(const DesignArgs& a) {
   const bool unit_costs = std::all_of(s.reduced_length_costs.begin(), s.reduced_length_costs.end(),
                                       [](double c) { return c == 1.0; });
   solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
-  o.seed = a.seed;
+  const solver::SolveRun run{.seed = a.seed};
   o.reach_bisections = a.solve.reach_bisections;
   o.ik.backend = parse_ik_backend(a.ik_backend);
   o.ipopt_print_level = a.solve.ipopt_print_level;
@@ -65,8 +65,8 @@ void run_design(const DesignArgs& a) {
   }
   solver::StructureFront f;
   try {
-    f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o)
-                           : solver::solve_structure(problem, s, o);
+    f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o, {}, run)
+                           : solver::solve_structure(problem, s, o, {}, run);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const std::string option = "length_sum";

@@ -73,11 +73,11 @@ void bind_evaluation(py::module_& m) {
         if (static_cast<int>(types.size()) != p.num_modules) throw py::value_error("wrong number of modules");
         const solver::CanonicalStructure c = solver::StructureSpace(p.catalog, p.types).canonicalize(types);
         solver::StructureSolveOptions o;
-        o.seed = seed;
         o.reach_bisections = 8;  // as rdopt design: the sweep ends at the shortest exact reach
+        const solver::SolveRun run{.seed = seed};
         py::gil_scoped_release release;
-        const solver::StructureFront f =
-            length_sum ? solver::solve_structure_at_length(p, c, *length_sum, o) : solver::solve_structure(p, c, o);
+        const solver::StructureFront f = length_sum ? solver::solve_structure_at_length(p, c, *length_sum, o, {}, run)
+                                                    : solver::solve_structure(p, c, o, {}, run);
         return with_catalog(f.points, p.catalog);
       },
       py::arg("problem"), py::arg("modules"), py::arg("length_sum") = std::nullopt, py::arg("seed") = 0,

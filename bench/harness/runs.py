@@ -7,6 +7,7 @@ again; reports read bench/runs/ alone."""
 import csv
 import datetime
 import fcntl
+import hashlib
 import json
 import os
 import platform
@@ -79,15 +80,16 @@ def machine():
 
 
 def source_commit():
-    """The commit of the source tree (with '+changes' when it has uncommitted ones)."""
+    """The commit of the source tree; with uncommitted changes, '+changes-' and
+    the first 8 hex digits of their diff's SHA-256 (runs of one tree are reused,
+    so two different sets of changes must not share a name)."""
     try:
         rev = subprocess.run(["git", "-C", paths.ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                              text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", paths.ROOT, "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, check=True).stdout.strip()
+        diff = subprocess.run(["git", "-C", paths.ROOT, "diff", "HEAD"], capture_output=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
-    return rev + ("+changes" if dirty else "")
+    return rev + ("+changes-" + hashlib.sha256(diff).hexdigest()[:8] if diff else "")
 
 
 def build_commit(binary):

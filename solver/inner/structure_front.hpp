@@ -86,9 +86,6 @@ struct StructureSolveOptions {
   /// refinement's starts on large tasks").
   int large_task_targets = 100;
   int large_task_starts = 3;
-  /// Wall-clock limit of the whole solve (nullopt: none).
-  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
-  std::uint64_t seed = 0;
   /// Structures without joints: points sampled evenly over the total length
   /// (FK only, no NLP).
   int rigid_points = 400;
@@ -120,9 +117,26 @@ template <class V, class T>
 void fields(V& v, T& o) {
   v(o.sweep_points, o.adaptive_points, o.reweight_rounds, o.top_reweight_rounds, o.reweight_stop, o.reweight_delta);
   v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
-  v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.time_budget, o.seed, o.rigid_points);
+  v(o.nlp_max_iterations, o.nlp_tolerance, o.top_tolerance, o.ik, o.rigid_points);
   v(o.ipopt_print_level, o.ipopt_options, o.nlp, o.sparse_from_targets, o.threads);
   v(o.large_task_targets, o.large_task_starts, o.reach_bisections);
+}
+
+/// What one solve is given besides its policy: the seed its random choices
+/// (initial lengths, IK starts) derive from, and its wall-clock limit. Set
+/// once, where the solve is planned (a search's job, a command's call).
+struct SolveRun {
+  std::uint64_t seed = 0;
+  /// Wall-clock limit of the whole solve (nullopt: none).
+  std::optional<std::chrono::duration<double>> time_budget = std::nullopt;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+template <class V, class T>
+  requires std::same_as<std::remove_const_t<T>, SolveRun>
+void fields(V& v, T& r) {
+  v(r.seed, r.time_budget);
 }
 
 /// What a structure solve did.
@@ -153,14 +167,15 @@ struct StructureFront {
 
 /// The structure's front over its length cost.
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
-                               const StructureSolveOptions& options = {}, const std::vector<Solution>& warm = {});
+                               const StructureSolveOptions& options = {}, const std::vector<Solution>& warm = {},
+                               const SolveRun& run = {});
 
 /// One point: the best design of the structure with sum c L <= length_sum.
 /// Throws std::invalid_argument if length_sum is below the structure's least
 /// length cost (or NaN).
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options = {},
-                                         const std::vector<Solution>& warm = {});
+                                         const std::vector<Solution>& warm = {}, const SolveRun& run = {});
 
 /// Points at given length costs, each started from its own warm start (a
 /// neighbouring point of the front, shrunk to the budget if longer), all
@@ -168,6 +183,6 @@ StructureFront solve_structure_at_length(const problems::Problem& problem, const
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
                                           const std::vector<double>& length_sums,
                                           const std::vector<Solution>& warm_per_point,
-                                          const StructureSolveOptions& options = {});
+                                          const StructureSolveOptions& options = {}, const SolveRun& run = {});
 
 }  // namespace rdopt::solver

@@ -25,7 +25,8 @@ namespace rdopt::solver {
 
 class StructureSolver {
  public:
-  StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o);
+  StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o,
+                  const SolveRun& run);
 
   /// The sweeps (structure_sweeps.cpp).
   StructureFront run(const std::vector<Solution>& warm);
@@ -100,6 +101,7 @@ class StructureSolver {
   const problems::Problem& problem_;
   const CanonicalStructure& s_;
   StructureSolveOptions o_;
+  std::uint64_t seed_;  // the solve's (SolveRun::seed)
   model::Chain chain_;  // the reduced structure's (its lengths are unused: the NLP passes its own)
   std::vector<model::Target> targets_;
   JointProblem jp_;

@@ -36,20 +36,21 @@ double irls_weight(const problems::Target& target, double e, double delta) {
 
 }  // namespace
 
-StructureSolver::StructureSolver(const problems::Problem& problem, const CanonicalStructure& s, const StructureSolveOptions& o)
-    : problem_(problem), s_(s), o_(o), chain_(reduced_chain(problem, s)), targets_(problem.target_poses()),
-      rng_(mix_seed(o.seed, stable_hash(s.key()))), pool_(std::make_unique<ThreadPool>(o.threads)),
-      start_(Clock::now()) {
+StructureSolver::StructureSolver(const problems::Problem& problem, const CanonicalStructure& s,
+                                 const StructureSolveOptions& o, const SolveRun& run)
+    : problem_(problem), s_(s), o_(o), seed_(run.seed), chain_(reduced_chain(problem, s)),
+      targets_(problem.target_poses()), rng_(mix_seed(run.seed, stable_hash(s.key()))),
+      pool_(std::make_unique<ThreadPool>(o.threads)), start_(Clock::now()) {
   jp_.chain = &chain_;
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
   jp_.length_costs = s.reduced_length_costs;
-  if (o.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*o.time_budget);
+  if (run.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*run.time_budget);
   out_.structure = s;
   reach_tol_ = o.ik.tolerance * static_cast<double>(targets_.size());
 }
 
-std::uint64_t StructureSolver::rng_seed() const { return mix_seed(o_.seed, stable_hash(s_.key())); }
+std::uint64_t StructureSolver::rng_seed() const { return mix_seed(seed_, stable_hash(s_.key())); }
 
 
 // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).

@@ -213,31 +213,39 @@ void StructureSolveOptions::validate() const {
   require(branch_threshold >= 0, "branch_threshold must not be negative");
   require(nlp_max_iterations >= 1, "nlp_max_iterations must be at least 1");
   require(nlp_tolerance > 0 && top_tolerance > 0, "nlp_tolerance and top_tolerance must be > 0");
-  require(!time_budget || (time_budget->count() >= 0 && time_budget->count() < 1e9),
-          "time_budget must be from 0 to 1e9 s");
   require(rigid_points >= 2, "rigid_points must be at least 2");
   ik.validate();
   JointNlpOptions{.print_level = ipopt_print_level, .ipopt_options = ipopt_options}.validate();
 }
 
+void SolveRun::validate() const {
+  Require("SolveRun")(!time_budget || (time_budget->count() >= 0 && time_budget->count() < 1e9),
+                      "time_budget must be from 0 to 1e9 s");
+}
+
 StructureFront solve_structure(const problems::Problem& problem, const CanonicalStructure& structure,
-                               const StructureSolveOptions& options, const std::vector<Solution>& warm) {
+                               const StructureSolveOptions& options, const std::vector<Solution>& warm,
+                               const SolveRun& run) {
   options.validate();
-  return StructureSolver(problem, structure, options).run(warm);
+  run.validate();
+  return StructureSolver(problem, structure, options, run).run(warm);
 }
 
 StructureFront solve_structure_at_length(const problems::Problem& problem, const CanonicalStructure& structure,
                                          double length_sum, const StructureSolveOptions& options,
-                                         const std::vector<Solution>& warm) {
+                                         const std::vector<Solution>& warm, const SolveRun& run) {
   options.validate();
-  return StructureSolver(problem, structure, options).run_at(length_sum, warm);
+  run.validate();
+  return StructureSolver(problem, structure, options, run).run_at(length_sum, warm);
 }
 
 StructureFront solve_structure_at_lengths(const problems::Problem& problem, const CanonicalStructure& structure,
                                           const std::vector<double>& length_sums,
-                                          const std::vector<Solution>& warm_per_point, const StructureSolveOptions& options) {
+                                          const std::vector<Solution>& warm_per_point,
+                                          const StructureSolveOptions& options, const SolveRun& run) {
   options.validate();
-  return StructureSolver(problem, structure, options).run_points(length_sums, warm_per_point);
+  run.validate();
+  return StructureSolver(problem, structure, options, run).run_points(length_sums, warm_per_point);
 }
 
 }  // namespace rdopt::solver

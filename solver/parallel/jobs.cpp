@@ -69,13 +69,13 @@ std::string run_structure(const problems::Problem& problem, StructureJob job) {
   if (job.deadline) {
     const std::chrono::duration<double> left =
         std::max(*job.deadline - Clock::now(), Clock::duration::zero());
-    job.options.time_budget = std::min(job.options.time_budget.value_or(left), left);
+    job.run.time_budget = std::min(job.run.time_budget.value_or(left), left);
   }
   const CanonicalStructure s = StructureSpace(problem.catalog, problem.types).parse(job.canonical);
   if (!job.length_sums.empty()) {
-    return encode(solve_structure_at_lengths(problem, s, job.length_sums, job.warm, job.options));
+    return encode(solve_structure_at_lengths(problem, s, job.length_sums, job.warm, job.options, job.run));
   }
-  return encode(solve_structure(problem, s, job.options, job.warm));
+  return encode(solve_structure(problem, s, job.options, job.warm, job.run));
 }
 
 }  // namespace
@@ -157,7 +157,7 @@ std::string job_key(const std::string& bytes) {
     return encode(job);
   }
   StructureJob job = decode_structure_job(bytes);
-  job.options.time_budget = std::nullopt;
+  job.run.time_budget = std::nullopt;
   job.deadline = std::nullopt;
   return encode(job);
 }

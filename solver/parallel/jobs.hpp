@@ -27,15 +27,17 @@ struct StructureJob {
   std::vector<Solution> warm;        ///< whole front: warm starts; points: one per length
   std::vector<double> length_sums;   ///< empty: the whole front; else these points only
   StructureSolveOptions options;
+  /// Its seed (part of the store key) and its own wall-clock limit (not).
+  SolveRun run;
   /// The run's end (steady clock, the same in every worker process): a job
   /// that waited in the pool's queue gets at most what is left of the run,
-  /// whatever its options.time_budget. Not part of the job's store key.
+  /// whatever its run.time_budget. Not part of the job's store key.
   std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
   requires std::same_as<std::remove_const_t<T>, StructureJob>
 void fields(V& v, T& j) {
-  v(j.canonical, j.warm, j.length_sums, j.options, j.deadline);
+  v(j.canonical, j.warm, j.length_sums, j.options, j.run, j.deadline);
 }
 
 /// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank

@@ -50,7 +50,7 @@ namespace {
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(untimed(o)), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
+      : problem_(problem), o_(o), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
         runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
     out_.total = all_.size();
     keep_part(all_, o);
@@ -99,8 +99,8 @@ class Enumeration {
   }
 
   std::string structure_job(const CanonicalStructure& s) const {
-    StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve};
-    job.options.seed = mix_seed(o_.run.seed, stable_hash(job.canonical));
+    StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve,
+                     {.seed = mix_seed(o_.run.seed, stable_hash(s.key()))}};
     return encode(job);
   }
 
@@ -180,12 +180,6 @@ class Enumeration {
     all = std::move(mine);
   }
 
-  // An enumeration is bounded in work alone: no solve of it has a wall-clock
-  // limit, so the reference front is the same on any machine.
-  static EnumerateOptions untimed(EnumerateOptions o) {
-    o.solve.time_budget = o.polish.time_budget = std::nullopt;
-    return o;
-  }
 
   const problems::Problem& problem_;
   const EnumerateOptions o_;

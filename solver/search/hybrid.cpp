@@ -79,11 +79,10 @@ class RunBudget {
   }
   /// A job never runs past the run's end by much, also when it waits in the
   /// pool's queue (its deadline).
-  void cap(StructureJob& job) const {
+  void cap(StructureJob& job, double job_limit_s) const {
     if (!timed()) return;
     const double left = std::max(0.05, *budget_.seconds - elapsed());
-    const double cap = job.options.time_budget ? job.options.time_budget->count() : left;
-    job.options.time_budget = std::chrono::duration<double>(std::min(cap, left));
+    job.run.time_budget = std::chrono::duration<double>(std::min(job_limit_s, left));
     job.deadline = in_seconds(left);
   }
 
@@ -158,12 +157,11 @@ class HybridSearch {
   }
 
   // Every solve's per-pose IK is o.ik. A run without a time budget has no
-  // wall-clock limit anywhere: its solves end by their iteration and start
-  // limits, so its front is the same on any machine.
+  // wall-clock limit anywhere (RunBudget::cap sets none): its solves end by
+  // their iteration and start limits, so its front is the same on any machine.
   static HybridOptions normalized(HybridOptions o) {
     o.budget = o.budget.normalized();
     o.solve.ik = o.polish.ik = o.fill.ik = o.ik;
-    if (!o.budget.seconds) o.solve.time_budget = o.polish.time_budget = o.fill.time_budget = std::nullopt;
     return o;
   }
 
@@ -386,13 +384,13 @@ class HybridSearch {
   std::vector<std::string> encode_jobs(GenerationPlan& plan) const {
     std::vector<std::string> jobs;
     for (const Candidate& c : plan.children) {
-      StructureJob job{c.structure.key(), known_.warm_starts(c.structure, true), {}, o_.solve};
-      job.options.seed = mix_seed(o_.run.seed, stable_hash(c.structure.key()));
-      budget_.cap(job);
+      StructureJob job{c.structure.key(), known_.warm_starts(c.structure, true), {}, o_.solve,
+                       {.seed = mix_seed(o_.run.seed, stable_hash(c.structure.key()))}};
+      budget_.cap(job, o_.job_time_limit_s);
       jobs.push_back(encode(job));
     }
     for (StructureJob& f : plan.fills) {
-      budget_.cap(f);
+      budget_.cap(f, o_.job_time_limit_s);
       jobs.push_back(encode(f));
     }
     return jobs;
@@ -478,6 +476,7 @@ void HybridOptions::validate() const {
   require(final_fill_rounds >= 0, "final_fill_rounds must not be negative");
   require(probe_jobs >= 0, "probe_jobs must not be negative");
   require(probe_min_width > 0, "probe_min_width must be > 0");
+  require(job_time_limit_s > 0, "job_time_limit_s must be > 0");
   ik.validate();
   solve.validate();
   polish.validate();

@@ -112,15 +112,17 @@ struct HybridOptions {
   /// start, q = 0: 2-6x more structures solved in a minute, bench/README.md
   /// "Screening on large tasks").
   int large_task_screen_starts = 1;
-  /// The solve of a new structure: lean (gap filling densifies later). The
-  /// solves' time budgets apply to runs with a time budget only.
-  StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0,
-                                 .time_budget = std::chrono::duration<double>(5.0)};
+  /// The solve of a new structure: lean (gap filling densifies later).
+  StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0};
   /// The re-solve of a front structure's most accurate point at unlimited
   /// length, reweighted towards the sum of norms (plan_polish).
-  StructureSolveOptions polish = {.reweight_rounds = 6, .time_budget = std::chrono::duration<double>(5.0)};
+  StructureSolveOptions polish = {.reweight_rounds = 6};
   /// The solve of gap-filling points (reweighted towards the sum of norms).
-  StructureSolveOptions fill = {.reweight_rounds = 1, .time_budget = std::chrono::duration<double>(5.0)};
+  StructureSolveOptions fill = {.reweight_rounds = 1};
+  /// Under a time budget, every structure job (solve, polish, fill) stops
+  /// after this many seconds, or at the run's end if that comes first;
+  /// without one, jobs end by their iteration and start limits alone.
+  double job_time_limit_s = 5.0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

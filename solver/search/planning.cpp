@@ -86,7 +86,7 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
   for (auto& [id, job] : jobs) {
     if (job.length_sums.empty()) continue;
     job.options = options;
-    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + job.length_sums.size());
+    job.run.seed = mix_seed(seed, stable_hash(job.canonical) + job.length_sums.size());
     out.push_back(std::move(job));
   }
   return out;
@@ -158,7 +158,7 @@ std::vector<StructureJob> plan_segment_probes(const StructureArchive& archive, c
     job.length_sums = {p.length_cost};
     job.warm = {warm_of(*p.longer)};
     job.options = options;
-    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kProbe);
+    job.run.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kProbe);
     out.push_back(std::move(job));
   }
   return out;
@@ -190,7 +190,7 @@ std::vector<StructureJob> plan_polish(const StructureArchive& archive, const pro
     job.length_sums = {std::numeric_limits<double>::infinity()};
     job.warm = {warm_of(e->value.first)};
     job.options = options;
-    job.options.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kPolish);
+    job.run.seed = mix_seed(seed, stable_hash(job.canonical) + streams::kPolish);
     out.push_back(std::move(job));
   }
   return out;

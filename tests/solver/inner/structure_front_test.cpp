@@ -29,7 +29,7 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
     SCOPED_TRACE(c.modules);
     const model::Chain D = rdopt::testing::paper_chain(rdopt::testing::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
     const problems::Problem p = reachable_problem(D, 5, 11);
-    const StructureFront f = solve_structure(p, rdopt::testing::paper_space().canonicalize(D.types()), {.seed = 2});
+    const StructureFront f = solve_structure(p, rdopt::testing::paper_space().canonicalize(D.types()), {}, {}, {.seed = 2});
     double best_length = 1e9;
     for (const DesignResult& r : f.points) {
       if (r.e_task < 1e-6) best_length = std::min(best_length, model::total_length(r.design));
@@ -50,7 +50,7 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
 
 TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const StructureFront f = solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), {.seed = 1});
+  const StructureFront f = solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), {}, {}, {.seed = 1});
   ASSERT_GE(f.points.size(), 6u);
   for (std::size_t i = 1; i < f.points.size(); ++i) {
     EXPECT_GT(f.points[i].e_design, f.points[i - 1].e_design);
@@ -107,9 +107,8 @@ TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R P R P P"));
   ASSERT_EQ(rdopt::testing::format_structure(s.types), "P R P R P P");
   ASSERT_EQ(s.reduced_bounds.size(), 6u);
-  StructureSolveOptions o{.seed = 1};
-  o.time_budget = std::chrono::duration<double>(0.0);
-  const StructureFront f = solve_structure(arm, s, o);
+  const StructureSolveOptions o;
+  const StructureFront f = solve_structure(arm, s, o, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(0.0)});
   EXPECT_TRUE(f.summary.timed_out);
   ASSERT_EQ(f.points.size(), 1u);
 
@@ -151,9 +150,9 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
   const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   auto top_end = [&](int rounds) {
-    StructureSolveOptions o{.sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds, .seed = 2};
+    StructureSolveOptions o{.sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds};
     double best = 1e9;
-    for (const DesignResult& r : solve_structure(p, s, o).points) best = std::min(best, r.e_task);
+    for (const DesignResult& r : solve_structure(p, s, o, {}, {.seed = 2}).points) best = std::min(best, r.e_task);
     return best;
   };
   const double ls = top_end(0), irls = top_end(8);
@@ -209,7 +208,7 @@ TEST(StructureSolve, LengthCostsPriceTheSweep) {
     };
     const CanonicalStructure s = StructureSpace(catalog, catalog->types()).parse("H K");
     EXPECT_NEAR(s.min_design_cost(), 1.0 + 0.05 * (c_h + c_k), 1e-12);
-    const StructureFront f = solve_structure(p, s, {.seed = 3});
+    const StructureFront f = solve_structure(p, s, {}, {}, {.seed = 3});
     ASSERT_TRUE(f.reaches_all);
     for (const DesignResult& r : f.points) {
       const double T = model::total_length(r.design);
@@ -230,7 +229,7 @@ TEST(StructureSolve, LengthCostsPriceTheSweep) {
     EXPECT_LE(reach_cost, 1.0 + cheapest(0.5) + 1e-4);
     // One point at a length-cost budget: never above it.
     const double budget = 0.5 * (s.min_length_cost() + cheapest(0.5));
-    const StructureFront one = solve_structure_at_length(p, s, budget, {.seed = 3});
+    const StructureFront one = solve_structure_at_length(p, s, budget, {}, {}, {.seed = 3});
     ASSERT_FALSE(one.points.empty());
     for (const DesignResult& r : one.points) EXPECT_LE(r.e_design - 1.0, budget + 1e-12);
   }
@@ -255,10 +254,11 @@ TEST(StructureSolve, TargetWeightsAndTolerancesShapeTheFront) {
     return e;
   };
   const CanonicalStructure s = StructureSpace(catalog, catalog->types()).parse("H K");
-  const StructureSolveOptions o{.top_reweight_rounds = 8, .seed = 1};
+  const StructureSolveOptions o{.top_reweight_rounds = 8};
+  const SolveRun run{.seed = 1};
   p.targets[1].weight = 10.0;
   double best = 1e9;
-  for (const DesignResult& r : solve_structure(p, s, o).points) {
+  for (const DesignResult& r : solve_structure(p, s, o, {}, run).points) {
     EXPECT_NEAR(r.e_task, e_task(model::total_length(r.design)), 1e-6);
     best = std::min(best, r.e_task);
   }
@@ -266,7 +266,7 @@ TEST(StructureSolve, TargetWeightsAndTolerancesShapeTheFront) {
   p.targets[1].weight = 1.0;
   for (auto& t : p.targets) t.tolerance = 0.2;
   double cheapest_zero = 1e9;
-  for (const DesignResult& r : solve_structure(p, s, o).points) {
+  for (const DesignResult& r : solve_structure(p, s, o, {}, run).points) {
     EXPECT_NEAR(r.e_task, e_task(model::total_length(r.design)), 1e-6);
     if (r.e_task == 0.0) cheapest_zero = std::min(cheapest_zero, r.e_design);
   }
@@ -323,8 +323,8 @@ std::optional<double> front_at(const StructureFront& f, const CanonicalStructure
 TEST(StructureSolve, TheSparsePathGivesIpoptsFront) {
   const problems::Problem p = grid_problem(3);
   const CanonicalStructure s = paper_space().canonicalize(paper()->parse("Y P S F F P"));
-  const StructureFront ipopt = solve_structure(p, s, {.seed = 1, .nlp = NlpPath::kIpopt});
-  const StructureFront sparse = solve_structure(p, s, {.seed = 1, .nlp = NlpPath::kSparse});
+  const StructureFront ipopt = solve_structure(p, s, {.nlp = NlpPath::kIpopt}, {}, {.seed = 1});
+  const StructureFront sparse = solve_structure(p, s, {.nlp = NlpPath::kSparse}, {}, {.seed = 1});
   ASSERT_EQ(sparse.points.size(), ipopt.points.size());
   int compared = 0;
   for (const auto& [a, b] : {std::pair{&sparse, &ipopt}, std::pair{&ipopt, &sparse}}) {
@@ -344,8 +344,8 @@ TEST(StructureSolve, TheSparsePathGivesIpoptsFront) {
 TEST(StructureSolve, TheFrontDoesNotDependOnTheThreads) {
   const problems::Problem p = grid_problem(5);
   const CanonicalStructure s = paper_space().canonicalize(paper()->parse("Y P S F F P"));
-  const StructureFront one = solve_structure(p, s, {.seed = 3, .nlp = NlpPath::kSparse, .threads = 1});
-  const StructureFront two = solve_structure(p, s, {.seed = 3, .nlp = NlpPath::kSparse, .threads = 2});
+  const StructureFront one = solve_structure(p, s, {.nlp = NlpPath::kSparse, .threads = 1}, {}, {.seed = 3});
+  const StructureFront two = solve_structure(p, s, {.nlp = NlpPath::kSparse, .threads = 2}, {}, {.seed = 3});
   ASSERT_EQ(one.points.size(), two.points.size());
   for (std::size_t i = 0; i < one.points.size(); ++i) {
     EXPECT_EQ(one.points[i].e_task, two.points[i].e_task);

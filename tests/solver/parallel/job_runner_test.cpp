@@ -29,7 +29,7 @@ class MapStore final : public EvaluationStore {
 
 std::string job_of(const char* modules) {
   const CanonicalStructure c = paper_space().canonicalize(parse_structure(modules));
-  return encode(StructureJob{c.key(), {}, {}, StructureSolveOptions{.seed = 1}});
+  return encode(StructureJob{c.key(), {}, {}, {}, {.seed = 1}});
 }
 
 // A reply's designs (E_task of each point; its timings aside).

@@ -55,8 +55,7 @@ TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
 TEST(StructureJob, ARunsDeadlineCapsTheJobsBudget) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
-  StructureJob job{c.key(), {}, {}, StructureSolveOptions{.seed = 1}};
-  job.options.time_budget = std::chrono::duration<double>(100.0);
+  StructureJob job{c.key(), {}, {}, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(100.0)}};
   const std::string key = job_key(encode(job));
   const StructureFront free = decode_front(run_job(arm, encode(job)), arm, c);
   EXPECT_FALSE(free.summary.timed_out);
@@ -95,8 +94,8 @@ TEST(StructureJob, EveryFieldRoundTrips) {
   o = {.sweep_points = 3, .adaptive_points = 2, .reweight_rounds = 4, .top_reweight_rounds = 5, .reweight_stop = 0.25,
        .reweight_delta = 2e-3, .random_candidates = 7, .top_starts = 2, .branch_rounds = 1, .branch_targets = 3,
        .branch_alternatives = 6, .branch_threshold = 0.5, .nlp_max_iterations = 55, .nlp_tolerance = 2e-5,
-       .top_tolerance = 3e-11, .ik = unusual_ik(), .time_budget = std::chrono::duration<double>(1.5), .seed = 99,
-       .rigid_points = 17, .ipopt_print_level = 3, .ipopt_options = {"mumps_pivot_order=2", "tol=1e-7"}};
+       .top_tolerance = 3e-11, .ik = unusual_ik(), .rigid_points = 17, .ipopt_print_level = 3, .ipopt_options = {"mumps_pivot_order=2", "tol=1e-7"}};
+  job.run = {.seed = 99, .time_budget = std::chrono::duration<double>(1.5)};
   job.deadline = std::chrono::steady_clock::now();
   const std::string bytes = encode(job);
   ASSERT_EQ(job_kind(bytes), JobKind::kStructure);
@@ -124,16 +123,16 @@ TEST(StructureJob, EveryFieldRoundTrips) {
   EXPECT_EQ(b.nlp_tolerance, 2e-5);
   EXPECT_EQ(b.top_tolerance, 3e-11);
   expect_same(b.ik, o.ik);
-  EXPECT_EQ(b.time_budget, o.time_budget);
-  EXPECT_EQ(b.seed, 99u);
   EXPECT_EQ(b.rigid_points, 17);
   EXPECT_EQ(b.ipopt_print_level, 3);
   EXPECT_EQ(b.ipopt_options, o.ipopt_options);
+  EXPECT_EQ(back.run.seed, 99u);
+  EXPECT_EQ(back.run.time_budget, job.run.time_budget);
   EXPECT_EQ(back.deadline, job.deadline);
   EXPECT_EQ(encode(back), bytes);
   // The store key leaves out the time limits, nothing else.
   StructureJob timeless = job;
-  timeless.options.time_budget = std::nullopt;
+  timeless.run.time_budget = std::nullopt;
   timeless.deadline = std::nullopt;
   EXPECT_EQ(job_key(bytes), encode(timeless));
   // Jobs are told apart by their kind, not by their contents.
@@ -166,7 +165,7 @@ TEST(ScreenJob, EveryFieldRoundTrips) {
 TEST(FrontReply, CarriesThePointsAndTheSummary) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
-  const StructureFront f = solve_structure(arm, c, {.sweep_points = 2, .adaptive_points = 0, .seed = 4});
+  const StructureFront f = solve_structure(arm, c, {.sweep_points = 2, .adaptive_points = 0}, {}, {.seed = 4});
   const StructureFront back = decode_front(encode(f), arm, c);
   ASSERT_EQ(back.points.size(), f.points.size());
   for (std::size_t i = 0; i < f.points.size(); ++i) {

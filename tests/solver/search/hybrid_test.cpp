@@ -114,10 +114,10 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
   const SearchResult slow = run_hybrid(arm, o);
   // The rate does bite where a wall-clock limit is meant: a timed structure
   // solve (on Ipopt's path, ~130 ms here, which the fast clock makes 13 s).
-  StructureSolveOptions timed{.time_budget = std::chrono::duration<double>(2.0), .seed = 1};
-  timed.nlp = NlpPath::kIpopt;
+  const StructureSolveOptions ipopt{.nlp = NlpPath::kIpopt};
   const StructureFront capped = solve_structure(
-      arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), timed);
+      arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), ipopt, {},
+      {.seed = 1, .time_budget = std::chrono::duration<double>(2.0)});
   Clock::set_rate(1.0);
   EXPECT_TRUE(capped.summary.timed_out);
   ASSERT_EQ(normal.archive.size(), slow.archive.size());
