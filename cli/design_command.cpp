@@ -32,6 +32,25 @@ struct DesignArgs {
   std::string nlp = "auto";
 };
 
+// The solve's policy: the command line's, or the thorough one with the
+// command line's bisections, IK backend, Ipopt settings, path and threads.
+solver::StructureSolveOptions solve_options(const DesignArgs& a) {
+  solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
+  o.reach_bisections = a.solve.reach_bisections;
+  o.ik.backend = parse_ik_backend(a.ik_backend);
+  o.ipopt_print_level = a.solve.ipopt_print_level;
+  o.ipopt_options = a.solve.ipopt_options;
+  o.nlp = parse_nlp_path(a.nlp);
+  o.threads = resolve_workers(a.threads, "--threads");
+  for (const std::string& item : o.ipopt_options) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw UserError("--ipopt-option: expected NAME=VALUE, got '" + item + "'");
+    }
+  }
+  return o;
+}
+
 void run_design(const DesignArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Structure types;
@@ -49,20 +68,8 @@ void run_design(const DesignArgs& a) {
   for (const model::Interval& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
   const bool unit_costs = std::all_of(s.reduced_length_costs.begin(), s.reduced_length_costs.end(),
                                       [](double c) { return c == 1.0; });
-  solver::StructureSolveOptions o = a.thorough ? solver::thorough_solve_options() : a.solve;
+  const solver::StructureSolveOptions o = solve_options(a);
   const solver::SolveRun run{.seed = a.seed};
-  o.reach_bisections = a.solve.reach_bisections;
-  o.ik.backend = parse_ik_backend(a.ik_backend);
-  o.ipopt_print_level = a.solve.ipopt_print_level;
-  o.ipopt_options = a.solve.ipopt_options;
-  o.nlp = parse_nlp_path(a.nlp);
-  o.threads = resolve_workers(a.threads, "--threads");
-  for (const std::string& item : o.ipopt_options) {
-    const std::size_t eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw UserError("--ipopt-option: expected NAME=VALUE, got '" + item + "'");
-    }
-  }
   solver::StructureFront f;
   try {
     f = a.length_sum_given ? solver::solve_structure_at_length(problem, s, a.length_sum, o, {}, run)

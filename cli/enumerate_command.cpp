@@ -57,60 +57,57 @@ void parse_part(EnumerateArgs& a) {
   a.parts = static_cast<int>(n);
 }
 
-void run_enumerate(const EnumerateArgs& a) {
-  const problems::Problem problem = load_problem_or_fail(a.problem);
-  if (problem.num_modules > 10) {
-    throw UserError(a.problem + ": " + std::to_string(problem.num_modules) +
-                    " modules; enumerate lists all 6^N genomes, for problems of at most 10 modules (solve takes any)");
-  }
-  namespace fs = std::filesystem;
-  const fs::path dir = a.out;
+// The settings a resumed enumeration must be given again, as its store keeps them.
+std::string settings_text(const EnumerateArgs& a) {
   std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
   if (a.parts > 1) settings += " part " + a.part;
-  const std::string& hash = problem.content_hash;
-  if (a.resume) {  // checked on the store read-only: a refused resume touches nothing
-    const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
-    if (!meta) throw UserError("--resume: " + dir.string() + " holds no run (no readable run.sqlite)");
-    const auto get = [&](const char* k) { return meta->count(k) ? meta->at(k) : std::string(); };
-    if (get("kind") != "enumerate") throw UserError("--resume: " + dir.string() + " holds a '" + get("kind") + "' run");
-    if (get("problem") != problem.name) {
-      throw UserError("--resume: " + dir.string() + " is a run of problem '" + get("problem") + "', not '" +
-                      problem.name + "'");
-    }
-    if (!get("problem_hash").empty() && get("problem_hash") != hash) {
-      throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
-                      "restore it, or start a new run");
-    }
-    if (get("complete") == "1") {
-      throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with: " +
-                      command_line({"rdopt", "show", dir.string()}));
-    }
-    if (get("settings") != settings) {
-      throw UserError("--resume: the run was started with settings '" + get("settings") + "', not '" + settings + "'");
-    }
-  } else {
+  return settings;
+}
+
+// A resume is checked on the store read-only: a refused one touches nothing.
+// A new run gets its folder.
+void check_resume_or_prepare(const EnumerateArgs& a, const problems::Problem& problem) {
+  const std::filesystem::path dir = a.out;
+  if (!a.resume) {
     prepare_run_folder(dir);
     keep_problem_files(dir, problem);
+    return;
   }
-  RunStore store(dir);
-  if (a.resume) store.check_integrity();
-  if (!a.resume) {
-    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
-                    {"settings", settings}, {"problem_hash", hash}});
+  const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
+  if (!meta) throw UserError("--resume: " + dir.string() + " holds no run (no readable run.sqlite)");
+  const auto get = [&](const char* k) { return meta->count(k) ? meta->at(k) : std::string(); };
+  if (get("kind") != "enumerate") throw UserError("--resume: " + dir.string() + " holds a '" + get("kind") + "' run");
+  if (get("problem") != problem.name) {
+    throw UserError("--resume: " + dir.string() + " is a run of problem '" + get("problem") + "', not '" +
+                    problem.name + "'");
   }
+  if (!get("problem_hash").empty() && get("problem_hash") != problem.content_hash) {
+    throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
+                    "restore it, or start a new run");
+  }
+  if (get("complete") == "1") {
+    throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with: " +
+                    command_line({"rdopt", "show", dir.string()}));
+  }
+  if (get("settings") != settings_text(a)) {
+    throw UserError("--resume: the run was started with settings '" + get("settings") + "', not '" +
+                    settings_text(a) + "'");
+  }
+}
 
+// What earlier sessions of the run spent.
+double elapsed_before(const RunStore& store, const std::string& dir) {
+  try {
+    return std::stod(store.meta("elapsed_s").value_or("0"));
+  } catch (const std::exception&) {
+    throw UserError("--resume: " + dir + "/run.sqlite has a bad setting 'elapsed_s': '" +
+                    store.meta("elapsed_s").value_or("") + "'");
+  }
+}
+
+solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
   solver::EnumerateOptions o;
   o.run.workers = resolve_workers(a.workers);
-  std::unique_ptr<solver::mpi::MpiPool> pool;
-  if (a.mpi) {
-    StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                               "every reply received is in " + a.out + "/run.sqlite; continue it with: mpirun ... " +
-                               command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume",
-                                             "--mpi"}));
-    pool = make_mpi_pool(problem, "", o.run.worker_silence_limit_s);
-    o.run.workers = pool->size();
-    o.run.pool = pool.get();
-  }
   o.run.seed = a.seed;
   o.part = a.part_index;
   o.parts = a.parts;
@@ -121,15 +118,26 @@ void run_enumerate(const EnumerateArgs& a) {
     o.solve = solver::HybridOptions{}.solve;
     o.polish = solver::HybridOptions{}.polish;
   }
-  double before = 0;  // what earlier sessions spent
-  try {
-    before = std::stod(store.meta("elapsed_s").value_or("0"));
-  } catch (const std::exception&) {
-    throw UserError("--resume: " + dir.string() + "/run.sqlite has a bad setting 'elapsed_s': '" +
-                    store.meta("elapsed_s").value_or("") + "'");
-  }
-  SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
-  o.run.store = &evaluations;
+  return o;
+}
+
+// The MPI job's other ranks as the workers; a signal to rank 0 ends at once.
+std::unique_ptr<solver::mpi::MpiPool> mpi_workers(const EnumerateArgs& a, const problems::Problem& problem,
+                                                  solver::EnumerateOptions& o) {
+  StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
+                             "every reply received is in " + a.out + "/run.sqlite; continue it with: mpirun ... " +
+                             command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume",
+                                           "--mpi"}));
+  auto pool = make_mpi_pool(problem, "", o.run.worker_silence_limit_s);
+  o.run.workers = pool->size();
+  o.run.pool = pool.get();
+  return pool;
+}
+
+// The enumeration with progress on stderr; a hung worker or a damaged store
+// ends it with one line, the run kept resumable.
+solver::EnumerationResult enumerate(const problems::Problem& problem, solver::EnumerateOptions& o,
+                                    const std::string& dir) {
   ProgressPrinter progress(0.5, 30.0);
   o.run.on_progress = [&](const solver::SearchProgress& p) {
     // A resumed run replays its stored structures first: say so, or a slow log looks like a run solving anew.
@@ -146,31 +154,18 @@ void run_enumerate(const EnumerateArgs& a) {
     StopOnSignal stop;
     r = solver::enumerate_structures(problem, o);
   } catch (const solver::WorkerHung& e) {
-    throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable (" +
+    throw UserError(std::string(e.what()) + "; the run in " + dir + " is kept resumable (" +
                     RunStore::resume_command(dir) + " continues it)");
   } catch (const StoreDamaged& e) {
     throw StoreDamaged(std::string(e.what()) + " (the enumeration of problem '" + problem.name +
                        "'); the resume stopped there");
   }
   progress.finish();
+  return r;
+}
 
-  if (a.resume) {
-    // The earlier sessions' history, then this one's on the same clock.
-    std::vector<solver::HistoryPoint> merged = read_history(dir / "history.csv");
-    for (solver::HistoryPoint h : r.search.history) {
-      h.elapsed_s += before;
-      merged.push_back(h);
-    }
-    r.search.history = std::move(merged);
-  }
-  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}});
-  solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
-  front.wall_time_s = before + r.search.wall_time_s;
-  write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
-    write_run_files(dir, front, r.search);
-    const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
-    write_report(dir, problem, front, r.search.trials, {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete, RunStore::resume_command(dir)});
-  });
+void print_summary(const EnumerateArgs& a, const problems::Problem& problem, const solver::EnumerateOptions& o,
+                   const solver::EnumerationResult& r, const solver::RunResult& front) {
   std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
               a.fast ? "fast" : "thorough", o.run.workers);
   if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
@@ -188,6 +183,49 @@ void run_enumerate(const EnumerateArgs& a) {
   std::printf("\n");
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
   std::printf("wrote        %s\n", written_outputs(a.out).c_str());
+}
+
+void run_enumerate(const EnumerateArgs& a) {
+  const problems::Problem problem = load_problem_or_fail(a.problem);
+  if (problem.num_modules > 10) {
+    throw UserError(a.problem + ": " + std::to_string(problem.num_modules) +
+                    " modules; enumerate lists all 6^N genomes, for problems of at most 10 modules (solve takes any)");
+  }
+  const std::filesystem::path dir = a.out;
+  check_resume_or_prepare(a, problem);
+  RunStore store(dir);
+  if (a.resume) store.check_integrity();
+  if (!a.resume) {
+    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
+                    {"settings", settings_text(a)}, {"problem_hash", problem.content_hash}});
+  }
+  solver::EnumerateOptions o = enumerate_options(a);
+  std::unique_ptr<solver::mpi::MpiPool> pool = a.mpi ? mpi_workers(a, problem, o) : nullptr;
+  const double before = elapsed_before(store, dir.string());
+  SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
+  o.run.store = &evaluations;
+  solver::EnumerationResult r = enumerate(problem, o, dir.string());
+
+  if (a.resume) {
+    // The earlier sessions' history, then this one's on the same clock.
+    std::vector<solver::HistoryPoint> merged = read_history(dir / "history.csv");
+    for (solver::HistoryPoint h : r.search.history) {
+      h.elapsed_s += before;
+      merged.push_back(h);
+    }
+    r.search.history = std::move(merged);
+  }
+  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}});
+  solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
+  front.wall_time_s = before + r.search.wall_time_s;
+  write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
+    write_run_files(dir, front, r.search);
+    const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
+    write_report(dir, problem, front, r.search.trials,
+                 {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete,
+                  RunStore::resume_command(dir)});
+  });
+  print_summary(a, problem, o, r, front);
   if (pool) print_mpi_stats(*pool, r.search.wall_time_s);
 }
 

@@ -38,6 +38,29 @@ double nice_step(double range, int ticks) {
   return 10 * p;
 }
 
+constexpr int kShades = 50;  // of the evaluated points, first to last
+
+// A representative: a ring at (px, py) on the plot, a line to its label box at (bx, by).
+void representative_box(Svg& s, std::size_t k, const solver::DesignResult& d, const model::Catalog& catalog,
+                        double px, double py, double bx, double by, double bw, double bh) {
+  s.circle(px, py, 7, "none", "#d62728", 2);
+  s.line(px + 7, py, bx, by + bh / 2 - 4, "#d62728", 1.2);
+  s.rect(bx, by, bw, bh - 8, "white", "#d62728", 1.5, "rx=\"4\"");
+  const std::string label = "(" + solver::representative_label(k) + ")";
+  s.text(bx + 8, by + 18, label + "  " + catalog.format(d.design.types), 13, "#b00", "start", "font-weight=\"bold\"");
+  s.text(bx + 8, by + 35, "E_task " + fixed(d.e_task, 3) + "   E_design " + fixed(d.e_design, 3), 12, "#333");
+}
+
+// The key of the evaluated points' shades, first to last, and of the front.
+void colour_key(Svg& s, double kx, double ky) {
+  s.rect(kx - 44, ky - 16, 360, 22, "white", "#ccc", 1, "fill-opacity=\"0.9\"");
+  for (int i = 0; i < kShades; ++i) s.rect(kx + i * 3, ky - 10, 3, 8, blues(0.15 + 0.85 * i / (kShades - 1.0)));
+  s.text(kx - 6, ky - 2, "first", 11, "#444", "end");
+  s.text(kx + 156, ky - 2, "last evaluated", 11, "#444");
+  s.circle(kx + 250, ky - 6, 3, "#d62728");
+  s.text(kx + 258, ky - 2, "front", 11, "#444");
+}
+
 }  // namespace
 
 std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<solver::TrialRecord>& trials,
@@ -80,7 +103,6 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   // 50 shades from first to last (a path of dots per shade, in order).
   const std::size_t n = trials.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + max_points - 1) / std::max<std::size_t>(1, max_points));
-  constexpr int kShades = 50;
   std::vector<std::vector<std::pair<double, double>>> shade(kShades);
   for (std::size_t i = 0; i < n; i += stride) {
     const auto& t = trials[i];
@@ -108,26 +130,9 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   const double bh = std::min(58.0, (ph - 10) / std::max<std::size_t>(1, reps.size()));
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const auto& d = front.designs[reps[k]];
-    const double px = X(d.e_task), py = Y(d.e_design);
-    const double by = top + 4 + k * bh;
-    s.circle(px, py, 7, "none", "#d62728", 2);
-    s.line(px + 7, py, bx, by + bh / 2 - 4, "#d62728", 1.2);
-    s.rect(bx, by, bw, bh - 8, "white", "#d62728", 1.5, "rx=\"4\"");
-    const std::string label = "(" + solver::representative_label(k) + ")";
-    s.text(bx + 8, by + 18, label + "  " + front.catalog->format(d.design.types), 13, "#b00", "start",
-           "font-weight=\"bold\"");
-    s.text(bx + 8, by + 35, "E_task " + fixed(d.e_task, 3) + "   E_design " + fixed(d.e_design, 3), 12, "#333");
+    representative_box(s, k, d, *front.catalog, X(d.e_task), Y(d.e_design), bx, top + 4 + k * bh, bw, bh);
   }
-  // Colour key.
-  if (n > 0) {
-    const double ky = top + 20, kx = left + pw - 318;
-    s.rect(kx - 44, ky - 16, 360, 22, "white", "#ccc", 1, "fill-opacity=\"0.9\"");
-    for (int i = 0; i < kShades; ++i) s.rect(kx + i * 3, ky - 10, 3, 8, blues(0.15 + 0.85 * i / (kShades - 1.0)));
-    s.text(kx - 6, ky - 2, "first", 11, "#444", "end");
-    s.text(kx + 156, ky - 2, "last evaluated", 11, "#444");
-    s.circle(kx + 250, ky - 6, 3, "#d62728");
-    s.text(kx + 258, ky - 2, "front", 11, "#444");
-  }
+  if (n > 0) colour_key(s, left + pw - 318, top + 20);
   return s.str();
 }
 
@@ -143,6 +148,152 @@ struct View {
   }
   Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {p.dot(right), p.dot(up)}; }
 };
+
+// One scale for every panel: the view's centre (cu, cv) and metres to pixels.
+struct Framing {
+  double cu = 0, cv = 0, scale = 1;
+};
+
+// The framing of the targets, the root and every shown pose's frames in panels of `panel` px.
+Framing frame(const View& view, const model::Chain& chain, const problems::Problem& problem,
+              const std::vector<std::vector<model::ModuleFrames>>& poses, double panel) {
+  double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
+  auto grow = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = view.project(p);
+    umin = std::min(umin, q.x()), umax = std::max(umax, q.x());
+    vmin = std::min(vmin, q.y()), vmax = std::max(vmax, q.y());
+  };
+  grow(chain.X_WB().translation());
+  for (const auto& t : problem.targets) grow(t.X_WT.translation());
+  for (const auto& pose : poses) {
+    for (const auto& f : pose) grow(f.distal.translation()), grow(f.joint.translation());
+  }
+  const double span = std::max({umax - umin, vmax - vmin, 0.2}) * 1.15;
+  return {0.5 * (umin + umax), 0.5 * (vmin + vmax), (panel - 16) / span};
+}
+
+// One panel of a robot picture, its top left at (ox, oy): the projection into
+// it and what it draws.
+class Panel {
+ public:
+  Panel(Svg& s, const View& view, const Framing& f, double ox, double oy, double size)
+      : s_(s), view_(view), f_(f), ox_(ox), oy_(oy), size_(size) {}
+
+  Eigen::Vector2d at(const Eigen::Vector3d& p) const {
+    const Eigen::Vector2d q = view_.project(p);
+    return {ox_ + size_ / 2 + (q.x() - f_.cu) * f_.scale, oy_ + size_ / 2 - (q.y() - f_.cv) * f_.scale};
+  }
+
+  void triad(const Eigen::Isometry3d& X, double len, double width, double opacity) {
+    const Eigen::Vector2d o = at(X.translation());
+    const char* colours[3] = {"#d62728", "#2ca02c", "#1f77b4"};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d e = at(X.translation() + len * X.linear().col(k));
+      s_.line(o.x(), o.y(), e.x(), e.y(), colours[k], width,
+              "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
+    }
+  }
+
+  // A target as what it asks for: a pose its frame, a position a ring, an axis target a ring and its axis (blue).
+  void mark(const problems::Target& target, double len, double width, double opacity) {
+    if (target.kind == model::TargetKind::kPose) return triad(target.X_WT, len, width, opacity);
+    const Eigen::Vector2d o = at(target.X_WT.translation());
+    s_.circle(o.x(), o.y(), 2 * width, "none", "#d62728", width, "stroke-opacity=\"" + Svg::num(opacity) + "\"");
+    if (target.kind == model::TargetKind::kAxis) {
+      const Eigen::Vector2d e = at(target.X_WT.translation() + len * target.axis);
+      s_.line(o.x(), o.y(), e.x(), e.y(), "#1f77b4", width,
+              "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
+    }
+  }
+
+  // The targets other than t: faint marks; past the panels' count, grey dots
+  // as one path of zero-length round-capped segments (a 729-target picture
+  // was 1.1 MB as a circle each), one per 1.5-px cell: the 3.2-px dots cover
+  // their neighbours, and 100,000 targets draw as a few thousand.
+  void other_targets(const problems::Problem& problem, std::size_t t, bool all_shown) {
+    std::string dots;
+    std::set<std::pair<long, long>> cells;
+    for (std::size_t o = 0; o < problem.targets.size(); ++o) {
+      if (o == t) continue;
+      if (all_shown) {
+        mark(problem.targets[o], 0.05, 1.2, 0.35);
+      } else {
+        const Eigen::Vector2d c = at(problem.targets[o].X_WT.translation());
+        if (!cells.insert({std::lround(c.x() / 1.5), std::lround(c.y() / 1.5)}).second) continue;
+        dots += "M" + Svg::num(c.x()) + " " + Svg::num(c.y()) + "h0";
+      }
+    }
+    if (!dots.empty()) {
+      s_.raw("<path class=\"other-targets\" d=\"" + dots +
+             "\" fill=\"none\" stroke=\"#888\" stroke-width=\"3.2\" stroke-linecap=\"round\"/>\n");
+    }
+  }
+
+  // Links root -> joint -> distal of every module, thick grey; joints coloured
+  // by type, a module whose last joint slides drawn as a block on its sliding
+  // part; the root.
+  void robot(const model::Chain& chain, const std::vector<model::ModuleFrames>& frames) {
+    const Eigen::Vector2d root = at(chain.X_WB().translation());
+    std::string path = Svg::num(root.x()) + "," + Svg::num(root.y()) + " ";
+    for (const auto& f : frames) {
+      const Eigen::Vector2d a = at(f.joint.translation()), b = at(f.distal.translation());
+      path += Svg::num(a.x()) + "," + Svg::num(a.y()) + " " + Svg::num(b.x()) + "," + Svg::num(b.y()) + " ";
+    }
+    s_.polyline(path, "#6d6d6d", 7, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
+    s_.polyline(path, "#d9d9d9", 4, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
+    for (std::size_t m = 0; m < frames.size(); ++m) {
+      const model::ModuleSpec& spec = chain.module(static_cast<int>(m));
+      const std::string colour = model::module_colour(chain.catalog(), chain.types()[m]);
+      const auto& f = frames[m];
+      if (spec.dof() == 0) continue;
+      if (!spec.is_revolute(spec.dof() - 1)) {
+        const Eigen::Vector2d a = at(f.joint.translation()), b = at(f.distal.translation());
+        s_.line(a.x(), a.y(), b.x(), b.y(), colour, 8, "stroke-linecap=\"butt\"");
+        s_.circle(a.x(), a.y(), 4.5, colour, "white", 1);
+      } else {
+        const Eigen::Vector2d a = at(f.joint.translation());
+        s_.circle(a.x(), a.y(), 5.5, colour, "white", 1.2);
+      }
+    }
+    s_.rect(root.x() - 6, root.y() - 6, 12, 12, "#444", "white", 1.5);
+  }
+
+  // The panel's number (target t) and its error.
+  void caption(std::size_t t, double error) {
+    s_.circle(ox_ + size_ - 16, oy_ + size_ - 16, 11, "white", "#333", 1.2);
+    s_.text(ox_ + size_ - 16, oy_ + size_ - 12, std::to_string(t + 1), 12, "#111", "middle");
+    s_.text(ox_ + 8, oy_ + size_ - 8, "|e| " + fixed(error, 4), 11, "#333");
+  }
+
+ private:
+  Svg& s_;
+  const View& view_;
+  const Framing& f_;
+  double ox_, oy_, size_;
+};
+
+constexpr const char* kLegendNote = "target: bold x/y/z = red/green/blue, end effector: thin";
+
+// The legend's one row (a type 92 px, the root 60 px, then the note at ~0.6
+// em a character): its width.
+double legend_width(const problems::Problem& problem) {
+  double legend = 60 + 0.6 * 11 * static_cast<double>(std::string(kLegendNote).size());
+  for (model::ModuleType type : problem.types) legend += (*problem.catalog)[type].dof() == 0 ? 0 : 92;
+  return legend;
+}
+
+void legend(Svg& s, const problems::Problem& problem, double lx, double ly) {
+  for (model::ModuleType type : problem.types) {
+    const model::ModuleSpec& spec = (*problem.catalog)[type];
+    if (spec.dof() == 0) continue;
+    s.circle(lx + 5, ly - 4, 5, model::module_colour(*problem.catalog, type));
+    s.text(lx + 14, ly, spec.name + (spec.description.empty() ? "" : " " + spec.description), 11, "#333");
+    lx += 92;
+  }
+  s.rect(lx, ly - 9, 10, 10, "#444");
+  s.text(lx + 14, ly, "root", 11, "#333");
+  s.text(lx + 60, ly, kLegendNote, 11, "#333");
+}
 
 }  // namespace
 
@@ -168,31 +319,13 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   const std::size_t T = problem.targets.size();
   const std::vector<std::size_t> shown = panel_targets(std::min(T, d.targets.size()), max_panels);
   const bool all_shown = shown.size() == T;
-  // One scale for every panel: the targets, the root and every pose's frames.
   std::vector<std::vector<model::ModuleFrames>> poses;
-  double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
-  auto grow = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector2d q = view.project(p);
-    umin = std::min(umin, q.x()), umax = std::max(umax, q.x());
-    vmin = std::min(vmin, q.y()), vmax = std::max(vmax, q.y());
-  };
-  grow(chain.X_WB().translation());
-  for (const auto& t : problem.targets) grow(t.X_WT.translation());
-  for (std::size_t t : shown) {
-    poses.push_back(model::module_frames(chain, d.targets[t].q));
-    for (const auto& f : poses.back()) grow(f.distal.translation()), grow(f.joint.translation());
-  }
-  const double span = std::max({umax - umin, vmax - vmin, 0.2}) * 1.15;
-  const double cu = 0.5 * (umin + umax), cv = 0.5 * (vmin + vmax);
-  const double scale = (panel - 16) / span;
+  for (std::size_t t : shown) poses.push_back(model::module_frames(chain, d.targets[t].q));
+  const Framing framing = frame(view, chain, problem, poses, panel);
   const double head = 34, gap = 8, labelw = 150;
-  // The legend's one row (a type 92 px, the root 60 px, then the note at
-  // ~0.6 em a character) sets the least width: with few targets the panels
-  // alone are narrower than it.
-  const std::string note = "target: bold x/y/z = red/green/blue, end effector: thin";
-  double legend = 60 + 0.6 * 11 * static_cast<double>(note.size());
-  for (model::ModuleType type : problem.types) legend += (*problem.catalog)[type].dof() == 0 ? 0 : 92;
-  const double W = std::max(labelw + shown.size() * (panel + gap), labelw + legend + 8), H = head + panel + 40;
+  // With few targets the panels alone are narrower than the legend.
+  const double W = std::max(labelw + shown.size() * (panel + gap), labelw + legend_width(problem) + 8);
+  const double H = head + panel + 40;
   Svg s(W, H);
   s.rect(0, 0, W, H, "white");
   s.text(8, head + panel / 2 - 6, label, 20, "#c00", "start", "font-weight=\"bold\"");
@@ -206,95 +339,15 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const std::size_t t = shown[k];
     const double ox = labelw + k * (panel + gap), oy = head;
-    auto P = [&](const Eigen::Vector3d& p) {
-      const Eigen::Vector2d q = view.project(p);
-      return Eigen::Vector2d(ox + panel / 2 + (q.x() - cu) * scale, oy + panel / 2 - (q.y() - cv) * scale);
-    };
     s.rect(ox, oy, panel, panel, "#f1f1ee", "#ccc", 1, "rx=\"3\"");
-    auto triad = [&](const Eigen::Isometry3d& X, double len, double width, double opacity) {
-      const Eigen::Vector2d o = P(X.translation());
-      const char* colours[3] = {"#d62728", "#2ca02c", "#1f77b4"};
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector2d e = P(X.translation() + len * X.linear().col(k));
-        s.line(o.x(), o.y(), e.x(), e.y(), colours[k], width,
-               "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
-      }
-    };
-    // A target as what it asks for: a pose its frame, a position a ring, an axis target a ring and its axis (blue).
-    auto mark = [&](const problems::Target& target, double len, double width, double opacity) {
-      if (target.kind == model::TargetKind::kPose) return triad(target.X_WT, len, width, opacity);
-      const Eigen::Vector2d o = P(target.X_WT.translation());
-      s.circle(o.x(), o.y(), 2 * width, "none", "#d62728", width, "stroke-opacity=\"" + Svg::num(opacity) + "\"");
-      if (target.kind == model::TargetKind::kAxis) {
-        const Eigen::Vector2d e = P(target.X_WT.translation() + len * target.axis);
-        s.line(o.x(), o.y(), e.x(), e.y(), "#1f77b4", width,
-               "stroke-linecap=\"round\" stroke-opacity=\"" + Svg::num(opacity) + "\"");
-      }
-    };
-    // The other targets: faint marks; past the panels' count, grey dots as
-    // one path of zero-length round-capped segments (a 729-target picture was
-    // 1.1 MB as a circle each), one per 1.5-px cell: the 3.2-px dots cover
-    // their neighbours, and 100,000 targets draw as a few thousand.
-    std::string dots;
-    std::set<std::pair<long, long>> cells;
-    for (std::size_t o = 0; o < T; ++o) {
-      if (o == t) continue;
-      if (all_shown) {
-        mark(problem.targets[o], 0.05, 1.2, 0.35);
-      } else {
-        const Eigen::Vector2d c = P(problem.targets[o].X_WT.translation());
-        if (!cells.insert({std::lround(c.x() / 1.5), std::lround(c.y() / 1.5)}).second) continue;
-        dots += "M" + Svg::num(c.x()) + " " + Svg::num(c.y()) + "h0";
-      }
-    }
-    if (!dots.empty()) {
-      s.raw("<path class=\"other-targets\" d=\"" + dots +
-            "\" fill=\"none\" stroke=\"#888\" stroke-width=\"3.2\" stroke-linecap=\"round\"/>\n");
-    }
-    mark(problem.targets[t], 0.07, 2.4, 1.0);
-    // Links: root -> joint -> distal of every module, thick grey.
-    const Eigen::Vector2d root = P(chain.X_WB().translation());
-    std::string path = Svg::num(root.x()) + "," + Svg::num(root.y()) + " ";
-    for (const auto& f : poses[k]) {
-      const Eigen::Vector2d a = P(f.joint.translation()), b = P(f.distal.translation());
-      path += Svg::num(a.x()) + "," + Svg::num(a.y()) + " " + Svg::num(b.x()) + "," + Svg::num(b.y()) + " ";
-    }
-    s.polyline(path, "#6d6d6d", 7, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
-    s.polyline(path, "#d9d9d9", 4, "stroke-linecap=\"round\" stroke-linejoin=\"round\"");
-    // Joints, coloured by type; a module whose last joint slides drawn as a block on its sliding part.
-    for (std::size_t m = 0; m < poses[k].size(); ++m) {
-      const model::ModuleSpec& spec = chain.module(static_cast<int>(m));
-      const std::string colour = model::module_colour(chain.catalog(), chain.types()[m]);
-      const auto& f = poses[k][m];
-      if (spec.dof() == 0) continue;
-      if (!spec.is_revolute(spec.dof() - 1)) {
-        const Eigen::Vector2d a = P(f.joint.translation()), b = P(f.distal.translation());
-        s.line(a.x(), a.y(), b.x(), b.y(), colour, 8, "stroke-linecap=\"butt\"");
-        s.circle(a.x(), a.y(), 4.5, colour, "white", 1);
-      } else {
-        const Eigen::Vector2d a = P(f.joint.translation());
-        s.circle(a.x(), a.y(), 5.5, colour, "white", 1.2);
-      }
-    }
-    s.rect(root.x() - 6, root.y() - 6, 12, 12, "#444", "white", 1.5);  // the root
-    triad(Eigen::Isometry3d(model::end_effector_pose(chain, d.targets[t].q)), 0.045, 1.3, 0.9);
-    // Panel number and this target's error.
-    s.circle(ox + panel - 16, oy + panel - 16, 11, "white", "#333", 1.2);
-    s.text(ox + panel - 16, oy + panel - 12, std::to_string(t + 1), 12, "#111", "middle");
-    s.text(ox + 8, oy + panel - 8, "|e| " + fixed(d.targets[t].error, 4), 11, "#333");
+    Panel p(s, view, framing, ox, oy, panel);
+    p.other_targets(problem, t, all_shown);
+    p.mark(problem.targets[t], 0.07, 2.4, 1.0);
+    p.robot(chain, poses[k]);
+    p.triad(Eigen::Isometry3d(model::end_effector_pose(chain, d.targets[t].q)), 0.045, 1.3, 0.9);
+    p.caption(t, d.targets[t].error);
   }
-  // Legend.
-  double lx = labelw, ly = H - 14;
-  for (model::ModuleType type : problem.types) {
-    const model::ModuleSpec& spec = (*problem.catalog)[type];
-    if (spec.dof() == 0) continue;
-    s.circle(lx + 5, ly - 4, 5, model::module_colour(*problem.catalog, type));
-    s.text(lx + 14, ly, spec.name + (spec.description.empty() ? "" : " " + spec.description), 11, "#333");
-    lx += 92;
-  }
-  s.rect(lx, ly - 9, 10, 10, "#444");
-  s.text(lx + 14, ly, "root", 11, "#333");
-  s.text(lx + 60, ly, note, 11, "#333");
+  legend(s, problem, labelw, H - 14);
   return s.str();
 }
 

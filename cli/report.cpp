@@ -91,14 +91,15 @@ std::vector<std::size_t> table_rows(const std::vector<std::size_t>& inside, cons
   return {pick.begin(), pick.end()};
 }
 
-void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
-                  const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
-  const std::vector<std::size_t> reps = solver::representatives(front);
-  const std::string title = problem.name + " - " + info.method + " (" + info.budget + ", seed " +
-                            std::to_string(info.seed) + ")";
+namespace {
+
+// front.svg, and front.png by rsvg-convert (librsvg's tool) if the machine has
+// it, no shell in between; the plot's SVG.
+std::string write_front_plot(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
+                             const std::vector<solver::TrialRecord>& trials, const std::vector<std::size_t>& reps,
+                             const std::string& title) {
   const std::string plot = front_plot_svg(problem, trials, front, reps, "Front of " + title);
   write_file_atomic(dir / "front.svg", plot);
-  // front.png by rsvg-convert (librsvg's tool), if the machine has it; no shell in between.
   const fs::path png = dir / "front.png", png_tmp = dir / "front.png.tmp";
   const int converted = run_program("rsvg-convert", {"-o", png_tmp.string(), (dir / "front.svg").string()});
   std::error_code ec;
@@ -108,39 +109,55 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
     fs::remove(png_tmp, ec);
     if (converted > 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
   }
+  return plot;
+}
+
+// designs/(A).svg ...: each representative in every target pose.
+std::vector<std::string> write_design_pictures(const fs::path& dir, const problems::Problem& problem,
+                                               const solver::RunResult& front, const std::vector<std::size_t>& reps) {
   fs::create_directories(dir / "designs");
-  fs::create_directories(dir / "urdf");
   std::vector<std::string> pictures;
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const std::string label = solver::representative_label(k);
     pictures.push_back(robot_svg(problem, front.designs[reps[k]], "(" + label + ")"));
     write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back(), Durability::kUnsynced);
   }
-  std::vector<int> rep_of(front.designs.size(), -1);
-  for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
-  std::set<std::string> urdfs;  // the files written now
-  std::vector<std::size_t> inside_box;
-  for (std::size_t i = 0; i < front.designs.size(); ++i) {
-    const auto& d = front.designs[i];
-    if (!(d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1])) continue;
-    inside_box.push_back(i);
-    if (info.urdf == UrdfFiles::kAll || (info.urdf == UrdfFiles::kRepresentatives && rep_of[i] >= 0)) {
+  return pictures;
+}
+
+// urdf/: the URDF of every design inside the reference box that `info.urdf`
+// asks for (an earlier report's others removed); the names written.
+std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
+                                  const std::vector<std::size_t>& inside_box, const std::vector<int>& rep_of,
+                                  UrdfFiles which) {
+  fs::create_directories(dir / "urdf");
+  std::set<std::string> urdfs;
+  for (std::size_t i : inside_box) {
+    if (which == UrdfFiles::kAll || (which == UrdfFiles::kRepresentatives && rep_of[i] >= 0)) {
       model::ExportOptions uo;
       uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
-      write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(d.design), uo),
+      write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(front.designs[i].design), uo),
                         Durability::kUnsynced);
       urdfs.insert(urdf_name(i));
     }
   }
-  const std::size_t inside = inside_box.size();
-  const std::vector<std::size_t> listed = table_rows(inside_box, rep_of);
+  for (const auto& entry : fs::directory_iterator(dir / "urdf")) {
+    if (entry.path().extension() == ".urdf" && !urdfs.count(entry.path().filename().string())) fs::remove(entry.path());
+  }
+  return urdfs;
+}
+
+// The designs table's rows.
+std::string design_rows(const problems::Problem& problem, const solver::RunResult& front,
+                        const std::vector<std::size_t>& listed, const std::vector<int>& rep_of,
+                        const std::set<std::string>& urdfs) {
   std::string rows;
   for (std::size_t i : listed) {
     const auto& d = front.designs[i];
     const bool urdf = urdfs.count(urdf_name(i)) > 0;
-    std::string lengths, errors;
+    std::string lengths;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
-    errors = target_errors(d);
+    const std::string errors = target_errors(d);
     const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
             "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + Svg::escape(problem.format(d.design.types)) +
@@ -152,9 +169,12 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                   : "<code>rdopt export . --index " + std::to_string(i) + " -o " + urdf_name(i) + "</code>") +
             "</td></tr>\n";
   }
-  for (const auto& entry : fs::directory_iterator(dir / "urdf")) {  // an earlier report's
-    if (entry.path().extension() == ".urdf" && !urdfs.count(entry.path().filename().string())) fs::remove(entry.path());
-  }
+  return rows;
+}
+
+// The run's summary table.
+std::string summary_rows(const problems::Problem& problem, const solver::RunResult& front, const ReportInfo& info,
+                         std::size_t inside) {
   std::string summary;
   auto row = [&](const std::string& k, const std::string& v) { summary += "<tr><td>" + k + "</td><td class=\"l\">" + v + "</td></tr>\n"; };
   row("task", Svg::escape(problem.name + (problem.description.empty() ? "" : " - " + problem.description)));
@@ -171,6 +191,12 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                               ? ", " + fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
                                     " % of the reference front's " + fixed(*info.reference_hypervolume, 4)
                               : ""));
+  return summary;
+}
+
+// The representatives' pictures with their links.
+std::string pictures_html(const std::vector<std::string>& pictures, const std::vector<std::size_t>& reps,
+                          const std::set<std::string>& urdfs) {
   std::string pics;
   for (std::size_t k = 0; k < pictures.size(); ++k) {
     pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) +
@@ -180,27 +206,51 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                                              : "") +
             "<a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
   }
+  return pics;
+}
+
+// The explorer's frame; app.js fills it from the page's data.
+constexpr const char* kExplorer =
+    "<h2>Explore the front</h2>\n<p class=\"note\">Hover a point for its numbers; click it for the design, its "
+    "errors and a 3-D view in every target pose; wheel to zoom, drag to pan; the boxes filter by DOF and family. "
+    "Every design of the front is here (black rings: the representatives); a table row selects its design too.</p>\n"
+    "<div id=\"explorer\"><div class=\"left\"><div id=\"front-filters\"></div><svg id=\"front-plot\" "
+    "xmlns=\"http://www.w3.org/2000/svg\"></svg><div class=\"small\"><span id=\"front-count\"></span> &middot; "
+    "double-click the plot or <button id=\"front-reset\">reset the zoom</button></div></div>\n"
+    "<div id=\"detail\"><h3 id=\"detail-title\"></h3><table class=\"summary\">"
+    "<tr><td>E_task</td><td class=\"l\" id=\"detail-etask\"></td></tr>"
+    "<tr><td>E_design</td><td class=\"l\" id=\"detail-edesign\"></td></tr>"
+    "<tr><td>DOF</td><td class=\"l\" id=\"detail-dof\"></td></tr>"
+    "<tr><td>lengths [m]</td><td class=\"l\" id=\"detail-lengths\"></td></tr>"
+    "<tr><td>error per target</td><td class=\"l\" id=\"detail-errors\"></td></tr>"
+    "<tr><td>URDF</td><td class=\"l\" id=\"detail-urdf\"></td></tr></table>\n"
+    "<div id=\"detail-targets\"></div><div id=\"detail-3d\"></div><p class=\"small\" id=\"detail-3d-note\"></p>"
+    "</div></div>\n<div id=\"front-tip\"></div>\n";
+
+}  // namespace
+
+void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
+                  const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
+  const std::vector<std::size_t> reps = solver::representatives(front);
+  const std::string title = problem.name + " - " + info.method + " (" + info.budget + ", seed " +
+                            std::to_string(info.seed) + ")";
+  const std::string plot = write_front_plot(dir, problem, front, trials, reps, title);
+  const std::vector<std::string> pictures = write_design_pictures(dir, problem, front, reps);
+  std::vector<int> rep_of(front.designs.size(), -1);
+  for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
+  std::vector<std::size_t> inside_box;
+  for (std::size_t i = 0; i < front.designs.size(); ++i) {
+    const auto& d = front.designs[i];
+    if (d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1]) inside_box.push_back(i);
+  }
+  const std::set<std::string> urdfs = write_urdfs(dir, problem, front, inside_box, rep_of, info.urdf);
+  const std::size_t inside = inside_box.size();
+  const std::vector<std::size_t> listed = table_rows(inside_box, rep_of);
   const std::string banner =
       info.complete ? ""
                     : "<div class=\"banner\" id=\"interrupted\"><b>This run was interrupted</b>: what follows is its last "
                       "snapshot, not a finished front. <code>" + Svg::escape(info.resume_command) +
                           "</code> continues it.</div>\n";
-  const std::string explorer =
-      "<h2>Explore the front</h2>\n<p class=\"note\">Hover a point for its numbers; click it for the design, its "
-      "errors and a 3-D view in every target pose; wheel to zoom, drag to pan; the boxes filter by DOF and family. "
-      "Every design of the front is here (black rings: the representatives); a table row selects its design too.</p>\n"
-      "<div id=\"explorer\"><div class=\"left\"><div id=\"front-filters\"></div><svg id=\"front-plot\" "
-      "xmlns=\"http://www.w3.org/2000/svg\"></svg><div class=\"small\"><span id=\"front-count\"></span> &middot; "
-      "double-click the plot or <button id=\"front-reset\">reset the zoom</button></div></div>\n"
-      "<div id=\"detail\"><h3 id=\"detail-title\"></h3><table class=\"summary\">"
-      "<tr><td>E_task</td><td class=\"l\" id=\"detail-etask\"></td></tr>"
-      "<tr><td>E_design</td><td class=\"l\" id=\"detail-edesign\"></td></tr>"
-      "<tr><td>DOF</td><td class=\"l\" id=\"detail-dof\"></td></tr>"
-      "<tr><td>lengths [m]</td><td class=\"l\" id=\"detail-lengths\"></td></tr>"
-      "<tr><td>error per target</td><td class=\"l\" id=\"detail-errors\"></td></tr>"
-      "<tr><td>URDF</td><td class=\"l\" id=\"detail-urdf\"></td></tr></table>\n"
-      "<div id=\"detail-targets\"></div><div id=\"detail-3d\"></div><p class=\"small\" id=\"detail-3d-note\"></p>"
-      "</div></div>\n<div id=\"front-tip\"></div>\n";
   const std::string scripts = "<script type=\"application/json\" id=\"rdopt-data\">" +
                               report_data_json(problem, front, reps, urdfs) + "</script>\n<script>" +
                               assets::three_js() + "</script>\n<script>" + assets::orbit_controls_js() +
@@ -212,11 +262,12 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
       "<p class=\"note\">Designs trade the task error E_task (sum over the targets of the pose error |e| = "
       "sqrt(|dp|^2 + angle^2), metres and radians) against the design cost E_design (degrees of freedom + total "
       "length in metres). Both are minimised; the front holds the designs no other design beats in both.</p>\n"
-      "<table class=\"summary\">" + summary + "</table>\n" + explorer + "<h2>Front and every evaluated design</h2>\n" +
-      strip_prolog(plot) +
+      "<table class=\"summary\">" + summary_rows(problem, front, info, inside) + "</table>\n" + kExplorer +
+      "<h2>Front and every evaluated design</h2>\n" + strip_prolog(plot) +
       "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
       "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
-      "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" + pics +
+      "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" +
+      pictures_html(pictures, reps, urdfs) +
       "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">" +
       (listed.size() < inside ? "The " + std::to_string(listed.size()) + " of these " + std::to_string(inside) +
                                     " designs listed here are the representatives and evenly spaced others (all "
@@ -226,7 +277,8 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
       "explore its design. Lengths in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
       "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
       "<th>E_design</th><th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +
-      rows + "</tbody></table>\n" + kScript + "\n" + scripts + "</body></html>\n";
+      design_rows(problem, front, listed, rep_of, urdfs) + "</tbody></table>\n" + kScript + "\n" + scripts +
+      "</body></html>\n";
   write_file_atomic(dir / "report.html", html);
 }
 

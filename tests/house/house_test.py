@@ -8,8 +8,8 @@
   solver/ the stages in pipeline order, support <- pareto <- types <-
   structure <- inner <- parallel <- search <- front, and every folder of
   solver/ is one of them;
-- no function in model/, problems/ or solver/ over 80 lines, no C++ or Python
-  source file anywhere over 500 lines;
+- no function in model/, problems/, solver/, cli/ or python/ over 80 lines,
+  no C++ or Python source file anywhere over 500 lines;
 - the library reads no environment variables (configuration flows from the
   command line through options structs) and derives no seed from std::hash
   (the standard leaves it to each library: fronts would differ between them).
@@ -139,7 +139,7 @@ def main():
                 problems.append(f"{rel(path)}: " + ("marked internal but installed" if internal else
                                                     f"neither installed (rdopt_install_headers in {folder}/CMakeLists.txt) nor marked \"// Internal to\""))
     # Sizes.
-    for path in sources(LIBRARY):
+    for path in sources(LIBRARY + ["cli", "python"]):
         for start, n in functions(path):
             if n > MAX_FUNCTION_LINES:
                 problems.append(f"{rel(path)}:{start}: a function of {n} lines (at most {MAX_FUNCTION_LINES})")
