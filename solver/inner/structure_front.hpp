@@ -94,12 +94,9 @@ struct StructureSolveOptions {
   /// Ipopt options "name=value" applied over rdopt's own (joint_nlp.hpp).
   std::vector<std::string> ipopt_options = {};
   NlpPath nlp = NlpPath::kAuto;
-  /// kAuto's switch-over: the sparse path from this many targets on. Since
-  /// rdopt's projected Levenberg-Marquardt it wins at every size measured:
-  /// one structure's front 5.6-8.6x faster from 27 to 1,000 targets with the
-  /// same fronts, and on the shipped 6-9-target tasks the hybrid's fronts at
-  /// 10 and 30 s are higher (bench/README.md, "The sparse path on the
-  /// shipped tasks").
+  /// kAuto's switch-over: the sparse path from this many targets on (1: on
+  /// every task, where it was measured faster at equal fronts; the figures:
+  /// bench/README.md, "Ipopt vs the sparse path").
   int sparse_from_targets = 1;
   /// Threads of the per-pose refinement and of the sparse solves (Ipopt's
   /// stay on the calling thread). The result does not depend on them.

@@ -73,17 +73,15 @@ struct HybridOptions {
   /// screened, instead of every level in prescreen_generation.
   bool prescreen_by_level = true;
   /// The pre-screen's IK starts per pose (0: ik.max_starts). It only ranks
-  /// structures: with 2 instead of 6 (and the re-screen below), ARM, LEG,
-  /// WIDE and ring-floor reach 99 % of their reference in a median 1.6 s
-  /// instead of 3.0 (docs/hybrid.md, "Pre-screen starts").
+  /// structures, and fewer starts (with the re-screen below) reach the
+  /// reference front sooner (docs/hybrid.md, "Pre-screen starts").
   int prescreen_starts = 2;
   /// A DOF level above prescreen_relative_max_dof (screened at the three
   /// scales only) takes more starts than prescreen_starts, up to
   /// ik.max_starts, while its pose solves (three scales at every target of
-  /// every structure of the level) stay within this many (0: never). Two
-  /// starts misrank structures that the level's best depend on (fk-stand5's
-  /// `R R Y P F F`: 34th of 1,783 with 2, 8th with 4); the servo catalog's
-  /// 4,131 4-DOF structures on 6 targets cost 148,716 at 2 starts.
+  /// every structure of the level) stay within this many (0: never): two
+  /// starts misrank structures that the level's best depend on, and the
+  /// default admits the servo catalog's 4-DOF level on its 6 targets at 2.
   long long prescreen_level_pose_solves = 150000;
   /// Then the best this many of each DOF level screened with fewer than
   /// ik.max_starts are screened again with them.
@@ -108,9 +106,8 @@ struct HybridOptions {
   IkOptions ik = {.max_starts = 6};
   /// The screening's IK starts per pose on tasks of solve.large_task_targets
   /// targets or more (at most ik.max_starts): a screen only ranks
-  /// structures, and there its starts took most of the workers' time (one
-  /// start, q = 0: 2-6x more structures solved in a minute, bench/README.md
-  /// "Screening on large tasks").
+  /// structures, and there its starts took most of the workers' time
+  /// (bench/README.md, "Screening on large tasks").
   int large_task_screen_starts = 1;
   /// The solve of a new structure: lean (gap filling densifies later).
   StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0};
