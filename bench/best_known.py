@@ -14,15 +14,13 @@ import argparse
 import csv
 import json
 import os
-import re
 
-REFERENCE = re.compile(r"^reference_point: \[([0-9.eE+-]+), ([0-9.eE+-]+)\]", re.M)
+from harness.module import rdopt
 
 
 def reference_point(problem):
-    """(E_task, E_design) of a problem file's reference_point."""
-    with open(problem) as f:
-        return tuple(float(v) for v in REFERENCE.search(f.read()).groups())
+    """(E_task, E_design) of a problem file's reference_point, as rdopt reads it."""
+    return tuple(rdopt().load_problem(problem).reference_point)
 
 
 def points_of(run):
@@ -51,12 +49,8 @@ def nondominated(points):
 
 
 def hypervolume(points, ref_task, ref_design):
-    """Area the (E_design, E_task) points dominate inside the reference box."""
-    hv, best_task = 0.0, ref_task
-    for design, task in nondominated(p for p in points if p[0] < ref_design and p[1] < ref_task):
-        hv += (best_task - task) * (ref_design - design)
-        best_task = task
-    return hv
+    """Area the (E_design, E_task) points dominate inside the reference box (rdopt's hypervolume)."""
+    return rdopt().hypervolume([(task, design) for design, task in points], (ref_task, ref_design))
 
 
 def main():

@@ -28,6 +28,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from large_targets import grid_problem  # noqa: E402
+from harness.module import rdopt  # noqa: E402
 
 SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, (?:\d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
                    r"(?P<ipopt_ms>[0-9.]+) ms\), )?(?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) (?:LM|Ceres) iterations, "
@@ -60,13 +61,8 @@ def at_equal_budgets(a, problem, fronts, tmp):
 
 
 def hypervolume(front, ref):
-    """Area dominated by `front` (minimising both) inside the box up to ref."""
-    area, last_y = 0.0, ref[1]
-    for x, y in sorted(front):
-        if x < ref[0] and y < last_y:
-            area += (ref[0] - x) * (last_y - y)
-            last_y = y
-    return area
+    """Area dominated by `front` (minimising both) inside the box up to ref (rdopt's)."""
+    return rdopt().hypervolume(front, ref)
 
 
 def main():

@@ -109,10 +109,12 @@ if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
                        ENVIRONMENT "NODE_PATH=${RDOPT_NODE_MODULES}" TIMEOUT 300)
 endif()
 
-# The benchmark harness (bench/harness/): which run serves which budget, the verdicts, the report.
-if(EXISTS /usr/bin/python3)
+# The benchmark harness (bench/harness/): which run serves which budget, the
+# verdicts, the report; its hypervolumes are the module's.
+if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
   add_test(NAME Python.BenchmarkHarness
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/compare_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.BenchmarkHarness PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
 
 # The Python module and the Optuna peer (bench/), with Debian's Python.

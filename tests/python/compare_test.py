@@ -269,7 +269,8 @@ class Harness(unittest.TestCase):
     def test_a_csv_reference_front_counts_by_the_hypervolume_of_its_points(self):
         with scratch_root() as root:
             with open(os.path.join(root, "problems", "big.yaml"), "w") as f:
-                f.write("name: big\nreference_point: [10.0, 8.0]\n")
+                f.write("name: big\nchain_axis: +z\nmodules: 2\nreference_point: [10.0, 8.0]\n"
+                        "targets:\n  - {position: [0.1, 0, 0.2], rpy: [0, 0, 0]}\n")
             with open(os.path.join(root, "bench", "reference", "big.csv"), "w") as f:
                 # (E_task 4, E_design 2) adds (10 - 4) (8 - 2) = 36, (1, 5) adds (4 - 1) (8 - 5) = 9;
                 # (6, 6) is dominated.
