@@ -118,15 +118,10 @@ class Enumeration {
   // Gap fills on the front's structures and the polish of every front
   // structure's unconstrained end not polished yet.
   std::vector<StructureJob> plan_round(int round) {
-    const std::vector<CanonicalStructure> ids = known_.structures();
-    std::vector<StructureJob> jobs = plan_gap_fills(known_.archive(), problem_, ids, memory_.tried,
-                                                    static_cast<std::size_t>(o_.fill_jobs), o_.solve,
-                                                    o_.run.seed + round, known_.own_length_costs());
-    std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, memory_.polished, all_.size(),
-                                                   known_.archive().tolerance()[0], o_.polish, o_.run.seed + round);
-    out_.polished += polish.size();
-    for (StructureJob& j : polish) jobs.push_back(std::move(j));
-    return jobs;
+    const DensifyLimits limits{.fill_jobs = static_cast<std::size_t>(o_.fill_jobs), .polish_jobs = all_.size()};
+    DensifyRound r = plan_densify_round(known_, problem_, memory_, limits, o_.solve, o_.polish, o_.run.seed + round);
+    out_.polished += r.polishes;
+    return std::move(r.jobs);
   }
 
   bool fill(const std::vector<StructureJob>& fills) {

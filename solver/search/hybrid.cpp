@@ -366,19 +366,12 @@ class HybridSearch {
   // Gap fills on the structures already found, and polishes of the front
   // structures' unconstrained ends, alongside the new structures.
   void plan_fills(GenerationPlan& plan) {
-    const std::vector<CanonicalStructure> ids = known_.structures();
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
-    plan.fills = plan_gap_fills(known_.archive(), problem_, ids, fills_.tried, max_jobs, o_.fill, o_.run.seed,
-                                known_.own_length_costs());
-    for (StructureJob& j : plan_segment_probes(known_.archive(), problem_, known_, fills_.tried,
-                                               static_cast<std::size_t>(o_.probe_jobs), o_.probe_min_width, o_.fill,
-                                               o_.run.seed)) {
-      plan.fills.push_back(std::move(j));
-    }
-    std::vector<StructureJob> polish = plan_polish(known_.archive(), problem_, ids, fills_.polished, max_jobs,
-                                                   known_.archive().tolerance()[0], o_.polish, o_.run.seed);
-    plan.polishes = polish.size();
-    for (StructureJob& j : polish) plan.fills.push_back(std::move(j));
+    const DensifyLimits limits{.fill_jobs = max_jobs, .probe_jobs = static_cast<std::size_t>(o_.probe_jobs),
+                               .probe_min_width = o_.probe_min_width, .polish_jobs = max_jobs};
+    DensifyRound round = plan_densify_round(known_, problem_, fills_, limits, o_.fill, o_.polish, o_.run.seed);
+    plan.fills = std::move(round.jobs);
+    plan.polishes = round.polishes;
   }
 
   std::vector<std::string> encode_jobs(GenerationPlan& plan) const {

@@ -74,4 +74,27 @@ std::vector<StructureJob> plan_polish(const StructureArchive& archive, const pro
                                       std::set<std::size_t>& polished, std::size_t max_jobs, double task_tol,
                                       const StructureSolveOptions& options, std::uint64_t seed);
 
+/// How many jobs of each kind one densifying round plans.
+struct DensifyLimits {
+  std::size_t fill_jobs = 0;
+  std::size_t probe_jobs = 0;  ///< segment probes (0: none)
+  double probe_min_width = 1e-3;
+  std::size_t polish_jobs = 0;
+};
+
+/// One densifying round: its jobs (gap fills, segment probes, then
+/// polishes) and how many of them, at the end, are polishes.
+struct DensifyRound {
+  std::vector<StructureJob> jobs;
+  std::size_t polishes = 0;
+};
+
+/// The round the hybrid plans every generation and the enumeration after its
+/// structures, from what `known` holds: plan_gap_fills with `fill`,
+/// plan_segment_probes with `fill`, plan_polish with `polish` (the archive's
+/// E_task tolerance its task tolerance), `memory` remembering what was tried.
+DensifyRound plan_densify_round(const KnownStructures& known, const problems::Problem& problem, FillMemory& memory,
+                                const DensifyLimits& limits, const StructureSolveOptions& fill,
+                                const StructureSolveOptions& polish, std::uint64_t seed);
+
 }  // namespace rdopt::solver

@@ -97,8 +97,11 @@ TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
 // dominate is re-solved at its middle, for structures with no point on the
 // front, largest claimed area first; tried middles, narrow stretches and
 // dominated corners are not probed.
-TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDominate) {
-  const problems::Problem& arm = testing::shipped_problem("arm");
+// Four structures' fronts: A makes the front, (E_task, E_design) (0.9, 4.0)
+// and (0.1, 5.0) - its own corner (0.1, 4.0) is gap filling's; B and D lie
+// behind it, but their corners (0.2, 4.1) and (0.15, 4.05) do not; C's corner
+// (1.0, 4.5) is behind the front point (0.9, 4.0).
+void add_four_structures(KnownStructures& known) {
   auto front_of = [](const char* modules, std::vector<std::pair<double, double>> task_and_length) {
     StructureFront f;
     f.structure = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure(modules));
@@ -112,16 +115,17 @@ TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDomi
     }
     return f;
   };
-  KnownStructures known(arm.catalog, {1e-6, 0.0});
   SearchResult out;
-  // A makes the front, (E_task, E_design) (0.9, 4.0) and (0.1, 5.0); its own
-  // corner (0.1, 4.0) is gap filling's.
   known.add_structure("A", front_of("P R F F O F", {{0.9, 1.0}, {0.1, 2.0}}), 0, 0, out);
-  // B and D lie behind it, but their corners (0.2, 4.1) and (0.15, 4.05) do not.
   known.add_structure("B", front_of("R R Y F F F", {{1.0, 1.1}, {0.2, 2.1}}), 0, 0, out);
   known.add_structure("D", front_of("P R Y F F F", {{0.95, 1.05}, {0.15, 2.05}}), 0, 0, out);
-  // C's corner (1.0, 4.5) is behind the front point (0.9, 4.0).
   known.add_structure("C", front_of("R P R F F F", {{1.5, 1.5}, {1.0, 2.5}}), 0, 0, out);
+}
+
+TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDominate) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  KnownStructures known(arm.catalog, {1e-6, 0.0});
+  add_four_structures(known);
   ASSERT_EQ(known.size(), 4u);
   ASSERT_EQ(known.archive().size(), 2u);
 
@@ -147,6 +151,41 @@ TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDomi
   std::map<std::size_t, std::set<long long>> fresh;
   EXPECT_TRUE(plan_segment_probes(known.archive(), arm, known, fresh, 4, 1.01, inner, 1).empty()) << "too narrow";
   EXPECT_EQ(plan_segment_probes(known.archive(), arm, known, fresh, 4, 0.99, inner, 1).size(), 2u);
+}
+
+bool same_job(const StructureJob& a, const StructureJob& b) { return encode(a) == encode(b); }
+
+// A densifying round is the three planners' jobs in order - gap fills, segment
+// probes, polishes - with the polishes counted; no probes when it asks for none.
+TEST(PlanDensifyRound, IsTheGapFillsProbesAndPolishesInOrder) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  KnownStructures known(arm.catalog, {1e-6, 0.0});
+  add_four_structures(known);
+  const StructureSolveOptions fill{.reweight_rounds = 2}, polish{.reweight_rounds = 6};
+  const std::vector<CanonicalStructure> ids = known.structures();
+  for (const std::size_t probes : {std::size_t{0}, std::size_t{4}}) {
+    SCOPED_TRACE(probes);
+    FillMemory by_hand, memory;
+    std::vector<StructureJob> expected =
+        plan_gap_fills(known.archive(), arm, ids, by_hand.tried, 3, fill, 7, known.own_length_costs());
+    const std::vector<StructureJob> probed =
+        probes ? plan_segment_probes(known.archive(), arm, known, by_hand.tried, probes, 1e-3, fill, 7)
+               : std::vector<StructureJob>{};
+    const std::vector<StructureJob> polished =
+        plan_polish(known.archive(), arm, ids, by_hand.polished, 5, known.archive().tolerance()[0], polish, 7);
+    expected.insert(expected.end(), probed.begin(), probed.end());
+    expected.insert(expected.end(), polished.begin(), polished.end());
+    const DensifyRound round = plan_densify_round(
+        known, arm, memory, {.fill_jobs = 3, .probe_jobs = probes, .probe_min_width = 1e-3, .polish_jobs = 5}, fill,
+        polish, 7);
+    ASSERT_EQ(round.jobs.size(), expected.size());
+    EXPECT_GT(polished.size(), 0u);
+    EXPECT_EQ(probes > 0, !probed.empty());
+    EXPECT_EQ(round.polishes, polished.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_TRUE(same_job(round.jobs[i], expected[i])) << i;
+    EXPECT_EQ(memory.tried, by_hand.tried);
+    EXPECT_EQ(memory.polished, by_hand.polished);
+  }
 }
 }  // namespace
 }  // namespace rdopt::solver
