@@ -45,20 +45,19 @@ class ProjectedLm {
       return;
     }
     for (int it = 0; it < o_.max_iterations; ++it) {
-      if (o_.deadline && Clock::now() > *o_.deadline) {
+      if (past_deadline()) {
         out.status = JointStatus::kTimeLimit;
         return;
       }
       ++out.iterations;
       gradient();
       const double w = projected_gradient();
-      if (w <= o_.gradient_tolerance) {
+      if (gradient_converged(w)) {
         out.status = JointStatus::kSolved;
         return;
       }
       if (active_sets(w)) {  // variables were put on their bounds: the gradient anew there
-        if (v_.budgeted() && v_.cost(v_.L) > eps_) project_onto_budget(v_.p.length_bounds, v_.c, eps_, fixL_, v_.L.data());
-        if (!evaluate(v_.L, v_.xs, cur_)) {
+        if (!restart_on_bounds()) {
           out.status = JointStatus::kFailed;
           return;
         }
@@ -68,30 +67,71 @@ class ProjectedLm {
         if (!reject()) break;
         continue;
       }
-      double step = 0, size = 0;
-      const double predicted = trial_step(step, size);
-      const bool evaluated = evaluate(Lt_, xt_, trial_);
-      const double decrease = cur_.f - trial_.f;
-      if (evaluated && predicted > 0 && decrease > 1e-3 * predicted) {
-        const double rho = decrease / predicted, before = cur_.f;
-        lambda_ *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
-        nu_ = 2;
-        std::swap(cur_, trial_);
-        v_.L = Lt_;
-        v_.xs = xt_;
-        if (decrease <= o_.decrease_tolerance * before ||
-            step <= o_.parameter_tolerance * (size + o_.parameter_tolerance)) {
-          out.status = JointStatus::kSolved;
-          return;
-        }
-      } else if (!reject()) {
-        break;
+      const Step step = trial();
+      if (!successful(step)) {
+        if (!reject()) break;
+        continue;
+      }
+      accept(step);
+      if (step_converged(step)) {
+        out.status = JointStatus::kSolved;
+        return;
       }
     }
     if (lambda_ > kLargest) out.status = JointStatus::kSolved;  // no step decreases f: a minimum to rounding
   }
 
  private:
+  // A trial step from the current point: its length and the current point's
+  // size (for the parameter test), the model's predicted decrease and f's.
+  struct Step {
+    double length = 0, size = 0;
+    double predicted = 0;
+    bool evaluated = false;
+    double before = 0, decrease = 0;
+  };
+
+  bool past_deadline() const { return o_.deadline && Clock::now() > *o_.deadline; }
+
+  // Converged: the projected gradient's largest entry within the tolerance.
+  bool gradient_converged(double w) const { return w <= o_.gradient_tolerance; }
+
+  // After the active sets put variables on their bounds: back onto the budget
+  // if the lengths left it, and f there; false if it cannot be evaluated.
+  bool restart_on_bounds() {
+    if (v_.budgeted() && v_.cost(v_.L) > eps_) project_onto_budget(v_.p.length_bounds, v_.c, eps_, fixL_, v_.L.data());
+    return evaluate(v_.L, v_.xs, cur_);
+  }
+
+  Step trial() {
+    Step s;
+    s.predicted = trial_step(s.length, s.size);
+    s.evaluated = evaluate(Lt_, xt_, trial_);
+    s.before = cur_.f;
+    s.decrease = cur_.f - trial_.f;
+    return s;
+  }
+
+  // A step is taken if f decreases by more than 1e-3 of the model's prediction.
+  static bool successful(const Step& s) { return s.evaluated && s.predicted > 0 && s.decrease > 1e-3 * s.predicted; }
+
+  // The trial point becomes the current one; Nielsen's damping update.
+  void accept(const Step& s) {
+    const double rho = s.decrease / s.predicted;
+    lambda_ *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+    nu_ = 2;
+    std::swap(cur_, trial_);
+    v_.L = Lt_;
+    v_.xs = xt_;
+  }
+
+  // Converged: a step that gains at most decrease_tolerance of f, or moves
+  // at most parameter_tolerance relative to the point.
+  bool step_converged(const Step& s) const {
+    return s.decrease <= o_.decrease_tolerance * s.before ||
+           s.length <= o_.parameter_tolerance * (s.size + o_.parameter_tolerance);
+  }
+
   static constexpr double kNear = 1e-6;  // of a variable's range: on its bound
   static constexpr double kLargest = 1e32;
 

@@ -119,9 +119,9 @@ class Enumeration {
   // structure's unconstrained end not polished yet.
   std::vector<StructureJob> plan_round(int round) {
     const DensifyLimits limits{.fill_jobs = static_cast<std::size_t>(o_.fill_jobs), .polish_jobs = all_.size()};
-    DensifyRound r = plan_densify_round(known_, problem_, memory_, limits, o_.solve, o_.polish, o_.run.seed + round);
-    out_.polished += r.polishes;
-    return std::move(r.jobs);
+    const DensifyRound r = plan_densify_round(known_, problem_, memory_, limits, o_.solve, o_.polish, o_.run.seed + round);
+    out_.polished += r.polishes.size();
+    return r.jobs();
   }
 
   bool fill(const std::vector<StructureJob>& fills) {

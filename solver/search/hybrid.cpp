@@ -38,11 +38,12 @@ struct Candidate {
 
 /// What one generation solves: new structures, then re-solves of solved ones
 /// (gap fills, then polishes).
+/// A generation's jobs, run (and replied to) in this order: the new
+/// structures' solves, then the densifying round's fills and polishes.
 struct GenerationPlan {
   std::vector<Candidate> children;
-  std::vector<StructureJob> fills;
-  std::size_t polishes = 0;  ///< the last ones of `fills`
-  bool empty() const { return children.empty() && fills.empty(); }
+  DensifyRound densify;
+  bool empty() const { return children.empty() && densify.fills.empty() && densify.polishes.empty(); }
 };
 
 /// The run's budget: wall time (with what earlier sessions of a resumed run
@@ -369,9 +370,7 @@ class HybridSearch {
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
     const DensifyLimits limits{.fill_jobs = max_jobs, .probe_jobs = static_cast<std::size_t>(o_.probe_jobs),
                                .probe_min_width = o_.probe_min_width, .polish_jobs = max_jobs};
-    DensifyRound round = plan_densify_round(known_, problem_, fills_, limits, o_.fill, o_.polish, o_.run.seed);
-    plan.fills = std::move(round.jobs);
-    plan.polishes = round.polishes;
+    plan.densify = plan_densify_round(known_, problem_, fills_, limits, o_.fill, o_.polish, o_.run.seed);
   }
 
   std::vector<std::string> encode_jobs(GenerationPlan& plan) const {
@@ -382,9 +381,11 @@ class HybridSearch {
       budget_.cap(job, o_.job_time_limit_s);
       jobs.push_back(encode(job));
     }
-    for (StructureJob& f : plan.fills) {
-      budget_.cap(f, o_.job_time_limit_s);
-      jobs.push_back(encode(f));
+    for (std::vector<StructureJob>* part : {&plan.densify.fills, &plan.densify.polishes}) {
+      for (StructureJob& f : *part) {
+        budget_.cap(f, o_.job_time_limit_s);
+        jobs.push_back(encode(f));
+      }
     }
     return jobs;
   }
@@ -400,13 +401,16 @@ class HybridSearch {
       known_.add_structure(problem_.format(c.genome), decode_front(*replies[k], problem_, c.structure),
                            generation, done_at, out);
     }
-    for (std::size_t k = 0; k < plan.fills.size(); ++k) {
-      const std::optional<std::string>& reply = replies[plan.children.size() + k];
-      if (!reply) continue;
-      const std::size_t id = *known_.find(plan.fills[k].canonical);
-      const StructureFront f = decode_front(*reply, problem_, known_[id].structure);
-      (k + plan.polishes < plan.fills.size() ? out.gap_fills : out.polished) += 1;
-      known_.add_points(id, f, generation, done_at, out);
+    std::size_t k = plan.children.size();  // the reply of the next densifying job
+    for (const auto& [part, count] : {std::pair{&plan.densify.fills, &out.gap_fills},
+                                      std::pair{&plan.densify.polishes, &out.polished}}) {
+      for (const StructureJob& job : *part) {
+        const std::optional<std::string>& reply = replies[k++];
+        if (!reply) continue;
+        const std::size_t id = *known_.find(job.canonical);
+        *count += 1;
+        known_.add_points(id, decode_front(*reply, problem_, known_[id].structure), generation, done_at, out);
+      }
     }
     out.evaluations = static_cast<long long>(known_.size());
   }

@@ -201,19 +201,23 @@ DensifyRound plan_densify_round(const KnownStructures& known, const problems::Pr
                                 const StructureSolveOptions& polish, std::uint64_t seed) {
   const std::vector<CanonicalStructure> ids = known.structures();
   DensifyRound round;
-  round.jobs = plan_gap_fills(known.archive(), problem, ids, memory.tried, limits.fill_jobs, fill, seed,
-                              known.own_length_costs());
+  round.fills = plan_gap_fills(known.archive(), problem, ids, memory.tried, limits.fill_jobs, fill, seed,
+                               known.own_length_costs());
   if (limits.probe_jobs > 0) {
     for (StructureJob& j : plan_segment_probes(known.archive(), problem, known, memory.tried, limits.probe_jobs,
                                                limits.probe_min_width, fill, seed)) {
-      round.jobs.push_back(std::move(j));
+      round.fills.push_back(std::move(j));
     }
   }
-  std::vector<StructureJob> polishes = plan_polish(known.archive(), problem, ids, memory.polished, limits.polish_jobs,
-                                                   known.archive().tolerance()[0], polish, seed);
-  round.polishes = polishes.size();
-  for (StructureJob& j : polishes) round.jobs.push_back(std::move(j));
+  round.polishes = plan_polish(known.archive(), problem, ids, memory.polished, limits.polish_jobs,
+                               known.archive().tolerance()[0], polish, seed);
   return round;
+}
+
+std::vector<StructureJob> DensifyRound::jobs() const {
+  std::vector<StructureJob> all = fills;
+  all.insert(all.end(), polishes.begin(), polishes.end());
+  return all;
 }
 
 }  // namespace rdopt::solver

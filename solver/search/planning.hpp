@@ -82,11 +82,12 @@ struct DensifyLimits {
   std::size_t polish_jobs = 0;
 };
 
-/// One densifying round: its jobs (gap fills, segment probes, then
-/// polishes) and how many of them, at the end, are polishes.
+/// One densifying round's jobs, run in this order: fills, then polishes.
 struct DensifyRound {
-  std::vector<StructureJob> jobs;
-  std::size_t polishes = 0;
+  std::vector<StructureJob> fills;     ///< gap fills, then segment probes
+  std::vector<StructureJob> polishes;
+  /// Every job in run order.
+  std::vector<StructureJob> jobs() const;
 };
 
 /// The round the hybrid plans every generation and the enumeration after its

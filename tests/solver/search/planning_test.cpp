@@ -156,7 +156,7 @@ TEST(PlanSegmentProbes, ProbesTheStretchesBehindTheFrontWhoseCornerItDoesNotDomi
 bool same_job(const StructureJob& a, const StructureJob& b) { return encode(a) == encode(b); }
 
 // A densifying round is the three planners' jobs in order - gap fills, segment
-// probes, polishes - with the polishes counted; no probes when it asks for none.
+// probes, polishes - the polishes apart; no probes when it asks for none.
 TEST(PlanDensifyRound, IsTheGapFillsProbesAndPolishesInOrder) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   KnownStructures known(arm.catalog, {1e-6, 0.0});
@@ -178,11 +178,12 @@ TEST(PlanDensifyRound, IsTheGapFillsProbesAndPolishesInOrder) {
     const DensifyRound round = plan_densify_round(
         known, arm, memory, {.fill_jobs = 3, .probe_jobs = probes, .probe_min_width = 1e-3, .polish_jobs = 5}, fill,
         polish, 7);
-    ASSERT_EQ(round.jobs.size(), expected.size());
+    const std::vector<StructureJob> jobs = round.jobs();
+    ASSERT_EQ(jobs.size(), expected.size());
     EXPECT_GT(polished.size(), 0u);
     EXPECT_EQ(probes > 0, !probed.empty());
-    EXPECT_EQ(round.polishes, polished.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_TRUE(same_job(round.jobs[i], expected[i])) << i;
+    EXPECT_EQ(round.polishes.size(), polished.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_TRUE(same_job(jobs[i], expected[i])) << i;
     EXPECT_EQ(memory.tried, by_hand.tried);
     EXPECT_EQ(memory.polished, by_hand.polished);
   }
