@@ -25,7 +25,7 @@ add_library(rdopt_solver
   inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
-  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/run_context.cpp search/screening.cpp
+  search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
   search/search.cpp
   front/front_file.cpp front/representatives.cpp front/verify.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
@@ -41,7 +41,7 @@ rdopt_install_headers(solver
   parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
   parallel/process_pool.hpp parallel/worker_pool.hpp
   search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp
-  search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/progress.hpp search/run_context.hpp
+  search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/prescreen.hpp search/progress.hpp search/run_context.hpp
   search/screening.hpp
   search/search.hpp
   front/front_file.hpp front/representatives.hpp front/verify.hpp)

@@ -16,6 +16,7 @@
 #include "rdopt/solver/search/breeding.hpp"
 #include "rdopt/solver/search/known_structures.hpp"
 #include "rdopt/solver/search/planning.hpp"
+#include "rdopt/solver/search/prescreen.hpp"
 #include "rdopt/solver/search/screening.hpp"
 #include "rdopt/solver/support/require.hpp"
 
@@ -92,8 +93,6 @@ class RunBudget {
   SessionClock clock_;
 };
 
-// The pre-screen's uniform length scales (times the farthest target's distance).
-constexpr std::array<double, 3> kPrescreenScales = {0.8, 1.15, 1.5};
 
 class HybridSearch {
  public:
@@ -101,7 +100,7 @@ class HybridSearch {
       : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.run.elapsed_offset_s),
         runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.run.seed, streams::kHybridBreeding)),
-        screening_(problem, screening_ik(problem, o_), o.run.seed),
+        screening_(problem, screening_ik(problem, o_), o.run.seed), prescreen_(problem, space_, prescreen_policy(o_)),
         batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.run.workers))) {
     runner_.set_clock(&budget_.clock());
   }
@@ -148,6 +147,13 @@ class HybridSearch {
     out.sampling_time_s += seconds_since(t_take);
     if (batch.stopped) throw PoolStopped("the run's time is up");
     return true;
+  }
+
+  static PrescreenPolicy prescreen_policy(const HybridOptions& o) {
+    return {.max_dof = o.prescreen_max_dof, .max_structures = o.prescreen_max_structures,
+            .generation = o.prescreen_generation, .by_level = o.prescreen_by_level, .starts = o.prescreen_starts,
+            .level_pose_solves = o.prescreen_level_pose_solves, .rescreen = o.prescreen_rescreen,
+            .relative_max_dof = o.prescreen_relative_max_dof, .ik_max_starts = o.ik.max_starts};
   }
 
   // The screening's per-pose IK: o.ik, with fewer starts on large tasks.
@@ -219,92 +225,9 @@ class HybridSearch {
   // pre-screened structures not solved yet compete with them (choose_screened).
   std::vector<Candidate> screened_children(std::size_t count, int generation, SearchResult& out) {
     const std::optional<Clock::time_point> deadline = budget_.screen_deadline();
-    if (generation >= o_.prescreen_generation) {
-      const int step = generation - o_.prescreen_generation;  // generations since the pre-screen began
-      if (o_.prescreen_by_level) {
-        prescreen(2 + step, 2 + step, deadline, generation, out);
-      } else if (step == 0) {
-        prescreen(2, o_.prescreen_max_dof, deadline, generation, out);
-      }
-    }
+    prescreen_.run(generation, known_, ruled_out_, screening_, screen_fn(deadline, generation, out));
     std::vector<Candidate> bred = breed(count * static_cast<std::size_t>(std::max(1, o_.screen_factor)));
     return choose(std::move(bred), count, deadline, generation, out);
-  }
-
-  // Every canonical structure with lo..hi joint variables (at most
-  // prescreen_max_dof, fewer on long chains), screened at lengths scaled to
-  // 0.8, 1.15 and 1.5 times the farthest target's distance (up to
-  // prescreen_relative_max_dof also at the nearest solved relative's); the unsolved ones
-  // wait in prescreened_ (and those a deadline left unscreened are screened
-  // by the next generations).
-  void prescreen(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
-    if (o_.prescreen_max_dof < 2) return;
-    int max_dof = o_.prescreen_max_dof;
-    while (max_dof > 1 && space_.canonical_structure_count(problem_.num_modules, max_dof) > o_.prescreen_max_structures) {
-      --max_dof;
-    }
-    hi = std::min(hi, max_dof);
-    if (lo > hi) return;
-    std::vector<const CanonicalStructure*> list;
-    const std::size_t before = prescreened_.size();
-    for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, hi)) {
-      if (c.dof() < lo || known_.contains(c.key()) || ruled_out_.count(c.key()) || known_.dominated_by_bound(c)) continue;
-      prescreened_.push_back(c);
-    }
-    for (std::size_t i = before; i < prescreened_.size(); ++i) {
-      list.push_back(&prescreened_[i]);
-      ++level_size_[prescreened_[i].dof()];
-    }
-    screen_prescreened(list, deadline, generation, out);
-    rescreen_best(lo, hi, deadline, generation, out);
-  }
-
-  // Pre-screened structures, each level with its own IK starts.
-  void screen_prescreened(const std::vector<const CanonicalStructure*>& structures,
-                          std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
-    std::map<int, std::vector<const CanonicalStructure*>> by_dof;
-    for (const CanonicalStructure* c : structures) by_dof[c->dof()].push_back(c);
-    for (const auto& [dof, level] : by_dof) {
-      screen(level, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out,
-             level_starts(dof));
-    }
-  }
-
-  // The pre-screen's IK starts per pose on one DOF level: prescreen_starts on
-  // the levels that also take the relative's lengths; above them as many as
-  // prescreen_level_pose_solves pays for (three scales at every target of
-  // every structure of the level), at most the policy's: a small level can
-  // afford the starts that rank it right.
-  int level_starts(int dof) const {
-    const int least = o_.prescreen_starts == 0 ? o_.ik.max_starts : std::min(o_.prescreen_starts, o_.ik.max_starts);
-    const auto it = level_size_.find(dof);
-    if (o_.prescreen_level_pose_solves == 0 || dof <= o_.prescreen_relative_max_dof || it == level_size_.end()) return least;
-    const double per_start = static_cast<double>(kPrescreenScales.size() * it->second * problem_.targets.size());
-    const double affordable = std::floor(static_cast<double>(o_.prescreen_level_pose_solves) / per_start);
-    return static_cast<int>(std::clamp(affordable, static_cast<double>(least), static_cast<double>(o_.ik.max_starts)));
-  }
-
-  // The prescreen_rescreen best pre-screened structures of each DOF level
-  // (by epsilon to the front) screened again with the IK policy's starts: few
-  // starts rank most structures well enough, but can miss the one IK branch
-  // that makes a structure the best of its level.
-  void rescreen_best(int lo, int hi, std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
-    if (o_.prescreen_rescreen <= 0) return;
-    const std::vector<Point2> front = sorted_front(known_.archive());
-    std::map<int, std::vector<std::pair<double, const CanonicalStructure*>>> by_dof;
-    for (const CanonicalStructure& c : prescreened_) {
-      if (c.dof() < lo || c.dof() > hi || level_starts(c.dof()) >= o_.ik.max_starts) continue;
-      if (screening_.screened(c.key())) by_dof[c.dof()].push_back({screening_.epsilon(c.key(), front), &c});
-    }
-    std::vector<const CanonicalStructure*> best;
-    for (auto& [dof, list] : by_dof) {
-      std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (std::size_t i = 0; i < list.size() && i < static_cast<std::size_t>(o_.prescreen_rescreen); ++i) {
-        screening_.forget(list[i].second->key());
-        best.push_back(list[i].second);
-      }
-    }
-    screen(best, [this](const CanonicalStructure& s) { return prescreen_lengths(s); }, deadline, generation, out);
   }
 
   // The bred candidates and the pre-screened structures not solved yet,
@@ -315,15 +238,16 @@ class HybridSearch {
     const std::size_t bred_count = candidates.size();
     std::set<std::string> bred;
     for (const Candidate& c : candidates) bred.insert(c.structure.key());
-    std::erase_if(prescreened_, [&](const CanonicalStructure& c) { return known_.contains(c.key()); });
-    for (const CanonicalStructure& c : prescreened_) {
+    std::vector<CanonicalStructure>& prescreened = prescreen_.pending();
+    std::erase_if(prescreened, [&](const CanonicalStructure& c) { return known_.contains(c.key()); });
+    for (const CanonicalStructure& c : prescreened) {
       if (!bred.count(c.key())) candidates.push_back({c.types, c});
     }
     if (candidates.size() <= count) return candidates;
     std::vector<const CanonicalStructure*> bred_list, pending;  // pending: pre-screened, left unscreened by a deadline
     for (std::size_t i = 0; i < candidates.size(); ++i) (i < bred_count ? bred_list : pending).push_back(&candidates[i].structure);
     screen(bred_list, [this](const CanonicalStructure& s) { return bred_lengths(s); }, deadline, generation, out);
-    screen_prescreened(pending, deadline, generation, out);
+    prescreen_.screen_levels(pending, known_, screen_fn(deadline, generation, out));
     // Only screened candidates can be ranked.
     std::erase_if(candidates, [&](const Candidate& c) { return !screening_.screened(c.structure.key()); });
     std::size_t ranked_bred = 0;
@@ -345,22 +269,19 @@ class HybridSearch {
     screening_.screen(structures, lengths_of, deadline, budget_.stop_at(), generation, runner_,
                       [this] { return budget_.elapsed(); }, out, max_starts);
   }
+  Prescreen::ScreenFn screen_fn(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
+    return [this, deadline, generation, &out](const std::vector<const CanonicalStructure*>& structures,
+                                              const Screening::LengthsOf& lengths_of, int max_starts) {
+      screen(structures, lengths_of, deadline, generation, out, max_starts);
+    };
+  }
 
   // A bred child is screened at its relative's lengths and at lengths scaled
-  // to the targets; a pre-screened structure at three scales (and, on the
-  // small levels, at its relative's lengths too).
+  // to the targets (a pre-screened structure: Prescreen's lengths).
   std::vector<std::vector<double>> bred_lengths(const CanonicalStructure& s) const {
     std::vector<std::vector<double>> L;
     for (const Solution& w : known_.warm_starts(s, true)) L.push_back(w.lengths);
     L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), 1.15));
-    return L;
-  }
-  std::vector<std::vector<double>> prescreen_lengths(const CanonicalStructure& s) const {
-    std::vector<std::vector<double>> L;
-    if (s.dof() <= o_.prescreen_relative_max_dof) {
-      for (const Solution& w : known_.warm_starts(s, false)) L.push_back(w.lengths);
-    }
-    for (double scale : kPrescreenScales) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
     return L;
   }
 
@@ -446,8 +367,7 @@ class HybridSearch {
   Breeder breeder_;
   std::set<std::string> ruled_out_;  // structures whose best conceivable point the front dominates
   Screening screening_;
-  std::vector<CanonicalStructure> prescreened_;       // pre-screened, not solved yet
-  std::map<int, std::size_t> level_size_;             // pre-screened structures of each DOF level
+  Prescreen prescreen_;
   FillMemory fills_;
   std::size_t batch_;
   bool exhausted_ = false;  // breeding finds no unsolved structure any more
