@@ -14,6 +14,7 @@ Runs go to runs/ab/<label>-<task>-<seed>/ and are not repeated (delete them to
 re-measure a rebuilt binary).
 """
 import argparse
+import gzip
 import json
 import os
 import statistics
@@ -79,7 +80,8 @@ def main():
     ap.add_argument("--bands", action="store_true", help="also print the HV deficit per E_design band")
     a = ap.parse_args()
     for task in a.tasks:
-        ref_front = json.load(open(os.path.join(ROOT, "bench", "reference", task + ".json")))
+        with gzip.open(os.path.join(ROOT, "bench", "reference", task + ".json.gz"), "rt") as f:
+            ref_front = json.load(f)
         ref = ref_front["hypervolume"]
         bb = [history(runs.run("blackbox", task, s, trials=70000)) for s in a.bb_seeds]
         bb_hv = statistics.median(h[-1][1] for h in bb)

@@ -16,6 +16,7 @@ import json
 import os
 
 from harness.module import rdopt
+from harness.paths import open_text
 
 
 def reference_point(problem):
@@ -25,11 +26,11 @@ def reference_point(problem):
 
 def points_of(run):
     """(E_design, E_task) of a run folder's front, a result file, or a CSV front (bench/merge_fronts.py)."""
-    if run.endswith(".csv"):
-        with open(run, newline="") as f:
+    if run.endswith((".csv", ".csv.gz")):
+        with open_text(run) as f:
             return [(float(r["e_design"]), float(r["e_task"])) for r in csv.DictReader(f)]
-    path = run if run.endswith(".json") else os.path.join(run, "front.json")
-    with open(path) as f:
+    path = run if run.endswith((".json", ".json.gz")) else os.path.join(run, "front.json")
+    with open_text(path) as f:
         return [(d["e_design"], d["e_task"]) for d in json.load(f)["designs"]]
 
 

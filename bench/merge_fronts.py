@@ -17,31 +17,34 @@ thinned front's (so `rdopt verify` checks it); the union's HV, the loss and the
 file's size are printed, for bench/reference/README.md.
 
   /usr/bin/python3 bench/merge_fronts.py --problem problems/arm-grid.yaml \\
-      -o bench/reference/arm-grid.csv RUN [RUN ...]
+      -o bench/reference/arm-grid.csv.gz RUN [RUN ...]
 """
 import argparse
 import csv
+import gzip
 import heapq
+import io
 import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from best_known import hypervolume, reference_point  # noqa: E402
+from harness.paths import open_text  # noqa: E402
 
 
 def load(run):
     """A front: a run folder, its front.json, or a CSV of points (this script's -o X.csv: no joint vectors)."""
-    if run.endswith(".csv"):
-        with open(run, newline="") as f:
+    if run.endswith((".csv", ".csv.gz")):
+        with open_text(run) as f:
             rows = list(csv.DictReader(f))
         designs = [{"modules": r["modules"], "dof": int(r["dof"]),
                     "lengths": [float(r[k]) for k in r if k.startswith("L") and k[1:].isdigit() and r[k] != ""],
                     "e_task": float(r["e_task"]), "e_design": float(r["e_design"]),
                     "e_length": float(r["e_length"])} for r in rows]
         return {"designs": designs, "csv": True}
-    path = run if run.endswith(".json") else os.path.join(run, "front.json")
-    with open(path) as f:
+    path = run if run.endswith((".json", ".json.gz")) else os.path.join(run, "front.json")
+    with open_text(path) as f:
         return json.load(f)
 
 
@@ -111,8 +114,9 @@ def main():
     ap.add_argument("-o", "--out", required=True)
     ap.add_argument("runs", nargs="+", help="run folders, front files or front CSVs of the same task")
     a = ap.parse_args()
-    if not a.out.endswith(".csv") and any(r.endswith(".csv") for r in a.runs):
-        sys.exit("merge_fronts.py: a CSV front has no joint vectors, so the union can only be a CSV (-o X.csv)")
+    is_csv = lambda name: name.endswith((".csv", ".csv.gz"))  # noqa: E731
+    if not is_csv(a.out) and any(is_csv(r) for r in a.runs):
+        sys.exit("merge_fronts.py: a CSV front has no joint vectors, so the union can only be a CSV (-o X.csv[.gz])")
     ref_task, ref_design = reference_point(a.problem)
     union, problems, wall, evaluations, total, head = [], set(), 0.0, 0, 0, None
     for run in a.runs:  # one front in memory at a time: a large task's is hundreds of MB
@@ -133,13 +137,16 @@ def main():
     out = dict(head)
     out.update(method=a.method, seed=0, wall_time_s=wall, evaluations=evaluations, hypervolume=hv,
                reference_point=[ref_task, ref_design], designs=designs)
+    text = io.StringIO(newline="")
+    if is_csv(a.out):
+        write_csv(text, designs)
+    else:
+        json.dump(out, text, indent=None, separators=(",", ":"))
+        text.write("\n")
+    data = text.getvalue().encode()
     tmp = a.out + ".tmp"
-    with open(tmp, "w", newline="") as f:
-        if a.out.endswith(".csv"):
-            write_csv(f, designs)
-        else:
-            json.dump(out, f, indent=None, separators=(",", ":"))
-            f.write("\n")
+    with open(tmp, "wb") as f:  # X.gz: gzip without a time in its header, the same bytes every time
+        f.write(gzip.compress(data, 9, mtime=0) if a.out.endswith(".gz") else data)
     os.replace(tmp, a.out)
     print(f"{len(a.runs)} fronts, {total} designs; union {len(union)} "
           f"non-dominated, HV {hv_union:.6f}; kept {len(designs)}, HV {hv:.6f} "

@@ -4,7 +4,7 @@
   /usr/bin/python3 bench/reproduction.py                # all three tasks
   /usr/bin/python3 bench/reproduction.py --tasks arm
 
-For each task it reads the reference front (bench/reference/<task>.json, from
+For each task it reads the reference front (bench/reference/<task>.json.gz, from
 `rdopt enumerate`), re-solves every published structure (docs/spec.md's table) at
 its published total length with `rdopt design --thorough --length-sum`, and
 solves each published structure's whole front to find the shortest total
@@ -15,6 +15,7 @@ Nothing here is typed in by hand except docs/spec.md's table of published points
 """
 import argparse
 import functools
+import gzip
 import json
 import os
 import subprocess
@@ -186,11 +187,12 @@ def main():
          f"with an E_task at most the published one. 'Dominated' = the reference front holds a point at least as "
          f"good in both objectives; 'within {SLACK}' allows {SLACK} in each for the reconstruction of the targets.\n"]
     for task in a.tasks:
-        ref_path = os.path.join(ROOT, "bench", "reference", task + ".json")
+        ref_path = os.path.join(ROOT, "bench", "reference", task + ".json.gz")
         if not os.path.exists(ref_path):
             L.append(f"\n## Target-{task.upper()}\n\nNo reference front yet ({ref_path}).\n")
             continue
-        ref = json.load(open(ref_path))
+        with gzip.open(ref_path, "rt") as f:
+            ref = json.load(f)
         front = [d for d in ref["designs"] if d.get("pareto", True)]
         L.append(f"\n## Target-{task.upper()}\n")
         L.append(f"Reference front: {len(front)} designs, hypervolume {ref['hypervolume']:.4f}.\n")

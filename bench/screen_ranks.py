@@ -7,7 +7,7 @@ dominated region, as the hybrid ranks candidates); prints where the
 reference front's own structures of the probed level rank among all.
 
   build/bench/screen_probe bench/suite/tasks/fk-stand5.yaml 4 > /tmp/screen.csv
-  bench/screen_ranks.py bench/suite/reference/fk-stand5.csv /tmp/screen.csv
+  bench/screen_ranks.py bench/suite/reference/fk-stand5.csv.gz /tmp/screen.csv
 """
 import argparse
 import csv

@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 probe=${1:-build/bench/screen_probe}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-reference() { case $1 in arm|leg|wide) echo bench/reference/$1.json;; leg-step) echo bench/reference/leg-step.csv;; *) echo bench/suite/reference/$1.csv;; esac; }
+reference() { case $1 in arm|leg|wide) echo bench/reference/$1.json;; leg-step) echo bench/reference/leg-step.csv.gz;; *) echo bench/suite/reference/$1.csv;; esac; }
 problem() { case $1 in arm|leg|wide|leg-step) echo problems/$1.yaml;; *) echo bench/suite/tasks/$1.yaml;; esac; }
 for task in arm leg wide fk-stand5 fk-mixed5 fk-hang6-rot fk-stand6-rot box-rotated fk-hang5 leg-step; do
   starts=2; [ "$task" = leg-step ] && starts=1

@@ -305,13 +305,14 @@ std::optional<double> reference_hypervolume(const problems::Problem& problem) {
   if (problem.reference_front.empty()) return std::nullopt;
   std::string text;
   try {
-    text = problems::read_regular_file(problem.reference_front, problems::kMaxResultBytes);
+    text = problems::read_result_file(problem.reference_front, problems::kMaxResultBytes);
   } catch (const problems::FileError&) {
     return std::nullopt;  // a run is then quoted without a percentage
   }
   // A front of points only (a large task's, whose joint vectors would not fit
   // a repository): its hypervolume from the problem's reference point.
-  if (std::filesystem::path(problem.reference_front).extension() == ".csv") {
+  const std::string& name = problem.reference_front;
+  if (name.ends_with(".csv") || name.ends_with(".csv.gz")) {
     return csv_front_hypervolume(text, {problem.reference_point[0], problem.reference_point[1]});
   }
   try {

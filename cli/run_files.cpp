@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& p) {
   try {
-    return problems::read_regular_file(p, problems::kMaxResultBytes);
+    return problems::read_result_file(p, problems::kMaxResultBytes);
   } catch (const problems::FileError& e) {
     throw UserError(e.what());
   }

@@ -40,7 +40,7 @@ std::string written_outputs(const std::filesystem::path& dir);
 std::string read_text(const std::filesystem::path& file);
 
 /// A run's front: from a run folder (its front.json) or from any front file in SPEC's layout (a run's front.json,
-/// bench/reference/arm.json, eval --json's output).
+/// bench/reference/arm.json.gz, eval --json's output).
 struct Front {
   std::filesystem::path dir;  ///< the run folder, or the file's folder
   solver::RunResult run;
@@ -63,7 +63,7 @@ Front load_front(const std::string& folder_or_file, const std::string& problem_f
 
 /// The problem file a run names, as written at solve time. A relative name was relative to the directory the run was
 /// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
-/// above it (so bench/reference/arm.json, or a run under runs/, finds problems/arm.yaml from anywhere).
+/// above it (so bench/reference/arm.json.gz, or a run under runs/, finds problems/arm.yaml from anywhere).
 std::string locate_problem_file(const solver::RunResult& run, const std::filesystem::path& dir);
 
 

@@ -217,14 +217,14 @@ void add_show_commands(CLI::App& app) {
 
   auto show = std::make_shared<ShowArgs>();
   CLI::App* s = app.add_subcommand("show", "Summary of a finished or interrupted run");
-  s->add_option("dir", show->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
+  s->add_option("dir", show->dir, "Run folder, or a front file (front.json, bench/reference/arm.json.gz)")->required();
   s->add_option("--problem", show->problem, "Problem file (default: the one the run names)");
   s->footer("Example:\n  rdopt show runs/arm\n");
   s->callback([show] { run_show(*show); });
 
   auto ex = std::make_shared<ExportArgs>();
   CLI::App* e = app.add_subcommand("export", "Write one of a run's designs as URDF, MJCF (MuJoCo) or SRDF (MoveIt)");
-  e->add_option("dir", ex->dir, "Run folder, or a front file (front.json, bench/reference/arm.json)")->required();
+  e->add_option("dir", ex->dir, "Run folder, or a front file (front.json, bench/reference/arm.json.gz)")->required();
   CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
   CLI::Option* index =
       e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")->check(CLI::Range(0, 1 << 30));

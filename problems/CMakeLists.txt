@@ -6,6 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 add_library(rdopt_problems problem.cpp catalog_file.cpp targets_csv.cpp yaml_reader.cpp text_file.cpp
   ${PROJECT_BINARY_DIR}/generated/problems/paper_catalog.cpp)
 add_library(rdopt::problems ALIAS rdopt_problems)
-target_link_libraries(rdopt_problems PUBLIC rdopt::model PRIVATE yaml-cpp)
+find_package(ZLIB REQUIRED)  # gzipped result files (read_result_file)
+target_link_libraries(rdopt_problems PUBLIC rdopt::model PRIVATE yaml-cpp ZLIB::ZLIB)
 set_target_properties(rdopt_problems PROPERTIES EXPORT_NAME problems)
 rdopt_install_headers(problems catalog_file.hpp problem.hpp problem_error.hpp targets_csv.hpp text_file.hpp)

@@ -11,5 +11,5 @@ root:
 chain_axis: -z
 modules: 6
 reference_point: [546.75, 8.0]
-reference_front: ../bench/reference/arm-grid.csv
+reference_front: ../bench/reference/arm-grid.csv.gz
 targets_csv: arm-grid.csv

@@ -10,7 +10,7 @@ root:
 chain_axis: -z
 modules: 7
 reference_point: [6.0, 8.0]
-reference_front: ../bench/reference/arm7.csv
+reference_front: ../bench/reference/arm7.csv.gz
 targets:
   - {position: [0.3, 0.2, 0.0], rpy: [0, -pi/2, 0]}
   - {position: [0.3, -0.2, 0.0], rpy: [0, -pi/2, 0]}

@@ -11,5 +11,5 @@ root:
 chain_axis: -z
 modules: 6
 reference_point: [150.0, 8.0]
-reference_front: ../bench/reference/leg-step.csv
+reference_front: ../bench/reference/leg-step.csv.gz
 targets_csv: leg-step.csv

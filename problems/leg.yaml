@@ -9,7 +9,7 @@ root:
 chain_axis: -z
 modules: 6
 reference_point: [6.0, 8.0]
-reference_front: ../bench/reference/leg.json
+reference_front: ../bench/reference/leg.json.gz
 targets:
   - {position: [0.0, 0.0, -0.5], rpy: [0, 0, 0]}
   - {position: [0.1, 0.0, -0.5], rpy: [0, 0, 0]}

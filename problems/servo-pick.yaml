@@ -8,7 +8,7 @@ chain_axis: +z
 modules: 6
 catalog: modules/servo.yaml
 reference_point: [6, 8]
-reference_front: ../bench/reference/servo-pick.json
+reference_front: ../bench/reference/servo-pick.json.gz
 targets:
   - {position: [0.25, 0.15, 0.05], kind: axis, axis: [0, 0, -1], name: bin-left}
   - {position: [0.25, -0.15, 0.05], kind: axis, axis: [0, 0, -1], name: bin-right}

@@ -6,6 +6,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <zlib.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -41,6 +43,37 @@ std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t 
   ::close(fd);
   if (!why.empty()) throw FileError(file.string() + ": " + why);
   return text;
+}
+
+std::string read_result_file(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  std::string data = read_regular_file(file, max_bytes);
+  if (data.size() < 2 || static_cast<unsigned char>(data[0]) != 0x1f || static_cast<unsigned char>(data[1]) != 0x8b) {
+    return data;
+  }
+  z_stream z{};
+  if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw FileError(file.string() + ": cannot start gzip decoding");
+  z.next_in = reinterpret_cast<Bytef*>(data.data());
+  z.avail_in = static_cast<uInt>(data.size());
+  std::string out;
+  int rc = Z_OK;
+  char chunk[1 << 16];
+  while (rc == Z_OK) {
+    z.next_out = reinterpret_cast<Bytef*>(chunk);
+    z.avail_out = sizeof chunk;
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.append(chunk, sizeof chunk - z.avail_out);
+    if (out.size() > max_bytes) {
+      inflateEnd(&z);
+      throw FileError(file.string() + ": holds more than the " + std::to_string(max_bytes) +
+                      " bytes allowed once uncompressed");
+    }
+    if (rc == Z_BUF_ERROR && z.avail_in == 0) break;  // the data ended before the stream did
+  }
+  const bool whole = rc == Z_STREAM_END && z.avail_in == 0;
+  const std::string why = rc == Z_STREAM_END ? "data after the gzip stream" : (z.msg ? z.msg : "truncated");
+  inflateEnd(&z);
+  if (!whole) throw FileError(file.string() + ": not valid gzip data: " + why);
+  return out;
 }
 
 std::string read_input_file(const std::filesystem::path& file, const std::string& what) {

@@ -25,6 +25,12 @@ inline constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{2} << 30;
 /// not a regular file, or is larger than max_bytes.
 std::string read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
 
+/// A result file's content (a front, a reference front, a history), at most
+/// max_bytes: read_regular_file, and gunzipped if it is gzip data (by its
+/// magic bytes, whatever its name), its uncompressed size within max_bytes
+/// as well. Throws FileError ("file: not valid gzip data: ...").
+std::string read_result_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
+
 /// The content of an input file of a problem (`what`: "problem", "catalog",
 /// "targets"), at most kMaxProblemBytes. Throws ProblemError ("file: cannot
 /// open the catalog file: No such file or directory", "file: is a directory,

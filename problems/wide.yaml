@@ -12,7 +12,7 @@ root:
 chain_axis: +z
 modules: 6
 reference_point: [6.0, 8.0]
-reference_front: ../bench/reference/wide.json
+reference_front: ../bench/reference/wide.json.gz
 targets:
   - {position: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   - {position: [0.3, 0.0, 0.0], rpy: [0, pi/2, 0]}

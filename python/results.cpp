@@ -185,7 +185,7 @@ PyFront load_front(const std::string& path, const problems::Problem& problem) {
   const fs::path file = fs::is_directory(path, ec) ? fs::path(path) / "front.json" : fs::path(path);
   const auto read = [](const fs::path& f) {
     try {
-      return problems::read_regular_file(f, problems::kMaxResultBytes);
+      return problems::read_result_file(f, problems::kMaxResultBytes);
     } catch (const problems::FileError& e) {
       throw py::value_error(e.what());
     }

@@ -57,8 +57,10 @@ target_link_libraries(export_tests PRIVATE rdopt::model rdopt::problems ${MUJOCO
                                            PkgConfig::TINYXML GTest::gtest_main)
 gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp problems/targets_test.cpp)
-target_link_libraries(problems_tests PRIVATE rdopt::problems GTest::gtest_main)
+add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp problems/targets_test.cpp
+  problems/text_file_test.cpp)
+find_package(ZLIB REQUIRED)
+target_link_libraries(problems_tests PRIVATE rdopt::problems ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(problems_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(problems_tests DISCOVERY_TIMEOUT 60)
 

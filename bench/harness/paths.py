@@ -1,5 +1,6 @@
 """Where things are. Module attributes, read at call time (tests point them
 elsewhere)."""
+import gzip
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -28,14 +29,20 @@ def paper_catalog(task):
 
 
 def reference_file(task):
-    """The task's reference front: a result file (bench/reference/<task>.json), or
-    a CSV of its points (<task>.csv there or in bench/suite/reference/,
-    bench/merge_fronts.py)."""
+    """The task's reference front: a result file (bench/reference/<task>.json.gz), or
+    a CSV of its points (<task>.csv.gz there or in bench/suite/reference/,
+    bench/merge_fronts.py); uncompressed forms are read as well."""
     base = os.path.join(ROOT, "bench", "reference", task)
-    for path in (base + ".json", base + ".csv", os.path.join(ROOT, "bench", "suite", "reference", task + ".csv")):
+    suite = os.path.join(ROOT, "bench", "suite", "reference", task)
+    for path in (base + ".json.gz", base + ".json", base + ".csv.gz", base + ".csv", suite + ".csv.gz", suite + ".csv"):
         if os.path.exists(path):
             return path
-    return base + ".json"
+    return base + ".json.gz"
+
+
+def open_text(path):
+    """A text file for reading, gunzipped if its name ends in .gz."""
+    return gzip.open(path, "rt", newline="") if path.endswith(".gz") else open(path, newline="")
 
 
 def suite_tasks():

@@ -203,8 +203,8 @@ def task_section(s, task):
     ref = runs.reference_hv(task)
     paper = paths.paper_catalog(task)
     lines = [f"\n## Target-{task.upper()}\n" if paper else f"\n## {task}\n",
-             f"Reference HV: {ref:.4f} (bench/reference/{task}.json)\n" if ref else
-             f"No reference front yet (bench/reference/{task}.json): absolute HV quoted.\n"]
+             f"Reference HV: {ref:.4f} ({os.path.relpath(paths.reference_file(task), paths.ROOT)})\n" if ref else
+             f"No reference front yet ({os.path.relpath(paths.reference_file(task), paths.ROOT)}): absolute HV quoted.\n"]
     header = "| method | " + " | ".join(f"{b:g} s" for b in s.budgets) + (" | trial budget" if not s.quick else "") + \
              (" | time to 95 % | time to 99 % |" if ref else " |")
     lines += [header, "|" + "---|" * (header.count("|") - 1)]

@@ -233,9 +233,9 @@ def reference_hv(task):
     path = paths.reference_file(task)
     if not os.path.exists(path):
         return None
-    if path.endswith(".csv"):
+    if path.endswith((".csv", ".csv.gz")):
         sys.path.insert(0, os.path.join(paths.ROOT, "bench"))
         from best_known import csv_front_hypervolume
         return csv_front_hypervolume(path, paths.problem_file(task))
-    with open(path) as f:
+    with paths.open_text(path) as f:
         return json.load(f)["hypervolume"]

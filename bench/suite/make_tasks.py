@@ -55,7 +55,7 @@ def head(name, description, axis, root_rpy=(0, 0, 0), root_pos=(0, 0, 0), catalo
               f"chain_axis: \"{axis}\"", "modules: 6"]
     if catalog:
         lines.append(f"catalog: {catalog}")
-    lines += ["reference_point: [6, 8]", f"reference_front: ../reference/{name}.csv"]
+    lines += ["reference_point: [6, 8]", f"reference_front: ../reference/{name}.csv.gz"]
     return lines
 
 

@@ -11,6 +11,7 @@
 #include "cli_fixture.hpp"
 #include "fixtures/designs.hpp"
 #include "fixtures/mujoco.hpp"
+#include "rdopt/problems/text_file.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/problems/catalog_file.hpp"
 #include "rdopt/problems/problem.hpp"
@@ -198,8 +199,9 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
   int designs = 0, with_o = 0;
   for (const std::string task : {"arm", "leg", "wide"}) {
     const problems::Problem problem = problems::load_problem(fs::path(RDOPT_SOURCE_DIR) / ("problems/" + task + ".yaml"));
-    const std::string file = "bench/reference/" + task + ".json";
-    const solver::RunResult front = solver::run_result_from_json(slurp(fs::path(RDOPT_SOURCE_DIR) / file), problem.catalog);
+    const std::string file = "bench/reference/" + task + ".json.gz";
+    const solver::RunResult front = solver::run_result_from_json(
+        problems::read_result_file(fs::path(RDOPT_SOURCE_DIR) / file, problems::kMaxResultBytes), problem.catalog);
     const std::vector<std::size_t> reps = solver::representatives(front);
     ASSERT_GE(reps.size(), 4u) << task;
     for (std::size_t k = 0; k < reps.size(); ++k) {
@@ -262,15 +264,15 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
 
 // A format neither given nor implied by the file name, or not one of the three: one line, exit 2.
 TEST(CliExport, AnUnknownFormatIsOneLine) {
-  const CommandRun none = run_rdopt("export bench/reference/arm.json --label A -o " + scratch("robot.txt").string());
+  const CommandRun none = run_rdopt("export bench/reference/arm.json.gz --label A -o " + scratch("robot.txt").string());
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(lines(none.err), 1) << none.err;
   EXPECT_NE(none.err.find("give --format urdf|mjcf|srdf"), std::string::npos) << none.err;
-  const CommandRun bad = run_rdopt("export bench/reference/arm.json --label A --format sdf -o " + scratch("r.sdf").string());
+  const CommandRun bad = run_rdopt("export bench/reference/arm.json.gz --label A --format sdf -o " + scratch("r.sdf").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
   EXPECT_FALSE(fs::exists(scratch("robot.txt")));
-  const CommandRun forced = run_rdopt("export bench/reference/arm.json --label A --format mjcf -o " + scratch("robot.txt").string());
+  const CommandRun forced = run_rdopt("export bench/reference/arm.json.gz --label A --format mjcf -o " + scratch("robot.txt").string());
   EXPECT_EQ(forced.code, 0) << forced.err;
   EXPECT_NE(forced.out.find("(mjcf)"), std::string::npos) << forced.out;
   EXPECT_NE(slurp(scratch("robot.txt")).find("<mujoco model=\"rdopt_arm_A\">"), std::string::npos);

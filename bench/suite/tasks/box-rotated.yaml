@@ -7,7 +7,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [4.5, 8]
-reference_front: ../reference/box-rotated.csv
+reference_front: ../reference/box-rotated.csv.gz
 targets:
   - {position: [0.345122451, 0.001644845, -0.094440697], rpy: [0.287365057401, -1.387829018932, -0.164854794717]}
   - {position: [0.343307667, 0.146094608, -0.034988956], rpy: [0.244528100126, -1.275362631367, -0.286363744065]}

@@ -9,7 +9,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [6, 8]
-reference_front: ../reference/fk-hang5.csv
+reference_front: ../reference/fk-hang5.csv.gz
 targets:
   - {position: [0.517554774, 0.137241095, -1.095554316], rpy: [0.429199733817, -1.409450874002, 0.591898119061]}
   - {position: [0.738763049, -0.146105102, -1.232260692], rpy: [-0.983260556011, 0.734442101605, 0.573245822064]}

@@ -9,7 +9,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [7.5, 8]
-reference_front: ../reference/fk-hang6-rot.csv
+reference_front: ../reference/fk-hang6-rot.csv.gz
 targets:
   - {position: [-0.656952536, 0.243067191, -0.291724730], rpy: [-2.980526002791, 0.820139548712, -2.604370787452]}
   - {position: [1.055017514, -0.027889497, -0.517472812], rpy: [1.493538144684, -1.134533096768, -2.040624879002]}

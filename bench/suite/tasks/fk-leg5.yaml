@@ -9,7 +9,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [9, 8]
-reference_front: ../reference/fk-leg5.csv
+reference_front: ../reference/fk-leg5.csv.gz
 targets:
   - {position: [-0.050885974, -0.383332107, -0.776188027], rpy: [-1.138710390835, -0.187239922954, 0.383658905821]}
   - {position: [-0.326746439, 0.305005562, -0.423934367], rpy: [0.363804632176, 0.058506045103, -3.119332698482]}

@@ -9,7 +9,7 @@ root:
 chain_axis: "+z"
 modules: 6
 reference_point: [6.75, 8]
-reference_front: ../reference/fk-mixed5.csv
+reference_front: ../reference/fk-mixed5.csv.gz
 targets:
   - {position: [-0.284103649, 0.487771615, 0.782550626], rpy: [0.785923795824, -1.066462035056, -2.494608533877]}
   - {position: [-0.833988886, -0.299408835, 0.397157545], rpy: [-1.228592126392, 0.008774098961, 2.231162521283]}

@@ -9,7 +9,7 @@ root:
 chain_axis: "+z"
 modules: 6
 reference_point: [4.5, 8]
-reference_front: ../reference/fk-stand5.csv
+reference_front: ../reference/fk-stand5.csv.gz
 targets:
   - {position: [-0.548293225, -0.150509055, -0.823893982], rpy: [-2.943601886575, -0.900468781792, 2.594685966783]}
   - {position: [0.093052834, -0.335549008, -1.144250329], rpy: [3.055430800758, -0.131832972802, 1.371205596389]}

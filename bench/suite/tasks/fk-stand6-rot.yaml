@@ -9,7 +9,7 @@ root:
 chain_axis: "+z"
 modules: 6
 reference_point: [5.25, 8]
-reference_front: ../reference/fk-stand6-rot.csv
+reference_front: ../reference/fk-stand6-rot.csv.gz
 targets:
   - {position: [-0.170452926, 0.770457991, 0.440122677], rpy: [0.368365401426, 0.833147226808, 2.258248281715]}
   - {position: [-0.143297076, -0.126171290, 0.225533164], rpy: [-1.556576911923, -0.614402143830, -2.387751077741]}

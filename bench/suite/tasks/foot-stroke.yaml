@@ -7,7 +7,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [8.25, 8]
-reference_front: ../reference/foot-stroke.csv
+reference_front: ../reference/foot-stroke.csv.gz
 targets:
   - {position: [-0.150000000, 0.000000000, -0.500000000], kind: position}
   - {position: [-0.100000000, 0.000000000, -0.500000000], kind: position}

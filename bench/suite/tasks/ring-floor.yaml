@@ -7,7 +7,7 @@ root:
 chain_axis: "+z"
 modules: 6
 reference_point: [6, 8]
-reference_front: ../reference/ring-floor.csv
+reference_front: ../reference/ring-floor.csv.gz
 targets:
   - {position: [0.352186870, -0.022475148, 0.078767208], kind: axis, axis: [0.000000000, 0.000000000, -1.000000000]}
   - {position: [0.224641993, 0.272170349, 0.078767208], kind: axis, axis: [0.000000000, 0.000000000, -1.000000000]}

@@ -7,7 +7,7 @@ root:
 chain_axis: "-z"
 modules: 6
 reference_point: [7.5, 8]
-reference_front: ../reference/ring-reach.csv
+reference_front: ../reference/ring-reach.csv.gz
 targets:
   - {position: [0.508935180, 0.000000000, -0.187735981], kind: position}
   - {position: [0.478581261, 0.133506209, -0.218725651], kind: position}

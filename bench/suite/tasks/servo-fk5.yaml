@@ -10,7 +10,7 @@ chain_axis: "+z"
 modules: 6
 catalog: ../../../problems/modules/servo.yaml
 reference_point: [4.5, 8]
-reference_front: ../reference/servo-fk5.csv
+reference_front: ../reference/servo-fk5.csv.gz
 targets:
   - {position: [-0.137627336, 0.271546765, 0.552186549], rpy: [-0.743692897459, -0.487319092683, -0.471479148395]}
   - {position: [0.334788859, 0.307924441, 0.077801416], rpy: [0.697655393422, -0.527188853357, 2.188026194931]}

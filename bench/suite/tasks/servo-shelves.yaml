@@ -8,7 +8,7 @@ chain_axis: "+z"
 modules: 6
 catalog: ../../../problems/modules/servo.yaml
 reference_point: [4.5, 8]
-reference_front: ../reference/servo-shelves.csv
+reference_front: ../reference/servo-shelves.csv.gz
 targets:
   - {position: [0.224333895, -0.120000000, 0.120000000], kind: axis, axis: [1.000000000, 0.000000000, 0.000000000]}
   - {position: [0.283062208, 0.000000000, 0.120000000], kind: axis, axis: [1.000000000, 0.000000000, 0.000000000]}

@@ -7,7 +7,7 @@ root:
 chain_axis: "+z"
 modules: 6
 reference_point: [6.75, 8]
-reference_front: ../reference/shelves.csv
+reference_front: ../reference/shelves.csv.gz
 targets:
   - {position: [0.425032255, -0.200000000, 0.141821131], kind: axis, axis: [1.000000000, 0.000000000, 0.000000000]}
   - {position: [0.387307229, 0.000000000, 0.160403489], kind: axis, axis: [1.000000000, 0.000000000, 0.000000000]}
