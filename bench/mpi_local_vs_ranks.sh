@@ -2,7 +2,7 @@
 # ARM, --structures 300, seed 1: local --workers 1/2 vs mpirun -np 2/3,
 # interleaved, 3 rounds; per run: command and search wall time [s], the mpi
 # line's messages/s and rank-0 busy %, the digest of front.json without its
-# wall time (bench/README.md, "MPI").
+# wall time (bench/notebook/experiments.md, "MPI").
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 R=build/cli/rdopt

@@ -82,7 +82,7 @@ struct StructureSolveOptions {
   /// most `large_task_starts` starts per pose: the least squares' own q, the
   /// previous point's and q = 0 (ik.max_starts still caps it). There the
   /// least squares' q was the best of six starts on 99 % of the poses or more
-  /// and the starts were 75-80 % of the solve (bench/README.md, "The
+  /// and the starts were 75-80 % of the solve (bench/notebook/experiments.md, "The
   /// refinement's starts on large tasks").
   int large_task_targets = 100;
   int large_task_starts = 3;
@@ -96,7 +96,7 @@ struct StructureSolveOptions {
   NlpPath nlp = NlpPath::kAuto;
   /// kAuto's switch-over: the sparse path from this many targets on (1: on
   /// every task, where it was measured faster at equal fronts; the figures:
-  /// bench/README.md, "Ipopt vs the sparse path").
+  /// bench/notebook/experiments.md, "Ipopt vs the sparse path").
   int sparse_from_targets = 1;
   /// Threads of the per-pose refinement and of the sparse solves (Ipopt's
   /// stay on the calling thread). The result does not depend on them.

@@ -107,7 +107,7 @@ struct HybridOptions {
   /// The screening's IK starts per pose on tasks of solve.large_task_targets
   /// targets or more (at most ik.max_starts): a screen only ranks
   /// structures, and there its starts took most of the workers' time
-  /// (bench/README.md, "Screening on large tasks").
+  /// (bench/notebook/experiments.md, "Screening on large tasks").
   int large_task_screen_starts = 1;
   /// The solve of a new structure: lean (gap filling densifies later).
   StructureSolveOptions solve = {.sweep_points = 6, .adaptive_points = 4, .reweight_rounds = 0};

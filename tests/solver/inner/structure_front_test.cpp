@@ -319,7 +319,7 @@ std::optional<double> front_at(const StructureFront& f, const CanonicalStructure
 
 // The sparse least squares (Ceres, joints eliminated onto the lengths) and
 // Ipopt's batched NLP solve the same sweep: on 27 targets their fronts agree
-// point by point (bench/README.md measured 7e-7 relative at 27 and 125).
+// point by point (bench/notebook/experiments.md measured 7e-7 relative at 27 and 125).
 TEST(StructureSolve, TheSparsePathGivesIpoptsFront) {
   const problems::Problem p = grid_problem(3);
   const CanonicalStructure s = paper_space().canonicalize(paper()->parse("Y P S F F P"));
