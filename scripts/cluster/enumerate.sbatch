@@ -20,7 +20,7 @@ resume=()
 [ -f "$out/run.sqlite" ] && resume=(--resume)
 # srun starts one rdopt per task; Debian's Open MPI speaks PMIx.
 # Four structures per worker per batch: with the default 32, more than 32
-# workers would idle (bench/README.md, "MPI").
+# workers would idle (bench/notebook/experiments.md, "MPI").
 batch=$(( 4 * (${SLURM_NTASKS:-9} - 1) ))
 (( batch < 32 )) && batch=32
 srun --mpi=pmix build/cli/rdopt enumerate --problem "$problem" --out "$out" --batch "$batch" --mpi "${resume[@]}"
