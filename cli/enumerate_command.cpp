@@ -10,6 +10,7 @@
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_inputs.hpp"
+#include "cli/run_settings.hpp"
 #include "cli/run_store.hpp"
 #include "rdopt/solver/parallel/process_pool.hpp"
 #include "rdopt/solver/search/enumerate.hpp"
@@ -57,11 +58,26 @@ void parse_part(EnumerateArgs& a) {
   a.parts = static_cast<int>(n);
 }
 
-// The settings a resumed enumeration must be given again, as its store keeps them.
-std::string settings_text(const EnumerateArgs& a) {
-  std::string settings = std::string(a.fast ? "fast" : "thorough") + " seed " + std::to_string(a.seed);
-  if (a.parts > 1) settings += " part " + a.part;
-  return settings;
+// The settings that make an enumeration's front, as its run.sqlite keeps
+// them: a resume must be given the same (RunStore::resume_command says them).
+template <class V, class A>
+void enumerate_settings(V& v, A& a) {
+  v("fast", a.fast);
+  v("seed", a.seed);
+  v("part", a.part);
+}
+
+std::map<std::string, std::string> settings_of(const EnumerateArgs& a) {
+  SettingsWriter w;
+  enumerate_settings(w, a);
+  return w.rows;
+}
+
+// "--fast", "--seed 3", "--part 1/2" (and "no --fast", "no --part") as a user gives them.
+std::string as_given(const EnumerateArgs& a, const std::string& name) {
+  if (name == "fast") return a.fast ? "--fast" : "no --fast";
+  if (name == "seed") return "--seed " + std::to_string(a.seed);
+  return a.part.empty() ? "no --part" : "--part " + a.part;
 }
 
 // A resume is checked on the store read-only: a refused one touches nothing.
@@ -89,9 +105,14 @@ void check_resume_or_prepare(const EnumerateArgs& a, const problems::Problem& pr
     throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with: " +
                     command_line({"rdopt", "show", dir.string()}));
   }
-  if (get("settings") != settings_text(a)) {
-    throw UserError("--resume: the run was started with settings '" + get("settings") + "', not '" +
-                    settings_text(a) + "'");
+  EnumerateArgs started = a;
+  SettingsReader read(*meta, dir.string());
+  enumerate_settings(read, started);
+  for (const auto& [name, text] : settings_of(a)) {
+    if (meta->at(name) != text) {
+      throw UserError("--resume: the run was started with " + as_given(started, name) + ", not " +
+                      as_given(a, name) + " (they make its front)");
+    }
   }
 }
 
@@ -196,8 +217,10 @@ void run_enumerate(const EnumerateArgs& a) {
   RunStore store(dir);
   if (a.resume) store.check_integrity();
   if (!a.resume) {
-    store.put_meta({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
-                    {"settings", settings_text(a)}, {"problem_hash", problem.content_hash}});
+    std::map<std::string, std::string> meta = settings_of(a);
+    meta.insert({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
+                 {"problem_hash", problem.content_hash}});
+    store.put_meta(meta);
   }
   solver::EnumerateOptions o = enumerate_options(a);
   std::unique_ptr<solver::mpi::MpiPool> pool = a.mpi ? mpi_workers(a, problem, o) : nullptr;

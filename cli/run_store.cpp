@@ -55,16 +55,11 @@ std::string RunStore::resume_command(const fs::path& dir) {
   };
   if (get("complete") == "1") return "";
   if (get("kind") == "solve") return command_line({"rdopt", "solve", "--resume", dir.string()});
-  if (get("kind") == "enumerate") {  // its settings are "fast seed 1", "thorough seed 7 part 3/8", ...
-    std::istringstream settings(get("settings"));
-    std::string inner, word, value;
+  if (get("kind") == "enumerate") {  // its settings (enumerate_command.cpp): fast, seed, part
     std::vector<std::string> words = {"rdopt", "enumerate", "--problem", get("problem_file")};
-    settings >> inner;
-    if (inner == "fast") words.push_back("--fast");
-    while (settings >> word >> value) {
-      if (word == "seed" && value != "1") words.insert(words.end(), {"--seed", value});
-      if (word == "part") words.insert(words.end(), {"--part", value});
-    }
+    if (get("fast") == "1") words.push_back("--fast");
+    if (!get("seed").empty() && get("seed") != "1") words.insert(words.end(), {"--seed", get("seed")});
+    if (!get("part").empty()) words.insert(words.end(), {"--part", get("part")});
     words.insert(words.end(), {"--out", dir.string(), "--resume"});
     return command_line(words);
   }

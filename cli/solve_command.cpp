@@ -12,6 +12,7 @@
 #include "cli/report.hpp"
 #include "cli/run_files.hpp"
 #include "cli/run_inputs.hpp"
+#include "cli/run_settings.hpp"
 #include "cli/run_store.hpp"
 #include "rdopt/model/format.hpp"
 #include "rdopt/solver/parallel/process_pool.hpp"
@@ -45,19 +46,29 @@ struct SolveArgs {
 // The command that continues the run in `dir`, ready to paste into a shell.
 std::string resume_hint(const std::string& dir) { return command_line({"rdopt", "solve", "--resume", dir}); }
 
-// The run's settings, as stored in its run.sqlite (so --resume needs no other option).
+// The run's settings, as its run.sqlite keeps them (so --resume needs no
+// other option): written by SettingsWriter, read back by SettingsReader.
+template <class V, class A>
+void solve_settings(V& v, A& a) {
+  v("method", a.method);
+  v("problem_file", a.problem);  // absolute (open_store)
+  v("trials", a.trials);
+  v("structures", a.structures);
+  v("time", a.time);
+  v("seed", a.seed);
+  v("workers", a.workers);
+  v("starts", a.starts);
+  v("ik_backend", a.ik_backend);
+  v("nlp", a.nlp);
+}
+
 std::map<std::string, std::string> settings_of(const SolveArgs& a) {
-  return {{"kind", "solve"},
-          {"method", a.method},
-          {"problem_file", std::filesystem::absolute(a.problem).string()},
-          {"trials", std::to_string(a.trials)},
-          {"structures", std::to_string(a.structures)},
-          {"time", model::format_number(a.time)},
-          {"seed", std::to_string(a.seed)},
-          {"workers", std::to_string(a.workers)},
-          {"starts", std::to_string(a.starts)},
-          {"ik_backend", a.ik_backend},
-          {"nlp", a.nlp}};
+  SolveArgs absolute = a;
+  absolute.problem = std::filesystem::absolute(a.problem).string();
+  SettingsWriter w;
+  solve_settings(w, absolute);
+  w.rows["kind"] = "solve";
+  return w.rows;
 }
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
@@ -174,19 +185,6 @@ struct RunState {
   bool extend = false;                          // --resume with a larger budget
 };
 
-// A stored setting, or one line saying which is bad.
-template <typename T, typename Parse>
-T stored(const RunState& run, const std::string& dir, const char* key, Parse parse) {
-  const auto it = run.meta.find(key);
-  try {
-    if (it == run.meta.end()) throw std::invalid_argument("missing");
-    return parse(it->second);
-  } catch (const std::exception&) {
-    throw UserError("--resume: " + dir + "/run.sqlite has a bad setting '" + key + "': '" +
-                    (it == run.meta.end() ? std::string("(missing)") : it->second) + "'");
-  }
-}
-
 // --resume DIR: the stored settings replace `a`'s (a larger budget of the
 // run's kind may extend it, also once complete: the replay then goes on as a
 // run started with that budget would). Reads the store only: a refused
@@ -206,18 +204,8 @@ RunState resume_settings(SolveArgs& a) {
   run.meta = *meta;
   if (run.meta["kind"] != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
   const SolveArgs asked = a;
-  const auto text = [](const std::string& v) { return v; };
-  const auto count = [](const std::string& v) { return std::stoll(v); };
-  a.method = stored<std::string>(run, a.resume, "method", text);
-  a.problem = stored<std::string>(run, a.resume, "problem_file", text);
-  a.trials = stored<long long>(run, a.resume, "trials", count);
-  a.structures = stored<long long>(run, a.resume, "structures", count);
-  a.time = stored<double>(run, a.resume, "time", [](const std::string& v) { return std::stod(v); });
-  a.seed = stored<std::uint64_t>(run, a.resume, "seed", [](const std::string& v) { return std::stoull(v); });
-  a.workers = stored<int>(run, a.resume, "workers", [](const std::string& v) { return std::stoi(v); });
-  a.starts = stored<int>(run, a.resume, "starts", [](const std::string& v) { return std::stoi(v); });
-  a.ik_backend = stored<std::string>(run, a.resume, "ik_backend", text);
-  a.nlp = stored<std::string>(run, a.resume, "nlp", text);
+  SettingsReader read(run.meta, a.resume);
+  solve_settings(read, a);
   const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
   a.time = in_force.seconds.value_or(a.time);
   (method_of(a) == solver::Method::kBlackBox ? a.trials : a.structures) = in_force.count;
@@ -235,9 +223,7 @@ RunState resume_settings(SolveArgs& a) {
   a.structures_given = a.structures > 0;
   a.time_given = a.time > 0;
   a.out = a.resume;
-  run.offset_s = run.meta.count("elapsed_s") ? stored<double>(run, a.resume, "elapsed_s", [](const std::string& v) {
-    return std::stod(v);
-  }) : 0.0;
+  if (run.meta.count("elapsed_s")) read("elapsed_s", run.offset_s);
   run.earlier = read_history(std::filesystem::path(a.out) / "history.csv");
   return run;
 }

@@ -66,8 +66,7 @@ TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
   const CommandRun wrong = run_rdopt("enumerate --problem " + problem.string() + " --fast --part 2/2 --out " +
                                      cut.string() + " --resume");
   EXPECT_EQ(wrong.code, 2);
-  EXPECT_NE(wrong.err.find("settings 'fast seed 1 part 1/2', not 'fast seed 1 part 2/2'"), std::string::npos)
-      << wrong.err;
+  EXPECT_NE(wrong.err.find("the run was started with --part 1/2, not --part 2/2"), std::string::npos) << wrong.err;
   const CommandRun resumed = run_rdopt(resume.substr(6) + " --workers 2 --batch 2 --fill-rounds 0");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("from the store"), std::string::npos) << resumed.out;
