@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <cstring>
 #include <new>
-#include <sstream>
 
 #include <sqlite3.h>
 #include <zlib.h>
