@@ -31,11 +31,18 @@ int main(int argc, char** argv) {
   solver::IkBackend backend = solver::IkBackend::kLevenbergMarquardt;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--targets") targets = std::stoi(v);
-    else if (a == "--budget-ms") budget_ms = std::stod(v);
-    else if (a == "--seed") seed = std::stoull(v);
-    else if (a == "--backend") backend = v == "ceres" ? solver::IkBackend::kCeres : solver::IkBackend::kLevenbergMarquardt;
-    else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+    if (a == "--targets")
+      targets = std::stoi(v);
+    else if (a == "--budget-ms")
+      budget_ms = std::stod(v);
+    else if (a == "--seed")
+      seed = std::stoull(v);
+    else if (a == "--backend")
+      backend = v == "ceres" ? solver::IkBackend::kCeres : solver::IkBackend::kLevenbergMarquardt;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
   const std::vector<BenchDesign> designs = {
       {"Y P P Y P Y", {0.1, 0.3, 0.3, 0.1, 0.1, 0.05}, model::ChainAxis::kPlusZ, "industrial 6R"},
@@ -45,10 +52,12 @@ int main(int argc, char** argv) {
   };
   std::printf("backend %s, %d targets per design, tolerance 1e-6, budget %.3g ms per target\n",
               backend == solver::IkBackend::kCeres ? "ceres" : "lm", targets, budget_ms);
-  std::printf("%-13s %-16s %9s %10s %10s %10s %8s\n", "design", "note", "solved%", "mean_ms",
-              "median_ms", "p99_ms", "starts");
+  std::printf("%-13s %-16s %9s %10s %10s %10s %8s\n", "design", "note", "solved%", "mean_ms", "median_ms", "p99_ms",
+              "starts");
   for (const BenchDesign& d : designs) {
-    const model::Chain chain(problems::paper_catalog(), model::make_design(*problems::paper_catalog(), d.modules, d.lengths), Eigen::Isometry3d::Identity(), d.axis);
+    const model::Chain chain(problems::paper_catalog(),
+                             model::make_design(*problems::paper_catalog(), d.modules, d.lengths),
+                             Eigen::Isometry3d::Identity(), d.axis);
     solver::Rng rng(solver::mix_seed(seed, 99));
     std::vector<Eigen::Isometry3d> poses;
     for (int i = 0; i < targets; ++i) {
@@ -74,9 +83,8 @@ int main(int argc, char** argv) {
     for (double x : ms) mean += x;
     mean /= ms.size();
     std::sort(ms.begin(), ms.end());
-    std::printf("%-13s %-16s %9.2f %10.4f %10.4f %10.4f %8.2f\n", d.modules, d.note,
-                100.0 * solved / targets, mean, ms[ms.size() / 2], ms[ms.size() * 99 / 100],
-                static_cast<double>(starts) / targets);
+    std::printf("%-13s %-16s %9.2f %10.4f %10.4f %10.4f %8.2f\n", d.modules, d.note, 100.0 * solved / targets, mean,
+                ms[ms.size() / 2], ms[ms.size() * 99 / 100], static_cast<double>(starts) / targets);
   }
   return 0;
 }

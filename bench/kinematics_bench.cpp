@@ -23,7 +23,8 @@ const Fixture kDesigns[] = {
 };
 
 model::Chain chain_of(int i) {
-  return model::Chain(problems::paper_catalog(), model::make_design(*problems::paper_catalog(), kDesigns[i].modules, kDesigns[i].lengths),
+  return model::Chain(problems::paper_catalog(),
+                      model::make_design(*problems::paper_catalog(), kDesigns[i].modules, kDesigns[i].lengths),
                       Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
 }
 
@@ -74,8 +75,7 @@ void BM_EvaluateDesignOnTask(benchmark::State& state) {
     benchmark::DoNotOptimize(s.e_task);
   }
   char label[96];
-  std::snprintf(label, sizeof label, "%s on arm, E_task %.4f", kDesigns[state.range(0)].modules,
-                e_task);
+  std::snprintf(label, sizeof label, "%s on arm, E_task %.4f", kDesigns[state.range(0)].modules, e_task);
   state.SetLabel(label);
 }
 BENCHMARK(BM_EvaluateDesignOnTask)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);

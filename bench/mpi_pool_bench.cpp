@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   const long batch = argc > 3 ? std::atol(argv[3]) : 64;  // jobs per run() call, as a search's batch
   mpi::MpiPool pool(session);
   pool.start("");
-  const std::vector<std::string> one_batch(static_cast<std::size_t>(batch), std::string(static_cast<std::size_t>(bytes), 'j'));
+  const std::vector<std::string> one_batch(static_cast<std::size_t>(batch),
+                                           std::string(static_cast<std::size_t>(bytes), 'j'));
   const auto t0 = std::chrono::steady_clock::now();
   long done = 0;
   while (done < jobs) {
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
     done += batch;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("ranks %d, jobs %ld of %ld bytes in batches of %ld: %.3f s, %.0f jobs/s, %.1f us per job, rank 0 waited %.1f %%\n",
-              session.size(), done, bytes, batch, s, done / s, 1e6 * s / done, 100.0 * pool.stats().wait_s / s);
+  std::printf(
+      "ranks %d, jobs %ld of %ld bytes in batches of %ld: %.3f s, %.0f jobs/s, %.1f us per job, rank 0 waited %.1f "
+      "%%\n",
+      session.size(), done, bytes, batch, s, done / s, 1e6 * s / done, 100.0 * pool.stats().wait_s / s);
   return 0;
 }

@@ -67,16 +67,23 @@ solver::TaskSolution screen(const problems::Problem& p, const model::Design& d, 
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: screen_probe PROBLEM DOF [--starts N] [--random-starts] [--lean] [--adapt K [--unconstrained]]\n");
+    std::fprintf(
+        stderr,
+        "usage: screen_probe PROBLEM DOF [--starts N] [--random-starts] [--lean] [--adapt K [--unconstrained]]\n");
     return 2;
   }
   ProbeOptions o;
   for (int i = 3; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--starts") && i + 1 < argc) o.starts = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--random-starts")) o.random_starts = true;
-    else if (!std::strcmp(argv[i], "--lean")) o.lean = true;
-    else if (!std::strcmp(argv[i], "--adapt") && i + 1 < argc) o.adapt = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--unconstrained")) o.unconstrained = true;
+    if (!std::strcmp(argv[i], "--starts") && i + 1 < argc)
+      o.starts = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--random-starts"))
+      o.random_starts = true;
+    else if (!std::strcmp(argv[i], "--lean"))
+      o.lean = true;
+    else if (!std::strcmp(argv[i], "--adapt") && i + 1 < argc)
+      o.adapt = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--unconstrained"))
+      o.unconstrained = true;
     else {
       std::fprintf(stderr, "screen_probe: unknown argument %s\n", argv[i]);
       return 2;
@@ -111,5 +118,6 @@ int main(int argc, char** argv) {
     ++n;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "%d structures of %d joint variables, %.3f ms each (three screen points)\n", n, dof, 1e3 * s / n);
+  std::fprintf(stderr, "%d structures of %d joint variables, %.3f ms each (three screen points)\n", n, dof,
+               1e3 * s / n);
 }

@@ -22,7 +22,8 @@ const problems::Problem& arm() {
 }
 
 void run(benchmark::State& state, const solver::StructureSolveOptions& o) {
-  const solver::CanonicalStructure s = solver::StructureSpace(arm().catalog, arm().types).parse(kArmStructures[state.range(0)]);
+  const solver::CanonicalStructure s =
+      solver::StructureSpace(arm().catalog, arm().types).parse(kArmStructures[state.range(0)]);
   std::size_t points = 0;
   double hv = 0;
   for (auto _ : state) {

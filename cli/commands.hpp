@@ -44,8 +44,9 @@ inline CLI::Validator finite_at_least(double lowest, bool strict, const char* na
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
         const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && (strict ? v > lowest : v >= lowest);
-        return ok ? std::string() : "must be a finite number " + std::string(strict ? "> " : ">= ") +
-                                        CLI::detail::to_string(lowest) + ", got '" + text + "'";
+        return ok ? std::string()
+                  : "must be a finite number " + std::string(strict ? "> " : ">= ") + CLI::detail::to_string(lowest) +
+                        ", got '" + text + "'";
       },
       name);
 }

@@ -172,16 +172,17 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     for (const problems::InputFile& f : p.files) bytes += f.bytes;
     // Each target is held as the problem's and once more as the solvers' (model::Target) per evaluation.
     const double mb = static_cast<double>(p.targets.size() * (sizeof(problems::Target) + sizeof(model::Target))) / 1e6;
-    std::fprintf(stderr, "rdopt: %s: %zu targets (%.1f MB of files) read in %.1f s; they take ~%.0f MB of memory "
-                 "in each process\n", path.c_str(), p.targets.size(), static_cast<double>(bytes) / 1e6,
+    std::fprintf(stderr,
+                 "rdopt: %s: %zu targets (%.1f MB of files) read in %.1f s; they take ~%.0f MB of memory "
+                 "in each process\n",
+                 path.c_str(), p.targets.size(), static_cast<double>(bytes) / 1e6,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), mb);
   }
   return p;
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text, Durability durability) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
+  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
     throw UserError("cannot write " + path.string() + ": " + std::strerror(errno));

@@ -63,10 +63,10 @@ void compact(const std::string& given) {
   store.check_integrity();
   const std::size_t dropped = store.count_evaluations();
   store.drop_evaluations();
-  std::printf("compacted %s: %s -> %s (%zu stored evaluation%s dropped); every result file is kept, and the run can "
-              "no longer be extended with --resume\n",
-              file.c_str(), size_text(before).c_str(), size_text(store_bytes(dir)).c_str(), dropped,
-              dropped == 1 ? "" : "s");
+  std::printf(
+      "compacted %s: %s -> %s (%zu stored evaluation%s dropped); every result file is kept, and the run can "
+      "no longer be extended with --resume\n",
+      file.c_str(), size_text(before).c_str(), size_text(store_bytes(dir)).c_str(), dropped, dropped == 1 ? "" : "s");
 }
 
 }  // namespace
@@ -74,8 +74,9 @@ void compact(const std::string& given) {
 void add_compact_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
-      "compact", "Drop a complete run's replay data (run.sqlite's stored evaluations) to keep its folder small; "
-                 "every result file stays, and the run can no longer be extended");
+      "compact",
+      "Drop a complete run's replay data (run.sqlite's stored evaluations) to keep its folder small; "
+      "every result file stays, and the run can no longer be extended");
   cmd->add_option("dir", *dir, "Run folder of a complete solve or enumerate run")->required();
   cmd->footer("Example:\n  rdopt compact runs/leg-step");
   cmd->callback([dir] { compact(*dir); });

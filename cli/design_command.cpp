@@ -66,8 +66,8 @@ void run_design(const DesignArgs& a) {
   const solver::CanonicalStructure s = solver::StructureSpace(problem.catalog, problem.types).canonicalize(types);
   double lo = 0, hi = 0;  // total length
   for (const model::Interval& b : s.reduced_bounds) lo += b.lower, hi += b.upper;
-  const bool unit_costs = std::all_of(s.reduced_length_costs.begin(), s.reduced_length_costs.end(),
-                                      [](double c) { return c == 1.0; });
+  const bool unit_costs =
+      std::all_of(s.reduced_length_costs.begin(), s.reduced_length_costs.end(), [](double c) { return c == 1.0; });
   const solver::StructureSolveOptions o = solve_options(a);
   const solver::SolveRun run{.seed = a.seed};
   solver::StructureFront f;
@@ -77,7 +77,8 @@ void run_design(const DesignArgs& a) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const std::string option = "length_sum";
-    throw UserError(a.length_sum_given && what.rfind(option, 0) == 0 ? "--length-sum" + what.substr(option.size()) : what);
+    throw UserError(a.length_sum_given && what.rfind(option, 0) == 0 ? "--length-sum" + what.substr(option.size())
+                                                                     : what);
   }
   std::printf("problem    %s (%s), %zu targets\n", problem.name.c_str(), problem.source.c_str(),
               problem.targets.size());
@@ -85,7 +86,8 @@ void run_design(const DesignArgs& a) {
   if (s.key() != problem.format(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
   std::printf(", %d DOF, total length in [%s, %s] m", s.dof(), fixed(lo, 3).c_str(), fixed(hi, 3).c_str());
   if (!unit_costs) {
-    std::printf(", length cost in [%s, %s]", fixed(s.min_length_cost(), 3).c_str(), fixed(s.max_length_cost(), 3).c_str());
+    std::printf(", length cost in [%s, %s]", fixed(s.min_length_cost(), 3).c_str(),
+                fixed(s.max_length_cost(), 3).c_str());
   }
   std::printf("\n");
   const solver::StructureSolveSummary& sum = f.summary;
@@ -121,6 +123,45 @@ void run_design(const DesignArgs& a) {
   }
 }
 
+// The sweep's tuning options (overridden by --thorough).
+void add_sweep_options(CLI::App* cmd, solver::StructureSolveOptions& solve) {
+  cmd->add_option("--sweep-points", solve.sweep_points, "Epsilon values of the sweep")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--reweight-rounds", solve.reweight_rounds, "IRLS rounds towards the sum of norms")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--top-reweight-rounds", solve.top_reweight_rounds,
+                  "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
+      ->check(CLI::Range(-1, 100))
+      ->capture_default_str();
+  cmd->add_option("--adaptive-points", solve.adaptive_points, "Points of the adaptive second sweep batch")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->add_option("--reach-bisections", solve.reach_bisections,
+                  "Bisections towards the shortest length that reaches every target (the sweep's end)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--nlp-tolerance", solve.nlp_tolerance, "Ipopt's tol in the sweep")
+      ->check(kPositive)
+      ->capture_default_str();
+  cmd->add_option("--nlp-iterations", solve.nlp_max_iterations, "Ipopt's max_iter per solve")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--top-starts", solve.top_starts, "Initial candidates solved at unlimited length")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--branch-rounds", solve.branch_rounds, "Branch-switching rounds where targets are missed")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--branch-alternatives", solve.branch_alternatives, "IK branches tried per target")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--branch-threshold", solve.branch_threshold, "Branch switching below this E_task per target")
+      ->check(kNonNegative)
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void add_design_command(CLI::App& app) {
@@ -129,9 +170,10 @@ void add_design_command(CLI::App& app) {
       "design", "Solve one structure: its optimal lengths and joint vectors along its front (or at one total length)");
   cmd->add_option("--problem", args->problem, "Problem file (YAML)")->required();
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"Y P F F S F\"")->required();
-  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum, "Solve one point: E_design's length part (sum of length cost x length; "
-                                "the total length in m with the paper's costs) at most this")
-      ->check(kPositive);
+  CLI::Option* ls = cmd->add_option("--length-sum", args->length_sum,
+                                    "Solve one point: E_design's length part (sum of length cost x length; "
+                                    "the total length in m with the paper's costs) at most this")
+                        ->check(kPositive);
   cmd->add_option("--json", args->json, "Also write the points in docs/spec.md's JSON layout");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
   cmd->add_flag("--thorough", args->thorough,
@@ -139,42 +181,21 @@ void add_design_command(CLI::App& app) {
                 "overrides the tuning options below");
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
-  cmd->add_option("--sweep-points", args->solve.sweep_points, "Epsilon values of the sweep")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--reweight-rounds", args->solve.reweight_rounds, "IRLS rounds towards the sum of norms")->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--top-reweight-rounds", args->solve.top_reweight_rounds,
-                  "IRLS rounds of the unconstrained solves (-1: --reweight-rounds)")
-      ->check(CLI::Range(-1, 100))
-      ->capture_default_str();
-  cmd->add_option("--adaptive-points", args->solve.adaptive_points, "Points of the adaptive second sweep batch")->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  cmd->add_option("--reach-bisections", args->solve.reach_bisections,
-                  "Bisections towards the shortest length that reaches every target (the sweep's end)")
-      ->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--nlp-tolerance", args->solve.nlp_tolerance, "Ipopt's tol in the sweep")->check(kPositive)->capture_default_str();
-  cmd->add_option("--nlp-iterations", args->solve.nlp_max_iterations, "Ipopt's max_iter per solve")->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--top-starts", args->solve.top_starts, "Initial candidates solved at unlimited length")->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  cmd->add_option("--branch-rounds", args->solve.branch_rounds, "Branch-switching rounds where targets are missed")->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--branch-alternatives", args->solve.branch_alternatives, "IK branches tried per target")->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  cmd->add_option("--branch-threshold", args->solve.branch_threshold, "Branch switching below this E_task per target")->check(kNonNegative)
-      ->capture_default_str();
+  add_sweep_options(cmd, args->solve);
   cmd->add_option("--ipopt-print-level", args->solve.ipopt_print_level, "Ipopt's print_level (5: its iteration log)")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();
   cmd->add_option("--ipopt-option", args->solve.ipopt_options,
                   "An Ipopt option NAME=VALUE over rdopt's own, e.g. mumps_pivot_order=2 (repeatable)");
   cmd->add_option("--nlp", args->nlp,
-                  "The sweep's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt (one NLP per batch) or auto (sparse: measured faster at every target count)")
+                  "The sweep's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt "
+                  "(one NLP per batch) or auto (sparse: measured faster at every target count)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Threads of the per-pose refinement and the sparse solves (0: one per core; same result on any)")
       ->capture_default_str();
-  cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")->check(CLI::Range(0, 10000))
+  cmd->add_option("--candidates", args->solve.random_candidates, "Random initial length vectors")
+      ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--ik-starts", args->solve.ik.max_starts, "Per-pose refinement: IK starts per pose at most")
       ->check(CLI::Range(1, 1000))

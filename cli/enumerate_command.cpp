@@ -20,7 +20,6 @@ namespace rdopt::cli {
 
 namespace {
 
-
 struct EnumerateArgs {
   std::string problem;
   std::string urdf = "representatives";
@@ -98,20 +97,21 @@ void check_resume_or_prepare(const EnumerateArgs& a, const problems::Problem& pr
                     problem.name + "'");
   }
   if (!get("problem_hash").empty() && get("problem_hash") != problem.content_hash) {
-    throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
+    throw UserError("--resume: " + a.problem +
+                    " has changed since the run started (its content hash differs); "
                     "restore it, or start a new run");
   }
   if (get("complete") == "1") {
-    throw UserError("--resume: the enumeration in " + dir.string() + " is complete; look at it with: " +
-                    command_line({"rdopt", "show", dir.string()}));
+    throw UserError("--resume: the enumeration in " + dir.string() +
+                    " is complete; look at it with: " + command_line({"rdopt", "show", dir.string()}));
   }
   EnumerateArgs started = a;
   SettingsReader read(*meta, dir.string());
   enumerate_settings(read, started);
   for (const auto& [name, text] : settings_of(a)) {
     if (meta->at(name) != text) {
-      throw UserError("--resume: the run was started with " + as_given(started, name) + ", not " +
-                      as_given(a, name) + " (they make its front)");
+      throw UserError("--resume: the run was started with " + as_given(started, name) + ", not " + as_given(a, name) +
+                      " (they make its front)");
     }
   }
 }
@@ -145,10 +145,11 @@ solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
 // The MPI job's other ranks as the workers; a signal to rank 0 ends at once.
 std::unique_ptr<solver::mpi::MpiPool> mpi_workers(const EnumerateArgs& a, const problems::Problem& problem,
                                                   solver::EnumerateOptions& o) {
-  StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                             "every reply received is in " + a.out + "/run.sqlite; continue it with: mpirun ... " +
-                             command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume",
-                                           "--mpi"}));
+  StopOnSignal::exit_at_once(
+      "rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
+      "every reply received is in " +
+      a.out + "/run.sqlite; continue it with: mpirun ... " +
+      command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume", "--mpi"}));
   auto pool = make_mpi_pool(problem, "", o.run.worker_silence_limit_s);
   o.run.workers = pool->size();
   o.run.pool = pool.get();
@@ -187,14 +188,17 @@ solver::EnumerationResult enumerate(const problems::Problem& problem, solver::En
 
 void print_summary(const EnumerateArgs& a, const problems::Problem& problem, const solver::EnumerateOptions& o,
                    const solver::EnumerationResult& r, const solver::RunResult& front) {
-  std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(), problem.source.c_str(),
-              a.fast ? "fast" : "thorough", o.run.workers);
-  if (a.parts > 1) std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
-  std::printf("structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or outside the reference box)\n",
-              r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
+  std::printf("rdopt enumerate: %s (%s), %s structure solves, %d workers\n", problem.name.c_str(),
+              problem.source.c_str(), a.fast ? "fast" : "thorough", o.run.workers);
+  if (a.parts > 1)
+    std::printf("part         %s: %zu of the %zu canonical structures\n", a.part.c_str(), r.in_part, r.total);
+  std::printf(
+      "structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or "
+      "outside the reference box)\n",
+      r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
   if (r.spares_run > 0) {
-    std::printf("spares       %lld structures solved ahead by otherwise idle workers, %lld of them used\n", r.spares_run,
-                r.spares_used);
+    std::printf("spares       %lld structures solved ahead by otherwise idle workers, %lld of them used\n",
+                r.spares_run, r.spares_used);
   }
   std::printf("time         %.1f s now, %.1f s in all%s\n", r.search.wall_time_s, front.wall_time_s,
               r.complete ? "" : " - interrupted: continue with --resume");
@@ -218,7 +222,9 @@ void run_enumerate(const EnumerateArgs& a) {
   if (a.resume) store.check_integrity();
   if (!a.resume) {
     std::map<std::string, std::string> meta = settings_of(a);
-    meta.insert({{"kind", "enumerate"}, {"problem", problem.name}, {"problem_file", a.problem},
+    meta.insert({{"kind", "enumerate"},
+                 {"problem", problem.name},
+                 {"problem_file", a.problem},
                  {"problem_hash", problem.content_hash}});
     store.put_meta(meta);
   }
@@ -243,7 +249,8 @@ void run_enumerate(const EnumerateArgs& a) {
   front.wall_time_s = before + r.search.wall_time_s;
   write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
     write_run_files(dir, front, r.search);
-    const std::string what = a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
+    const std::string what =
+        a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
     write_report(dir, problem, front, r.search.trials,
                  {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete,
                   RunStore::resume_command(dir)});
@@ -262,7 +269,8 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "Run folder (must not hold a run unless --resume)")->required();
   cmd->add_option("--workers", args->workers, "Worker processes, 1-256 (default: one per core)");
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
-  cmd->add_option("--urdf", args->urdf, "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
+  cmd->add_option("--urdf", args->urdf,
+                  "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
       ->check(CLI::IsMember({"all", "representatives", "none"}))
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue the interrupted run in --out");
@@ -271,9 +279,12 @@ void add_enumerate_command(CLI::App& app) {
                   "Enumerate part K of N only (every N-th structure, from the K-th); the union of the N parts' fronts "
                   "is the reference (bench/merge_fronts.py)");
   cmd->add_flag("--fast", args->fast, "The search's inner settings instead of the thorough ones");
-  cmd->add_option("--batch", args->batch, "Structures per batch (on more than 8 workers give 4 per worker, or workers idle)")->capture_default_str();
-  cmd->add_flag("--no-spares", args->no_spares,
-                "Idle workers wait for a batch's slowest structure instead of solving the next batch's ahead (same front)");
+  cmd->add_option("--batch", args->batch,
+                  "Structures per batch (on more than 8 workers give 4 per worker, or workers idle)")
+      ->capture_default_str();
+  cmd->add_flag(
+      "--no-spares", args->no_spares,
+      "Idle workers wait for a batch's slowest structure instead of solving the next batch's ahead (same front)");
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"

@@ -31,8 +31,8 @@ void run_eval(const EvalArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Design design;
   try {
-    design = model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"),
-                                problem.num_modules);
+    design =
+        model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
@@ -44,8 +44,8 @@ void run_eval(const EvalArgs& a) {
   solver::DesignResult r = solver::evaluate_design(problem, design, ik);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::printf("problem   %s (%s), %zu targets, chain axis %s\n", problem.name.c_str(),
-              problem.source.c_str(), problem.targets.size(), model::to_string(problem.axis).c_str());
+  std::printf("problem   %s (%s), %zu targets, chain axis %s\n", problem.name.c_str(), problem.source.c_str(),
+              problem.targets.size(), model::to_string(problem.axis).c_str());
   std::printf("design    %s  lengths", problem.format(design.types).c_str());
   for (double l : design.lengths) std::printf(" %s", fixed(l, 3).c_str());
   int name_width = 7;  // the column fits the longest target name
@@ -53,12 +53,13 @@ void run_eval(const EvalArgs& a) {
   std::printf("\n\n%-*s %9s %9s %9s  %s\n", name_width, "target", "error", "pos [m]", "ang [rad]", "q");
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const solver::TargetResult& t = r.targets[i];
-    std::printf("%-*s %9.6f %9.6f %9.6f  %s\n", name_width, problem.targets[i].name.c_str(), t.error,
-                t.position_error, t.angle_error, format_vector(t.q, 4).c_str());
+    std::printf("%-*s %9.6f %9.6f %9.6f  %s\n", name_width, problem.targets[i].name.c_str(), t.error, t.position_error,
+                t.angle_error, format_vector(t.q, 4).c_str());
   }
   std::printf("\nE_task    %.6f\n", r.e_task);
   // E_design's two terms as the catalog prices them; the metres beside them where the costs make them differ.
-  const double joint_term = problem.catalog->joint_cost(design.types), length_term = model::length_cost(*problem.catalog, design);
+  const double joint_term = problem.catalog->joint_cost(design.types),
+               length_term = model::length_cost(*problem.catalog, design);
   std::printf("E_design  %.6f  (E_joint %s + E_length %.6f", r.e_design, model::format_number(joint_term).c_str(),
               length_term);
   if (length_term != model::total_length(design) || joint_term != problem.catalog->joint_count(design.types)) {

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   app.footer(
       "Examples:\n"
       "  rdopt eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045\n"
-      "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o robot.urdf\n"
+      "  rdopt urdf --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o "
+      "robot.urdf\n"
       "Run 'rdopt SUBCOMMAND --help' for a subcommand's options.\n");
   rdopt::cli::add_eval_command(app);
   rdopt::cli::add_urdf_command(app);

@@ -30,7 +30,8 @@ solver::ProcessPool::Work prepare_worker(const std::string& setup) {
   std::optional<problems::Problem> kept = run_dir.empty() ? std::nullopt : load_kept_problem(run_dir);
   auto problem = std::make_shared<const problems::Problem>(kept ? std::move(*kept) : load_problem_or_fail(path));
   if (problem->content_hash != hash) {
-    throw UserError(path + " differs on this rank's machine from rank 0's (its content hash); the ranks need the "
+    throw UserError(path +
+                    " differs on this rank's machine from rank 0's (its content hash); the ranks need the "
                     "same files (a shared file system)");
   }
   return [problem](const std::string& job) { return solver::run_job(*problem, job); };
@@ -57,8 +58,9 @@ bool wants_mpi(int argc, char** argv) {
 
 bool start_mpi(int& argc, char**& argv, std::unique_ptr<solver::mpi::Session>& session) {
   if (!launched()) {
-    throw UserError("--mpi: this process was not started by an MPI launcher; run 'mpirun -np K rdopt ... --mpi' "
-                    "(K >= 2: rank 0 searches, ranks 1..K-1 are its workers), or drop --mpi for local workers");
+    throw UserError(
+        "--mpi: this process was not started by an MPI launcher; run 'mpirun -np K rdopt ... --mpi' "
+        "(K >= 2: rank 0 searches, ranks 1..K-1 are its workers), or drop --mpi for local workers");
   }
   session = std::make_unique<solver::mpi::Session>(&argc, &argv);
   if (session->size() < 2) {
@@ -97,9 +99,10 @@ std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const problems::Problem& pro
 void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s) {
   const auto& s = pool.stats();
   const double busy = wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - s.wait_s / wall_s) : 0.0;
-  std::printf("mpi          %d ranks (rank 0 + %d workers): %lld messages (%.0f/s), %.1f MB; rank 0 busy %.1f %% of %.1f s\n",
-              pool.size() + 1, pool.size(), s.messages, wall_s > 0 ? static_cast<double>(s.messages) / wall_s : 0.0,
-              static_cast<double>(s.bytes) / 1e6, busy, wall_s);
+  std::printf(
+      "mpi          %d ranks (rank 0 + %d workers): %lld messages (%.0f/s), %.1f MB; rank 0 busy %.1f %% of %.1f s\n",
+      pool.size() + 1, pool.size(), s.messages, wall_s > 0 ? static_cast<double>(s.messages) / wall_s : 0.0,
+      static_cast<double>(s.bytes) / 1e6, busy, wall_s);
 }
 
 }  // namespace rdopt::cli

@@ -41,8 +41,8 @@ double nice_step(double range, int ticks) {
 constexpr int kShades = 50;  // of the evaluated points, first to last
 
 // A representative: a ring at (px, py) on the plot, a line to its label box at (bx, by).
-void representative_box(Svg& s, std::size_t k, const solver::DesignResult& d, const model::Catalog& catalog,
-                        double px, double py, double bx, double by, double bw, double bh) {
+void representative_box(Svg& s, std::size_t k, const solver::DesignResult& d, const model::Catalog& catalog, double px,
+                        double py, double bx, double by, double bw, double bh) {
   s.circle(px, py, 7, "none", "#d62728", 2);
   s.line(px + 7, py, bx, by + bh / 2 - 4, "#d62728", 1.2);
   s.rect(bx, by, bw, bh - 8, "white", "#d62728", 1.5, "rx=\"4\"");
@@ -109,7 +109,8 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
     if (t.e_task > xmax || t.e_design > ymax || t.e_design < ymin) continue;
     shade[static_cast<std::size_t>(i * kShades / n)].emplace_back(X(t.e_task), Y(t.e_design));
   }
-  for (int k = 0; k < kShades; ++k) s.dots(shade[k], 1.6, blues(0.15 + 0.85 * k / (kShades - 1.0)), "stroke-opacity=\"0.55\"");
+  for (int k = 0; k < kShades; ++k)
+    s.dots(shade[k], 1.6, blues(0.15 + 0.85 * k / (kShades - 1.0)), "stroke-opacity=\"0.55\"");
   // The front: red points joined by its staircase.
   std::vector<const solver::DesignResult*> fr;
   for (const auto& d : front.designs) {

@@ -161,10 +161,10 @@ std::string design_rows(const problems::Problem& problem, const solver::RunResul
     const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
             "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + Svg::escape(problem.format(d.design.types)) +
-            "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" + lengths +
-            "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) + "</td><td data-v=\"" +
-            model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) + "</td><td class=\"l\">" + errors +
-            "</td><td class=\"l\">" +
+            "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" +
+            lengths + "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) +
+            "</td><td data-v=\"" + model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) +
+            "</td><td class=\"l\">" + errors + "</td><td class=\"l\">" +
             (urdf ? "<a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a>"
                   : "<code>rdopt export . --index " + std::to_string(i) + " -o " + urdf_name(i) + "</code>") +
             "</td></tr>\n";
@@ -176,21 +176,25 @@ std::string design_rows(const problems::Problem& problem, const solver::RunResul
 std::string summary_rows(const problems::Problem& problem, const solver::RunResult& front, const ReportInfo& info,
                          std::size_t inside) {
   std::string summary;
-  auto row = [&](const std::string& k, const std::string& v) { summary += "<tr><td>" + k + "</td><td class=\"l\">" + v + "</td></tr>\n"; };
+  auto row = [&](const std::string& k, const std::string& v) {
+    summary += "<tr><td>" + k + "</td><td class=\"l\">" + v + "</td></tr>\n";
+  };
   row("task", Svg::escape(problem.name + (problem.description.empty() ? "" : " - " + problem.description)));
   row("problem file", "<code>" + Svg::escape(problem.source) + "</code>");
   row("method", Svg::escape(info.method));
   row("budget", Svg::escape(info.budget));
   row("seed", std::to_string(info.seed));
   row("wall time", fixed(front.wall_time_s, 1) + " s");
-  row("evaluations", std::to_string(front.evaluations) + (info.method == "hybrid" || info.method == "enumerate" ? " structures" : " designs"));
-  row("front", std::to_string(front.designs.size()) + " designs, " + std::to_string(inside) + " inside the reference box");
-  row("hypervolume", fixed(front.hypervolume, 4) + " (reference point " + fixed(front.reference_point[0], 1) + ", " +
-                         fixed(front.reference_point[1], 1) + ")" +
-                         (info.reference_hypervolume
-                              ? ", " + fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
-                                    " % of the reference front's " + fixed(*info.reference_hypervolume, 4)
-                              : ""));
+  row("evaluations", std::to_string(front.evaluations) +
+                         (info.method == "hybrid" || info.method == "enumerate" ? " structures" : " designs"));
+  row("front",
+      std::to_string(front.designs.size()) + " designs, " + std::to_string(inside) + " inside the reference box");
+  row("hypervolume",
+      fixed(front.hypervolume, 4) + " (reference point " + fixed(front.reference_point[0], 1) + ", " +
+          fixed(front.reference_point[1], 1) + ")" +
+          (info.reference_hypervolume ? ", " + fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
+                                            " % of the reference front's " + fixed(*info.reference_hypervolume, 4)
+                                      : ""));
   return summary;
 }
 
@@ -199,8 +203,7 @@ std::string pictures_html(const std::vector<std::string>& pictures, const std::v
                           const std::set<std::string>& urdfs) {
   std::string pics;
   for (std::size_t k = 0; k < pictures.size(); ++k) {
-    pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) +
-            "<br>" +
+    pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) + "<br>" +
             (urdfs.count(urdf_name(reps[k])) ? "<a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" +
                                                    solver::representative_label(k) + ")</a> &middot; "
                                              : "") +
@@ -232,8 +235,8 @@ constexpr const char* kExplorer =
 void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
                   const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
   const std::vector<std::size_t> reps = solver::representatives(front);
-  const std::string title = problem.name + " - " + info.method + " (" + info.budget + ", seed " +
-                            std::to_string(info.seed) + ")";
+  const std::string title =
+      problem.name + " - " + info.method + " (" + info.budget + ", seed " + std::to_string(info.seed) + ")";
   const std::string plot = write_front_plot(dir, problem, front, trials, reps, title);
   const std::vector<std::string> pictures = write_design_pictures(dir, problem, front, reps);
   std::vector<int> rep_of(front.designs.size(), -1);
@@ -247,22 +250,24 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
   const std::size_t inside = inside_box.size();
   const std::vector<std::size_t> listed = table_rows(inside_box, rep_of);
   const std::string banner =
-      info.complete ? ""
-                    : "<div class=\"banner\" id=\"interrupted\"><b>This run was interrupted</b>: what follows is its last "
-                      "snapshot, not a finished front. <code>" + Svg::escape(info.resume_command) +
-                          "</code> continues it.</div>\n";
+      info.complete
+          ? ""
+          : "<div class=\"banner\" id=\"interrupted\"><b>This run was interrupted</b>: what follows is its last "
+            "snapshot, not a finished front. <code>" +
+                Svg::escape(info.resume_command) + "</code> continues it.</div>\n";
   const std::string scripts = "<script type=\"application/json\" id=\"rdopt-data\">" +
                               report_data_json(problem, front, reps, urdfs) + "</script>\n<script>" +
                               assets::three_js() + "</script>\n<script>" + assets::orbit_controls_js() +
                               "</script>\n<script>" + assets::app_js() + "</script>\n";
   const std::string html =
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rdopt: " + Svg::escape(title) +
-      "</title><style>" + kStyle + assets::app_css() + "</style></head>\n<body>\n" + banner + "<h1>rdopt run: " +
-      Svg::escape(title) + "</h1>\n" +
+      "</title><style>" + kStyle + assets::app_css() + "</style></head>\n<body>\n" + banner +
+      "<h1>rdopt run: " + Svg::escape(title) + "</h1>\n" +
       "<p class=\"note\">Designs trade the task error E_task (sum over the targets of the pose error |e| = "
       "sqrt(|dp|^2 + angle^2), metres and radians) against the design cost E_design (degrees of freedom + total "
       "length in metres). Both are minimised; the front holds the designs no other design beats in both.</p>\n"
-      "<table class=\"summary\">" + summary_rows(problem, front, info, inside) + "</table>\n" + kExplorer +
+      "<table class=\"summary\">" +
+      summary_rows(problem, front, info, inside) + "</table>\n" + kExplorer +
       "<h2>Front and every evaluated design</h2>\n" + strip_prolog(plot) +
       "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
       "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
@@ -274,7 +279,8 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
                                     "are in the plot above and in front.json). "
                               : std::string()) +
       "Click a column to sort, a row to "
-      "explore its design. Lengths in metres, root to tip; errors per target in order.</p>\n<table id=\"designs\"><thead><tr><th>#</th><th "
+      "explore its design. Lengths in metres, root to tip; errors per target in order.</p>\n<table "
+      "id=\"designs\"><thead><tr><th>#</th><th "
       "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
       "<th>E_design</th><th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +
       design_rows(problem, front, listed, rep_of, urdfs) + "</tbody></table>\n" + kScript + "\n" + scripts +

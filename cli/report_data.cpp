@@ -74,11 +74,21 @@ json catalog_json(const model::Catalog& catalog) {
     json steps = json::array();
     for (const model::Step& st : m.steps) {
       switch (st.kind) {
-        case model::Step::Kind::kTranslate: steps.push_back({{"k", "t"}, {"f", st.fraction}}); break;
-        case model::Step::Kind::kOffset: steps.push_back({{"k", "o"}, {"v", vec(st.vector)}}); break;
-        case model::Step::Kind::kRotate: steps.push_back({{"k", "r"}, {"R", rows(st.rotation)}}); break;
-        case model::Step::Kind::kRevolute: steps.push_back({{"k", "R"}, {"a", vec(st.vector)}}); break;
-        case model::Step::Kind::kPrismatic: steps.push_back({{"k", "P"}, {"a", vec(st.vector)}}); break;
+        case model::Step::Kind::kTranslate:
+          steps.push_back({{"k", "t"}, {"f", st.fraction}});
+          break;
+        case model::Step::Kind::kOffset:
+          steps.push_back({{"k", "o"}, {"v", vec(st.vector)}});
+          break;
+        case model::Step::Kind::kRotate:
+          steps.push_back({{"k", "r"}, {"R", rows(st.rotation)}});
+          break;
+        case model::Step::Kind::kRevolute:
+          steps.push_back({{"k", "R"}, {"a", vec(st.vector)}});
+          break;
+        case model::Step::Kind::kPrismatic:
+          steps.push_back({{"k", "P"}, {"a", vec(st.vector)}});
+          break;
       }
     }
     out.push_back({{"name", m.name}, {"colour", model::module_colour(catalog, t)}, {"dof", m.dof()}, {"steps", steps}});
@@ -103,7 +113,8 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
   std::size_t joint_values = 0, error_values = 0;
   for (const auto& d : front.designs) {
     // A target's entry costs about one value more than its joints ("[]," of a 0-DOF design).
-    for (std::size_t t : carried) joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) + 1 : 0;
+    for (std::size_t t : carried)
+      joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) + 1 : 0;
     error_values += carried.size();
   }
   const bool all_q = joint_values <= options.max_joint_values;
@@ -151,10 +162,14 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
   std::string text;
   text.reserve(raw.size());
   for (char c : raw) {
-    if (c == '<') text += "\\u003c";
-    else if (c == '>') text += "\\u003e";
-    else if (c == '&') text += "\\u0026";
-    else text += c;
+    if (c == '<')
+      text += "\\u003c";
+    else if (c == '>')
+      text += "\\u003e";
+    else if (c == '&')
+      text += "\\u0026";
+    else
+      text += c;
   }
   return text;
 }

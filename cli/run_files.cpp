@@ -34,8 +34,7 @@ void prepare_run_folder(const fs::path& dir) {
   }
   for (const char* f : {"front.json", kTargetsFile, "trials.csv", "history.csv", "structures.csv", "run.sqlite"}) {
     if (fs::exists(dir / f, ec)) {
-      throw UserError("--out " + dir.string() + " already holds a run (" + f +
-                      "); choose another folder");
+      throw UserError("--out " + dir.string() + " already holds a run (" + f + "); choose another folder");
     }
   }
   fs::create_directories(dir, ec);
@@ -51,11 +50,10 @@ std::string trials_csv(const model::Catalog& catalog, const std::vector<solver::
   for (std::size_t i = 1; i <= n; ++i) s += ",L" + std::to_string(i);
   s += ",e_task,e_design,elapsed_s,cached\n";
   for (const auto& t : trials) {
-    s += std::to_string(t.number) + "," + std::to_string(t.generation) + "," +
-         catalog.format(t.design.types);
+    s += std::to_string(t.number) + "," + std::to_string(t.generation) + "," + catalog.format(t.design.types);
     for (double l : t.design.lengths) s += "," + model::format_number(l);
-    s += "," + model::format_number(t.e_task) + "," + model::format_number(t.e_design) + "," +
-         fixed(t.elapsed_s, 6) + "," + (t.cached ? "1" : "0") + "\n";
+    s += "," + model::format_number(t.e_task) + "," + model::format_number(t.e_design) + "," + fixed(t.elapsed_s, 6) +
+         "," + (t.cached ? "1" : "0") + "\n";
   }
   return s;
 }
@@ -68,8 +66,8 @@ constexpr const char* kHistoryHeader = "elapsed_s,trials,evaluations,hypervolume
 std::string history_csv(const std::vector<solver::HistoryPoint>& history) {
   std::string s = kHistoryHeader;
   for (const auto& h : history) {
-    s += fixed(h.elapsed_s, 6) + "," + std::to_string(h.trials) + "," + std::to_string(h.evaluations) +
-         "," + model::format_number(h.hypervolume) + "\n";
+    s += fixed(h.elapsed_s, 6) + "," + std::to_string(h.trials) + "," + std::to_string(h.evaluations) + "," +
+         model::format_number(h.hypervolume) + "\n";
   }
   return s;
 }
@@ -113,8 +111,8 @@ void write_run_files(const fs::path& dir, solver::RunResult front, const solver:
 
 std::string written_outputs(const fs::path& dir) {
   std::string list;
-  for (const char* name : {"front.json", kTargetsFile, "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
-                           "front.png", "designs/", "urdf/", "problem/", "run.sqlite"}) {
+  for (const char* name : {"front.json", kTargetsFile, "trials.csv", "history.csv", "structures.csv", "report.html",
+                           "front.svg", "front.png", "designs/", "urdf/", "problem/", "run.sqlite"}) {
     std::string entry = name;
     const bool folder = entry.back() == '/';
     if (folder) entry.pop_back();
@@ -135,7 +133,8 @@ std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file
   std::string line;
   while (std::getline(in, line)) {
     solver::HistoryPoint h;
-    if (std::sscanf(line.c_str(), "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) != 4) break;
+    if (std::sscanf(line.c_str(), "%lf,%lld,%lld,%lf", &h.elapsed_s, &h.trials, &h.evaluations, &h.hypervolume) != 4)
+      break;
     out.push_back(h);
   }
   return out;
@@ -154,8 +153,8 @@ Front load_front(const std::string& given, const std::string& problem_file, Othe
       throw UserError(given + ": no front.json yet: the run (process " + *pid + ") writes its first snapshot 10 s in");
     }
     if (const std::string resume = RunStore::resume_command(dir); !resume.empty()) {
-      throw UserError(given + ": no front.json yet (the run was stopped before its first snapshot); continue it with: " +
-                      resume);
+      throw UserError(
+          given + ": no front.json yet (the run was stopped before its first snapshot); continue it with: " + resume);
     }
     throw UserError(given + ": no front.json (not a run folder, or nothing written yet)");
   }
@@ -218,6 +217,5 @@ std::string locate_problem_file(const solver::RunResult& run, const fs::path& di
   }
   return run.problem_file;
 }
-
 
 }  // namespace rdopt::cli

@@ -66,5 +66,4 @@ Front load_front(const std::string& folder_or_file, const std::string& problem_f
 /// above it (so bench/reference/arm.json.gz, or a run under runs/, finds problems/arm.yaml from anywhere).
 std::string locate_problem_file(const solver::RunResult& run, const std::filesystem::path& dir);
 
-
 }  // namespace rdopt::cli

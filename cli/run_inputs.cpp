@@ -55,8 +55,12 @@ void keep_problem_files(const fs::path& run_dir, const problems::Problem& proble
     fs::create_directories((folder / name).parent_path(), ec);
     if (ec) throw UserError((folder / name).parent_path().string() + ": cannot create the folder: " + ec.message());
     write_file_atomic(folder / name, text);
-    files.push_back({{"role", f.role}, {"named", f.named}, {"copy", name}, {"original", fs::absolute(f.path).string()},
-                     {"bytes", f.bytes}, {"fnv1a", model::Fnv1a::to_hex(f.hash)}});
+    files.push_back({{"role", f.role},
+                     {"named", f.named},
+                     {"copy", name},
+                     {"original", fs::absolute(f.path).string()},
+                     {"bytes", f.bytes},
+                     {"fnv1a", model::Fnv1a::to_hex(f.hash)}});
   }
   const json manifest = {{"problem", problem.name}, {"content_hash", problem.content_hash}, {"files", files}};
   write_file_atomic(folder / kManifest, manifest.dump(1) + "\n");

@@ -37,7 +37,9 @@ class SettingsReader {
   SettingsReader(const std::map<std::string, std::string>& rows, std::string dir) : rows_(rows), dir_(std::move(dir)) {}
 
   void operator()(const char* name, std::string& v) { v = row(name); }
-  void operator()(const char* name, double& v) { v = parse(name, [](const std::string& s) { return std::stod(s); }); }
+  void operator()(const char* name, double& v) {
+    v = parse(name, [](const std::string& s) { return std::stod(s); });
+  }
   void operator()(const char* name, bool& v) {
     v = parse(name, [](const std::string& s) {
       if (s != "0" && s != "1") throw std::invalid_argument(s);

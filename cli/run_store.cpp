@@ -119,19 +119,19 @@ void RunStore::create_or_check_schema() {
     exec("BEGIN IMMEDIATE");
     exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL, fnv1a INTEGER NOT NULL)");
     // WITHOUT ROWID: the key is the primary index, not a copy of it beside the rows.
-    exec("CREATE TABLE evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL, size INTEGER NOT NULL, "
-         "fnv1a INTEGER NOT NULL) WITHOUT ROWID");
+    exec(
+        "CREATE TABLE evaluations(key BLOB PRIMARY KEY, value BLOB NOT NULL, size INTEGER NOT NULL, "
+        "fnv1a INTEGER NOT NULL) WITHOUT ROWID");
     exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
     exec("COMMIT");
   } else if (single_int(db_, "PRAGMA user_version") != kSchemaVersion) {
-    damaged("it was written by an older rdopt, in a format this one does not resume (rdopt show still reads the "
-            "run's files); start a new run");
+    damaged(
+        "it was written by an older rdopt, in a format this one does not resume (rdopt show still reads the "
+        "run's files); start a new run");
   }
 }
 
-void RunStore::damaged(const std::string& why) const {
-  throw StoreDamaged(path_.string() + " is damaged: " + why);
-}
+void RunStore::damaged(const std::string& why) const { throw StoreDamaged(path_.string() + " is damaged: " + why); }
 
 void RunStore::check_integrity() const {
   sqlite3_stmt* st = nullptr;
@@ -153,7 +153,6 @@ void RunStore::release() {
   lock_fd_ = -1;
 }
 
-
 void RunStore::lock(const fs::path& dir) {
   const fs::path file = dir / "run.lock";
   lock_fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -167,7 +166,8 @@ void RunStore::lock(const fs::path& dir) {
   // Without the number the lock still holds; a refused second run then says "process unknown".
   const std::string pid = std::to_string(static_cast<long long>(::getpid())) + "\n";
   [[maybe_unused]] const bool recorded =
-      ::ftruncate(lock_fd_, 0) == 0 && ::pwrite(lock_fd_, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
+      ::ftruncate(lock_fd_, 0) == 0 &&
+      ::pwrite(lock_fd_, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
 }
 
 UserError RunStore::in_use(const fs::path& dir, const std::string& pid) {
@@ -215,7 +215,8 @@ std::optional<std::map<std::string, std::string>> RunStore::read_meta(const fs::
   }
   sqlite3_close(db);
   if (!bad.empty()) throw StoreDamaged(path.string() + " is damaged: its setting '" + bad + "' fails its checksum");
-  if (!unreadable.empty()) throw StoreDamaged(path.string() + " is damaged: SQLite cannot read its settings (" + unreadable + ")");
+  if (!unreadable.empty())
+    throw StoreDamaged(path.string() + " is damaged: SQLite cannot read its settings (" + unreadable + ")");
   return out;
 }
 
@@ -306,7 +307,8 @@ std::optional<std::string> inflated(const std::string& stored, sqlite3_int64 siz
   std::string out(static_cast<std::size_t>(size), '\0');
   uLongf n = static_cast<uLongf>(size);
   if (uncompress(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(stored.data()),
-                 static_cast<uLong>(stored.size())) != Z_OK || n != static_cast<uLongf>(size)) {
+                 static_cast<uLong>(stored.size())) != Z_OK ||
+      n != static_cast<uLongf>(size)) {
     return std::nullopt;
   }
   return out;

@@ -32,7 +32,8 @@ void run_draw(const DrawArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
   model::Design design;
   try {
-    design = model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
+    design =
+        model::make_design(*problem.catalog, a.modules, parse_number_list(a.lengths, "--lengths"), problem.num_modules);
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
@@ -53,7 +54,8 @@ void run_show(const ShowArgs& a) {
   std::size_t inside = 0;
   for (const auto& d : run.designs) inside += d.e_task < run.reference_point[0] && d.e_design < run.reference_point[1];
   std::printf("run          %s\n", a.dir.c_str());
-  std::printf("problem      %s%s\n", run.problem.c_str(), run.problem_file.empty() ? "" : (" (" + run.problem_file + ")").c_str());
+  std::printf("problem      %s%s\n", run.problem.c_str(),
+              run.problem_file.empty() ? "" : (" (" + run.problem_file + ")").c_str());
   std::printf("method       %s, seed %llu\n", run.method.c_str(), static_cast<unsigned long long>(run.seed));
   if (!run.made_by.empty()) std::printf("made by      %s\n", run.made_by.c_str());
   std::printf("evaluations  %lld in %.1f s\n", run.evaluations, run.wall_time_s);
@@ -65,7 +67,8 @@ void run_show(const ShowArgs& a) {
     while (std::getline(h, line)) {
       if (!line.empty()) last = line, ++rows;
     }
-    if (rows > 0) std::printf("history      %d rows, last: %s (elapsed_s,trials,evaluations,hypervolume)\n", rows, last.c_str());
+    if (rows > 0)
+      std::printf("history      %d rows, last: %s (elapsed_s,trials,evaluations,hypervolume)\n", rows, last.c_str());
   }
   if (RunStore::exists(dir)) {
     const std::string resume = RunStore::resume_command(dir);
@@ -90,8 +93,8 @@ void run_show(const ShowArgs& a) {
       std::printf("store        run.sqlite (unreadable or not a run's)\n");
     }
   }
-  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f", run.designs.size(),
-              inside, run.hypervolume);
+  std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f", run.designs.size(), inside,
+              run.hypervolume);
   // Quoted against the problem's reference front where the problem file still loads and names one.
   std::optional<double> ref;
   if (const std::string pf = locate_problem_file(run, dir); !pf.empty() && fs::exists(pf)) {
@@ -109,8 +112,8 @@ void run_show(const ShowArgs& a) {
     std::string lengths;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
     std::printf("  %-4s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
-                d.e_design, front.run.catalog->joint_count(d.design.types), front.run.catalog->format(d.design.types).c_str(),
-                lengths.c_str());
+                d.e_design, front.run.catalog->joint_count(d.design.types),
+                front.run.catalog->format(d.design.types).c_str(), lengths.c_str());
   }
   if (fs::exists(dir / "report.html")) std::printf("\nreport       %s\n", (dir / "report.html").c_str());
 }
@@ -157,7 +160,8 @@ void run_export(const ExportArgs& a) {
   std::size_t i = 0;
   if (a.index >= 0) {
     if (a.index >= static_cast<int>(run.designs.size())) {
-      throw UserError("--index " + std::to_string(a.index) + ": the front has " + std::to_string(run.designs.size()) + " designs");
+      throw UserError("--index " + std::to_string(a.index) + ": the front has " + std::to_string(run.designs.size()) +
+                      " designs");
     }
     i = static_cast<std::size_t>(a.index);
   } else {
@@ -212,7 +216,9 @@ void add_show_commands(CLI::App& app) {
   c->add_option("--lengths", draw->lengths, "Module lengths in metres, comma separated")->required();
   c->add_option("-o,--output", draw->output, "Output SVG")->capture_default_str();
   c->add_option("--seed", draw->seed, "Seed of the IK restarts")->check(kSeed)->capture_default_str();
-  c->footer("Example:\n  rdopt draw --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o arm-a.svg\n");
+  c->footer(
+      "Example:\n  rdopt draw --problem problems/arm.yaml --modules \"P F O F O F\" --lengths "
+      "0.1,0.05,0.2,0.1,0.15,0.045 -o arm-a.svg\n");
   c->callback([draw] { run_draw(*draw); });
 
   auto show = std::make_shared<ShowArgs>();
@@ -226,8 +232,8 @@ void add_show_commands(CLI::App& app) {
   CLI::App* e = app.add_subcommand("export", "Write one of a run's designs as URDF, MJCF (MuJoCo) or SRDF (MoveIt)");
   e->add_option("dir", ex->dir, "Run folder, or a front file (front.json, bench/reference/arm.json.gz)")->required();
   CLI::Option* label = e->add_option("--label", ex->label, "A representative's label (A, B, ...) as in report.html");
-  CLI::Option* index =
-      e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")->check(CLI::Range(0, 1 << 30));
+  CLI::Option* index = e->add_option("--index", ex->index, "Or the design's index in front.json (from 0)")
+                           ->check(CLI::Range(0, 1 << 30));
   label->excludes(index);
   e->add_option("--problem", ex->problem, "Problem file (default: the one the run names)");
   e->add_option("--format", ex->format,

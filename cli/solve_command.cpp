@@ -23,7 +23,6 @@ namespace rdopt::cli {
 
 namespace {
 
-
 struct SolveArgs {
   std::string method = "hybrid";
   std::string urdf = "representatives";
@@ -38,8 +37,8 @@ struct SolveArgs {
   int starts = solver::IkOptions{}.max_starts;
   std::string ik_backend = "lm";
   std::string nlp = "auto";
-  std::string resume;  // a run folder to continue
-  bool mpi = false;    // the workers are the MPI job's other ranks
+  std::string resume;              // a run folder to continue
+  bool mpi = false;                // the workers are the MPI job's other ranks
   std::vector<std::string> given;  // the options given on the command line
 };
 
@@ -73,32 +72,30 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
                    const solver::RunResult& front, int workers) {
-  std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers\n", a.method.c_str(),
-              problem.name.c_str(), problem.source.c_str(), static_cast<unsigned long long>(a.seed),
-              workers);
+  std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers\n", a.method.c_str(), problem.name.c_str(),
+              problem.source.c_str(), static_cast<unsigned long long>(a.seed), workers);
   const double rate = s.wall_time_s > 0 ? static_cast<double>(s.trials.size()) / s.wall_time_s : 0;
   if (s.structures.empty()) {
-    std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n",
-                s.trials.size(), s.evaluations, s.wall_time_s, rate, s.stopped_early ? " (interrupted)" : "");
+    std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n", s.trials.size(),
+                s.evaluations, s.wall_time_s, rate, s.stopped_early ? " (interrupted)" : "");
   } else {
-      std::printf("structures   %lld solved, %lld screened, %lld gap fills, %lld polished; %zu designs evaluated in %.1f s%s\n",
-                s.evaluations, s.screened, s.gap_fills, s.polished, s.trials.size(), s.wall_time_s,
-                s.stopped_early ? " (interrupted)" : "");
+    std::printf(
+        "structures   %lld solved, %lld screened, %lld gap fills, %lld polished; %zu designs evaluated in %.1f s%s\n",
+        s.evaluations, s.screened, s.gap_fills, s.polished, s.trials.size(), s.wall_time_s,
+        s.stopped_early ? " (interrupted)" : "");
   }
   if (s.from_store > 0) {
     std::printf("resumed      %lld %s taken from run.sqlite, not computed again\n", s.from_store,
                 s.structures.empty() ? "evaluations" : "solves");
   }
-  std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n",
-              s.sampling_time_s, s.evaluation_time_s,
-              s.wall_time_s > 0 ? 100.0 * s.evaluation_time_s / s.wall_time_s : 0.0);
+  std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n", s.sampling_time_s,
+              s.evaluation_time_s, s.wall_time_s > 0 ? 100.0 * s.evaluation_time_s / s.wall_time_s : 0.0);
   std::size_t inside = 0;
   for (const auto& d : front.designs) {
     inside += d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1];
   }
   std::printf("front        %zu designs (%zu inside the reference box), hypervolume %.4f (reference point %g, %g)\n",
-              front.designs.size(), inside, front.hypervolume, front.reference_point[0],
-              front.reference_point[1]);
+              front.designs.size(), inside, front.hypervolume, front.reference_point[0], front.reference_point[1]);
   if (front.designs.empty()) {
     std::printf("             (no %s finished within the %.1f s it ran: give a longer --time)\n",
                 s.structures.empty() ? "trial" : "structure solve", s.wall_time_s);
@@ -114,9 +111,9 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     const auto& d = front.designs[reps[k]];
     std::string lengths;
     for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
-    std::printf("  %-3s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(),
-                d.e_task, d.e_design, problem.catalog->joint_count(d.design.types),
-                problem.format(d.design.types).c_str(), lengths.c_str());
+    std::printf("  %-3s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
+                d.e_design, problem.catalog->joint_count(d.design.types), problem.format(d.design.types).c_str(),
+                lengths.c_str());
   }
 }
 
@@ -178,11 +175,11 @@ std::string budget_text(const SolveArgs& a) {
 
 // A run folder's durable state and where an earlier session left it.
 struct RunState {
-  std::unique_ptr<RunStore> store;              // opened (and locked) once every check passed
-  std::map<std::string, std::string> meta;      // a resumed run's stored settings
-  double offset_s = 0;                          // wall time earlier sessions spent
-  std::vector<solver::HistoryPoint> earlier;    // their history
-  bool extend = false;                          // --resume with a larger budget
+  std::unique_ptr<RunStore> store;            // opened (and locked) once every check passed
+  std::map<std::string, std::string> meta;    // a resumed run's stored settings
+  double offset_s = 0;                        // wall time earlier sessions spent
+  std::vector<solver::HistoryPoint> earlier;  // their history
+  bool extend = false;                        // --resume with a larger budget
 };
 
 // --resume DIR: the stored settings replace `a`'s (a larger budget of the
@@ -212,7 +209,8 @@ RunState resume_settings(SolveArgs& a) {
   raise_budget(asked, a);
   run.extend = asked.trials_given || asked.structures_given || asked.time_given;
   if (run.extend && run.meta.count("compacted") && run.meta["compacted"] == "1") {
-    throw UserError("--resume: the run in " + a.resume + " was compacted (rdopt compact dropped the evaluations a "
+    throw UserError("--resume: the run in " + a.resume +
+                    " was compacted (rdopt compact dropped the evaluations a "
                     "larger budget would replay); start a new run with that budget");
   }
   if (!run.extend && run.meta["complete"] == "1") {
@@ -260,7 +258,8 @@ void check_settings(const SolveArgs& a) {
 void open_store(const SolveArgs& a, const problems::Problem& problem, RunState& run) {
   const std::string& hash = problem.content_hash;
   if (!run.meta.empty() && run.meta.count("problem_hash") && run.meta.at("problem_hash") != hash) {
-    throw UserError("--resume: " + a.problem + " has changed since the run started (its content hash differs); "
+    throw UserError("--resume: " + a.problem +
+                    " has changed since the run started (its content hash differs); "
                     "restore it, or start a new run");
   }
   std::map<std::string, std::string> meta = settings_of(a);
@@ -318,8 +317,8 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
     StopOnSignal stop;
     s = solver::run_search(problem, o);
   } catch (const solver::WorkerHung& e) {
-    throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable (" +
-                    resume_hint(a.out) + " continues it)");
+    throw UserError(std::string(e.what()) + "; the run in " + a.out + " is kept resumable (" + resume_hint(a.out) +
+                    " continues it)");
   } catch (const StoreDamaged& e) {
     throw StoreDamaged(std::string(e.what()) + " (the " + a.method + " run of problem '" + problem.name +
                        "'); the resume stopped there");
@@ -343,7 +342,9 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
   const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, resume_hint(a.out), [&] {
     write_run_files(a.out, front, s);
-    write_report(a.out, problem, front, s.trials, {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf), !s.stopped_early, resume_hint(a.out)});
+    write_report(a.out, problem, front, s.trials,
+                 {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf),
+                  !s.stopped_early, resume_hint(a.out)});
   });
   print_summary(problem, a, s, front, workers);
   std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());
@@ -377,11 +378,12 @@ std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, const problems::
     throw UserError("--workers: under --mpi the workers are the MPI job's ranks 1..K-1; give mpirun -np K instead");
   }
   a.workers = ranks;
-  StopOnSignal::exit_at_once("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                             "every reply received is in " + a.out + "/run.sqlite; continue it with: " +
-                             command_line({"mpirun", "-np", std::to_string(ranks + 1), "rdopt", "solve", "--resume",
-                                           a.out, "--mpi"}) +
-                             " (or on local workers: " + resume_hint(a.out) + ")");
+  StopOnSignal::exit_at_once(
+      "rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
+      "every reply received is in " +
+      a.out + "/run.sqlite; continue it with: " +
+      command_line({"mpirun", "-np", std::to_string(ranks + 1), "rdopt", "solve", "--resume", a.out, "--mpi"}) +
+      " (or on local workers: " + resume_hint(a.out) + ")");
   return make_mpi_pool(problem, resumed ? a.resume : "", solver::ProcessPool::kDefaultSilenceLimitS);
 }
 
@@ -409,27 +411,32 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--problem", args->problem, "Problem file (YAML)");
   cmd->add_option("--out", args->out, "Run folder to create (must not hold a run)");
-  cmd->add_option("--resume", args->resume, "Continue the interrupted (even killed) run in this folder with its settings; with a larger --trials, --structures or --time, extend it (also once complete)");
-  CLI::Option* trials = cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)")
-                            ->check(kCount);
+  cmd->add_option("--resume", args->resume,
+                  "Continue the interrupted (even killed) run in this folder with its settings; with a larger "
+                  "--trials, --structures or --time, extend it (also once complete)");
+  CLI::Option* trials =
+      cmd->add_option("--trials", args->trials, "Trial budget (blackbox; default 70000 without --time)")->check(kCount);
   CLI::Option* time = cmd->add_option("--time", args->time,
                                       "Wall-clock budget in seconds (hybrid default: 60; inf or 1e9 and more: none)");
-  CLI::Option* structures = cmd->add_option("--structures", args->structures, "Structure budget (hybrid)")
-                                ->check(kCount);
+  CLI::Option* structures =
+      cmd->add_option("--structures", args->structures, "Structure budget (hybrid)")->check(kCount);
   cmd->add_option("--seed", args->seed, "Seed")->check(kSeed)->capture_default_str();
-  cmd->add_option("--urdf", args->urdf, "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
+  cmd->add_option("--urdf", args->urdf,
+                  "URDF files beside the report: all, representatives or none (rdopt export writes any design's)")
       ->check(CLI::IsMember({"all", "representatives", "none"}))
       ->capture_default_str();
-  cmd->add_option("--workers", args->workers, "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
+  cmd->add_option("--workers", args->workers,
+                  "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
   cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
   cmd->add_flag("--mpi", args->mpi,
-               "Run under mpirun: rank 0 searches, ranks 1..K-1 are its workers (the front of --workers K-1)");
+                "Run under mpirun: rank 0 searches, ranks 1..K-1 are its workers (the front of --workers K-1)");
   cmd->add_option("--nlp", args->nlp,
-                  "The hybrid's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt (one NLP per batch) or auto (sparse: measured faster at every target count)")
+                  "The hybrid's least-squares solver: sparse (projected Levenberg-Marquardt, Schur complement), ipopt "
+                  "(one NLP per batch) or auto (sparse: measured faster at every target count)")
       ->capture_default_str();
   cmd->footer(
       "Examples:\n"

@@ -54,13 +54,13 @@ void Svg::dots(const std::vector<std::pair<double, double>>& centres, double r, 
   if (centres.empty()) return;
   body_ += "<path d=\"";
   for (const auto& [x, y] : centres) body_ += "M" + num(x) + " " + num(y) + "h0";
-  body_ += "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"" + num(2 * r) +
-           "\" stroke-linecap=\"round\" " + extra + "/>\n";
+  body_ += "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"" + num(2 * r) + "\" stroke-linecap=\"round\" " +
+           extra + "/>\n";
 }
 
 void Svg::polyline(const std::string& points, const std::string& stroke, double width, const std::string& extra) {
-  body_ += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" +
-           num(width) + "\" " + extra + "/>\n";
+  body_ += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" + num(width) +
+           "\" " + extra + "/>\n";
 }
 
 }  // namespace rdopt::cli

@@ -29,10 +29,11 @@ void run_verify(const VerifyArgs& a) {
   if (!front.note.empty()) std::printf("note: %s; checking against it\n", front.note.c_str());
   const solver::VerifyReport rep = solver::verify(run, problem, a.tolerance);
   if (rep.ok()) {
-    std::printf("verified %s: %zu design%s (%zu pareto), %zu target%s each; errors, e_task, e_design, "
-                "bounds, joint limits and hypervolume agree to %g (largest error difference %.3g)\n",
-                a.file.c_str(), rep.designs, rep.designs == 1 ? "" : "s", rep.pareto_designs, problem.targets.size(),
-                problem.targets.size() == 1 ? "" : "s", a.tolerance, rep.max_error_difference);
+    std::printf(
+        "verified %s: %zu design%s (%zu pareto), %zu target%s each; errors, e_task, e_design, "
+        "bounds, joint limits and hypervolume agree to %g (largest error difference %.3g)\n",
+        a.file.c_str(), rep.designs, rep.designs == 1 ? "" : "s", rep.pareto_designs, problem.targets.size(),
+        problem.targets.size() == 1 ? "" : "s", a.tolerance, rep.max_error_difference);
     return;
   }
   const std::size_t shown = std::min<std::size_t>(rep.problems.size(), 20);
@@ -49,7 +50,9 @@ void add_verify_command(CLI::App& app) {
       "verify", "Recompute every error of a result file by FK and check it (exit 0: verified, 1: not)");
   cmd->add_option("file", args->file, "Result file (front.json, eval --json output) or a run folder")->required();
   cmd->add_option("--problem", args->problem, "Problem file the result is for (default: the one it names)");
-  cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")->check(kPositive)->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance, "Largest allowed difference")
+      ->check(kPositive)
+      ->capture_default_str();
   cmd->footer(
       "Example:\n"
       "  rdopt verify runs/arm-bb/front.json --problem problems/arm.yaml\n");

@@ -10,8 +10,7 @@ std::string to_string(ChainAxis axis) { return axis == ChainAxis::kPlusZ ? "+z" 
 ChainAxis parse_chain_axis(std::string_view text) {
   if (text == "+z" || text == "z") return ChainAxis::kPlusZ;
   if (text == "-z") return ChainAxis::kMinusZ;
-  throw std::invalid_argument("chain axis must be \"+z\" or \"-z\", got \"" + std::string(text) +
-                              "\"");
+  throw std::invalid_argument("chain axis must be \"+z\" or \"-z\", got \"" + std::string(text) + "\"");
 }
 
 Chain::Chain(CatalogPtr catalog, Design design, const Eigen::Isometry3d& X_WB, ChainAxis axis)

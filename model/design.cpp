@@ -35,8 +35,8 @@ void validate(const Catalog& catalog, const Design& design, std::optional<int> e
     }
     const Interval b = spec.length;
     if (l < b.lower - kLengthBoundTolerance || l > b.upper + kLengthBoundTolerance) {
-      throw std::invalid_argument(which + " = " + format_number(l) + " is outside [" + format_number(b.lower) +
-                                  ", " + format_number(b.upper) + "]");
+      throw std::invalid_argument(which + " = " + format_number(l) + " is outside [" + format_number(b.lower) + ", " +
+                                  format_number(b.upper) + "]");
     }
   }
 }
@@ -48,13 +48,12 @@ Design make_design(const Catalog& catalog, std::string_view modules, std::vector
   return d;
 }
 
-double total_length(const Design& design) {
-  return std::accumulate(design.lengths.begin(), design.lengths.end(), 0.0);
-}
+double total_length(const Design& design) { return std::accumulate(design.lengths.begin(), design.lengths.end(), 0.0); }
 
 double length_cost(const Catalog& catalog, const Design& design) {
   double cost = 0.0;
-  for (std::size_t i = 0; i < design.types.size(); ++i) cost += catalog[design.types[i]].length_cost * design.lengths[i];
+  for (std::size_t i = 0; i < design.types.size(); ++i)
+    cost += catalog[design.types[i]].length_cost * design.lengths[i];
   return cost;
 }
 

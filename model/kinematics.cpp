@@ -33,9 +33,7 @@ inline Eigen::Vector3d link_vector(const Eigen::Matrix3d& R, const Eigen::Vector
 
 // A prismatic joint along the link axis (+z), which a translate step right
 // before it joins: S is T(L + q).
-inline bool slides_along_link(const Step& s) {
-  return s.kind == Step::Kind::kPrismatic && s.aligned_axis() == 2;
-}
+inline bool slides_along_link(const Step& s) { return s.kind == Step::Kind::kPrismatic && s.aligned_axis() == 2; }
 
 // R <- R * Rot(axis of the step, q); k the step's aligned axis (-1: any axis).
 inline void turn(Eigen::Matrix3d& R, const Step& step, int k, double q) {
@@ -66,8 +64,8 @@ inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& s
 // One module's steps from frame (R, p); j is its first joint variable.
 // dp/dL of the module is the sum of f * (link axis) over its translate steps.
 template <bool kJacobian>
-void module_kinematics(const ModuleSpec& spec, double sgn, double l, const double* q, int j, int m,
-                       Eigen::Matrix3d& R, Eigen::Vector3d& p, KinematicsData& d) {
+void module_kinematics(const ModuleSpec& spec, double sgn, double l, const double* q, int j, int m, Eigen::Matrix3d& R,
+                       Eigen::Vector3d& p, KinematicsData& d) {
   bool moved_by_L = false;
   const auto add_dL = [&](const Eigen::Vector3d& v) {
     if constexpr (kJacobian) {
@@ -154,8 +152,8 @@ void chain_kinematics(const Chain& chain, const double* L, const double* q, Kine
   }
 }
 
-void check_sizes(const Chain& chain, std::span<const double> lengths,
-                 const Eigen::Ref<const Eigen::VectorXd>& q, const KinematicsData& d) {
+void check_sizes(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const KinematicsData& d) {
   if (static_cast<int>(lengths.size()) != chain.num_modules() || q.size() != chain.num_joints() ||
       d.J_WE.cols() != chain.num_joints() || d.dp_WE_dL.cols() != chain.num_modules()) {
     throw std::invalid_argument("kinematics: sizes of lengths, q or workspace do not match the chain");
@@ -193,7 +191,8 @@ void target_error_into(const Target& target, double sgn, KinematicsData& d) {
       const Eigen::Vector3d r = log_so3(target.X_WT.linear() * d.R_WE.transpose());
       d.e.tail<3>() = w == 1.0 ? r : Eigen::Vector3d(w * r);
       if constexpr (kDerivatives) {
-        const Eigen::Matrix3d Jr_inv = w == 1.0 ? so3_right_jacobian_inverse(r) : Eigen::Matrix3d(w * so3_right_jacobian_inverse(r));
+        const Eigen::Matrix3d Jr_inv =
+            w == 1.0 ? so3_right_jacobian_inverse(r) : Eigen::Matrix3d(w * so3_right_jacobian_inverse(r));
         d.de_dq.bottomRows<3>().noalias() = -Jr_inv * d.J_WE.bottomRows<3>();
       }
       break;
@@ -233,40 +232,37 @@ KinematicsData::KinematicsData(const Chain& chain)
       de_dq(Matrix6Xd::Zero(6, chain.num_joints())),
       de_dL(Matrix6Xd::Zero(6, chain.num_modules())) {}
 
-void forward_kinematics(const Chain& chain, std::span<const double> lengths,
-                        const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
+void forward_kinematics(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        KinematicsData& data) {
   check_sizes(chain, lengths, q, data);
   chain_kinematics<false>(chain, lengths.data(), q.data(), data);
 }
-void forward_kinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        KinematicsData& data) {
+void forward_kinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
   forward_kinematics(chain, chain.lengths(), q, data);
 }
 
-void compute_jacobians(const Chain& chain, std::span<const double> lengths,
-                       const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
+void compute_jacobians(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       KinematicsData& data) {
   check_sizes(chain, lengths, q, data);
   chain_kinematics<true>(chain, lengths.data(), q.data(), data);
 }
-void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       KinematicsData& data) {
+void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data) {
   compute_jacobians(chain, chain.lengths(), q, data);
 }
 
-void compute_pose_error(const Chain& chain, std::span<const double> lengths,
-                        const Eigen::Ref<const Eigen::VectorXd>& q,
+void compute_pose_error(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Target& target, KinematicsData& data) {
   forward_kinematics(chain, lengths, q, data);
   target_error_into<false>(target, chain.sign(), data);
 }
-void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Target& target, KinematicsData& data) {
+void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, const Target& target,
+                        KinematicsData& data) {
   compute_pose_error(chain, chain.lengths(), q, target, data);
 }
 
 void compute_pose_error_derivatives(const Chain& chain, std::span<const double> lengths,
-                                    const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Target& target, KinematicsData& data) {
+                                    const Eigen::Ref<const Eigen::VectorXd>& q, const Target& target,
+                                    KinematicsData& data) {
   compute_jacobians(chain, lengths, q, data);
   target_error_into<true>(target, chain.sign(), data);
 }
@@ -275,8 +271,7 @@ void compute_pose_error_derivatives(const Chain& chain, const Eigen::Ref<const E
   compute_pose_error_derivatives(chain, chain.lengths(), q, target, data);
 }
 
-Eigen::Isometry3d end_effector_pose(const Chain& chain,
-                                    const Eigen::Ref<const Eigen::VectorXd>& q) {
+Eigen::Isometry3d end_effector_pose(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
   KinematicsData d(chain);
   forward_kinematics(chain, q, d);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -285,8 +280,7 @@ Eigen::Isometry3d end_effector_pose(const Chain& chain,
   return X;
 }
 
-Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE,
-                    const Eigen::Vector3d& p_WE) {
+Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE, const Eigen::Vector3d& p_WE) {
   Vector6d e;
   e.head<3>() = X_WT.translation() - p_WE;
   e.tail<3>() = log_so3(X_WT.linear() * R_WE.transpose());
@@ -333,12 +327,10 @@ Eigen::Matrix3d so3_right_jacobian_inverse(const Eigen::Vector3d& r) {
   return J;
 }
 
-std::vector<ModuleFrames> module_frames(const Chain& chain,
-                                        const Eigen::Ref<const Eigen::VectorXd>& q) {
+std::vector<ModuleFrames> module_frames(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
   if (q.size() != chain.num_joints()) {
-    throw std::invalid_argument("module_frames: q has " + std::to_string(q.size()) +
-                                " entries, the chain has " + std::to_string(chain.num_joints()) +
-                                " joints");
+    throw std::invalid_argument("module_frames: q has " + std::to_string(q.size()) + " entries, the chain has " +
+                                std::to_string(chain.num_joints()) + " joints");
   }
   const double sgn = chain.sign();
   auto make = [](const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {

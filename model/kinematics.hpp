@@ -37,48 +37,44 @@ struct KinematicsData {
 
   Eigen::Matrix3d R_WE;
   Eigen::Vector3d p_WE;
-  Matrix6Xd J_WE;              ///< 6 x nq
-  Eigen::Matrix3Xd dp_WE_dL;   ///< 3 x N
-  Eigen::Matrix3Xd axis_W;     ///< unit joint axes in world (3 x nq)
-  Eigen::Matrix3Xd point_W;    ///< a point on each joint axis, world (3 x nq)
-  Vector6d e;                  ///< pose error of the last target
-  Matrix6Xd de_dq;             ///< 6 x nq
-  Matrix6Xd de_dL;             ///< 6 x N
+  Matrix6Xd J_WE;             ///< 6 x nq
+  Eigen::Matrix3Xd dp_WE_dL;  ///< 3 x N
+  Eigen::Matrix3Xd axis_W;    ///< unit joint axes in world (3 x nq)
+  Eigen::Matrix3Xd point_W;   ///< a point on each joint axis, world (3 x nq)
+  Vector6d e;                 ///< pose error of the last target
+  Matrix6Xd de_dq;            ///< 6 x nq
+  Matrix6Xd de_dL;            ///< 6 x N
 };
 
 /// R_WE and p_WE only.
-void forward_kinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+void forward_kinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);
+void forward_kinematics(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
                         KinematicsData& data);
-void forward_kinematics(const Chain& chain, std::span<const double> lengths,
-                        const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);
 
 /// Forward kinematics plus J_WE and dp_WE_dL (and axis_W, point_W).
-void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
+void compute_jacobians(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);
+void compute_jacobians(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
                        KinematicsData& data);
-void compute_jacobians(const Chain& chain, std::span<const double> lengths,
-                       const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);
 
 /// Forward kinematics plus data.e, the error of the target (model/target.hpp:
 /// a pose, or a target of any kind).
-void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Target& target, KinematicsData& data);
-void compute_pose_error(const Chain& chain, std::span<const double> lengths,
-                        const Eigen::Ref<const Eigen::VectorXd>& q,
+void compute_pose_error(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, const Target& target,
+                        KinematicsData& data);
+void compute_pose_error(const Chain& chain, std::span<const double> lengths, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Target& target, KinematicsData& data);
 
 /// Everything: FK, Jacobians, data.e, data.de_dq, data.de_dL.
 void compute_pose_error_derivatives(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                                     const Target& target, KinematicsData& data);
 void compute_pose_error_derivatives(const Chain& chain, std::span<const double> lengths,
-                                    const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Target& target, KinematicsData& data);
+                                    const Eigen::Ref<const Eigen::VectorXd>& q, const Target& target,
+                                    KinematicsData& data);
 
 /// X_WE (convenience; allocates a workspace).
 Eigen::Isometry3d end_effector_pose(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// e = [p_WT - p_WE; log(R_WT R_WE^T)].
-Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE,
-                    const Eigen::Vector3d& p_WE);
+Vector6d pose_error(const Eigen::Isometry3d& X_WT, const Eigen::Matrix3d& R_WE, const Eigen::Vector3d& p_WE);
 
 /// Position and angle parts of a target's error: ||dp|| (m), theta (rad; 0 for
 /// a position target), and the total ||e|| = sqrt(||dp||^2 + (w theta)^2).
@@ -105,7 +101,6 @@ struct ModuleFrames {
   Eigen::Isometry3d joint;
   Eigen::Isometry3d distal;
 };
-std::vector<ModuleFrames> module_frames(const Chain& chain,
-                                        const Eigen::Ref<const Eigen::VectorXd>& q);
+std::vector<ModuleFrames> module_frames(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace rdopt::model

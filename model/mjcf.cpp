@@ -96,9 +96,9 @@ class MjcfWriter {
     os_ << "  <actuator>\n";
     for (const RobotBody& b : robot_.bodies) {
       if (b.joint == RobotBody::Joint::kFixed) continue;
-      os_ << "    <position name=\"" << b.joint_name << "\" joint=\"" << b.joint_name << "\" kp=\""
-          << num(kp()) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(b.limits.lower) << " "
-          << num(b.limits.upper) << "\" forcelimited=\"true\" forcerange=\"" << num(-o_.robot.joint_effort) << " "
+      os_ << "    <position name=\"" << b.joint_name << "\" joint=\"" << b.joint_name << "\" kp=\"" << num(kp())
+          << "\" ctrllimited=\"true\" ctrlrange=\"" << num(b.limits.lower) << " " << num(b.limits.upper)
+          << "\" forcelimited=\"true\" forcerange=\"" << num(-o_.robot.joint_effort) << " "
           << num(o_.robot.joint_effort) << "\"/>\n";
     }
     os_ << "  </actuator>\n";

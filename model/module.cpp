@@ -68,9 +68,9 @@ void ModuleSpec::validate() {
         if (std::abs(norm - 1.0) > 1e-12) s.vector /= norm;
         if (!std::isfinite(s.range.lower) || !std::isfinite(s.range.upper)) fail(step + "the range must be finite");
         if (s.range.lower > s.range.upper) fail(step + "the range's lower end is above its upper end");
-        if (s.proportional && s.kind != Step::Kind::kPrismatic) fail(step + "only a prismatic range can be proportional to L");
-        const bool moves = s.range.upper > s.range.lower &&
-                           (!s.proportional || length.upper > 0);
+        if (s.proportional && s.kind != Step::Kind::kPrismatic)
+          fail(step + "only a prismatic range can be proportional to L");
+        const bool moves = s.range.upper > s.range.lower && (!s.proportional || length.upper > 0);
         if (!moves) fail(step + "the joint's range is a single value: it makes no motion");
         joint_steps_.push_back(static_cast<int>(i));
         break;

@@ -34,11 +34,11 @@ struct Interval {
 struct Step {
   enum class Kind { kTranslate, kOffset, kRotate, kRevolute, kPrismatic };
   Kind kind = Kind::kTranslate;
-  double fraction = 0.0;                               ///< translate: of L
-  Eigen::Vector3d vector = Eigen::Vector3d::Zero();    ///< offset (m); a joint's unit axis
+  double fraction = 0.0;                                   ///< translate: of L
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();        ///< offset (m); a joint's unit axis
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< rotate
-  Interval range{0.0, 0.0};                            ///< a joint's range
-  bool proportional = false;                           ///< prismatic: range times L
+  Interval range{0.0, 0.0};                                ///< a joint's range
+  bool proportional = false;                               ///< prismatic: range times L
 
   bool is_joint() const { return kind == Kind::kRevolute || kind == Kind::kPrismatic; }
   /// 0, 1, 2 if `vector` is +x, +y, +z exactly; -1 otherwise.
@@ -46,15 +46,15 @@ struct Step {
 };
 
 struct ModuleSpec {
-  std::string name;         ///< "R", "servo", ...: no blanks or commas
-  std::string description;  ///< "roll", ...
+  std::string name;           ///< "R", "servo", ...: no blanks or commas
+  std::string description;    ///< "roll", ...
   Interval length{0.1, 0.5};  ///< bounds of L, metres (equal: a fixed length)
   std::vector<Step> steps;
-  double joint_cost = 1.0;  ///< E_design per joint variable
-  double length_cost = 1.0; ///< E_design per metre of L
-  double mass = 0.0;        ///< kg, URDF inertials
+  double joint_cost = 1.0;   ///< E_design per joint variable
+  double length_cost = 1.0;  ///< E_design per metre of L
+  double mass = 0.0;         ///< kg, URDF inertials
   double mass_per_metre = 0.0;
-  std::string colour;       ///< "#rrggbb" for pictures; empty: a palette's
+  std::string colour;  ///< "#rrggbb" for pictures; empty: a palette's
 
   /// Number of joint variables.
   int dof() const { return dof_; }

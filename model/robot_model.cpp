@@ -29,8 +29,10 @@ Eigen::Vector3d RobotBody::principal_inertia() const {
       const double side = mass * (3 * r2 + h * h) / 12.0;
       return {side, side, mass * r2 / 2.0};
     }
-    case Shape::kSphere: return Eigen::Vector3d::Constant(0.4 * mass * r2);
-    case Shape::kNone: break;
+    case Shape::kSphere:
+      return Eigen::Vector3d::Constant(0.4 * mass * r2);
+    case Shape::kNone:
+      break;
   }
   return Eigen::Vector3d::Zero();
 }
@@ -121,15 +123,22 @@ class Builder {
     int k = 0;
     for (const Step& st : spec.steps) {
       switch (st.kind) {
-        case Step::Kind::kTranslate: g.p += g.R * Eigen::Vector3d(0, 0, s_ * st.fraction * l); break;
-        case Step::Kind::kOffset: g.p += g.R * Eigen::Vector3d(st.vector.x(), st.vector.y(), s_ * st.vector.z()); break;
-        case Step::Kind::kRotate: g.R = g.R * st.rotation; break;
+        case Step::Kind::kTranslate:
+          g.p += g.R * Eigen::Vector3d(0, 0, s_ * st.fraction * l);
+          break;
+        case Step::Kind::kOffset:
+          g.p += g.R * Eigen::Vector3d(st.vector.x(), st.vector.y(), s_ * st.vector.z());
+          break;
+        case Step::Kind::kRotate:
+          g.R = g.R * st.rotation;
+          break;
         case Step::Kind::kRevolute:
         case Step::Kind::kPrismatic: {
           shape_link(model_.bodies.back(), g.p, spec, k, l);
           const bool revolute = st.kind == Step::Kind::kRevolute;
-          RobotBody& b = add_body(k + 1 == dof ? last : link_before(k + 1), joint_of(k),
-                                  revolute ? RobotBody::Joint::kRevolute : RobotBody::Joint::kPrismatic, g.isometry(), m);
+          RobotBody& b =
+              add_body(k + 1 == dof ? last : link_before(k + 1), joint_of(k),
+                       revolute ? RobotBody::Joint::kRevolute : RobotBody::Joint::kPrismatic, g.isometry(), m);
           b.axis = revolute ? st.vector : Eigen::Vector3d(st.vector.x(), st.vector.y(), s_ * st.vector.z());
           b.limits = spec.joint_range(k, l);
           b.q_index = chain_.first_joint(m) + k;
@@ -187,7 +196,8 @@ class Builder {
     for (std::size_t b = first; b < model_.bodies.size(); ++b) total += length_of(model_.bodies[b]);
     const double mass = spec.mass + spec.mass_per_metre * l;
     const double density = mass > 0 && total > 0 ? mass / total : o_.density;
-    for (std::size_t b = first; b < model_.bodies.size(); ++b) model_.bodies[b].mass = density * length_of(model_.bodies[b]);
+    for (std::size_t b = first; b < model_.bodies.size(); ++b)
+      model_.bodies[b].mass = density * length_of(model_.bodies[b]);
   }
 
   const Chain& chain_;

@@ -54,11 +54,11 @@ struct RobotBody {
   std::string joint_name;  ///< the joint from the parent (empty for base_link)
   Joint joint = Joint::kFixed;
   Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();  ///< this frame in the parent's: the joint's origin
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          ///< the joint's unit axis, in this frame
-  Interval limits{0.0, 0.0};                                ///< the joint's range
-  int q_index = -1;  ///< the joint's entry in q; -1 when fixed
-  int module = -1;   ///< the module the body belongs to; -1 for base_link and ee_link
-  int material = -1; ///< index into RobotModel::materials (its module type's); -1 for base_link and ee_link
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< the joint's unit axis, in this frame
+  Interval limits{0.0, 0.0};                               ///< the joint's range
+  int q_index = -1;                                        ///< the joint's entry in q; -1 when fixed
+  int module = -1;    ///< the module the body belongs to; -1 for base_link and ee_link
+  int material = -1;  ///< index into RobotModel::materials (its module type's); -1 for base_link and ee_link
 
   Shape shape = Shape::kNone;
   Eigen::Vector3d segment = Eigen::Vector3d::Zero();  ///< cylinder: from the frame origin to this point
@@ -66,7 +66,9 @@ struct RobotBody {
   double mass = 0.0;                                  ///< kg, uniform over the shape
 
   /// Centre of mass in this frame.
-  Eigen::Vector3d com() const { return shape == Shape::kCylinder ? Eigen::Vector3d(0.5 * segment) : Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d com() const {
+    return shape == Shape::kCylinder ? Eigen::Vector3d(0.5 * segment) : Eigen::Vector3d::Zero();
+  }
   /// Rotation from the principal axes of inertia to this frame (a cylinder's
   /// axis is the third).
   Eigen::Matrix3d principal_axes() const;
@@ -81,7 +83,7 @@ struct RobotMaterial {
 };
 
 struct RobotModel {
-  std::vector<RobotBody> bodies;  ///< base_link first, every body after its parent, ee_link last
+  std::vector<RobotBody> bodies;         ///< base_link first, every body after its parent, ee_link last
   std::vector<RobotMaterial> materials;  ///< one per module type of the chain, in order of first use
 
   /// The body's index by name; -1 if none.

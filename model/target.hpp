@@ -19,9 +19,12 @@ enum class TargetKind { kPose, kPosition, kAxis };
 /// "pose", "position" or "axis": the kind as problem files and results write it.
 constexpr const char* to_string(TargetKind k) {
   switch (k) {
-    case TargetKind::kPose: return "pose";
-    case TargetKind::kPosition: return "position";
-    case TargetKind::kAxis: return "axis";
+    case TargetKind::kPose:
+      return "pose";
+    case TargetKind::kPosition:
+      return "position";
+    case TargetKind::kAxis:
+      return "axis";
   }
   return "pose";
 }

@@ -66,7 +66,8 @@ std::string to_urdf(const Chain& chain, const ExportOptions& options) {
   // to, and ee_link (the tool frame) would vanish; URDF readers ignore it.
   os << "  <mujoco><compiler fusestatic=\"false\"/></mujoco>\n";
   for (const RobotMaterial& m : robot.materials) {
-    os << "  <material name=\"" << xml_escape(m.name) << "\"><color rgba=\"" << rgba_text(m.colour) << "\"/></material>\n";
+    os << "  <material name=\"" << xml_escape(m.name) << "\"><color rgba=\"" << rgba_text(m.colour)
+       << "\"/></material>\n";
   }
   for (const RobotBody& b : robot.bodies) {
     write_link(os, robot, b);

@@ -27,8 +27,8 @@ class CatalogParser {
       specs.push_back(module(modules[i], "module " + std::to_string(i + 1)));
       for (std::size_t k = 0; k + 1 < specs.size(); ++k) {
         if (specs[k].name == specs.back().name) {
-          r_.fail(modules[i], "module '" + specs.back().name + "' is defined twice (also module " +
-                                  std::to_string(k + 1) + ")");
+          r_.fail(modules[i],
+                  "module '" + specs.back().name + "' is defined twice (also module " + std::to_string(k + 1) + ")");
         }
       }
     }
@@ -41,9 +41,9 @@ class CatalogParser {
 
  private:
   model::ModuleSpec module(const YAML::Node& node, std::string where) {
-    r_.check_keys(node, where,
-                  {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre",
-                   "colour"});
+    r_.check_keys(
+        node, where,
+        {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre", "colour"});
     model::ModuleSpec m;
     m.name = r_.text(r_.require(node, "name", where), where + " name");
     where = "module '" + m.name + "'";
@@ -74,7 +74,8 @@ class CatalogParser {
     }
     const YAML::Node steps = r_.require(node, "steps", where);
     if (!steps.IsSequence() || steps.size() == 0) r_.fail(steps, where + ": steps must be a non-empty list");
-    for (std::size_t i = 0; i < steps.size(); ++i) m.steps.push_back(step(steps[i], where + " step " + std::to_string(i + 1)));
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      m.steps.push_back(step(steps[i], where + " step " + std::to_string(i + 1)));
     try {
       m.validate();
     } catch (const std::invalid_argument& e) {
@@ -98,8 +99,9 @@ class CatalogParser {
   model::Step step(const YAML::Node& node, const std::string& where) {
     using Kind = model::Step::Kind;
     if (!node.IsMap() || node.size() != 1) {
-      r_.fail(node, where + " must be one of: translate: f, offset: [x, y, z], rotate: {...}, revolute: {...}, "
-                            "prismatic: {...}");
+      r_.fail(node, where +
+                        " must be one of: translate: f, offset: [x, y, z], rotate: {...}, revolute: {...}, "
+                        "prismatic: {...}");
     }
     const std::string kind = YamlReader::key_of(node.begin()->first);
     const YAML::Node v = node.begin()->second;
@@ -126,11 +128,13 @@ class CatalogParser {
       const Eigen::VectorXd b = r_.vector(range, 2, where + " range");
       s.range = {b[0], b[1]};
       if (s.range.lower > s.range.upper) r_.fail(range, where + ": the range's lower end is above its upper end");
-      if (s.range.lower == s.range.upper) r_.fail(range, where + ": the range is a single value: the joint makes no motion");
-      if (auto p = r_.optional(v, "proportional"); p.IsDefined()) s.proportional = r_.boolean(p, where + " proportional");
+      if (s.range.lower == s.range.upper)
+        r_.fail(range, where + ": the range is a single value: the joint makes no motion");
+      if (auto p = r_.optional(v, "proportional"); p.IsDefined())
+        s.proportional = r_.boolean(p, where + " proportional");
     } else {
-      r_.fail(node.begin()->first, where + ": unknown step '" + kind +
-                                       "' (expected translate, offset, rotate, revolute or prismatic)");
+      r_.fail(node.begin()->first,
+              where + ": unknown step '" + kind + "' (expected translate, offset, rotate, revolute or prismatic)");
     }
     return s;
   }

@@ -40,8 +40,8 @@ class Parser {
                    "reference_point", "reference_front", "targets", "targets_csv"});
     Problem p;
     p.source = source_;
-    p.files.push_back({"problem", std::filesystem::path(source_).filename().string(), source_, model::fnv1a(text),
-                       text.size()});
+    p.files.push_back(
+        {"problem", std::filesystem::path(source_).filename().string(), source_, model::fnv1a(text), text.size()});
     if (auto n = r_.optional(root, "name"); n.IsDefined()) {
       if (!n.IsScalar()) r_.fail(n, "name must be a string");
       p.name = n.Scalar();
@@ -59,8 +59,7 @@ class Parser {
 
     const YAML::Node axis = r_.require(root, "chain_axis", "the problem");
     if (!axis.IsScalar() || (axis.Scalar() != "+z" && axis.Scalar() != "-z")) {
-      r_.fail(axis, "chain_axis must be +z or -z, got '" + (axis.IsScalar() ? axis.Scalar() : "?") +
-                     "'");
+      r_.fail(axis, "chain_axis must be +z or -z, got '" + (axis.IsScalar() ? axis.Scalar() : "?") + "'");
     }
     p.axis = model::parse_chain_axis(axis.Scalar());
 
@@ -153,7 +152,8 @@ class Parser {
         r_.fail(t, "unknown module type '" + name + "' in types (the catalog " + p.catalog->source() + " has " +
                        p.catalog->names() + ")");
       }
-      if (chosen[static_cast<std::size_t>(model::index(*type))]) r_.fail(t, "module type '" + name + "' is listed twice in types");
+      if (chosen[static_cast<std::size_t>(model::index(*type))])
+        r_.fail(t, "module type '" + name + "' is listed twice in types");
       chosen[static_cast<std::size_t>(model::index(*type))] = true;
     }
     for (model::ModuleType t : p.catalog->types()) {
@@ -218,13 +218,15 @@ class Parser {
 
 }  // namespace
 
-void unique_names(const std::vector<Target>& targets, const std::function<void(std::size_t, const std::string&)>& fail) {
+void unique_names(const std::vector<Target>& targets,
+                  const std::function<void(std::size_t, const std::string&)>& fail) {
   std::map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const auto [at, fresh] = seen.emplace(targets[i].name, i);
     if (!fresh) {
       fail(i, "target " + std::to_string(i + 1) + " is named '" + targets[i].name + "' as target " +
-                  std::to_string(at->second + 1) + " is: target names must be unique (they name the exports' "
+                  std::to_string(at->second + 1) +
+                  " is: target names must be unique (they name the exports' "
                   "keyframes and group states)");
     }
   }

@@ -43,7 +43,7 @@ struct InputFile {
   std::string role;   ///< "problem", "catalog" or "targets_csv"
   std::string named;  ///< as the problem file names it ("modules/servo.yaml"); the problem file's own: its file name
   std::string path;   ///< the file read (a catalog's and a CSV's: `named` against the problem file's folder)
-  std::uint64_t hash = 0;   ///< 64-bit FNV-1a of its bytes
+  std::uint64_t hash = 0;  ///< 64-bit FNV-1a of its bytes
   std::uintmax_t bytes = 0;
 };
 

@@ -28,8 +28,8 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-const std::vector<std::string> kColumns = {"x",  "y",  "z",  "roll", "pitch", "yaw",       "qw",   "qx",
-                                           "qy", "qz", "ax", "ay",   "az",    "kind", "weight", "tolerance", "name"};
+const std::vector<std::string> kColumns = {"x",  "y",  "z",  "roll", "pitch", "yaw",    "qw",        "qx",  "qy",
+                                           "qz", "ax", "ay", "az",   "kind",  "weight", "tolerance", "name"};
 
 class CsvParser {
  public:
@@ -68,8 +68,9 @@ class CsvParser {
   void header(const std::vector<std::string>& cells, int line) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (std::find(kColumns.begin(), kColumns.end(), cells[i]) == kColumns.end()) {
-        fail(line, "unknown column '" + cells[i] + "' (expected x, y, z, roll, pitch, yaw or qw, qx, qy, qz, kind, "
-                   "ax, ay, az, weight, tolerance, name)");
+        fail(line, "unknown column '" + cells[i] +
+                       "' (expected x, y, z, roll, pitch, yaw or qw, qx, qy, qz, kind, "
+                       "ax, ay, az, weight, tolerance, name)");
       }
       if (!column_.emplace(cells[i], i).second) fail(line, "column '" + cells[i] + "' is given twice");
     }
@@ -82,8 +83,10 @@ class CsvParser {
     const auto has_any = [&](std::initializer_list<const char*> cs) {
       return std::any_of(cs.begin(), cs.end(), [&](const char* c) { return column_.count(c) != 0; });
     };
-    if (has_any({"roll", "pitch", "yaw"}) && !has_all({"roll", "pitch", "yaw"})) fail(line, "give all of roll, pitch, yaw");
-    if (has_any({"qw", "qx", "qy", "qz"}) && !has_all({"qw", "qx", "qy", "qz"})) fail(line, "give all of qw, qx, qy, qz");
+    if (has_any({"roll", "pitch", "yaw"}) && !has_all({"roll", "pitch", "yaw"}))
+      fail(line, "give all of roll, pitch, yaw");
+    if (has_any({"qw", "qx", "qy", "qz"}) && !has_all({"qw", "qx", "qy", "qz"}))
+      fail(line, "give all of qw, qx, qy, qz");
     if (has_any({"ax", "ay", "az"}) && !has_all({"ax", "ay", "az"})) fail(line, "give all of ax, ay, az");
     if (has_all({"roll", "pitch", "yaw"}) && has_all({"qw", "qx", "qy", "qz"})) {
       fail(line, "give the orientation as roll, pitch, yaw or as qw, qx, qy, qz, not both");
@@ -115,7 +118,8 @@ class CsvParser {
     if (lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos) {
       fail(line, std::string("column '") + name + "' is not finite: " + *c);
     }
-    if (!YamlReader::parse_expression(lower, v)) fail(line, std::string("column '") + name + "' is not a number: '" + *c + "'");
+    if (!YamlReader::parse_expression(lower, v))
+      fail(line, std::string("column '") + name + "' is not a number: '" + *c + "'");
     if (!std::isfinite(v)) fail(line, std::string("column '") + name + "' is not finite: " + *c);
     return v;
   }
@@ -156,8 +160,8 @@ class CsvParser {
         fail(line, "a pose target needs roll, pitch, yaw or qw, qx, qy, qz");
       }
     } else if (rpy || quat) {
-      fail(line, std::string(t.kind == model::TargetKind::kAxis ? "an axis" : "a position") +
-                     " target takes no orientation");
+      fail(line,
+           std::string(t.kind == model::TargetKind::kAxis ? "an axis" : "a position") + " target takes no orientation");
     }
     if (t.kind == model::TargetKind::kAxis) {
       t.axis = vector3(cells, "ax", "ay", "az", line);

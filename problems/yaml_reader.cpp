@@ -23,9 +23,7 @@ YAML::Node YamlReader::load(std::string_view text, const std::string& what) cons
   return root;
 }
 
-int YamlReader::line_of(const YAML::Node& at) {
-  return at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 1;
-}
+int YamlReader::line_of(const YAML::Node& at) { return at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 1; }
 
 void YamlReader::fail(const YAML::Node& at, const std::string& what) const { fail_line(line_of(at), what); }
 
@@ -69,7 +67,7 @@ double YamlReader::number(const YAML::Node& node, const std::string& what) const
   const std::string text = node.Scalar();
   std::string lower;
   for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  static const std::set<std::string> kNonFinite = {".nan", ".inf", "+.inf", "-.inf", "nan",
+  static const std::set<std::string> kNonFinite = {".nan", ".inf", "+.inf", "-.inf",    "nan",
                                                    "inf",  "-inf", "+inf",  "infinity", "-infinity"};
   if (kNonFinite.count(lower) != 0) fail(node, what + " is not finite: " + text);
   double value = 0;

@@ -47,10 +47,11 @@ model::Chain chain_of(const problems::Problem& p, const std::string& modules, st
 }
 
 void bind_evaluation(py::module_& m) {
-  py::register_exception<problems::ProblemError>(m, "ProblemError", PyExc_ValueError)
-      .attr("__doc__") = "A problem or catalog file rdopt cannot use: 'file:line: what is wrong'. A ValueError.";
-  m.def("load_problem", [](const std::string& path) { return problems::load_problem(path); }, py::arg("path"),
-        "Loads a problem file (YAML); raises ProblemError, a ValueError, as 'file:line: what is wrong'.");
+  py::register_exception<problems::ProblemError>(m, "ProblemError", PyExc_ValueError).attr("__doc__") =
+      "A problem or catalog file rdopt cannot use: 'file:line: what is wrong'. A ValueError.";
+  m.def(
+      "load_problem", [](const std::string& path) { return problems::load_problem(path); }, py::arg("path"),
+      "Loads a problem file (YAML); raises ProblemError, a ValueError, as 'file:line: what is wrong'.");
   m.def(
       "evaluate",
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths, std::uint64_t seed,
@@ -102,7 +103,8 @@ void bind_kinematics(py::module_& m) {
       "The (lower, upper) length bounds (metres) of a module type of the problem's catalog (default: the paper's).");
   m.def(
       "forward_kinematics",
-      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths, const Eigen::VectorXd& q) {
+      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
+         const Eigen::VectorXd& q) {
         const model::Chain chain = chain_of(p, modules, std::move(lengths));
         if (q.size() != chain.num_joints()) {
           throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
@@ -126,8 +128,9 @@ void bind_kinematics(py::module_& m) {
 void bind_fronts(py::module_& m) {
   m.def("mix_seed", &solver::mix_seed, py::arg("seed"), py::arg("stream"),
         "Seed derivation used by rdopt's searches: a seed for `stream` from `seed`.");
-  m.def("ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, solver::streams::kBlackBoxIk); },
-        py::arg("run_seed"), "The IK seed rdopt's black-box search derives from its run seed.");
+  m.def(
+      "ik_seed", [](std::uint64_t run_seed) { return solver::mix_seed(run_seed, solver::streams::kBlackBoxIk); },
+      py::arg("run_seed"), "The IK seed rdopt's black-box search derives from its run seed.");
   m.def(
       "hypervolume",
       [](const std::vector<solver::Point2>& points, const solver::Point2& reference) {

@@ -29,19 +29,25 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
 }
 
 void bind_problem(py::module_& m) {
-  py::class_<problems::Target>(m, "Target", "A target of a problem: what the end effector must reach (docs/spec.md, "
-                                            "\"Targets\"), in the world frame.")
+  py::class_<problems::Target>(m, "Target",
+                               "A target of a problem: what the end effector must reach (docs/spec.md, "
+                               "\"Targets\"), in the world frame.")
       .def_readonly("name", &problems::Target::name, "Its name (\"1\", \"2\", ... unless the file names it).")
-      .def_property_readonly("kind", [](const problems::Target& t) { return model::to_string(t.kind); },
-                             "\"pose\" (position and orientation), \"position\" or \"axis\" (position and the tool axis).")
-      .def_property_readonly("position", [](const problems::Target& t) { return Eigen::Vector3d(t.X_WT.translation()); },
-                             "p_T, metres (numpy, 3).")
-      .def_property_readonly("rotation", [](const problems::Target& t) { return Eigen::Matrix3d(t.X_WT.linear()); },
-                             "R_T (numpy, 3 x 3; the identity for a position or axis target).")
-      .def_property_readonly("pose", [](const problems::Target& t) { return Eigen::Matrix4d(t.X_WT.matrix()); },
-                             "The target frame as a homogeneous 4 x 4 matrix (numpy).")
-      .def_property_readonly("axis", [](const problems::Target& t) { return Eigen::Vector3d(t.axis); },
-                             "An axis target's tool axis (unit, numpy, 3).")
+      .def_property_readonly(
+          "kind", [](const problems::Target& t) { return model::to_string(t.kind); },
+          "\"pose\" (position and orientation), \"position\" or \"axis\" (position and the tool axis).")
+      .def_property_readonly(
+          "position", [](const problems::Target& t) { return Eigen::Vector3d(t.X_WT.translation()); },
+          "p_T, metres (numpy, 3).")
+      .def_property_readonly(
+          "rotation", [](const problems::Target& t) { return Eigen::Matrix3d(t.X_WT.linear()); },
+          "R_T (numpy, 3 x 3; the identity for a position or axis target).")
+      .def_property_readonly(
+          "pose", [](const problems::Target& t) { return Eigen::Matrix4d(t.X_WT.matrix()); },
+          "The target frame as a homogeneous 4 x 4 matrix (numpy).")
+      .def_property_readonly(
+          "axis", [](const problems::Target& t) { return Eigen::Vector3d(t.axis); },
+          "An axis target's tool axis (unit, numpy, 3).")
       .def_readonly("weight", &problems::Target::weight, "Its factor in E_task.")
       .def_readonly("tolerance", &problems::Target::tolerance, "An error up to this counts as zero.")
       .def("__repr__", [](const problems::Target& t) {
@@ -54,25 +60,29 @@ void bind_problem(py::module_& m) {
       .def_readonly("num_modules", &problems::Problem::num_modules, "Modules per design.")
       .def_readonly("reference_point", &problems::Problem::reference_point,
                     "(E_task, E_design) bounding the hypervolume.")
-      .def_property_readonly("num_targets", [](const problems::Problem& p) { return p.targets.size(); },
-                             "Number of target poses.")
+      .def_property_readonly(
+          "num_targets", [](const problems::Problem& p) { return p.targets.size(); }, "Number of target poses.")
       .def_readonly("targets", &problems::Problem::targets, "The targets (Target), in order.")
-      .def_property_readonly("root", [](const problems::Problem& p) { return Eigen::Matrix4d(p.X_WB.matrix()); },
-                             "The root frame B in the world, X_WB, as a homogeneous 4 x 4 matrix (numpy).")
-      .def_property_readonly("chain_axis", [](const problems::Problem& p) { return model::to_string(p.axis); },
-                             "\"+z\" or \"-z\": the direction the chain grows in, in the root frame.")
+      .def_property_readonly(
+          "root", [](const problems::Problem& p) { return Eigen::Matrix4d(p.X_WB.matrix()); },
+          "The root frame B in the world, X_WB, as a homogeneous 4 x 4 matrix (numpy).")
+      .def_property_readonly(
+          "chain_axis", [](const problems::Problem& p) { return model::to_string(p.axis); },
+          "\"+z\" or \"-z\": the direction the chain grows in, in the root frame.")
       .def_readonly("angle_weight", &problems::Problem::angle_weight, "Radians against metres in every pose error.")
       .def_readonly("content_hash", &problems::Problem::content_hash,
                     "The content hash of the problem file and the files it names (as front.json's problem_hash).")
       .def_property_readonly(
-          "target_names", [](const problems::Problem& p) {
+          "target_names",
+          [](const problems::Problem& p) {
             std::vector<std::string> names;
             for (const auto& t : p.targets) names.push_back(t.name);
             return names;
           },
           "The targets' names, in order (\"1\", \"2\", ... unless the file names them).")
-      .def_property_readonly("module_types", [](const problems::Problem& p) { return p.catalog->format(p.types); },
-                             "The module types a design may use, e.g. \"R P Y O S F\".")
+      .def_property_readonly(
+          "module_types", [](const problems::Problem& p) { return p.catalog->format(p.types); },
+          "The module types a design may use, e.g. \"R P Y O S F\".")
       .def("__repr__", [](const problems::Problem& p) {
         return "<rdopt.Problem '" + p.name + "': " + std::to_string(p.targets.size()) + " targets, " +
                std::to_string(p.num_modules) + " modules>";
@@ -81,8 +91,9 @@ void bind_problem(py::module_& m) {
 
 void bind_design_results(py::module_& m) {
   py::class_<solver::TargetResult>(m, "TargetResult", "One target of a design: the joint vector used and its error.")
-      .def_property_readonly("q", [](const solver::TargetResult& t) { return t.q; },
-                             "Joint vector (numpy, radians and metres; module order, O gives two values).")
+      .def_property_readonly(
+          "q", [](const solver::TargetResult& t) { return t.q; },
+          "Joint vector (numpy, radians and metres; module order, O gives two values).")
       .def_readonly("error", &solver::TargetResult::error, "Pose error |e| = sqrt(|dp|^2 + angle^2).")
       .def_readonly("position_error", &solver::TargetResult::position_error, "|dp|, metres.")
       .def_readonly("angle_error", &solver::TargetResult::angle_error, "Rotation angle error, radians.")
@@ -92,30 +103,39 @@ void bind_design_results(py::module_& m) {
       });
 
   py::class_<PyDesign>(m, "DesignResult", "A design (module types and lengths) with its joint vectors and errors.")
-      .def_property_readonly("modules", [](const PyDesign& d) { return d.catalog->format(d.result.design.types); },
-                             "Module types root to tip, e.g. \"P F O F O F\".")
-      .def_property_readonly("lengths", [](const PyDesign& d) { return to_vector(d.result.design.lengths); },
-                             "Module lengths root to tip (numpy, metres).")
-      .def_property_readonly("e_task", [](const PyDesign& d) { return d.result.e_task; },
-                             "E_task: the sum of the target errors.")
-      .def_property_readonly("e_design", [](const PyDesign& d) { return d.result.e_design; },
-                             "E_design: joint and length costs (the paper's: DOF + total length).")
-      .def_property_readonly("dof", [](const PyDesign& d) { return d.catalog->joint_count(d.result.design.types); },
-                             "Number of joint variables.")
-      .def_property_readonly("targets", [](const PyDesign& d) { return d.result.targets; },
-                             "A TargetResult per target, in the problem's order.")
       .def_property_readonly(
-          "q", [](const PyDesign& d) {
+          "modules", [](const PyDesign& d) { return d.catalog->format(d.result.design.types); },
+          "Module types root to tip, e.g. \"P F O F O F\".")
+      .def_property_readonly(
+          "lengths", [](const PyDesign& d) { return to_vector(d.result.design.lengths); },
+          "Module lengths root to tip (numpy, metres).")
+      .def_property_readonly(
+          "e_task", [](const PyDesign& d) { return d.result.e_task; }, "E_task: the sum of the target errors.")
+      .def_property_readonly(
+          "e_design", [](const PyDesign& d) { return d.result.e_design; },
+          "E_design: joint and length costs (the paper's: DOF + total length).")
+      .def_property_readonly(
+          "dof", [](const PyDesign& d) { return d.catalog->joint_count(d.result.design.types); },
+          "Number of joint variables.")
+      .def_property_readonly(
+          "targets", [](const PyDesign& d) { return d.result.targets; },
+          "A TargetResult per target, in the problem's order.")
+      .def_property_readonly(
+          "q",
+          [](const PyDesign& d) {
             Eigen::MatrixXd q(static_cast<Eigen::Index>(d.result.targets.size()),
                               d.catalog->joint_count(d.result.design.types));
-            for (std::size_t t = 0; t < d.result.targets.size(); ++t) q.row(static_cast<Eigen::Index>(t)) = d.result.targets[t].q;
+            for (std::size_t t = 0; t < d.result.targets.size(); ++t)
+              q.row(static_cast<Eigen::Index>(t)) = d.result.targets[t].q;
             return q;
           },
           "The joint vectors, one row per target (numpy, targets x joints).")
       .def_property_readonly(
-          "errors", [](const PyDesign& d) {
+          "errors",
+          [](const PyDesign& d) {
             Eigen::VectorXd e(static_cast<Eigen::Index>(d.result.targets.size()));
-            for (std::size_t t = 0; t < d.result.targets.size(); ++t) e[static_cast<Eigen::Index>(t)] = d.result.targets[t].error;
+            for (std::size_t t = 0; t < d.result.targets.size(); ++t)
+              e[static_cast<Eigen::Index>(t)] = d.result.targets[t].error;
             return e;
           },
           "The error at each target (numpy); their sum is e_task.")
@@ -141,10 +161,12 @@ void bind_front(py::module_& m) {
       .def(
           "__iter__", [](const PyFront& f) { return py::iter(py::cast(with_catalog(f.run.designs, f.run.catalog))); },
           "The designs by E_task.")
-      .def_property_readonly("designs", [](const PyFront& f) { return with_catalog(f.run.designs, f.run.catalog); },
-                             "The designs as a list, by E_task.")
       .def_property_readonly(
-          "points", [](const PyFront& f) {
+          "designs", [](const PyFront& f) { return with_catalog(f.run.designs, f.run.catalog); },
+          "The designs as a list, by E_task.")
+      .def_property_readonly(
+          "points",
+          [](const PyFront& f) {
             Eigen::MatrixXd p(static_cast<Eigen::Index>(f.run.designs.size()), 2);
             for (std::size_t i = 0; i < f.run.designs.size(); ++i) {
               p(static_cast<Eigen::Index>(i), 0) = f.run.designs[i].e_task;
@@ -153,24 +175,33 @@ void bind_front(py::module_& m) {
             return p;
           },
           "(E_task, E_design) of every design (numpy, n x 2).")
-      .def_property_readonly("hypervolume", [](const PyFront& f) { return f.run.hypervolume; },
-                             "Area the front dominates within the problem's reference point.")
-      .def_property_readonly("reference_point", [](const PyFront& f) { return f.run.reference_point; },
-                             "The hypervolume's reference point (E_task, E_design).")
-      .def_property_readonly("method", [](const PyFront& f) { return f.run.method; }, "\"hybrid\" or \"blackbox\".")
-      .def_property_readonly("seed", [](const PyFront& f) { return f.run.seed; }, "The search's seed.")
-      .def_property_readonly("wall_time_s", [](const PyFront& f) { return f.run.wall_time_s; },
-                             "Seconds the search ran.")
-      .def_property_readonly("evaluations", [](const PyFront& f) { return f.run.evaluations; },
-                             "Structures solved (hybrid) or designs evaluated (black box).")
+      .def_property_readonly(
+          "hypervolume", [](const PyFront& f) { return f.run.hypervolume; },
+          "Area the front dominates within the problem's reference point.")
+      .def_property_readonly(
+          "reference_point", [](const PyFront& f) { return f.run.reference_point; },
+          "The hypervolume's reference point (E_task, E_design).")
+      .def_property_readonly(
+          "method", [](const PyFront& f) { return f.run.method; }, "\"hybrid\" or \"blackbox\".")
+      .def_property_readonly(
+          "seed", [](const PyFront& f) { return f.run.seed; }, "The search's seed.")
+      .def_property_readonly(
+          "wall_time_s", [](const PyFront& f) { return f.run.wall_time_s; }, "Seconds the search ran.")
+      .def_property_readonly(
+          "evaluations", [](const PyFront& f) { return f.run.evaluations; },
+          "Structures solved (hybrid) or designs evaluated (black box).")
       .def_readonly("interrupted", &PyFront::interrupted, "True if Ctrl-C stopped the search (rdopt.Interrupted).")
       .def_readonly("stopped_early", &PyFront::stopped_early, "True if the progress callback stopped the search.")
-      .def("to_json", [](const PyFront& f) { return solver::to_json(f.run); },
-           "front.json text in docs/spec.md's layout (rdopt verify, rdopt show and rdopt export read it).")
+      .def(
+          "to_json", [](const PyFront& f) { return solver::to_json(f.run); },
+          "front.json text in docs/spec.md's layout (rdopt verify, rdopt show and rdopt export read it).")
       .def("__repr__", [](const PyFront& f) {
         return "<rdopt.Front " + f.run.method + " on '" + f.run.problem + "': " + std::to_string(f.run.designs.size()) +
                " designs, hypervolume " + model::format_number(f.run.hypervolume) +
-               (f.interrupted ? ", interrupted" : f.stopped_early ? ", stopped early" : "") + ">";
+               (f.interrupted     ? ", interrupted"
+                : f.stopped_early ? ", stopped early"
+                                  : "") +
+               ">";
       });
 }
 

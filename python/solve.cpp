@@ -49,8 +49,8 @@ class Monitor {
     }
     if (progress_.is_none()) return true;
     try {
-      const py::object r = progress_(PyProgress{p.elapsed_s, p.budget_s, p.trials, p.max_trials, p.evaluations,
-                                                p.front_size, p.hypervolume});
+      const py::object r = progress_(
+          PyProgress{p.elapsed_s, p.budget_s, p.trials, p.max_trials, p.evaluations, p.front_size, p.hypervolume});
       if (!r.is_none() && !r.cast<bool>()) stopped_ = true;
     } catch (const py::error_already_set&) {
       error_ = std::current_exception();

@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libsqlite3-dev zlib1g-dev pybind11-dev python3-dev python3-optuna python3-numpy
   librsvg2-bin chromium python3-matplotlib
-  clang libclang-rt-14-dev faketime
+  clang libclang-rt-14-dev clang-format faketime
   libopenmpi-dev openmpi-bin
   libmujoco-dev libmujoco-samples libjs-three
 )

@@ -157,3 +157,10 @@ endif()
 # reads or std::hash seeds in the library.
 find_program(RDOPT_PYTHON3 NAMES python3 REQUIRED)
 add_test(NAME House.Rules COMMAND ${RDOPT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/house/house_test.py ${PROJECT_SOURCE_DIR})
+# The format: every C++ source as clang-format writes it (.clang-format).
+find_program(RDOPT_CLANG_FORMAT clang-format)
+if(RDOPT_CLANG_FORMAT)
+  add_test(NAME House.Format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house/format_check.sh ${PROJECT_SOURCE_DIR})
+else()
+  message(STATUS "clang-format not found (scripts/bootstrap.sh installs it): no House.Format test")
+endif()

@@ -3,9 +3,9 @@
 // and the report's own app.js and app.css. Each ends with a NUL.
 #include "cli/report/assets.hpp"
 
-#define RDOPT_INCBIN(symbol, file)                                                   \
-  asm(".section .rodata\n.global " #symbol "\n.type " #symbol ", @object\n" #symbol \
-      ":\n.incbin \"" file "\"\n.byte 0\n.previous\n");                              \
+#define RDOPT_INCBIN(symbol, file)                                                                       \
+  asm(".section .rodata\n.global " #symbol "\n.type " #symbol ", @object\n" #symbol ":\n.incbin \"" file \
+      "\"\n.byte 0\n.previous\n");                                                                       \
   extern "C" const char symbol[];
 
 RDOPT_INCBIN(rdopt_asset_three_js, RDOPT_THREE_JS)

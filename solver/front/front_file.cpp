@@ -86,7 +86,10 @@ std::string to_json(const RunResult& run, TargetsFile* targets) {
   // The designs are written one at a time into the header's text (the text
   // json::dump(1) gives the whole): a DOM of a large front's every joint value
   // took several times the memory of its text.
-  const std::string placeholder = "\x01" "designs" "\x01";
+  const std::string placeholder =
+      "\x01"
+      "designs"
+      "\x01";
   j["designs"] = placeholder;
   const std::string head = j.dump(1);
   std::string designs = run.designs.empty() ? "[]" : "[\n";
@@ -174,7 +177,8 @@ TargetValues read_target_values(const json& f, const TargetsReader& read_targets
   if (!f.contains("fnv1a") || f["fnv1a"] != model::Fnv1a::to_hex(model::fnv1a(out.bytes))) {
     bad("targets_file", "its content is not the one the front names (its hash differs)");
   }
-  if (!f.contains("target_count") || !f["target_count"].is_number_unsigned()) bad("targets_file", "expected target_count");
+  if (!f.contains("target_count") || !f["target_count"].is_number_unsigned())
+    bad("targets_file", "expected target_count");
   out.target_count = f["target_count"].get<std::size_t>();
   return out;
 }
@@ -182,8 +186,10 @@ TargetValues read_target_values(const json& f, const TargetsReader& read_targets
 // One design's targets from the values, from its "targets_at": [error, q...] per target.
 std::vector<TargetResult> targets_of(const TargetValues& v, const json& at, int joints, const std::string& where) {
   if (!at.is_number_unsigned()) bad(where + ".targets_at", "expected an index");
-  const std::size_t first = at.get<std::size_t>(), width = 1 + static_cast<std::size_t>(joints), size = v.bytes.size() / 8;
-  if (first > size || v.target_count * width > size - first) bad(where + ".targets_at", "past the end of the targets file");
+  const std::size_t first = at.get<std::size_t>(), width = 1 + static_cast<std::size_t>(joints),
+                    size = v.bytes.size() / 8;
+  if (first > size || v.target_count * width > size - first)
+    bad(where + ".targets_at", "past the end of the targets file");
   std::vector<TargetResult> out;
   for (std::size_t t = 0; t < v.target_count; ++t) {
     TargetResult tr;  // its position and angle errors are not stored: NaN until recomputed by FK
@@ -213,8 +219,10 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
     return v.get<std::string>();
   };
   r.problem = str("problem");
-  if (j.contains("problem_file") && j["problem_file"].is_string()) r.problem_file = j["problem_file"].get<std::string>();
-  if (j.contains("problem_hash") && j["problem_hash"].is_string()) r.problem_hash = j["problem_hash"].get<std::string>();
+  if (j.contains("problem_file") && j["problem_file"].is_string())
+    r.problem_file = j["problem_file"].get<std::string>();
+  if (j.contains("problem_hash") && j["problem_hash"].is_string())
+    r.problem_hash = j["problem_hash"].get<std::string>();
   r.method = str("method");
   if (j.contains("made_by") && j["made_by"].is_string()) r.made_by = j["made_by"].get<std::string>();
   if (j.contains("seed") && j["seed"].is_number_unsigned()) r.seed = j["seed"].get<std::uint64_t>();
@@ -259,7 +267,8 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
       tr.error = number(field(targets[t], "error", tw), tw + ".error");
       // Optional (eval --json writes them, a hand-made file may not): NaN until recomputed by FK.
       tr.position_error = tr.angle_error = std::numeric_limits<double>::quiet_NaN();
-      if (targets[t].contains("position_error")) tr.position_error = number(targets[t]["position_error"], tw + ".position_error");
+      if (targets[t].contains("position_error"))
+        tr.position_error = number(targets[t]["position_error"], tw + ".position_error");
       if (targets[t].contains("angle_error")) tr.angle_error = number(targets[t]["angle_error"], tw + ".angle_error");
       d.targets.push_back(std::move(tr));
     }

@@ -25,9 +25,8 @@ std::vector<std::size_t> representatives(const RunResult& run) {
   }
   std::vector<std::size_t> out;
   for (const auto& [family, i] : best) out.push_back(i);
-  std::sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
-    return run.designs[a].e_design > run.designs[b].e_design;
-  });
+  std::sort(out.begin(), out.end(),
+            [&](std::size_t a, std::size_t b) { return run.designs[a].e_design > run.designs[b].e_design; });
   return out;
 }
 

@@ -20,9 +20,8 @@ std::string num(double x) {
 
 // Checks each target's joint values (count, limits) and recomputes its error
 // by FK; returns the sum of errors, or nothing when a target's q is unusable.
-std::optional<double> verify_targets(const model::Chain& chain, const DesignResult& d,
-                                     const problems::Problem& problem, double tolerance, const std::string& where,
-                                     VerifyReport& rep) {
+std::optional<double> verify_targets(const model::Chain& chain, const DesignResult& d, const problems::Problem& problem,
+                                     double tolerance, const std::string& where, VerifyReport& rep) {
   auto fail = [&](const std::string& s) { rep.problems.push_back(s); };
   model::KinematicsData kd(chain);
   double e_task = 0;
@@ -32,15 +31,15 @@ std::optional<double> verify_targets(const model::Chain& chain, const DesignResu
     const std::string tw = where + " target " + std::to_string(t + 1);
     if (q.size() != chain.num_joints()) {
       fail(tw + ": " + std::to_string(q.size()) + " joint values, the design has " +
-          std::to_string(chain.num_joints()) + " joints");
+           std::to_string(chain.num_joints()) + " joints");
       usable = false;
       continue;
     }
     if (!chain.within_limits(q, tolerance)) {
       for (int j = 0; j < q.size(); ++j) {
         if (!(q[j] >= chain.q_lower()[j] - tolerance && q[j] <= chain.q_upper()[j] + tolerance)) {
-          fail(tw + ": q[" + std::to_string(j) + "] = " + num(q[j]) + " is outside [" +
-              num(chain.q_lower()[j]) + ", " + num(chain.q_upper()[j]) + "]");
+          fail(tw + ": q[" + std::to_string(j) + "] = " + num(q[j]) + " is outside [" + num(chain.q_lower()[j]) + ", " +
+               num(chain.q_upper()[j]) + "]");
         }
       }
     }
@@ -65,8 +64,8 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
   auto fail = [&](const std::string& s) { rep.problems.push_back(s); };
   if (run.reference_point != problem.reference_point) {
     fail("reference_point (" + num(run.reference_point[0]) + ", " + num(run.reference_point[1]) +
-         ") differs from the problem's (" + num(problem.reference_point[0]) + ", " +
-         num(problem.reference_point[1]) + ")");
+         ") differs from the problem's (" + num(problem.reference_point[0]) + ", " + num(problem.reference_point[1]) +
+         ")");
   }
   std::vector<Point2> front;
   std::map<std::pair<std::string, std::vector<double>>, std::size_t> first_of;  // a design listed twice

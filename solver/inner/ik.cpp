@@ -15,8 +15,7 @@ namespace rdopt::solver {
 using model::KinematicsData;
 
 struct IkSolverWorkspace {
-  explicit IkSolverWorkspace(const model::Chain& chain)
-      : kd(chain), trial(chain), n(chain.num_joints()) {
+  explicit IkSolverWorkspace(const model::Chain& chain) : kd(chain), trial(chain), n(chain.num_joints()) {
     q.resize(n);
     q_trial.resize(n);
     g.resize(n);
@@ -44,7 +43,8 @@ void IkOptions::validate() const {
   if (!(tolerance > 0)) throw std::invalid_argument("IkOptions: tolerance must be > 0");
   if (max_iterations < 1) throw std::invalid_argument("IkOptions: max_iterations must be at least 1");
   if (max_starts < 1) throw std::invalid_argument("IkOptions: max_starts must be at least 1");
-  if (time_budget && time_budget->count() < 0) throw std::invalid_argument("IkOptions: time_budget must not be negative");
+  if (time_budget && time_budget->count() < 0)
+    throw std::invalid_argument("IkOptions: time_budget must not be negative");
 }
 
 IkSolver::IkSolver(const model::Chain& chain, IkOptions options)
@@ -57,13 +57,11 @@ IkSolver::~IkSolver() = default;
 
 IkLocalResult IkSolver::solve_local(const model::Target& X_WT, const Eigen::VectorXd& q0) {
   if (q0.size() != chain_.num_joints()) {
-    throw std::invalid_argument("solve_local: q0 has " + std::to_string(q0.size()) +
-                                " entries, the chain has " + std::to_string(chain_.num_joints()) +
-                                " joints");
+    throw std::invalid_argument("solve_local: q0 has " + std::to_string(q0.size()) + " entries, the chain has " +
+                                std::to_string(chain_.num_joints()) + " joints");
   }
   if (options_.backend == IkBackend::kCeres) {
-    return ceres_->solver.solve(X_WT, chain_.clamp(q0), options_.tolerance,
-                                options_.max_iterations);
+    return ceres_->solver.solve(X_WT, chain_.clamp(q0), options_.tolerance, options_.max_iterations);
   }
   return solve_local_lm(X_WT, q0);
 }
@@ -93,7 +91,8 @@ enum class StepOutcome { kAccepted, kStalled, kGaveUp };
 // The free variables at the current iterate (those not on a bound with the
 // descent direction -g pointing outward) into w.free_index; returns their
 // number and the largest |g| among them.
-static std::pair<int, double> free_variables(IkSolverWorkspace& w, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+static std::pair<int, double> free_variables(IkSolverWorkspace& w, const Eigen::VectorXd& lo,
+                                             const Eigen::VectorXd& hi) {
   int nf = 0;
   double gmax = 0;
   for (int j = 0; j < w.n; ++j) {
@@ -201,8 +200,7 @@ IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::V
   return result;
 }
 
-IkResult IkSolver::solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds,
-                              std::uint64_t stream) {
+IkResult IkSolver::solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds, std::uint64_t stream) {
   const auto start_time = Clock::now();
   const int n = chain_.num_joints();
   IkResult best;
@@ -274,20 +272,18 @@ TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets
   return out;
 }
 
-TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets,
-                        const IkOptions& options, std::optional<Clock::time_point> deadline) {
+TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target> targets, const IkOptions& options,
+                        std::optional<Clock::time_point> deadline) {
   IkSolver solver(chain, options);
   return solve_task(solver, targets, deadline);
 }
 
-DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design,
-                             const IkOptions& options) {
+DesignResult evaluate_design(const problems::Problem& problem, const model::Design& design, const IkOptions& options) {
   return *evaluate_design_until(problem, design, options, std::nullopt);
 }
 
 std::optional<DesignResult> evaluate_design_until(const problems::Problem& problem, const model::Design& design,
-                                                  const IkOptions& options,
-                                                  std::optional<Clock::time_point> deadline) {
+                                                  const IkOptions& options, std::optional<Clock::time_point> deadline) {
   const model::Chain chain = problem.make_chain(design);
   const TaskSolution s = solve_task(chain, problem.target_poses(), options, deadline);
   if (!s.complete) return std::nullopt;

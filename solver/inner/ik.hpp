@@ -62,14 +62,14 @@ struct IkOptions {
   void validate() const;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, IkOptions>
+requires std::same_as<std::remove_const_t<T>, IkOptions>
 void fields(V& v, T& o) {
   v(o.backend, o.tolerance, o.max_iterations, o.max_starts, o.time_budget, o.seed, o.start_from_zero);
 }
 
 enum class IkStatus {
-  kConverged,   ///< ||e|| < tolerance
-  kLocalMinimum,///< stopped without reaching the tolerance (no further decrease)
+  kConverged,     ///< ||e|| < tolerance
+  kLocalMinimum,  ///< stopped without reaching the tolerance (no further decrease)
   kMaxIterations,
 };
 
@@ -81,8 +81,8 @@ struct IkLocalResult {
 };
 
 struct IkResult {
-  Eigen::VectorXd q;   ///< best joint vector found (within the limits)
-  double error = 0;    ///< ||e(q)||
+  Eigen::VectorXd q;  ///< best joint vector found (within the limits)
+  double error = 0;   ///< ||e(q)||
   bool converged = false;
   int starts = 0;      ///< local solves run
   int iterations = 0;  ///< over all local solves
@@ -110,8 +110,7 @@ class IkSolver {
 
   /// The multi-start policy. `stream` selects the random stream (use the
   /// target's index) so results do not depend on the order poses are solved in.
-  IkResult solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds = {},
-                      std::uint64_t stream = 0);
+  IkResult solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds = {}, std::uint64_t stream = 0);
 
  private:
   IkLocalResult solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0);
@@ -152,7 +151,6 @@ DesignResult evaluate_design(const problems::Problem& problem, const model::Desi
                              const IkOptions& options = {});
 /// The same, or nullopt if `deadline` passed before every target was solved.
 std::optional<DesignResult> evaluate_design_until(const problems::Problem& problem, const model::Design& design,
-                                                  const IkOptions& options,
-                                                  std::optional<Clock::time_point> deadline);
+                                                  const IkOptions& options, std::optional<Clock::time_point> deadline);
 
 }  // namespace rdopt::solver

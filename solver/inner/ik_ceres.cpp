@@ -12,19 +12,16 @@ namespace {
 
 class PoseErrorCost final : public ceres::CostFunction {
  public:
-  PoseErrorCost(const model::Chain& chain, const model::Target* X_WT)
-      : chain_(chain), X_WT_(X_WT), kd_(chain) {
+  PoseErrorCost(const model::Chain& chain, const model::Target* X_WT) : chain_(chain), X_WT_(X_WT), kd_(chain) {
     set_num_residuals(6);
     mutable_parameter_block_sizes()->push_back(chain.num_joints());
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const Eigen::Map<const Eigen::VectorXd> q(parameters[0], chain_.num_joints());
     if (jacobians != nullptr && jacobians[0] != nullptr) {
       model::compute_pose_error_derivatives(chain_, q, *X_WT_, kd_);
-      Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> J(
-          jacobians[0], 6, chain_.num_joints());
+      Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> J(jacobians[0], 6, chain_.num_joints());
       J = kd_.de_dq;
     } else {
       model::compute_pose_error(chain_, q, *X_WT_, kd_);
@@ -52,8 +49,7 @@ class StopAtTolerance final : public ceres::IterationCallback {
 }  // namespace
 
 struct CeresLocalIk::Impl {
-  explicit Impl(const model::Chain& chain)
-      : chain(chain), q(chain.num_joints()), cost(chain, &X_WT), stop(0.0) {
+  explicit Impl(const model::Chain& chain) : chain(chain), q(chain.num_joints()), cost(chain, &X_WT), stop(0.0) {
     ceres::Problem::Options po;
     po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     problem = std::make_unique<ceres::Problem>(po);
@@ -85,8 +81,8 @@ struct CeresLocalIk::Impl {
 CeresLocalIk::CeresLocalIk(const model::Chain& chain) : impl_(std::make_unique<Impl>(chain)) {}
 CeresLocalIk::~CeresLocalIk() = default;
 
-IkLocalResult CeresLocalIk::solve(const model::Target& X_WT, const Eigen::VectorXd& q0,
-                                  double tolerance, int max_iterations) {
+IkLocalResult CeresLocalIk::solve(const model::Target& X_WT, const Eigen::VectorXd& q0, double tolerance,
+                                  int max_iterations) {
   Impl& im = *impl_;
   im.X_WT = X_WT;
   im.q = q0;
@@ -100,9 +96,9 @@ IkLocalResult CeresLocalIk::solve(const model::Target& X_WT, const Eigen::Vector
   model::compute_pose_error(im.chain, r.q, X_WT, kd);
   r.error = kd.e.norm();
   r.iterations = static_cast<int>(summary.iterations.size());
-  r.status = r.error < tolerance                                  ? IkStatus::kConverged
+  r.status = r.error < tolerance                                 ? IkStatus::kConverged
              : summary.termination_type == ceres::NO_CONVERGENCE ? IkStatus::kMaxIterations
-                                                                  : IkStatus::kLocalMinimum;
+                                                                 : IkStatus::kLocalMinimum;
   return r;
 }
 

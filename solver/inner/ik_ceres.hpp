@@ -21,8 +21,7 @@ class CeresLocalIk {
   CeresLocalIk& operator=(const CeresLocalIk&) = delete;
 
   /// Minimises from q0 (inside the limits) until ||e|| < tolerance.
-  IkLocalResult solve(const model::Target& X_WT, const Eigen::VectorXd& q0, double tolerance,
-                      int max_iterations);
+  IkLocalResult solve(const model::Target& X_WT, const Eigen::VectorXd& q0, double tolerance, int max_iterations);
 
  private:
   struct Impl;

@@ -17,13 +17,20 @@ namespace rdopt::solver {
 
 const char* to_string(JointStatus s) {
   switch (s) {
-    case JointStatus::kSolved: return "solved";
-    case JointStatus::kAcceptable: return "acceptable";
-    case JointStatus::kReachedTarget: return "objective target reached";
-    case JointStatus::kIterationLimit: return "iteration limit";
-    case JointStatus::kTimeLimit: return "time limit";
-    case JointStatus::kInfeasible: return "infeasible";
-    case JointStatus::kFailed: return "failed";
+    case JointStatus::kSolved:
+      return "solved";
+    case JointStatus::kAcceptable:
+      return "acceptable";
+    case JointStatus::kReachedTarget:
+      return "objective target reached";
+    case JointStatus::kIterationLimit:
+      return "iteration limit";
+    case JointStatus::kTimeLimit:
+      return "time limit";
+    case JointStatus::kInfeasible:
+      return "infeasible";
+    case JointStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -61,7 +68,8 @@ void set_ipopt_option(Ipopt::IpoptApplication& app, const std::string& item) {
     }
     case Ipopt::OT_Integer: {
       const long v = std::strtol(value.c_str(), &end, 10);
-      ok = !value.empty() && *end == '\0' && v >= INT_MIN && v <= INT_MAX && opt.SetIntegerValue(name, static_cast<int>(v));
+      ok = !value.empty() && *end == '\0' && v >= INT_MIN && v <= INT_MAX &&
+           opt.SetIntegerValue(name, static_cast<int>(v));
       break;
     }
     default:

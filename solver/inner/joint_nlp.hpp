@@ -45,9 +45,9 @@ enum class JointObjective { kLeastSquares, kExactReach };
 struct JointNlpOptions {
   JointObjective objective = JointObjective::kLeastSquares;
   double length_budget = std::numeric_limits<double>::infinity();  ///< epsilon of the sweep
-  std::vector<double> weights = {};  ///< w_t (least squares); empty: all 1
+  std::vector<double> weights = {};                                ///< w_t (least squares); empty: all 1
   int max_iterations = 100;
-  double tolerance = 1e-9;      ///< Ipopt's tol
+  double tolerance = 1e-9;  ///< Ipopt's tol
   /// Wall-clock deadline, enforced in Ipopt's intermediate callback.
   std::optional<Clock::time_point> deadline = std::nullopt;
   /// A warm start: a small initial barrier parameter keeps Ipopt near x0.
@@ -82,8 +82,8 @@ enum class JointStatus { kSolved, kAcceptable, kReachedTarget, kIterationLimit, 
 const char* to_string(JointStatus s);
 
 struct JointSolution {
-  std::vector<double> lengths;       ///< within bounds and the budget (clamped)
-  std::vector<Eigen::VectorXd> q;    ///< within the limits (clamped)
+  std::vector<double> lengths;     ///< within bounds and the budget (clamped)
+  std::vector<Eigen::VectorXd> q;  ///< within the limits (clamped)
   double objective = 0;
   int iterations = 0;
   JointStatus status = JointStatus::kFailed;
@@ -112,8 +112,7 @@ struct JointStart {
 /// fixed cost per call, which dominates at this size, is paid once per
 /// iteration for all of them. options.length_budget and options.weights are
 /// ignored (each start carries its own).
-std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem,
-                                                 const std::vector<JointStart>& starts,
+std::vector<JointSolution> solve_joint_nlp_batch(const JointProblem& problem, const std::vector<JointStart>& starts,
                                                  const JointNlpOptions& options);
 
 }  // namespace rdopt::solver

@@ -35,8 +35,14 @@ constexpr double kInf = 2e19;  // Ipopt's infinity is >= 1e19
 class JointTnlp final : public Ipopt::TNLP {
  public:
   JointTnlp(const JointProblem& p, const std::vector<JointStart>& starts, const JointNlpOptions& o)
-      : p_(p), o_(o), chain_(*p.chain), M_(chain_.num_modules()), nq_(chain_.num_joints()),
-        T_(static_cast<int>(p.targets.size())), B_(static_cast<int>(starts.size())), starts_(starts),
+      : p_(p),
+        o_(o),
+        chain_(*p.chain),
+        M_(chain_.num_modules()),
+        nq_(chain_.num_joints()),
+        T_(static_cast<int>(p.targets.size())),
+        B_(static_cast<int>(starts.size())),
+        starts_(starts),
         kd_(chain_) {
     // A range proportional to L: q <= b L (and a L <= q unless a = 0), constraints on q and L.
     for (int j = 0; j < nq_; ++j) {
@@ -75,8 +81,7 @@ class JointTnlp final : public Ipopt::TNLP {
   }
   int hess_per_block() const { return M_ * (M_ + 1) / 2 + T_ * (nq_ * M_ + nq_ * (nq_ + 1) / 2); }
 
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
-                    IndexStyleEnum& index_style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = this->n();
     m = B_ * cons_per_block();
     nnz_jac_g = B_ * ((least_squares() ? M_ : 6 * T_ * (M_ + nq_)) + 2 * T_ * n_slides());
@@ -321,8 +326,8 @@ class JointTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     if (least_squares() && mode == Ipopt::RegularMode && obj < o_.objective_target * B_ && inf_pr < 1e-9) {
@@ -401,13 +406,25 @@ std::vector<JointSolution> optimize_joint_tnlp(Ipopt::IpoptApplication& app, con
   const Ipopt::ApplicationReturnStatus r = app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   JointStatus status = JointStatus::kFailed;
   switch (r) {
-    case Ipopt::Solve_Succeeded: status = JointStatus::kSolved; break;
-    case Ipopt::Solved_To_Acceptable_Level: status = JointStatus::kAcceptable; break;
+    case Ipopt::Solve_Succeeded:
+      status = JointStatus::kSolved;
+      break;
+    case Ipopt::Solved_To_Acceptable_Level:
+      status = JointStatus::kAcceptable;
+      break;
     case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded: status = JointStatus::kIterationLimit; break;
-    case Ipopt::User_Requested_Stop: status = JointStatus::kTimeLimit; break;
-    case Ipopt::Infeasible_Problem_Detected: status = JointStatus::kInfeasible; break;
-    default: status = JointStatus::kFailed; break;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      status = JointStatus::kIterationLimit;
+      break;
+    case Ipopt::User_Requested_Stop:
+      status = JointStatus::kTimeLimit;
+      break;
+    case Ipopt::Infeasible_Problem_Detected:
+      status = JointStatus::kInfeasible;
+      break;
+    default:
+      status = JointStatus::kFailed;
+      break;
   }
   return nlp->solutions(status);
 }

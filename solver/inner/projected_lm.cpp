@@ -33,10 +33,27 @@ struct Evaluation {
 class ProjectedLm {
  public:
   ProjectedLm(Variables& v, const SparseJointOptions& o)
-      : v_(v), o_(o), M_(v.M()), n_(v.nq()), Ms_(static_cast<std::size_t>(M_)), ns_(static_cast<std::size_t>(n_)),
-        eps_(v.start.length_budget), gL_(M_), bL_(M_), dL_(M_), diagL_(M_), S_(M_, M_), A_(n_, n_),
-        gx_(ns_ * v.T()), dx_(ns_ * v.T()), Lt_(Ms_), xt_(ns_ * v.T()), fixL_(Ms_), fixX_(ns_ * v.T()),
-        blocks_(v.T()), coupling_(v.T()) {}
+      : v_(v),
+        o_(o),
+        M_(v.M()),
+        n_(v.nq()),
+        Ms_(static_cast<std::size_t>(M_)),
+        ns_(static_cast<std::size_t>(n_)),
+        eps_(v.start.length_budget),
+        gL_(M_),
+        bL_(M_),
+        dL_(M_),
+        diagL_(M_),
+        S_(M_, M_),
+        A_(n_, n_),
+        gx_(ns_ * v.T()),
+        dx_(ns_ * v.T()),
+        Lt_(Ms_),
+        xt_(ns_ * v.T()),
+        fixL_(Ms_),
+        fixX_(ns_ * v.T()),
+        blocks_(v.T()),
+        coupling_(v.T()) {}
 
   void run(JointSolution& out) {
     out.status = JointStatus::kIterationLimit;
@@ -346,6 +363,8 @@ class ProjectedLm {
 
 }  // namespace
 
-void minimize_projected_lm(Variables& v, const SparseJointOptions& o, JointSolution& out) { ProjectedLm(v, o).run(out); }
+void minimize_projected_lm(Variables& v, const SparseJointOptions& o, JointSolution& out) {
+  ProjectedLm(v, o).run(out);
+}
 
 }  // namespace rdopt::solver::sparse

@@ -46,8 +46,8 @@ bool TargetResidual::Evaluate(double const* const* parameters, double* residuals
   return kd_.e.allFinite();
 }
 
-void project_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs,
-                         double budget, const std::vector<char>& held, double* y) {
+void project_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs, double budget,
+                         const std::vector<char>& held, double* y) {
   const int M = static_cast<int>(bounds.size());
   std::vector<int> free;
   for (int m = 0; m < M; ++m) {
@@ -86,7 +86,10 @@ void project_onto_budget(const std::vector<model::Interval>& bounds, const std::
 }
 
 Variables::Variables(const JointProblem& problem, const JointStart& s)
-    : p(problem), start(s), chain(*problem.chain), param{chain},
+    : p(problem),
+      start(s),
+      chain(*problem.chain),
+      param{chain},
       c(problem.length_costs.empty() ? std::vector<double>(chain.num_modules(), 1.0) : problem.length_costs) {
   L.resize(M());
   for (int m = 0; m < M(); ++m) L[m] = std::clamp(start.lengths[m], p.length_bounds[m].lower, p.length_bounds[m].upper);
@@ -102,7 +105,8 @@ Variables::Variables(const JointProblem& problem, const JointStart& s)
       x(t)[j] = std::clamp(v, box[j].lower, box[j].upper);
     }
   }
-  for (std::size_t t = 0; t < T(); ++t) residuals.push_back(std::make_unique<TargetResidual>(chain, p.targets[t], weight(t)));
+  for (std::size_t t = 0; t < T(); ++t)
+    residuals.push_back(std::make_unique<TargetResidual>(chain, p.targets[t], weight(t)));
 }
 
 double Variables::cost(const std::vector<double>& lengths) const {

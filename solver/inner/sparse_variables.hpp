@@ -53,8 +53,8 @@ inline bool on_a_bound(double v, const model::Interval& b) {
 /// onto sum c y = budget within their bounds: the exact root of the
 /// piecewise-linear sum c clamp(y - lambda c) = budget (all at a bound if the
 /// budget lies outside the bounds' range).
-void project_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs,
-                         double budget, const std::vector<char>& held, double* y);
+void project_onto_budget(const std::vector<model::Interval>& bounds, const std::vector<double>& costs, double budget,
+                         const std::vector<char>& held, double* y);
 
 /// The variables of one solve and the problem they belong to.
 struct Variables {

@@ -64,8 +64,8 @@ struct StructureSolveOptions {
   /// worst targets' other IK branches (distinct local optima at the current
   /// lengths) are swapped in one at a time and re-solved in one batch.
   int branch_rounds = 2;
-  int branch_targets = 0;        ///< worst targets tried per round (0: all)
-  int branch_alternatives = 3;   ///< branches tried per target
+  int branch_targets = 0;       ///< worst targets tried per round (0: all)
+  int branch_alternatives = 3;  ///< branches tried per target
   /// Only near misses switch branches: E_task below this times the number of
   /// targets (a structure far from reaching them has no wrong branch to fix).
   double branch_threshold = 0.01;
@@ -110,7 +110,7 @@ struct StructureSolveOptions {
   void validate() const;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, StructureSolveOptions>
+requires std::same_as<std::remove_const_t<T>, StructureSolveOptions>
 void fields(V& v, T& o) {
   v(o.sweep_points, o.adaptive_points, o.reweight_rounds, o.top_reweight_rounds, o.reweight_stop, o.reweight_delta);
   v(o.random_candidates, o.top_starts, o.branch_rounds, o.branch_targets, o.branch_alternatives, o.branch_threshold);
@@ -131,10 +131,8 @@ struct SolveRun {
   void validate() const;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, SolveRun>
-void fields(V& v, T& r) {
-  v(r.seed, r.time_budget);
-}
+requires std::same_as<std::remove_const_t<T>, SolveRun>
+void fields(V& v, T& r) { v(r.seed, r.time_budget); }
 
 /// What a structure solve did.
 struct StructureSolveSummary {
@@ -144,12 +142,12 @@ struct StructureSolveSummary {
   int sparse_solves = 0;  ///< the sparse path's least squares (one per point and round)
   int sparse_iterations = 0;
   double sparse_time_s = 0;
-  double ik_time_s = 0;   ///< in the per-pose refinement
+  double ik_time_s = 0;  ///< in the per-pose refinement
   double wall_time_s = 0;
   bool timed_out = false;  ///< its time budget ended it
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, StructureSolveSummary>
+requires std::same_as<std::remove_const_t<T>, StructureSolveSummary>
 void fields(V& v, T& s) {
   v(s.nlp_solves, s.nlp_iterations, s.nlp_time_s, s.sparse_solves, s.sparse_iterations, s.sparse_time_s);
   v(s.ik_time_s, s.wall_time_s, s.timed_out);

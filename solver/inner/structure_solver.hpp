@@ -34,7 +34,6 @@ class StructureSolver {
   StructureFront run_at(double length_sum, const std::vector<Solution>& warm);
 
  private:
-
   /// A point of the solve: reduced lengths, a joint vector and error per target.
   struct State {
     std::vector<double> L;
@@ -48,20 +47,20 @@ class StructureSolver {
   /// a batch on stream s draws from s * 4096 + k * 16 + r (r = 15: its shrink
   /// to the shortest length).
   enum Stream : std::uint64_t {
-    kTopRounds = 1,         ///< the unconstrained solves
-    kAtLengthRounds = 2,    ///< run_at's solves
-    kSweepRounds = 3,       ///< the first sweep batch
-    kAdaptiveRounds = 5,    ///< the adaptive batch
-    kPointRounds = 9,       ///< run_points' solves
-    kSweepStart = 200,      ///< + k: the shrunk start of sweep point k
-    kAdaptiveStart = 300,   ///< + k: the shrunk start of adaptive point k (from 1)
-    kPointStart = 400,      ///< + k: the shrunk start of run_points' point k
-    kInitial = 1000,        ///< + c: initial candidate c
-    kBranchIk = 5000,       ///< + round: the IK branches of a branch-switching round
-    kBranchRounds = 6000,   ///< + round: that round's solves
-    kExactReach = 7777,     ///< the refinement of the exact-reach solve
-    kReachBisection = 7800, ///< + i: bisection i's shrunk start (its solve: kReachRounds)
-    kReachRounds = 11,      ///< the bisections' solves
+    kTopRounds = 1,          ///< the unconstrained solves
+    kAtLengthRounds = 2,     ///< run_at's solves
+    kSweepRounds = 3,        ///< the first sweep batch
+    kAdaptiveRounds = 5,     ///< the adaptive batch
+    kPointRounds = 9,        ///< run_points' solves
+    kSweepStart = 200,       ///< + k: the shrunk start of sweep point k
+    kAdaptiveStart = 300,    ///< + k: the shrunk start of adaptive point k (from 1)
+    kPointStart = 400,       ///< + k: the shrunk start of run_points' point k
+    kInitial = 1000,         ///< + c: initial candidate c
+    kBranchIk = 5000,        ///< + round: the IK branches of a branch-switching round
+    kBranchRounds = 6000,    ///< + round: that round's solves
+    kExactReach = 7777,      ///< the refinement of the exact-reach solve
+    kReachBisection = 7800,  ///< + i: bisection i's shrunk start (its solve: kReachRounds)
+    kReachRounds = 11,       ///< the bisections' solves
   };
 
   // The sweeps' parts (structure_sweeps.cpp).

@@ -38,9 +38,15 @@ double irls_weight(const problems::Target& target, double e, double delta) {
 
 StructureSolver::StructureSolver(const problems::Problem& problem, const CanonicalStructure& s,
                                  const StructureSolveOptions& o, const SolveRun& run)
-    : problem_(problem), s_(s), o_(o), seed_(run.seed), chain_(reduced_chain(problem, s)),
-      targets_(problem.target_poses()), rng_(mix_seed(run.seed, stable_hash(s.key()))),
-      pool_(std::make_unique<ThreadPool>(o.threads)), start_(Clock::now()) {
+    : problem_(problem),
+      s_(s),
+      o_(o),
+      seed_(run.seed),
+      chain_(reduced_chain(problem, s)),
+      targets_(problem.target_poses()),
+      rng_(mix_seed(run.seed, stable_hash(s.key()))),
+      pool_(std::make_unique<ThreadPool>(o.threads)),
+      start_(Clock::now()) {
   jp_.chain = &chain_;
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
@@ -52,18 +58,19 @@ StructureSolver::StructureSolver(const problems::Problem& problem, const Canonic
 
 std::uint64_t StructureSolver::rng_seed() const { return mix_seed(seed_, stable_hash(s_.key())); }
 
-
 // Per-pose multi-start IK at lengths L, seeded with `seeds` (per target).
-StructureSolver::State StructureSolver::refine(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
-             std::uint64_t stream) {
+StructureSolver::State StructureSolver::refine(const std::vector<double>& L,
+                                               const std::vector<std::vector<Eigen::VectorXd>>& seeds,
+                                               std::uint64_t stream) {
   const auto t0 = Clock::now();
   State st = refine_impl(L, seeds, stream);
   out_.summary.ik_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
   return st;
 }
 
-StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L, const std::vector<std::vector<Eigen::VectorXd>>& seeds,
-                  std::uint64_t stream) {
+StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L,
+                                                    const std::vector<std::vector<Eigen::VectorXd>>& seeds,
+                                                    std::uint64_t stream) {
   const model::Design d{s_.types, expand_lengths(s_, L)};
   const model::Chain chain = problem_.make_chain(d);
   IkOptions ik = o_.ik;
@@ -106,7 +113,7 @@ StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L
 }
 
 std::vector<std::vector<Eigen::VectorXd>> StructureSolver::seeds_of(const std::vector<const State*>& states,
-                                                          std::size_t targets) {
+                                                                    std::size_t targets) {
   std::vector<std::vector<Eigen::VectorXd>> out(targets);
   for (const State* s : states) {
     if (s == nullptr || s->q.size() != targets) continue;
@@ -118,8 +125,8 @@ std::vector<std::vector<Eigen::VectorXd>> StructureSolver::seeds_of(const std::v
 // Least squares at budgets eps[k] from states from[k], all in one batched
 // NLP per round; every round is refined pose by pose, and the reweighted
 // rounds (IRLS) move towards the sum of norms.
-std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State> cur, const std::vector<double>& eps, std::uint64_t stream,
-                            double tolerance, int rounds) {
+std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State> cur, const std::vector<double>& eps,
+                                                              std::uint64_t stream, double tolerance, int rounds) {
   const std::size_t K = cur.size();
   if (rounds < 0) rounds = o_.reweight_rounds;
   std::vector<char> settled(K, 0);
@@ -287,8 +294,7 @@ std::vector<StructureSolver::State> StructureSolver::initial(const std::vector<S
 // improves.
 StructureSolver::State StructureSolver::switch_branches(State cur, double eps) {
   const double threshold = o_.branch_threshold * static_cast<double>(targets_.size());
-  for (int round = 0; round < o_.branch_rounds && cur.e_task >= reach_tol_ && cur.e_task < threshold &&
-                      !out_of_time();
+  for (int round = 0; round < o_.branch_rounds && cur.e_task >= reach_tol_ && cur.e_task < threshold && !out_of_time();
        ++round) {
     const model::Chain chain = problem_.make_chain(model::Design{s_.types, expand_lengths(s_, cur.L)});
     IkOptions ik = o_.ik;
@@ -296,7 +302,8 @@ StructureSolver::State StructureSolver::switch_branches(State cur, double eps) {
     IkSolver solver(chain, ik);
     std::vector<std::size_t> order(targets_.size());
     for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cur.errors[a] > cur.errors[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cur.errors[a] > cur.errors[b]; });
     std::vector<State> starts;
     const std::size_t tried = o_.branch_targets > 0 ? static_cast<std::size_t>(o_.branch_targets) : order.size();
     for (std::size_t i = 0; i < order.size() && i < tried; ++i) {
@@ -316,7 +323,8 @@ StructureSolver::State StructureSolver::switch_branches(State cur, double eps) {
     }
     if (starts.empty()) break;
     const std::vector<double> budgets(starts.size(), eps);
-    std::vector<State> solved = solve_ls(std::move(starts), budgets, kBranchRounds + round, o_.top_tolerance, top_rounds());
+    std::vector<State> solved =
+        solve_ls(std::move(starts), budgets, kBranchRounds + round, o_.top_tolerance, top_rounds());
     const auto best = std::min_element(solved.begin(), solved.end(),
                                        [](const State& a, const State& b) { return a.e_task < b.e_task; });
     for (const State& st : solved) add(st);

@@ -64,8 +64,8 @@ StructureFront StructureSolver::run_points(const std::vector<double>& length_sum
 StructureFront StructureSolver::run_at(double length_sum, const std::vector<Solution>& warm) {
   if (!(length_sum >= lower_cost() - 1e-12)) {  // also NaN
     char what[160];
-    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's least length cost %.4f",
-                  length_sum, lower_cost());
+    std::snprintf(what, sizeof what, "length_sum %.4f is below the structure's least length cost %.4f", length_sum,
+                  lower_cost());
     throw std::invalid_argument(what);
   }
   std::vector<State> init = initial(warm);

@@ -19,10 +19,8 @@ struct Solution {
   std::vector<Eigen::VectorXd> q;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, Solution>
-void fields(V& v, T& s) {
-  v(s.lengths, s.q);
-}
+requires std::same_as<std::remove_const_t<T>, Solution>
+void fields(V& v, T& s) { v(s.lengths, s.q); }
 
 /// Maps a solution of another structure onto `to` (same module count): lengths
 /// per module clamped into the new bounds, joint values carried over where the

@@ -67,8 +67,7 @@ std::string run_trials(const problems::Problem& problem, const TrialsJob& job) {
 
 std::string run_structure(const problems::Problem& problem, StructureJob job) {
   if (job.deadline) {
-    const std::chrono::duration<double> left =
-        std::max(*job.deadline - Clock::now(), Clock::duration::zero());
+    const std::chrono::duration<double> left = std::max(*job.deadline - Clock::now(), Clock::duration::zero());
     job.run.time_budget = std::min(job.run.time_budget.value_or(left), left);
   }
   const CanonicalStructure s = StructureSpace(problem.catalog, problem.types).parse(job.canonical);
@@ -88,11 +87,14 @@ JobKind job_kind(const std::string& bytes) {
   Decoder d(bytes);
   JobKind kind{};
   d(kind);
-  if (kind != JobKind::kStructure && kind != JobKind::kScreen && kind != JobKind::kTrials) throw std::runtime_error("decode: not a job");
+  if (kind != JobKind::kStructure && kind != JobKind::kScreen && kind != JobKind::kTrials)
+    throw std::runtime_error("decode: not a job");
   return kind;
 }
 
-StructureJob decode_structure_job(const std::string& bytes) { return decode_job<StructureJob>(JobKind::kStructure, bytes); }
+StructureJob decode_structure_job(const std::string& bytes) {
+  return decode_job<StructureJob>(JobKind::kStructure, bytes);
+}
 ScreenJob decode_screen_job(const std::string& bytes) { return decode_job<ScreenJob>(JobKind::kScreen, bytes); }
 TrialsJob decode_trials_job(const std::string& bytes) { return decode_job<TrialsJob>(JobKind::kTrials, bytes); }
 
@@ -141,7 +143,8 @@ std::vector<DesignResult> decode_trials(const std::string& bytes, const problems
   const TrialsReply reply = decode_record<TrialsReply>(bytes);
   if (reply.size() > job.types.size()) throw std::runtime_error("decode_trials: more designs than asked");
   std::vector<DesignResult> out;
-  for (std::size_t i = 0; i < reply.size(); ++i) out.push_back(recompute(problem, {job.types[i], job.lengths[i]}, reply[i]));
+  for (std::size_t i = 0; i < reply.size(); ++i)
+    out.push_back(recompute(problem, {job.types[i], job.lengths[i]}, reply[i]));
   return out;
 }
 

@@ -1,7 +1,7 @@
 // The jobs a worker process runs and their replies: a structure solve (its
 // whole front, or points at given total lengths), a screening (designs by
-// per-pose IK only, to rank structures) or a batch of black-box trials. A job's record starts with its kind; every struct here
-// crosses the process boundary as its field list (byte_codec.hpp).
+// per-pose IK only, to rank structures) or a batch of black-box trials. A job's record starts with its kind; every
+// struct here crosses the process boundary as its field list (byte_codec.hpp).
 #pragma once
 
 #include <chrono>
@@ -24,8 +24,8 @@ enum class JobKind : std::uint8_t { kStructure = 1, kScreen = 3, kTrials = 4 };
 
 struct StructureJob {
   std::string canonical;
-  std::vector<Solution> warm;        ///< whole front: warm starts; points: one per length
-  std::vector<double> length_sums;   ///< empty: the whole front; else these points only
+  std::vector<Solution> warm;       ///< whole front: warm starts; points: one per length
+  std::vector<double> length_sums;  ///< empty: the whole front; else these points only
   StructureSolveOptions options;
   /// Its seed (part of the store key) and its own wall-clock limit (not).
   SolveRun run;
@@ -35,10 +35,8 @@ struct StructureJob {
   std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, StructureJob>
-void fields(V& v, T& j) {
-  v(j.canonical, j.warm, j.length_sums, j.options, j.run, j.deadline);
-}
+requires std::same_as<std::remove_const_t<T>, StructureJob>
+void fields(V& v, T& j) { v(j.canonical, j.warm, j.length_sums, j.options, j.run, j.deadline); }
 
 /// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank
 /// candidate structures before spending structure solves on them.
@@ -52,15 +50,13 @@ struct ScreenJob {
   std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, ScreenJob>
-void fields(V& v, T& j) {
-  v(j.canonical, j.lengths, j.ik, j.deadline);
-}
+requires std::same_as<std::remove_const_t<T>, ScreenJob>
+void fields(V& v, T& j) { v(j.canonical, j.lengths, j.ik, j.deadline); }
 
 /// Black-box trials (on an MPI pool; locally they run on threads): designs
 /// evaluated by per-pose IK, each as evaluate_design does.
 struct TrialsJob {
-  std::vector<model::Structure> types;        ///< per design
+  std::vector<model::Structure> types;       ///< per design
   std::vector<std::vector<double>> lengths;  ///< per design
   IkOptions ik;
   /// The worker starts no design after this instant; the ones left are not
@@ -68,10 +64,8 @@ struct TrialsJob {
   std::optional<Clock::time_point> deadline = std::nullopt;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, TrialsJob>
-void fields(V& v, T& j) {
-  v(j.types, j.lengths, j.ik, j.deadline);
-}
+requires std::same_as<std::remove_const_t<T>, TrialsJob>
+void fields(V& v, T& j) { v(j.types, j.lengths, j.ik, j.deadline); }
 
 /// The reply of a structure job: the points as the worker found them (the
 /// parent recomputes every error by FK), and what the solve did.
@@ -81,10 +75,8 @@ struct FrontReply {
   StructureSolveSummary summary;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, FrontReply>
-void fields(V& v, T& r) {
-  v(r.points, r.reaches_all, r.summary);
-}
+requires std::same_as<std::remove_const_t<T>, FrontReply>
+void fields(V& v, T& r) { v(r.points, r.reaches_all, r.summary); }
 
 /// The reply of a screen job: per structure screened (the job's first ones,
 /// all unless its deadline passed), per length vector, E_task - recomputed

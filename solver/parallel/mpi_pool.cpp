@@ -87,7 +87,8 @@ MpiPool::MpiPool(Session& session, double silence_limit_s)
 }
 
 MpiPool::~MpiPool() {
-  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
+  const auto until =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
   for (std::size_t w = 0; w < busy_.size(); ++w) {
     if (!busy_[w]) continue;
     const auto status = wait_for(static_cast<int>(w) + 1, kReply, until, nullptr);
@@ -122,7 +123,8 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
   const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
   std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size() || (next >= required && required_done == required)) return;  // spares only beside a required job
+    if (next >= jobs.size() || (next >= required && required_done == required))
+      return;  // spares only beside a required job
     send(jobs[next], static_cast<int>(w) + 1, kJob);
     ++stats_.messages;
     stats_.bytes += static_cast<long long>(jobs[next].size());

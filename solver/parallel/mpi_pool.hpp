@@ -79,8 +79,8 @@ class MpiPool final : public WorkerPool {
  private:
   Session& session_;
   double silence_limit_s_;
-  bool closed_ = false;                  // stopped or hung: takes no more jobs
-  std::vector<bool> busy_;               // per worker (rank - 1): a job is out
+  bool closed_ = false;     // stopped or hung: takes no more jobs
+  std::vector<bool> busy_;  // per worker (rank - 1): a job is out
   Stats stats_;
   std::FILE* trace_ = nullptr;
   long long batches_ = 0;

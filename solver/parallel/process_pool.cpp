@@ -184,7 +184,8 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   };
   std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size() || (next >= required && required_done == required)) return;  // spares only beside a required job
+    if (next >= jobs.size() || (next >= required && required_done == required))
+      return;  // spares only beside a required job
     since[w] = Clock::now();
     const Io sent = send(children_[w].to_child, jobs[next], until(since[w] + silence));
     if (sent == Io::kTimedOut) timed_out(w);

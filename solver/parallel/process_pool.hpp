@@ -52,9 +52,9 @@ class ProcessPool final : public WorkerPool {
   };
   std::vector<std::string> run_here(const std::vector<std::string>& jobs, const OnReply& on_reply,
                                     std::size_t required);  // one worker
-  void release();  // EOF to every worker, then reap them
-  void kill_all();  // SIGKILL to every worker, then reap them
-  WorkerHung hung_worker(std::size_t w);  // kills every worker: worker w was silent too long
+  void release();                                           // EOF to every worker, then reap them
+  void kill_all();                                          // SIGKILL to every worker, then reap them
+  WorkerHung hung_worker(std::size_t w);                    // kills every worker: worker w was silent too long
   int workers_;
   double silence_limit_s_;
   Work work_;

@@ -67,15 +67,14 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point
 
 double additive_epsilon(const Point2& p, const std::vector<Point2>& front) {
   double eps = -std::numeric_limits<double>::infinity();
-  const auto it = std::partition_point(front.begin(), front.end(),
-                                       [&](const Point2& f) { return p[0] - f[0] < p[1] - f[1]; });
+  const auto it =
+      std::partition_point(front.begin(), front.end(), [&](const Point2& f) { return p[0] - f[0] < p[1] - f[1]; });
   if (it != front.end()) eps = std::max(eps, std::min(p[0] - (*it)[0], p[1] - (*it)[1]));
   if (it != front.begin()) eps = std::max(eps, std::min(p[0] - (*(it - 1))[0], p[1] - (*(it - 1))[1]));
   return eps;
 }
 
-std::vector<double> crowding_distance(const std::vector<Point2>& points,
-                                      const std::vector<std::size_t>& front) {
+std::vector<double> crowding_distance(const std::vector<Point2>& points, const std::vector<std::size_t>& front) {
   const std::size_t n = front.size();
   std::vector<double> distance(n, 0.0);
   if (n == 0) return distance;
@@ -83,9 +82,8 @@ std::vector<double> crowding_distance(const std::vector<Point2>& points,
   std::vector<std::size_t> order(n);
   for (int k = 0; k < 2; ++k) {
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return points[front[a]][k] < points[front[b]][k];
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return points[front[a]][k] < points[front[b]][k]; });
     const double lo = points[front[order.front()]][k];
     const double hi = points[front[order.back()]][k];
     if (lo == hi) continue;

@@ -43,8 +43,7 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point
 /// neighbours in sorted order divided by the objective's range; the extremes
 /// get infinity; an objective with zero range adds nothing. Returned in the
 /// order of `front`.
-std::vector<double> crowding_distance(const std::vector<Point2>& points,
-                                      const std::vector<std::size_t>& front);
+std::vector<double> crowding_distance(const std::vector<Point2>& points, const std::vector<std::size_t>& front);
 
 /// The additive epsilon of p to a non-dominated front: the least e such that
 /// some front point f has f <= p - e in both objectives (<= 0: p is not
@@ -58,8 +57,7 @@ double additive_epsilon(const Point2& p, const std::vector<Point2>& sorted_front
 /// ties. a dominates b if it is no worse than b + tol in both objectives and
 /// better than b - tol in one. With tol = {0, 0} this is dominates().
 inline bool dominates(const Point2& a, const Point2& b, const Point2& tol) {
-  return a[0] <= b[0] + tol[0] && a[1] <= b[1] + tol[1] &&
-         (a[0] < b[0] - tol[0] || a[1] < b[1] - tol[1]);
+  return a[0] <= b[0] + tol[0] && a[1] <= b[1] + tol[1] && (a[0] < b[0] - tol[0] || a[1] < b[1] - tol[1]);
 }
 /// Equal up to the tolerance.
 inline bool ties(const Point2& a, const Point2& b, const Point2& tol) {
@@ -104,9 +102,7 @@ class ParetoArchive {
     for (const Entry& e : entries_) out.push_back(e.point);
     return out;
   }
-  double hypervolume(const Point2& reference) const {
-    return solver::hypervolume(points(), reference);
-  }
+  double hypervolume(const Point2& reference) const { return solver::hypervolume(points(), reference); }
 
  private:
   Point2 tolerance_;

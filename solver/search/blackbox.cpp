@@ -14,7 +14,6 @@
 
 namespace rdopt::solver {
 
-
 model::Design decode_genome(const problems::Problem& problem, const Genome& genome) {
   model::Design d;
   for (std::size_t i = 0; i < genome.categorical.size(); ++i) {
@@ -50,10 +49,8 @@ struct StoredEvaluation {
   double e_design = 0;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, StoredEvaluation>
-void fields(V& v, T& e) {
-  v(e.q, e.e_task, e.e_design);
-}
+requires std::same_as<std::remove_const_t<T>, StoredEvaluation>
+void fields(V& v, T& e) { v(e.q, e.e_task, e.e_design); }
 
 std::string encode_design_result(const DesignResult& r, bool with_joints) {
   StoredEvaluation e{{}, r.e_task, r.e_design};
@@ -87,19 +84,21 @@ std::string genome_key(const Genome& g) {
 struct Generation {
   std::vector<Genome> genomes;
   std::vector<std::string> keys;
-  std::vector<std::size_t> fresh;       ///< indices into genomes
-  std::vector<DesignResult> results;    ///< per fresh genome
-  std::vector<double> done_at;          ///< per fresh genome: when its result was known
-  std::vector<std::size_t> computed;    ///< indices into fresh: evaluated now (not from the store)
-  std::vector<Point2> objectives;       ///< per genome
+  std::vector<std::size_t> fresh;     ///< indices into genomes
+  std::vector<DesignResult> results;  ///< per fresh genome
+  std::vector<double> done_at;        ///< per fresh genome: when its result was known
+  std::vector<std::size_t> computed;  ///< indices into fresh: evaluated now (not from the store)
+  std::vector<Point2> objectives;     ///< per genome
 };
 
 class BlackBoxSearch {
  public:
   BlackBoxSearch(const problems::Problem& problem, const BlackBoxOptions& o)
-      : problem_(problem), o_(with_normalized_budget(o)), ik_(seeded(o.ik, mix_seed(o.run.seed, streams::kBlackBoxIk))),
-        sampler_(std::vector<int>(problem.num_modules, static_cast<int>(problem.types.size())),
-                 problem.num_modules, seeded(o.nsga2, mix_seed(o.run.seed, streams::kBlackBoxSampler))),
+      : problem_(problem),
+        o_(with_normalized_budget(o)),
+        ik_(seeded(o.ik, mix_seed(o.run.seed, streams::kBlackBoxIk))),
+        sampler_(std::vector<int>(problem.num_modules, static_cast<int>(problem.types.size())), problem.num_modules,
+                 seeded(o.nsga2, mix_seed(o.run.seed, streams::kBlackBoxSampler))),
         pool_(o.run.pool ? 1 : o.run.workers) {
     out_.archive = ParetoArchive<DesignResult>(task_tolerance(problem, ik_.tolerance));
   }
@@ -117,7 +116,8 @@ class BlackBoxSearch {
       sampler_.tell(g.objectives);
       trials_ += static_cast<long long>(g.genomes.size());
       out_.evaluations += static_cast<long long>(g.fresh.size());
-      out_.history.push_back({elapsed(), trials_, out_.evaluations, out_.archive.hypervolume(problem_.reference_point)});
+      out_.history.push_back(
+          {elapsed(), trials_, out_.evaluations, out_.archive.hypervolume(problem_.reference_point)});
       out_.sampling_time_s += seconds_since(t_book);
       if (!report_progress()) {
         out_.stopped_early = true;
@@ -144,8 +144,8 @@ class BlackBoxSearch {
   // When the time budget ends, by the steady clock (none without one).
   std::optional<Clock::time_point> budget_end() const {
     if (!o_.budget.seconds) return std::nullopt;
-    return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(*o_.budget.seconds - elapsed()));
+    return Clock::now() +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*o_.budget.seconds - elapsed()));
   }
 
   bool out_of_budget() const {
@@ -314,8 +314,9 @@ class BlackBoxSearch {
   bool report_progress() {
     if (!o_.run.on_progress) return true;
     out_.wall_time_s = elapsed();
-    const SearchProgress p{out_.wall_time_s, o_.budget.seconds.value_or(0.0), trials_, o_.budget.count,
-                           out_.evaluations, out_.archive.size(), out_.history.back().hypervolume, &out_};
+    const SearchProgress p{
+        out_.wall_time_s,    o_.budget.seconds.value_or(0.0), trials_, o_.budget.count, out_.evaluations,
+        out_.archive.size(), out_.history.back().hypervolume, &out_};
     return o_.run.on_progress(p);
   }
 

@@ -39,15 +39,20 @@ Ranking rank(const KnownStructures& known, const Point2& reference, std::size_t 
   }
   std::vector<std::size_t> order(known.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return better(r.fitness[a], r.fitness[b]); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return better(r.fitness[a], r.fitness[b]); });
   order.resize(std::min(order.size(), population));
   r.parents = std::move(order);
   return r;
 }
 
 Breeder::Breeder(const StructureSpace& space, int modules, double crossover_prob, std::uint64_t seed)
-    : types_(space.types()), jointed_(space.jointed_types().empty() ? space.types() : space.jointed_types()),
-      filler_(space.filler()), modules_(modules), crossover_prob_(crossover_prob), rng_(seed) {}
+    : types_(space.types()),
+      jointed_(space.jointed_types().empty() ? space.types() : space.jointed_types()),
+      filler_(space.filler()),
+      modules_(modules),
+      crossover_prob_(crossover_prob),
+      rng_(seed) {}
 
 model::Structure Breeder::random_genome() {
   const int n = modules_;

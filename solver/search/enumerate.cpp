@@ -46,12 +46,14 @@ void EnumerateOptions::validate() const {
 
 namespace {
 
-
 class Enumeration {
  public:
   Enumeration(const problems::Problem& problem, const EnumerateOptions& o)
-      : problem_(problem), o_(o), all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
-        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
+      : problem_(problem),
+        o_(o),
+        all_(StructureSpace(problem.catalog, problem.types).all_canonical_structures(problem.num_modules)),
+        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool),
+        known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
     out_.total = all_.size();
     keep_part(all_, o);
     out_.in_part = all_.size();
@@ -99,8 +101,8 @@ class Enumeration {
   }
 
   std::string structure_job(const CanonicalStructure& s) const {
-    StructureJob job{s.key(), known_.warm_starts(s, false), {}, o_.solve,
-                     {.seed = mix_seed(o_.run.seed, stable_hash(s.key()))}};
+    StructureJob job{
+        s.key(), known_.warm_starts(s, false), {}, o_.solve, {.seed = mix_seed(o_.run.seed, stable_hash(s.key()))}};
     return encode(job);
   }
 
@@ -119,7 +121,8 @@ class Enumeration {
   // structure's unconstrained end not polished yet.
   std::vector<StructureJob> plan_round(int round) {
     const DensifyLimits limits{.fill_jobs = static_cast<std::size_t>(o_.fill_jobs), .polish_jobs = all_.size()};
-    const DensifyRound r = plan_densify_round(known_, problem_, memory_, limits, o_.solve, o_.polish, o_.run.seed + round);
+    const DensifyRound r =
+        plan_densify_round(known_, problem_, memory_, limits, o_.solve, o_.polish, o_.run.seed + round);
     out_.polished += r.polishes.size();
     return r.jobs();
   }
@@ -148,9 +151,14 @@ class Enumeration {
     ++batch_no_;
     if (!o_.run.on_progress) return true;
     sync();
-    const SearchProgress p{s.wall_time_s, 0.0, static_cast<long long>(s.structures.size() + out_.pruned),
-                           static_cast<long long>(all_.size()), s.evaluations, known_.archive().size(),
-                           s.history.back().hypervolume, &s};
+    const SearchProgress p{s.wall_time_s,
+                           0.0,
+                           static_cast<long long>(s.structures.size() + out_.pruned),
+                           static_cast<long long>(all_.size()),
+                           s.evaluations,
+                           known_.archive().size(),
+                           s.history.back().hypervolume,
+                           &s};
     return o_.run.on_progress(p);
   }
 
@@ -174,7 +182,6 @@ class Enumeration {
     }
     all = std::move(mine);
   }
-
 
   const problems::Problem& problem_;
   const EnumerateOptions o_;

@@ -32,13 +32,13 @@ struct EnumerateOptions {
   /// Workers, seed, pool, store, progress (after every batch of structures
   /// or gap-filling round).
   RunContext run = {};
-  int batch = 32;             ///< structures per batch
+  int batch = 32;  ///< structures per batch
   /// While a batch's last jobs run, idle workers solve the structures the
   /// next batch will probably hold (JobRunner's spares): the same results,
   /// less waiting for a batch's slowest structure.
   bool spares = true;
-  int fill_rounds = 50;       ///< gap-filling rounds at the end, at most (they stop when no gap is left)
-  int fill_jobs = 24;         ///< structures re-solved per gap-filling round
+  int fill_rounds = 50;  ///< gap-filling rounds at the end, at most (they stop when no gap is left)
+  int fill_jobs = 24;    ///< structures re-solved per gap-filling round
   StructureSolveOptions solve = thorough_solve_options();
   StructureSolveOptions polish = thorough_polish_options();
   /// This run enumerates part `part` of `parts` (0 <= part < parts): the

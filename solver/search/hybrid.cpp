@@ -22,7 +22,6 @@
 
 namespace rdopt::solver {
 
-
 namespace {
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -93,15 +92,20 @@ class RunBudget {
   SessionClock clock_;
 };
 
-
 class HybridSearch {
  public:
   HybridSearch(const problems::Problem& problem, const HybridOptions& o)
-      : problem_(problem), o_(normalized(o)), space_(problem.catalog, problem.types), budget_(o_.budget, o.run.elapsed_offset_s),
-        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool), known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
+      : problem_(problem),
+        o_(normalized(o)),
+        space_(problem.catalog, problem.types),
+        budget_(o_.budget, o.run.elapsed_offset_s),
+        runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool),
+        known_(problem.catalog, task_tolerance(problem, o.ik.tolerance), problem.reference_point),
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.run.seed, streams::kHybridBreeding)),
-        screening_(problem, screening_ik(problem, o_), o.run.seed), prescreen_(problem, space_, prescreen_policy(o_)),
-        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch) : static_cast<std::size_t>(std::max(8, 4 * o.run.workers))) {
+        screening_(problem, screening_ik(problem, o_), o.run.seed),
+        prescreen_(problem, space_, prescreen_policy(o_)),
+        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch)
+                           : static_cast<std::size_t>(std::max(8, 4 * o.run.workers))) {
     runner_.set_clock(&budget_.clock());
   }
   HybridSearch(const HybridSearch&) = delete;  // the runner holds its budget's clock
@@ -150,10 +154,15 @@ class HybridSearch {
   }
 
   static PrescreenPolicy prescreen_policy(const HybridOptions& o) {
-    return {.max_dof = o.prescreen_max_dof, .max_structures = o.prescreen_max_structures,
-            .generation = o.prescreen_generation, .by_level = o.prescreen_by_level, .starts = o.prescreen_starts,
-            .level_pose_solves = o.prescreen_level_pose_solves, .rescreen = o.prescreen_rescreen,
-            .relative_max_dof = o.prescreen_relative_max_dof, .ik_max_starts = o.ik.max_starts};
+    return {.max_dof = o.prescreen_max_dof,
+            .max_structures = o.prescreen_max_structures,
+            .generation = o.prescreen_generation,
+            .by_level = o.prescreen_by_level,
+            .starts = o.prescreen_starts,
+            .level_pose_solves = o.prescreen_level_pose_solves,
+            .rescreen = o.prescreen_rescreen,
+            .relative_max_dof = o.prescreen_relative_max_dof,
+            .ik_max_starts = o.ik.max_starts};
   }
 
   // The screening's per-pose IK: o.ik, with fewer starts on large tasks.
@@ -245,8 +254,10 @@ class HybridSearch {
     }
     if (candidates.size() <= count) return candidates;
     std::vector<const CanonicalStructure*> bred_list, pending;  // pending: pre-screened, left unscreened by a deadline
-    for (std::size_t i = 0; i < candidates.size(); ++i) (i < bred_count ? bred_list : pending).push_back(&candidates[i].structure);
-    screen(bred_list, [this](const CanonicalStructure& s) { return bred_lengths(s); }, deadline, generation, out);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      (i < bred_count ? bred_list : pending).push_back(&candidates[i].structure);
+    screen(
+        bred_list, [this](const CanonicalStructure& s) { return bred_lengths(s); }, deadline, generation, out);
     prescreen_.screen_levels(pending, known_, screen_fn(deadline, generation, out));
     // Only screened candidates can be ranked.
     std::erase_if(candidates, [&](const Candidate& c) { return !screening_.screened(c.structure.key()); });
@@ -266,8 +277,9 @@ class HybridSearch {
 
   void screen(const std::vector<const CanonicalStructure*>& structures, const Screening::LengthsOf& lengths_of,
               std::optional<Clock::time_point> deadline, int generation, SearchResult& out, int max_starts = 0) {
-    screening_.screen(structures, lengths_of, deadline, budget_.stop_at(), generation, runner_,
-                      [this] { return budget_.elapsed(); }, out, max_starts);
+    screening_.screen(
+        structures, lengths_of, deadline, budget_.stop_at(), generation, runner_, [this] { return budget_.elapsed(); },
+        out, max_starts);
   }
   Prescreen::ScreenFn screen_fn(std::optional<Clock::time_point> deadline, int generation, SearchResult& out) {
     return [this, deadline, generation, &out](const std::vector<const CanonicalStructure*>& structures,
@@ -289,15 +301,20 @@ class HybridSearch {
   // structures' unconstrained ends, alongside the new structures.
   void plan_fills(GenerationPlan& plan) {
     const std::size_t max_jobs = std::max<std::size_t>(2, batch_ / 2);
-    const DensifyLimits limits{.fill_jobs = max_jobs, .probe_jobs = static_cast<std::size_t>(o_.probe_jobs),
-                               .probe_min_width = o_.probe_min_width, .polish_jobs = max_jobs};
+    const DensifyLimits limits{.fill_jobs = max_jobs,
+                               .probe_jobs = static_cast<std::size_t>(o_.probe_jobs),
+                               .probe_min_width = o_.probe_min_width,
+                               .polish_jobs = max_jobs};
     plan.densify = plan_densify_round(known_, problem_, fills_, limits, o_.fill, o_.polish, o_.run.seed);
   }
 
   std::vector<std::string> encode_jobs(GenerationPlan& plan) const {
     std::vector<std::string> jobs;
     for (const Candidate& c : plan.children) {
-      StructureJob job{c.structure.key(), known_.warm_starts(c.structure, true), {}, o_.solve,
+      StructureJob job{c.structure.key(),
+                       known_.warm_starts(c.structure, true),
+                       {},
+                       o_.solve,
                        {.seed = mix_seed(o_.run.seed, stable_hash(c.structure.key()))}};
       budget_.cap(job, o_.job_time_limit_s);
       jobs.push_back(encode(job));
@@ -319,12 +336,12 @@ class HybridSearch {
     for (std::size_t k = 0; k < plan.children.size(); ++k) {
       if (!replies[k]) continue;
       const Candidate& c = plan.children[k];
-      known_.add_structure(problem_.format(c.genome), decode_front(*replies[k], problem_, c.structure),
-                           generation, done_at, out);
+      known_.add_structure(problem_.format(c.genome), decode_front(*replies[k], problem_, c.structure), generation,
+                           done_at, out);
     }
     std::size_t k = plan.children.size();  // the reply of the next densifying job
-    for (const auto& [part, count] : {std::pair{&plan.densify.fills, &out.gap_fills},
-                                      std::pair{&plan.densify.polishes, &out.polished}}) {
+    for (const auto& [part, count] :
+         {std::pair{&plan.densify.fills, &out.gap_fills}, std::pair{&plan.densify.polishes, &out.polished}}) {
       for (const StructureJob& job : *part) {
         const std::optional<std::string>& reply = replies[k++];
         if (!reply) continue;
@@ -344,8 +361,14 @@ class HybridSearch {
   bool report_progress(SearchResult& out) const {
     if (!o_.run.on_progress) return true;
     sync(out);
-    const SearchProgress p{out.wall_time_s, budget_.seconds(), out.evaluations, budget_.structures(),
-                           out.evaluations, known_.archive().size(), out.history.back().hypervolume, &out};
+    const SearchProgress p{out.wall_time_s,
+                           budget_.seconds(),
+                           out.evaluations,
+                           budget_.structures(),
+                           out.evaluations,
+                           known_.archive().size(),
+                           out.history.back().hypervolume,
+                           &out};
     return o_.run.on_progress(p);
   }
 
@@ -353,7 +376,8 @@ class HybridSearch {
   void sync(SearchResult& out) const {
     out.from_store = runner_.from_store();
     out.archive = known_.front();
-    for (std::size_t s = 0; s < out.structures.size(); ++s) out.structures[s].contribution = ranking_.fitness[s].contribution;
+    for (std::size_t s = 0; s < out.structures.size(); ++s)
+      out.structures[s].contribution = ranking_.fitness[s].contribution;
     out.wall_time_s = budget_.elapsed();
   }
 

@@ -53,8 +53,8 @@ struct HybridOptions {
   Budget budget = default_budget(Method::kHybrid);
   /// Workers, seed, pool, store, progress, a resumed run's elapsed time.
   RunContext run = {};
-  int population = 24;            ///< structures kept as parents
-  int batch = 0;                  ///< structures per generation (0: 4 per worker, at least 8)
+  int population = 24;  ///< structures kept as parents
+  int batch = 0;        ///< structures per generation (0: 4 per worker, at least 8)
   double crossover_prob = 0.5;
   /// Children bred per solved structure: all are screened (per-pose IK at
   /// their relative's lengths and at lengths scaled to the targets), the

@@ -98,8 +98,9 @@ std::vector<Solution> KnownStructures::warm_starts(const CanonicalStructure& s, 
     if (d < best_d && !e.points.empty()) best_d = d, nearest = &e;
   }
   if (nearest == nullptr) return {};
-  const auto most_accurate = std::min_element(nearest->points.begin(), nearest->points.end(),
-      [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
+  const auto most_accurate =
+      std::min_element(nearest->points.begin(), nearest->points.end(),
+                       [](const DesignResult& a, const DesignResult& b) { return a.e_task < b.e_task; });
   std::vector<Solution> out = {mapped(*catalog_, *nearest, *most_accurate, s)};
   const DesignResult& middle = nearest->points[nearest->points.size() / 2];
   if (with_middle && &middle != &*most_accurate) out.push_back(mapped(*catalog_, *nearest, middle, s));

@@ -12,7 +12,8 @@ void Nsga2Options::validate() const {
   if (population_size < 2) throw std::invalid_argument("NSGA-II: population_size must be >= 2");
   if (!probability(crossover_prob)) throw std::invalid_argument("NSGA-II: crossover_prob must be in [0, 1]");
   if (!probability(swapping_prob)) throw std::invalid_argument("NSGA-II: swapping_prob must be in [0, 1]");
-  if (mutation_prob && !probability(*mutation_prob)) throw std::invalid_argument("NSGA-II: mutation_prob must be in [0, 1]");
+  if (mutation_prob && !probability(*mutation_prob))
+    throw std::invalid_argument("NSGA-II: mutation_prob must be in [0, 1]");
 }
 
 Nsga2::Nsga2(std::vector<int> choices, int num_real, Nsga2Options options)

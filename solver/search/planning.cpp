@@ -78,8 +78,9 @@ std::vector<StructureJob> plan_gap_fills(const StructureArchive& archive, const 
     }
     propose(b, -1, 0.5 * reach_back);
     propose(a, +1, 0.5 * std::min(dd, 1.0));
-    const bool full = jobs.size() >= max_jobs &&
-                      std::all_of(jobs.begin(), jobs.end(), [](const auto& j) { return j.second.length_sums.size() >= 16; });
+    const bool full = jobs.size() >= max_jobs && std::all_of(jobs.begin(), jobs.end(), [](const auto& j) {
+                        return j.second.length_sums.size() >= 16;
+                      });
     if (full) break;
   }
   std::vector<StructureJob> out;
@@ -142,7 +143,8 @@ std::vector<StructureJob> plan_segment_probes(const StructureArchive& archive, c
       if (b.e_design - a.e_design < min_width) continue;
       const double g = gain({b.e_task, a.e_design});
       if (!(g > best.gain)) continue;
-      const double mid = 0.5 * (model::length_cost(*problem.catalog, a.design) + model::length_cost(*problem.catalog, b.design));
+      const double mid =
+          0.5 * (model::length_cost(*problem.catalog, a.design) + model::length_cost(*problem.catalog, b.design));
       if (tried.count(id) && tried.at(id).count(std::llround(mid * 1e4))) continue;
       best = {g, id, &b, mid};
     }

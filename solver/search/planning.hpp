@@ -84,7 +84,7 @@ struct DensifyLimits {
 
 /// One densifying round's jobs, run in this order: fills, then polishes.
 struct DensifyRound {
-  std::vector<StructureJob> fills;     ///< gap fills, then segment probes
+  std::vector<StructureJob> fills;  ///< gap fills, then segment probes
   std::vector<StructureJob> polishes;
   /// Every job in run order.
   std::vector<StructureJob> jobs() const;

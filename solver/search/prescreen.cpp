@@ -50,7 +50,8 @@ void Prescreen::screen_levels(const std::vector<const CanonicalStructure*>& stru
   std::map<int, std::vector<const CanonicalStructure*>> by_dof;
   for (const CanonicalStructure* c : structures) by_dof[c->dof()].push_back(c);
   for (const auto& [dof, level] : by_dof) {
-    screen(level, [this, &known](const CanonicalStructure& s) { return lengths(s, known); }, level_starts(dof));
+    screen(
+        level, [this, &known](const CanonicalStructure& s) { return lengths(s, known); }, level_starts(dof));
   }
 }
 
@@ -60,7 +61,8 @@ int Prescreen::level_starts(int dof) const {
   if (policy_.level_pose_solves == 0 || dof <= policy_.relative_max_dof || it == level_size_.end()) return least;
   const double per_start = static_cast<double>(kScales.size() * it->second * problem_.targets.size());
   const double affordable = std::floor(static_cast<double>(policy_.level_pose_solves) / per_start);
-  return static_cast<int>(std::clamp(affordable, static_cast<double>(least), static_cast<double>(policy_.ik_max_starts)));
+  return static_cast<int>(
+      std::clamp(affordable, static_cast<double>(least), static_cast<double>(policy_.ik_max_starts)));
 }
 
 // The `rescreen` best pre-screened structures of each DOF level (by epsilon
@@ -84,7 +86,8 @@ void Prescreen::rescreen_best(int lo, int hi, const KnownStructures& known, Scre
       best.push_back(list[i].second);
     }
   }
-  screen(best, [this, &known](const CanonicalStructure& s) { return lengths(s, known); }, 0);
+  screen(
+      best, [this, &known](const CanonicalStructure& s) { return lengths(s, known); }, 0);
 }
 
 // Three scales, and on the small levels the relative's lengths first.
@@ -93,7 +96,8 @@ std::vector<std::vector<double>> Prescreen::lengths(const CanonicalStructure& s,
   if (s.dof() <= policy_.relative_max_dof) {
     for (const Solution& w : known.warm_starts(s, false)) L.push_back(w.lengths);
   }
-  for (double scale : kScales) L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
+  for (double scale : kScales)
+    L.push_back(lengths_scaled_to(space_.length_bounds_of(s.types), problem_.reach(), scale));
   return L;
 }
 

@@ -25,14 +25,14 @@ namespace rdopt::solver {
 
 /// HybridOptions' prescreen_* settings and the IK policy's starts.
 struct PrescreenPolicy {
-  int max_dof = 4;                      ///< levels 2..max_dof (0 or 1: no pre-screen)
-  long long max_structures = 30000;     ///< fewer levels where a level has more structures than this
-  int generation = 1;                   ///< the first generation that pre-screens
-  bool by_level = true;                 ///< one level per generation, else every level at once
-  int starts = 2;                       ///< IK starts per pose (0: ik_max_starts)
-  long long level_pose_solves = 150000; ///< a large level's budget for more starts (0: none)
-  int rescreen = 16;                    ///< best of each level screened again with ik_max_starts
-  int relative_max_dof = 3;             ///< levels also screened at the relative's lengths
+  int max_dof = 4;                       ///< levels 2..max_dof (0 or 1: no pre-screen)
+  long long max_structures = 30000;      ///< fewer levels where a level has more structures than this
+  int generation = 1;                    ///< the first generation that pre-screens
+  bool by_level = true;                  ///< one level per generation, else every level at once
+  int starts = 2;                        ///< IK starts per pose (0: ik_max_starts)
+  long long level_pose_solves = 150000;  ///< a large level's budget for more starts (0: none)
+  int rescreen = 16;                     ///< best of each level screened again with ik_max_starts
+  int relative_max_dof = 3;              ///< levels also screened at the relative's lengths
   int ik_max_starts = 6;
 };
 
@@ -41,8 +41,8 @@ class Prescreen {
   static constexpr std::array<double, 3> kScales = {0.8, 1.15, 1.5};
   /// Screens the structures at the lengths given, at most `max_starts` IK
   /// starts per pose (0: the policy's).
-  using ScreenFn = std::function<void(const std::vector<const CanonicalStructure*>&, const Screening::LengthsOf&,
-                                      int max_starts)>;
+  using ScreenFn =
+      std::function<void(const std::vector<const CanonicalStructure*>&, const Screening::LengthsOf&, int max_starts)>;
 
   Prescreen(const problems::Problem& problem, const StructureSpace& space, const PrescreenPolicy& policy)
       : problem_(problem), space_(space), policy_(policy) {}
@@ -50,8 +50,8 @@ class Prescreen {
   /// The levels `generation` pre-screens (none before the policy's
   /// generation), screened through `screen`; the structures `known` holds,
   /// `ruled_out` or whose best conceivable point the front dominates are left out.
-  void run(int generation, const KnownStructures& known, const std::set<std::string>& ruled_out,
-           Screening& screening, const ScreenFn& screen);
+  void run(int generation, const KnownStructures& known, const std::set<std::string>& ruled_out, Screening& screening,
+           const ScreenFn& screen);
 
   /// Pre-screened structures, each level with its own IK starts.
   void screen_levels(const std::vector<const CanonicalStructure*>& structures, const KnownStructures& known,

@@ -22,7 +22,8 @@ bool along_link_axis(const Eigen::Vector3d& v) { return v.x() == 0 && v.y() == 0
 bool is_axial(const model::ModuleSpec& m) {
   for (const Step& s : m.steps) {
     switch (s.kind) {
-      case Step::Kind::kTranslate: break;
+      case Step::Kind::kTranslate:
+        break;
       case Step::Kind::kOffset:
       case Step::Kind::kRevolute:
       case Step::Kind::kPrismatic:
@@ -30,7 +31,8 @@ bool is_axial(const model::ModuleSpec& m) {
         break;
       case Step::Kind::kRotate:
         // About the link axis: it maps z onto itself (to rounding: Rz(a) from an axis-angle).
-        if (std::abs(s.rotation(0, 2)) > 1e-12 || std::abs(s.rotation(1, 2)) > 1e-12 || s.rotation(2, 2) < 0) return false;
+        if (std::abs(s.rotation(0, 2)) > 1e-12 || std::abs(s.rotation(1, 2)) > 1e-12 || s.rotation(2, 2) < 0)
+          return false;
         break;
     }
   }
@@ -59,7 +61,8 @@ StructureSpace::StructureSpace(model::CatalogPtr catalog, model::Structure types
   if (!catalog_) throw std::invalid_argument("StructureSpace: no catalog");
   if (types_.empty()) throw std::invalid_argument("StructureSpace: no module types");
   for (std::size_t i = 0; i < types_.size(); ++i) {
-    if (model::index(types_[i]) >= catalog_->size() || (i > 0 && model::index(types_[i]) <= model::index(types_[i - 1]))) {
+    if (model::index(types_[i]) >= catalog_->size() ||
+        (i > 0 && model::index(types_[i]) <= model::index(types_[i - 1]))) {
       throw std::invalid_argument("StructureSpace: types must be the catalog's, in catalog order, each once");
     }
   }
@@ -201,8 +204,9 @@ bool StructureSpace::may_follow(ModuleType last, ModuleType t) const {
 long long StructureSpace::canonical_structure_count(int modules, int max_dof) const {
   if (modules < 1 || modules > 64) throw std::invalid_argument("canonical_structure_count: 1 to 64 modules");
   if (max_dof < 0) return 0;
-  // A structure is canonical iff every axial run is ordered (may_follow) without a limited type twice: count[state][dof]
-  // over the modules so far, state = the type ending an open axial run, or `none` (no run open, or at the start).
+  // A structure is canonical iff every axial run is ordered (may_follow) without a limited type twice:
+  // count[state][dof] over the modules so far, state = the type ending an open axial run, or `none` (no run open, or at
+  // the start).
   int most = 0;
   for (ModuleType t : types_) most = std::max(most, catalog_->dof(t));
   const auto d = static_cast<std::size_t>(std::min(max_dof, most * modules));

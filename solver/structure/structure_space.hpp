@@ -93,10 +93,10 @@ class StructureSpace {
  private:
   // What the catalog's geometry says of a type.
   struct Role {
-    int run_order = -1;     ///< 0 slide, 1 turn, 2 link; -1 not axial
-    bool limited = false;   ///< a second one in a run is redundant
+    int run_order = -1;               ///< 0 slide, 1 turn, 2 link; -1 not axial
+    bool limited = false;             ///< a second one in a run is redundant
     model::ModuleType replacement{};  ///< the plain link a redundant one becomes
-    bool mergeable = false;  ///< a plain link: runs of it merge
+    bool mergeable = false;           ///< a plain link: runs of it merge
   };
   const Role& role(model::ModuleType t) const { return roles_[static_cast<std::size_t>(model::index(t))]; }
   // Whether t may follow `last` inside an axial run of a canonical structure.

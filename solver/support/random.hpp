@@ -51,8 +51,8 @@ constexpr std::uint64_t stable_hash(std::string_view text) { return model::fnv1a
 /// The tags that give each random component of a run its own stream:
 /// mix_seed(run seed, tag), the tags spelling their names in ASCII.
 namespace streams {
-inline constexpr std::uint64_t kHybridBreeding = 0x485942;  ///< "HYB": the hybrid's genetic operators
-inline constexpr std::uint64_t kScreening = 0x5343;         ///< "SC" + generation: the screening's IK
+inline constexpr std::uint64_t kHybridBreeding = 0x485942;     ///< "HYB": the hybrid's genetic operators
+inline constexpr std::uint64_t kScreening = 0x5343;            ///< "SC" + generation: the screening's IK
 inline constexpr std::uint64_t kBlackBoxSampler = 0x4e534741;  ///< "NSGA": the black box's NSGA-II
 inline constexpr std::uint64_t kBlackBoxIk = 0x494b;           ///< "IK": the black box's per-pose IK
 inline constexpr std::uint64_t kPolish = 0x504f4c;             ///< "POL" + structure: a polish solve

@@ -14,8 +14,8 @@
 namespace rdopt::solver {
 
 struct TargetResult {
-  Eigen::VectorXd q;      ///< joint vector used at the target (module order, O gives two)
-  double error = 0;       ///< ||e||
+  Eigen::VectorXd q;          ///< joint vector used at the target (module order, O gives two)
+  double error = 0;           ///< ||e||
   double position_error = 0;  ///< ||dp||, m
   double angle_error = 0;     ///< rad
 };

@@ -57,8 +57,8 @@ struct StructureRecord {
   double min_e_design = 0;
   double contribution = 0;  ///< exclusive hypervolume in the final front
   int nlp_solves = 0;
-  double solve_s = 0;       ///< the structure solve's own wall time
-  double elapsed_s = 0;     ///< since the start of the run, when it was known
+  double solve_s = 0;    ///< the structure solve's own wall time
+  double elapsed_s = 0;  ///< since the start of the run, when it was known
   bool timed_out = false;
 };
 
@@ -71,7 +71,7 @@ struct HistoryPoint {
 
 struct SearchResult {
   ParetoArchive<DesignResult> archive;
-  std::vector<TrialRecord> trials;  ///< black box: every trial; hybrid: every point of every structure
+  std::vector<TrialRecord> trials;          ///< black box: every trial; hybrid: every point of every structure
   std::vector<StructureRecord> structures;  ///< hybrid only
   std::vector<HistoryPoint> history;
   long long evaluations = 0;  ///< distinct designs (black box) or structures (hybrid) evaluated
@@ -85,8 +85,7 @@ struct SearchResult {
   bool stopped_early = false;    ///< the callback asked to stop
 
   /// The archive as a RunResult (designs sorted by E_task, all pareto = true).
-  RunResult to_run_result(const problems::Problem& problem, const std::string& method,
-                          std::uint64_t seed) const;
+  RunResult to_run_result(const problems::Problem& problem, const std::string& method, std::uint64_t seed) const;
 };
 
 }  // namespace rdopt::solver

@@ -66,8 +66,8 @@ inline const std::string kArmA =
 inline pid_t spawn_rdopt(const std::string& args, const fs::path& log) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const std::string cmd = std::string("cd ") + RDOPT_SOURCE_DIR + " && exec " + RDOPT_BINARY + " " + args + " >" +
-                            log.string() + " 2>&1";
+    const std::string cmd =
+        std::string("cd ") + RDOPT_SOURCE_DIR + " && exec " + RDOPT_BINARY + " " + args + " >" + log.string() + " 2>&1";
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }

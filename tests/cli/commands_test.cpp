@@ -55,8 +55,8 @@ TEST(Cli, EvalPrintsATableAndWritesVerifiableJson) {
 // from (git's own answer for the source tree), so a kept result says which
 // build made it; show prints it.
 TEST(Cli, VersionAndResultFilesNameTheBuildsCommit) {
-  const CommandRun git = run_rdopt(std::string("git -C ") + RDOPT_SOURCE_DIR + " rev-parse --short=7 HEAD",
-                                   RDOPT_SOURCE_DIR, false);
+  const CommandRun git =
+      run_rdopt(std::string("git -C ") + RDOPT_SOURCE_DIR + " rev-parse --short=7 HEAD", RDOPT_SOURCE_DIR, false);
   const std::string commit = git.code == 0 ? git.out.substr(0, git.out.find('\n')) : "unknown";
   const CommandRun v = run_rdopt("--version");
   ASSERT_EQ(v.code, 0) << v.err;
@@ -80,15 +80,16 @@ TEST(Cli, UrdfWritesAFileThatCheckUrdfAccepts) {
   ASSERT_TRUE(fs::exists(urdf));
   const int status = std::system(("check_urdf " + urdf.string() + " >/dev/null 2>&1").c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "check_urdf rejected " << urdf;
-  // A .xml output (or --format mjcf) is MuJoCo's MJCF, which mujoco-compile takes (its output says so; it exits 0 either way).
+  // A .xml output (or --format mjcf) is MuJoCo's MJCF, which mujoco-compile takes (its output says so; it exits 0
+  // either way).
   const fs::path mjcf = scratch("robot.xml"), compiled = scratch("robot-compiled.xml");
   fs::remove(compiled);
   const CommandRun m = run_rdopt("urdf " + kArmA + " -o " + mjcf.string());
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_NE(m.out.find("(mjcf)"), std::string::npos) << m.out;
   EXPECT_NE(slurp(mjcf).find("<mujoco model=\"rdopt_robot\">"), std::string::npos);
-  const CommandRun c = run_rdopt("mujoco-compile " + mjcf.string() + " " + compiled.string() + " </dev/null",
-                                 RDOPT_SOURCE_DIR, false);
+  const CommandRun c =
+      run_rdopt("mujoco-compile " + mjcf.string() + " " + compiled.string() + " </dev/null", RDOPT_SOURCE_DIR, false);
   EXPECT_NE(c.out.find("Done"), std::string::npos) << c.out;
   EXPECT_EQ(run_rdopt("urdf " + kArmA + " --format sdf -o " + mjcf.string()).code, 2);
 }
@@ -106,7 +107,8 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
   const fs::path bad = scratch("bad.yaml");
   std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";
   const fs::path control = scratch("control.yaml"), key = scratch("key.yaml");
-  std::ofstream(control) << "name: \"a\\x1b[31mred\"\nchain_axis: \"\\x07z\"\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
+  std::ofstream(control)
+      << "name: \"a\\x1b[31mred\"\nchain_axis: \"\\x07z\"\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
   std::ofstream(key) << "modules: 2\n[a, b]: 1\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"", "subcommand"},
@@ -114,7 +116,8 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
       {"eval --modules \"P F\" --lengths 0.1,0.1", "--problem"},
       {"eval --problem " + bad.string() + " --modules \"P F O F O F\" --lengths 0.1,0.1,0.1,0.1,0.1,0.1",
        bad.string() + ":3: unknown key 'colour'"},
-      {"eval --problem problems/nope.yaml --modules P --lengths 0.1", "problems/nope.yaml: cannot open the problem file: No such file or directory"},
+      {"eval --problem problems/nope.yaml --modules P --lengths 0.1",
+       "problems/nope.yaml: cannot open the problem file: No such file or directory"},
       {"eval --problem problems/arm.yaml --modules \"Y R S F F X\" --lengths 0.1,0.1,0.1,0.1,0.1,0.1",
        "unknown module type 'X' (module 6 of \"Y R S F F X\""},
       {"solve --problem problems/arm.yaml --time abc --out " + scratch("never").string(),
@@ -127,8 +130,7 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
        "length 3 (O) = 0.7 is outside [0.1, 0.5]"},
       {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,abc,0.2,0.1,0.15,0.045",
        "--lengths: 'abc' is not a number"},
-      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,nan,0.2,0.1,0.15,0.045",
-       "not finite"},
+      {"eval --problem problems/arm.yaml --modules \"P F O F O F\" --lengths 0.1,nan,0.2,0.1,0.15,0.045", "not finite"},
       {"eval " + kArmA + " --json /nonexistent/dir/x.json", "cannot write /nonexistent/dir/x.json"},
       {"eval " + kArmA + " --starts 0", "--starts: Value 0 not in range 1 to 10000"},
       {"eval " + kArmA + " --starts 1000000000", "--starts: Value 1000000000 not in range 1 to 10000"},
@@ -219,7 +221,8 @@ TEST(Cli, VerifyRejectsATamperedFront) {
 TEST(Cli, ReportRendersInHeadlessChromium) {
   const fs::path out = scratch("report-run");
   fs::remove_all(out);
-  const CommandRun r = run_rdopt("solve --problem problems/arm.yaml --structures 12 --workers 2 --seed 3 --out " + out.string());
+  const CommandRun r =
+      run_rdopt("solve --problem problems/arm.yaml --structures 12 --workers 2 --seed 3 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"report.html", "front.svg", "designs/A.svg", "structures.csv"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -244,9 +247,10 @@ TEST(Cli, ReportRendersInHeadlessChromium) {
   const fs::path profile = scratch("chromium-profile");
   const std::string cmd = std::string(chromium) +
                           " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
-                          "--disable-component-update --disable-sync --user-data-dir=" + profile.string() +
-                          " --enable-logging=stderr --v=0 --dump-dom file://" + fs::absolute(out / "report.html").string() +
-                          " >" + (out / "dom.html").string() + " 2>" + (out / "chromium.log").string();
+                          "--disable-component-update --disable-sync --user-data-dir=" +
+                          profile.string() + " --enable-logging=stderr --v=0 --dump-dom file://" +
+                          fs::absolute(out / "report.html").string() + " >" + (out / "dom.html").string() + " 2>" +
+                          (out / "chromium.log").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(out / "chromium.log");
   const std::string dom = slurp(out / "dom.html");
   EXPECT_NE(dom.find("data-ready=\"1\""), std::string::npos) << "the page's script did not run";
@@ -309,8 +313,8 @@ namespace {
 TEST(Cli, ACatalogsTaskRunsEndToEndAndItsFrontVerifies) {
   const fs::path out = scratch("servo-fk");
   fs::remove_all(out);
-  const CommandRun r = run_rdopt("solve --problem problems/servo-fk.yaml --structures 40 --seed 2 --workers 2 --out " +
-                                 out.string());
+  const CommandRun r =
+      run_rdopt("solve --problem problems/servo-fk.yaml --structures 40 --seed 2 --workers 2 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("Tw"), std::string::npos) << r.out;  // the catalog's names
   const std::string json = slurp(out / "front.json");
@@ -333,8 +337,8 @@ TEST(Cli, ACatalogsTaskRunsEndToEndAndItsFrontVerifies) {
   // The black box on the same catalog.
   const fs::path bb = scratch("servo-fk-bb");
   fs::remove_all(bb);
-  const CommandRun b = run_rdopt("solve --method blackbox --problem problems/servo-fk.yaml --trials 2000 --seed 2 --out " +
-                                 bb.string());
+  const CommandRun b =
+      run_rdopt("solve --method blackbox --problem problems/servo-fk.yaml --trials 2000 --seed 2 --out " + bb.string());
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(run_rdopt("verify " + bb.string()).code, 0);
 }
@@ -350,7 +354,8 @@ TEST(Cli, DesignAndEnumeratePriceACatalogsLengthCosts) {
          "  - {name: H, length: [0.05, 0.4], length_cost: 3,\n"
          "     steps: [{revolute: {axis: [0, 1, 0], range: [-3, 3]}}, {translate: 1}]}\n"
          "  - {name: K, length: [0.05, 0.4], steps: [{translate: 1}]}\n"
-         "  - {name: T, length: [0.05, 0.3], steps: [{revolute: {axis: [0, 0, 1], range: [-pi, pi]}}, {translate: 1}]}\n";
+         "  - {name: T, length: [0.05, 0.3], steps: [{revolute: {axis: [0, 0, 1], range: [-pi, pi]}}, {translate: "
+         "1}]}\n";
   std::ofstream(dir / "p.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/c.yaml\nreference_point: [3, 4]\n"
                                    "targets:\n"
                                    "  - {position: [0.1478, 0, 0.4777], rpy: [0, 0.3, 0]}\n"
@@ -385,7 +390,8 @@ TEST(Cli, DesignAndEnumeratePriceACatalogsLengthCosts) {
   const CommandRun one = run_rdopt("eval --problem " + problem + " --modules \"H K\" --lengths 0.1,0.3");
   ASSERT_EQ(one.code, 0) << one.err;
   EXPECT_NE(one.out.find("E_design  1.600000  (E_joint 1 + E_length 0.600000; 1 joints, total length 0.400000 m)"),
-            std::string::npos) << one.out;
+            std::string::npos)
+      << one.out;
   // front.json's e_length is that term: e_design = joint cost + e_length for every design.
   const nlohmann::json costed = nlohmann::json::parse(slurp(out / "front.json"));
   for (const auto& design : costed.at("designs")) {
@@ -398,10 +404,11 @@ TEST(Cli, ABadCatalogGetsOneLineAndExitCode2) {
   const fs::path dir = scratch("badcat");
   fs::create_directories(dir / "modules");
   std::ofstream(dir / "modules" / "c.yaml") << "modules:\n  - name: A\n    length: [0.1, 0.2]\n    steps:\n"
-                                                "      - revolute: {axis: [0, 0, 0], range: [-1, 1]}\n";
+                                               "      - revolute: {axis: [0, 0, 0], range: [-1, 1]}\n";
   std::ofstream(dir / "p.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/c.yaml\n"
                                    "targets:\n  - position: [0, 0, 0.3]\n    rpy: [0, 0, 0]\n";
-  const CommandRun r = run_rdopt("eval --problem " + (dir / "p.yaml").string() + " --modules \"A A\" --lengths 0.1,0.1");
+  const CommandRun r =
+      run_rdopt("eval --problem " + (dir / "p.yaml").string() + " --modules \"A A\" --lengths 0.1,0.1");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find((dir / "modules" / "c.yaml").string() + ":5: module 'A' step 1: the joint axis is zero"),
@@ -441,7 +448,8 @@ TEST(Cli, AxisTargetsAreReachedWithoutTheFreeRotationAndVerify) {
   EXPECT_TRUE(bin_left) << e.out;
   const fs::path out = scratch("servo-pick");
   fs::remove_all(out);
-  const CommandRun r = run_rdopt("solve --problem problems/servo-pick.yaml --structures 30 --seed 1 --out " + out.string());
+  const CommandRun r =
+      run_rdopt("solve --problem problems/servo-pick.yaml --structures 30 --seed 1 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const CommandRun v = run_rdopt("verify " + out.string());
   EXPECT_EQ(v.code, 0) << v.out << v.err;

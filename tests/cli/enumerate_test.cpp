@@ -20,7 +20,8 @@ TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
   const fs::path problem = small_problem("three", 3), whole = scratch("enum-whole"), cut = scratch("enum-cut");
   fs::remove_all(whole);
   fs::remove_all(cut);
-  const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 4 --fill-rounds 0 --out ";
+  const std::string args =
+      "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 4 --fill-rounds 0 --out ";
   ASSERT_EQ(run_rdopt(args + whole.string()).code, 0);
   const pid_t pid = spawn_rdopt(args + cut.string(), scratch("enum-cut.log"));
   const int status = kill_once_stored(pid, cut, 60000);
@@ -39,8 +40,8 @@ TEST(Cli, AKilledEnumerationResumesToTheUninterruptedFront) {
 // says which part it is, and a killed part resumes (by the command `show`
 // gives) to the uninterrupted part's front; a bad part is one line and exit 2.
 TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
-  const fs::path problem = small_problem("three-parts", 3), whole = scratch("enum-part-whole"), cut = scratch("enum-part-cut"),
-                 other = scratch("enum-part-other");
+  const fs::path problem = small_problem("three-parts", 3), whole = scratch("enum-part-whole"),
+                 cut = scratch("enum-part-cut"), other = scratch("enum-part-other");
   for (const fs::path& d : {whole, cut, other}) fs::remove_all(d);
   const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --batch 2 --fill-rounds 0 ";
   const CommandRun first = run_rdopt(args + "--part 1/2 --out " + whole.string());
@@ -49,9 +50,13 @@ TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
   ASSERT_EQ(second.code, 0) << second.err;
   std::size_t in1 = 0, in2 = 0, all1 = 0, all2 = 0;
   ASSERT_EQ(std::sscanf(first.out.substr(first.out.find("part         1/2")).c_str(),
-                        "part 1/2: %zu of the %zu canonical structures", &in1, &all1), 2) << first.out;
+                        "part 1/2: %zu of the %zu canonical structures", &in1, &all1),
+            2)
+      << first.out;
   ASSERT_EQ(std::sscanf(second.out.substr(second.out.find("part         2/2")).c_str(),
-                        "part 2/2: %zu of the %zu canonical structures", &in2, &all2), 2) << second.out;
+                        "part 2/2: %zu of the %zu canonical structures", &in2, &all2),
+            2)
+      << second.out;
   EXPECT_EQ(all1, all2);
   EXPECT_EQ(in1 + in2, all1);
   EXPECT_EQ(in1, (all1 + 1) / 2);
@@ -60,11 +65,11 @@ TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
   const int status = kill_once_stored(pid, cut, 40000);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the part finished before it was killed";
   const CommandRun shown = run_rdopt("show " + cut.string());
-  const std::string resume = "rdopt enumerate --problem " + problem.string() + " --fast --part 1/2 --out " + cut.string() +
-                             " --resume";
+  const std::string resume =
+      "rdopt enumerate --problem " + problem.string() + " --fast --part 1/2 --out " + cut.string() + " --resume";
   EXPECT_NE((shown.out + shown.err).find(resume), std::string::npos) << shown.out << shown.err;
-  const CommandRun wrong = run_rdopt("enumerate --problem " + problem.string() + " --fast --part 2/2 --out " +
-                                     cut.string() + " --resume");
+  const CommandRun wrong =
+      run_rdopt("enumerate --problem " + problem.string() + " --fast --part 2/2 --out " + cut.string() + " --resume");
   EXPECT_EQ(wrong.code, 2);
   EXPECT_NE(wrong.err.find("the run was started with --part 1/2, not --part 2/2"), std::string::npos) << wrong.err;
   const CommandRun resumed = run_rdopt(resume.substr(6) + " --workers 2 --batch 2 --fill-rounds 0");

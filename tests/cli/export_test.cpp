@@ -28,7 +28,8 @@ int designs_inside_the_box(const fs::path& run) {
   const auto box = front.at("reference_point");
   int inside = 0;
   for (const auto& d : front.at("designs")) {
-    inside += d.at("e_task").get<double>() < box[0].get<double>() && d.at("e_design").get<double>() < box[1].get<double>();
+    inside +=
+        d.at("e_task").get<double>() < box[0].get<double>() && d.at("e_design").get<double>() < box[1].get<double>();
   }
   return inside;
 }
@@ -45,7 +46,9 @@ TEST(CliExport, ExportWritesTheRunsUrdfOfADesign) {
   const fs::path run = scratch("export-run"), urdf = scratch("export.urdf");
   fs::remove_all(run);
   ASSERT_EQ(run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 1000 --seed 1 --urdf all --out " +
-                      run.string()).code, 0);
+                      run.string())
+                .code,
+            0);
   // --urdf all: urdf/dNNNN.urdf for every design inside the reference box, by index in front.json.
   std::vector<fs::path> kept;
   for (const auto& f : fs::directory_iterator(run / "urdf")) kept.push_back(f.path());
@@ -54,7 +57,8 @@ TEST(CliExport, ExportWritesTheRunsUrdfOfADesign) {
   std::sort(kept.begin(), kept.end());
   const fs::path last = kept.back();
   const int index = std::stoi(last.stem().string().substr(1));
-  const CommandRun one = run_rdopt("export " + run.string() + " --index " + std::to_string(index) + " -o " + urdf.string());
+  const CommandRun one =
+      run_rdopt("export " + run.string() + " --index " + std::to_string(index) + " -o " + urdf.string());
   ASSERT_EQ(one.code, 0) << one.err;
   EXPECT_EQ(slurp(urdf), slurp(last)) << last;
   const CommandRun a = run_rdopt("export " + run.string() + " --label A -o " + urdf.string());
@@ -83,10 +87,10 @@ TEST(CliExport, ExportWritesTheRunsUrdfOfADesign) {
   fs::copy_file(fs::path(RDOPT_SOURCE_DIR) / "problems" / "arm.yaml", tree / "problems" / "arm.yaml");
   fs::copy_file(run / "front.json", tree / "runs" / "arm" / "front.json");
   fs::create_directory_symlink(fs::path(RDOPT_SOURCE_DIR) / "bench", tree / "bench");  // the reference front
-  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json"), rdopt::testing::paper()).problem_file, "problems/arm.yaml");
-  const CommandRun moved = run_rdopt("export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) +
-                                     " -o " + urdf.string(),
-                                 "/");
+  ASSERT_EQ(rdopt::solver::run_result_from_json(slurp(run / "front.json"), rdopt::testing::paper()).problem_file,
+            "problems/arm.yaml");
+  const CommandRun moved = run_rdopt(
+      "export " + (tree / "runs" / "arm").string() + " --index " + std::to_string(index) + " -o " + urdf.string(), "/");
   ASSERT_EQ(moved.code, 0) << moved.err;
   EXPECT_EQ(slurp(urdf), slurp(last));
   const CommandRun shown = run_rdopt("show " + (tree / "runs" / "arm").string(), "/");
@@ -146,8 +150,8 @@ TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
     }
     std::ofstream(dir / "t.yaml") << "chain_axis: -z\nmodules: 6\nreference_point: [6000, 8]\ntargets_csv: t.csv\n";
   }
-  const CommandRun r = run_rdopt("solve --problem " + (dir / "t.yaml").string() + " --structures 1 --workers 2 --out " +
-                                 run.string());
+  const CommandRun r =
+      run_rdopt("solve --problem " + (dir / "t.yaml").string() + " --structures 1 --workers 2 --out " + run.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string html = slurp(run / "report.html");
   EXPECT_LT(html.size(), std::size_t{6} << 20);
@@ -163,11 +167,12 @@ TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
   EXPECT_LT(json.size(), std::size_t{1} << 20);
   EXPECT_EQ(json.find("\"q\""), std::string::npos);
   const model::CatalogPtr catalog = problems::paper_catalog();
-  const solver::RunResult front = solver::run_result_from_json(
-      json, catalog, [&](const std::string& name) { return slurp(run / name); });
+  const solver::RunResult front =
+      solver::run_result_from_json(json, catalog, [&](const std::string& name) { return slurp(run / name); });
   EXPECT_EQ(fs::file_size(run / "front.targets.f64"), [&] {
     std::size_t values = 0;
-    for (const auto& d : front.designs) values += 6000 * (1 + static_cast<std::size_t>(catalog->joint_count(d.design.types)));
+    for (const auto& d : front.designs)
+      values += 6000 * (1 + static_cast<std::size_t>(catalog->joint_count(d.design.types)));
     return 8 * values;
   }());
   for (const auto& d : data["designs"]) {
@@ -180,7 +185,8 @@ TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
   }
   EXPECT_EQ(run_rdopt("verify " + run.string()).code, 0);
   EXPECT_NE(html.find("median "), std::string::npos);  // the table's errors column: a summary, not 6,000 numbers
-  for (const auto& f : fs::directory_iterator(run / "designs")) EXPECT_LT(fs::file_size(f.path()), 1u << 20) << f.path();
+  for (const auto& f : fs::directory_iterator(run / "designs"))
+    EXPECT_LT(fs::file_size(f.path()), 1u << 20) << f.path();
 }
 
 // mujoco-compile's verdict: it exits 0 even when it rejects a model, so its output is read.
@@ -198,7 +204,8 @@ std::string mujoco_compile(const fs::path& in) {
 TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
   int designs = 0, with_o = 0;
   for (const std::string task : {"arm", "leg", "wide"}) {
-    const problems::Problem problem = problems::load_problem(fs::path(RDOPT_SOURCE_DIR) / ("problems/" + task + ".yaml"));
+    const problems::Problem problem =
+        problems::load_problem(fs::path(RDOPT_SOURCE_DIR) / ("problems/" + task + ".yaml"));
     const std::string file = "bench/reference/" + task + ".json.gz";
     const solver::RunResult front = solver::run_result_from_json(
         problems::read_result_file(fs::path(RDOPT_SOURCE_DIR) / file, problems::kMaxResultBytes), problem.catalog);
@@ -211,12 +218,14 @@ TEST(CliExport, MujocoLoadsEveryRepresentativeOfThePapersFrontsWithRdoptsFk) {
       with_o += problem.format(d.design.types).find('O') != std::string::npos;
       ++designs;
       for (const char* ext : {"urdf", "xml", "srdf"}) {
-        const CommandRun r = run_rdopt("export " + file + " --label " + label + " -o " + scratch(std::string("d.") + ext).string());
+        const CommandRun r =
+            run_rdopt("export " + file + " --label " + label + " -o " + scratch(std::string("d.") + ext).string());
         ASSERT_EQ(r.code, 0) << what << ": " << r.err;
         if (std::string(ext) == "urdf") continue;
         const std::string count = chain.num_joints() == 0 ? "no " : std::to_string(d.targets.size()) + " ";
         EXPECT_NE(r.out.find(", " + count + (std::string(ext) == "xml" ? "keyframes" : "group states")),
-                  std::string::npos) << what << ": " << r.out;
+                  std::string::npos)
+            << what << ": " << r.out;
       }
       for (const char* ext : {"urdf", "xml"}) {
         const std::string verdict = mujoco_compile(scratch(std::string("d.") + ext));
@@ -268,11 +277,13 @@ TEST(CliExport, AnUnknownFormatIsOneLine) {
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(lines(none.err), 1) << none.err;
   EXPECT_NE(none.err.find("give --format urdf|mjcf|srdf"), std::string::npos) << none.err;
-  const CommandRun bad = run_rdopt("export bench/reference/arm.json.gz --label A --format sdf -o " + scratch("r.sdf").string());
+  const CommandRun bad =
+      run_rdopt("export bench/reference/arm.json.gz --label A --format sdf -o " + scratch("r.sdf").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
   EXPECT_FALSE(fs::exists(scratch("robot.txt")));
-  const CommandRun forced = run_rdopt("export bench/reference/arm.json.gz --label A --format mjcf -o " + scratch("robot.txt").string());
+  const CommandRun forced =
+      run_rdopt("export bench/reference/arm.json.gz --label A --format mjcf -o " + scratch("robot.txt").string());
   EXPECT_EQ(forced.code, 0) << forced.err;
   EXPECT_NE(forced.out.find("(mjcf)"), std::string::npos) << forced.out;
   EXPECT_NE(slurp(scratch("robot.txt")).find("<mujoco model=\"rdopt_arm_A\">"), std::string::npos);

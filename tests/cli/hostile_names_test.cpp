@@ -99,7 +99,8 @@ TEST_F(HostileNames, ReachEveryExportAsText) {
   ASSERT_GE(index, 0) << "no front design has every module type";
   const fs::path urdf = scratch("hostile.urdf"), mjcf = scratch("hostile.xml"), srdf = scratch("hostile.srdf");
   for (const fs::path& out : {urdf, mjcf, srdf}) {
-    const CommandRun r = run_rdopt("export " + run().string() + " --index " + std::to_string(index) + " -o " + out.string());
+    const CommandRun r =
+        run_rdopt("export " + run().string() + " --index " + std::to_string(index) + " -o " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const XmlCount c = parse_xml(slurp(out), out.string());
     EXPECT_EQ(c.comments, 1) << out;

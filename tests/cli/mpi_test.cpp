@@ -23,9 +23,8 @@ namespace {
 
 using namespace rdopt::testing::cli;
 
-const std::string kMpirun =
-    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 3 --oversubscribe " +
-    std::string(RDOPT_BINARY) + " ";
+const std::string kMpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 3 --oversubscribe " +
+                            std::string(RDOPT_BINARY) + " ";
 
 // front.json without its wall time, the one line that may differ between runs.
 std::string front_without_time(const fs::path& front) {
@@ -114,7 +113,8 @@ TEST(Mpi, AKilledWorkerRankEndsTheRunAndItResumesToTheUninterruptedFront) {
   EXPECT_NE(*ended, 0);
   const std::string said = slurp(log);
   EXPECT_NE(said.find("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                      "every reply received is in " + cut.string() + "/run.sqlite"),
+                      "every reply received is in " +
+                      cut.string() + "/run.sqlite"),
             std::string::npos)
       << said;
   const CommandRun again = run_rdopt("solve --resume " + cut.string());
@@ -134,18 +134,19 @@ TEST(Mpi, AResumeUnderMpirunNeedsTheRunsWorkerCountAndExtendsTheRun) {
   ASSERT_EQ(run_rdopt(args + " --structures 8 --workers 2 --out " + d.string()).code, 0);
   ASSERT_EQ(run_rdopt(args + " --structures 16 --workers 2 --out " + direct.string()).code, 0);
   const std::string four = std::string(kMpirun).replace(kMpirun.find("-np 3"), 5, "-np 4");
-  const CommandRun refused = run_rdopt(four + "solve --resume " + d.string() + " --structures 16 --mpi",
-                                       RDOPT_SOURCE_DIR, false);
+  const CommandRun refused =
+      run_rdopt(four + "solve --resume " + d.string() + " --structures 16 --mpi", RDOPT_SOURCE_DIR, false);
   EXPECT_NE(refused.code, 0);
   EXPECT_NE(refused.err.find("was started with 2 workers; resume it under mpirun -np 3"), std::string::npos)
       << refused.err;
-  const CommandRun resumed = run_rdopt(kMpirun + "solve --resume " + d.string() + " --structures 16 --mpi",
-                                       RDOPT_SOURCE_DIR, false);
+  const CommandRun resumed =
+      run_rdopt(kMpirun + "solve --resume " + d.string() + " --structures 16 --mpi", RDOPT_SOURCE_DIR, false);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("taken from run.sqlite"), std::string::npos) << resumed.out;
   EXPECT_EQ(designs_of(d / "front.json"), designs_of(direct / "front.json"));
-  const CommandRun workers = run_rdopt(kMpirun + args + " --structures 8 --workers 2 --out " +
-                                       scratch("mpi-workers-2").string() + " --mpi", RDOPT_SOURCE_DIR, false);
+  const CommandRun workers =
+      run_rdopt(kMpirun + args + " --structures 8 --workers 2 --out " + scratch("mpi-workers-2").string() + " --mpi",
+                RDOPT_SOURCE_DIR, false);
   EXPECT_NE(workers.code, 0);
   EXPECT_NE(workers.err.find("--workers: under --mpi the workers are the MPI job's ranks"), std::string::npos)
       << workers.err;
@@ -153,7 +154,8 @@ TEST(Mpi, AResumeUnderMpirunNeedsTheRunsWorkerCountAndExtendsTheRun) {
 
 // Without a launcher, --mpi is one line and exit code 2 (MPI is not started).
 TEST(Cli, MpiWithoutALauncherSaysSoInOneLine) {
-  for (const std::string cmd : {"solve --problem problems/arm.yaml --structures 8 --out ", "enumerate --problem problems/arm.yaml --out "}) {
+  for (const std::string cmd :
+       {"solve --problem problems/arm.yaml --structures 8 --out ", "enumerate --problem problems/arm.yaml --out "}) {
     const CommandRun r = run_rdopt(cmd + scratch("no-launcher").string() + " --mpi");
     EXPECT_EQ(r.code, 2) << cmd;
     EXPECT_EQ(lines(r.err), 1) << r.err;

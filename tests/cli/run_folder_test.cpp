@@ -65,9 +65,9 @@ TEST(RunFolder, KeepsItsProblemFilesAndWorksWhereverItIsMoved) {
   std::ofstream(tree / "pick.yaml", std::ios::app) << "root: {position: [0, 0, 0.2]}\n";
   const CommandRun own = run_rdopt("export " + moved.string() + " --index 0 -o " + scratch("own.xml").string(), "/");
   ASSERT_EQ(own.code, 0) << own.err;
-  const CommandRun edited =
-      run_rdopt("export " + moved.string() + " --index 0 --problem " + (tree / "pick.yaml").string() + " -o " +
-                scratch("edited.xml").string(), "/");
+  const CommandRun edited = run_rdopt("export " + moved.string() + " --index 0 --problem " +
+                                          (tree / "pick.yaml").string() + " -o " + scratch("edited.xml").string(),
+                                      "/");
   EXPECT_EQ(edited.code, 2);
   EXPECT_EQ(lines(edited.err), 1) << edited.err;
   EXPECT_NE(edited.err.find("is not the problem " + (moved / "front.json").string() + " was solved on"),
@@ -78,8 +78,8 @@ TEST(RunFolder, KeepsItsProblemFilesAndWorksWhereverItIsMoved) {
   const fs::path alone = tree / "runs/alone";
   fs::create_directories(alone);
   fs::copy_file(moved / "front.json", alone / "front.json");
-  const CommandRun stale = run_rdopt("export " + alone.string() + " --index 0 -o " + scratch("stale.xml").string(),
-                                     tree.string());
+  const CommandRun stale =
+      run_rdopt("export " + alone.string() + " --index 0 -o " + scratch("stale.xml").string(), tree.string());
   EXPECT_EQ(stale.code, 2);
   EXPECT_NE(stale.err.find("pick.yaml is not the problem"), std::string::npos) << stale.err;
   EXPECT_NE(stale.err.find("pass the problem it was solved on with --problem"), std::string::npos) << stale.err;

@@ -84,20 +84,21 @@ void extend_run(const std::string& name, const std::string& args, const std::str
 TEST(Cli, SolveBlackboxWritesAVerifiableRunAndRefusesToOverwriteIt) {
   const fs::path out = scratch("bb-run");
   fs::remove_all(out);
-  const CommandRun r = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 200 --seed 2 --workers 2 --out " +
-                             out.string());
+  const CommandRun r = run_rdopt(
+      "solve --method blackbox --problem problems/arm.yaml --trials 200 --seed 2 --workers 2 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("trials       200"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("representatives"), std::string::npos) << r.out;
   for (const char* f : {"front.json", "trials.csv", "history.csv"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_EQ(lines(slurp(out / "trials.csv")), 201);  // header + one row per trial
-  EXPECT_EQ(lines(slurp(out / "history.csv")), 5);  // header + 4 generations
+  EXPECT_EQ(lines(slurp(out / "history.csv")), 5);   // header + 4 generations
   const CommandRun v = run_rdopt("verify " + (out / "front.json").string() + " --problem problems/arm.yaml");
   EXPECT_EQ(v.code, 0) << v.out << v.err;
   EXPECT_NE(v.out.find("verified"), std::string::npos);
   // A second run into the same folder is refused and touches nothing.
   const std::string before = slurp(out / "front.json");
-  const CommandRun again = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 50 --out " + out.string());
+  const CommandRun again =
+      run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 50 --out " + out.string());
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
   EXPECT_EQ(slurp(out / "front.json"), before);
@@ -131,7 +132,8 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
-  const CommandRun r = run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 10 --out " + file.string());
+  const CommandRun r =
+      run_rdopt("solve --method blackbox --problem problems/arm.yaml --trials 10 --out " + file.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
   const CommandRun r2 = run_rdopt("solve --problem problems/arm.yaml --structures 2 --out /proc/rdopt-cannot-exist");
@@ -149,9 +151,11 @@ TEST(Cli, SolveRejectsBadBudgetsMethodsAndFolders) {
 TEST(Cli, AnInfiniteTimeIsNoTimeLimit) {
   const fs::path a = scratch("time-inf"), b = scratch("time-none"), c = scratch("time-huge");
   for (const fs::path& d : {a, b, c}) fs::remove_all(d);
-  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time inf --out " + a.string()).code, 0);
+  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time inf --out " + a.string()).code,
+            0);
   ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --out " + b.string()).code, 0);
-  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time 1e12 --out " + c.string()).code, 0);
+  ASSERT_EQ(
+      run_rdopt("solve --problem problems/arm.yaml --structures 30 --seed 2 --time 1e12 --out " + c.string()).code, 0);
   EXPECT_EQ(designs_of(a / "front.json"), designs_of(b / "front.json"));
   EXPECT_EQ(designs_of(c / "front.json"), designs_of(b / "front.json"));
 }
@@ -167,7 +171,8 @@ TEST(Cli, AWorkBudgetsFrontIsTheSameUnderAClockFiftyTimesFast) {
   GTEST_SKIP() << "not with sanitizers (LD_PRELOAD of libfaketime)";
 #endif
   std::string lib;
-  for (const char* p : {"/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1", "/usr/lib/faketime/libfaketimeMT.so.1"}) {
+  for (const char* p :
+       {"/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1", "/usr/lib/faketime/libfaketimeMT.so.1"}) {
     if (fs::exists(p)) lib = p;
   }
   if (lib.empty()) GTEST_SKIP() << "libfaketime is not installed (scripts/bootstrap.sh installs faketime)";
@@ -229,8 +234,8 @@ TEST(Cli, ALiveRunIsLockedAndASignalStopsItWith128PlusTheSignal) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path d = scratch("live-" + std::to_string(sig));
     fs::remove_all(d);
-    const pid_t pid = spawn_rdopt("solve --problem problems/arm.yaml --time 60 --seed 3 --workers 2 --out " + d.string(),
-                                  scratch("live.log"));
+    const pid_t pid = spawn_rdopt(
+        "solve --problem problems/arm.yaml --time 60 --seed 3 --workers 2 --out " + d.string(), scratch("live.log"));
     ASSERT_TRUE(wait_for_lock(d, pid));
     const CommandRun second = run_rdopt("solve --resume " + d.string());
     EXPECT_EQ(second.code, 2);
@@ -250,8 +255,9 @@ TEST(Cli, ALiveRunIsLockedAndASignalStopsItWith128PlusTheSignal) {
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     EXPECT_TRUE(fs::exists(d / "front.json"));
-    EXPECT_NE(run_rdopt("show " + d.string()).out.find("interrupted; continue it with: rdopt solve --resume " + d.string()),
-              std::string::npos);
+    EXPECT_NE(
+        run_rdopt("show " + d.string()).out.find("interrupted; continue it with: rdopt solve --resume " + d.string()),
+        std::string::npos);
     EXPECT_EQ(run_rdopt("verify " + (d / "front.json").string()).code, 0);
   }
 }
@@ -309,8 +315,8 @@ TEST(Cli, ATimedBlackboxRunStopsInsideAGeneration) {
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --time 3 --workers 2 --out " +
-                                 d.string());
+  const CommandRun r =
+      run_rdopt("solve --method blackbox --problem " + problem.string() + " --time 3 --workers 2 --out " + d.string());
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.code, 0) << r.err;
   // By the run's own clock (process start and the report excluded, which a
@@ -338,7 +344,8 @@ TEST(Cli, AShortTimedHybridRunKeepsTheStructuresItSolved) {
 }
 
 TEST(Cli, AKilledBlackboxRunResumesToTheUninterruptedFront) {
-  kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2", 200000);
+  kill_and_resume("bb", "solve --method blackbox --problem problems/arm.yaml --trials 6000 --seed 4 --workers 2",
+                  200000);
 }
 
 TEST(Cli, AKilledHybridRunResumesToTheUninterruptedFront) {
@@ -361,13 +368,15 @@ TEST(Cli, ACompleteBlackboxRunExtendsToTheLargerBudgetsFront) {
 }
 
 TEST(Cli, ACompleteHybridRunExtendsToTheLargerBudgetsFront) {
-  extend_run("hy-extend", "solve --problem problems/arm.yaml --seed 2 --workers 2", "--structures 8", "--structures 16");
+  extend_run("hy-extend", "solve --problem problems/arm.yaml --seed 2 --workers 2", "--structures 8",
+             "--structures 16");
 }
 
 TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
   const fs::path problem = small_problem("two", 2), out = scratch("enum-two");
   fs::remove_all(out);
-  const CommandRun r = run_rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + out.string());
+  const CommandRun r =
+      run_rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("canonical"), std::string::npos) << r.out;
   for (const char* f : {"front.json", "structures.csv", "history.csv", "report.html", "run.sqlite"}) {
@@ -391,7 +400,8 @@ TEST(Cli, EnumerateSolvesEveryStructureAndItsFrontVerifies) {
   std::sort(names.begin(), names.end());
   std::sort(wrote.begin(), wrote.end());
   EXPECT_EQ(wrote, names) << r.out;
-  const CommandRun again = run_rdopt("enumerate --problem " + problem.string() + " --fast --out " + out.string() + " --resume");
+  const CommandRun again =
+      run_rdopt("enumerate --problem " + problem.string() + " --fast --out " + out.string() + " --resume");
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("is complete"), std::string::npos) << again.err;
 }
@@ -422,8 +432,8 @@ TEST(Cli, RunsQuoteTheirHypervolumeAsAPercentOfTheReferenceFront) {
   fs::remove_all(run);
   ASSERT_EQ(run_rdopt("enumerate --problem " + problem.string() + " --workers 2 --fast --out " + ref.string()).code, 0);
   std::ofstream(problem, std::ios::app) << "reference_front: " << ref.filename().string() << "/front.json\n";
-  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --trials 100 --seed 1 --out " +
-                             run.string());
+  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() +
+                                 " --trials 100 --seed 1 --out " + run.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const double hv_ref = nlohmann::json::parse(slurp(ref / "front.json")).at("hypervolume").get<double>();
   const double hv_run = nlohmann::json::parse(slurp(run / "front.json")).at("hypervolume").get<double>();
@@ -446,8 +456,8 @@ TEST(Cli, ACsvReferenceFrontIsQuotedByTheHypervolumeOfItsPoints) {
                                             << "R R,2,0.5,0.5,1.0,3.0,1.0\n"
                                             << "R R,2,0.7,0.8,5.0,3.5,1.5\n";
   std::ofstream(problem, std::ios::app) << "reference_front: two-csv-ref.csv\n";
-  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() + " --trials 100 --seed 1 --out " +
-                                 run.string());
+  const CommandRun r = run_rdopt("solve --method blackbox --problem " + problem.string() +
+                                 " --trials 100 --seed 1 --out " + run.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const double hv_run = nlohmann::json::parse(slurp(run / "front.json")).at("hypervolume").get<double>();
   char pct[64];

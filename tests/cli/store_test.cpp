@@ -72,7 +72,8 @@ TEST(Store, ADamagedBlackboxStoreIsRefusedOrResumesToTheSameFront) {
 TEST(Store, ACompactedRunKeepsEveryResultAndIsNotExtended) {
   const fs::path run = scratch("compacted");
   fs::remove_all(run);
-  ASSERT_EQ(run_rdopt("solve --problem problems/arm.yaml --seed 2 --workers 2 --structures 8 --out " + run.string()).code, 0);
+  ASSERT_EQ(
+      run_rdopt("solve --problem problems/arm.yaml --seed 2 --workers 2 --structures 8 --out " + run.string()).code, 0);
   const std::string front = slurp(run / "front.json"), report = slurp(run / "report.html");
   const fs::path urdf = scratch("compacted-A.urdf");
   ASSERT_EQ(run_rdopt("export " + run.string() + " --label A -o " + urdf.string()).code, 0);

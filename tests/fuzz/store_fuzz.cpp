@@ -29,10 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (data[0] % 5) {
-    case 0: decode<rdopt::solver::StructureJob>(bytes); break;
-    case 1: decode<rdopt::solver::ScreenJob>(bytes); break;
-    case 2: decode<rdopt::solver::FrontReply>(bytes); break;
-    case 3: decode<rdopt::solver::ScreenReply>(bytes); break;
+    case 0:
+      decode<rdopt::solver::StructureJob>(bytes);
+      break;
+    case 1:
+      decode<rdopt::solver::ScreenJob>(bytes);
+      break;
+    case 2:
+      decode<rdopt::solver::FrontReply>(bytes);
+      break;
+    case 3:
+      decode<rdopt::solver::ScreenReply>(bytes);
+      break;
     default: {
       static const std::filesystem::path dir =
           std::filesystem::temp_directory_path() / ("rdopt_store_fuzz_" + std::to_string(::getpid()));

@@ -89,7 +89,8 @@ TEST(Catalog, RefusesMalformedModules) {
   refuses(m, "non-zero vector");
   m = ok, m.steps.push_back(Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitX(), .range = {1, -1}});
   refuses(m, "above its upper end");
-  m = ok, m.steps.push_back(Step{.kind = Step::Kind::kPrismatic, .vector = Eigen::Vector3d::UnitZ(), .range = {0.2, 0.2}});
+  m = ok,
+  m.steps.push_back(Step{.kind = Step::Kind::kPrismatic, .vector = Eigen::Vector3d::UnitZ(), .range = {0.2, 0.2}});
   refuses(m, "makes no motion");
   m = ok, m.steps.clear();
   refuses(m, "at least one step");
@@ -101,8 +102,8 @@ TEST(Catalog, RefusesMalformedModules) {
 TEST(Catalog, RandomCatalogsFkEqualsTheProductOfTheirStepsOnBothAxes) {
   std::mt19937_64 rng(31);
   for (int trial = 0; trial < 200; ++trial) {
-    const Chain chain = random_catalog_chain(rng, random_catalog(rng, 4), 5,
-                                             trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    const Chain chain =
+        random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
     const Eigen::VectorXd q = random_q(rng, chain);
     const Eigen::Isometry3d expected = step_fk(chain, q), X = end_effector_pose(chain, q);
     EXPECT_LT((X.translation() - expected.translation()).norm(), 1e-12) << trial;
@@ -116,8 +117,8 @@ TEST(Catalog, RandomCatalogsJacobiansMatchFiniteDifferences) {
   std::mt19937_64 rng(37);
   constexpr double h = 1e-6;
   for (int trial = 0; trial < 100; ++trial) {
-    const Chain chain = random_catalog_chain(rng, random_catalog(rng, 3), 4,
-                                             trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    const Chain chain =
+        random_catalog_chain(rng, random_catalog(rng, 3), 4, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
     const Eigen::VectorXd q = random_q(rng, chain);
     const Eigen::Isometry3d X_WT = random_pose(rng);
     KinematicsData kd(chain), a(chain), b(chain);

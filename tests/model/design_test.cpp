@@ -12,8 +12,8 @@ namespace {
 using namespace rdopt::testing;
 
 TEST(Structure, ParsesSpacedCommaAndRunTogetherForms) {
-  const Structure expected = {rdopt::testing::kPitch,   rdopt::testing::kFixed, rdopt::testing::kTwoAxis,
-                              rdopt::testing::kFixed,   rdopt::testing::kTwoAxis, rdopt::testing::kFixed};
+  const Structure expected = {rdopt::testing::kPitch, rdopt::testing::kFixed,   rdopt::testing::kTwoAxis,
+                              rdopt::testing::kFixed, rdopt::testing::kTwoAxis, rdopt::testing::kFixed};
   EXPECT_EQ(parse_structure("P F O F O F"), expected);
   EXPECT_EQ(parse_structure("P,F,O,F,O,F"), expected);
   EXPECT_EQ(parse_structure("PFOFOF"), expected);
@@ -36,8 +36,8 @@ TEST(Structure, RejectsUnknownLetterNamingIt) {
 TEST(Module, BoundsFollowTheSpec) {
   EXPECT_DOUBLE_EQ(length_bounds(rdopt::testing::kYaw).lower, 0.01);
   EXPECT_DOUBLE_EQ(length_bounds(rdopt::testing::kFixed).lower, 0.01);
-  for (ModuleType t : {rdopt::testing::kRoll, rdopt::testing::kPitch, rdopt::testing::kTwoAxis,
-                       rdopt::testing::kSlide}) {
+  for (ModuleType t :
+       {rdopt::testing::kRoll, rdopt::testing::kPitch, rdopt::testing::kTwoAxis, rdopt::testing::kSlide}) {
     EXPECT_DOUBLE_EQ(length_bounds(t).lower, 0.1);
   }
   for (ModuleType t : rdopt::testing::all_types()) EXPECT_DOUBLE_EQ(length_bounds(t).upper, 0.5);
@@ -60,17 +60,18 @@ TEST(Design, RejectsWrongCountOutOfBoundsAndNonFiniteLengthsWithTheValues) {
   };
   EXPECT_NE(message([] { rdopt::testing::make_design("P F", {0.2}); }).find("2 modules but 1 lengths"),
             std::string::npos);
-  EXPECT_NE(message([] { rdopt::testing::make_design("P F", {0.2, 0.1}, 6); }).find("problem asks for 6"),
+  EXPECT_NE(message([] {
+              rdopt::testing::make_design("P F", {0.2, 0.1}, 6);
+            }).find("problem asks for 6"),
             std::string::npos);
   const std::string low = message([] { rdopt::testing::make_design("P F", {0.05, 0.1}); });
   EXPECT_NE(low.find("0.05"), std::string::npos) << low;
   EXPECT_NE(low.find("[0.1, 0.5]"), std::string::npos) << low;
   EXPECT_NE(message([] { rdopt::testing::make_design("F", {0.6}); }).find("0.6"), std::string::npos);
-  EXPECT_NE(message([] { rdopt::testing::make_design("S", {std::nan("")}); }).find("not finite"),
-            std::string::npos);
-  EXPECT_NE(message([] { rdopt::testing::make_design("Y", {std::numeric_limits<double>::infinity()}); })
-                .find("not finite"),
-            std::string::npos);
+  EXPECT_NE(message([] { rdopt::testing::make_design("S", {std::nan("")}); }).find("not finite"), std::string::npos);
+  EXPECT_NE(
+      message([] { rdopt::testing::make_design("Y", {std::numeric_limits<double>::infinity()}); }).find("not finite"),
+      std::string::npos);
   EXPECT_NO_THROW(rdopt::testing::make_design("Y F", {0.01, 0.5}));  // bounds are inclusive
 }
 

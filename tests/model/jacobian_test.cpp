@@ -13,13 +13,12 @@ constexpr double kStep = 1e-6;
 constexpr double kTol = 2e-7;
 
 struct Numeric {
-  Matrix6Xd J;       // [dp/dq; w] by differences of FK
+  Matrix6Xd J;  // [dp/dq; w] by differences of FK
   Eigen::Matrix3Xd dp_dL;
   Matrix6Xd de_dq, de_dL;
 };
 
-Numeric finite_differences(const Chain& chain, const Eigen::VectorXd& q,
-                           const Eigen::Isometry3d& X_WT) {
+Numeric finite_differences(const Chain& chain, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) {
   KinematicsData a(chain), b(chain);
   const int nq = chain.num_joints(), nm = chain.num_modules();
   Numeric out{Matrix6Xd(6, nq), Eigen::Matrix3Xd(3, nm), Matrix6Xd(6, nq), Matrix6Xd(6, nm)};
@@ -56,7 +55,8 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryTypePositionAndAxis) {
         for (int state = 0; state < 6; ++state) {
           Structure types(3);
           for (int m = 0; m < 3; ++m) types[m] = m == position ? type : rdopt::testing::all_types()[other(rng)];
-          const Chain chain = rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
+          const Chain chain =
+              rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
           const Eigen::VectorXd q = testing::random_q(rng, chain);
           // A target whose rotation error stays away from pi, where log is not smooth.
           Eigen::Isometry3d X_WT;
@@ -65,8 +65,7 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryTypePositionAndAxis) {
             X_WT = testing::random_pose(rng);
             compute_pose_error(chain, q, X_WT, kd);
           } while (kd.e.tail<3>().norm() > M_PI - 0.2);
-          SCOPED_TRACE(format_structure(types) + " " + to_string(axis) + " state " +
-                       std::to_string(state));
+          SCOPED_TRACE(format_structure(types) + " " + to_string(axis) + " state " + std::to_string(state));
           compute_pose_error_derivatives(chain, q, X_WT, kd);
           const Numeric num = finite_differences(chain, q, X_WT);
           if (chain.num_joints() > 0) {
@@ -89,7 +88,8 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryTypePositionAndAxis) {
 }
 
 TEST(Jacobian, LengthOverloadsEqualAChainBuiltWithThoseLengths) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
   const std::vector<double> other = {0.3, 0.15, 0.4, 0.2, 0.02, 0.3};
   const Chain rebuilt = chain.with_lengths(other);
   Eigen::VectorXd q(5);
@@ -121,8 +121,7 @@ TEST(So3RightJacobianInverse, MatchesFiniteDifferencesOfTheLogMap) {
       const Eigen::Matrix3d Rm = R * Eigen::AngleAxisd(-kStep, d.normalized()).toRotationMatrix();
       numeric.col(k) = (log_so3(Rp) - log_so3(Rm)) / (2 * kStep);
     }
-    EXPECT_LT((so3_right_jacobian_inverse(r) - numeric).lpNorm<Eigen::Infinity>(), 1e-7)
-        << "angle " << angle;
+    EXPECT_LT((so3_right_jacobian_inverse(r) - numeric).lpNorm<Eigen::Infinity>(), 1e-7) << "angle " << angle;
   }
 }
 

@@ -46,7 +46,8 @@ TEST(ForwardKinematics, MatchesHandComputedPosesForEveryModuleAndBothAxes) {
   };
   for (const HandCase& c : cases) {
     SCOPED_TRACE(std::string(c.modules) + " " + to_string(c.axis));
-    const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design(c.modules, {0.4}), Eigen::Isometry3d::Identity(), c.axis);
+    const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design(c.modules, {0.4}),
+                      Eigen::Isometry3d::Identity(), c.axis);
     const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(c.q.data(), c.q.size());
     const Eigen::Isometry3d X = end_effector_pose(chain, q);
     EXPECT_LT((X.translation() - c.p).norm(), 1e-15);
@@ -116,7 +117,8 @@ TEST(ForwardKinematics, EqualsTheProductOfSpecTransformsOnRandomChains) {
 }
 
 TEST(Chain, JointLayoutAndLimits) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}));
   EXPECT_EQ(chain.num_joints(), 5);
   EXPECT_EQ(chain.first_joint(0), 0);
   EXPECT_EQ(chain.first_joint(1), 2);

@@ -19,10 +19,12 @@ std::vector<Chain> chains(std::mt19937_64& rng) {
   for (int trial = 0; trial < 24; ++trial) {
     Structure types;
     for (int m = 0; m < 6; ++m) types.push_back(all_types()[trial < 6 ? trial : type(rng)]);
-    out.push_back(paper_chain(random_design(rng, types), random_pose(rng), trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
+    out.push_back(
+        paper_chain(random_design(rng, types), random_pose(rng), trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
   }
   for (int trial = 0; trial < 16; ++trial) {
-    out.push_back(random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
+    out.push_back(
+        random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
   }
   return out;
 }

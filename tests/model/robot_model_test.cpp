@@ -24,7 +24,8 @@ TEST(RobotModel, BodyFramesComposeToTheEndEffectorPose) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 60; ++trial) {
     const Chain chain = trial < 30 ? random_paper_chain(rng, trial)
-                                   : random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+                                   : random_catalog_chain(rng, random_catalog(rng, 4), 5,
+                                                          trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
     const RobotModel robot = robot_model(chain);
     ASSERT_EQ(robot.bodies.front().name, "base_link");
     ASSERT_EQ(robot.bodies.back().name, "ee_link");

@@ -47,7 +47,8 @@ TEST(Srdf, GroupStatesSetTheUrdfsJointsToTheStates) {
     EXPECT_TRUE(model->getLink(c->Attribute("base_link")));
     EXPECT_EQ(std::string(c->Attribute("tip_link")), "ee_link");
     int k = 0;
-    for (const TiXmlElement* s = robot->FirstChildElement("group_state"); s; s = s->NextSiblingElement("group_state"), ++k) {
+    for (const TiXmlElement* s = robot->FirstChildElement("group_state"); s;
+         s = s->NextSiblingElement("group_state"), ++k) {
       ASSERT_LT(k, 4);
       EXPECT_EQ(s->Attribute("name"), states[k].name);
       EXPECT_STREQ(s->Attribute("group"), group->Attribute("name"));
@@ -68,7 +69,8 @@ TEST(Srdf, GroupStatesSetTheUrdfsJointsToTheStates) {
     }
     EXPECT_EQ(k, 4);
     int pairs = 0;
-    for (const TiXmlElement* d = robot->FirstChildElement("disable_collisions"); d; d = d->NextSiblingElement("disable_collisions"), ++pairs) {
+    for (const TiXmlElement* d = robot->FirstChildElement("disable_collisions"); d;
+         d = d->NextSiblingElement("disable_collisions"), ++pairs) {
       const auto a = model->getLink(d->Attribute("link1")), b = model->getLink(d->Attribute("link2"));
       ASSERT_TRUE(a && b);
       EXPECT_TRUE(a->collision && b->collision) << "only links that can collide";

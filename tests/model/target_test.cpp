@@ -35,8 +35,8 @@ double angle_of(const Chain& chain, const Target& t, const Eigen::Isometry3d& X_
 TEST(Target, EachKindsErrorIsItsDefinition) {
   std::mt19937_64 rng(71);
   for (int trial = 0; trial < 300; ++trial) {
-    const Chain chain = random_catalog_chain(rng, random_catalog(rng, 4), 5,
-                                             trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    const Chain chain =
+        random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
     const Eigen::VectorXd q = random_q(rng, chain);
     const Eigen::Isometry3d X_WE = end_effector_pose(chain, q);
     for (TargetKind kind : {TargetKind::kPose, TargetKind::kPosition, TargetKind::kAxis}) {
@@ -60,8 +60,9 @@ TEST(Target, EachKindsDerivativesMatchFiniteDifferences) {
   for (int trial = 0; trial < 150; ++trial) {
     const bool paper_modules = trial % 2 == 0;
     const ChainAxis axis = trial % 4 < 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ;
-    const Chain chain = paper_modules ? paper_chain(random_design(rng, parse_structure("O S P F Y R")), random_pose(rng), axis)
-                                      : random_catalog_chain(rng, random_catalog(rng, 3), 4, axis);
+    const Chain chain = paper_modules
+                            ? paper_chain(random_design(rng, parse_structure("O S P F Y R")), random_pose(rng), axis)
+                            : random_catalog_chain(rng, random_catalog(rng, 3), 4, axis);
     const Eigen::VectorXd q = random_q(rng, chain);
     for (TargetKind kind : {TargetKind::kPose, TargetKind::kPosition, TargetKind::kAxis}) {
       const Target t = random_target(rng, kind, trial % 3 == 0 ? 2.0 : 1.0);
@@ -87,7 +88,8 @@ TEST(Target, EachKindsDerivativesMatchFiniteDifferences) {
 
 TEST(Target, APoseIsAPoseTargetWithTheSameNumbers) {
   std::mt19937_64 rng(79);
-  const Chain chain = paper_chain(random_design(rng, parse_structure("O S P F Y R")), random_pose(rng), ChainAxis::kMinusZ);
+  const Chain chain =
+      paper_chain(random_design(rng, parse_structure("O S P F Y R")), random_pose(rng), ChainAxis::kMinusZ);
   const Eigen::VectorXd q = random_q(rng, chain);
   const Eigen::Isometry3d X = random_pose(rng);
   KinematicsData kd(chain);

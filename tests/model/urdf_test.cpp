@@ -17,8 +17,7 @@ using namespace rdopt::testing;
 Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .toRotationMatrix();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
   return X;
 }
 
@@ -70,7 +69,8 @@ TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
       for (int m = 0; m < 6; ++m) types.push_back(rdopt::testing::all_types()[type(rng)]);
     }
     const ChainAxis axis = trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ;
-    const Chain chain = rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
+    const Chain chain =
+        rdopt::testing::paper_chain(testing::random_design(rng, types), testing::random_pose(rng), axis);
     const std::string xml = to_urdf(chain);
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     ASSERT_TRUE(model) << xml;
@@ -89,8 +89,8 @@ TEST(Urdf, ParsedBackFkEqualsRdoptFkForAllTypesAndBothAxes) {
 TEST(Urdf, RandomCatalogsParsedBackFkEqualsRdoptFkWithTheirLimitsAndMasses) {
   std::mt19937_64 rng(43);
   for (int trial = 0; trial < 80; ++trial) {
-    const Chain chain = random_catalog_chain(rng, random_catalog(rng, 4), 5,
-                                             trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    const Chain chain =
+        random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
     const std::string xml = to_urdf(chain);
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     ASSERT_TRUE(model) << xml;
@@ -131,7 +131,8 @@ TEST(Urdf, ACatalogsModuleMassIsSpreadOverItsLinks) {
 }
 
 TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}),
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("O S P F Y F", {0.2, 0.3, 0.1, 0.05, 0.2, 0.1}),
                     Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain));
   ASSERT_TRUE(model);
@@ -174,7 +175,8 @@ TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
 
 // The robot name is free text: markup characters in it are escaped, and urdfdom reads the name back as given.
 TEST(Urdf, TheRobotNameIsEscaped) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("R F", {0.1, 0.1}), Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("R F", {0.1, 0.1}),
+                    Eigen::Isometry3d::Identity(), ChainAxis::kPlusZ);
   ExportOptions o;
   o.robot_name = "arm <v2> & \"B\"";
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain, o));

@@ -71,7 +71,8 @@ TEST(CatalogFile, ReadsModulesStepsAndCosts) {
   const model::ModuleSpec& l = (*c)[*c->find("L")];
   EXPECT_EQ(l.length.lower, 0.2);
   EXPECT_EQ(l.length.upper, 0.2);  // a fixed length
-  EXPECT_LT((l.steps[0].rotation - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))).norm(), 1e-15);
+  EXPECT_LT((l.steps[0].rotation - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))).norm(),
+            1e-15);
 }
 
 TEST(CatalogFile, ThePaperCatalogOnDiskIsTheDefault) {
@@ -103,7 +104,8 @@ TEST(CatalogFile, AProblemNamesItsCatalogRelativeToItselfAndRestrictsTypes) {
   EXPECT_EQ(p.catalog->format(p.types), "L");
   std::ofstream(dir / "bad.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/two.yaml\ntypes: [L, Q]\n"
                                      "targets:\n  - position: [0, 0, 0.4]\n    rpy: [0, 0, 0]\n";
-  EXPECT_EQ(load_error(dir / "bad.yaml").rfind((dir / "bad.yaml").string() + ":4: unknown module type 'Q' in types", 0), 0u)
+  EXPECT_EQ(load_error(dir / "bad.yaml").rfind((dir / "bad.yaml").string() + ":4: unknown module type 'Q' in types", 0),
+            0u)
       << load_error(dir / "bad.yaml");
   std::ofstream(dir / "gone.yaml") << "chain_axis: +z\nmodules: 2\ncatalog: modules/none.yaml\n"
                                       "targets:\n  - position: [0, 0, 0.4]\n    rpy: [0, 0, 0]\n";
@@ -124,33 +126,44 @@ TEST(CatalogFile, RejectsBadCatalogsWithFileLineAndReason) {
       {replace(kGood, "axis: [0, 1, 0]", "axis: [0, 0, 0]"), "cat.yaml:8: module 'J' step 2: the joint axis is zero"},
       {replace(kGood, "range: [-pi/2, pi/2]", "range: [1, -1]"),
        "cat.yaml:8: module 'J' step 2: the range's lower end is above its upper end"},
-      {replace(kGood, "range: [-pi/2, pi/2]", "range: [0.3, 0.3]"), "cat.yaml:8: module 'J' step 2: the range is a single value"},
-      {replace(kGood, "length: [0.05, 0.3]", "length: [0, 0.3]"), "cat.yaml:4: module 'J': a length bound must be positive"},
-      {replace(kGood, "length: [0.05, 0.3]", "length: [-0.1, 0.3]"), "cat.yaml:4: module 'J': a length bound must be positive"},
-      {replace(kGood, "length: [0.05, 0.3]", "length: [0.4, 0.3]"), "cat.yaml:4: module 'J': the length's lower bound is above"},
+      {replace(kGood, "range: [-pi/2, pi/2]", "range: [0.3, 0.3]"),
+       "cat.yaml:8: module 'J' step 2: the range is a single value"},
+      {replace(kGood, "length: [0.05, 0.3]", "length: [0, 0.3]"),
+       "cat.yaml:4: module 'J': a length bound must be positive"},
+      {replace(kGood, "length: [0.05, 0.3]", "length: [-0.1, 0.3]"),
+       "cat.yaml:4: module 'J': a length bound must be positive"},
+      {replace(kGood, "length: [0.05, 0.3]", "length: [0.4, 0.3]"),
+       "cat.yaml:4: module 'J': the length's lower bound is above"},
       {replace(kGood, "length: [0.05, 0.3]", "length: [0.05, .nan]"), "cat.yaml:4: module 'J' length[1] is not finite"},
       {replace(kGood, "  - name: L", "  - name: J"), "cat.yaml:11: module 'J' is defined twice"},
-      {replace(kGood, "    joint_cost: 2", "    joint_cost: -2"), "cat.yaml:5: module 'J': joint_cost must not be negative"},
+      {replace(kGood, "    joint_cost: 2", "    joint_cost: -2"),
+       "cat.yaml:5: module 'J': joint_cost must not be negative"},
       {replace(kGood, "    joint_cost: 2", "    weight: 2"), "cat.yaml:5: unknown key 'weight' in module 1"},
       // A mass or cost near the largest double would write inf into an inertia or E_design.
       {replace(kGood, "    joint_cost: 2", "    mass: 1e308"), "cat.yaml:5: module 'J': mass must be at most 1e6 kg"},
-      {replace(kGood, "    joint_cost: 2", "    length_cost: 2e6"), "cat.yaml:5: module 'J': length_cost must be at most 1e6"},
-      {replace(kGood, "axis: [0, 1, 0]", "axis: [0, 1e-300, 0]"), "cat.yaml:8: module 'J' step 2: the joint axis is zero"},
+      {replace(kGood, "    joint_cost: 2", "    length_cost: 2e6"),
+       "cat.yaml:5: module 'J': length_cost must be at most 1e6"},
+      {replace(kGood, "axis: [0, 1, 0]", "axis: [0, 1e-300, 0]"),
+       "cat.yaml:8: module 'J' step 2: the joint axis is zero"},
       {replace(kGood, "      - offset: [0.02, 0, 0.01]", "      - offset: [0.02, 0]"),
        "cat.yaml:9: module 'J' step 3 offset must be a list of 3 numbers"},
-      {replace(kGood, "rotate: {rpy: [0, 0, pi/2]}", "rotate: {}"), "cat.yaml:14: module 'L' step 1: rotate takes one of"},
+      {replace(kGood, "rotate: {rpy: [0, 0, pi/2]}", "rotate: {}"),
+       "cat.yaml:14: module 'L' step 1: rotate takes one of"},
       {replace(kGood, "revolute: {axis: [0, 1, 0], range: [-pi/2, pi/2]}", "revolute: {axis: [0, 1, 0]}"),
        "cat.yaml:8: missing field 'range' in module 'J' step 2 revolute"},
       {replace(kGood, "revolute: {axis: [0, 1, 0], range: [-pi/2, pi/2]}",
                "revolute: {axis: [0, 1, 0], range: [-1, 1], proportional: true}"),
        "cat.yaml:8: unknown key 'proportional' in module 'J' step 2 revolute"},
       {replace(kGood, "    steps:\n      - rotate", "    steps: []\n    _:\n      - rotate"), "cat.yaml:"},
-      {replace(kGood, "  - name: L\n", "  - name: \"L M\"\n"), "cat.yaml:11: module 'L M': a name must not hold blanks"},
+      {replace(kGood, "  - name: L\n", "  - name: \"L M\"\n"),
+       "cat.yaml:11: module 'L M': a name must not hold blanks"},
       {"modules: []\n", "cat.yaml:1: modules must be a non-empty list"},
       {"", "cat.yaml:1: empty catalog file"},
       {replace(kGood, "  - name: J", "  - nom: J"), "cat.yaml:3: unknown key 'nom' in module 1"},
-      {replace(kGood, "name: L\n    length: 0.2\n    steps:\n      - rotate: {rpy: [0, 0, pi/2]}\n      - translate: 1\n",
-               "name: L\n    length: 0.2\n    steps:\n      - rotate: {rpy: [0, 0, pi/2]}\n      - translate: 1\n    colour: blue\n"),
+      {replace(kGood,
+               "name: L\n    length: 0.2\n    steps:\n      - rotate: {rpy: [0, 0, pi/2]}\n      - translate: 1\n",
+               "name: L\n    length: 0.2\n    steps:\n      - rotate: {rpy: [0, 0, pi/2]}\n      - translate: 1\n    "
+               "colour: blue\n"),
        "cat.yaml:16: module 'L': colour must be \"#rrggbb\""},
   };
   for (const Case& c : cases) {

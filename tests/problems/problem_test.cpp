@@ -22,9 +22,8 @@ TEST(Problems, ArmMatchesTheSpec) {
   EXPECT_EQ(p.reference_point[0], 6.0);
   EXPECT_EQ(p.reference_point[1], 8.0);
   EXPECT_TRUE(p.X_WB.isApprox(Eigen::Isometry3d::Identity()));
-  const double pos[7][3] = {{0.3, 0.2, 0.0},  {0.3, -0.2, 0.0}, {0.6, 0.0, 0.0},
-                            {0.3, 0.2, -0.3}, {0.3, 0.0, -0.3}, {0.3, -0.2, -0.3},
-                            {0.0, 0.0, -0.6}};
+  const double pos[7][3] = {{0.3, 0.2, 0.0},  {0.3, -0.2, 0.0},  {0.6, 0.0, 0.0}, {0.3, 0.2, -0.3},
+                            {0.3, 0.0, -0.3}, {0.3, -0.2, -0.3}, {0.0, 0.0, -0.6}};
   ASSERT_EQ(p.targets.size(), 7u);
   Eigen::Matrix3d forward;  // frame x = world up, frame z = world -x
   forward << 0, 0, -1, 0, 1, 0, 1, 0, 0;
@@ -38,9 +37,8 @@ TEST(Problems, ArmMatchesTheSpec) {
 TEST(Problems, LegMatchesTheSpec) {
   const Problem p = load_problem(kDir + "leg.yaml");
   EXPECT_EQ(p.axis, model::ChainAxis::kMinusZ);
-  const double pos[8][3] = {{0.0, 0.0, -0.5}, {0.1, 0.0, -0.5},  {-0.1, 0.0, -0.5},
-                            {0.0, 0.1, -0.5}, {0.0, 0.0, -0.8},  {0.2, 0.0, -0.8},
-                            {-0.2, 0.0, -0.8}, {0.0, 0.2, -0.8}};
+  const double pos[8][3] = {{0.0, 0.0, -0.5}, {0.1, 0.0, -0.5}, {-0.1, 0.0, -0.5}, {0.0, 0.1, -0.5},
+                            {0.0, 0.0, -0.8}, {0.2, 0.0, -0.8}, {-0.2, 0.0, -0.8}, {0.0, 0.2, -0.8}};
   ASSERT_EQ(p.targets.size(), 8u);
   for (int i = 0; i < 8; ++i) {
     EXPECT_EQ(p.targets[i].X_WT.translation(), Eigen::Vector3d(pos[i][0], pos[i][1], pos[i][2]));
@@ -97,7 +95,7 @@ TEST(Problems, WideMatchesTheSpec) {
       for (const Target& t : p.targets) {
         if ((t.X_WT.translation() - r * radial).norm() > 1e-15) continue;
         found = true;
-        EXPECT_LT((t.X_WT.linear().col(2) - radial).norm(), 1e-15);  // z radially outward
+        EXPECT_LT((t.X_WT.linear().col(2) - radial).norm(), 1e-15);                     // z radially outward
         EXPECT_LT((t.X_WT.linear().col(0) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-15);  // x down
       }
       EXPECT_TRUE(found) << r << " " << a;
@@ -127,8 +125,7 @@ TEST(Problems, ParsesPiExpressionsAndQuaternions) {
   const Eigen::Matrix3d R0 = p.targets[0].X_WT.linear();
   EXPECT_NEAR(R0(2, 0), -1.0, 1e-15);  // pitch pi/2 sends x to -z
   const Eigen::Matrix3d R1 = p.targets[1].X_WT.linear();
-  EXPECT_LT((R1 - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix()).norm(),
-            1e-6);
+  EXPECT_LT((R1 - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix()).norm(), 1e-6);
   EXPECT_EQ(p.targets[1].name, "2");
   EXPECT_EQ(p.reference_front, "");  // none named
 }

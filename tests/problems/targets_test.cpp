@@ -35,10 +35,11 @@ std::string csv_error(const std::string& text) {
 }
 
 TEST(Targets, KindsWeightsTolerancesAndTheAngleWeight) {
-  const Problem p = parse_problem(std::string(kHead) + "angle_weight: 0.2\ntargets:\n"
-                                  "  - {position: [0, 0, 0.5], rpy: [0, 0, 0]}\n"
-                                  "  - {position: [0.1, 0, 0.4], kind: position, weight: 2, tolerance: 0.01}\n"
-                                  "  - {position: [0, 0.1, 0.4], kind: axis, axis: [0, 0, -2], name: down}\n",
+  const Problem p = parse_problem(std::string(kHead) +
+                                      "angle_weight: 0.2\ntargets:\n"
+                                      "  - {position: [0, 0, 0.5], rpy: [0, 0, 0]}\n"
+                                      "  - {position: [0.1, 0, 0.4], kind: position, weight: 2, tolerance: 0.01}\n"
+                                      "  - {position: [0, 0.1, 0.4], kind: axis, axis: [0, 0, -2], name: down}\n",
                                   "t.yaml");
   ASSERT_EQ(p.targets.size(), 3u);
   EXPECT_EQ(p.angle_weight, 0.2);
@@ -56,8 +57,10 @@ TEST(Targets, KindsWeightsTolerancesAndTheAngleWeight) {
   EXPECT_EQ(p.targets[0].counted(0.25), 0.25);
   EXPECT_TRUE(std::isnan(p.targets[0].counted(std::nan(""))));
   // An axis of entries near the largest double is that direction, not a zero (or NaN) one.
-  const Problem big = parse_problem(std::string(kHead) + "targets:\n"
-                                    "  - {position: [0, 0, 0.5], kind: axis, axis: [1e308, 1e308, 0]}\n", "big.yaml");
+  const Problem big = parse_problem(std::string(kHead) +
+                                        "targets:\n"
+                                        "  - {position: [0, 0, 0.5], kind: axis, axis: [1e308, 1e308, 0]}\n",
+                                    "big.yaml");
   EXPECT_LT((big.targets[0].axis - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-15);
   const auto csv = parse_targets_csv("x,y,z,kind,ax,ay,az\n0,0,1,axis,-1e308,0,-1e308\n", "big.csv");
   EXPECT_LT((csv[0].axis - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), 1e-15);

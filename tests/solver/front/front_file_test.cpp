@@ -24,8 +24,9 @@ TEST(RunResultFromJson, RefusesANumberOutOfRangeWithItsOwnError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)run_result_from_json(R"({"problem": "arm", "designs": [{"e_task": 1e400}]})", rdopt::testing::paper()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)run_result_from_json(R"({"problem": "arm", "designs": [{"e_task": 1e400}]})", rdopt::testing::paper()),
+      std::invalid_argument);
 }
 
 // A front's per-target values in a targets file read back to the bit, as the

@@ -17,10 +17,10 @@
 namespace rdopt::solver::testing_reference {
 namespace {
 
-using sparse::Variables;
-using sparse::TargetResidual;
-using sparse::project_onto_budget;
 using sparse::on_a_bound;
+using sparse::project_onto_budget;
+using sparse::TargetResidual;
+using sparse::Variables;
 
 // The lengths' budget as a manifold: the lengths with sum c L = budget within
 // their bounds. Its tangent space is the hyperplane c . d = 0 over the free
@@ -61,7 +61,7 @@ class BudgetManifold final : public ceres::Manifold {
   }
   bool PlusJacobian(const double*, double* jacobian) const override {
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, AmbientSize(),
-                                                                                          TangentSize()) = basis_;
+                                                                                       TangentSize()) = basis_;
     return true;
   }
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
@@ -71,9 +71,8 @@ class BudgetManifold final : public ceres::Manifold {
     return true;
   }
   bool MinusJacobian(const double*, double* jacobian) const override {
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, TangentSize(),
-                                                                                          AmbientSize()) =
-        basis_.transpose();
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        jacobian, TangentSize(), AmbientSize()) = basis_.transpose();
     return true;
   }
 
@@ -91,9 +90,12 @@ class BudgetManifold final : public ceres::Manifold {
 
 ceres::LinearSolverType linear_solver(CeresSchur s) {
   switch (s) {
-    case CeresSchur::kDense: return ceres::DENSE_SCHUR;
-    case CeresSchur::kIterative: return ceres::ITERATIVE_SCHUR;
-    case CeresSchur::kSparse: break;
+    case CeresSchur::kDense:
+      return ceres::DENSE_SCHUR;
+    case CeresSchur::kIterative:
+      return ceres::ITERATIVE_SCHUR;
+    case CeresSchur::kSparse:
+      break;
   }
   return ceres::SPARSE_SCHUR;
 }
@@ -107,7 +109,14 @@ ceres::LinearSolverType linear_solver(CeresSchur s) {
 class CeresRounds {
  public:
   CeresRounds(Variables& v, const CeresSparseOptions& o)
-      : v_(v), p_(v.p), start_(v.start), o_(o), chain_(v.chain), c_(v.c), L_(v.L), box_(v.box),
+      : v_(v),
+        p_(v.p),
+        start_(v.start),
+        o_(o),
+        chain_(v.chain),
+        c_(v.c),
+        L_(v.L),
+        box_(v.box),
         residuals_(v.residuals) {}
 
   void run(JointSolution& out) {
@@ -239,7 +248,6 @@ class CeresRounds {
     return true;
   }
 
-
   // The objective's gradient in L and in every x_t at the current point.
   void gradients() {
     g_L_ = Eigen::VectorXd::Zero(M());
@@ -307,7 +315,7 @@ class CeresRounds {
   std::vector<std::unique_ptr<ceres::Manifold>> manifolds_;  // this round's subset manifolds
   std::vector<char> held_L_;                                 // the active sets
   std::vector<std::vector<char>> held_x_;
-  Eigen::VectorXd g_L_;                                      // the objective's gradient
+  Eigen::VectorXd g_L_;  // the objective's gradient
   std::vector<Eigen::VectorXd> g_x_;
   std::shared_ptr<ceres::ParameterBlockOrdering> ordering_;
 };
@@ -325,4 +333,3 @@ JointSolution solve_joint_sparse_ceres(const JointProblem& problem, const JointS
 }
 
 }  // namespace rdopt::solver::testing_reference
-

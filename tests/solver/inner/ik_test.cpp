@@ -41,7 +41,8 @@ TEST(Ik, SolvesTheReachableCatalogWithBothBackends) {
   for (IkBackend backend : {IkBackend::kLevenbergMarquardt, IkBackend::kCeres}) {
     for (const KnownDesign& c : kCatalog) {
       SCOPED_TRACE(std::string(c.modules) + (backend == IkBackend::kCeres ? " ceres" : " lm"));
-      const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
+      const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design(c.modules, c.lengths),
+                        Eigen::Isometry3d::Identity(), c.axis);
       const auto targets = reachable_targets(chain, 100, 42);
       IkSolver solver(chain, {.backend = backend, .max_starts = 60, .seed = 1});
       int solved = 0;
@@ -58,7 +59,8 @@ TEST(Ik, SolvesTheReachableCatalogWithBothBackends) {
 }
 
 TEST(Ik, ConvergesLocallyFromANearbyStartToTheTolerance) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("Y P P Y P Y", {0.1, 0.2, 0.3, 0.1, 0.2, 0.05}));
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("Y P P Y P Y", {0.1, 0.2, 0.3, 0.1, 0.2, 0.05}));
   std::vector<Eigen::VectorXd> truth;
   const auto targets = reachable_targets(chain, 50, 9, &truth);
   for (IkBackend backend : {IkBackend::kLevenbergMarquardt, IkBackend::kCeres}) {
@@ -76,8 +78,8 @@ TEST(Ik, ConvergesLocallyFromANearbyStartToTheTolerance) {
 // Unreachable targets: the true minimum of ||e|| over a fine grid of a
 // two-joint chain bounds what IK must find.
 TEST(Ik, FindsTheGlobalMinimumOfUnreachableTargetsOnATwoJointChain) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F R", {0.2, 0.3, 0.2}), Eigen::Isometry3d::Identity(),
-                    ChainAxis::kMinusZ);
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F R", {0.2, 0.3, 0.2}),
+                    Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n;
   model::KinematicsData kd(chain);
@@ -105,8 +107,9 @@ TEST(Ik, FindsTheGlobalMinimumOfUnreachableTargetsOnATwoJointChain) {
 // A target so far that every error overflows to infinity still gets a joint
 // vector of the chain's size (the first start's): callers index it.
 TEST(Ik, ATargetWhoseErrorOverflowsStillGetsAJointVector) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}), Eigen::Isometry3d::Identity(),
-                    ChainAxis::kMinusZ);
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("P F O F O F", {0.1, 0.05, 0.2, 0.1, 0.15, 0.045}),
+                    Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() << 1e308, 0, 1e308;
   IkSolver solver(chain, {.max_starts = 3});
@@ -117,7 +120,8 @@ TEST(Ik, ATargetWhoseErrorOverflowsStillGetsAJointVector) {
 }
 
 TEST(Ik, SameSeedSameResultAndSeedsAreUsed) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("O F F O F O", {0.2, 0.1, 0.1, 0.2, 0.1, 0.12}),
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("O F F O F O", {0.2, 0.1, 0.1, 0.2, 0.1, 0.12}),
                     Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   const auto targets = reachable_targets(chain, 20, 5);
   const TaskSolution a = solve_task(chain, as_targets(targets), {.seed = 3});
@@ -134,7 +138,8 @@ TEST(Ik, SameSeedSameResultAndSeedsAreUsed) {
 }
 
 TEST(Ik, SolversRunInParallelThreadsWithTheSequentialResults) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("Y P S P F P", {0.1, 0.15, 0.2, 0.2, 0.05, 0.1}));
+  const Chain chain(rdopt::testing::paper(),
+                    rdopt::testing::make_design("Y P S P F P", {0.1, 0.15, 0.2, 0.2, 0.05, 0.1}));
   const auto targets = reachable_targets(chain, 40, 8);
   const TaskSolution sequential = solve_task(chain, as_targets(targets), {.seed = 2});
   std::vector<TaskSolution> parallel(4);
@@ -149,7 +154,8 @@ TEST(Ik, SolversRunInParallelThreadsWithTheSequentialResults) {
 }
 
 TEST(Ik, TaskSolutionSumsTheErrors) {
-  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F", {0.2, 0.2}), Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
+  const Chain chain(rdopt::testing::paper(), rdopt::testing::make_design("P F", {0.2, 0.2}),
+                    Eigen::Isometry3d::Identity(), ChainAxis::kMinusZ);
   std::vector<Eigen::Isometry3d> targets(3, Eigen::Isometry3d::Identity());
   targets[0].translation() << 0.5, 0, 0;
   targets[1].translation() << 0, 0, -0.4;

@@ -17,7 +17,8 @@ using namespace rdopt::testing;
 using testing::reachable_problem;
 
 TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
-  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(),
+                       rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   const problems::Problem p = reachable_problem(D, 4, 5);
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
@@ -46,7 +47,8 @@ TEST(JointNlp, ABatchSolvesEachInstanceAsAloneWould) {
 // its lengths 1-4 % off, goes back to zero error. (From 5 % off the batch
 // found a local minimum: ~8e-6 per instance, every target a little off.)
 TEST(JointNlp, LargeTargetSetsConvergeInABatch) {
-  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(),
+                       rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   Rng rng(7);
   std::vector<Eigen::VectorXd> q_true;

@@ -32,10 +32,14 @@ JointSolution solve(Backend b, const JointProblem& problem, const JointStart& st
     return testing_reference::solve_joint_sparse_ceres(problem, start, {.linear_solver = schur});
   };
   switch (b) {
-    case Backend::kCeresSparse: return ceres(CeresSchur::kSparse);
-    case Backend::kCeresDense: return ceres(CeresSchur::kDense);
-    case Backend::kCeresIterative: return ceres(CeresSchur::kIterative);
-    case Backend::kProjectedLm: break;
+    case Backend::kCeresSparse:
+      return ceres(CeresSchur::kSparse);
+    case Backend::kCeresDense:
+      return ceres(CeresSchur::kDense);
+    case Backend::kCeresIterative:
+      return ceres(CeresSchur::kIterative);
+    case Backend::kProjectedLm:
+      break;
   }
   return solve_joint_sparse(problem, start);
 }
@@ -116,27 +120,28 @@ TEST(JointSparse, FkTargetsAreReachedFromNearbyLengths) {
 TEST(JointSparse, ABindingBudgetHoldsExactlyAtIpoptsOptimum) {
   const Fixture f(12);
   for (const Backend b : kRdoptAndCeres)
-  for (const std::vector<double>& costs : {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
-    SCOPED_TRACE(static_cast<int>(b) * 10 + static_cast<int>(costs.size()));
-    ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
-    const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
-    double full = 0;
-    for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m];
-    const double budget = 0.6 * full;
-    const JointSolution sparse = solve(b, f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
-    JointNlpOptions no;
-    no.length_budget = budget;
-    no.tolerance = 1e-12;
-    no.max_iterations = 500;
-    const JointSolution ipopt = solve_joint_nlp(f.problem(costs), f.L_true, f.q_true, no);
-    double spent = 0;
-    for (std::size_t m = 0; m < sparse.lengths.size(); ++m) spent += c(m) * sparse.lengths[m];
-    EXPECT_LE(spent, budget + 1e-12);
-    EXPECT_GT(spent, budget - 1e-9);
-    EXPECT_EQ(sparse.status, JointStatus::kSolved);
-    EXPECT_NEAR(sparse.objective, ipopt.objective, 1e-5 * ipopt.objective + 1e-12);
-    f.expect_feasible(sparse);
-  }
+    for (const std::vector<double>& costs :
+         {std::vector<double>{}, std::vector<double>{1.0, 2.0, 0.5, 1.0, 3.0, 1.5}}) {
+      SCOPED_TRACE(static_cast<int>(b) * 10 + static_cast<int>(costs.size()));
+      ASSERT_TRUE(costs.empty() || costs.size() == f.s.reduced.size());
+      const auto c = [&](std::size_t m) { return costs.empty() ? 1.0 : costs[m]; };
+      double full = 0;
+      for (std::size_t m = 0; m < f.L_true.size(); ++m) full += c(m) * f.L_true[m];
+      const double budget = 0.6 * full;
+      const JointSolution sparse = solve(b, f.problem(costs), JointStart{f.L_true, f.q_true, budget, {}});
+      JointNlpOptions no;
+      no.length_budget = budget;
+      no.tolerance = 1e-12;
+      no.max_iterations = 500;
+      const JointSolution ipopt = solve_joint_nlp(f.problem(costs), f.L_true, f.q_true, no);
+      double spent = 0;
+      for (std::size_t m = 0; m < sparse.lengths.size(); ++m) spent += c(m) * sparse.lengths[m];
+      EXPECT_LE(spent, budget + 1e-12);
+      EXPECT_GT(spent, budget - 1e-9);
+      EXPECT_EQ(sparse.status, JointStatus::kSolved);
+      EXPECT_NEAR(sparse.objective, ipopt.objective, 1e-5 * ipopt.objective + 1e-12);
+      f.expect_feasible(sparse);
+    }
 }
 
 // A budget above what the unconstrained optimum needs does not bind: the

@@ -27,9 +27,11 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
   };
   for (const KnownDesign& c : catalog) {
     SCOPED_TRACE(c.modules);
-    const model::Chain D = rdopt::testing::paper_chain(rdopt::testing::make_design(c.modules, c.lengths), Eigen::Isometry3d::Identity(), c.axis);
+    const model::Chain D = rdopt::testing::paper_chain(rdopt::testing::make_design(c.modules, c.lengths),
+                                                       Eigen::Isometry3d::Identity(), c.axis);
     const problems::Problem p = reachable_problem(D, 5, 11);
-    const StructureFront f = solve_structure(p, rdopt::testing::paper_space().canonicalize(D.types()), {}, {}, {.seed = 2});
+    const StructureFront f =
+        solve_structure(p, rdopt::testing::paper_space().canonicalize(D.types()), {}, {}, {.seed = 2});
     double best_length = 1e9;
     for (const DesignResult& r : f.points) {
       if (r.e_task < 1e-6) best_length = std::min(best_length, model::total_length(r.design));
@@ -50,25 +52,30 @@ TEST(StructureSolve, ReachesFkGeneratedTargetsWithAtMostTheGeneratingLength) {
 
 TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const StructureFront f = solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), {}, {}, {.seed = 1});
+  const StructureFront f =
+      solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")),
+                      {}, {}, {.seed = 1});
   ASSERT_GE(f.points.size(), 6u);
   for (std::size_t i = 1; i < f.points.size(); ++i) {
     EXPECT_GT(f.points[i].e_design, f.points[i - 1].e_design);
     EXPECT_LT(f.points[i].e_task, f.points[i - 1].e_task);  // non-dominated among themselves
   }
   EXPECT_NEAR(model::total_length(f.points.front().design), 0.1 + 0.1 + 0.1 + 0.01 + 0.01 + 0.01, 1e-9);
-  const StructureFront one = solve_structure_at_length(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), 0.45);
+  const StructureFront one = solve_structure_at_length(
+      arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), 0.45);
   ASSERT_FALSE(one.points.empty());
   for (const auto& r : one.points) EXPECT_LE(model::total_length(r.design), 0.45 + 1e-12);
   // An active budget (Ipopt alone overshot this one by 4e-8): never above it.
-  const StructureFront tight = solve_structure_at_length(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P S F F P")), 0.441);
+  const StructureFront tight = solve_structure_at_length(
+      arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P S F F P")), 0.441);
   ASSERT_FALSE(tight.points.empty());
   for (const auto& r : tight.points) {
     EXPECT_LE(model::total_length(r.design), 0.441 + 1e-12);
     EXPECT_GT(model::total_length(r.design), 0.441 - 1e-6);  // the budget binds
   }
   // Below the shortest total length (0.1 + 0.1 + 0.1 + 3 x 0.01 = 0.33) there is no design: refused, as NaN is.
-  const CanonicalStructure osp = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
+  const CanonicalStructure osp =
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   EXPECT_THROW(solve_structure_at_length(arm, osp, 0.3299), std::invalid_argument);
   EXPECT_THROW(solve_structure_at_length(arm, osp, -1.0), std::invalid_argument);
   EXPECT_THROW(solve_structure_at_length(arm, osp, std::nan("")), std::invalid_argument);
@@ -87,7 +94,8 @@ TEST(StructureSolve, TheFrontIsMonotoneAndWithinTheStructuresLengthRange) {
 // solve reaches every target.
 TEST(StructureSolve, ReachBisectionsEndTheSweepAtTheShortestExactReach) {
   const problems::Problem& arm = rdopt::testing::shipped_problem("arm");
-  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F F O S P Y"));
+  const CanonicalStructure s =
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F F O S P Y"));
   const double tol = StructureSolveOptions{}.ik.tolerance * static_cast<double>(arm.targets.size());  // the solve's
   const StructureFront plain = solve_structure(arm, s);
   const StructureFront bisected = solve_structure(arm, s, {.reach_bisections = 8});
@@ -104,11 +112,13 @@ TEST(StructureSolve, ReachBisectionsEndTheSweepAtTheShortestExactReach) {
 
 TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R P R P P"));
+  const CanonicalStructure s =
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R P R P P"));
   ASSERT_EQ(rdopt::testing::format_structure(s.types), "P R P R P P");
   ASSERT_EQ(s.reduced_bounds.size(), 6u);
   const StructureSolveOptions o;
-  const StructureFront f = solve_structure(arm, s, o, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(0.0)});
+  const StructureFront f =
+      solve_structure(arm, s, o, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(0.0)});
   EXPECT_TRUE(f.summary.timed_out);
   ASSERT_EQ(f.points.size(), 1u);
 
@@ -141,7 +151,8 @@ TEST(StructureSolve, PastItsDeadlineEveryPoseGetsOneLocalSolve) {
 // get the unconstrained end to D's own design's value (within 1 %: the
 // weights 1 / max(||e||, delta) smooth the norm below delta).
 TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
-  const model::Chain D(rdopt::testing::paper(), rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
+  const model::Chain D(rdopt::testing::paper(),
+                       rdopt::testing::make_design("P F O F O F", {0.12, 0.05, 0.2, 0.1, 0.15, 0.05}),
                        Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
   problems::Problem p = reachable_problem(D, 5, 11);
   Eigen::Isometry3d outlier = p.targets[0].X_WT;
@@ -150,7 +161,8 @@ TEST(StructureSolve, ReweightingTheUnconstrainedEndApproachesTheSumOfNorms) {
   const double at_D = evaluate_design(p, D.design(), {.max_starts = 30}).e_task;
   const CanonicalStructure s = rdopt::testing::paper_space().canonicalize(D.types());
   auto top_end = [&](int rounds) {
-    StructureSolveOptions o{.sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds};
+    StructureSolveOptions o{
+        .sweep_points = 2, .adaptive_points = 0, .reweight_rounds = 0, .top_reweight_rounds = rounds};
     double best = 1e9;
     for (const DesignResult& r : solve_structure(p, s, o, {}, {.seed = 2}).points) best = std::min(best, r.e_task);
     return best;
@@ -168,7 +180,8 @@ model::ModuleSpec hinge_or_link(const std::string& name, bool hinge, double leng
   m.name = name;
   m.length = {0.05, 0.4};
   m.length_cost = length_cost;
-  if (hinge) m.steps.push_back(Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-3.0, 3.0}});
+  if (hinge)
+    m.steps.push_back(Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-3.0, 3.0}});
   m.steps.push_back(Step{.kind = Step::Kind::kTranslate, .fraction = 1.0});
   return m;
 }
@@ -197,7 +210,8 @@ TEST(StructureSolve, LengthCostsPriceTheSweep) {
     p.catalog = catalog;
     p.types = catalog->types();
     p.num_modules = 2;
-    for (double a : {0.3, -0.6, 1.0}) p.targets.push_back(pose_target(std::to_string(p.targets.size() + 1), turned(a, 0.5)));
+    for (double a : {0.3, -0.6, 1.0})
+      p.targets.push_back(pose_target(std::to_string(p.targets.size() + 1), turned(a, 0.5)));
     const auto cheapest = [&](double T) {
       double best = 1e9;
       for (int k = 0; k <= 3500; ++k) {

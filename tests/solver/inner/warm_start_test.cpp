@@ -8,10 +8,10 @@ namespace {
 using namespace rdopt::testing;
 
 TEST(MapSolution, CarriesLengthsAndJointsAcrossTypes) {
-
   Eigen::VectorXd q(4);
   q << 0.5, 0.1, -0.2, 0.3;  // P: 0.5, S: 0.1, O: (-0.2, 0.3)
-  const Solution w = map_solution(*rdopt::testing::paper(), parse_structure("P S O F"), {0.2, 0.3, 0.2, 0.05}, {q}, parse_structure("O S P F"));
+  const Solution w = map_solution(*rdopt::testing::paper(), parse_structure("P S O F"), {0.2, 0.3, 0.2, 0.05}, {q},
+                                  parse_structure("O S P F"));
   ASSERT_EQ(w.q.size(), 1u);
   ASSERT_EQ(w.q[0].size(), 4);
   EXPECT_DOUBLE_EQ(w.q[0][0], 0.0);  // P -> O: the pitch goes to O's second axis

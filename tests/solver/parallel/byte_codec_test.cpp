@@ -44,7 +44,7 @@ struct Everything {
   Eigen::VectorXd q;
 };
 template <class V, class T>
-  requires std::same_as<std::remove_const_t<T>, Everything>
+requires std::same_as<std::remove_const_t<T>, Everything>
 void fields(V& v, T& e) {
   v(e.flag, e.i, e.u, e.colour, e.x, e.text, e.maybe, e.none, e.seconds, e.nanos, e.when, e.nested, e.both, e.q);
 }

@@ -54,7 +54,8 @@ TEST(ScreenJob, ADeadlineStopsScreeningAndIsNotPartOfTheKey) {
 // its first check, timed out, whatever its own budget.
 TEST(StructureJob, ARunsDeadlineCapsTheJobsBudget) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
+  const CanonicalStructure c =
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   StructureJob job{c.key(), {}, {}, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(100.0)}};
   const std::string key = job_key(encode(job));
   const StructureFront free = decode_front(run_job(arm, encode(job)), arm, c);
@@ -68,8 +69,13 @@ TEST(StructureJob, ARunsDeadlineCapsTheJobsBudget) {
 
 // Options with every field away from its default, as a caller could set them.
 IkOptions unusual_ik() {
-  return {.backend = IkBackend::kCeres, .tolerance = 3e-7, .max_iterations = 77, .max_starts = 5,
-          .time_budget = std::chrono::nanoseconds(123456), .seed = 0xfeedULL, .start_from_zero = false};
+  return {.backend = IkBackend::kCeres,
+          .tolerance = 3e-7,
+          .max_iterations = 77,
+          .max_starts = 5,
+          .time_budget = std::chrono::nanoseconds(123456),
+          .seed = 0xfeedULL,
+          .start_from_zero = false};
 }
 
 void expect_same(const IkOptions& a, const IkOptions& b) {
@@ -91,10 +97,25 @@ TEST(StructureJob, EveryFieldRoundTrips) {
   job.warm = {{{0.1, 0.2, 0.3, 0.15, 0.05, 0.05}, {Eigen::Vector4d(0.1, -0.2, 0.3, 0.4), Eigen::Vector4d::Zero()}}};
   job.length_sums = {0.5, std::numeric_limits<double>::infinity()};
   StructureSolveOptions& o = job.options;
-  o = {.sweep_points = 3, .adaptive_points = 2, .reweight_rounds = 4, .top_reweight_rounds = 5, .reweight_stop = 0.25,
-       .reweight_delta = 2e-3, .random_candidates = 7, .top_starts = 2, .branch_rounds = 1, .branch_targets = 3,
-       .branch_alternatives = 6, .branch_threshold = 0.5, .nlp_max_iterations = 55, .nlp_tolerance = 2e-5,
-       .top_tolerance = 3e-11, .ik = unusual_ik(), .rigid_points = 17, .ipopt_print_level = 3, .ipopt_options = {"mumps_pivot_order=2", "tol=1e-7"}};
+  o = {.sweep_points = 3,
+       .adaptive_points = 2,
+       .reweight_rounds = 4,
+       .top_reweight_rounds = 5,
+       .reweight_stop = 0.25,
+       .reweight_delta = 2e-3,
+       .random_candidates = 7,
+       .top_starts = 2,
+       .branch_rounds = 1,
+       .branch_targets = 3,
+       .branch_alternatives = 6,
+       .branch_threshold = 0.5,
+       .nlp_max_iterations = 55,
+       .nlp_tolerance = 2e-5,
+       .top_tolerance = 3e-11,
+       .ik = unusual_ik(),
+       .rigid_points = 17,
+       .ipopt_print_level = 3,
+       .ipopt_options = {"mumps_pivot_order=2", "tol=1e-7"}};
   job.run = {.seed = 99, .time_budget = std::chrono::duration<double>(1.5)};
   job.deadline = std::chrono::steady_clock::now();
   const std::string bytes = encode(job);
@@ -164,7 +185,8 @@ TEST(ScreenJob, EveryFieldRoundTrips) {
 // reader recomputes every error by FK.
 TEST(FrontReply, CarriesThePointsAndTheSummary) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
+  const CanonicalStructure c =
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F"));
   const StructureFront f = solve_structure(arm, c, {.sweep_points = 2, .adaptive_points = 0}, {}, {.seed = 4});
   const StructureFront back = decode_front(encode(f), arm, c);
   ASSERT_EQ(back.points.size(), f.points.size());

@@ -150,7 +150,7 @@ TEST(ProcessPool, AHungWorkerIsKilledAtTheSilenceLimitAndAllAtTheStopTime) {
     const auto t0 = std::chrono::steady_clock::now();
     EXPECT_THROW(pool.run({job_of(2), job_of(1000), job_of(3)}), WorkerHung);
     EXPECT_LT(seconds_since(t0), 3.0);
-    for (pid_t w : workers) EXPECT_FALSE(alive(w)) << w;  // killed and reaped
+    for (pid_t w : workers) EXPECT_FALSE(alive(w)) << w;      // killed and reaped
     EXPECT_THROW(pool.run({job_of(2)}), std::runtime_error);  // no workers left
   }
   {
@@ -171,7 +171,8 @@ TEST(ProcessPool, AHungWorkerIsKilledAtTheSilenceLimitAndAllAtTheStopTime) {
   }
   {  // A stopped worker's pipe fills up on a job larger than the pipe: the
      // send, too, ends at the stop time (it waited for the silence limit).
-    ProcessPool pool(2, [](const std::string& job) { return std::to_string(job.size()); }, 600.0);
+    ProcessPool pool(
+        2, [](const std::string& job) { return std::to_string(job.size()); }, 600.0);
     const std::vector<pid_t> workers = children_of(::getpid());
     ASSERT_EQ(workers.size(), 2u);
     for (pid_t w : workers) ::kill(w, SIGSTOP);

@@ -62,7 +62,7 @@ TEST(Hypervolume, HandExamplesAndPointsOutsideTheBox) {
   EXPECT_DOUBLE_EQ(hypervolume({}, {6, 8}), 0.0);
   EXPECT_DOUBLE_EQ(hypervolume({{1, 2}}, {6, 8}), 5.0 * 6.0);
   EXPECT_DOUBLE_EQ(hypervolume({{1, 2}, {3, 1}}, {6, 8}), 30.0 + 3.0 * 1.0);
-  EXPECT_DOUBLE_EQ(hypervolume({{7, 1}, {1, 9}, {6, 1}}, {6, 8}), 0.0);  // all outside or on the edge
+  EXPECT_DOUBLE_EQ(hypervolume({{7, 1}, {1, 9}, {6, 1}}, {6, 8}), 0.0);   // all outside or on the edge
   EXPECT_DOUBLE_EQ(hypervolume({{1, 2}, {1, 2}, {2, 3}}, {6, 8}), 30.0);  // duplicates, dominated
 }
 

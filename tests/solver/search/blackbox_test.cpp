@@ -23,9 +23,9 @@ TEST(BlackBox, GenomeEncodingFollowsTheSpec) {
   const Genome g{{0, 2, 5}, {0.0, 0.5, 1.0}};
   const model::Design d = decode_genome(arm(), g);
   EXPECT_EQ(rdopt::testing::format_structure(d.types), "R Y F");
-  EXPECT_DOUBLE_EQ(d.lengths[0], 0.1);               // R: 0.1 + 0.4 * 0
+  EXPECT_DOUBLE_EQ(d.lengths[0], 0.1);                // R: 0.1 + 0.4 * 0
   EXPECT_DOUBLE_EQ(d.lengths[1], 0.01 + 0.49 * 0.5);  // Y
-  EXPECT_DOUBLE_EQ(d.lengths[2], 0.5);               // F
+  EXPECT_DOUBLE_EQ(d.lengths[2], 0.5);                // F
   const Genome back = encode_design(arm(), d);
   EXPECT_EQ(back.categorical, g.categorical);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.real[i], g.real[i], 1e-15);
@@ -93,7 +93,8 @@ using testing::MapStore;
 
 TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly) {
   MapStore store;
-  const SearchResult first = run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
+  const SearchResult first =
+      run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
   ASSERT_EQ(static_cast<long long>(store.rows.size()), first.evaluations);
   // Objectives-only records: no joint vectors (a count of 0) and two doubles.
   // The rest hold joint vectors: as many as the designs that entered the
@@ -104,7 +105,8 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
   EXPECT_GE(with_joints, static_cast<long long>(first.archive.size()));
   EXPECT_LT(with_joints, first.evaluations / 4) << "most evaluations never enter the archive";
   // A replay takes every evaluation from the store and ends where the first run did.
-  const SearchResult again = run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
+  const SearchResult again =
+      run_blackbox(arm(), {.budget = {.count = 1500}, .run = {.workers = 2, .seed = 5, .store = &store}});
   EXPECT_EQ(again.from_store, first.evaluations);
   ASSERT_EQ(again.trials.size(), first.trials.size());
   for (std::size_t i = 0; i < first.trials.size(); ++i) {
@@ -125,13 +127,12 @@ TEST(BlackBox, ItsStoreKeepsJointVectorsOnlyForArchivedDesignsAndReplaysExactly)
 
 TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
   int calls = 0;
-  const SearchResult s = run_blackbox(arm(), {.budget = {.count = 10000},
-                                              .run = {.workers = 2, .seed = 1,
-                                                      .on_progress = [&](const SearchProgress& p) {
-                                                        EXPECT_EQ(p.state->trials.size(),
-                                                                  static_cast<std::size_t>(p.trials));
-                                                        return ++calls < 3;
-                                                      }}});
+  const SearchResult s = run_blackbox(
+      arm(), {.budget = {.count = 10000}, .run = {.workers = 2, .seed = 1, .on_progress = [&](const SearchProgress& p) {
+                                                    EXPECT_EQ(p.state->trials.size(),
+                                                              static_cast<std::size_t>(p.trials));
+                                                    return ++calls < 3;
+                                                  }}});
   EXPECT_TRUE(s.stopped_early);
   EXPECT_EQ(s.trials.size(), 150u);
 }

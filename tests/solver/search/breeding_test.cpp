@@ -13,9 +13,9 @@
 namespace rdopt::solver {
 namespace {
 
-int jointed(const model::Structure& g) { return static_cast<int>(std::count_if(g.begin(), g.end(), [](model::ModuleType t) {
-  return testing::dof(t) > 0;
-})); }
+int jointed(const model::Structure& g) {
+  return static_cast<int>(std::count_if(g.begin(), g.end(), [](model::ModuleType t) { return testing::dof(t) > 0; }));
+}
 
 TEST(Breeder, RandomGenomesHaveAJointCountUniformInOneToN) {
   Breeder breeder(testing::paper_space(), 6, 0.9, 11);
@@ -32,7 +32,8 @@ TEST(Breeder, RandomGenomesHaveAJointCountUniformInOneToN) {
 }
 
 TEST(Breeder, TheSameSeedBreedsTheSameGenomes) {
-  Breeder a(testing::paper_space(), 6, 0.9, 3), b(testing::paper_space(), 6, 0.9, 3), c(testing::paper_space(), 6, 0.9, 4);
+  Breeder a(testing::paper_space(), 6, 0.9, 3), b(testing::paper_space(), 6, 0.9, 3),
+      c(testing::paper_space(), 6, 0.9, 4);
   std::vector<model::Structure> from_a, from_b, from_c;
   for (int i = 0; i < 50; ++i) {
     from_a.push_back(a.random_genome());

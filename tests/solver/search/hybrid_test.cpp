@@ -33,9 +33,11 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
       const int steps = 10;
       for (int i = 0; i <= steps; ++i) {
         for (int j = 0; j <= steps; ++j) {
-          const model::Interval ba = rdopt::testing::length_bounds(s.types[0]), bb = rdopt::testing::length_bounds(s.types[1]);
-          const model::Design d{s.types, {ba.lower + (ba.upper - ba.lower) * i / steps * 0.6,
-                                          bb.lower + (bb.upper - bb.lower) * j / steps * 0.6}};
+          const model::Interval ba = rdopt::testing::length_bounds(s.types[0]),
+                                bb = rdopt::testing::length_bounds(s.types[1]);
+          const model::Design d{
+              s.types,
+              {ba.lower + (ba.upper - ba.lower) * i / steps * 0.6, bb.lower + (bb.upper - bb.lower) * j / steps * 0.6}};
           const DesignResult r = evaluate_design(p, d, {.max_starts = 20});
           brute.push_back({r.e_task, r.e_design});
         }
@@ -43,7 +45,8 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
     }
   }
   const double hv_brute = hypervolume(brute, p.reference_point);
-  const SearchResult h = run_hybrid(p, {.budget = {.count = static_cast<long long>(canonical.size())}, .run = {.workers = 2, .seed = 3}});
+  const SearchResult h =
+      run_hybrid(p, {.budget = {.count = static_cast<long long>(canonical.size())}, .run = {.workers = 2, .seed = 3}});
   EXPECT_EQ(h.structures.size(), canonical.size());
   const double hv_hybrid = h.archive.hypervolume(p.reference_point);
   EXPECT_GE(hv_hybrid, hv_brute - 1e-3) << "hybrid " << hv_hybrid << " brute force " << hv_brute;
@@ -52,7 +55,8 @@ TEST(Hybrid, MatchesExhaustiveEnumerationOnATwoModuleProblem) {
   for (const Point2& q : brute) bf.offer(q, 0);
   for (const auto& e : bf.entries()) {
     bool matched = false;
-    for (const Point2& f : h.archive.points()) matched = matched || (f[0] <= e.point[0] + 0.01 && f[1] <= e.point[1] + 0.01);
+    for (const Point2& f : h.archive.points())
+      matched = matched || (f[0] <= e.point[0] + 0.01 && f[1] <= e.point[1] + 0.01);
     EXPECT_TRUE(matched) << e.point[0] << ", " << e.point[1];
   }
   const VerifyReport rep = verify(h.to_run_result(p, "hybrid", 3), p);
@@ -115,9 +119,9 @@ TEST(Hybrid, AStructureBudgetsFrontDoesNotDependOnTheClock) {
   // The rate does bite where a wall-clock limit is meant: a timed structure
   // solve (on Ipopt's path, ~130 ms here, which the fast clock makes 13 s).
   const StructureSolveOptions ipopt{.nlp = NlpPath::kIpopt};
-  const StructureFront capped = solve_structure(
-      arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")), ipopt, {},
-      {.seed = 1, .time_budget = std::chrono::duration<double>(2.0)});
+  const StructureFront capped =
+      solve_structure(arm, rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("O S P F Y F")),
+                      ipopt, {}, {.seed = 1, .time_budget = std::chrono::duration<double>(2.0)});
   Clock::set_rate(1.0);
   EXPECT_TRUE(capped.summary.timed_out);
   ASSERT_EQ(normal.archive.size(), slow.archive.size());
@@ -187,9 +191,9 @@ TEST(Hybrid, AnExtendedTimedRunReplaysItsWholeStoreFirst) {
   EXPECT_EQ(extended.from_store, stored);
   const Point2 tol = extended.archive.tolerance();  // E_task values below the IK's precision are ties
   for (const auto& e : first.archive.entries()) {
-    const bool kept = std::any_of(extended.archive.entries().begin(), extended.archive.entries().end(), [&](const auto& x) {
-      return ties(x.point, e.point, tol) || dominates(x.point, e.point, tol);
-    });
+    const bool kept =
+        std::any_of(extended.archive.entries().begin(), extended.archive.entries().end(),
+                    [&](const auto& x) { return ties(x.point, e.point, tol) || dominates(x.point, e.point, tol); });
     EXPECT_TRUE(kept) << e.point[0] << " " << e.point[1];
   }
 }

@@ -25,8 +25,9 @@ CanonicalStructure structure(const char* modules) {
 // A point of `s` at lengths 0.1 + 0.01 k, all joints at 0, claimed at (e_task, e_design).
 DesignResult point(const CanonicalStructure& s, double e_task, double e_design, int k = 0) {
   const model::Design d{s.types, std::vector<double>(s.types.size(), 0.1 + 0.01 * k)};
-  DesignResult r = recompute(arm(), d, std::vector<Eigen::VectorXd>(arm().targets.size(),
-                                                                    Eigen::VectorXd::Zero(arm().catalog->joint_count(s.types))));
+  DesignResult r = recompute(
+      arm(), d,
+      std::vector<Eigen::VectorXd>(arm().targets.size(), Eigen::VectorXd::Zero(arm().catalog->joint_count(s.types))));
   r.e_task = e_task;
   r.e_design = e_design;
   return r;
@@ -81,7 +82,8 @@ TEST(KnownStructures, RanksByExclusiveHypervolumeThenByDistanceToTheFront) {
   // C must improve by 3 in both objectives to leave the dominated region:
   // max over the front of min(5 - e_task, 5 - e_design), by brute force.
   double eps = -1;
-  for (const Point2& p : std::vector<Point2>{{1, 2}, {2, 1.5}, {3, 1}}) eps = std::max(eps, std::min(5 - p[0], 5 - p[1]));
+  for (const Point2& p : std::vector<Point2>{{1, 2}, {2, 1.5}, {3, 1}})
+    eps = std::max(eps, std::min(5 - p[0], 5 - p[1]));
   EXPECT_DOUBLE_EQ(r.fitness[2].distance, eps);
   EXPECT_EQ(r.parents, (std::vector<std::size_t>{0, 1}));  // the best two, best first
   EXPECT_TRUE(better({1, 0}, {0.5, 0}));

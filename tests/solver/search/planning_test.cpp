@@ -17,8 +17,9 @@ using namespace rdopt::testing;
 // where it misses targets.
 TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const std::vector<CanonicalStructure> ids = {rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P F O F O F")),
-                                               rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R F F O F"))};
+  const std::vector<CanonicalStructure> ids = {
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P F O F O F")),
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P R F F O F"))};
   auto point = [](const char* modules, double length, double e_task, double e_design) {
     DesignResult r;
     r.design = rdopt::testing::make_design(modules, std::vector<double>(6, length));
@@ -28,7 +29,7 @@ TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
     return r;
   };
   StructureArchive archive{{1e-6, 0.0}};
-  archive.offer({0.0, 5.5}, {point("P F O F O F", 0.1, 0.0, 5.5), 0});    // reaches every target
+  archive.offer({0.0, 5.5}, {point("P F O F O F", 0.1, 0.0, 5.5), 0});  // reaches every target
   archive.offer({0.30, 4.50}, {point("P R F F O F", 0.12, 0.30, 4.50), 1});
   archive.offer({0.20, 4.60}, {point("P R F F O F", 0.1, 0.20, 4.60), 1});  // its most accurate
   std::set<std::size_t> polished;
@@ -54,8 +55,9 @@ TEST(PlanPolish, OneJobPerStructureThatMissesTargetsAtItsMostAccuratePoint) {
 // step (bisection).
 TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
   const problems::Problem& arm = testing::shipped_problem("arm");
-  const std::vector<CanonicalStructure> ids = {rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P P S F F")),
-                                               rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P S F F F P"))};
+  const std::vector<CanonicalStructure> ids = {
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("F P P S F F")),
+      rdopt::testing::paper_space().canonicalize(rdopt::testing::parse_structure("P S F F F P"))};
   auto point = [](const char* modules, std::vector<double> L, double e_task) {
     DesignResult r;
     r.design = rdopt::testing::make_design(modules, L);
@@ -64,7 +66,7 @@ TEST(PlanGapFills, StepsBackAlongTheLongerNeighboursUnsampledCurveAndBisects) {
     r.e_design = 3.0 + model::total_length(r.design);
     return r;
   };
-  const DesignResult a = point("F P P S F F", {0.0294, 0.1, 0.1, 0.2, 0.03, 0.03}, 0.6332);  // 0.4894
+  const DesignResult a = point("F P P S F F", {0.0294, 0.1, 0.1, 0.2, 0.03, 0.03}, 0.6332);    // 0.4894
   const DesignResult b = point("P S F F F P", {0.1, 0.25955, 0.01, 0.01, 0.01, 0.1}, 0.5155);  // 0.48955
   StructureArchive archive{{1e-6, 0.0}};
   archive.offer({a.e_task, a.e_design}, {a, 0});

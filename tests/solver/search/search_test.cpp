@@ -86,11 +86,13 @@ TEST(Options, EveryStructRefusesABadValueByName) {
   expect_refused([] { HybridOptions{.prescreen_relative_max_dof = -1}.validate(); }, "prescreen_relative_max_dof");
   expect_refused([] { HybridOptions{.fill = {.adaptive_points = -1}}.validate(); }, "adaptive_points");
   expect_refused([] { BlackBoxOptions{.budget = {}}.validate(); }, "time or a work limit");
-  expect_refused([] {
-    EnumerateOptions o;  // (not a temporary, as above)
-    o.batch = 0;
-    o.validate();
-  }, "batch");
+  expect_refused(
+      [] {
+        EnumerateOptions o;  // (not a temporary, as above)
+        o.batch = 0;
+        o.validate();
+      },
+      "batch");
   expect_refused([] { SearchOptions{.run = {.workers = 257}}.validate(); }, "workers");
   expect_refused([] { SearchOptions{.ik_starts = 0}.validate(); }, "ik_starts");
   // The searches check before they start.
@@ -118,8 +120,11 @@ TEST(RunSearch, IsTheSearchWithTheUsersSettings) {
 TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   testing::MapStore store;
-  const SearchResult a = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4, .store = &store},
-                                          .ik_starts = 2, .nlp = NlpPath::kIpopt});
+  const SearchResult a = run_search(arm, {.method = Method::kHybrid,
+                                          .budget = {.count = 12},
+                                          .run = {.seed = 4, .store = &store},
+                                          .ik_starts = 2,
+                                          .nlp = NlpPath::kIpopt});
   HybridOptions h{.budget = {.count = 12}, .run = {.seed = 4}};
   h.ik.max_starts = 2;
   for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = NlpPath::kIpopt;
@@ -132,7 +137,8 @@ TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
   };
   EXPECT_EQ(points(a), points(b));
   // More IK starts than the hybrid's own policy are its own.
-  const SearchResult many = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4}, .ik_starts = 50});
+  const SearchResult many =
+      run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4}, .ik_starts = 50});
   const SearchResult own = run_search(arm, {.method = Method::kHybrid, .budget = {.count = 12}, .run = {.seed = 4}});
   EXPECT_EQ(points(many), points(own));
   EXPECT_NE(points(a), points(own));  // 2 starts and Ipopt's path do change it: the settings arrived

@@ -17,13 +17,12 @@ namespace rdopt::solver {
 namespace {
 using namespace rdopt::testing;
 
-
-
 TEST(Canonicalize, OrdersYawSlideFixedRunsAndKeepsOtherModules) {
   EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("Y S P F Y")).key(), "S Y P Y F");
   EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("F Y P S F")).key(), "Y F P S F");
   EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("P R O")).key(), "P R O");
-  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S Y")).key(), rdopt::testing::paper_space().canonicalize(parse_structure("Y S")).key());
+  EXPECT_EQ(rdopt::testing::paper_space().canonicalize(parse_structure("S Y")).key(),
+            rdopt::testing::paper_space().canonicalize(parse_structure("Y S")).key());
   EXPECT_FALSE(rdopt::testing::paper_space().canonicalize(parse_structure("Y S P")).redundant);
 }
 
@@ -81,7 +80,8 @@ modules:
   - {name: Sl, length: [0.05, 0.3], steps: [{translate: 1}, {prismatic: {axis: [0, 0, 1], range: [0, 0.2]}}]}
   - {name: Sp, length: [0.05, 0.3], steps: [{translate: 1}, {prismatic: {axis: [0, 0, 1], range: [0, 1], proportional: true}}]}
   - {name: Ln, length: [0.01, 0.5], length_cost: 0.7, steps: [{translate: 1}]}
-)", "costed.yaml");
+)",
+                                                        "costed.yaml");
   const StructureSpace space(cat, cat->types());
   const CanonicalStructure tt = space.parse("Tw Tw"), ss = space.parse("Sl Sl"), pp = space.parse("Sp Sp");
   EXPECT_TRUE(tt.redundant);
@@ -119,15 +119,19 @@ TEST(Canonicalize, IsKinematicallyEquivalentToTheGenome) {
     const CanonicalStructure c = rdopt::testing::paper_space().canonicalize(g);
     if (c.redundant) continue;  // replaced by a dominating structure by design
     std::vector<double> Lg;
-    for (auto t : g) Lg.push_back(rng.uniform(rdopt::testing::length_bounds(t).lower, rdopt::testing::length_bounds(t).upper));
+    for (auto t : g)
+      Lg.push_back(rng.uniform(rdopt::testing::length_bounds(t).lower, rdopt::testing::length_bounds(t).upper));
     std::vector<double> Lc;
     for (int i = 0; i < 6; ++i) Lc.push_back(Lg[c.source[i]]);
-    const model::Chain cg = rdopt::testing::paper_chain(model::Design{g, Lg}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
-    const model::Chain cc = rdopt::testing::paper_chain(model::Design{c.types, Lc}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+    const model::Chain cg =
+        rdopt::testing::paper_chain(model::Design{g, Lg}, Eigen::Isometry3d::Identity(), model::ChainAxis::kMinusZ);
+    const model::Chain cc = rdopt::testing::paper_chain(model::Design{c.types, Lc}, Eigen::Isometry3d::Identity(),
+                                                        model::ChainAxis::kMinusZ);
     const Eigen::VectorXd qg = rng.uniform(cg.q_lower(), cg.q_upper());
     Eigen::VectorXd qc(cc.num_joints());
     for (int m = 0; m < 6; ++m) {
-      for (int k = 0; k < rdopt::testing::dof(c.types[m]); ++k) qc[cc.first_joint(m) + k] = qg[cg.first_joint(c.source[m]) + k];
+      for (int k = 0; k < rdopt::testing::dof(c.types[m]); ++k)
+        qc[cc.first_joint(m) + k] = qg[cg.first_joint(c.source[m]) + k];
     }
     const Eigen::Isometry3d a = model::end_effector_pose(cg, qg), b = model::end_effector_pose(cc, qc);
     EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-12) << rdopt::testing::format_structure(g) << " -> " << c.key();
@@ -135,7 +139,8 @@ TEST(Canonicalize, IsKinematicallyEquivalentToTheGenome) {
   }
   EXPECT_GT(checked, 250);
   // Reordering did happen in some of them.
-  EXPECT_NE(rdopt::testing::paper_space().canonicalize(parse_structure("P Y S F O F")).source, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NE(rdopt::testing::paper_space().canonicalize(parse_structure("P Y S F O F")).source,
+            (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
 
 // A sequence is canonical when every maximal run of Y, S and F modules reads S?, Y?, F* (at most one S and one Y,
@@ -146,7 +151,9 @@ bool reads_canonically(const model::Structure& g) {
     std::size_t j = i;
     int stage = 0;  // 0: S may come, 1: Y may come, 2: only F
     bool ok = true;
-    for (; j < g.size() && (g[j] == rdopt::testing::kSlide || g[j] == rdopt::testing::kYaw || g[j] == rdopt::testing::kFixed); ++j) {
+    for (; j < g.size() &&
+           (g[j] == rdopt::testing::kSlide || g[j] == rdopt::testing::kYaw || g[j] == rdopt::testing::kFixed);
+         ++j) {
       const int s = g[j] == rdopt::testing::kSlide ? 0 : g[j] == rdopt::testing::kYaw ? 1 : 2;
       if (s < stage || (s < 2 && s == stage && j > i && g[j - 1] == g[j])) ok = false;
       stage = s + (s < 2);
@@ -196,7 +203,8 @@ TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
         EXPECT_EQ(few[i].reduced, all[i].reduced);
         EXPECT_EQ(few[i].run_length, all[i].run_length);
       }
-      EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(n, d), static_cast<long long>(k)) << n << " " << d;
+      EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(n, d), static_cast<long long>(k))
+          << n << " " << d;
     }
   }
   // Twelve modules, at most one joint: all F, R or P at any of the 12 places, and Y or S (with F only, the whole
@@ -206,7 +214,8 @@ TEST(CanonicalStructures, UpToADofAreAPrefixOfTheWholeList) {
   EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 1), 27);
   EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(64, 1000), LLONG_MAX);  // saturates
   EXPECT_LT(rdopt::testing::paper_space().canonical_structure_count(26, 52), LLONG_MAX);
-  EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 3), static_cast<long long>(rdopt::testing::paper_space().canonical_structures(12, 3).size()));
+  EXPECT_EQ(rdopt::testing::paper_space().canonical_structure_count(12, 3),
+            static_cast<long long>(rdopt::testing::paper_space().canonical_structures(12, 3).size()));
   EXPECT_THROW(rdopt::testing::paper_space().all_canonical_structures(12), std::invalid_argument);
 }
 
@@ -226,7 +235,8 @@ int check_equivalence(const StructureSpace& space, const model::Structure& g, st
   int changed = 0;
   for (int t = 0; t < trials; ++t) {
     std::vector<double> Lg;
-    for (auto m : g) Lg.push_back(std::uniform_real_distribution<double>(cat[m].length.lower, cat[m].length.upper)(rng));
+    for (auto m : g)
+      Lg.push_back(std::uniform_real_distribution<double>(cat[m].length.lower, cat[m].length.upper)(rng));
     std::vector<double> Lc;
     for (std::size_t i = 0; i < n; ++i) Lc.push_back(Lg[c.source[i]]);
     const model::ChainAxis axis = t % 2 ? model::ChainAxis::kMinusZ : model::ChainAxis::kPlusZ;
@@ -284,7 +294,8 @@ TEST(Canonicalize, ACatalogWhoseModulesDoNotCommuteMergesNothing) {
   std::mt19937_64 rng(61);
   for (int trial = 0; trial < 30; ++trial) {
     std::vector<model::ModuleSpec> specs;
-    for (int i = 0; i < 3; ++i) specs.push_back(rdopt::testing::random_module(rng, std::string(1, char('A' + i)), false));
+    for (int i = 0; i < 3; ++i)
+      specs.push_back(rdopt::testing::random_module(rng, std::string(1, char('A' + i)), false));
     for (auto& m : specs) {  // a step off the link axis: no module is axial
       m.steps.push_back(model::Step{.kind = model::Step::Kind::kOffset, .vector = Eigen::Vector3d(0.03, 0, 0)});
     }
