@@ -26,6 +26,7 @@ add_executable(fuzz_store store_fuzz.cpp ${PROJECT_SOURCE_DIR}/solver/parallel/b
                ${PROJECT_SOURCE_DIR}/solver/pareto/pareto.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(fuzz_store PRIVATE rdopt::problems nlohmann_json::nlohmann_json PkgConfig::FUZZ_SQLITE3 ZLIB::ZLIB)
+target_include_directories(fuzz_store PRIVATE ${PROJECT_SOURCE_DIR})  # "cli/..."
 
 foreach(t fuzz_problem fuzz_result fuzz_store)
   target_link_options(${t} PRIVATE ${RDOPT_FUZZ_FLAGS})
