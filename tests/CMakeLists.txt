@@ -78,6 +78,7 @@ add_executable(solver_tests
   solver/search/blackbox_test.cpp solver/search/breeding_test.cpp solver/search/enumerate_test.cpp
   solver/search/hybrid_test.cpp
   solver/search/known_structures_test.cpp solver/search/nsga2_test.cpp solver/search/planning_test.cpp
+  solver/search/prescreen_test.cpp
   solver/search/screening_test.cpp
   solver/search/search_test.cpp)
 # Ceres for the sparse joint least squares' reference (solver/inner/ceres_sparse_reference.hpp).
