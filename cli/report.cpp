@@ -256,7 +256,7 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
             "snapshot, not a finished front. <code>" +
                 Svg::escape(info.resume_command) + "</code> continues it.</div>\n";
   const std::string scripts = "<script type=\"application/json\" id=\"rdopt-data\">" +
-                              report_data_json(problem, front, reps, urdfs) + "</script>\n<script>" +
+                              report_data_json(problem, front, reps, listed, urdfs) + "</script>\n<script>" +
                               assets::three_js() + "</script>\n<script>" + assets::orbit_controls_js() +
                               "</script>\n<script>" + assets::app_js() + "</script>\n";
   const std::string html =

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 #include "rdopt/solver/front/representatives.hpp"
@@ -34,7 +35,7 @@ json rows(const Eigen::Matrix3d& R) {
 // The targets the page carries (indices into the problem's): all of them,
 // or of a large set the first ones (the detail panel lists them) and evenly
 // spaced ones up to kCarried (the 3-D view draws some of them at once).
-constexpr std::size_t kCarried = 5000, kListed = 50;
+constexpr std::size_t kCarried = 5000, kListed = 50, kDrawn = 64;
 std::vector<std::size_t> carried_targets(std::size_t T) {
   std::vector<std::size_t> out;
   for (std::size_t t = 0; t < T && t < kListed; ++t) out.push_back(t);
@@ -49,6 +50,15 @@ std::vector<std::size_t> carried_targets(std::size_t T) {
   return out;
 }
 
+// The carried targets (positions in carried_targets) whose poses the 3-D
+// view draws at once: every one, or kDrawn evenly spaced ones.
+std::vector<std::size_t> drawn_targets(std::size_t carried) {
+  const std::size_t every = std::max<std::size_t>(1, (carried + kDrawn - 1) / kDrawn);
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < carried; k += every) out.push_back(k);
+  return out;
+}
+
 json problem_json(const problems::Problem& problem, const std::vector<std::size_t>& carried) {
   json targets = json::array();
   for (std::size_t i : carried) {
@@ -59,39 +69,36 @@ json problem_json(const problems::Problem& problem, const std::vector<std::size_
     targets.push_back(std::move(entry));
   }
   return {{"name", problem.name},
-          {"sign", model::axis_sign(problem.axis)},
           {"p_WB", vec(problem.X_WB.translation())},
-          {"R_WB", rows(problem.X_WB.linear())},
           {"target_count", problem.targets.size()},
+          {"drawn", drawn_targets(carried.size())},
           {"targets", targets}};
 }
 
-// Each module type's steps, as model/module.hpp walks them.
+// Each module type's name, colour and how the 3-D view marks its joint: "R"
+// (a ball at the joint), "P" (its last joint slides: a block, the sliding
+// part thinner) or "" (no joint).
 json catalog_json(const model::Catalog& catalog) {
   json out = json::array();
   for (model::ModuleType t : catalog.types()) {
     const model::ModuleSpec& m = catalog[t];
-    json steps = json::array();
-    for (const model::Step& st : m.steps) {
-      switch (st.kind) {
-        case model::Step::Kind::kTranslate:
-          steps.push_back({{"k", "t"}, {"f", st.fraction}});
-          break;
-        case model::Step::Kind::kOffset:
-          steps.push_back({{"k", "o"}, {"v", vec(st.vector)}});
-          break;
-        case model::Step::Kind::kRotate:
-          steps.push_back({{"k", "r"}, {"R", rows(st.rotation)}});
-          break;
-        case model::Step::Kind::kRevolute:
-          steps.push_back({{"k", "R"}, {"a", vec(st.vector)}});
-          break;
-        case model::Step::Kind::kPrismatic:
-          steps.push_back({{"k", "P"}, {"a", vec(st.vector)}});
-          break;
-      }
-    }
-    out.push_back({{"name", m.name}, {"colour", model::module_colour(catalog, t)}, {"dof", m.dof()}, {"steps", steps}});
+    const std::string joint = m.dof() == 0 ? "" : m.is_revolute(m.dof() - 1) ? "R" : "P";
+    out.push_back({{"name", m.name}, {"colour", model::module_colour(catalog, t)}, {"dof", m.dof()}, {"joint", joint}});
+  }
+  return out;
+}
+
+// The design drawn at q, as the pictures draw it (model::module_frames): the
+// root, then each module's joint centre and distal end, 3 values a point.
+json pose_points(const model::Chain& chain, const Eigen::VectorXd& q) {
+  json out = json::array();
+  auto push = [&](const Eigen::Vector3d& p) {
+    for (int k = 0; k < 3; ++k) out.push_back(rounded(p[k]));
+  };
+  push(chain.X_WB().translation());
+  for (const model::ModuleFrames& f : model::module_frames(chain, q)) {
+    push(f.joint.translation());
+    push(f.distal.translation());
   }
   return out;
 }
@@ -104,57 +111,76 @@ std::string urdf_name(std::size_t i) {
   return buf;
 }
 
+namespace {
+
+// A design's entry: its per-target errors if `full_errors`; its poses at
+// the carried targets `posed` marks if `poses` (null elsewhere).
+json design_json(const problems::Problem& problem, const solver::DesignResult& d,
+                 const std::vector<std::size_t>& carried, bool full_errors, bool full_poses,
+                 const std::vector<bool>& posed) {
+  const model::Catalog& catalog = *problem.catalog;
+  json types = json::array(), lengths = json::array(), errors = json::array(), poses = json::array();
+  bool prismatic = false;
+  for (std::size_t m = 0; m < d.design.types.size(); ++m) {
+    const model::ModuleSpec& spec = catalog[d.design.types[m]];
+    types.push_back(model::index(d.design.types[m]));
+    lengths.push_back(rounded(d.design.lengths[m]));
+    for (int k = 0; k < spec.dof(); ++k) prismatic = prismatic || !spec.is_revolute(k);
+  }
+  const model::Chain chain = problem.make_chain(d.design);
+  for (std::size_t k = 0; k < carried.size() && carried[k] < d.targets.size(); ++k) {
+    if (full_errors) errors.push_back(rounded(d.targets[carried[k]].error));
+    if (full_poses) poses.push_back(posed[k] ? pose_points(chain, d.targets[carried[k]].q) : json(nullptr));
+  }
+  return {{"t", types},
+          {"L", lengths},
+          {"et", d.e_task},
+          {"ed", d.e_design},
+          {"dof", catalog.joint_count(d.design.types)},
+          {"prismatic", prismatic},
+          {"err", full_errors ? errors : json(nullptr)},
+          {"x", full_poses ? poses : json(nullptr)}};
+}
+
+}  // namespace
+
 std::string report_data_json(const problems::Problem& problem, const solver::RunResult& front,
-                             const std::vector<std::size_t>& reps, const std::set<std::string>& urdfs,
-                             const ReportDataOptions& options) {
+                             const std::vector<std::size_t>& reps, const std::vector<std::size_t>& listed,
+                             const std::set<std::string>& urdfs, const ReportDataOptions& options) {
   std::vector<std::string> label(front.designs.size());
   for (std::size_t k = 0; k < reps.size(); ++k) label[reps[k]] = solver::representative_label(k);
   const std::vector<std::size_t> carried = carried_targets(problem.targets.size());
-  std::size_t joint_values = 0, error_values = 0;
-  for (const auto& d : front.designs) {
-    // A target's entry costs about one value more than its joints ("[]," of a 0-DOF design).
-    for (std::size_t t : carried)
-      joint_values += t < d.targets.size() ? static_cast<std::size_t>(d.targets[t].q.size()) + 1 : 0;
-    error_values += carried.size();
+  std::size_t pose_values = 0, error_values = 0;
+  for (std::size_t i : listed) {
+    const solver::DesignResult& d = front.designs[i];
+    // A pose: the root and two points a module, 3 values each.
+    for (std::size_t t : carried) pose_values += t < d.targets.size() ? 3 * (1 + 2 * d.design.types.size()) : 0;
   }
-  const bool all_q = joint_values <= options.max_joint_values;
+  for (const auto& d : front.designs) error_values += std::min(carried.size(), d.targets.size());
+  const bool listed_poses = pose_values <= options.max_pose_values;
   const bool all_errors = error_values <= options.max_error_values;
+  std::vector<bool> posed(front.designs.size(), false);
+  if (listed_poses)
+    for (std::size_t i : listed) posed[i] = true;
+  // Past the budget the representatives' poses at the targets the panel
+  // lists and the view draws at once, a few hundred in all.
+  std::vector<bool> every_target(carried.size(), true), shown_targets(carried.size(), false);
+  for (std::size_t k = 0; k < carried.size() && k < kListed; ++k) shown_targets[k] = true;
+  for (std::size_t k : drawn_targets(carried.size())) shown_targets[k] = true;
   json designs = json::array();
   for (std::size_t i = 0; i < front.designs.size(); ++i) {
-    const solver::DesignResult& d = front.designs[i];
-    json types = json::array(), lengths = json::array(), errors = json::array(), q = json::array();
-    bool prismatic = false;
-    for (std::size_t m = 0; m < d.design.types.size(); ++m) {
-      const model::ModuleSpec& spec = (*front.catalog)[d.design.types[m]];
-      types.push_back(model::index(d.design.types[m]));
-      lengths.push_back(rounded(d.design.lengths[m]));
-      for (int k = 0; k < spec.dof(); ++k) prismatic = prismatic || !spec.is_revolute(k);
-    }
-    for (std::size_t c : carried) {
-      if (c >= d.targets.size()) break;
-      const solver::TargetResult& t = d.targets[c];
-      errors.push_back(rounded(t.error));
-      json qt = json::array();
-      for (Eigen::Index j = 0; j < t.q.size(); ++j) qt.push_back(rounded(t.q[j]));
-      q.push_back(qt);
-    }
-    json entry = {{"i", i},
-                  {"t", types},
-                  {"L", lengths},
-                  {"et", d.e_task},
-                  {"ed", d.e_design},
-                  {"dof", front.catalog->joint_count(d.design.types)},
-                  {"prismatic", prismatic},
-                  {"err", all_errors || !label[i].empty() ? errors : json(nullptr)},
-                  {"q", all_q || !label[i].empty() ? q : json(nullptr)}};
-    if (!label[i].empty()) entry["rep"] = label[i];
+    const bool rep = !label[i].empty();
+    json entry = design_json(problem, front.designs[i], carried, all_errors || rep, posed[i] || rep,
+                             posed[i] ? every_target : shown_targets);
+    entry["i"] = i;
+    if (rep) entry["rep"] = label[i];
     if (urdfs.count(urdf_name(i))) entry["urdf"] = "urdf/" + urdf_name(i);
     designs.push_back(std::move(entry));
   }
   const json data = {{"problem", problem_json(problem, carried)},
                      {"catalog", catalog_json(*front.catalog)},
                      {"reference_point", {front.reference_point[0], front.reference_point[1]}},
-                     {"all_joint_vectors", all_q},
+                     {"listed_poses", listed_poses},
                      {"designs", designs}};
   // In a <script> element no "</script" or "<!--" may appear: '<', '>' and
   // '&' (in JSON only inside strings) are written as \u escapes.

@@ -3,6 +3,7 @@
 // the selected design's numbers and a 3-D view of it in every target pose.
 // Reads the JSON in #rdopt-data (cli/report_data.cpp); draws with three.js
 // (THREE, THREE.OrbitControls), inlined before this script. No network.
+// Every point drawn is one rdopt computed; the page has no kinematics.
 (function () {
   'use strict';
   const D = JSON.parse(document.getElementById('rdopt-data').textContent);
@@ -24,50 +25,20 @@
   };
   const family = (d) => d.dof + (d.prismatic ? ' with prismatic' : ' revolute only');
   const MAX_LISTED = 50;  // targets listed (errors, buttons) in the detail panel
-  const MAX_POSES = 64;   // poses the 3-D view draws at once
 
-  // ---- forward kinematics: model/module.hpp's steps, root to tip ----------
-  const mul = (A, B) => {
-    const C = new Array(9).fill(0);
-    for (let r = 0; r < 3; ++r)
-      for (let c = 0; c < 3; ++c)
-        for (let k = 0; k < 3; ++k) C[3 * r + c] += A[3 * r + k] * B[3 * k + c];
-    return C;
-  };
-  const apply = (R, v) => [0, 1, 2].map((r) => R[3 * r] * v[0] + R[3 * r + 1] * v[1] + R[3 * r + 2] * v[2]);
-  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-  const axisAngle = (a, q) => {
-    const c = Math.cos(q), s = Math.sin(q), t = 1 - c, [x, y, z] = a;
-    return [t * x * x + c, t * x * y - s * z, t * x * z + s * y,
-            t * x * y + s * z, t * y * y + c, t * y * z - s * x,
-            t * x * z - s * y, t * y * z + s * x, t * z * z + c];
-  };
-
-  // The design's links (segments) and joints at joint vector q, in the world.
-  function chain(d, q) {
-    const s = D.problem.sign;
-    let R = D.problem.R_WB.slice(), p = D.problem.p_WB.slice(), j = 0;
+  // The design's links (segments) and joints in one pose: x holds the root,
+  // then each module's joint centre and distal end (rdopt computed them:
+  // model::module_frames, as the pictures draw the design).
+  function chain(d, x) {
+    const point = (k) => [x[3 * k], x[3 * k + 1], x[3 * k + 2]];
     const segments = [], joints = [];
     d.t.forEach((type, m) => {
-      const mod = D.catalog[type], L = d.L[m];
-      for (const st of mod.steps) {
-        if (st.k === 'r') {
-          R = mul(R, st.R);
-        } else if (st.k === 'R') {
-          joints.push({p: p, kind: 'R', colour: mod.colour});
-          R = mul(R, axisAngle(st.a, q[j++]));
-        } else {
-          const v = st.k === 't' ? [0, 0, s * st.f * L]
-                  : st.k === 'o' ? [st.v[0], st.v[1], s * st.v[2]]
-                                 : [q[j] * st.a[0], q[j] * st.a[1], q[j] * s * st.a[2]];
-          if (st.k === 'P') { joints.push({p: p, kind: 'P', colour: mod.colour}); ++j; }
-          const next = add(p, apply(R, v));
-          segments.push({a: p, b: next, colour: mod.colour, slider: st.k === 'P'});
-          p = next;
-        }
-      }
+      const mod = D.catalog[type], a = point(2 * m), j = point(2 * m + 1), b = point(2 * m + 2);
+      segments.push({a: a, b: j, colour: mod.colour, slider: false});
+      segments.push({a: j, b: b, colour: mod.colour, slider: mod.joint === 'P'});
+      if (mod.joint) joints.push({p: j, kind: mod.joint, colour: mod.colour});
     });
-    return {segments: segments, joints: joints, p: p, R: R};
+    return {segments: segments, joints: joints, p: point(2 * d.t.length)};
   }
 
   // ---- the front plot -------------------------------------------------------
@@ -226,7 +197,8 @@
     buttons.replaceChildren();
     [-1, ...D.problem.targets.keys()].slice(0, MAX_LISTED + 1).forEach((t) => {
       const b = document.createElement('button');
-      b.textContent = t < 0 ? (D.problem.targets.length > MAX_POSES ? `${MAX_POSES} of the targets` : 'all targets')
+      b.textContent = t < 0 ? (D.problem.drawn.length < D.problem.targets.length
+                                   ? `${D.problem.drawn.length} of the targets` : 'all targets')
                             : 'target ' + D.problem.targets[t].name;
       b.addEventListener('click', () => { target = t; scene3d(); });
       buttons.appendChild(b);
@@ -289,6 +261,7 @@
     mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), B.clone().sub(A).normalize());
     group.add(mesh);
   }
+  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
   function frame(p, R, size, group) {  // a target or end-effector frame: x red, y green, z blue
     ['#d62728', '#2ca02c', '#1f77b4'].forEach((c, k) => {
       rod(p, add(p, [R[k] * size, R[3 + k] * size, R[6 + k] * size]), size / 14, c, group);
@@ -301,17 +274,18 @@
     if (three.robot) three.scene.remove(three.robot);
     const group = new THREE.Group(), pts = [];
     const note = $('detail-3d-note');
-    if (!d.q) {
-      note.textContent = 'The report holds the joint vectors of the representatives only (a large front): ' +
-                         '"rdopt export . --index ' + d.i + ' -o robot.xml" gives this design with its target poses.';
+    // Every pose at once (or the evenly spaced ones rdopt chose of a large
+    // target set), or the one target picked.
+    const ts = target < 0 ? D.problem.drawn : [target];
+    if (!d.x || !d.x[ts[0]]) {
+      note.textContent = 'The report holds the poses of ' +
+                         (D.listed_poses ? 'the designs its table lists' : 'the representatives at some targets') +
+                         ': "rdopt export . --index ' + d.i + ' -o robot.xml" gives this design with its target poses.';
     } else {
       note.textContent = 'Drag to turn, wheel to zoom, right-drag to pan. Links in their module type\'s colour; ' +
                          'target frames (x red, y green, z blue) where the end effector should be.';
-      // Every pose at once, or evenly spaced ones of a large target set.
-      const T = D.problem.targets.length, every = Math.max(1, Math.ceil(T / MAX_POSES));
-      const ts = target < 0 ? [...D.problem.targets.keys()].filter((t) => t % every === 0) : [target];
       for (const t of ts) {
-        const c = chain(d, d.q[t]);
+        const c = chain(d, d.x[t]);
         for (const s of c.segments) { rod(s.a, s.b, s.slider ? 0.007 : 0.011, s.colour, group); pts.push(s.a, s.b); }
         for (const j of c.joints) {
           const m = new THREE.Mesh(j.kind === 'R' ? new THREE.SphereGeometry(0.018, 14, 10)

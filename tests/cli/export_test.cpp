@@ -175,8 +175,16 @@ TEST(CliExport, ALargeTargetSetsReportCarriesAShareOfItsTargets) {
       values += 6000 * (1 + static_cast<std::size_t>(catalog->joint_count(d.design.types)));
     return 8 * values;
   }());
+  // The view draws 64 of the carried targets at once (every 79th): past the
+  // poses' budget a representative has its poses there and at the 50 listed.
+  ASSERT_EQ(data["problem"]["drawn"].size(), 64u);
+  EXPECT_EQ(data["problem"]["drawn"][1], 79);
   for (const auto& d : data["designs"]) {
     if (d["err"].is_null()) continue;  // not a representative's
+    ASSERT_EQ(d["x"].size(), 5000u);
+    EXPECT_FALSE(data["listed_poses"].get<bool>());
+    for (std::size_t k : {0u, 49u, 79u, 4977u}) EXPECT_FALSE(d["x"][k].is_null()) << k;
+    for (std::size_t k : {50u, 51u, 80u, 4999u}) EXPECT_TRUE(d["x"][k].is_null()) << k;
     ASSERT_EQ(d["err"].size(), 5000u);
     const auto& full = front.designs[d["i"].get<std::size_t>()].targets;
     for (std::size_t k : {0u, 50u, 4999u}) {

@@ -1,6 +1,7 @@
 // Parts of a large front's report, against what they must hold: the table's
 // rows (every representative, evenly spaced others, kTableRows in all) and the
-// plot's dots (one path of zero-length strokes, read back point by point).
+// plot's dots (one path of zero-length strokes, read back point by point);
+// the explorer's data (poses drawn by rdopt, worked out by hand).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,8 +9,15 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+#include <numbers>
+
 #include "cli/report.hpp"
+#include "cli/report_data.hpp"
 #include "cli/svg.hpp"
+#include "fixtures/designs.hpp"
+#include "fixtures/problems.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace rdopt::cli {
 namespace {
@@ -32,6 +40,43 @@ TEST(ReportParts, ALargeFrontsTableListsEveryRepresentativeAndEvenlySpacedOthers
   for (std::size_t r : {2, 4, 9998, 13334, 19998}) EXPECT_TRUE(std::binary_search(rows.begin(), rows.end(), r)) << r;
   // Evenly spaced: no gap much wider than 10,000 / 2,000 designs (10 indices).
   for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_LE(rows[k] - rows[k - 1], 12u) << k;
+}
+
+// P F, L = (0.4, 0.2), root at the origin, chain along +z. At q = pi/2 the
+// pitch joint at z = 0.2 turns the rest of the chain onto +x: the P link's
+// distal end at (0.2, 0, 0.2), F's midpoint (its "joint") at (0.3, 0, 0.2),
+// the tip at (0.4, 0, 0.2). At q = 0 the chain stands straight up.
+TEST(ReportParts, TheExplorerDrawsThePosesRdoptComputed) {
+  problems::Problem problem = testing::two_module_problem();
+  problem.targets.resize(2);
+  solver::RunResult front;
+  front.catalog = problem.catalog;
+  const model::Design design = testing::make_design("P F", {0.4, 0.2});
+  Eigen::VectorXd bent(1), straight(1);
+  bent << std::numbers::pi / 2;
+  straight << 0;
+  front.designs = {solver::recompute(problem, design, {bent, straight}),
+                   solver::recompute(problem, design, {bent, bent})};
+  const auto data = nlohmann::json::parse(report_data_json(problem, front, {0}, {0, 1}, {}));
+  const std::vector<double> bent_points = {0, 0, 0, 0, 0, 0.2, 0.2, 0, 0.2, 0.3, 0, 0.2, 0.4, 0, 0.2};
+  const std::vector<double> straight_points = {0, 0, 0, 0, 0, 0.2, 0, 0, 0.4, 0, 0, 0.5, 0, 0, 0.6};
+  ASSERT_EQ(data["designs"][0]["x"].size(), 2u);
+  for (std::size_t k = 0; k < bent_points.size(); ++k) {
+    EXPECT_NEAR(data["designs"][0]["x"][0][k].get<double>(), bent_points[k], 1e-12) << k;
+    EXPECT_NEAR(data["designs"][0]["x"][1][k].get<double>(), straight_points[k], 1e-12) << k;
+  }
+  EXPECT_EQ(data["catalog"][model::index(design.types[0])]["joint"], "R");  // a pitch joint turns
+  EXPECT_EQ(data["catalog"][model::index(design.types[1])]["joint"], "");   // F has none
+  EXPECT_TRUE(data["listed_poses"].get<bool>());
+  EXPECT_EQ(data["designs"][1]["x"].size(), 2u);
+  // A design the table does not list is drawn by rdopt export alone.
+  EXPECT_TRUE(nlohmann::json::parse(report_data_json(problem, front, {0}, {0}, {}))["designs"][1]["x"].is_null());
+
+  // Past the budget only the representatives (design 0) keep their poses.
+  const auto lean = nlohmann::json::parse(report_data_json(problem, front, {0}, {0, 1}, {}, {.max_pose_values = 59}));
+  EXPECT_FALSE(lean["listed_poses"].get<bool>());
+  EXPECT_EQ(lean["designs"][0]["x"].size(), 2u);
+  EXPECT_TRUE(lean["designs"][1]["x"].is_null());
 }
 
 TEST(ReportParts, DotsAreOnePathOfZeroLengthRoundStrokesAtTheirCentres) {

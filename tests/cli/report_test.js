@@ -168,8 +168,8 @@ async function main() {
     assert.ok(await page.evaluate(() => window.rdoptReport.frames()) > 0, 'the 3-D view rendered');
     const gaps = await page.evaluate((k) => {
       const R = window.rdoptReport, d = R.data.designs[k];
-      return d.q.map((q, t) => {
-        const p = R.chain(d, q).p, T = R.data.problem.targets[t].p;
+      return d.x.map((x, t) => {
+        const p = R.chain(d, x).p, T = R.data.problem.targets[t].p;
         return Math.hypot(p[0] - T[0], p[1] - T[1], p[2] - T[2]);
       });
     }, k);
