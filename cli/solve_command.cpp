@@ -227,7 +227,9 @@ RunState resume_settings(SolveArgs& a) {
 }
 
 // The options of one run, whichever way they came.
-void check_settings(const SolveArgs& a) {
+// The search's settings, checked and parsed once: the options a user gives
+// (the run's own parts - workers, pool, store, progress - are search()'s).
+solver::SearchOptions search_settings(const SolveArgs& a) {
   if (a.problem.empty()) throw UserError("--problem is required");
   if (a.out.empty()) throw UserError("--out is required");
   const solver::Method m = method_of(a);
@@ -247,8 +249,14 @@ void check_settings(const SolveArgs& a) {
                     (m == solver::Method::kBlackBox ? "trials" : "structures") + " as well (or a finite --time)");
   }
   if (a.starts < 1) throw UserError("--starts must be at least 1");
-  parse_ik_backend(a.ik_backend);
-  parse_nlp_path(a.nlp);
+  solver::SearchOptions o;
+  o.method = m;
+  o.budget = budget_of(a);
+  o.run.seed = a.seed;
+  o.ik_starts = a.starts;
+  o.ik_backend = parse_ik_backend(a.ik_backend);
+  o.nlp = parse_nlp_path(a.nlp);
+  return o;
 }
 
 // A new run's folder and store, or a resumed run's store (locked), with the
@@ -282,21 +290,14 @@ void open_store(const SolveArgs& a, const problems::Problem& problem, RunState& 
 // The search, with progress on stderr, a snapshot of the run files every 10 s
 // or more (a killed run keeps its last one) and Ctrl-C / SIGTERM stopping it
 // after the generation in flight.
-solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a, int workers, RunState& run,
-                            solver::EvaluationStore& evaluations, solver::WorkerPool* pool) {
+solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a, solver::SearchOptions o, int workers,
+                            RunState& run, solver::EvaluationStore& evaluations, solver::WorkerPool* pool) {
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
-  solver::SearchOptions o;
-  o.method = method_of(a);
-  o.budget = budget_of(a);
   // --time is the whole command's: the search leaves time for writing the
   // run's files and report after it (~1 % of the budget and half a second).
   if (o.budget.seconds) *o.budget.seconds -= std::min(0.5 + 0.01 * *o.budget.seconds, 0.05 * *o.budget.seconds);
-  o.run.seed = a.seed;
   o.run.workers = workers;
-  o.ik_starts = a.starts;
-  o.ik_backend = parse_ik_backend(a.ik_backend);
-  o.nlp = parse_nlp_path(a.nlp);
   o.run.store = &evaluations;
   o.run.pool = pool;
   o.run.elapsed_offset_s = run.offset_s;
@@ -389,13 +390,13 @@ std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, const problems::
 
 void run_solve(SolveArgs a) {
   RunState run = a.resume.empty() ? RunState{} : resume_settings(a);
-  check_settings(a);
+  const solver::SearchOptions settings = search_settings(a);
   const problems::Problem problem = a.resume.empty() ? load_problem_or_fail(a.problem) : resumed_problem(a);
   std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, problem, !a.resume.empty());
   const int workers = resolve_workers(a.workers);
   open_store(a, problem, run);
   SqliteEvaluationStore evaluations(*run.store, run.offset_s);
-  solver::SearchResult s = search(problem, a, workers, run, evaluations, pool.get());
+  solver::SearchResult s = search(problem, a, settings, workers, run, evaluations, pool.get());
   finish_run(problem, a, workers, run, s, evaluations);
   if (pool) print_mpi_stats(*pool, s.wall_time_s);
 }

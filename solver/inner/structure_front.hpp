@@ -69,9 +69,13 @@ struct StructureSolveOptions {
   /// Only near misses switch branches: E_task below this times the number of
   /// targets (a structure far from reaching them has no wrong branch to fix).
   double branch_threshold = 0.01;
+  /// Iterations of each NLP, on either path (Ipopt's max_iter, the sparse
+  /// minimiser's Levenberg-Marquardt steps).
   int nlp_max_iterations = 100;
   /// Ipopt's tol for the sweep: the per-pose refinement makes E_task exact at
-  /// the NLP's lengths, so lengths need first-order accuracy only.
+  /// the NLP's lengths, so lengths need first-order accuracy only. (The
+  /// sparse path is another minimiser with its own stopping tests, fixed at
+  /// SparseJointOptions' defaults: joint_sparse.hpp.)
   double nlp_tolerance = 1e-6;
   /// Ipopt's tol for the unconstrained solves: a structure with fewer joints
   /// than pose dimensions reaches its targets only on a thin set of lengths,

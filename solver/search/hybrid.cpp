@@ -172,12 +172,13 @@ class HybridSearch {
     return ik;
   }
 
-  // Every solve's per-pose IK is o.ik. A run without a time budget has no
+  // Every solve's per-pose IK is o.ik, its NLP path o.nlp. A run without a time budget has no
   // wall-clock limit anywhere (RunBudget::cap sets none): its solves end by
   // their iteration and start limits, so its front is the same on any machine.
   static HybridOptions normalized(HybridOptions o) {
     o.budget = o.budget.normalized();
     o.solve.ik = o.polish.ik = o.fill.ik = o.ik;
+    o.solve.nlp = o.polish.nlp = o.fill.nlp = o.nlp;
     return o;
   }
 

@@ -104,6 +104,9 @@ struct HybridOptions {
   /// The per-pose IK of the screening and of every structure solve (it
   /// replaces the `ik` of the three solve options below).
   IkOptions ik = {.max_starts = 6};
+  /// How every structure solve solves its NLPs (it replaces the `nlp` of the
+  /// three solve options below): one choice for the whole run.
+  NlpPath nlp = NlpPath::kAuto;
   /// The screening's IK starts per pose on tasks of solve.large_task_targets
   /// targets or more (at most ik.max_starts): a screen only ranks
   /// structures, and there its starts took most of the workers' time

@@ -31,7 +31,7 @@ SearchResult run_search(const problems::Problem& problem, const SearchOptions& o
   h.run = o.run;
   h.ik.max_starts = std::min(o.ik_starts, h.ik.max_starts);
   h.ik.backend = o.ik_backend;
-  for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = o.nlp;
+  h.nlp = o.nlp;
   return run_hybrid(problem, h);
 }
 

@@ -127,7 +127,7 @@ TEST(RunSearch, TheHybridBranchIsTheHybridWithTheUsersSettings) {
                                           .nlp = NlpPath::kIpopt});
   HybridOptions h{.budget = {.count = 12}, .run = {.seed = 4}};
   h.ik.max_starts = 2;
-  for (StructureSolveOptions* s : {&h.solve, &h.polish, &h.fill}) s->nlp = NlpPath::kIpopt;
+  h.nlp = NlpPath::kIpopt;  // every structure solve's
   const SearchResult b = run_hybrid(arm, h);
   EXPECT_FALSE(store.rows.empty());
   const auto points = [](const SearchResult& r) {
