@@ -3,22 +3,22 @@
 number of targets, per MUMPS ordering. The targets are ARM's pose (rpy 0,
 -pi/2, 0) on an n x n x n grid over ARM's box (x 0.3-0.6, y -0.2-0.2,
 z -0.3-0), n = 3, 5, 7, ...; each run is `rdopt design --problem GRID
---modules "Y P S F F P" --ipopt-option mumps_pivot_order=K`.
+--modules "Y P S F F P" --nlp ipopt --ipopt-option mumps_pivot_order=K`
+(bench/harness/design.py).
 Prints a markdown table of medians over --reps runs.
 
   /usr/bin/python3 bench/large_targets.py --grid 3 5 7 --orders 7 2 6 0 --reps 3
 """
 import argparse
 import os
-import re
 import statistics
-import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from harness.design import design  # noqa: E402
+
 ORDERS = {0: "AMD", 2: "AMF", 4: "PORD", 5: "METIS", 6: "QAMD", 7: "automatic"}
-SOLVE = re.compile(r"^solve +(\d+) points?, (\d+) NLP solves \((\d+) Ipopt iterations, ([0-9.]+) ms\), "
-                   r"IK refinement ([0-9.]+) ms, ([0-9.]+) ms in all", re.M)
 
 
 def grid_problem(n, path):
@@ -57,16 +57,12 @@ def main():
                     continue
                 runs, fronts = [], []
                 for _ in range(a.reps):
-                    out = subprocess.run([a.rdopt, "design", "--problem", path, "--modules", a.modules,
-                                          "--ipopt-option", f"mumps_pivot_order={order}"],
-                                         capture_output=True, text=True, check=True).stdout
-                    m = SOLVE.search(out)
-                    if not m:
-                        sys.exit(f"large_targets.py: no solve line in rdopt's output:\n{out}")
-                    runs.append(m)
-                    fronts.append(re.findall(r"^  [0-9.]+ +([0-9.]+) ", out, re.M))
-                ms = statistics.median(float(m.group(4)) for m in runs)
-                it = int(runs[0].group(3))
+                    d = design(path, a.modules, "--nlp", "ipopt", "--ipopt-option", f"mumps_pivot_order={order}",
+                               rdopt=a.rdopt)
+                    runs.append(d["solve"])
+                    fronts.append([p["e_task"] for p in d["designs"]])
+                ms = statistics.median(1e3 * r["nlp_time_s"] for r in runs)
+                it = runs[0]["nlp_iterations"]
                 if first is None:
                     first = fronts[0]
                 if len(fronts[0]) == len(first):
@@ -74,9 +70,9 @@ def main():
                     same = f"same, {diff:.6f}"
                 else:
                     same = f"{len(fronts[0])} vs {len(first)}"
-                print(f"| {n ** 3} | {order} {ORDERS.get(order, '?')} | {runs[0].group(1)} | {runs[0].group(2)} | "
-                      f"{it} | {ms:.0f} | {ms / it:.1f} | {statistics.median(float(m.group(5)) for m in runs):.0f} | "
-                      f"{same} |", flush=True)
+                ik_ms = statistics.median(1e3 * r["ik_time_s"] for r in runs)
+                print(f"| {n ** 3} | {order} {ORDERS.get(order, '?')} | {runs[0]['points']} | {runs[0]['nlp_solves']} | "
+                      f"{it} | {ms:.0f} | {ms / max(it, 1):.1f} | {ik_ms:.0f} | {same} |", flush=True)
 
 
 if __name__ == "__main__":

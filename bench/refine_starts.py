@@ -9,18 +9,13 @@ front's hypervolume (the task's reference point; higher is better).
   /usr/bin/python3 bench/refine_starts.py --reps 3
 """
 import argparse
-import json
 import os
-import re
 import statistics
-import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from best_known import hypervolume, reference_point  # noqa: E402
-
-SOLVE = re.compile(r"IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all")
+from harness.design import design  # noqa: E402
 
 TASKS = {
     "problems/leg-step.yaml": ["R R F P S P", "F P S F F P", "Y F F P P Y", "R P F P F P", "Y R P R F S"],
@@ -28,14 +23,11 @@ TASKS = {
 }
 
 
-def run(a, problem, modules, starts, out_json):
-    p = subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", modules, "--threads", str(a.threads),
-                        "--large-task-starts", str(starts), "--json", out_json],
-                       capture_output=True, text=True, check=True)
-    m = SOLVE.search(p.stdout)
-    with open(out_json) as f:
-        designs = json.load(f)["designs"]
-    return float(m["total_ms"]), float(m["ik_ms"]), [(d["e_design"], d["e_task"]) for d in designs]
+def run(a, problem, modules, starts):
+    """(total ms, refinement ms, [(E_design, E_task)]) of one structure's front."""
+    d = design(problem, modules, "--threads", str(a.threads), "--large-task-starts", str(starts), rdopt=a.rdopt)
+    solve = d["solve"]
+    return 1e3 * solve["wall_time_s"], 1e3 * solve["ik_time_s"], [(p["e_design"], p["e_task"]) for p in d["designs"]]
 
 
 def main():
@@ -48,25 +40,24 @@ def main():
     cols = " | ".join(f"{s} starts: ms (refinement ms), HV" for s in a.starts)
     print(f"| task | structure | {cols} | time {a.starts[-1]} / {a.starts[0]} | HV {a.starts[-1]} vs {a.starts[0]} |")
     print("|---|---|" + "---|" * (len(a.starts) + 2))
-    with tempfile.TemporaryDirectory() as tmp:
-        for problem, structures in TASKS.items():
-            ref_task, ref_design = reference_point(problem)
-            for modules in structures:
-                times = {s: [] for s in a.starts}
-                iks = {s: [] for s in a.starts}
-                hv = {}
-                for _ in range(a.reps):
-                    for s in a.starts:
-                        total, ik, points = run(a, problem, modules, s, os.path.join(tmp, "front.json"))
-                        times[s].append(total)
-                        iks[s].append(ik)
-                        hv[s] = hypervolume(points, ref_task, ref_design)  # the same every repetition
-                first, last = a.starts[0], a.starts[-1]
-                cells = " | ".join(f"{statistics.median(times[s]):.0f} ({statistics.median(iks[s]):.0f}), {hv[s]:.4f}"
-                                   for s in a.starts)
-                ratio = statistics.median(times[last]) / statistics.median(times[first])
-                rel = (hv[last] - hv[first]) / hv[first] if hv[first] > 0 else float("nan")
-                print(f"| {os.path.basename(problem)[:-5]} | {modules} | {cells} | {ratio:.2f} | {rel:+.1e} |", flush=True)
+    for problem, structures in TASKS.items():
+        ref_task, ref_design = reference_point(problem)
+        for modules in structures:
+            times = {s: [] for s in a.starts}
+            iks = {s: [] for s in a.starts}
+            hv = {}
+            for _ in range(a.reps):
+                for s in a.starts:
+                    total, ik, points = run(a, problem, modules, s)
+                    times[s].append(total)
+                    iks[s].append(ik)
+                    hv[s] = hypervolume(points, ref_task, ref_design)  # the same every repetition
+            first, last = a.starts[0], a.starts[-1]
+            cells = " | ".join(f"{statistics.median(times[s]):.0f} ({statistics.median(iks[s]):.0f}), {hv[s]:.4f}"
+                               for s in a.starts)
+            ratio = statistics.median(times[last]) / statistics.median(times[first])
+            rel = (hv[last] - hv[first]) / hv[first] if hv[first] > 0 else float("nan")
+            print(f"| {os.path.basename(problem)[:-5]} | {modules} | {cells} | {ratio:.2f} | {rel:+.1e} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -18,44 +18,34 @@ of both) are given as well.
   /usr/bin/python3 bench/sparse_vs_ipopt.py --grid --problem problems/leg-step.yaml --modules "R P F P F P"
 """
 import argparse
-import json
 import os
-import re
 import statistics
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from large_targets import grid_problem  # noqa: E402
+from harness.design import design  # noqa: E402
 from harness.module import rdopt  # noqa: E402
 
-SOLVE = re.compile(r"^solve +(?P<points>\d+) points?, (?:\d+ NLP solves \((?P<ipopt_it>\d+) Ipopt iterations, "
-                   r"(?P<ipopt_ms>[0-9.]+) ms\), )?(?:(?P<sparse>\d+) sparse solves \((?P<lm_it>\d+) (?:LM|Ceres) iterations, "
-                   r"(?P<lm_ms>[0-9.]+) ms\), )?IK refinement (?P<ik_ms>[0-9.]+) ms, (?P<total_ms>[0-9.]+) ms in all", re.M)
+
+def solve(a, problem, path, *options):
+    """bench/harness/design.py's result of one path."""
+    return design(problem, a.modules, "--nlp", path, "--threads", str(a.threads), *options, *a.extra, rdopt=a.rdopt)
 
 
-def front_of(path):
-    with open(path) as f:
-        designs = json.load(f)["designs"]
-    return sorted((d["e_length"], d["e_task"]) for d in designs)
+def at_budget(a, problem, path, x):
+    """The best E_task within length budget x (two points may tie in E_design to rounding)."""
+    return min(d["e_task"] for d in solve(a, problem, path, "--length-sum", repr(x))["designs"]
+               if d["e_length"] <= x + 1e-9)
 
 
-def at_budget(a, problem, path, x, tmp):
-    out_json = os.path.join(tmp, "at.json")
-    subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", a.modules, "--nlp", path,
-                    "--threads", str(a.threads), "--length-sum", repr(x), "--json", out_json, *a.extra],
-                   capture_output=True, text=True, check=True)
-    with open(out_json) as f:  # the best within the budget (two may tie in E_design to rounding)
-        return min(d["e_task"] for d in json.load(f)["designs"] if d["e_length"] <= x + 1e-9)
-
-
-def at_equal_budgets(a, problem, fronts, tmp):
+def at_equal_budgets(a, problem, fronts):
     """(lowest, highest) of (E_task sparse - E_task Ipopt) / E_task Ipopt over the budgets of both fronts."""
     budgets = sorted({x for f in fronts.values() for x, _ in f})
     diffs = []
     for x in budgets:
-        ipopt, sparse = at_budget(a, problem, "ipopt", x, tmp), at_budget(a, problem, "sparse", x, tmp)
+        ipopt, sparse = at_budget(a, problem, "ipopt", x), at_budget(a, problem, "sparse", x)
         diffs.append((sparse - ipopt) / max(abs(ipopt), 1e-300))
     return min(diffs), max(diffs)
 
@@ -90,30 +80,26 @@ def main():
             fronts = {}
             for _ in range(a.reps):
                 for path in runs:
-                    out_json = os.path.join(tmp, f"{path}.json")
-                    out = subprocess.run([a.rdopt, "design", "--problem", problem, "--modules", a.modules,
-                                          "--nlp", path, "--threads", str(a.threads), "--json", out_json, *a.extra],
-                                         capture_output=True, text=True, check=True).stdout
-                    m = SOLVE.search(out)
-                    if not m:
-                        sys.exit(f"sparse_vs_ipopt.py: no solve line in rdopt's output:\n{out}")
-                    runs[path].append(m)
-                    fronts[path] = front_of(out_json)
-            med = lambda r, g: statistics.median(float(m.group(g) or 0) for m in r)  # noqa: E731
-            total = {p: med(r, "total_ms") for p, r in runs.items()}
+                    d = solve(a, problem, path)
+                    runs[path].append(d["solve"])
+                    fronts[path] = sorted((p["e_length"], p["e_task"]) for p in d["designs"])
+            med = lambda r, key: statistics.median(1e3 * m[key] for m in r)  # noqa: E731
+            total = {p: med(r, "wall_time_s") for p, r in runs.items()}
             both = fronts["ipopt"] + fronts["sparse"]
             ref = (1.1 * max(x for x, _ in both), 1.1 * max(y for _, y in both))
             gain = hypervolume(fronts["sparse"], ref) / hypervolume(fronts["ipopt"], ref) - 1
-            lo, hi = at_equal_budgets(a, problem, fronts, tmp)
+            lo, hi = at_equal_budgets(a, problem, fronts)
             diff = f"{gain:+.1e} | {lo:+.1e} to {hi:+.1e}"
             for p, r in runs.items():
                 m = r[0]
-                sparse = f"{m.group('sparse')}, {m.group('lm_it')} ({med(r, 'lm_ms'):.0f})" if m.group("sparse") else ""
+                sparse = (f"{m['sparse_solves']}, {m['sparse_iterations']} ({med(r, 'sparse_time_s'):.0f})"
+                          if m["sparse_solves"] else "")
                 ratio = f"{total['ipopt'] / total['sparse']:.1f}x" if p == "sparse" else ""
-                ipopt = f"{m.group('ipopt_it')} ({med(r, 'ipopt_ms'):.0f})" if m.group("ipopt_it") else ""
-                print(f"| {label} | {p} | {m.group('points')} | {ipopt} | "
-                      f"{sparse} | {med(r, 'ik_ms'):.0f} | {total[p]:.0f} | {ratio} | "
+                ipopt = f"{m['nlp_iterations']} ({med(r, 'nlp_time_s'):.0f})" if m["nlp_solves"] else ""
+                print(f"| {label} | {p} | {m['points']} | {ipopt} | "
+                      f"{sparse} | {med(r, 'ik_time_s'):.0f} | {total[p]:.0f} | {ratio} | "
                       f"{diff if p == 'sparse' else ' | '} |", flush=True)
+
 
 if __name__ == "__main__":
     main()

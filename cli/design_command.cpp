@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
@@ -49,6 +50,33 @@ solver::StructureSolveOptions solve_options(const DesignArgs& a) {
     }
   }
   return o;
+}
+
+// The result layout, and the solve's own figures (what the summary line
+// prints) for scripts: docs/spec.md, "Result files".
+void write_design_json(const DesignArgs& a, const problems::Problem& problem, const solver::StructureFront& f) {
+  solver::RunResult run = solver::run_result_of(problem, "design", a.seed);
+  run.made_by = build_description();
+  run.wall_time_s = f.summary.wall_time_s;
+  run.evaluations = f.summary.nlp_solves;
+  run.designs = f.points;
+  std::vector<solver::Point2> pts;
+  for (const auto& p : f.points) pts.push_back({p.e_task, p.e_design});
+  run.hypervolume = solver::hypervolume(pts, problem.reference_point);
+  const solver::StructureSolveSummary& sum = f.summary;
+  nlohmann::json j = nlohmann::json::parse(solver::to_json(run));
+  j["solve"] = {{"points", f.points.size()},
+                {"nlp_solves", sum.nlp_solves},
+                {"nlp_iterations", sum.nlp_iterations},
+                {"nlp_time_s", sum.nlp_time_s},
+                {"sparse_solves", sum.sparse_solves},
+                {"sparse_iterations", sum.sparse_iterations},
+                {"sparse_time_s", sum.sparse_time_s},
+                {"ik_time_s", sum.ik_time_s},
+                {"wall_time_s", sum.wall_time_s},
+                {"timed_out", sum.timed_out}};
+  write_file_atomic(a.json, j.dump(1));
+  std::printf("\nwrote      %s\n", a.json.c_str());
 }
 
 void run_design(const DesignArgs& a) {
@@ -109,18 +137,7 @@ void run_design(const DesignArgs& a) {
     std::printf("  %-9.4f %-9.6f %-9.4f  %s\n", model::length_cost(*problem.catalog, p.design), p.e_task, p.e_design,
                 lengths.c_str());
   }
-  if (!a.json.empty()) {
-    solver::RunResult run = solver::run_result_of(problem, "design", a.seed);
-    run.made_by = build_description();
-    run.wall_time_s = f.summary.wall_time_s;
-    run.evaluations = f.summary.nlp_solves;
-    run.designs = f.points;
-    std::vector<solver::Point2> pts;
-    for (const auto& p : f.points) pts.push_back({p.e_task, p.e_design});
-    run.hypervolume = solver::hypervolume(pts, problem.reference_point);
-    write_file_atomic(a.json, solver::to_json(run));
-    std::printf("\nwrote      %s\n", a.json.c_str());
-  }
+  if (!a.json.empty()) write_design_json(a, problem, f);
 }
 
 // The sweep's tuning options (overridden by --thorough).

@@ -116,7 +116,8 @@ endif()
 # verdicts, the report; its hypervolumes are the module's.
 if(TARGET rdopt_python AND EXISTS /usr/bin/python3)
   add_test(NAME Python.BenchmarkHarness
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/compare_test.py ${PROJECT_SOURCE_DIR})
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/compare_test.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:rdopt>)
   set_tests_properties(Python.BenchmarkHarness PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
 

@@ -5,6 +5,7 @@
 - stats:  what a run's history says (HV by a time, time to an HV) and the
           bracketed medians over seeds;
 - report: BENCHMARKS.md and its plots, written from bench/runs/ alone;
+- design: one structure's front by `rdopt design`, read from its result file;
 - fronts: the fronts of fixed work budgets, digested, to show that a change
           leaves them byte for byte as they were.
 """

@@ -9,13 +9,16 @@ import json
 import os
 import shutil
 import sqlite3
+import subprocess
 import sys
 import tempfile
 import unittest
 
 ROOT = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(os.path.dirname(__file__)))
+RDOPT = sys.argv.pop(1) if len(sys.argv) > 1 else None  # the binary the design harness runs
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 from harness import paths, report, runs as harness_runs, stats  # noqa: E402
+from harness.design import design  # noqa: E402
 
 
 @contextlib.contextmanager
@@ -420,6 +423,27 @@ class Fronts(unittest.TestCase):
             with open(path, "w") as f:
                 f.write(fronts.table({"arm-hybrid-1": a, "leg-blackbox-2": c}, "a test"))
             self.assertEqual(fronts.read_table(path), {"arm-hybrid-1": a, "leg-blackbox-2": c})
+
+
+@unittest.skipUnless(RDOPT, "needs the rdopt binary (its path after the source root)")
+class Design(unittest.TestCase):
+    def test_design_reads_the_points_and_the_solves_figures_from_the_result_file(self):
+        problem = os.path.join(ROOT, "problems", "arm.yaml")
+        d = design(problem, "P F F F P F", "--nlp", "ipopt", rdopt=RDOPT)
+        s = d["solve"]
+        self.assertEqual(s["points"], len(d["designs"]))
+        self.assertGreater(s["points"], 1)
+        self.assertGreater(s["nlp_solves"], 0)
+        self.assertEqual(s["sparse_solves"], 0)  # --nlp ipopt
+        self.assertGreaterEqual(s["wall_time_s"], s["nlp_time_s"] + s["ik_time_s"])
+        self.assertFalse(s["timed_out"])
+        self.assertTrue(all(p["modules"] == "P F F F P F" for p in d["designs"]))
+        at = design(problem, "P F F F P F", "--length-sum", "0.3", rdopt=RDOPT)
+        self.assertEqual(at["solve"]["points"], 1)
+        self.assertGreater(at["solve"]["sparse_solves"], 0)  # the default path
+        self.assertLessEqual(at["designs"][0]["e_length"], 0.3 + 1e-9)
+        with self.assertRaises(subprocess.CalledProcessError):
+            design(problem, "P F F", rdopt=RDOPT)  # three modules of six
 
 
 if __name__ == "__main__":
