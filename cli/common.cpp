@@ -1,7 +1,6 @@
 #include "cli/common.hpp"
 
-#include "rdopt/problems/text_file.hpp"
-#include "rdopt/solver/pareto/pareto.hpp"
+#include "rdopt/model/format.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -24,6 +23,8 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+
+extern char** environ;
 
 namespace rdopt::cli {
 
@@ -105,6 +106,12 @@ int run_program(const std::string& program, const std::vector<std::string>& args
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+bool rsvg_convert(const std::filesystem::path& svg, const std::filesystem::path& png) {
+  const int converted = run_program("rsvg-convert", {"-o", png.string(), svg.string()});
+  if (converted > 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
+  return converted == 0;
+}
+
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> out;
   std::string item;
@@ -181,27 +188,6 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
   return p;
 }
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& text, Durability durability) {
-  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    throw UserError("cannot write " + path.string() + ": " + std::strerror(errno));
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                  (durability == Durability::kUnsynced || ::fsync(fileno(f)) == 0);
-  const int err = errno;
-  if (std::fclose(f) != 0 || !ok) {
-    std::filesystem::remove(tmp);
-    throw UserError("cannot write " + path.string() + ": " + std::strerror(ok ? errno : err));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw UserError("cannot write " + path.string() + ": " + ec.message());
-  }
-}
-
 int resolve_workers(int requested, const std::string& option) {
   constexpr int kMaxWorkers = 256;
   if (requested < 0 || requested > kMaxWorkers) {
@@ -244,88 +230,13 @@ void ProgressPrinter::finish() {
   if (tty_) std::fprintf(stderr, "\r%90s\r", "");
 }
 
-std::string fixed(double x, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  std::string s = buf;
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no "-0.000"
-  return s;
-}
-
 std::string format_vector(const Eigen::VectorXd& v, int digits) {
   std::string s = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (i > 0) s += ", ";
-    s += fixed(v[i], digits);
+    s += model::fixed(v[i], digits);
   }
   return s + "]";
-}
-
-namespace {
-
-// The hypervolume of a front given as CSV (bench/merge_fronts.py: a header
-// row naming e_task and e_design, then one row per design), from its points.
-std::optional<double> csv_front_hypervolume(const std::string& text, const solver::Point2& reference) {
-  std::istringstream in(text);
-  std::string line;
-  const auto split = [](const std::string& row) {
-    std::vector<std::string> cells;
-    std::stringstream ss(row);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    return cells;
-  };
-  if (!std::getline(in, line)) return std::nullopt;
-  const std::vector<std::string> header = split(line);
-  const auto column = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t task = column("e_task"), design = column("e_design");
-  if (task >= header.size() || design >= header.size()) return std::nullopt;
-  std::vector<solver::Point2> points;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size()) return std::nullopt;
-    try {
-      std::size_t used_task = 0, used_design = 0;
-      const double t = std::stod(cells[task], &used_task), d = std::stod(cells[design], &used_design);
-      if (used_task != cells[task].size() || used_design != cells[design].size()) return std::nullopt;
-      if (!std::isfinite(t) || !std::isfinite(d)) return std::nullopt;
-      points.push_back({t, d});
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-  }
-  const double hv = solver::hypervolume(points, reference);
-  return hv > 0 ? std::optional<double>(hv) : std::nullopt;
-}
-
-}  // namespace
-
-std::optional<double> reference_hypervolume(const problems::Problem& problem) {
-  if (problem.reference_front.empty()) return std::nullopt;
-  std::string text;
-  try {
-    text = problems::read_result_file(problem.reference_front, problems::kMaxResultBytes);
-  } catch (const problems::FileError&) {
-    return std::nullopt;  // a run is then quoted without a percentage
-  }
-  // A front of points only (a large task's, whose joint vectors would not fit
-  // a repository): its hypervolume from the problem's reference point.
-  const std::string& name = problem.reference_front;
-  if (name.ends_with(".csv") || name.ends_with(".csv.gz")) {
-    return csv_front_hypervolume(text, {problem.reference_point[0], problem.reference_point[1]});
-  }
-  try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    const auto r = j.at("reference_point").get<std::vector<double>>();
-    if (r.size() != 2 || r[0] != problem.reference_point[0] || r[1] != problem.reference_point[1]) return std::nullopt;
-    const double hv = j.at("hypervolume").get<double>();
-    if (!(hv > 0) || !std::isfinite(hv)) return std::nullopt;
-    return hv;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
 }
 
 }  // namespace rdopt::cli

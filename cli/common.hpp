@@ -1,5 +1,5 @@
-// What every rdopt subcommand shares: user errors, argument parsing, atomic
-// file output, table formatting.
+// What every rdopt subcommand shares: user errors, argument parsing,
+// progress, signals, shell quoting, table formatting.
 #pragma once
 
 #include <filesystem>
@@ -29,14 +29,6 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 /// targets or more, what it costs in memory.
 problems::Problem load_problem_or_fail(const std::string& path, const problems::InputReader& read = {});
 
-/// Writes `text` to `path` through a temporary file in the same directory and
-/// a rename, so readers never see a partial file. Throws UserError.
-/// With kUnsynced the file is not forced to disk (fsync): for the many small
-/// files of a report (URDFs, pictures) that a run can write again.
-enum class Durability { kSynced, kUnsynced };
-void write_file_atomic(const std::filesystem::path& path, const std::string& text,
-                       Durability durability = Durability::kSynced);
-
 /// --workers (or `option`, e.g. --threads): 0 means one per core; otherwise
 /// 1..256; throws UserError naming the option.
 int resolve_workers(int requested, const std::string& option = "--workers");
@@ -45,14 +37,6 @@ int resolve_workers(int requested, const std::string& option = "--workers");
 solver::IkBackend parse_ik_backend(const std::string& text);
 /// --nlp: auto, ipopt or sparse.
 solver::NlpPath parse_nlp_path(const std::string& text);
-
-/// The hypervolume of the problem's reference front (its `reference_front`
-/// file), if it names one that exists, parses, and uses the same reference
-/// point; nullopt otherwise (a run is then quoted without a percentage). The
-/// file is a result in SPEC's layout (its `hypervolume`), or a CSV of the
-/// front's points (columns e_task and e_design, bench/merge_fronts.py), whose
-/// hypervolume is computed from the problem's reference point.
-std::optional<double> reference_hypervolume(const problems::Problem& problem);
 
 /// Progress of a long run on stderr: on a terminal one line rewritten in
 /// place (at most every `tty_interval_s`); otherwise (a log file, nohup, CI)
@@ -100,14 +84,17 @@ std::string shell_quote(const std::string& word);
 /// The words joined by blanks, each shell-quoted.
 std::string command_line(const std::vector<std::string>& words);
 
+/// "[0.1, -0.2]" with `digits` decimals.
+std::string format_vector(const Eigen::VectorXd& v, int digits);
+
 /// Runs a program (looked up on PATH) with `args`, no shell involved, its
 /// stdout and stderr discarded; its exit status, or -1 if it could not be
 /// started.
 int run_program(const std::string& program, const std::vector<std::string>& args);
 
-/// Fixed-point with `digits` decimals.
-std::string fixed(double x, int digits);
-/// "[0.1, -0.2]" with `digits` decimals.
-std::string format_vector(const Eigen::VectorXd& v, int digits);
+/// The report's front.png: rsvg-convert (librsvg's tool) makes `png` from
+/// `svg` if the machine has it (solver::ReportInfo::rasterise); a note on
+/// stderr if it fails.
+bool rsvg_convert(const std::filesystem::path& svg, const std::filesystem::path& png);
 
 }  // namespace rdopt::cli

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "rdopt/model/format.hpp"
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
 #include "rdopt/solver/types/search_result.hpp"
@@ -13,6 +14,7 @@
 #include "rdopt/solver/pareto/pareto.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
 #include "rdopt/solver/front/front_file.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 
 namespace rdopt::cli {
 
@@ -75,7 +77,7 @@ void write_design_json(const DesignArgs& a, const problems::Problem& problem, co
                 {"ik_time_s", sum.ik_time_s},
                 {"wall_time_s", sum.wall_time_s},
                 {"timed_out", sum.timed_out}};
-  write_file_atomic(a.json, j.dump(1));
+  solver::write_file_atomic(a.json, j.dump(1));
   std::printf("\nwrote      %s\n", a.json.c_str());
 }
 
@@ -112,10 +114,11 @@ void run_design(const DesignArgs& a) {
               problem.targets.size());
   std::printf("structure  %s", problem.format(types).c_str());
   if (s.key() != problem.format(types)) std::printf("  (solved as the equivalent %s)", s.key().c_str());
-  std::printf(", %d DOF, total length in [%s, %s] m", s.dof(), fixed(lo, 3).c_str(), fixed(hi, 3).c_str());
+  std::printf(", %d DOF, total length in [%s, %s] m", s.dof(), model::fixed(lo, 3).c_str(),
+              model::fixed(hi, 3).c_str());
   if (!unit_costs) {
-    std::printf(", length cost in [%s, %s]", fixed(s.min_length_cost(), 3).c_str(),
-                fixed(s.max_length_cost(), 3).c_str());
+    std::printf(", length cost in [%s, %s]", model::fixed(s.min_length_cost(), 3).c_str(),
+                model::fixed(s.max_length_cost(), 3).c_str());
   }
   std::printf("\n");
   const solver::StructureSolveSummary& sum = f.summary;
@@ -133,7 +136,7 @@ void run_design(const DesignArgs& a) {
   std::printf("  %-9s %-9s %-9s  %s\n", "E_length", "E_task", "E_design", "lengths [m]");
   for (const auto& p : f.points) {
     std::string lengths;
-    for (double l : p.design.lengths) lengths += fixed(l, 4) + " ";
+    for (double l : p.design.lengths) lengths += model::fixed(l, 4) + " ";
     std::printf("  %-9.4f %-9.6f %-9.4f  %s\n", model::length_cost(*problem.catalog, p.design), p.e_task, p.e_design,
                 lengths.c_str());
   }

@@ -4,12 +4,15 @@
 #include <cstdio>
 #include <memory>
 
+#include "rdopt/model/format.hpp"
 #include "cli/commands.hpp"
+#include "cli/build_commit.hpp"
 #include "cli/common.hpp"
 #include "cli/mpi.hpp"
-#include "cli/report.hpp"
-#include "cli/run_files.hpp"
-#include "cli/run_inputs.hpp"
+#include "rdopt/solver/run/report.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/run_inputs.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/run_store.hpp"
 #include "rdopt/solver/parallel/process_pool.hpp"
@@ -84,8 +87,8 @@ std::string as_given(const EnumerateArgs& a, const std::string& name) {
 void check_resume_or_prepare(const EnumerateArgs& a, const problems::Problem& problem) {
   const std::filesystem::path dir = a.out;
   if (!a.resume) {
-    prepare_run_folder(dir);
-    keep_problem_files(dir, problem);
+    solver::prepare_run_folder(dir);
+    solver::keep_problem_files(dir, problem);
     return;
   }
   const auto meta = RunStore::exists(dir) ? RunStore::read_meta(dir) : std::nullopt;
@@ -207,7 +210,7 @@ void print_summary(const EnumerateArgs& a, const problems::Problem& problem, con
   if (r.fills_resumed > 0) std::printf(", %zu jobs from the store", r.fills_resumed);
   std::printf("\n");
   std::printf("front        %zu designs, hypervolume %.4f\n", front.designs.size(), front.hypervolume);
-  std::printf("wrote        %s\n", written_outputs(a.out).c_str());
+  std::printf("wrote        %s\n", solver::written_outputs(a.out).c_str());
 }
 
 void run_enumerate(const EnumerateArgs& a) {
@@ -237,23 +240,24 @@ void run_enumerate(const EnumerateArgs& a) {
 
   if (a.resume) {
     // The earlier sessions' history, then this one's on the same clock.
-    std::vector<solver::HistoryPoint> merged = read_history(dir / "history.csv");
+    std::vector<solver::HistoryPoint> merged = solver::read_history(dir / "history.csv");
     for (solver::HistoryPoint h : r.search.history) {
       h.elapsed_s += before;
       merged.push_back(h);
     }
     r.search.history = std::move(merged);
   }
-  store.put_meta({{"elapsed_s", fixed(before + r.search.wall_time_s, 3)}});
+  store.put_meta({{"elapsed_s", model::fixed(before + r.search.wall_time_s, 3)}});
   solver::RunResult front = r.search.to_run_result(problem, "enumerate", a.seed);
   front.wall_time_s = before + r.search.wall_time_s;
+  front.made_by = build_description();
   write_outputs_then_mark_complete(store, dir, r.complete, RunStore::resume_command(dir), [&] {
-    write_run_files(dir, front, r.search);
+    solver::write_run_files(dir, front, r.search);
     const std::string what =
         a.parts > 1 ? "part " + a.part + " of the canonical structures" : "every canonical structure";
-    write_report(dir, problem, front, r.search.trials,
-                 {"enumerate", what, a.seed, std::nullopt, urdf_files_names().at(a.urdf), r.complete,
-                  RunStore::resume_command(dir)});
+    solver::write_report(dir, problem, front, r.search.trials,
+                         {"enumerate", what, a.seed, std::nullopt, solver::urdf_files_names().at(a.urdf), r.complete,
+                          RunStore::resume_command(dir), rsvg_convert});
   });
   print_summary(a, problem, o, r, front);
   if (pool) print_mpi_stats(*pool, r.search.wall_time_s);

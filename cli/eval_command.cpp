@@ -13,6 +13,7 @@
 #include "rdopt/solver/pareto/pareto.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/front/front_file.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 
 namespace rdopt::cli {
 
@@ -47,7 +48,7 @@ void run_eval(const EvalArgs& a) {
   std::printf("problem   %s (%s), %zu targets, chain axis %s\n", problem.name.c_str(), problem.source.c_str(),
               problem.targets.size(), model::to_string(problem.axis).c_str());
   std::printf("design    %s  lengths", problem.format(design.types).c_str());
-  for (double l : design.lengths) std::printf(" %s", fixed(l, 3).c_str());
+  for (double l : design.lengths) std::printf(" %s", model::fixed(l, 3).c_str());
   int name_width = 7;  // the column fits the longest target name
   for (const problems::Target& t : problem.targets) name_width = std::max(name_width, static_cast<int>(t.name.size()));
   std::printf("\n\n%-*s %9s %9s %9s  %s\n", name_width, "target", "error", "pos [m]", "ang [rad]", "q");
@@ -77,7 +78,7 @@ void run_eval(const EvalArgs& a) {
     run.evaluations = 1;
     run.hypervolume = solver::hypervolume({{r.e_task, r.e_design}}, problem.reference_point);
     run.designs.push_back(std::move(r));
-    write_file_atomic(a.json, solver::to_json(run));
+    solver::write_file_atomic(a.json, solver::to_json(run));
     std::printf("wrote     %s\n", a.json.c_str());
   }
 }

@@ -1,4 +1,5 @@
-// The files of a run folder: front.json, trials.csv, history.csv; reading a run back.
+// Reading a run back: a run folder's front with its problem (show, export,
+// verify, the report's rewrite). Writing one: solver/run/run_folder.hpp.
 #pragma once
 
 #include <filesystem>
@@ -9,32 +10,6 @@
 #include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::cli {
-
-/// A front with more per-target values than this (~10 MB as JSON text,
-/// where a target is ~190 characters)
-/// writes them into kTargetsFile beside front.json.
-inline constexpr std::size_t kInlineTargetValues = 200000;
-inline constexpr const char* kTargetsFile = "front.targets.f64";
-
-/// Creates `dir` if needed and checks it is writable and holds no run yet.
-/// Throws UserError (nothing on disk is touched when it throws, apart from
-/// creating an empty folder).
-void prepare_run_folder(const std::filesystem::path& dir);
-
-std::string trials_csv(const model::Catalog& catalog, const std::vector<solver::TrialRecord>& trials);
-std::string history_csv(const std::vector<solver::HistoryPoint>& history);
-/// The rows of a history.csv written by history_csv (none if the file is missing).
-std::vector<solver::HistoryPoint> read_history(const std::filesystem::path& file);
-std::string structures_csv(const std::vector<solver::StructureRecord>& structures);
-
-/// Writes front.json, trials.csv, history.csv (and structures.csv when the
-/// search solved structures) atomically; front.json names this build
-/// (made_by).
-void write_run_files(const std::filesystem::path& dir, solver::RunResult front, const solver::SearchResult& search);
-
-/// "DIR/{front.json,trials.csv,...}": the outputs of a run that `dir` holds
-/// (files, and folders with a trailing /), for the "wrote" line.
-std::string written_outputs(const std::filesystem::path& dir);
 
 /// The whole file; throws UserError if it cannot be opened.
 std::string read_text(const std::filesystem::path& file);

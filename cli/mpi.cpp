@@ -9,8 +9,9 @@
 #include <string>
 
 #include "cli/common.hpp"
-#include "cli/run_files.hpp"
-#include "cli/run_inputs.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/run_inputs.hpp"
 #include "rdopt/solver/parallel/jobs.hpp"
 
 namespace rdopt::cli {
@@ -27,7 +28,7 @@ solver::ProcessPool::Work prepare_worker(const std::string& setup) {
   std::getline(in, path);
   std::getline(in, hash);
   std::getline(in, run_dir);
-  std::optional<problems::Problem> kept = run_dir.empty() ? std::nullopt : load_kept_problem(run_dir);
+  std::optional<problems::Problem> kept = run_dir.empty() ? std::nullopt : solver::load_kept_problem(run_dir);
   auto problem = std::make_shared<const problems::Problem>(kept ? std::move(*kept) : load_problem_or_fail(path));
   if (problem->content_hash != hash) {
     throw UserError(path +

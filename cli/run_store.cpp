@@ -1,3 +1,4 @@
+#include "rdopt/model/format.hpp"
 #include "cli/run_store.hpp"
 
 #include <fcntl.h>
@@ -371,7 +372,7 @@ void RunStore::drop_evaluations() {
 }
 
 void SqliteEvaluationStore::store(const std::vector<std::pair<std::string, std::string>>& batch) {
-  store_.store_evaluations(batch, {{"elapsed_s", fixed(elapsed(), 3)}});
+  store_.store_evaluations(batch, {{"elapsed_s", model::fixed(elapsed(), 3)}});
 }
 
 void write_outputs_then_mark_complete(RunStore& store, const fs::path& dir, bool complete,
@@ -379,7 +380,7 @@ void write_outputs_then_mark_complete(RunStore& store, const fs::path& dir, bool
   store.put_meta({{"complete", "0"}});
   try {
     write();
-  } catch (const UserError& e) {
+  } catch (const std::runtime_error& e) {  // a UserError, or the library's RunFolderError
     throw UserError(std::string(e.what()) + "; the run in " + dir.string() + " is kept resumable (" + resume_command +
                     " writes its files again)");
   }

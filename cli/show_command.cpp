@@ -7,15 +7,18 @@
 #include <set>
 #include <sstream>
 
+#include "rdopt/model/format.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/pictures.hpp"
-#include "cli/run_files.hpp"
+#include "rdopt/solver/run/pictures.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 #include "cli/run_store.hpp"
 #include "rdopt/model/urdf.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 #include "rdopt/solver/front/representatives.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 
@@ -38,7 +41,7 @@ void run_draw(const DrawArgs& a) {
     throw UserError(e.what());
   }
   const solver::DesignResult r = solver::evaluate_design(problem, design, {.seed = a.seed});
-  write_file_atomic(a.output, robot_svg(problem, r, "design"));
+  solver::write_file_atomic(a.output, solver::robot_svg(problem, r, "design"));
   std::printf("wrote %s: %s in %zu target poses, E_task %.6f, E_design %.6f\n", a.output.c_str(),
               problem.format(design.types).c_str(), problem.targets.size(), r.e_task, r.e_design);
 }
@@ -99,7 +102,7 @@ void run_show(const ShowArgs& a) {
   std::optional<double> ref;
   if (const std::string pf = locate_problem_file(run, dir); !pf.empty() && fs::exists(pf)) {
     try {
-      ref = reference_hypervolume(problems::load_problem(pf));
+      ref = solver::reference_hypervolume(problems::load_problem(pf));
     } catch (const problems::ProblemError&) {
     }
   }
@@ -110,7 +113,7 @@ void run_show(const ShowArgs& a) {
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const auto& d = run.designs[reps[k]];
     std::string lengths;
-    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    for (double l : d.design.lengths) lengths += model::fixed(l, 3) + " ";
     std::printf("  %-4s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
                 d.e_design, front.run.catalog->joint_count(d.design.types),
                 front.run.catalog->format(d.design.types).c_str(), lengths.c_str());
@@ -192,7 +195,7 @@ void run_export(const ExportArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }
-  write_file_atomic(a.output, text);
+  solver::write_file_atomic(a.output, text);
   std::printf("wrote %s (%s): %s, E_task %.6f, E_design %.6f", a.output.c_str(), format.c_str(),
               problem.format(d.design.types).c_str(), d.e_task, d.e_design);
   if (format != "urdf") {

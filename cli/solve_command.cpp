@@ -7,17 +7,20 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/build_commit.hpp"
 #include "cli/common.hpp"
 #include "cli/mpi.hpp"
-#include "cli/report.hpp"
-#include "cli/run_files.hpp"
-#include "cli/run_inputs.hpp"
+#include "rdopt/solver/run/report.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/run_inputs.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/run_store.hpp"
 #include "rdopt/model/format.hpp"
 #include "rdopt/solver/parallel/process_pool.hpp"
 #include "rdopt/solver/search/search.hpp"
 #include "rdopt/solver/front/representatives.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 
@@ -99,7 +102,7 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   if (front.designs.empty()) {
     std::printf("             (no %s finished within the %.1f s it ran: give a longer --time)\n",
                 s.structures.empty() ? "trial" : "structure solve", s.wall_time_s);
-  } else if (const auto ref = reference_hypervolume(problem)) {
+  } else if (const auto ref = solver::reference_hypervolume(problem)) {
     std::printf("             %.2f %% of the reference front's %.4f (%s)\n", 100.0 * front.hypervolume / *ref, *ref,
                 problem.reference_front.c_str());
   }
@@ -110,7 +113,7 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const auto& d = front.designs[reps[k]];
     std::string lengths;
-    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    for (double l : d.design.lengths) lengths += model::fixed(l, 3) + " ";
     std::printf("  %-3s %-8.4f %-8.4f %-4d %-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(), d.e_task,
                 d.e_design, problem.catalog->joint_count(d.design.types), problem.format(d.design.types).c_str(),
                 lengths.c_str());
@@ -154,7 +157,7 @@ void raise_budget(const SolveArgs& asked, SolveArgs& a) {
 }
 
 std::string progress_line(const SolveArgs& a, const solver::SearchProgress& p) {
-  const std::string budget = p.budget_s > 0 ? "/" + fixed(p.budget_s, 0) + " s" : " s";
+  const std::string budget = p.budget_s > 0 ? "/" + model::fixed(p.budget_s, 0) + " s" : " s";
   const std::string count = std::to_string(p.trials) + (p.max_trials > 0 ? "/" + std::to_string(p.max_trials) : "");
   char line[200];
   std::snprintf(line, sizeof line, "  %6.1f%s  %s %s  front %zu  HV %.4f", p.elapsed_s, budget.c_str(),
@@ -165,7 +168,7 @@ std::string progress_line(const SolveArgs& a, const solver::SearchProgress& p) {
 // "60 s", "70000 trials", "600 s, 150 structures", ...
 std::string budget_text(const SolveArgs& a) {
   const solver::Budget b = budget_of(a);
-  std::string text = b.seconds ? fixed(*b.seconds, 0) + " s" : "";
+  std::string text = b.seconds ? model::fixed(*b.seconds, 0) + " s" : "";
   if (b.count > 0) {
     text += (text.empty() ? "" : ", ") + std::to_string(b.count) +
             (method_of(a) == solver::Method::kBlackBox ? " trials" : " structures");
@@ -222,7 +225,7 @@ RunState resume_settings(SolveArgs& a) {
   a.time_given = a.time > 0;
   a.out = a.resume;
   if (run.meta.count("elapsed_s")) read("elapsed_s", run.offset_s);
-  run.earlier = read_history(std::filesystem::path(a.out) / "history.csv");
+  run.earlier = solver::read_history(std::filesystem::path(a.out) / "history.csv");
   return run;
 }
 
@@ -243,7 +246,7 @@ solver::SearchOptions search_settings(const SolveArgs& a) {
   if (m == solver::Method::kBlackBox && a.structures_given) {
     throw UserError("--structures is the hybrid budget; blackbox takes --trials or --time");
   }
-  if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + fixed(a.time, 3));
+  if (a.time_given && !(a.time > 0)) throw UserError("--time must be positive, got " + model::fixed(a.time, 3));
   if (!budget_of(a).seconds && budget_of(a).count == 0) {
     throw UserError("--time " + model::format_number(a.time) + " is no time limit; give --" +
                     (m == solver::Method::kBlackBox ? "trials" : "structures") + " as well (or a finite --time)");
@@ -274,8 +277,8 @@ void open_store(const SolveArgs& a, const problems::Problem& problem, RunState& 
   meta["complete"] = "0";
   meta["problem_hash"] = hash;
   if (run.meta.empty()) {
-    prepare_run_folder(a.out);
-    keep_problem_files(a.out, problem);
+    solver::prepare_run_folder(a.out);
+    solver::keep_problem_files(a.out, problem);
   }
   run.store = std::make_unique<RunStore>(a.out);
   if (!run.meta.empty()) run.store->check_integrity();
@@ -306,7 +309,9 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
     // Snapshots take at most ~10% of the time (a long black-box run's trials.csv grows large).
     if (p.elapsed_s - last_snapshot >= snapshot_interval) {
       const auto t0 = std::chrono::steady_clock::now();
-      write_run_files(a.out, p.state->to_run_result(problem, a.method, a.seed), *p.state);
+      solver::RunResult snapshot = p.state->to_run_result(problem, a.method, a.seed);
+      snapshot.made_by = build_description();
+      solver::write_run_files(a.out, snapshot, *p.state);
       const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       last_snapshot = p.elapsed_s + took;
       snapshot_interval = std::max(10.0, 10.0 * took);
@@ -339,27 +344,28 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
     }
     s.history = std::move(merged);
   }
-  run.store->put_meta({{"elapsed_s", fixed(evaluations.elapsed(), 3)}});
-  const solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
+  run.store->put_meta({{"elapsed_s", model::fixed(evaluations.elapsed(), 3)}});
+  solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
+  front.made_by = build_description();
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, resume_hint(a.out), [&] {
-    write_run_files(a.out, front, s);
-    write_report(a.out, problem, front, s.trials,
-                 {a.method, budget_text(a), a.seed, reference_hypervolume(problem), urdf_files_names().at(a.urdf),
-                  !s.stopped_early, resume_hint(a.out)});
+    solver::write_run_files(a.out, front, s);
+    solver::write_report(a.out, problem, front, s.trials,
+                         {a.method, budget_text(a), a.seed, solver::reference_hypervolume(problem),
+                          solver::urdf_files_names().at(a.urdf), !s.stopped_early, resume_hint(a.out), rsvg_convert});
   });
   print_summary(problem, a, s, front, workers);
-  std::printf("\nwrote        %s\n", written_outputs(a.out).c_str());
+  std::printf("\nwrote        %s\n", solver::written_outputs(a.out).c_str());
 }
 
 // A resumed run's problem: the run folder's own copy (a run made before
 // runs kept one: the file it names), unless the user has edited the
 // original since.
 problems::Problem resumed_problem(const SolveArgs& a) {
-  std::optional<problems::Problem> kept = load_kept_problem(a.resume);
+  std::optional<problems::Problem> kept = solver::load_kept_problem(a.resume);
   if (!kept) return load_problem_or_fail(a.problem);
-  if (const std::string changed = changed_original(a.resume); !changed.empty()) {
+  if (const std::string changed = solver::changed_original(a.resume); !changed.empty()) {
     throw UserError("--resume: " + changed + " has changed since the run started (the run keeps its copy in " +
-                    kept_problem_folder(a.resume).string() + "); restore it, or start a new run");
+                    solver::kept_problem_folder(a.resume).string() + "); restore it, or start a new run");
   }
   return *kept;
 }

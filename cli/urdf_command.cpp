@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "rdopt/model/urdf.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 
 namespace rdopt::cli {
 
@@ -49,7 +50,7 @@ void run_urdf(const UrdfArgs& a) {
   model::ExportOptions o;
   o.robot_name = a.name;
   const model::Chain chain(catalog, design, X_WB, axis);
-  write_file_atomic(a.output, format == "mjcf" ? model::to_mjcf(chain, {}, o) : model::to_urdf(chain, o));
+  solver::write_file_atomic(a.output, format == "mjcf" ? model::to_mjcf(chain, {}, o) : model::to_urdf(chain, o));
   std::printf("wrote %s (%s): %s, %d joints, chain axis %s\n", a.output.c_str(), format.c_str(),
               catalog->format(design.types).c_str(), catalog->joint_count(design.types),
               model::to_string(axis).c_str());

@@ -4,7 +4,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/run_files.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 #include "rdopt/solver/front/verify.hpp"
 
 namespace rdopt::cli {

@@ -1,7 +1,9 @@
-// Text for numbers and markup: the shortest text that reads back as the same double (std::to_chars), XML escaping.
+// Text for numbers and markup: the shortest text that reads back as the same
+// double (std::to_chars), fixed-point for tables, XML escaping.
 #pragma once
 
 #include <charconv>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -12,6 +14,15 @@ inline std::string format_number(double x) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
+}
+
+/// Fixed-point with `digits` decimals, never "-0.000".
+inline std::string fixed(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  std::string s = buf;
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
 }
 
 /// "x y z" of a vector's entries.

@@ -6,6 +6,7 @@
 
 #include "rdopt/model/catalog.hpp"
 #include "rdopt/solver/types/result.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::python {
 
@@ -24,6 +25,10 @@ struct PyFront {
   solver::RunResult run;
   bool interrupted = false;    ///< Ctrl-C (SIGINT) stopped it
   bool stopped_early = false;  ///< the progress callback returned False
+  std::string budget;          ///< the budget it ran under, as the report names it ("" if not known)
+  /// The search's records (trials, history, structures) when solve() made
+  /// it; empty for a front read back.
+  solver::SearchResult search;
 };
 
 void bind_results(py::module_& m);    // Problem, TargetResult, DesignResult, Front

@@ -8,11 +8,15 @@
 #include <filesystem>
 
 #include "rdopt/model/format.hpp"
+#include "rdopt/model/version.hpp"
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/problems/text_file.hpp"
 #include "python/bindings.hpp"
 #include "rdopt/solver/front/front_file.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/run/report.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/run_inputs.hpp"
 
 namespace rdopt::python {
 
@@ -152,6 +156,31 @@ PyDesign design_at(const PyFront& f, long i) {
   return {f.run.designs[static_cast<std::size_t>(i)], f.run.catalog};
 }
 
+// A run folder as rdopt solve writes one (solver/run/): front.json and the
+// CSVs, the problem's copy, and the report unless report is False. Not a
+// resumable run (no run.sqlite): show, export and verify read it.
+void write_run_folder(const PyFront& f, const std::string& dir, const problems::Problem& problem, bool report) {
+  if (!f.run.problem_hash.empty() && f.run.problem_hash != problem.content_hash) {
+    throw py::value_error("the front was solved on a problem of content hash " + f.run.problem_hash + ", not " +
+                          problem.source + "'s " + problem.content_hash + " (give the problem it was solved on)");
+  }
+  solver::RunResult run = f.run;
+  run.made_by = std::string("rdopt ") + rdopt::kVersion + " (Python module)";
+  py::gil_scoped_release release;
+  solver::prepare_run_folder(dir);
+  solver::keep_problem_files(dir, problem);
+  solver::write_run_files(dir, run, f.search);
+  if (!report) return;
+  solver::ReportInfo info;
+  info.method = run.method;
+  info.budget = f.budget.empty() ? "budget not recorded" : f.budget;
+  info.seed = run.seed;
+  info.reference_hypervolume = solver::reference_hypervolume(problem);
+  info.complete = !f.interrupted && !f.stopped_early;
+  info.resume_command = "rdopt.solve (a Python run is not resumable)";
+  solver::write_report(dir, problem, run, f.search.trials, info);
+}
+
 void bind_front(py::module_& m) {
   py::class_<PyFront>(m, "Front",
                       "A search's Pareto front: a sequence of DesignResults by E_task, with the points as an (n, 2) "
@@ -192,6 +221,12 @@ void bind_front(py::module_& m) {
           "Structures solved (hybrid) or designs evaluated (black box).")
       .def_readonly("interrupted", &PyFront::interrupted, "True if Ctrl-C stopped the search (rdopt.Interrupted).")
       .def_readonly("stopped_early", &PyFront::stopped_early, "True if the progress callback stopped the search.")
+      .def("write_run_folder", &write_run_folder, py::arg("dir"), py::arg("problem"), py::arg("report") = true,
+           "Writes a run folder as rdopt solve does (front.json, trials.csv, history.csv, structures.csv, the "
+           "problem's copy in problem/, and report.html with its plots, pictures and URDFs unless report is "
+           "False) into `dir`, new or empty. rdopt show, export and verify read it; it is not resumable (no "
+           "run.sqlite). Raises RunFolderError (an OSError) if it cannot be written, ValueError for another "
+           "problem's front.")
       .def(
           "to_json", [](const PyFront& f) { return solver::to_json(f.run); },
           "front.json text in docs/spec.md's layout (rdopt verify, rdopt show and rdopt export read it).")
@@ -257,6 +292,8 @@ PyFront load_front(const std::string& path, const problems::Problem& problem) {
 }  // namespace
 
 void bind_results(py::module_& m) {
+  py::register_exception<solver::RunFolderError>(m, "RunFolderError", PyExc_OSError).attr("__doc__") =
+      "A run folder that cannot be written as asked: one line naming the file and what is wrong. An OSError.";
   bind_problem(m);
   bind_design_results(m);
   bind_front(m);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "python/bindings.hpp"
+#include "rdopt/model/format.hpp"
 #include "rdopt/solver/search/search.hpp"
 
 namespace rdopt::python {
@@ -94,7 +95,17 @@ PyFront solve(const problems::Problem& p, const std::string& method, std::option
     r = solver::run_search(p, o);
   }
   monitor.rethrow();
-  PyFront front{r.to_run_result(p, method, seed), monitor.interrupted(), monitor.stopped()};
+  std::string budget_text = time ? model::format_number(*time) + " s" : "";
+  if (budget > 0) {
+    budget_text += (budget_text.empty() ? "" : ", ") + std::to_string(budget) +
+                   (*m == solver::Method::kBlackBox ? " trials" : " structures");
+  }
+  PyFront front;
+  front.run = r.to_run_result(p, method, seed);
+  front.interrupted = monitor.interrupted();
+  front.stopped_early = monitor.stopped();
+  front.budget = budget_text;
+  front.search = std::move(r);
   if (front.interrupted) {
     py::object e = interrupted_type()("solve was interrupted: the front so far is this exception's .front (" +
                                       std::to_string(front.run.designs.size()) + " designs)");

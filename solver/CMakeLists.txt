@@ -8,6 +8,7 @@
 #   parallel/   thread, process and MPI pools, the jobs workers run, the store interface
 #   search/     the searches over structures: hybrid, black box, enumeration
 #   front/      what a search hands over: front files, their verification, representatives
+#   run/        a run folder: its files, its problem's copy, its report with plots and pictures
 # Ceres and Ipopt stay inside the .cpp files.
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
@@ -27,8 +28,19 @@ add_library(rdopt_solver
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
   search/search.cpp
-  front/front_file.cpp front/representatives.cpp front/verify.cpp)
+  front/front_file.cpp front/representatives.cpp front/verify.cpp
+  run/pictures.cpp run/report.cpp run/report_data.cpp run/run_folder.cpp run/run_inputs.cpp run/svg.cpp
+  run/report/assets.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
+# report.html inlines three.js from Debian's libjs-three and the explorer's own
+# script and style (run/report/assets.cpp: .incbin, so a change rebuilds it).
+find_file(RDOPT_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(RDOPT_ORBIT_CONTROLS_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH REQUIRED)
+set(report_assets ${RDOPT_THREE_JS} ${RDOPT_ORBIT_CONTROLS_JS} ${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.css)
+set_source_files_properties(run/report/assets.cpp PROPERTIES OBJECT_DEPENDS "${report_assets}"
+  COMPILE_DEFINITIONS "RDOPT_THREE_JS=\"${RDOPT_THREE_JS}\";RDOPT_ORBIT_CONTROLS_JS=\"${RDOPT_ORBIT_CONTROLS_JS}\";RDOPT_APP_JS=\"${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.js\";RDOPT_APP_CSS=\"${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.css\"")
 target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)
 rdopt_install_headers(solver
@@ -44,7 +56,8 @@ rdopt_install_headers(solver
   search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/prescreen.hpp search/progress.hpp search/run_context.hpp
   search/screening.hpp
   search/search.hpp
-  front/front_file.hpp front/representatives.hpp front/verify.hpp)
+  front/front_file.hpp front/representatives.hpp front/verify.hpp
+  run/pictures.hpp run/report.hpp run/run_folder.hpp run/run_inputs.hpp)
 
 # The MPI worker pool, apart: only the command line links MPI (the C API,
 # found through CMake's CXX component), so the library and Python do not; it

@@ -80,16 +80,18 @@ add_executable(solver_tests
   solver/search/known_structures_test.cpp solver/search/nsga2_test.cpp solver/search/planning_test.cpp
   solver/search/prescreen_test.cpp
   solver/search/screening_test.cpp
-  solver/search/search_test.cpp)
+  solver/search/search_test.cpp
+  solver/run/report_test.cpp)
 # Ceres for the sparse joint least squares' reference (solver/inner/ceres_sparse_reference.hpp).
 find_package(Ceres REQUIRED)
-target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres GTest::gtest_main)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rdopt_discover_tests(solver_tests slow "${RDOPT_SLOW_SOLVER_TESTS}")
 
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
-  cli/hostile_names_test.cpp cli/report_parts_test.cpp cli/run_folder_test.cpp cli/store_test.cpp)
+  cli/hostile_names_test.cpp cli/run_folder_test.cpp cli/store_test.cpp)
 target_include_directories(cli_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(cli_tests PRIVATE rdopt_cli_lib rdopt::solver nlohmann_json::nlohmann_json ${MUJOCO_LIBRARY} PkgConfig::TINYXML
                                         GTest::gtest_main)

@@ -6,11 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "rdopt/model/kinematics.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 
 namespace rdopt::solver {
 
@@ -275,6 +279,73 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
     r.designs.push_back(std::move(d));
   }
   return r;
+}
+
+namespace {
+
+// The hypervolume of a front given as CSV (bench/merge_fronts.py: a header
+// row naming e_task and e_design, then one row per design), from its points.
+std::optional<double> csv_front_hypervolume(const std::string& text, const Point2& reference) {
+  std::istringstream in(text);
+  std::string line;
+  const auto split = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  if (!std::getline(in, line)) return std::nullopt;
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t task = column("e_task"), design = column("e_design");
+  if (task >= header.size() || design >= header.size()) return std::nullopt;
+  std::vector<Point2> points;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) return std::nullopt;
+    try {
+      std::size_t used_task = 0, used_design = 0;
+      const double t = std::stod(cells[task], &used_task), d = std::stod(cells[design], &used_design);
+      if (used_task != cells[task].size() || used_design != cells[design].size()) return std::nullopt;
+      if (!std::isfinite(t) || !std::isfinite(d)) return std::nullopt;
+      points.push_back({t, d});
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  const double hv = hypervolume(points, reference);
+  return hv > 0 ? std::optional<double>(hv) : std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> reference_hypervolume(const problems::Problem& problem) {
+  if (problem.reference_front.empty()) return std::nullopt;
+  std::string text;
+  try {
+    text = problems::read_result_file(problem.reference_front, problems::kMaxResultBytes);
+  } catch (const problems::FileError&) {
+    return std::nullopt;  // a run is then quoted without a percentage
+  }
+  // A front of points only (a large task's, whose joint vectors would not fit
+  // a repository): its hypervolume from the problem's reference point.
+  const std::string& name = problem.reference_front;
+  if (name.ends_with(".csv") || name.ends_with(".csv.gz")) {
+    return csv_front_hypervolume(text, {problem.reference_point[0], problem.reference_point[1]});
+  }
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    const auto r = j.at("reference_point").get<std::vector<double>>();
+    if (r.size() != 2 || r[0] != problem.reference_point[0] || r[1] != problem.reference_point[1]) return std::nullopt;
+    const double hv = j.at("hypervolume").get<double>();
+    if (!(hv > 0) || !std::isfinite(hv)) return std::nullopt;
+    return hv;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace rdopt::solver

@@ -51,4 +51,12 @@ struct ProblemReference {
 };
 ProblemReference result_problem(std::string_view text);
 
+/// The hypervolume of the problem's reference front (its `reference_front`
+/// file), if it names one that exists, parses, and uses the same reference
+/// point; nullopt otherwise (a run is then quoted without a percentage). The
+/// file is a result in SPEC's layout (its `hypervolume`), or a CSV of the
+/// front's points (columns e_task and e_design, bench/merge_fronts.py), whose
+/// hypervolume is computed from the problem's reference point.
+std::optional<double> reference_hypervolume(const problems::Problem& problem);
+
 }  // namespace rdopt::solver

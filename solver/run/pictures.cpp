@@ -1,4 +1,4 @@
-#include "cli/pictures.hpp"
+#include "rdopt/solver/run/pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,13 +6,14 @@
 #include <cstdio>
 #include <limits>
 
-#include "cli/common.hpp"
-#include "cli/svg.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/svg.hpp"
+#include "rdopt/model/format.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
 #include "rdopt/solver/front/representatives.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 namespace {
 
@@ -41,14 +42,15 @@ double nice_step(double range, int ticks) {
 constexpr int kShades = 50;  // of the evaluated points, first to last
 
 // A representative: a ring at (px, py) on the plot, a line to its label box at (bx, by).
-void representative_box(Svg& s, std::size_t k, const solver::DesignResult& d, const model::Catalog& catalog, double px,
+void representative_box(Svg& s, std::size_t k, const DesignResult& d, const model::Catalog& catalog, double px,
                         double py, double bx, double by, double bw, double bh) {
   s.circle(px, py, 7, "none", "#d62728", 2);
   s.line(px + 7, py, bx, by + bh / 2 - 4, "#d62728", 1.2);
   s.rect(bx, by, bw, bh - 8, "white", "#d62728", 1.5, "rx=\"4\"");
-  const std::string label = "(" + solver::representative_label(k) + ")";
+  const std::string label = "(" + representative_label(k) + ")";
   s.text(bx + 8, by + 18, label + "  " + catalog.format(d.design.types), 13, "#b00", "start", "font-weight=\"bold\"");
-  s.text(bx + 8, by + 35, "E_task " + fixed(d.e_task, 3) + "   E_design " + fixed(d.e_design, 3), 12, "#333");
+  s.text(bx + 8, by + 35, "E_task " + model::fixed(d.e_task, 3) + "   E_design " + model::fixed(d.e_design, 3), 12,
+         "#333");
 }
 
 // The key of the evaluated points' shades, first to last, and of the front.
@@ -63,9 +65,9 @@ void colour_key(Svg& s, double kx, double ky) {
 
 }  // namespace
 
-std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<solver::TrialRecord>& trials,
-                           const solver::RunResult& front, const std::vector<std::size_t>& reps,
-                           const std::string& title, std::size_t max_points) {
+std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<TrialRecord>& trials,
+                           const RunResult& front, const std::vector<std::size_t>& reps, const std::string& title,
+                           std::size_t max_points) {
   const double W = 900, H = 580, left = 70, right = 300, top = 44, bottom = 56;
   const double pw = W - left - right, ph = H - top - bottom;
   // Ranges: the reference box, narrowed to where the front is.
@@ -90,11 +92,11 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   const double xs = nice_step(xmax - xmin, 6), ys = nice_step(ymax - ymin, 6);
   for (double v = 0; v <= xmax + 1e-9; v += xs) {
     s.line(X(v), top, X(v), top + ph, "#e6e6e6", 1);
-    s.text(X(v), top + ph + 18, fixed(v, xs < 1 ? 1 : 0), 12, "#333", "middle");
+    s.text(X(v), top + ph + 18, model::fixed(v, xs < 1 ? 1 : 0), 12, "#333", "middle");
   }
   for (double v = std::ceil(ymin / ys) * ys; v <= ymax + 1e-9; v += ys) {
     s.line(left, Y(v), left + pw, Y(v), "#e6e6e6", 1);
-    s.text(left - 8, Y(v) + 4, fixed(v, ys < 1 ? 1 : 0), 12, "#333", "end");
+    s.text(left - 8, Y(v) + 4, model::fixed(v, ys < 1 ? 1 : 0), 12, "#333", "end");
   }
   s.text(left + pw / 2, H - 14, "E_task (sum of pose errors)", 14, "#111", "middle");
   s.text(20, top + ph / 2, "E_design (DOF + total length)", 14, "#111", "middle",
@@ -112,7 +114,7 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   for (int k = 0; k < kShades; ++k)
     s.dots(shade[k], 1.6, blues(0.15 + 0.85 * k / (kShades - 1.0)), "stroke-opacity=\"0.55\"");
   // The front: red points joined by its staircase.
-  std::vector<const solver::DesignResult*> fr;
+  std::vector<const DesignResult*> fr;
   for (const auto& d : front.designs) {
     if (d.e_task <= xmax && d.e_design <= ymax && d.e_design >= ymin) fr.push_back(&d);
   }
@@ -263,7 +265,7 @@ class Panel {
   void caption(std::size_t t, double error) {
     s_.circle(ox_ + size_ - 16, oy_ + size_ - 16, 11, "white", "#333", 1.2);
     s_.text(ox_ + size_ - 16, oy_ + size_ - 12, std::to_string(t + 1), 12, "#111", "middle");
-    s_.text(ox_ + 8, oy_ + size_ - 8, "|e| " + fixed(error, 4), 11, "#333");
+    s_.text(ox_ + 8, oy_ + size_ - 8, "|e| " + model::fixed(error, 4), 11, "#333");
   }
 
  private:
@@ -313,8 +315,8 @@ std::vector<std::size_t> panel_targets(std::size_t targets, std::size_t max_pane
   return out;
 }
 
-std::string robot_svg(const problems::Problem& problem, const solver::DesignResult& d, const std::string& label,
-                      double panel, std::size_t max_panels) {
+std::string robot_svg(const problems::Problem& problem, const DesignResult& d, const std::string& label, double panel,
+                      std::size_t max_panels) {
   const model::Chain chain = problem.make_chain(d.design);
   const View view;
   const std::size_t T = problem.targets.size();
@@ -331,8 +333,8 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   s.rect(0, 0, W, H, "white");
   s.text(8, head + panel / 2 - 6, label, 20, "#c00", "start", "font-weight=\"bold\"");
   s.text(8, head + panel / 2 + 16, problem.format(d.design.types), 14, "#c00", "start", "font-weight=\"bold\"");
-  s.text(8, head + panel / 2 + 36, "E_task " + fixed(d.e_task, 3), 12, "#333");
-  s.text(8, head + panel / 2 + 52, "E_design " + fixed(d.e_design, 3), 12, "#333");
+  s.text(8, head + panel / 2 + 36, "E_task " + model::fixed(d.e_task, 3), 12, "#333");
+  s.text(8, head + panel / 2 + 52, "E_design " + model::fixed(d.e_design, 3), 12, "#333");
   if (!all_shown) {
     s.text(8, head + panel / 2 + 68, std::to_string(shown.size()) + " of " + std::to_string(T) + " targets shown", 12,
            "#333");
@@ -352,4 +354,4 @@ std::string robot_svg(const problems::Problem& problem, const solver::DesignResu
   return s.str();
 }
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

@@ -11,12 +11,12 @@
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 /// The front plot. `trials` may be empty; at most `max_points` of them are
 /// drawn (evenly thinned). Representatives are labelled (A), (B), ...
-std::string front_plot_svg(const problems::Problem& problem, const std::vector<solver::TrialRecord>& trials,
-                           const solver::RunResult& front, const std::vector<std::size_t>& representatives,
+std::string front_plot_svg(const problems::Problem& problem, const std::vector<TrialRecord>& trials,
+                           const RunResult& front, const std::vector<std::size_t>& representatives,
                            const std::string& title, std::size_t max_points = 20000);
 
 /// A design in every target pose: one isometric panel per target (world x
@@ -25,11 +25,11 @@ std::string front_plot_svg(const problems::Problem& problem, const std::vector<s
 /// axis triads, the other targets faint, the root marked. Past `max_panels`
 /// targets, that many panels at evenly spaced targets (numbered as in the
 /// problem), the other targets as faint dots.
-std::string robot_svg(const problems::Problem& problem, const solver::DesignResult& design, const std::string& label,
+std::string robot_svg(const problems::Problem& problem, const DesignResult& design, const std::string& label,
                       double panel = 190, std::size_t max_panels = 16);
 
 /// The targets robot_svg draws a panel for: all, or `max_panels` evenly
 /// spaced ones (the first and the last among them).
 std::vector<std::size_t> panel_targets(std::size_t targets, std::size_t max_panels);
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

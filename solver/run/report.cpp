@@ -1,20 +1,20 @@
-#include "cli/report.hpp"
+#include "rdopt/solver/run/report.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
 
-#include "cli/common.hpp"
-#include "cli/pictures.hpp"
-#include "cli/report/assets.hpp"
-#include "cli/report_data.hpp"
-#include "cli/svg.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
+#include "rdopt/solver/run/pictures.hpp"
+#include "rdopt/solver/run/report/assets.hpp"
+#include "rdopt/solver/run/report_data.hpp"
+#include "rdopt/solver/run/svg.hpp"
 #include "rdopt/model/format.hpp"
 #include "rdopt/model/urdf.hpp"
 #include "rdopt/solver/front/representatives.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 namespace fs = std::filesystem;
 
@@ -53,18 +53,19 @@ const char* kScript = R"(<script>
 
 // The table's errors per target: each of a few targets; of many, the
 // largest and the median (front.json has every one).
-std::string target_errors(const solver::DesignResult& d) {
+std::string target_errors(const DesignResult& d) {
   constexpr std::size_t kListed = 12;
   std::string out;
   if (d.targets.size() <= kListed) {
-    for (const auto& t : d.targets) out += fixed(t.error, 3) + " ";
+    for (const auto& t : d.targets) out += model::fixed(t.error, 3) + " ";
     return out;
   }
   std::vector<double> e;
   for (const auto& t : d.targets) e.push_back(t.error);
   std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
   const double median = e[e.size() / 2], largest = *std::max_element(e.begin(), e.end());
-  return "median " + fixed(median, 3) + ", largest " + fixed(largest, 3) + " of " + std::to_string(e.size());
+  return "median " + model::fixed(median, 3) + ", largest " + model::fixed(largest, 3) + " of " +
+         std::to_string(e.size());
 }
 
 }  // namespace
@@ -93,32 +94,29 @@ std::vector<std::size_t> table_rows(const std::vector<std::size_t>& inside, cons
 
 namespace {
 
-// front.svg, and front.png by rsvg-convert (librsvg's tool) if the machine has
-// it, no shell in between; the plot's SVG.
-std::string write_front_plot(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
-                             const std::vector<solver::TrialRecord>& trials, const std::vector<std::size_t>& reps,
-                             const std::string& title) {
+// front.svg, and front.png if `rasterise` makes one; the plot's SVG.
+std::string write_front_plot(const fs::path& dir, const problems::Problem& problem, const RunResult& front,
+                             const std::vector<TrialRecord>& trials, const std::vector<std::size_t>& reps,
+                             const std::string& title, const ReportInfo& info) {
   const std::string plot = front_plot_svg(problem, trials, front, reps, "Front of " + title);
   write_file_atomic(dir / "front.svg", plot);
   const fs::path png = dir / "front.png", png_tmp = dir / "front.png.tmp";
-  const int converted = run_program("rsvg-convert", {"-o", png_tmp.string(), (dir / "front.svg").string()});
   std::error_code ec;
-  if (converted == 0) {
+  if (info.rasterise && info.rasterise(dir / "front.svg", png_tmp)) {
     fs::rename(png_tmp, png, ec);
   } else {
     fs::remove(png_tmp, ec);
-    if (converted > 0) std::fprintf(stderr, "rdopt: note: rsvg-convert failed; no front.png\n");
   }
   return plot;
 }
 
 // designs/(A).svg ...: each representative in every target pose.
 std::vector<std::string> write_design_pictures(const fs::path& dir, const problems::Problem& problem,
-                                               const solver::RunResult& front, const std::vector<std::size_t>& reps) {
+                                               const RunResult& front, const std::vector<std::size_t>& reps) {
   fs::create_directories(dir / "designs");
   std::vector<std::string> pictures;
   for (std::size_t k = 0; k < reps.size(); ++k) {
-    const std::string label = solver::representative_label(k);
+    const std::string label = representative_label(k);
     pictures.push_back(robot_svg(problem, front.designs[reps[k]], "(" + label + ")"));
     write_file_atomic(dir / "designs" / (label + ".svg"), pictures.back(), Durability::kUnsynced);
   }
@@ -127,7 +125,7 @@ std::vector<std::string> write_design_pictures(const fs::path& dir, const proble
 
 // urdf/: the URDF of every design inside the reference box that `info.urdf`
 // asks for (an earlier report's others removed); the names written.
-std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
+std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& problem, const RunResult& front,
                                   const std::vector<std::size_t>& inside_box, const std::vector<int>& rep_of,
                                   UrdfFiles which) {
   fs::create_directories(dir / "urdf");
@@ -148,7 +146,7 @@ std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& 
 }
 
 // The designs table's rows.
-std::string design_rows(const problems::Problem& problem, const solver::RunResult& front,
+std::string design_rows(const problems::Problem& problem, const RunResult& front,
                         const std::vector<std::size_t>& listed, const std::vector<int>& rep_of,
                         const std::set<std::string>& urdfs) {
   std::string rows;
@@ -156,14 +154,14 @@ std::string design_rows(const problems::Problem& problem, const solver::RunResul
     const auto& d = front.designs[i];
     const bool urdf = urdfs.count(urdf_name(i)) > 0;
     std::string lengths;
-    for (double l : d.design.lengths) lengths += fixed(l, 3) + " ";
+    for (double l : d.design.lengths) lengths += model::fixed(l, 3) + " ";
     const std::string errors = target_errors(d);
-    const std::string label = rep_of[i] >= 0 ? "(" + solver::representative_label(rep_of[i]) + ")" : "";
+    const std::string label = rep_of[i] >= 0 ? "(" + representative_label(rep_of[i]) + ")" : "";
     rows += std::string("<tr") + (rep_of[i] >= 0 ? " class=\"rep\"" : "") + "><td>" + std::to_string(i) +
             "</td><td class=\"l\">" + label + "</td><td class=\"l\">" + Svg::escape(problem.format(d.design.types)) +
             "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" +
-            lengths + "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + fixed(d.e_task, 4) +
-            "</td><td data-v=\"" + model::format_number(d.e_design) + "\">" + fixed(d.e_design, 4) +
+            lengths + "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + model::fixed(d.e_task, 4) +
+            "</td><td data-v=\"" + model::format_number(d.e_design) + "\">" + model::fixed(d.e_design, 4) +
             "</td><td class=\"l\">" + errors + "</td><td class=\"l\">" +
             (urdf ? "<a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a>"
                   : "<code>rdopt export . --index " + std::to_string(i) + " -o " + urdf_name(i) + "</code>") +
@@ -173,7 +171,7 @@ std::string design_rows(const problems::Problem& problem, const solver::RunResul
 }
 
 // The run's summary table.
-std::string summary_rows(const problems::Problem& problem, const solver::RunResult& front, const ReportInfo& info,
+std::string summary_rows(const problems::Problem& problem, const RunResult& front, const ReportInfo& info,
                          std::size_t inside) {
   std::string summary;
   auto row = [&](const std::string& k, const std::string& v) {
@@ -184,17 +182,18 @@ std::string summary_rows(const problems::Problem& problem, const solver::RunResu
   row("method", Svg::escape(info.method));
   row("budget", Svg::escape(info.budget));
   row("seed", std::to_string(info.seed));
-  row("wall time", fixed(front.wall_time_s, 1) + " s");
+  row("wall time", model::fixed(front.wall_time_s, 1) + " s");
   row("evaluations", std::to_string(front.evaluations) +
                          (info.method == "hybrid" || info.method == "enumerate" ? " structures" : " designs"));
   row("front",
       std::to_string(front.designs.size()) + " designs, " + std::to_string(inside) + " inside the reference box");
-  row("hypervolume",
-      fixed(front.hypervolume, 4) + " (reference point " + fixed(front.reference_point[0], 1) + ", " +
-          fixed(front.reference_point[1], 1) + ")" +
-          (info.reference_hypervolume ? ", " + fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
-                                            " % of the reference front's " + fixed(*info.reference_hypervolume, 4)
-                                      : ""));
+  row("hypervolume", model::fixed(front.hypervolume, 4) + " (reference point " +
+                         model::fixed(front.reference_point[0], 1) + ", " + model::fixed(front.reference_point[1], 1) +
+                         ")" +
+                         (info.reference_hypervolume
+                              ? ", " + model::fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
+                                    " % of the reference front's " + model::fixed(*info.reference_hypervolume, 4)
+                              : ""));
   return summary;
 }
 
@@ -203,11 +202,11 @@ std::string pictures_html(const std::vector<std::string>& pictures, const std::v
                           const std::set<std::string>& urdfs) {
   std::string pics;
   for (std::size_t k = 0; k < pictures.size(); ++k) {
-    pics += "<div id=\"rep-" + solver::representative_label(k) + "\">" + strip_prolog(pictures[k]) + "<br>" +
-            (urdfs.count(urdf_name(reps[k])) ? "<a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" +
-                                                   solver::representative_label(k) + ")</a> &middot; "
-                                             : "") +
-            "<a href=\"designs/" + solver::representative_label(k) + ".svg\">picture</a></div>\n";
+    pics += "<div id=\"rep-" + representative_label(k) + "\">" + strip_prolog(pictures[k]) + "<br>" +
+            (urdfs.count(urdf_name(reps[k]))
+                 ? "<a href=\"urdf/" + urdf_name(reps[k]) + "\">URDF of (" + representative_label(k) + ")</a> &middot; "
+                 : "") +
+            "<a href=\"designs/" + representative_label(k) + ".svg\">picture</a></div>\n";
   }
   return pics;
 }
@@ -232,12 +231,12 @@ constexpr const char* kExplorer =
 
 }  // namespace
 
-void write_report(const fs::path& dir, const problems::Problem& problem, const solver::RunResult& front,
-                  const std::vector<solver::TrialRecord>& trials, const ReportInfo& info) {
-  const std::vector<std::size_t> reps = solver::representatives(front);
+void write_report(const fs::path& dir, const problems::Problem& problem, const RunResult& front,
+                  const std::vector<TrialRecord>& trials, const ReportInfo& info) {
+  const std::vector<std::size_t> reps = representatives(front);
   const std::string title =
       problem.name + " - " + info.method + " (" + info.budget + ", seed " + std::to_string(info.seed) + ")";
-  const std::string plot = write_front_plot(dir, problem, front, trials, reps, title);
+  const std::string plot = write_front_plot(dir, problem, front, trials, reps, title, info);
   const std::vector<std::string> pictures = write_design_pictures(dir, problem, front, reps);
   std::vector<int> rep_of(front.designs.size(), -1);
   for (std::size_t k = 0; k < reps.size(); ++k) rep_of[reps[k]] = static_cast<int>(k);
@@ -288,4 +287,4 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const s
   write_file_atomic(dir / "report.html", html);
 }
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

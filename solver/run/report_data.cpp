@@ -1,4 +1,4 @@
-#include "cli/report_data.hpp"
+#include "rdopt/solver/run/report_data.hpp"
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -8,7 +8,7 @@
 #include "rdopt/solver/types/search_result.hpp"
 #include "rdopt/solver/front/representatives.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 namespace {
 
@@ -115,9 +115,8 @@ namespace {
 
 // A design's entry: its per-target errors if `full_errors`; its poses at
 // the carried targets `posed` marks if `poses` (null elsewhere).
-json design_json(const problems::Problem& problem, const solver::DesignResult& d,
-                 const std::vector<std::size_t>& carried, bool full_errors, bool full_poses,
-                 const std::vector<bool>& posed) {
+json design_json(const problems::Problem& problem, const DesignResult& d, const std::vector<std::size_t>& carried,
+                 bool full_errors, bool full_poses, const std::vector<bool>& posed) {
   const model::Catalog& catalog = *problem.catalog;
   json types = json::array(), lengths = json::array(), errors = json::array(), poses = json::array();
   bool prismatic = false;
@@ -144,15 +143,15 @@ json design_json(const problems::Problem& problem, const solver::DesignResult& d
 
 }  // namespace
 
-std::string report_data_json(const problems::Problem& problem, const solver::RunResult& front,
+std::string report_data_json(const problems::Problem& problem, const RunResult& front,
                              const std::vector<std::size_t>& reps, const std::vector<std::size_t>& listed,
                              const std::set<std::string>& urdfs, const ReportDataOptions& options) {
   std::vector<std::string> label(front.designs.size());
-  for (std::size_t k = 0; k < reps.size(); ++k) label[reps[k]] = solver::representative_label(k);
+  for (std::size_t k = 0; k < reps.size(); ++k) label[reps[k]] = representative_label(k);
   const std::vector<std::size_t> carried = carried_targets(problem.targets.size());
   std::size_t pose_values = 0, error_values = 0;
   for (std::size_t i : listed) {
-    const solver::DesignResult& d = front.designs[i];
+    const DesignResult& d = front.designs[i];
     // A pose: the root and two points a module, 3 values each.
     for (std::size_t t : carried) pose_values += t < d.targets.size() ? 3 * (1 + 2 * d.design.types.size()) : 0;
   }
@@ -200,4 +199,4 @@ std::string report_data_json(const problems::Problem& problem, const solver::Run
   return text;
 }
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

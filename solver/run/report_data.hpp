@@ -1,4 +1,4 @@
-// The interactive report's data: the problem (root, targets), the catalog's
+// Internal to solver/run. The interactive report's data: the problem (root, targets), the catalog's
 // names and colours, and every design of the front with its poses drawn by
 // rdopt's own kinematics (model::module_frames, as the pictures draw them),
 // as one JSON text. The page computes no kinematics.
@@ -11,7 +11,7 @@
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/types/result.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 struct ReportDataOptions {
   /// Most pose coordinates the page carries for the listed designs (3 (1 +
@@ -30,8 +30,8 @@ std::string urdf_name(std::size_t i);
 /// `reps`: the representatives; `listed`: the designs whose poses the page
 /// carries (the table's rows); `urdfs`: the urdf/ file names written beside
 /// the report.
-std::string report_data_json(const problems::Problem& problem, const solver::RunResult& front,
+std::string report_data_json(const problems::Problem& problem, const RunResult& front,
                              const std::vector<std::size_t>& reps, const std::vector<std::size_t>& listed,
                              const std::set<std::string>& urdfs, const ReportDataOptions& options = {});
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

@@ -1,14 +1,13 @@
-#include "cli/run_inputs.hpp"
+#include "rdopt/solver/run/run_inputs.hpp"
 
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "cli/common.hpp"
-#include "cli/run_files.hpp"
+#include "rdopt/solver/run/run_folder.hpp"
 #include "rdopt/model/hash.hpp"
 #include "rdopt/problems/text_file.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -33,7 +32,7 @@ std::string read_or_fail(const fs::path& file) {
   try {
     return problems::read_regular_file(file, problems::kMaxProblemBytes);
   } catch (const problems::FileError& e) {
-    throw UserError(e.what());
+    throw RunFolderError(e.what());
   }
 }
 
@@ -48,12 +47,14 @@ void keep_problem_files(const fs::path& run_dir, const problems::Problem& proble
     const problems::InputFile& f = problem.files[i];
     const std::string text = read_or_fail(f.path);
     if (model::fnv1a(text) != f.hash) {
-      throw UserError(f.path + " changed while the run started (its content is not what was loaded); start it again");
+      throw RunFolderError(f.path +
+                           " changed while the run started (its content is not what was loaded); start it again");
     }
     const std::string name = copy_name(f, i);
     std::error_code ec;
     fs::create_directories((folder / name).parent_path(), ec);
-    if (ec) throw UserError((folder / name).parent_path().string() + ": cannot create the folder: " + ec.message());
+    if (ec)
+      throw RunFolderError((folder / name).parent_path().string() + ": cannot create the folder: " + ec.message());
     write_file_atomic(folder / name, text);
     files.push_back({{"role", f.role},
                      {"named", f.named},
@@ -71,7 +72,7 @@ std::optional<problems::Problem> load_kept_problem(const fs::path& run_dir) {
   std::error_code ec;
   if (!fs::exists(manifest_file, ec)) return std::nullopt;
   const auto damaged = [&](const std::string& why) {
-    return UserError(manifest_file.string() + ": the run's copy of its problem is damaged: " + why);
+    return RunFolderError(manifest_file.string() + ": the run's copy of its problem is damaged: " + why);
   };
   json manifest;
   try {
@@ -137,7 +138,7 @@ std::string changed_original(const fs::path& run_dir) {
       if (model::Fnv1a::to_hex(model::fnv1a(text)) != f.at("fnv1a").get<std::string>()) return original.string();
     }
   } catch (const json::exception& e) {
-    throw UserError(manifest_file.string() + ": the run's copy of its problem is damaged: " + e.what());
+    throw RunFolderError(manifest_file.string() + ": the run's copy of its problem is damaged: " + e.what());
   }
   return "";
 }
@@ -147,4 +148,4 @@ std::string problem_mismatch(const problems::Problem& given, const std::string& 
          ", the run's " + run_hash + "): it was edited since, or is another problem";
 }
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

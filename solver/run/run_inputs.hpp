@@ -13,20 +13,20 @@
 
 #include "rdopt/problems/problem.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 /// The folder of DIR's copy: DIR/problem.
 std::filesystem::path kept_problem_folder(const std::filesystem::path& run_dir);
 
 /// Copies `problem`'s files into DIR/problem/ with the manifest (the
 /// manifest last, through a rename: a copy without one is no copy). Throws
-/// UserError if a file cannot be read back as it was loaded (edited since)
+/// RunFolderError if a file cannot be read back as it was loaded (edited since)
 /// or the copy cannot be written.
 void keep_problem_files(const std::filesystem::path& run_dir, const problems::Problem& problem);
 
 /// The problem of DIR's copy, nullopt if DIR keeps none. Its `source` and
 /// `reference_front` are the original file's (the copy is its content, the
-/// original's name is what a user knows it by). Throws UserError if the
+/// original's name is what a user knows it by). Throws RunFolderError if the
 /// copy is damaged: a file missing, or its hash not the manifest's.
 std::optional<problems::Problem> load_kept_problem(const std::filesystem::path& run_dir);
 
@@ -40,4 +40,4 @@ std::string changed_original(const std::filesystem::path& run_dir);
 /// was solved on (content hash `run_hash`): one line naming both.
 std::string problem_mismatch(const problems::Problem& given, const std::string& where, const std::string& run_hash);
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

@@ -1,10 +1,10 @@
-#include "cli/svg.hpp"
+#include "rdopt/solver/run/svg.hpp"
 
 #include <cstdio>
 
 #include "rdopt/model/format.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 Svg::Svg(double width, double height) : width_(width), height_(height) {}
 
@@ -63,4 +63,4 @@ void Svg::polyline(const std::string& points, const std::string& stroke, double 
            "\" " + extra + "/>\n";
 }
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

@@ -1,11 +1,11 @@
-// Small SVG writer for rdopt's plots and robot pictures (no dependencies).
+// Internal to solver/run. Small SVG writer for rdopt's plots and robot pictures (no dependencies).
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 
 class Svg {
  public:
@@ -37,4 +37,4 @@ class Svg {
   std::string body_;
 };
 
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver

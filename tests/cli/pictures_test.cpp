@@ -1,4 +1,4 @@
-// The robot pictures (cli/pictures.cpp) through `rdopt draw`: at most 16
+// The robot pictures (solver/run/pictures.cpp) through `rdopt draw`: at most 16
 // panels on many targets, and a legend the picture holds on few.
 #include <gtest/gtest.h>
 

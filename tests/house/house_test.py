@@ -6,7 +6,7 @@
   its folder's CMakeLists.txt) or marked "Internal to" in its first line;
 - dependencies point one way: model <- problems <- solver <- cli, and inside
   solver/ the stages in pipeline order, support <- pareto <- types <-
-  structure <- inner <- parallel <- search <- front, and every folder of
+  structure <- inner <- parallel <- search <- front <- run, and every folder of
   solver/ is one of them;
 - no function in model/, problems/, solver/, cli/ or python/ over 80 lines,
   no C++ or Python source file anywhere over 500 lines;
@@ -23,7 +23,7 @@ import sys
 ROOT = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
 LIBRARY = ["model", "problems", "solver"]
 LAYERS = ["model", "problems", "solver", "cli"]  # python/ sits beside cli/
-STAGES = ["support", "pareto", "types", "structure", "inner", "parallel", "search", "front"]
+STAGES = ["support", "pareto", "types", "structure", "inner", "parallel", "search", "front", "run"]
 MAX_FUNCTION_LINES = 80
 MAX_FILE_LINES = 500
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

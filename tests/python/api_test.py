@@ -137,6 +137,45 @@ class ReadBack(unittest.TestCase):
                 rdopt.load_front(big, p)
 
 
+class RunFolder(unittest.TestCase):
+    """Front.write_run_folder: the run folder rdopt solve writes, from Python;
+    the command line reads it back."""
+
+    def test_a_solved_front_writes_a_run_folder_the_cli_reads(self):
+        p = rdopt.load_problem(ARM)
+        front = rdopt.solve(p, budget=8, seed=2, workers=1)
+        with tempfile.TemporaryDirectory() as d:
+            run = os.path.join(d, "run")
+            front.write_run_folder(run, p)
+            for name in ["front.json", "trials.csv", "history.csv", "structures.csv", "report.html", "front.svg",
+                         "problem/files.json"]:
+                self.assertTrue(os.path.exists(os.path.join(run, name)), name)
+            j = json.load(open(os.path.join(run, "front.json")))
+            self.assertEqual([(x["modules"], x["e_task"]) for x in j["designs"]],
+                             [(r.modules, r.e_task) for r in front])
+            self.assertIn("(Python module)", j["made_by"])
+            with open(os.path.join(run, "trials.csv")) as f:  # the search's records: every front design's trial
+                rows = f.read().splitlines()
+            self.assertTrue(rows[0].startswith("trial,generation,modules"))
+            self.assertGreaterEqual(len(rows) - 1, len(front))
+            html = open(os.path.join(run, "report.html")).read()
+            self.assertIn("8 structures", html)
+            v = subprocess.run([RDOPT, "verify", run], capture_output=True, text=True)
+            self.assertEqual(v.returncode, 0, v.stdout + v.stderr)
+            show = subprocess.run([RDOPT, "show", run], capture_output=True, text=True)
+            self.assertEqual(show.returncode, 0, show.stderr)
+            with self.assertRaisesRegex(rdopt.RunFolderError, "already holds a run"):
+                front.write_run_folder(run, p)
+            self.assertTrue(issubclass(rdopt.RunFolderError, OSError))
+            with self.assertRaisesRegex(ValueError, "content hash"):
+                front.write_run_folder(os.path.join(d, "other"), rdopt.load_problem(os.path.join(ROOT, "problems",
+                                                                                               "leg.yaml")))
+            lean = os.path.join(d, "lean")
+            front.write_run_folder(lean, p, report=False)
+            self.assertTrue(os.path.exists(os.path.join(lean, "front.json")))
+            self.assertFalse(os.path.exists(os.path.join(lean, "report.html")))
+
+
 class Docs(unittest.TestCase):
     def test_every_public_function_class_and_property_has_a_docstring(self):
         self.assertRegex(rdopt.__version__, r"^\d+\.\d+\.\d+")

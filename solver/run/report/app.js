@@ -1,7 +1,7 @@
 // report.html's front explorer: the front plot (hover for a design's numbers,
 // click to select it, wheel to zoom, drag to pan, filters by DOF and family),
 // the selected design's numbers and a 3-D view of it in every target pose.
-// Reads the JSON in #rdopt-data (cli/report_data.cpp); draws with three.js
+// Reads the JSON in #rdopt-data (solver/run/report_data.cpp); draws with three.js
 // (THREE, THREE.OrbitControls), inlined before this script. No network.
 // Every point drawn is one rdopt computed; the page has no kinematics.
 (function () {

@@ -12,22 +12,22 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "cli/report.hpp"
-#include "cli/report_data.hpp"
-#include "cli/svg.hpp"
+#include "rdopt/solver/run/report.hpp"
+#include "rdopt/solver/run/report_data.hpp"
+#include "rdopt/solver/run/svg.hpp"
 #include "fixtures/designs.hpp"
 #include "fixtures/problems.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
 
-namespace rdopt::cli {
+namespace rdopt::solver {
 namespace {
 
-TEST(ReportParts, ASmallFrontsTableListsEveryDesign) {
+TEST(Report, ASmallFrontsTableListsEveryDesign) {
   const std::vector<std::size_t> inside = {0, 2, 3, 7};
   EXPECT_EQ(table_rows(inside, std::vector<int>(8, -1)), inside);
 }
 
-TEST(ReportParts, ALargeFrontsTableListsEveryRepresentativeAndEvenlySpacedOthers) {
+TEST(Report, ALargeFrontsTableListsEveryRepresentativeAndEvenlySpacedOthers) {
   std::vector<std::size_t> inside;
   for (std::size_t i = 0; i < 20000; i += 2) inside.push_back(i);  // 10,000 inside the box
   std::vector<int> rep_of(20000, -1);
@@ -46,17 +46,16 @@ TEST(ReportParts, ALargeFrontsTableListsEveryRepresentativeAndEvenlySpacedOthers
 // pitch joint at z = 0.2 turns the rest of the chain onto +x: the P link's
 // distal end at (0.2, 0, 0.2), F's midpoint (its "joint") at (0.3, 0, 0.2),
 // the tip at (0.4, 0, 0.2). At q = 0 the chain stands straight up.
-TEST(ReportParts, TheExplorerDrawsThePosesRdoptComputed) {
+TEST(Report, TheExplorerDrawsThePosesRdoptComputed) {
   problems::Problem problem = testing::two_module_problem();
   problem.targets.resize(2);
-  solver::RunResult front;
+  RunResult front;
   front.catalog = problem.catalog;
   const model::Design design = testing::make_design("P F", {0.4, 0.2});
   Eigen::VectorXd bent(1), straight(1);
   bent << std::numbers::pi / 2;
   straight << 0;
-  front.designs = {solver::recompute(problem, design, {bent, straight}),
-                   solver::recompute(problem, design, {bent, bent})};
+  front.designs = {recompute(problem, design, {bent, straight}), recompute(problem, design, {bent, bent})};
   const auto data = nlohmann::json::parse(report_data_json(problem, front, {0}, {0, 1}, {}));
   const std::vector<double> bent_points = {0, 0, 0, 0, 0, 0.2, 0.2, 0, 0.2, 0.3, 0, 0.2, 0.4, 0, 0.2};
   const std::vector<double> straight_points = {0, 0, 0, 0, 0, 0.2, 0, 0, 0.4, 0, 0, 0.5, 0, 0, 0.6};
@@ -79,7 +78,7 @@ TEST(ReportParts, TheExplorerDrawsThePosesRdoptComputed) {
   EXPECT_TRUE(lean["designs"][1]["x"].is_null());
 }
 
-TEST(ReportParts, DotsAreOnePathOfZeroLengthRoundStrokesAtTheirCentres) {
+TEST(Report, DotsAreOnePathOfZeroLengthRoundStrokesAtTheirCentres) {
   Svg s(100, 100);
   const std::vector<std::pair<double, double>> centres = {{1.5, 2.25}, {50, 60}, {99.125, 0}};
   s.dots(centres, 1.6, "#d62728");
@@ -102,4 +101,4 @@ TEST(ReportParts, DotsAreOnePathOfZeroLengthRoundStrokesAtTheirCentres) {
 }
 
 }  // namespace
-}  // namespace rdopt::cli
+}  // namespace rdopt::solver
