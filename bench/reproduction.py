@@ -10,7 +10,8 @@ its published total length with `rdopt design --thorough --length-sum`, and
 solves each published structure's whole front to find the shortest total
 length at which it reaches its published E_task. It checks the paper's
 qualitative findings on the reference front one by one and draws the front
-with the published points over it (docs/plots/<task>-front.svg, matplotlib).
+with the published points over it (docs/plots/<task>-front.svg: the report's
+front plot, by rdopt's Python module).
 Nothing here is typed in by hand except docs/spec.md's table of published points.
 """
 import argparse
@@ -18,13 +19,12 @@ import functools
 import gzip
 import json
 import os
-import subprocess
 import sys
-import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RDOPT = os.path.join(ROOT, "build", "cli", "rdopt")
 sys.path.insert(0, os.path.join(ROOT, "bench"))
+from harness import design as harness_design  # noqa: E402
+from harness.module import rdopt  # noqa: E402
 from published_check import PUBLISHED  # noqa: E402
 
 JOINTS = {"R": 1, "P": 1, "Y": 1, "O": 2, "S": 1, "F": 0}
@@ -38,14 +38,8 @@ def dof(modules):
 
 @functools.lru_cache(maxsize=None)  # the table and the findings ask for the same fronts
 def design(task, modules, length_sum=None):
-    with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "d.json")
-        cmd = [RDOPT, "design", "--problem", os.path.join(ROOT, "problems", task + ".yaml"), "--modules", modules,
-               "--thorough", "--json", out]
-        if length_sum is not None:
-            cmd += ["--length-sum", repr(length_sum)]
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-        return json.load(open(out))["designs"]
+    options = ["--thorough"] + (["--length-sum", repr(length_sum)] if length_sum is not None else [])
+    return harness_design.design(os.path.join(ROOT, "problems", task + ".yaml"), modules, *options)["designs"]
 
 
 def dominated_by(front, et, ed, slack=0.0):
@@ -59,32 +53,16 @@ def shortest_reaching(points, et):
     return min(ok, key=lambda p: p["e_length"]) if ok else None
 
 
-def plot(task, front, published, path):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        matplotlib.rcParams["svg.hashsalt"] = "rdopt"  # the same plot gives the same file
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return False
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    pts = sorted((d["e_task"], d["e_design"]) for d in front)
-    ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=9, color="#d62728", label="rdopt reference front")
-    ax.scatter([p[1] for p in published], [p[2] for p in published], s=60, marker="x", color="black",
-               label="the paper's published designs")
-    for label, et, ed, modules in published:
-        ax.annotate(f"({label}) {modules}", (et, ed), textcoords="offset points", xytext=(6, 4), fontsize=8)
-    ax.set_xlabel("E_task (sum of pose errors)")
-    ax.set_ylabel("E_design (DOF + total length [m])")
-    ax.set_title(f"Target-{task.upper()}: rdopt's reference front and the paper's designs")
-    xmax = max(1.2, max(p[1] for p in published) + 0.3)
-    ax.set_xlim(-0.02, xmax)
-    ax.set_ylim(min((p[1] for p in pts if p[0] <= xmax), default=0) - 0.2, max(p[2] for p in published) + 0.6)
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper right")
-    fig.tight_layout()
-    fig.savefig(path, metadata={"Date": None})
-    plt.close(fig)
+def plot(task, reference, published, path):
+    """The reference front with the published points over it: the report's front plot (front.svg)."""
+    m = rdopt()
+    problem = m.load_problem(os.path.join(ROOT, "problems", task + ".yaml"))
+    front = m.load_front(reference, problem)
+    svg = front.plot_svg(problem, title=f"Target-{task.upper()}: rdopt's reference front and the paper's designs",
+                         marks=[(f"({label}) {modules}", et, ed) for label, et, ed, modules in published],
+                         e_task_max=max(1.2, max(et for _, et, _, _ in published) + 0.3))
+    with open(path, "w") as f:
+        f.write(svg)
     return True
 
 
@@ -223,7 +201,7 @@ def main():
         for r in remarks:
             L.append("\n" + r)
         svg = os.path.join(ROOT, "docs", "plots", f"{task}-front.svg")
-        if plot(task, front, published, svg):
+        if plot(task, ref_path, published, svg):
             L.append(f"\n![{task} front](plots/{task}-front.svg)\n")
         bench = os.path.join(ROOT, "BENCHMARKS.md")
         if os.path.exists(bench):

@@ -14,6 +14,8 @@
 #include "python/bindings.hpp"
 #include "rdopt/solver/front/front_file.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/front/representatives.hpp"
+#include "rdopt/solver/run/pictures.hpp"
 #include "rdopt/solver/run/report.hpp"
 #include "rdopt/solver/run/run_folder.hpp"
 #include "rdopt/solver/run/run_inputs.hpp"
@@ -181,6 +183,18 @@ void write_run_folder(const PyFront& f, const std::string& dir, const problems::
   solver::write_report(dir, problem, run, f.search.trials, info);
 }
 
+// The front plot of a run folder's report (solver/run/pictures.hpp), with
+// labelled marks over it: (label, e_task, e_design) each.
+std::string plot_svg(const PyFront& f, const problems::Problem& problem, const std::string& title,
+                     const std::vector<std::tuple<std::string, double, double>>& marks,
+                     std::optional<double> e_task_max) {
+  solver::FrontPlotOptions o;
+  for (const auto& [label, e_task, e_design] : marks) o.marks.push_back({label, e_task, e_design});
+  o.e_task_max = e_task_max;
+  if (e_task_max && !(*e_task_max > 0)) throw py::value_error("e_task_max must be positive");
+  return solver::front_plot_svg(problem, f.search.trials, f.run, solver::representatives(f.run), title, o);
+}
+
 void bind_front(py::module_& m) {
   py::class_<PyFront>(m, "Front",
                       "A search's Pareto front: a sequence of DesignResults by E_task, with the points as an (n, 2) "
@@ -221,6 +235,13 @@ void bind_front(py::module_& m) {
           "Structures solved (hybrid) or designs evaluated (black box).")
       .def_readonly("interrupted", &PyFront::interrupted, "True if Ctrl-C stopped the search (rdopt.Interrupted).")
       .def_readonly("stopped_early", &PyFront::stopped_early, "True if the progress callback stopped the search.")
+      .def("plot_svg", &plot_svg, py::arg("problem"), py::arg("title") = "",
+           py::arg("marks") = std::vector<std::tuple<std::string, double, double>>{},
+           py::arg("e_task_max") = std::nullopt,
+           "The front plot of the run folder's report (front.svg) as SVG text: the front's points and staircase, "
+           "the representatives labelled, the search's evaluated designs faint (a front read back has none), and "
+           "`marks`, (label, e_task, e_design) tuples, as labelled black crosses over it; the E_task axis ends at "
+           "e_task_max if given.")
       .def("write_run_folder", &write_run_folder, py::arg("dir"), py::arg("problem"), py::arg("report") = true,
            "Writes a run folder as rdopt solve does (front.json, trials.csv, history.csv, structures.csv, the "
            "problem's copy in problem/, and report.html with its plots, pictures and URDFs unless report is "

@@ -4,6 +4,7 @@
 // in every target pose, as in the paper's snapshot figures), both SVG.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,27 @@
 
 namespace rdopt::solver {
 
-/// The front plot. `trials` may be empty; at most `max_points` of them are
-/// drawn (evenly thinned). Representatives are labelled (A), (B), ...
+/// A labelled point drawn over the front plot (the paper's published
+/// designs, say): a black cross with its label.
+struct PlotMark {
+  std::string label;
+  double e_task = 0;
+  double e_design = 0;
+};
+
+struct FrontPlotOptions {
+  std::size_t max_points = 20000;  ///< evaluated designs drawn at most (evenly thinned)
+  std::vector<PlotMark> marks = {};
+  /// Where the E_task axis ends (none: a little past the front's largest
+  /// E_task inside the reference box, and past every mark).
+  std::optional<double> e_task_max = std::nullopt;
+};
+
+/// The front plot. `trials` may be empty. Representatives are labelled (A),
+/// (B), ...; marks drawn over everything.
 std::string front_plot_svg(const problems::Problem& problem, const std::vector<TrialRecord>& trials,
                            const RunResult& front, const std::vector<std::size_t>& representatives,
-                           const std::string& title, std::size_t max_points = 20000);
+                           const std::string& title, const FrontPlotOptions& options = {});
 
 /// A design in every target pose: one isometric panel per target (world x
 /// forward, y left, z up), links as thick lines, joints as markers coloured by

@@ -170,6 +170,10 @@ class RunFolder(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, "content hash"):
                 front.write_run_folder(os.path.join(d, "other"), rdopt.load_problem(os.path.join(ROOT, "problems",
                                                                                                "leg.yaml")))
+            # The same plot as the report's front.svg, with marks over it.
+            self.assertEqual(front.plot_svg(p, title="Front of arm - hybrid (8 structures, seed 2)"),
+                             open(os.path.join(run, "front.svg")).read())
+            self.assertIn(">(X) a mark</text>", front.plot_svg(p, marks=[("(X) a mark", 0.5, 3.0)]))
             lean = os.path.join(d, "lean")
             front.write_run_folder(lean, p, report=False)
             self.assertTrue(os.path.exists(os.path.join(lean, "front.json")))

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "rdopt/solver/run/pictures.hpp"
 #include "rdopt/solver/run/report.hpp"
 #include "rdopt/solver/run/report_data.hpp"
 #include "rdopt/solver/run/svg.hpp"
@@ -76,6 +77,28 @@ TEST(Report, TheExplorerDrawsThePosesRdoptComputed) {
   EXPECT_FALSE(lean["listed_poses"].get<bool>());
   EXPECT_EQ(lean["designs"][0]["x"].size(), 2u);
   EXPECT_TRUE(lean["designs"][1]["x"].is_null());
+}
+
+// Marks over the front plot (the reproduction's published designs): a cross
+// at the mark's place on the axes, its label as text (escaped); the E_task
+// axis ends where asked, its ticks in steps of 0.25 labelled exactly.
+TEST(Report, TheFrontPlotDrawsMarksAndTicksExactly) {
+  problems::Problem problem = testing::two_module_problem();
+  RunResult front;
+  front.catalog = problem.catalog;
+  Eigen::VectorXd q(1);
+  q << 0.3;
+  front.designs = {recompute(problem, testing::make_design("P F", {0.3, 0.1}), {q, q, q})};
+  const std::string svg =
+      front_plot_svg(problem, {}, front, {}, "t", {.marks = {{"(A) <P>", 0.6, 1.5}}, .e_task_max = 1.2});
+  EXPECT_NE(svg.find(">(A) &lt;P&gt;</text>"), std::string::npos);
+  for (const char* tick : {">0.25</text>", ">0.75</text>", ">1.00</text>"})
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  EXPECT_EQ(svg.find(">0.8</text>"), std::string::npos);
+  // The plot's frame: 70 px left margin, 530 px wide for E_task -0.06 to 1.2:
+  // the mark at 0.6 sits at x = 70 + 0.66 / 1.26 * 530 = 347.62; a cross is
+  // two 10-px diagonals about it.
+  EXPECT_NE(svg.find("<line x1=\"342.62\""), std::string::npos);
 }
 
 TEST(Report, DotsAreOnePathOfZeroLengthRoundStrokesAtTheirCentres) {
