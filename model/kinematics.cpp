@@ -61,11 +61,20 @@ inline void revolute(Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Step& s
   turn(R, step, k, q);
 }
 
+// World frame of (R, p).
+Eigen::Isometry3d frame_of(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
 // One module's steps from frame (R, p); j is its first joint variable.
 // dp/dL of the module is the sum of f * (link axis) over its translate steps.
+// `joint`, if given, gets module_frames' joint frame (its last joint's).
 template <bool kJacobian>
 void module_kinematics(const ModuleSpec& spec, double sgn, double l, const double* q, int j, int m, Eigen::Matrix3d& R,
-                       Eigen::Vector3d& p, KinematicsData& d) {
+                       Eigen::Vector3d& p, KinematicsData& d, Eigen::Isometry3d* joint = nullptr) {
   bool moved_by_L = false;
   const auto add_dL = [&](const Eigen::Vector3d& v) {
     if constexpr (kJacobian) {
@@ -89,6 +98,7 @@ void module_kinematics(const ModuleSpec& spec, double sgn, double l, const doubl
             d.point_W.col(j) = p + (s.fraction * l) * z;
           }
           add_dL(s.fraction * z);
+          if (joint) *joint = frame_of(R, p + (s.fraction * l) * z);
           p += (s.fraction * l + q[j]) * z;
           ++j, ++i;
           break;
@@ -105,6 +115,7 @@ void module_kinematics(const ModuleSpec& spec, double sgn, double l, const doubl
         break;
       case Step::Kind::kRevolute:
         revolute<kJacobian>(R, p, s, q[j], j, d);
+        if (joint) *joint = frame_of(R, p);
         ++j;
         break;
       case Step::Kind::kPrismatic: {
@@ -113,6 +124,7 @@ void module_kinematics(const ModuleSpec& spec, double sgn, double l, const doubl
           d.axis_W.col(j) = a;
           d.point_W.col(j) = p;
         }
+        if (joint) *joint = frame_of(R, p);
         p += q[j] * a;
         ++j;
         break;
@@ -332,61 +344,18 @@ std::vector<ModuleFrames> module_frames(const Chain& chain, const Eigen::Ref<con
     throw std::invalid_argument("module_frames: q has " + std::to_string(q.size()) + " entries, the chain has " +
                                 std::to_string(chain.num_joints()) + " joints");
   }
-  const double sgn = chain.sign();
-  auto make = [](const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = R;
-    X.translation() = p;
-    return X;
-  };
+  // The forward kinematics' own walk, module by module, keeping its frames.
+  KinematicsData unused(chain);
   Eigen::Matrix3d R = chain.X_WB().linear();
   Eigen::Vector3d p = chain.X_WB().translation();
   std::vector<ModuleFrames> out;
   out.reserve(chain.num_modules());
-  int j = 0;
-  for (int m = 0; m < chain.num_modules(); ++m) {
-    const double l = chain.lengths()[m];
-    const ModuleSpec& spec = chain.module(m);
+  for (int m = 0, j = 0; m < chain.num_modules(); j += chain.module(m).dof(), ++m) {
     ModuleFrames f;
-    f.proximal = make(R, p);
-    bool joint_seen = false;
-    for (std::size_t i = 0; i < spec.steps.size(); ++i) {
-      const Step& s = spec.steps[i];
-      const Eigen::Vector3d z = sgn * R.col(2);
-      switch (s.kind) {
-        case Step::Kind::kTranslate:
-          if (i + 1 < spec.steps.size() && slides_along_link(spec.steps[i + 1])) {
-            f.joint = make(R, p + l * s.fraction * z);
-            joint_seen = true;
-            p += (s.fraction * l + q[j]) * z;
-            ++j, ++i;
-          } else {
-            p += s.fraction * l * z;
-          }
-          break;
-        case Step::Kind::kOffset:
-          p += link_vector(R, s.vector, sgn);
-          break;
-        case Step::Kind::kRotate:
-          R = R * s.rotation;
-          break;
-        case Step::Kind::kRevolute: {
-          turn(R, s, s.aligned_axis(), q[j]);
-          f.joint = make(R, p);
-          joint_seen = true;
-          ++j;
-          break;
-        }
-        case Step::Kind::kPrismatic:
-          f.joint = make(R, p);
-          joint_seen = true;
-          p += q[j] * link_vector(R, s.vector, sgn);
-          ++j;
-          break;
-      }
-    }
-    f.distal = make(R, p);
-    if (!joint_seen) f.joint = make(R, 0.5 * (f.proximal.translation() + p));
+    f.proximal = frame_of(R, p);
+    module_kinematics<false>(chain.module(m), chain.sign(), chain.lengths()[m], q.data(), j, m, R, p, unused, &f.joint);
+    f.distal = frame_of(R, p);
+    if (chain.module(m).dof() == 0) f.joint = frame_of(R, 0.5 * (f.proximal.translation() + p));
     out.push_back(f);
   }
   return out;
