@@ -1,8 +1,8 @@
 #!/bin/bash
 # ARM, --structures 300, seed 1: local --workers 1/2 vs mpirun -np 2/3,
-# interleaved, 3 rounds; per run: command and search wall time [s], the mpi
-# line's messages/s and rank-0 busy %, the digest of front.json without its
-# wall time (bench/notebook/experiments.md, "MPI").
+# interleaved, 3 rounds; per run: command and search wall time [s], the MPI
+# messages/s and rank-0 busy % (run.sqlite's mpi_* meta rows), the digest of
+# front.json without its wall time (bench/notebook/experiments.md, "MPI").
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 R=build/cli/rdopt
@@ -19,7 +19,13 @@ for round in 1 2 3; do
     esac
     t1=$(date +%s.%N)
     wall=$(python3 -c "import json;print(json.load(open('$d/front.json'))['wall_time_s'])")
-    mpi=$(grep "^mpi" $d.log | sed 's/.*messages (\([0-9]*\)\/s).*busy \([0-9.]*\) %.*/\1 \2/')
+    mpi=$(/usr/bin/python3 - "$d/run.sqlite" <<'PY'
+import sqlite3, sys
+meta = dict(sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True).execute("SELECT key, value FROM meta"))
+if "mpi_messages" in meta:  # an MPI run's
+    print(round(int(meta["mpi_messages"]) / float(meta["mpi_wall_s"])), meta["mpi_rank0_busy_percent"])
+PY
+)
     echo "$cfg $round command $(python3 -c "print(round($t1-$t0,2))") search $wall $mpi $(grep -v wall_time_s $d/front.json | md5sum | cut -c1-8)"
   done
 done

@@ -260,7 +260,10 @@ void run_enumerate(const EnumerateArgs& a) {
                           RunStore::resume_command(dir), rsvg_convert});
   });
   print_summary(a, problem, o, r, front);
-  if (pool) print_mpi_stats(*pool, r.search.wall_time_s);
+  if (pool) {
+    print_mpi_stats(*pool, r.search.wall_time_s);
+    store.put_meta(mpi_stats_meta(*pool, r.search.wall_time_s));
+  }
 }
 
 }  // namespace

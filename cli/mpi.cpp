@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/common.hpp"
+#include "rdopt/model/format.hpp"
 #include "cli/load_front.hpp"
 #include "rdopt/solver/run/run_folder.hpp"
 #include "rdopt/solver/run/run_inputs.hpp"
@@ -97,9 +98,27 @@ std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const problems::Problem& pro
   return pool;
 }
 
+namespace {
+
+// Rank 0's busy share of wall_s: the time it did not wait for a reply.
+double rank0_busy_percent(const solver::mpi::MpiPool& pool, double wall_s) {
+  return wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - pool.stats().wait_s / wall_s) : 0.0;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> mpi_stats_meta(const solver::mpi::MpiPool& pool, double wall_s) {
+  const auto& s = pool.stats();
+  return {{"mpi_ranks", std::to_string(pool.size() + 1)},
+          {"mpi_messages", std::to_string(s.messages)},
+          {"mpi_bytes", std::to_string(s.bytes)},
+          {"mpi_rank0_busy_percent", model::fixed(rank0_busy_percent(pool, wall_s), 1)},
+          {"mpi_wall_s", model::fixed(wall_s, 3)}};
+}
+
 void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s) {
   const auto& s = pool.stats();
-  const double busy = wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - s.wait_s / wall_s) : 0.0;
+  const double busy = rank0_busy_percent(pool, wall_s);
   std::printf(
       "mpi          %d ranks (rank 0 + %d workers): %lld messages (%.0f/s), %.1f MB; rank 0 busy %.1f %% of %.1f s\n",
       pool.size() + 1, pool.size(), s.messages, wall_s > 0 ? static_cast<double>(s.messages) / wall_s : 0.0,

@@ -4,6 +4,7 @@
 // content hash), serve its jobs and exit when it is done.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,5 +33,8 @@ std::unique_ptr<solver::mpi::MpiPool> make_mpi_pool(const problems::Problem& pro
 
 /// One line: ranks, messages per second, bytes, rank 0's busy share of `wall_s`.
 void print_mpi_stats(const solver::mpi::MpiPool& pool, double wall_s);
+/// The same figures as run.sqlite meta rows, for scripts: mpi_ranks,
+/// mpi_messages, mpi_bytes, mpi_rank0_busy_percent, mpi_wall_s.
+std::map<std::string, std::string> mpi_stats_meta(const solver::mpi::MpiPool& pool, double wall_s);
 
 }  // namespace rdopt::cli

@@ -404,7 +404,10 @@ void run_solve(SolveArgs a) {
   SqliteEvaluationStore evaluations(*run.store, run.offset_s);
   solver::SearchResult s = search(problem, a, settings, workers, run, evaluations, pool.get());
   finish_run(problem, a, workers, run, s, evaluations);
-  if (pool) print_mpi_stats(*pool, s.wall_time_s);
+  if (pool) {
+    print_mpi_stats(*pool, s.wall_time_s);
+    run.store->put_meta(mpi_stats_meta(*pool, s.wall_time_s));
+  }
 }
 
 }  // namespace

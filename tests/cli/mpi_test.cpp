@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "cli/run_store.hpp"
 #include "cli_fixture.hpp"
 
 namespace {
@@ -55,7 +56,14 @@ void same_front_as_local(const std::string& name, const std::string& args) {
   const CommandRun m = run_rdopt(kMpirun + args + " --out " + mpi.string() + " --mpi", RDOPT_SOURCE_DIR, false);
   ASSERT_EQ(m.code, 0) << m.out << m.err;
   EXPECT_NE(m.out.find("mpi          3 ranks (rank 0 + 2 workers)"), std::string::npos) << m.out;
+  // The same figures in run.sqlite, for scripts; the line's message count among them.
+  const auto meta = rdopt::cli::RunStore::read_meta(mpi);
+  ASSERT_TRUE(meta.has_value());
+  EXPECT_EQ(meta->at("mpi_ranks"), "3");
+  EXPECT_NE(m.out.find(": " + meta->at("mpi_messages") + " messages ("), std::string::npos) << m.out;
+  EXPECT_GE(std::stod(meta->at("mpi_rank0_busy_percent")), 0.0);
   ASSERT_EQ(run_rdopt(args + " --workers 2 --out " + local.string()).code, 0);
+  EXPECT_EQ(rdopt::cli::RunStore::read_meta(local)->count("mpi_messages"), 0u);  // a local run has none
   const std::string front = front_without_time(mpi / "front.json"), expected = front_without_time(local / "front.json");
   EXPECT_GT(lines(front), 100);
   EXPECT_TRUE(front == expected) << first_difference(front, expected);
