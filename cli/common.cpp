@@ -174,6 +174,18 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     throw;
   }
   stop();
+  bool efforts = false;
+  for (model::ModuleType t : p.types)
+    for (const model::Step& s : (*p.catalog)[t].steps) efforts = efforts || s.effort.has_value();
+  if (p.payload || efforts) {
+    std::fprintf(stderr,
+                 "rdopt: note: %s gives %s: this version reads and exports them (URDF and MJCF joint limits) but "
+                 "its solves do not hold the actuator limits yet (docs/spec.md, \"Loads\")\n",
+                 path.c_str(),
+                 p.payload && efforts ? "a payload and joint efforts"
+                 : p.payload          ? "a payload"
+                                      : "joint efforts");
+  }
   if (p.targets.size() >= 10000) {
     std::uintmax_t bytes = 0;
     for (const problems::InputFile& f : p.files) bytes += f.bytes;

@@ -90,7 +90,8 @@ class MjcfWriter {
   double kp() const { return 10 * o_.robot.joint_effort; }
   double damping() const { return 2 * std::sqrt(kp() * kArmature); }
 
-  // A position servo per joint, its force bounded by the joint effort.
+  // A position servo per joint, its force bounded by the joint's effort (its
+  // step's, else RobotOptions::joint_effort); the gain is the same for all.
   void actuators() {
     if (chain_.num_joints() == 0) return;
     os_ << "  <actuator>\n";
@@ -98,8 +99,7 @@ class MjcfWriter {
       if (b.joint == RobotBody::Joint::kFixed) continue;
       os_ << "    <position name=\"" << b.joint_name << "\" joint=\"" << b.joint_name << "\" kp=\"" << num(kp())
           << "\" ctrllimited=\"true\" ctrlrange=\"" << num(b.limits.lower) << " " << num(b.limits.upper)
-          << "\" forcelimited=\"true\" forcerange=\"" << num(-o_.robot.joint_effort) << " "
-          << num(o_.robot.joint_effort) << "\"/>\n";
+          << "\" forcelimited=\"true\" forcerange=\"" << num(-b.effort) << " " << num(b.effort) << "\"/>\n";
     }
     os_ << "  </actuator>\n";
   }

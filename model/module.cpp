@@ -47,6 +47,7 @@ void ModuleSpec::validate() {
   for (std::size_t i = 0; i < steps.size(); ++i) {
     Step& s = steps[i];
     const std::string step = "step " + std::to_string(i + 1) + ": ";
+    if (s.effort && !s.is_joint()) fail(step + "only a joint step (revolute or prismatic) has an effort");
     switch (s.kind) {
       case Step::Kind::kTranslate:
         if (!std::isfinite(s.fraction)) fail(step + "the fraction of L must be finite");
@@ -72,6 +73,8 @@ void ModuleSpec::validate() {
           fail(step + "only a prismatic range can be proportional to L");
         const bool moves = s.range.upper > s.range.lower && (!s.proportional || length.upper > 0);
         if (!moves) fail(step + "the joint's range is a single value: it makes no motion");
+        if (s.effort && !(std::isfinite(*s.effort) && *s.effort > 0))
+          fail(step + "the effort must be positive and finite");
         joint_steps_.push_back(static_cast<int>(i));
         break;
       }

@@ -12,6 +12,8 @@
 //                    coordinates), q in the range r (radians)
 //   prismatic a, r   a joint moving the frame by q along the unit axis a (x, y,
 //                    z as for offset); q in r, or in r*L when proportional
+// A joint step may give its actuator's limit, its effort: N m about a
+// revolute axis, N along a prismatic one (none: unlimited).
 // The paper's modules (problems/modules/paper.yaml):
 //   R  translate 1/2, revolute x, translate 1/2     P, Y: about y, z
 //   O  translate 1/2, revolute x, revolute y, translate 1/2
@@ -19,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +42,7 @@ struct Step {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< rotate
   Interval range{0.0, 0.0};                                ///< a joint's range
   bool proportional = false;                               ///< prismatic: range times L
+  std::optional<double> effort = std::nullopt;             ///< a joint's limit: N m or N; none: unlimited
 
   bool is_joint() const { return kind == Kind::kRevolute || kind == Kind::kPrismatic; }
   /// 0, 1, 2 if `vector` is +x, +y, +z exactly; -1 otherwise.

@@ -141,6 +141,7 @@ class Builder {
                        revolute ? RobotBody::Joint::kRevolute : RobotBody::Joint::kPrismatic, g.isometry(), m);
           b.axis = revolute ? st.vector : Eigen::Vector3d(st.vector.x(), st.vector.y(), s_ * st.vector.z());
           b.limits = spec.joint_range(k, l);
+          b.effort = st.effort.value_or(o_.joint_effort);
           b.q_index = chain_.first_joint(m) + k;
           g = Segment{};
           ++k;

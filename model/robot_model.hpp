@@ -39,7 +39,7 @@ namespace rdopt::model {
 struct RobotOptions {
   double link_radius = 0.015;   ///< m
   double density = 2.0;         ///< kg per metre of link, for modules without a catalog mass
-  double joint_effort = 10.0;   ///< N m (revolute) / N (prismatic) limit
+  double joint_effort = 10.0;   ///< N m (revolute) / N (prismatic) limit of a joint whose step gives none
   double joint_velocity = 2.0;  ///< rad/s (revolute) / m/s (prismatic) limit
   /// Throws std::invalid_argument unless every value is positive and finite.
   void validate() const;
@@ -56,9 +56,10 @@ struct RobotBody {
   Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();  ///< this frame in the parent's: the joint's origin
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< the joint's unit axis, in this frame
   Interval limits{0.0, 0.0};                               ///< the joint's range
-  int q_index = -1;                                        ///< the joint's entry in q; -1 when fixed
-  int module = -1;    ///< the module the body belongs to; -1 for base_link and ee_link
-  int material = -1;  ///< index into RobotModel::materials (its module type's); -1 for base_link and ee_link
+  double effort = 0.0;  ///< the joint's limit, N m or N: its step's effort, else RobotOptions::joint_effort
+  int q_index = -1;     ///< the joint's entry in q; -1 when fixed
+  int module = -1;      ///< the module the body belongs to; -1 for base_link and ee_link
+  int material = -1;    ///< index into RobotModel::materials (its module type's); -1 for base_link and ee_link
 
   Shape shape = Shape::kNone;
   Eigen::Vector3d segment = Eigen::Vector3d::Zero();  ///< cylinder: from the frame origin to this point

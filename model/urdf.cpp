@@ -47,7 +47,7 @@ void write_joint(std::ostream& os, const RobotBody& parent, const RobotBody& b, 
   if (b.joint != RobotBody::Joint::kFixed) {
     os << "    <axis xyz=\"" << format_vector(b.axis) << "\"/>\n"
        << "    <limit lower=\"" << num(b.limits.lower) << "\" upper=\"" << num(b.limits.upper) << "\" effort=\""
-       << num(o.joint_effort) << "\" velocity=\"" << num(o.joint_velocity) << "\"/>\n";
+       << num(b.effort) << "\" velocity=\"" << num(o.joint_velocity) << "\"/>\n";
   }
   os << "  </joint>\n";
 }

@@ -41,6 +41,11 @@ class CatalogParser {
 
  private:
   model::ModuleSpec module(const YAML::Node& node, std::string where) {
+    if (auto e = r_.optional(node, "effort"); e.IsDefined()) {
+      r_.fail(e, where +
+                     ": effort belongs to a joint step (revolute: {..., effort: N m}, prismatic: {..., effort: "
+                     "N}), not to the module");
+    }
     r_.check_keys(
         node, where,
         {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre", "colour"});
@@ -118,8 +123,8 @@ class CatalogParser {
     } else if (kind == "revolute" || kind == "prismatic") {
       s.kind = kind == "revolute" ? Kind::kRevolute : Kind::kPrismatic;
       r_.check_keys(v, where + " " + kind,
-                    kind == "revolute" ? std::vector<std::string>{"axis", "range"}
-                                       : std::vector<std::string>{"axis", "range", "proportional"});
+                    kind == "revolute" ? std::vector<std::string>{"axis", "range", "effort"}
+                                       : std::vector<std::string>{"axis", "range", "proportional", "effort"});
       const YAML::Node axis = r_.require(v, "axis", where + " " + kind);
       s.vector = r_.vector(axis, 3, where + " axis");
       if (s.vector.stableNorm() < 1e-9) r_.fail(axis, where + ": the joint axis is zero");
@@ -132,6 +137,13 @@ class CatalogParser {
         r_.fail(range, where + ": the range is a single value: the joint makes no motion");
       if (auto p = r_.optional(v, "proportional"); p.IsDefined())
         s.proportional = r_.boolean(p, where + " proportional");
+      if (auto e = r_.optional(v, "effort"); e.IsDefined()) {
+        s.effort = r_.number(e, where + " effort");
+        if (!(std::isfinite(*s.effort) && *s.effort > 0)) {
+          r_.fail(e, where + ": effort must be a positive number (" + (kind == "revolute" ? "N m" : "N") +
+                         "; leave it out for an unlimited joint)");
+        }
+      }
     } else {
       r_.fail(node.begin()->first,
               where + ": unknown step '" + kind + "' (expected translate, offset, rotate, revolute or prismatic)");

@@ -37,7 +37,7 @@ class Parser {
     hash_.update(text);
     r_.check_keys(root, "the problem",
                   {"name", "description", "root", "chain_axis", "modules", "catalog", "types", "angle_weight",
-                   "reference_point", "reference_front", "targets", "targets_csv"});
+                   "reference_point", "reference_front", "targets", "targets_csv", "payload", "gravity"});
     Problem p;
     p.source = source_;
     p.files.push_back(
@@ -70,6 +70,7 @@ class Parser {
     }
     p.num_modules = static_cast<int>(m);
     catalog(root, p);
+    loads(root, p);
 
     if (auto ref = r_.optional(root, "reference_point"); ref.IsDefined()) {
       const Eigen::VectorXd r = r_.vector(ref, 2, "reference_point");
@@ -108,6 +109,28 @@ class Parser {
   }
 
  private:
+  // payload: {mass: kg, offset: [x, y, z] in the tool frame}; gravity: [x, y, z], m/s^2.
+  void loads(const YAML::Node& root, Problem& p) {
+    if (auto load = r_.optional(root, "payload"); load.IsDefined()) {
+      r_.check_keys(load, "payload", {"mass", "offset"});
+      model::Payload pl;
+      const YAML::Node mass = r_.require(load, "mass", "payload");
+      pl.mass = r_.number(mass, "payload mass");
+      if (!(std::isfinite(pl.mass) && pl.mass >= 0 && pl.mass <= 1e6))
+        r_.fail(mass, "payload mass must be from 0 to 1e6 kg");
+      if (auto offset = r_.optional(load, "offset"); offset.IsDefined()) {
+        pl.offset = r_.vector(offset, 3, "payload offset");
+        if (!pl.offset.allFinite()) r_.fail(offset, "payload offset must be finite (metres in the tool frame)");
+      }
+      p.payload = pl;
+    }
+    if (auto g = r_.optional(root, "gravity"); g.IsDefined()) {
+      p.gravity = r_.vector(g, 3, "gravity");
+      if (!p.gravity.allFinite() || p.gravity.norm() > 1e3)
+        r_.fail(g, "gravity must be a finite vector of at most 1e3 m/s^2 (world frame)");
+    }
+  }
+
   // The catalog the file names (relative to the file), the paper's if none,
   // and the types the searches may use.
   // The content of the file `node` names (key `role`), read through the

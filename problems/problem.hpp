@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rdopt/model/chain.hpp"
+#include "rdopt/model/load.hpp"
 #include "rdopt/model/target.hpp"
 #include "rdopt/problems/catalog_file.hpp"
 #include "rdopt/problems/problem_error.hpp"
@@ -66,6 +67,11 @@ struct Problem {
   /// The weight of radians against metres in every target's error (the
   /// paper's 1): the file's `angle_weight`, which every target carries.
   double angle_weight = 1.0;
+  /// What the design holds at its tool frame, if anything (docs/spec.md,
+  /// "Loads"), and gravity in the world frame; with the catalog's joint
+  /// efforts they make the actuator limits of the problem.
+  std::optional<model::Payload> payload;
+  Eigen::Vector3d gravity = model::standard_gravity();
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
   std::string source;  ///< file it was read from

@@ -103,6 +103,21 @@ TEST(Cli, HelpShowsARealExampleForEveryCommand) {
   }
 }
 
+// A problem with loads (docs/spec.md, "Loads") is read and solved as ever,
+// and the command line says that its solves do not hold the limits yet; a
+// problem without them gets no such note.
+TEST(Cli, AProblemWithLoadsIsReadAndTheLimitsNotYetHeldAreNamed) {
+  const fs::path loaded = scratch("loaded.yaml");
+  std::ofstream(loaded) << "chain_axis: +z\nmodules: 2\npayload: {mass: 0.5}\ngravity: [0, 0, -9.8]\n"
+                           "targets:\n  - {position: [0.1, 0, 0.2], kind: position}\n";
+  const CommandRun r = run_rdopt("eval --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("gives a payload: this version reads and exports them"), std::string::npos) << r.err;
+  const CommandRun plain = run_rdopt("eval " + kArmA);
+  EXPECT_EQ(plain.code, 0);
+  EXPECT_EQ(plain.err.find("rdopt: note:"), std::string::npos) << plain.err;
+}
+
 TEST(Cli, BadInputGetsOneLineAndExitCode2) {
   const fs::path bad = scratch("bad.yaml");
   std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";

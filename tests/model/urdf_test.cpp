@@ -7,6 +7,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/robot_model.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 
@@ -128,6 +129,24 @@ TEST(Urdf, ACatalogsModuleMassIsSpreadOverItsLinks) {
   for (const auto& [name, link] : model->links_) total += link->inertial ? link->inertial->mass : 0.0;
   EXPECT_NEAR(total, 2 * (0.3 + 1.0 * 0.2), 1e-12);
   EXPECT_NEAR(model->getLink("m1_proximal")->inertial->mass, 0.25 * 0.5, 1e-12);
+}
+
+// A joint step's effort is its URDF limit (N m about a hinge, N along a
+// slide); a joint whose step gives none gets RobotOptions::joint_effort.
+TEST(Urdf, AJointsEffortIsItsStepsAndTheDefaultWhereItGivesNone) {
+  std::vector<ModuleSpec> specs(1);
+  specs[0].name = "A";
+  specs[0].length = {0.2, 0.2};
+  specs[0].steps = {
+      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5},
+      Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-1, 1}, .effort = 4.1},
+      Step{.kind = Step::Kind::kPrismatic, .vector = Eigen::Vector3d::UnitZ(), .range = {0, 0.1}},
+      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5}};
+  const auto c = std::make_shared<const Catalog>(specs, "effort");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(Chain(c, Design{c->parse("A"), {0.2}})));
+  ASSERT_TRUE(model);
+  EXPECT_DOUBLE_EQ(model->getJoint("m1_joint1")->limits->effort, 4.1);
+  EXPECT_DOUBLE_EQ(model->getJoint("m1_joint2")->limits->effort, RobotOptions{}.joint_effort);
 }
 
 TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {

@@ -75,6 +75,15 @@ TEST(CatalogFile, ReadsModulesStepsAndCosts) {
             1e-15);
 }
 
+TEST(CatalogFile, AJointStepsEffortIsItsLimitAndAbsentIsUnlimited) {
+  const model::CatalogPtr c =
+      parse_catalog(replace(kGood, "range: [-pi/2, pi/2]}", "range: [-pi/2, pi/2], effort: 4.1}"), "cat.yaml");
+  const model::ModuleSpec& j = (*c)[*c->find("J")];
+  EXPECT_EQ(j.steps[static_cast<std::size_t>(j.joint_steps()[0])].effort, 4.1);
+  EXPECT_FALSE(j.steps[0].effort.has_value());  // a translate has none
+  EXPECT_FALSE(parse_catalog(kGood, "cat.yaml")->operator[](*c->find("J")).steps[1].effort.has_value());
+}
+
 TEST(CatalogFile, ThePaperCatalogOnDiskIsTheDefault) {
   const model::CatalogPtr file = load_catalog(kModules + "paper.yaml");
   const model::Catalog& embedded = *paper_catalog();
@@ -157,6 +166,17 @@ TEST(CatalogFile, RejectsBadCatalogsWithFileLineAndReason) {
       {replace(kGood, "    steps:\n      - rotate", "    steps: []\n    _:\n      - rotate"), "cat.yaml:"},
       {replace(kGood, "  - name: L\n", "  - name: \"L M\"\n"),
        "cat.yaml:11: module 'L M': a name must not hold blanks"},
+      // Loads (docs/spec.md, "Loads"): an effort is positive and finite, and a joint step's.
+      {replace(kGood, "range: [-pi/2, pi/2]}", "range: [-pi/2, pi/2], effort: 0}"),
+       "cat.yaml:8: module 'J' step 2: effort must be a positive number (N m;"},
+      {replace(kGood, "range: [-pi/2, pi/2]}", "range: [-pi/2, pi/2], effort: -3}"),
+       "cat.yaml:8: module 'J' step 2: effort must be a positive number"},
+      {replace(kGood, "range: [-pi/2, pi/2]}", "range: [-pi/2, pi/2], effort: .inf}"),
+       "cat.yaml:8: module 'J' step 2 effort is not finite: .inf"},
+      {replace(kGood, "    length: 0.2\n", "    length: 0.2\n    effort: 4\n"),
+       "cat.yaml:13: module 2: effort belongs to a joint step"},
+      {replace(kGood, "      - translate: 1\n", "      - translate: {effort: 4}\n"),
+       "cat.yaml:15: module 'L' step 2 translate (a fraction of L) must be a number"},
       {"modules: []\n", "cat.yaml:1: modules must be a non-empty list"},
       {"", "cat.yaml:1: empty catalog file"},
       {replace(kGood, "  - name: J", "  - nom: J"), "cat.yaml:3: unknown key 'nom' in module 1"},

@@ -155,6 +155,21 @@ TEST(Problems, ResolvesTheReferenceFrontAgainstTheFile) {
 }
 
 // Each bad file gets "file:line: what is wrong" with the line of the culprit.
+TEST(Problems, APayloadAndGravityAreReadAndDefaultToNoneAndStandardGravity) {
+  const Problem plain = parse_problem(kGood, "good.yaml");
+  EXPECT_FALSE(plain.payload.has_value());
+  EXPECT_EQ(plain.gravity, Eigen::Vector3d(0, 0, -9.81));
+  const Problem loaded = parse_problem(replace(kGood, "modules: 3",
+                                               "modules: 3\npayload: {mass: 0.5, offset: [0, 0, 0.05]}\n"
+                                               "gravity: [0, -9.8, 0]"),
+                                       "good.yaml");
+  ASSERT_TRUE(loaded.payload.has_value());
+  EXPECT_EQ(loaded.payload->mass, 0.5);
+  EXPECT_EQ(loaded.payload->offset, Eigen::Vector3d(0, 0, 0.05));
+  EXPECT_EQ(loaded.gravity, Eigen::Vector3d(0, -9.8, 0));
+  EXPECT_NE(loaded.content_hash, plain.content_hash);
+}
+
 TEST(Problems, RejectsBadFilesWithFileLineAndReason) {
   struct Case {
     std::string text;
@@ -196,6 +211,17 @@ TEST(Problems, RejectsBadFilesWithFileLineAndReason) {
        "bad.yaml:7: reference_front must be a file name"},
       {replace(kGood, "root:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]", "root: [0, 0, 0]"),
        "bad.yaml:2: root must be a mapping"},
+      {replace(kGood, "modules: 3", "modules: 3\npayload: {mass: -0.5}"),
+       "bad.yaml:7: payload mass must be from 0 to 1e6 kg"},
+      {replace(kGood, "modules: 3", "modules: 3\npayload: {offset: [0, 0, 0.1]}"),
+       "bad.yaml:7: missing field 'mass' in payload"},
+      {replace(kGood, "modules: 3", "modules: 3\npayload: {mass: 1, offset: [0, .nan, 0]}"),
+       "bad.yaml:7: payload offset[1] is not finite"},
+      {replace(kGood, "modules: 3", "modules: 3\npayload: {mass: 1, size: 2}"),
+       "bad.yaml:7: unknown key 'size' in payload"},
+      {replace(kGood, "modules: 3", "modules: 3\ngravity: [0, 0, .inf]"), "bad.yaml:7: gravity[2] is not finite"},
+      {replace(kGood, "modules: 3", "modules: 3\ngravity: [0, -9.81]"),
+       "bad.yaml:7: gravity must be a list of 3 numbers"},
   };
   for (const Case& c : cases) {
     const std::string e = error_of(c.text);
