@@ -178,8 +178,8 @@ void run_export(const ExportArgs& a) {
     if (!found) throw UserError("--label " + a.label + ": the run's representatives are " + known);
   }
   const auto& d = run.designs[i];
-  model::ExportOptions o;
-  o.robot_name = "rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label);
+  const model::ExportOptions o =
+      problem.export_options("rdopt_" + run.problem + (a.label.empty() ? "_" + std::to_string(i) : "_" + a.label));
   const std::vector<std::string> names = state_names(problem.targets);
   std::vector<model::NamedState> states;
   std::string text;

@@ -32,8 +32,11 @@ void run_urdf(const UrdfArgs& a) {
     throw UserError(std::string("--axis: ") + e.what());
   }
   model::CatalogPtr catalog = problems::paper_catalog();
+  model::ExportOptions o;
+  o.robot_name = a.name;
   if (!a.problem.empty()) {
     const problems::Problem p = load_problem_or_fail(a.problem);
+    o = p.export_options(a.name);
     catalog = p.catalog;
     X_WB = p.X_WB;
     axis = p.axis;
@@ -47,8 +50,6 @@ void run_urdf(const UrdfArgs& a) {
   }
   const std::string ext = std::filesystem::path(a.output).extension().string();
   const std::string format = !a.format.empty() ? a.format : (ext == ".xml" || ext == ".mjcf") ? "mjcf" : "urdf";
-  model::ExportOptions o;
-  o.robot_name = a.name;
   const model::Chain chain(catalog, design, X_WB, axis);
   solver::write_file_atomic(a.output, format == "mjcf" ? model::to_mjcf(chain, {}, o) : model::to_urdf(chain, o));
   std::printf("wrote %s (%s): %s, %d joints, chain axis %s\n", a.output.c_str(), format.c_str(),

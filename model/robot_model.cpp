@@ -14,6 +14,26 @@ void RobotOptions::validate() const {
   positive(density, "density");
   positive(joint_effort, "joint effort");
   positive(joint_velocity, "joint velocity");
+  if (payload && !(std::isfinite(payload->mass) && payload->mass >= 0 && payload->offset.allFinite()))
+    throw std::invalid_argument("a payload's mass must be finite and non-negative, its offset finite");
+}
+
+Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
+  const std::vector<Eigen::Isometry3d> X = robot.body_poses(q);
+  // Walking from the tip: the mass and first moment of everything distal.
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(q.size());
+  double mass = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of m_b c_b
+  for (std::size_t b = robot.bodies.size(); b-- > 0;) {
+    const RobotBody& body = robot.bodies[b];
+    mass += body.mass;
+    moment += body.mass * (X[b] * body.com());
+    if (body.joint == RobotBody::Joint::kFixed) continue;
+    const Eigen::Vector3d a = X[b].linear() * body.axis, p = X[b].translation();
+    tau[body.q_index] =
+        body.joint == RobotBody::Joint::kRevolute ? -a.dot((moment - mass * p).cross(gravity)) : -a.dot(mass * gravity);
+  }
+  return tau;
 }
 
 Eigen::Matrix3d RobotBody::principal_axes() const {
@@ -72,6 +92,16 @@ class Builder {
       joint_name = i + "_to_m" + std::to_string(m + 2);
     }
     add_body("ee_link", "ee_joint", RobotBody::Joint::kFixed, origin, -1);
+    if (o_.payload) {
+      Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+      at.translation() = o_.payload->offset;
+      RobotBody& b = add_body("payload", "payload_joint", RobotBody::Joint::kFixed, at, -1);
+      b.shape = RobotBody::Shape::kSphere;
+      b.radius = 0.5 * o_.link_radius;
+      b.mass = o_.payload->mass;
+      b.material = static_cast<int>(model_.materials.size());
+      model_.materials.push_back({"rdopt_payload", "#404040"});
+    }
     return std::move(model_);
   }
 

@@ -29,10 +29,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rdopt/model/chain.hpp"
+#include "rdopt/model/load.hpp"
 
 namespace rdopt::model {
 
@@ -41,7 +43,11 @@ struct RobotOptions {
   double density = 2.0;         ///< kg per metre of link, for modules without a catalog mass
   double joint_effort = 10.0;   ///< N m (revolute) / N (prismatic) limit of a joint whose step gives none
   double joint_velocity = 2.0;  ///< rad/s (revolute) / m/s (prismatic) limit
-  /// Throws std::invalid_argument unless every value is positive and finite.
+  /// What the tool frame carries: a body "payload" on ee_link, its mass at
+  /// the offset (a ball of half the link radius, so simulators see an inertia).
+  std::optional<Payload> payload = std::nullopt;
+  /// Throws std::invalid_argument unless every value is positive and finite
+  /// (a payload's mass non-negative, its offset finite).
   void validate() const;
 };
 
@@ -84,8 +90,11 @@ struct RobotMaterial {
 };
 
 struct RobotModel {
-  std::vector<RobotBody> bodies;         ///< base_link first, every body after its parent, ee_link last
-  std::vector<RobotMaterial> materials;  ///< one per module type of the chain, in order of first use
+  /// base_link first, every body after its parent (a serial chain: each the
+  /// previous body's child), ee_link last but for the payload after it.
+  std::vector<RobotBody> bodies;
+  /// One per module type of the chain, in order of first use; the payload's last.
+  std::vector<RobotMaterial> materials;
 
   /// The body's index by name; -1 if none.
   int find(const std::string& name) const;
@@ -95,6 +104,12 @@ struct RobotModel {
 
 /// Throws std::invalid_argument for invalid options.
 RobotModel robot_model(const Chain& chain, const RobotOptions& options = {});
+
+/// The static torque of every joint at q (docs/spec.md, "Loads"): the force
+/// (N m about a hinge, N along a slide) its actuator supplies to hold every
+/// body distal of it, the payload included, still under `gravity` (world
+/// frame). MuJoCo's qfrc_bias of the exported MJCF at rest. q: num_joints.
+Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity);
 
 /// The colour of a module type in pictures and exports: the catalog's, or a
 /// palette's by type index ("#888888" for modules without joints).

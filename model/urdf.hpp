@@ -20,6 +20,8 @@ namespace rdopt::model {
 struct ExportOptions {
   std::string robot_name = "rdopt_robot";  ///< any text; written XML-escaped
   RobotOptions robot;
+  /// The MJCF's gravity (world frame, m/s^2): the problem's.
+  Eigen::Vector3d gravity = standard_gravity();
 };
 
 /// A joint vector with a name, e.g. the one that reaches a target.

@@ -255,6 +255,14 @@ void unique_names(const std::vector<Target>& targets,
   }
 }
 
+model::ExportOptions Problem::export_options(std::string robot_name) const {
+  model::ExportOptions o;
+  o.robot_name = std::move(robot_name);
+  o.robot.payload = payload;
+  o.gravity = gravity;
+  return o;
+}
+
 model::Chain Problem::make_chain(const model::Design& design) const {
   model::validate(*catalog, design, num_modules);
   return model::Chain(catalog, design, X_WB, axis);

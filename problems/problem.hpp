@@ -15,6 +15,7 @@
 
 #include "rdopt/model/chain.hpp"
 #include "rdopt/model/load.hpp"
+#include "rdopt/model/urdf.hpp"
 #include "rdopt/model/target.hpp"
 #include "rdopt/problems/catalog_file.hpp"
 #include "rdopt/problems/problem_error.hpp"
@@ -92,6 +93,9 @@ struct Problem {
   /// The chain of a design on this problem's root and axis (validates the
   /// design, including its module count; throws std::invalid_argument).
   model::Chain make_chain(const model::Design& design) const;
+  /// How a design of this problem is exported: named `robot_name`, carrying
+  /// the payload, under the problem's gravity (MJCF).
+  model::ExportOptions export_options(std::string robot_name) const;
   /// Every target as the solvers take a target set: its model::Target.
   std::vector<model::Target> target_poses() const;
   /// The catalog's name of each type, "P F O F O F".

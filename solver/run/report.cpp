@@ -132,8 +132,7 @@ std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& 
   std::set<std::string> urdfs;
   for (std::size_t i : inside_box) {
     if (which == UrdfFiles::kAll || (which == UrdfFiles::kRepresentatives && rep_of[i] >= 0)) {
-      model::ExportOptions uo;
-      uo.robot_name = "rdopt_" + problem.name + "_" + std::to_string(i);
+      const model::ExportOptions uo = problem.export_options("rdopt_" + problem.name + "_" + std::to_string(i));
       write_file_atomic(dir / "urdf" / urdf_name(i), model::to_urdf(problem.make_chain(front.designs[i].design), uo),
                         Durability::kUnsynced);
       urdfs.insert(urdf_name(i));

@@ -113,6 +113,15 @@ TEST(Cli, AProblemWithLoadsIsReadAndTheLimitsNotYetHeldAreNamed) {
   const CommandRun r = run_rdopt("eval --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("gives a payload: this version reads and exports them"), std::string::npos) << r.err;
+  // The exports carry the payload (a body on the tool frame) and the problem's gravity.
+  const fs::path xml = scratch("loaded.xml");
+  ASSERT_EQ(
+      run_rdopt("urdf --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1 -o " + xml.string()).code,
+      0);
+  const std::string mjcf = slurp(xml);
+  EXPECT_NE(mjcf.find("<option gravity=\"0 0 -9.8\"/>"), std::string::npos) << mjcf;
+  EXPECT_NE(mjcf.find("<body name=\"payload\""), std::string::npos) << mjcf;
+  EXPECT_NE(mjcf.find("mass=\"0.5\""), std::string::npos) << mjcf;
   const CommandRun plain = run_rdopt("eval " + kArmA);
   EXPECT_EQ(plain.code, 0);
   EXPECT_EQ(plain.err.find("rdopt: note:"), std::string::npos) << plain.err;

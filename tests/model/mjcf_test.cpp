@@ -59,6 +59,39 @@ TEST(Mjcf, MujocoCompilesItAndItsFkIsRdopts) {
   }
 }
 
+// rdopt's static torques are MuJoCo's: for random designs (the paper's
+// catalog and random ones with masses), payloads, gravity directions and
+// joint vectors, qfrc_bias of the exported MJCF at rest (the generalised
+// gravity force, the payload body included) equals static_torques to 1e-9
+// relative.
+TEST(Mjcf, MujocosGravityForcesAtRestAreRdoptsStaticTorques) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (const Chain& chain : chains(rng)) {
+    if (chain.num_joints() == 0) continue;
+    ExportOptions o;
+    o.robot.payload = Payload{.mass = 1.0 + u(rng), .offset = 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng))};
+    o.gravity = 9.81 * Eigen::Vector3d(u(rng), u(rng), u(rng) - 1.0).normalized();
+    const RobotModel robot = robot_model(chain, o.robot);
+    MujocoModel mj(to_mjcf(chain, {}, o));
+    ASSERT_TRUE(mj.ok()) << mj.error();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::VectorXd q = random_q(rng, chain);
+      for (int i = 0; i < mj.model().nq; ++i) mj.data().qpos[i] = q[i];
+      for (int i = 0; i < mj.model().nv; ++i) mj.data().qvel[i] = 0;
+      mj_forward(&mj.mutable_model(), &mj.data());
+      const Eigen::VectorXd tau = static_torques(robot, q, o.gravity);
+      for (int j = 0; j < chain.num_joints(); ++j) {
+        EXPECT_NEAR(tau[j], mj.data().qfrc_bias[j], 1e-9 * std::max(1.0, std::abs(tau[j])))
+            << chain.catalog().format(chain.types()) << " joint " << j;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 60);
+}
+
 // Each joint's servo force is bounded by its step's effort, or by
 // RobotOptions::joint_effort where the step gives none.
 TEST(Mjcf, AnActuatorsForceRangeIsItsJointsEffort) {

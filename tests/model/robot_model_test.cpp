@@ -123,5 +123,58 @@ TEST(RobotModel, OptionsAreValidated) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
 }
 
+// Static torques worked out by hand (docs/spec.md, "Loads"). P (pitch at L/2)
+// standing on +z, L = 0.4, 2 kg per metre of link (no catalog mass), a
+// 0.5 kg payload at the tip, g = 9.81 down. At q = pi/2 the distal link
+// (0.4 kg, its centre 0.1 m out along +x) and the payload (0.2 m out) pull
+// about +y with (0.4 * 0.1 + 0.5 * 0.2) * 9.81 N m; the actuator holds them
+// with the opposite torque. Straight up, nothing pulls.
+TEST(RobotModel, StaticTorquesOfAPitchHoldingAPayloadAreWorkedOutByHand) {
+  const Chain chain(paper(), testing::make_design("P", {0.4}));
+  RobotOptions o;
+  o.payload = Payload{.mass = 0.5};
+  const RobotModel robot = robot_model(chain, o);
+  Eigen::VectorXd q(1);
+  q << M_PI / 2;
+  EXPECT_NEAR(static_torques(robot, q, standard_gravity())[0], -(0.4 * 0.1 + 0.5 * 0.2) * 9.81, 1e-12);
+  q << 0;
+  EXPECT_NEAR(static_torques(robot, q, standard_gravity())[0], 0.0, 1e-12);
+  // An offset along the tool's x moves the payload's lever arm: at q = 0 the
+  // tool frame is the root's, so 0.05 m along +x pulls about +y by 0.5 * 0.05 g.
+  o.payload->offset = {0.05, 0, 0};
+  EXPECT_NEAR(static_torques(robot_model(chain, o), q, standard_gravity())[0], -0.5 * 0.05 * 9.81, 1e-12);
+}
+
+// A slide standing on +z carries its rod (L at 2 kg/m, reaching back by its
+// range) and the payload: the force it holds them with is (0.6 + 0.5) g up,
+// whatever its extension; with gravity along x it holds nothing.
+TEST(RobotModel, AStandingSlideHoldsEverythingAboveIt) {
+  const Chain chain(paper(), testing::make_design("S", {0.3}));
+  RobotOptions o;
+  o.payload = Payload{.mass = 0.5};
+  const RobotModel robot = robot_model(chain, o);
+  for (double q0 : {0.0, 0.1, 0.3}) {
+    Eigen::VectorXd q(1);
+    q << q0;
+    EXPECT_NEAR(static_torques(robot, q, standard_gravity())[0], (0.6 + 0.5) * 9.81, 1e-12) << q0;
+    EXPECT_NEAR(static_torques(robot, q, Eigen::Vector3d(9.81, 0, 0))[0], 0.0, 1e-12) << q0;
+  }
+}
+
+TEST(RobotModel, APayloadIsABodyOnTheToolFrameWithItsOwnMaterial) {
+  const Chain chain(paper(), testing::make_design("P F", {0.2, 0.1}));
+  RobotOptions o;
+  o.payload = Payload{.mass = 0.5, .offset = {0, 0, 0.05}};
+  const RobotModel robot = robot_model(chain, o);
+  const RobotBody& p = robot.bodies.back();
+  EXPECT_EQ(p.name, "payload");
+  EXPECT_EQ(robot.bodies[p.parent].name, "ee_link");
+  EXPECT_EQ(p.mass, 0.5);
+  EXPECT_EQ(p.X_PB.translation(), Eigen::Vector3d(0, 0, 0.05));
+  EXPECT_EQ(robot.materials[p.material].name, "rdopt_payload");
+  o.payload->mass = -1;
+  EXPECT_THROW(robot_model(chain, o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rdopt::model
