@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include "rdopt/model/format.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -174,17 +175,12 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     throw;
   }
   stop();
-  bool efforts = false;
-  for (model::ModuleType t : p.types)
-    for (const model::Step& s : (*p.catalog)[t].steps) efforts = efforts || s.effort.has_value();
-  if (p.payload || efforts) {
+  if (solver::has_loads(p)) {
     std::fprintf(stderr,
-                 "rdopt: note: %s gives %s: this version reads and exports them (URDF and MJCF joint limits) but "
-                 "its solves do not hold the actuator limits yet (docs/spec.md, \"Loads\")\n",
-                 path.c_str(),
-                 p.payload && efforts ? "a payload and joint efforts"
-                 : p.payload          ? "a payload"
-                                      : "joint efforts");
+                 "rdopt: note: %s gives loads (a payload or joint efforts): this version computes and exports them "
+                 "(rdopt eval's loads, URDF and MJCF joint limits) but its solves do not hold the actuator limits "
+                 "yet (docs/spec.md, \"Loads\")\n",
+                 path.c_str());
   }
   if (p.targets.size() >= 10000) {
     std::uintmax_t bytes = 0;

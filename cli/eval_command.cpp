@@ -7,6 +7,7 @@
 
 #include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 #include "rdopt/model/format.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 #include "cli/common.hpp"
@@ -27,6 +28,27 @@ struct EvalArgs {
   std::uint64_t seed = 0;
   int starts = solver::IkOptions{}.max_starts;
 };
+
+// Each joint's largest static torque over the targets, where, and its load
+// against its effort (docs/spec.md, "Loads").
+void print_loads(const problems::Problem& problem, const solver::DesignResult& r) {
+  std::vector<Eigen::VectorXd> q;
+  for (const solver::TargetResult& t : r.targets) q.push_back(t.q);
+  const std::vector<solver::JointLoad> loads = solver::joint_loads(problem, r.design, q);
+  const model::Chain chain = problem.make_chain(r.design);
+  std::printf("\nloads     joint  module  %12s  at target  %12s  load\n", "torque", "effort");
+  for (std::size_t j = 0; j < loads.size(); ++j) {
+    const solver::JointLoad& l = loads[j];
+    const int m = chain.joint_module(static_cast<int>(j));
+    const char* unit = chain.is_prismatic(static_cast<int>(j)) ? "N" : "N m";
+    const std::string torque = model::fixed(l.torque, 4) + " " + unit;
+    const std::string effort = l.effort ? model::fixed(*l.effort, 4) + " " + unit : "unlimited";
+    std::printf("          %-5zu  %-6s  %12s  %-9s  %12s  %s\n", j + 1,
+                (*problem.catalog)[r.design.types[m]].name.c_str(), torque.c_str(),
+                problem.targets[l.target].name.c_str(), effort.c_str(),
+                l.effort ? model::fixed(l.load, 3).c_str() : "-");
+  }
+}
 
 void run_eval(const EvalArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
@@ -70,6 +92,7 @@ void run_eval(const EvalArgs& a) {
   std::printf(")\n");
   std::printf("IK        %d starts per target at most, seed %llu, %.2f ms\n", a.starts,
               static_cast<unsigned long long>(a.seed), seconds * 1e3);
+  if (solver::has_loads(problem)) print_loads(problem, r);
 
   if (!a.json.empty()) {
     solver::RunResult run = solver::run_result_of(problem, "eval", a.seed);

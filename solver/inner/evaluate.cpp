@@ -1,9 +1,12 @@
 #include "rdopt/solver/inner/evaluate.hpp"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/robot_model.hpp"
 
 namespace rdopt::solver {
 
@@ -30,6 +33,38 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
     r.e_task += problem.targets[i].counted(n.total);
   }
   return r;
+}
+
+std::vector<JointLoad> joint_loads(const problems::Problem& problem, const model::Design& design,
+                                   const std::vector<Eigen::VectorXd>& q) {
+  const model::Chain chain = problem.make_chain(design);
+  model::RobotOptions o;
+  o.payload = problem.payload;
+  const model::RobotModel robot = model::robot_model(chain, o);
+  std::vector<JointLoad> out(static_cast<std::size_t>(chain.num_joints()));
+  for (std::size_t t = 0; t < q.size(); ++t) {
+    const Eigen::VectorXd tau = model::static_torques(robot, q[t], problem.gravity);
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      if (t == 0 || std::abs(tau[j]) > std::abs(out[j].torque)) out[j].torque = tau[j], out[j].target = t;
+    }
+  }
+  for (int j = 0; j < chain.num_joints(); ++j) {
+    const int m = chain.joint_module(j);
+    const model::ModuleSpec& spec = chain.module(m);
+    const model::Step& step = spec.steps[spec.joint_steps()[j - chain.first_joint(m)]];
+    JointLoad& l = out[j];
+    l.effort = step.effort;
+    l.load = l.effort ? std::abs(l.torque) / *l.effort : std::numeric_limits<double>::quiet_NaN();
+  }
+  return out;
+}
+
+bool has_loads(const problems::Problem& problem) {
+  if (problem.payload) return true;
+  for (model::ModuleType t : problem.types)
+    for (const model::Step& s : (*problem.catalog)[t].steps)
+      if (s.effort) return true;
+  return false;
 }
 
 }  // namespace rdopt::solver

@@ -112,7 +112,13 @@ TEST(Cli, AProblemWithLoadsIsReadAndTheLimitsNotYetHeldAreNamed) {
                            "targets:\n  - {position: [0.1, 0, 0.2], kind: position}\n";
   const CommandRun r = run_rdopt("eval --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1");
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("gives a payload: this version reads and exports them"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gives loads (a payload or joint efforts): this version computes and exports them"),
+            std::string::npos)
+      << r.err;
+  // eval's loads: the one joint's largest torque (hand-computable: the P
+  // module's pitch at the pose eval found) with no limit to compare with.
+  EXPECT_NE(r.out.find("loads     joint"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unlimited"), std::string::npos) << r.out;
   // The exports carry the payload (a body on the tool frame) and the problem's gravity.
   const fs::path xml = scratch("loaded.xml");
   ASSERT_EQ(
