@@ -18,10 +18,22 @@ void RobotOptions::validate() const {
     throw std::invalid_argument("a payload's mass must be finite and non-negative, its offset finite");
 }
 
-Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
+namespace {
+
+// Per joint at q: its world axis a and point p, whether it turns, and what
+// it carries: the distal mass M and r = sum m_b (c_b - p) over the bodies
+// distal of it (its own body included), walking from the tip.
+struct JointStatics {
+  std::vector<Eigen::Vector3d> a, p, r;
+  std::vector<double> M;
+  std::vector<bool> revolute;
+};
+
+JointStatics joint_statics(const RobotModel& robot, const Eigen::VectorXd& q) {
   const std::vector<Eigen::Isometry3d> X = robot.body_poses(q);
-  // Walking from the tip: the mass and first moment of everything distal.
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(q.size());
+  const auto n = static_cast<std::size_t>(q.size());
+  JointStatics s{std::vector<Eigen::Vector3d>(n), std::vector<Eigen::Vector3d>(n), std::vector<Eigen::Vector3d>(n),
+                 std::vector<double>(n), std::vector<bool>(n)};
   double mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of m_b c_b
   for (std::size_t b = robot.bodies.size(); b-- > 0;) {
@@ -29,11 +41,50 @@ Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q
     mass += body.mass;
     moment += body.mass * (X[b] * body.com());
     if (body.joint == RobotBody::Joint::kFixed) continue;
-    const Eigen::Vector3d a = X[b].linear() * body.axis, p = X[b].translation();
-    tau[body.q_index] =
-        body.joint == RobotBody::Joint::kRevolute ? -a.dot((moment - mass * p).cross(gravity)) : -a.dot(mass * gravity);
+    const auto j = static_cast<std::size_t>(body.q_index);
+    s.a[j] = X[b].linear() * body.axis;
+    s.p[j] = X[b].translation();
+    s.r[j] = moment - mass * s.p[j];
+    s.M[j] = mass;
+    s.revolute[j] = body.joint == RobotBody::Joint::kRevolute;
+  }
+  return s;
+}
+
+}  // namespace
+
+Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
+  const JointStatics s = joint_statics(robot, q);
+  Eigen::VectorXd tau(q.size());
+  for (std::size_t j = 0; j < s.a.size(); ++j) {
+    tau[static_cast<Eigen::Index>(j)] =
+        s.revolute[j] ? -s.a[j].dot(s.r[j].cross(gravity)) : -s.a[j].dot(s.M[j] * gravity);
   }
   return tau;
+}
+
+// d tau_j / d q_k. Joint k at or before j turns (revolute) everything distal
+// of it rigidly about a_k: a_j' = a_k x a_j and r_j' = a_k x r_j (a slide
+// moves it without turning: no change). Joint k after j moves only what it
+// carries: r_j' = a_k x r_k (revolute) or M_k a_k (prismatic), a_j fixed.
+Eigen::MatrixXd static_torque_jacobian(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& g) {
+  const JointStatics s = joint_statics(robot, q);
+  const std::size_t n = s.a.size();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(q.size(), q.size());
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t k = 0; k < n; ++k) {
+      Eigen::Vector3d da = Eigen::Vector3d::Zero(), dr = Eigen::Vector3d::Zero();
+      if (k <= j && s.revolute[k]) {
+        da = s.a[k].cross(s.a[j]);
+        dr = s.a[k].cross(s.r[j]);
+      } else if (k > j) {
+        dr = s.revolute[k] ? Eigen::Vector3d(s.a[k].cross(s.r[k])) : Eigen::Vector3d(s.M[k] * s.a[k]);
+      }
+      J(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) =
+          s.revolute[j] ? -(da.dot(s.r[j].cross(g)) + s.a[j].dot(dr.cross(g))) : -da.dot(s.M[j] * g);
+    }
+  }
+  return J;
 }
 
 Eigen::Matrix3d RobotBody::principal_axes() const {

@@ -110,6 +110,9 @@ RobotModel robot_model(const Chain& chain, const RobotOptions& options = {});
 /// body distal of it, the payload included, still under `gravity` (world
 /// frame). MuJoCo's qfrc_bias of the exported MJCF at rest. q: num_joints.
 Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity);
+/// Their derivatives in q: entry (j, k) is d tau_j / d q_k (analytic).
+Eigen::MatrixXd static_torque_jacobian(const RobotModel& robot, const Eigen::VectorXd& q,
+                                       const Eigen::Vector3d& gravity);
 
 /// The colour of a module type in pictures and exports: the catalog's, or a
 /// palette's by type index ("#888888" for modules without joints).

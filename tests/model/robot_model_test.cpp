@@ -161,6 +161,36 @@ TEST(RobotModel, AStandingSlideHoldsEverythingAboveIt) {
   }
 }
 
+// The analytic d tau / d q against central differences (step 1e-6) on
+// random designs of the paper's and random catalogs, with payloads and
+// gravity in random directions.
+TEST(RobotModel, StaticTorqueDerivativesInQAreFiniteDifferences) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Chain chain = trial < 20 ? random_paper_chain(rng, trial)
+                                   : random_catalog_chain(rng, random_catalog(rng, 4), 5,
+                                                          trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ);
+    if (chain.num_joints() == 0) continue;
+    RobotOptions o;
+    o.payload = Payload{.mass = 1.0 + u(rng), .offset = 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng))};
+    const RobotModel robot = robot_model(chain, o);
+    const Eigen::Vector3d g = 9.81 * Eigen::Vector3d(u(rng), u(rng), u(rng) - 1.0).normalized();
+    const Eigen::VectorXd q = random_q(rng, chain);
+    const Eigen::MatrixXd J = static_torque_jacobian(robot, q, g);
+    const double h = 1e-6;
+    for (int k = 0; k < chain.num_joints(); ++k) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[k] += h;
+      qm[k] -= h;
+      const Eigen::VectorXd fd = (static_torques(robot, qp, g) - static_torques(robot, qm, g)) / (2 * h);
+      for (int j = 0; j < chain.num_joints(); ++j)
+        EXPECT_NEAR(J(j, k), fd[j], 1e-6 * std::max(1.0, std::abs(fd[j])))
+            << "trial " << trial << " (" << j << ", " << k << ")";
+    }
+  }
+}
+
 TEST(RobotModel, APayloadIsABodyOnTheToolFrameWithItsOwnMaterial) {
   const Chain chain(paper(), testing::make_design("P F", {0.2, 0.1}));
   RobotOptions o;
