@@ -7,6 +7,7 @@
 
 #include "rdopt/model/format.hpp"
 #include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/robot_model.hpp"
 #include "python/bindings.hpp"
 #include "rdopt/solver/support/random.hpp"
 #include "rdopt/solver/structure/structure_space.hpp"
@@ -115,6 +116,23 @@ void bind_kinematics(py::module_& m) {
       py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("q"),
       "The end effector's pose X_WE (numpy 4x4 homogeneous matrix) of a design of the problem's catalog at joint "
       "vector q.");
+  m.def(
+      "static_torques",
+      [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
+         const Eigen::VectorXd& q) {
+        const model::Chain chain = chain_of(p, modules, std::move(lengths));
+        if (q.size() != chain.num_joints()) {
+          throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
+                                std::to_string(chain.num_joints()) + " joints");
+        }
+        model::RobotOptions o;
+        o.payload = p.payload;
+        return Eigen::VectorXd(model::static_torques(model::robot_model(chain, o), q, p.gravity));
+      },
+      py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("q"),
+      "The static torque of every joint (numpy array; N m about a hinge, N along a slide) that holds a design of "
+      "the problem at joint vector q under its gravity with its payload (docs/spec.md, \"Loads\"); MuJoCo's "
+      "qfrc_bias of the exported MJCF at rest.");
   m.def(
       "joint_limits",
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths) {

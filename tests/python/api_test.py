@@ -137,6 +137,23 @@ class ReadBack(unittest.TestCase):
                 rdopt.load_front(big, p)
 
 
+class Loads(unittest.TestCase):
+    def test_static_torques_of_a_pitch_holding_a_payload_are_worked_out_by_hand(self):
+        # P standing on +z, L = 0.4 (2 kg/m of link), 0.5 kg at the tip, turned level: its distal link
+        # (0.4 kg, 0.1 m out) and the payload (0.2 m out) are held with -(0.04 + 0.1) * 9.81 N m.
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "p.yaml")
+            with open(path, "w") as f:
+                f.write("chain_axis: +z\nmodules: 1\npayload: {mass: 0.5}\n"
+                        "targets:\n  - {position: [0.2, 0, 0.2], kind: position}\n")
+            p = rdopt.load_problem(path)
+        tau = rdopt.static_torques(p, "P", [0.4], np.array([np.pi / 2]))
+        self.assertEqual(tau.shape, (1,))
+        self.assertAlmostEqual(tau[0], -(0.4 * 0.1 + 0.5 * 0.2) * 9.81, delta=1e-12)
+        with self.assertRaisesRegex(ValueError, "q has 2 values"):
+            rdopt.static_torques(p, "P", [0.4], np.zeros(2))
+
+
 class RunFolder(unittest.TestCase):
     """Front.write_run_folder: the run folder rdopt solve writes, from Python;
     the command line reads it back."""
