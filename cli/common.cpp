@@ -25,8 +25,6 @@
 
 #include <nlohmann/json.hpp>
 
-extern char** environ;
-
 namespace rdopt::cli {
 
 namespace {

@@ -258,8 +258,14 @@ void unique_names(const std::vector<Target>& targets,
 model::ExportOptions Problem::export_options(std::string robot_name) const {
   model::ExportOptions o;
   o.robot_name = std::move(robot_name);
-  o.robot.payload = payload;
+  o.robot = robot_options();
   o.gravity = gravity;
+  return o;
+}
+
+model::RobotOptions Problem::robot_options() const {
+  model::RobotOptions o;
+  o.payload = payload;
   return o;
 }
 

@@ -93,8 +93,11 @@ struct Problem {
   /// The chain of a design on this problem's root and axis (validates the
   /// design, including its module count; throws std::invalid_argument).
   model::Chain make_chain(const model::Design& design) const;
-  /// How a design of this problem is exported: named `robot_name`, carrying
-  /// the payload, under the problem's gravity (MJCF).
+  /// The mass model of its designs (docs/spec.md, "Loads"): the default
+  /// bodies, carrying the payload.
+  model::RobotOptions robot_options() const;
+  /// How a design of this problem is exported: named `robot_name`, its
+  /// robot_options(), under the problem's gravity (MJCF).
   model::ExportOptions export_options(std::string robot_name) const;
   /// Every target as the solvers take a target set: its model::Target.
   std::vector<model::Target> target_poses() const;

@@ -47,6 +47,14 @@ model::Chain chain_of(const problems::Problem& p, const std::string& modules, st
   return p.make_chain(model::make_design(*p.catalog, modules, std::move(lengths), p.num_modules));
 }
 
+// A joint vector given for the chain: one value per joint, else a ValueError.
+void check_joints(const model::Chain& chain, const Eigen::VectorXd& q) {
+  if (q.size() != chain.num_joints()) {
+    throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
+                          std::to_string(chain.num_joints()) + " joints");
+  }
+}
+
 void bind_evaluation(py::module_& m) {
   py::register_exception<problems::ProblemError>(m, "ProblemError", PyExc_ValueError).attr("__doc__") =
       "A problem or catalog file rdopt cannot use: 'file:line: what is wrong'. A ValueError.";
@@ -107,10 +115,7 @@ void bind_kinematics(py::module_& m) {
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
          const Eigen::VectorXd& q) {
         const model::Chain chain = chain_of(p, modules, std::move(lengths));
-        if (q.size() != chain.num_joints()) {
-          throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
-                                std::to_string(chain.num_joints()) + " joints");
-        }
+        check_joints(chain, q);
         return Eigen::Matrix4d(model::end_effector_pose(chain, q).matrix());
       },
       py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("q"),
@@ -121,13 +126,8 @@ void bind_kinematics(py::module_& m) {
       [](const problems::Problem& p, const std::string& modules, std::vector<double> lengths,
          const Eigen::VectorXd& q) {
         const model::Chain chain = chain_of(p, modules, std::move(lengths));
-        if (q.size() != chain.num_joints()) {
-          throw py::value_error("q has " + std::to_string(q.size()) + " values, the design has " +
-                                std::to_string(chain.num_joints()) + " joints");
-        }
-        model::RobotOptions o;
-        o.payload = p.payload;
-        return Eigen::VectorXd(model::static_torques(model::robot_model(chain, o), q, p.gravity));
+        check_joints(chain, q);
+        return Eigen::VectorXd(model::static_torques(model::robot_model(chain, p.robot_options()), q, p.gravity));
       },
       py::arg("problem"), py::arg("modules"), py::arg("lengths"), py::arg("q"),
       "The static torque of every joint (numpy array; N m about a hinge, N along a slide) that holds a design of "

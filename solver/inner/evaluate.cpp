@@ -38,9 +38,7 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
 std::vector<JointLoad> joint_loads(const problems::Problem& problem, const model::Design& design,
                                    const std::vector<Eigen::VectorXd>& q) {
   const model::Chain chain = problem.make_chain(design);
-  model::RobotOptions o;
-  o.payload = problem.payload;
-  const model::RobotModel robot = model::robot_model(chain, o);
+  const model::RobotModel robot = model::robot_model(chain, problem.robot_options());
   std::vector<JointLoad> out(static_cast<std::size_t>(chain.num_joints()));
   for (std::size_t t = 0; t < q.size(); ++t) {
     const Eigen::VectorXd tau = model::static_torques(robot, q[t], problem.gravity);

@@ -95,17 +95,7 @@ TEST(Mjcf, MujocosGravityForcesAtRestAreRdoptsStaticTorques) {
 // Each joint's servo force is bounded by its step's effort, or by
 // RobotOptions::joint_effort where the step gives none.
 TEST(Mjcf, AnActuatorsForceRangeIsItsJointsEffort) {
-  std::vector<ModuleSpec> specs(1);
-  specs[0].name = "A";
-  specs[0].length = {0.2, 0.2};
-  specs[0].steps = {
-      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5},
-      Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-1, 1}, .effort = 4.1},
-      Step{.kind = Step::Kind::kPrismatic, .vector = Eigen::Vector3d::UnitZ(), .range = {0, 0.1}, .effort = 40},
-      Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitX(), .range = {-1, 1}},
-      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5}};
-  const auto c = std::make_shared<const Catalog>(specs, "effort");
-  MujocoModel mj(to_mjcf(Chain(c, Design{c->parse("A"), {0.2}}), {}));
+  MujocoModel mj(to_mjcf(effort_chain(), {}));
   ASSERT_TRUE(mj.ok()) << mj.error();
   ASSERT_EQ(mj.model().nu, 3);
   const double expected[] = {4.1, 40, RobotOptions{}.joint_effort};

@@ -134,19 +134,11 @@ TEST(Urdf, ACatalogsModuleMassIsSpreadOverItsLinks) {
 // A joint step's effort is its URDF limit (N m about a hinge, N along a
 // slide); a joint whose step gives none gets RobotOptions::joint_effort.
 TEST(Urdf, AJointsEffortIsItsStepsAndTheDefaultWhereItGivesNone) {
-  std::vector<ModuleSpec> specs(1);
-  specs[0].name = "A";
-  specs[0].length = {0.2, 0.2};
-  specs[0].steps = {
-      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5},
-      Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-1, 1}, .effort = 4.1},
-      Step{.kind = Step::Kind::kPrismatic, .vector = Eigen::Vector3d::UnitZ(), .range = {0, 0.1}},
-      Step{.kind = Step::Kind::kTranslate, .fraction = 0.5}};
-  const auto c = std::make_shared<const Catalog>(specs, "effort");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(Chain(c, Design{c->parse("A"), {0.2}})));
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(rdopt::testing::effort_chain()));
   ASSERT_TRUE(model);
   EXPECT_DOUBLE_EQ(model->getJoint("m1_joint1")->limits->effort, 4.1);
-  EXPECT_DOUBLE_EQ(model->getJoint("m1_joint2")->limits->effort, RobotOptions{}.joint_effort);
+  EXPECT_DOUBLE_EQ(model->getJoint("m1_joint2")->limits->effort, 40);
+  EXPECT_DOUBLE_EQ(model->getJoint("m1_joint3")->limits->effort, RobotOptions{}.joint_effort);
 }
 
 TEST(Urdf, JointsCarryTheModuleLimitsAndStableNames) {
