@@ -6,6 +6,7 @@
 
 #include "rdopt/model/format.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/model/statics.hpp"
 #include "rdopt/model/urdf.hpp"
 
 namespace rdopt::model {

@@ -114,21 +114,6 @@ struct RobotModel {
 /// Throws std::invalid_argument for invalid options.
 RobotModel robot_model(const Chain& chain, const RobotOptions& options = {});
 
-/// The static torque of every joint at q (docs/spec.md, "Loads"): the force
-/// (N m about a hinge, N along a slide) its actuator supplies to hold every
-/// body distal of it, the payload included, still under `gravity` (world
-/// frame). MuJoCo's qfrc_bias of the exported MJCF at rest. q: num_joints.
-Eigen::VectorXd static_torques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity);
-/// Their derivatives in q: entry (j, k) is d tau_j / d q_k (analytic).
-Eigen::MatrixXd static_torque_jacobian(const RobotModel& robot, const Eigen::VectorXd& q,
-                                       const Eigen::Vector3d& gravity);
-
-/// Their derivatives in the chain's lengths: entry (j, m) is d tau_j / d L_m
-/// (analytic: the bodies' frames, shapes and masses as the lengths move
-/// them, the robot rebuilt at each L). num_modules: the chain's.
-Eigen::MatrixXd static_torque_length_jacobian(const RobotModel& robot, int num_modules, const Eigen::VectorXd& q,
-                                              const Eigen::Vector3d& gravity);
-
 /// The colour of a module type in pictures and exports: the catalog's, or a
 /// palette's by type index ("#888888" for modules without joints).
 std::string module_colour(const Catalog& catalog, ModuleType type);

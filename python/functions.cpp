@@ -8,6 +8,7 @@
 #include "rdopt/model/format.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/model/statics.hpp"
 #include "python/bindings.hpp"
 #include "rdopt/solver/support/random.hpp"
 #include "rdopt/solver/structure/structure_space.hpp"

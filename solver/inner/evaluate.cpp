@@ -8,6 +8,7 @@
 
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/model/statics.hpp"
 #include "rdopt/solver/inner/torque_limits.hpp"
 
 namespace rdopt::solver {

@@ -121,8 +121,9 @@ struct LoadPenalty {
     return p;
   }
   void add_derivatives(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::MatrixXd& H) const {
-    const Eigen::VectorXd rho = limits->ratios(q);
-    const Eigen::MatrixXd D = limits->ratio_jacobian(q);
+    Eigen::VectorXd rho;
+    Eigen::MatrixXd D;
+    limits->evaluate(q, rho, &D, nullptr);
     for (int i = 0; i < rho.size(); ++i) {
       const double up = shifted(rho[i] - 1, lambda[2 * i]), low = shifted(-rho[i] - 1, lambda[2 * i + 1]);
       const int active = (up > 0) + (low > 0);

@@ -8,9 +8,11 @@ namespace rdopt::solver {
 namespace {
 
 Eigen::MatrixXd jacobian_of(const TorqueLimits& limits, const Eigen::VectorXd& q) {
-  const Eigen::MatrixXd DL = limits.ratio_length_jacobian(q);
+  Eigen::VectorXd rho;
+  Eigen::MatrixXd DL, Dq;
+  limits.evaluate(q, rho, &Dq, &DL);
   Eigen::MatrixXd J(limits.size(), DL.cols() + q.size());
-  J << DL, limits.ratio_jacobian(q);
+  J << DL, Dq;
   return J;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "rdopt/model/statics.hpp"
+
 namespace rdopt::solver {
 
 std::optional<TorqueLimits> TorqueLimits::of(const problems::Problem& problem, const model::Chain& chain,
@@ -24,32 +26,47 @@ std::optional<TorqueLimits> TorqueLimits::of(const problems::Problem& problem, c
                       std::move(efforts), std::move(run_length));
 }
 
+void TorqueLimits::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& rho, Eigen::MatrixXd* d_q,
+                            Eigen::MatrixXd* d_L) const {
+  const int modules = std::accumulate(run_length_.begin(), run_length_.end(), 0);
+  thread_local model::StaticTorques s;
+  model::static_torques_into(robot_, q, gravity_, {.d_q = d_q != nullptr, .d_L_modules = d_L ? modules : 0}, s);
+  rho.resize(size());
+  for (int i = 0; i < size(); ++i) rho[i] = s.tau[joints_[i]] / efforts_[i];
+  if (d_q != nullptr) {
+    d_q->resize(size(), q.size());
+    for (int i = 0; i < size(); ++i) d_q->row(i) = s.d_q.row(joints_[i]) / efforts_[i];
+  }
+  if (d_L == nullptr) return;
+  // A run's length moves each of its modules by 1 / run_length.
+  d_L->setZero(size(), static_cast<Eigen::Index>(run_length_.size()));
+  int m = 0;
+  for (std::size_t r = 0; r < run_length_.size(); ++r) {
+    for (int k = 0; k < run_length_[r]; ++k, ++m) {
+      for (int i = 0; i < size(); ++i)
+        (*d_L)(i, static_cast<Eigen::Index>(r)) += s.d_L(joints_[i], m) / (run_length_[r] * efforts_[i]);
+    }
+  }
+}
+
 Eigen::VectorXd TorqueLimits::ratios(const Eigen::VectorXd& q) const {
-  const Eigen::VectorXd tau = model::static_torques(robot_, q, gravity_);
-  Eigen::VectorXd rho(size());
-  for (int i = 0; i < size(); ++i) rho[i] = tau[joints_[i]] / efforts_[i];
+  Eigen::VectorXd rho;
+  evaluate(q, rho, nullptr, nullptr);
   return rho;
 }
 
 Eigen::MatrixXd TorqueLimits::ratio_jacobian(const Eigen::VectorXd& q) const {
-  const Eigen::MatrixXd J = model::static_torque_jacobian(robot_, q, gravity_);
-  Eigen::MatrixXd out(size(), q.size());
-  for (int i = 0; i < size(); ++i) out.row(i) = J.row(joints_[i]) / efforts_[i];
-  return out;
+  Eigen::VectorXd rho;
+  Eigen::MatrixXd d_q;
+  evaluate(q, rho, &d_q, nullptr);
+  return d_q;
 }
 
 Eigen::MatrixXd TorqueLimits::ratio_length_jacobian(const Eigen::VectorXd& q) const {
-  const int modules = std::accumulate(run_length_.begin(), run_length_.end(), 0);
-  const Eigen::MatrixXd J = model::static_torque_length_jacobian(robot_, modules, q, gravity_);
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size(), static_cast<Eigen::Index>(run_length_.size()));
-  int m = 0;
-  for (std::size_t r = 0; r < run_length_.size(); ++r) {
-    for (int k = 0; k < run_length_[r]; ++k, ++m) {
-      for (int i = 0; i < size(); ++i) out(i, static_cast<Eigen::Index>(r)) += J(joints_[i], m) / run_length_[r];
-    }
-  }
-  for (int i = 0; i < size(); ++i) out.row(i) /= efforts_[i];
-  return out;
+  Eigen::VectorXd rho;
+  Eigen::MatrixXd d_L;
+  evaluate(q, rho, nullptr, &d_L);
+  return d_L;
 }
 
 double TorqueLimits::violation(const Eigen::VectorXd& q) const {

@@ -38,6 +38,9 @@ class TorqueLimits {
   Eigen::MatrixXd ratio_length_jacobian(const Eigen::VectorXd& q) const;
   /// How far q is outside the limits: max(0, max_i |rho_i| - 1).
   double violation(const Eigen::VectorXd& q) const;
+  /// The three above at one q from one walk of the bodies: rho always, the
+  /// Jacobians in q and in the lengths where given (non-null).
+  void evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& rho, Eigen::MatrixXd* d_q, Eigen::MatrixXd* d_L) const;
 
  private:
   TorqueLimits(model::RobotModel robot, const Eigen::Vector3d& gravity, std::vector<int> joints,

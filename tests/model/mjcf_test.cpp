@@ -5,6 +5,7 @@
 
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/model/statics.hpp"
 #include "rdopt/model/urdf.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"

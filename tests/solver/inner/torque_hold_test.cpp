@@ -13,6 +13,7 @@
 #include "fixtures/problems.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/model/statics.hpp"
 #include "rdopt/model/urdf.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
 #include "rdopt/solver/inner/ik.hpp"
