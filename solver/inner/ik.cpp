@@ -258,14 +258,18 @@ IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::V
   return result;
 }
 
-// The pose error under the torque limits, by the augmented Lagrangian:
+// The pose error under the torque limits. A start whose unconstrained local
+// optimum holds them needs that one solve (the limits then have zero
+// multipliers). Otherwise from the start again by the augmented Lagrangian:
 // Levenberg-Marquardt on 1/2 ||e||^2 + P(q), the multipliers updated after
 // each solve and the penalty raised tenfold while the violation does not
-// fall to a quarter, until the limits hold to 1e-9. A start whose local
-// optimum holds them needs one solve, the unconstrained one.
+// fall to a quarter, until the limits hold to 1e-9.
 IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const Eigen::VectorXd& q0) {
+  IkLocalResult r = solve_local_lm(X_WT, q0, nullptr);
+  r.violation = limits_->violation(r.q);
+  if (r.violation <= kLoadTolerance) return r;
+  const int unconstrained_iterations = r.iterations;
   LoadPenalty penalty{&*limits_, Eigen::VectorXd::Zero(2 * limits_->size()), 10.0};
-  IkLocalResult r;
   r.q = q0;
   int iterations = 0;
   double last = std::numeric_limits<double>::infinity();
@@ -278,7 +282,7 @@ IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const
     if (r.violation > 0.25 * last) penalty.mu = std::min(10.0 * penalty.mu, 1e10);
     last = r.violation;
   }
-  r.iterations = iterations;
+  r.iterations = unconstrained_iterations + iterations;
   const bool holds = r.violation <= kLoadTolerance;
   r.status = r.error < options_.tolerance && holds ? IkStatus::kConverged
              : r.status == IkStatus::kConverged    ? IkStatus::kLocalMinimum

@@ -72,11 +72,16 @@ class StructureSolver {
   // The building blocks (structure_steps.cpp).
   /// The sparse minimiser has bounds alone: a structure with torque limits
   /// takes Ipopt's joint NLP, which holds them.
-  bool sparse() const {
-    if (jp_.limits != nullptr) return false;
+  bool sparse() const { return jp_.limits == nullptr && sparse_path(); }
+  /// With torque limits on the sparse path: each start by the sparse
+  /// minimiser first, then by Ipopt's NLP where its optimum breaks a limit.
+  bool sparse_first() const { return jp_.limits != nullptr && sparse_path(); }
+  bool sparse_path() const {
     return o_.nlp == NlpPath::kSparse ||
            (o_.nlp == NlpPath::kAuto && static_cast<int>(targets_.size()) >= o_.sparse_from_targets);
   }
+  std::vector<JointSolution> solve_starts(const std::vector<JointStart>& starts, const JointNlpOptions& no);
+  bool holds_limits(const JointSolution& sol) const;
   bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
   double lower_cost() const { return s_.min_length_cost(); }
   double cost(const std::vector<double>& L) const { return s_.length_cost(L); }

@@ -164,27 +164,7 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
     no.tolerance = tolerance;
     no.print_level = o_.ipopt_print_level;
     no.ipopt_options = o_.ipopt_options;
-    const auto t0 = Clock::now();
-    std::vector<JointSolution> sol;
-    if (sparse()) {
-      SparseJointOptions so;
-      so.max_iterations = o_.nlp_max_iterations;
-      so.deadline = deadline_;
-      sol.resize(starts.size());
-      pool_->run(starts.size(), [&](std::size_t i, int) { sol[i] = solve_joint_sparse(jp_, starts[i], so); });
-    } else {
-      sol = solve_joint_nlp_batch(jp_, starts, no);
-    }
-    const double took = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (sparse()) {
-      out_.summary.sparse_time_s += took;
-      out_.summary.sparse_solves += static_cast<int>(sol.size());
-      for (const JointSolution& js : sol) out_.summary.sparse_iterations += js.iterations;
-    } else {  // one NLP for the batch
-      out_.summary.nlp_time_s += took;
-      ++out_.summary.nlp_solves;
-      out_.summary.nlp_iterations += sol.empty() ? 0 : sol.front().iterations;
-    }
+    const std::vector<JointSolution> sol = solve_starts(starts, no);
     for (std::size_t i = 0; i < open.size(); ++i) {
       const std::size_t k = open[i];
       State js_state;
@@ -204,6 +184,53 @@ std::vector<StructureSolver::State> StructureSolver::solve_ls(std::vector<State>
     }
   }
   return cur;
+}
+
+// The starts' least-squares solves: by the sparse minimiser (bounds only) or
+// by one batched Ipopt NLP (the torque limits too). With limits on the
+// sparse path, the sparse optimum of a start that holds them at every pose
+// is kept (a local optimum of the relaxed problem inside the limits is one of
+// the constrained problem, its limits' multipliers zero); the starts whose
+// optimum breaks one are solved again, from where they began, by Ipopt.
+std::vector<JointSolution> StructureSolver::solve_starts(const std::vector<JointStart>& starts,
+                                                         const JointNlpOptions& no) {
+  std::vector<JointSolution> sol(starts.size());
+  std::vector<std::size_t> by_nlp;
+  if (sparse() || sparse_first()) {
+    SparseJointOptions so;
+    so.max_iterations = o_.nlp_max_iterations;
+    so.deadline = deadline_;
+    const auto t0 = Clock::now();
+    pool_->run(starts.size(), [&](std::size_t i, int) { sol[i] = solve_joint_sparse(jp_, starts[i], so); });
+    out_.summary.sparse_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    out_.summary.sparse_solves += static_cast<int>(sol.size());
+    for (const JointSolution& js : sol) out_.summary.sparse_iterations += js.iterations;
+    for (std::size_t i = 0; i < sol.size() && sparse_first(); ++i) {
+      if (!holds_limits(sol[i])) by_nlp.push_back(i);
+    }
+  } else {
+    for (std::size_t i = 0; i < starts.size(); ++i) by_nlp.push_back(i);
+  }
+  if (by_nlp.empty()) return sol;
+  std::vector<JointStart> again;
+  for (std::size_t i : by_nlp) again.push_back(starts[i]);
+  const auto t0 = Clock::now();
+  std::vector<JointSolution> nlp = solve_joint_nlp_batch(jp_, again, no);
+  out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  ++out_.summary.nlp_solves;  // one NLP for the batch
+  out_.summary.nlp_iterations += nlp.empty() ? 0 : nlp.front().iterations;
+  for (std::size_t i = 0; i < by_nlp.size(); ++i) sol[by_nlp[i]] = std::move(nlp[i]);
+  return sol;
+}
+
+// Whether every pose of a solution holds the structure's torque limits.
+bool StructureSolver::holds_limits(const JointSolution& sol) const {
+  const std::optional<TorqueLimits> limits = limit_model_.at(sol.lengths);
+  if (!limits) return true;
+  for (const Eigen::VectorXd& q : sol.q) {
+    if (limits->violation(q) > kLoadTolerance) return false;
+  }
+  return true;
 }
 
 // L with its excess over the lower bounds scaled so that its length cost is

@@ -10,6 +10,7 @@
 #include "fixtures/problems.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/structure_front.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -105,6 +106,35 @@ TEST(JointLimits, TheHessianTermIsSecondDifferencesOfTheRatios) {
   EXPECT_NEAR(H(0, 1), lambda * dLq, 1e-5);
   // By hand: rho = -9.81 sin(theta) (L^2/4 + L/2) / 2, so d2 rho / dL2 = -9.81 sin(theta) / 4.
   EXPECT_NEAR(H(0, 0), lambda * -kG * std::sin(0.7) / 4, 1e-5);
+}
+
+// A structure solve under the limits on each least-squares path: the sparse
+// minimiser first, Ipopt where its optimum breaks a limit (the default), and
+// Ipopt alone. Where the limit binds both reach the worked-out least error
+// and hold it; where it does not (10 N m), the sparse path reaches the target
+// without an Ipopt solve.
+TEST(JointLimits, AStructureSolveHoldsTheLimitOnEitherPath) {
+  const Eigen::Vector3d target(0.3, 0, 0.45);
+  for (NlpPath path : {NlpPath::kAuto, NlpPath::kIpopt}) {
+    const problems::Problem bound = pitch_problem(2.0, target), loose = pitch_problem(10.0, target);
+    StructureSolveOptions o;
+    o.nlp = path;
+    const StructureFront held =
+        solve_structure_at_length(bound, StructureSpace::of(bound).canonicalize(bound.types), 0.8, o);
+    ASSERT_EQ(held.points.size(), 1u);
+    const DesignResult& d = held.points.front();
+    EXPECT_NEAR(d.e_task, least_error(2.0, target), 1e-6);
+    ASSERT_EQ(d.loads.size(), 1u);
+    EXPECT_LE(d.loads.front().load, 1 + 1e-6);
+    EXPECT_GT(held.summary.nlp_solves, 0);
+    const StructureFront free =
+        solve_structure_at_length(loose, StructureSpace::of(loose).canonicalize(loose.types), 0.8, o);
+    ASSERT_EQ(free.points.size(), 1u);
+    EXPECT_LT(free.points.front().e_task, 1e-6);
+    if (path == NlpPath::kAuto) {
+      EXPECT_EQ(free.summary.nlp_solves, 0);
+    }
+  }
 }
 
 }  // namespace
