@@ -105,41 +105,53 @@ enum class StepOutcome { kAccepted, kStalled, kGaveUp };
 // with c = (rho - 1, -rho - 1) <= 0 per limited joint and multipliers lambda,
 // P(q) = mu/2 sum max(0, c + lambda / mu)^2, added to 1/2 ||e||^2 with its
 // gradient and Gauss-Newton Hessian (Nocedal & Wright, 17.4).
-struct LoadPenalty {
-  const TorqueLimits* limits = nullptr;
+class LoadPenalty {
+ public:
+  explicit LoadPenalty(const TorqueLimits& l) : limits(&l), lambda(Eigen::VectorXd::Zero(2 * l.size())) {}
+
+  const TorqueLimits* limits;
   Eigen::VectorXd lambda;  // per limited joint: its upper, then its lower limit's
   double mu = 10.0;
 
   double shifted(double c, double l) const { return std::max(0.0, c + l / mu); }
   double value(const Eigen::VectorXd& q) const {
-    const Eigen::VectorXd rho = limits->ratios(q);
+    at(q);
     double p = 0;
-    for (int i = 0; i < rho.size(); ++i) {
-      const double up = shifted(rho[i] - 1, lambda[2 * i]), low = shifted(-rho[i] - 1, lambda[2 * i + 1]);
+    for (int i = 0; i < rho_.size(); ++i) {
+      const double up = shifted(rho_[i] - 1, lambda[2 * i]), low = shifted(-rho_[i] - 1, lambda[2 * i + 1]);
       p += 0.5 * mu * (up * up + low * low);
     }
     return p;
   }
   void add_derivatives(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::MatrixXd& H) const {
-    Eigen::VectorXd rho;
-    Eigen::MatrixXd D;
-    limits->evaluate(q, rho, &D, nullptr);
-    for (int i = 0; i < rho.size(); ++i) {
-      const double up = shifted(rho[i] - 1, lambda[2 * i]), low = shifted(-rho[i] - 1, lambda[2 * i + 1]);
+    at(q);
+    for (int i = 0; i < rho_.size(); ++i) {
+      const double up = shifted(rho_[i] - 1, lambda[2 * i]), low = shifted(-rho_[i] - 1, lambda[2 * i + 1]);
       const int active = (up > 0) + (low > 0);
       if (active == 0) continue;
-      g.noalias() += mu * (up - low) * D.row(i).transpose();
-      H.noalias() += active * mu * D.row(i).transpose() * D.row(i);
+      g.noalias() += mu * (up - low) * D_.row(i).transpose();
+      H.noalias() += active * mu * D_.row(i).transpose() * D_.row(i);
     }
   }
   // The first-order multiplier update.
   void update(const Eigen::VectorXd& q) {
-    const Eigen::VectorXd rho = limits->ratios(q);
-    for (int i = 0; i < rho.size(); ++i) {
-      lambda[2 * i] = std::max(0.0, lambda[2 * i] + mu * (rho[i] - 1));
-      lambda[2 * i + 1] = std::max(0.0, lambda[2 * i + 1] + mu * (-rho[i] - 1));
+    at(q);
+    for (int i = 0; i < rho_.size(); ++i) {
+      lambda[2 * i] = std::max(0.0, lambda[2 * i] + mu * (rho_[i] - 1));
+      lambda[2 * i + 1] = std::max(0.0, lambda[2 * i + 1] + mu * (-rho_[i] - 1));
     }
   }
+
+ private:
+  // rho and its Jacobian at the last q asked for: a trial point's, which
+  // the next iteration's derivatives ask for again once it is accepted.
+  void at(const Eigen::VectorXd& q) const {
+    if (q_.size() == q.size() && q_ == q) return;
+    limits->evaluate(q, rho_, &D_, nullptr);
+    q_ = q;
+  }
+  mutable Eigen::VectorXd q_, rho_;
+  mutable Eigen::MatrixXd D_;
 };
 
 // The free variables at the current iterate (those not on a bound with the
@@ -269,7 +281,7 @@ IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const
   r.violation = limits_->violation(r.q);
   if (r.violation <= kLoadTolerance) return r;
   const int unconstrained_iterations = r.iterations;
-  LoadPenalty penalty{&*limits_, Eigen::VectorXd::Zero(2 * limits_->size()), 10.0};
+  LoadPenalty penalty(*limits_);
   r.q = q0;
   int iterations = 0;
   double last = std::numeric_limits<double>::infinity();

@@ -42,7 +42,7 @@ enum class IkBackend { kLevenbergMarquardt, kCeres };
 /// The local solver's preallocated matrices (ik.cpp).
 struct IkSolverWorkspace;
 /// The torque limits' term of a constrained local solve (ik.cpp).
-struct LoadPenalty;
+class LoadPenalty;
 
 struct IkOptions {
   IkBackend backend = IkBackend::kLevenbergMarquardt;
