@@ -42,6 +42,9 @@ void ModuleSpec::validate() {
   if (!(mass >= 0) || !std::isfinite(mass) || !(mass_per_metre >= 0) || !std::isfinite(mass_per_metre)) {
     fail("masses must be finite and not negative");
   }
+  for (double f : link_com) {
+    if (!(f >= 0 && f <= 1)) fail("link_com fractions must lie in [0, 1]");
+  }
   if (steps.empty()) fail("a module needs at least one step");
   joint_steps_.clear();
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -81,6 +84,9 @@ void ModuleSpec::validate() {
     }
   }
   dof_ = static_cast<int>(joint_steps_.size());
+  if (!link_com.empty() && static_cast<int>(link_com.size()) != dof_ + 1) {
+    fail("link_com needs one fraction per link: " + std::to_string(dof_ + 1) + " (its joints + 1)");
+  }
 }
 
 }  // namespace rdopt::model

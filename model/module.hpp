@@ -58,6 +58,10 @@ struct ModuleSpec {
   double length_cost = 1.0;  ///< E_design per metre of L
   double mass = 0.0;         ///< kg, URDF inertials
   double mass_per_metre = 0.0;
+  /// Where along each of its links (dof() + 1 of them, in order) the
+  /// module's mass on that link is centred, as a fraction of the link from
+  /// its proximal end; empty: 0.5 each (the even spread).
+  std::vector<double> link_com;
   std::string colour;  ///< "#rrggbb" for pictures; empty: a palette's
 
   /// Number of joint variables.

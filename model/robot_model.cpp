@@ -176,6 +176,8 @@ class Builder {
     }
     shape_link(model_.bodies.back(), g, spec, dof, l);
     spread_mass(spec, l, first_body);
+    for (std::size_t k = 0; k < spec.link_com.size(); ++k)
+      model_.bodies[first_body + k].com_fraction = spec.link_com[k];
     for (std::size_t b = first_body; b < model_.bodies.size(); ++b) model_.bodies[b].material = material;
     return g;
   }

@@ -24,7 +24,8 @@
 // every moving body has a positive mass and inertia, as simulators require.
 // A module's catalog mass (mass + mass_per_metre L) is spread over its links
 // in proportion to their length; a module without one weighs `density` per
-// metre of link.
+// metre of link. Each link's centre of mass is its middle, or where the
+// module's link_com puts it along the link (a housing's: its centre).
 #pragma once
 
 #include <Eigen/Core>
@@ -70,7 +71,10 @@ struct RobotBody {
   Shape shape = Shape::kNone;
   Eigen::Vector3d segment = Eigen::Vector3d::Zero();  ///< cylinder: from the frame origin to this point
   double radius = 0.0;                                ///< m
-  double mass = 0.0;                                  ///< kg, uniform over the shape
+  double mass = 0.0;                                  ///< kg
+  /// A cylinder's centre of mass: this fraction of the segment from the
+  /// frame (its module's link_com; 0.5: uniform).
+  double com_fraction = 0.5;
 
   /// How the body moves with the lengths (static_torque_length_jacobian):
   /// X_PB's translation changes by d_origin per metre of module
@@ -83,12 +87,13 @@ struct RobotBody {
 
   /// Centre of mass in this frame.
   Eigen::Vector3d com() const {
-    return shape == Shape::kCylinder ? Eigen::Vector3d(0.5 * segment) : Eigen::Vector3d::Zero();
+    return shape == Shape::kCylinder ? Eigen::Vector3d(com_fraction * segment) : Eigen::Vector3d::Zero();
   }
   /// Rotation from the principal axes of inertia to this frame (a cylinder's
   /// axis is the third).
   Eigen::Matrix3d principal_axes() const;
-  /// Principal moments about the centre of mass, kg m^2.
+  /// Principal moments about the centre of mass, kg m^2 (a cylinder's: the
+  /// uniform cylinder's about its middle, wherever link_com puts the centre).
   Eigen::Vector3d principal_inertia() const;
 };
 

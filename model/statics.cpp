@@ -120,7 +120,7 @@ void q_derivatives(const Walk& w, const Eigen::Vector3d& g, Eigen::MatrixXd& J) 
 
 // d tau_j / d L_m. Lengths only translate: a body's frame moves by
 // dX_b = dX_parent + R_parent d_origin (its origin's module m), its centre of
-// mass by dX_b + R_b d_segment / 2 and its mass by d_mass (its own module m);
+// mass by dX_b + R_b f d_segment (f its com_fraction) and its mass by d_mass (its own module m);
 // axes do not turn. Then d r_j = sum (dm c + m dc) - dM p_j - M dp_j.
 void length_derivatives(const RobotModel& robot, int num_modules, const Eigen::Vector3d& g, Walk& w,
                         Eigen::MatrixXd& J) {
@@ -138,7 +138,7 @@ void length_derivatives(const RobotModel& robot, int num_modules, const Eigen::V
       const RobotBody& body = robot.bodies[b];
       const bool own = body.module == m;
       Eigen::Vector3d dc = w.dX[b];
-      if (own && body.shape == RobotBody::Shape::kCylinder) dc += w.R[b] * (0.5 * body.d_segment);
+      if (own && body.shape == RobotBody::Shape::kCylinder) dc += w.R[b] * (body.com_fraction * body.d_segment);
       mass += body.mass;
       d_mass += own ? body.d_mass : 0.0;
       d_moment += (own ? body.d_mass : 0.0) * centre(body, w, b) + body.mass * dc;

@@ -1,5 +1,6 @@
 #include "rdopt/problems/catalog_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rdopt/problems/text_file.hpp"
@@ -46,9 +47,9 @@ class CatalogParser {
                      ": effort belongs to a joint step (revolute: {..., effort: N m}, prismatic: {..., effort: "
                      "N}), not to the module");
     }
-    r_.check_keys(
-        node, where,
-        {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre", "colour"});
+    r_.check_keys(node, where,
+                  {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre",
+                   "link_com", "colour"});
     model::ModuleSpec m;
     m.name = r_.text(r_.require(node, "name", where), where + " name");
     where = "module '" + m.name + "'";
@@ -81,6 +82,14 @@ class CatalogParser {
     if (!steps.IsSequence() || steps.size() == 0) r_.fail(steps, where + ": steps must be a non-empty list");
     for (std::size_t i = 0; i < steps.size(); ++i)
       m.steps.push_back(step(steps[i], where + " step " + std::to_string(i + 1)));
+    if (auto c = r_.optional(node, "link_com"); c.IsDefined()) {
+      const auto links = 1 + std::count_if(m.steps.begin(), m.steps.end(), [](const auto& s) { return s.is_joint(); });
+      const Eigen::VectorXd f = r_.vector(c, static_cast<int>(links), where + " link_com (one fraction per link)");
+      for (int k = 0; k < f.size(); ++k) {
+        if (!(f[k] >= 0 && f[k] <= 1)) r_.fail(c[k], where + ": a link_com fraction must lie in [0, 1]");
+      }
+      m.link_com.assign(f.data(), f.data() + f.size());
+    }
     try {
       m.validate();
     } catch (const std::invalid_argument& e) {

@@ -28,6 +28,18 @@ std::vector<Chain> chains(std::mt19937_64& rng) {
     out.push_back(
         random_catalog_chain(rng, random_catalog(rng, 4), 5, trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
   }
+  for (int trial = 0; trial < 8; ++trial) {  // catalog masses, each link's centre where link_com puts it
+    std::vector<ModuleSpec> specs;
+    const CatalogPtr base = random_catalog(rng, 4);
+    for (ModuleType t : base->types()) {
+      ModuleSpec s = (*base)[t];
+      s.mass = 0.3;
+      s.link_com = random_link_com(rng, s);
+      specs.push_back(std::move(s));
+    }
+    out.push_back(random_catalog_chain(rng, std::make_shared<const Catalog>(std::move(specs), "com"), 5,
+                                       trial % 2 ? ChainAxis::kMinusZ : ChainAxis::kPlusZ));
+  }
   return out;
 }
 
@@ -61,7 +73,7 @@ TEST(Mjcf, MujocoCompilesItAndItsFkIsRdopts) {
 }
 
 // rdopt's static torques are MuJoCo's: for random designs (the paper's
-// catalog and random ones with masses), payloads, gravity directions and
+// catalog and random ones with masses, some with link_com), payloads, gravity directions and
 // joint vectors, qfrc_bias of the exported MJCF at rest (the generalised
 // gravity force, the payload body included) equals static_torques to 1e-9
 // relative.

@@ -35,6 +35,26 @@ TEST(Statics, StaticTorquesOfAPitchHoldingAPayloadAreWorkedOutByHand) {
   EXPECT_NEAR(static_torques(robot_model(chain, o), q, standard_gravity())[0], -0.5 * 0.05 * 9.81, 1e-12);
 }
 
+// A link's centre of mass where link_com puts it: the pitch of the hand
+// case above (L = 0.4, 0.4 kg per link) with link_com [0.5, 0.9] holds at
+// q = pi/2 its distal link 0.9 * 0.2 m out and the payload 0.2 m out; the
+// proximal link (0.5) pulls nothing about the joint.
+TEST(Statics, ALinksCentreOfMassIsWhereItsModuleSaysAlongIt) {
+  std::vector<ModuleSpec> specs{(*paper())[kPitch]};
+  specs[0].link_com = {0.5, 0.9};
+  const auto catalog = std::make_shared<const Catalog>(std::move(specs), "pitch");
+  const Chain chain(catalog, Design{{ModuleType{0}}, {0.4}});
+  RobotOptions o;
+  o.payload = Payload{.mass = 0.5};
+  Eigen::VectorXd q(1);
+  q << M_PI / 2;
+  EXPECT_NEAR(static_torques(robot_model(chain, o), q, standard_gravity())[0], -(0.4 * 0.18 + 0.5 * 0.2) * 9.81, 1e-12);
+  const std::vector<double> wrong_count = {0.5};
+  std::vector<ModuleSpec> bad{(*paper())[kPitch]};
+  bad[0].link_com = wrong_count;
+  EXPECT_THROW(Catalog(std::move(bad), "bad"), std::invalid_argument);
+}
+
 // A slide standing on +z carries its rod (L at 2 kg/m, reaching back by its
 // range) and the payload: the force it holds them with is (0.6 + 0.5) g up,
 // whatever its extension; with gravity along x it holds nothing.
@@ -83,8 +103,9 @@ TEST(Statics, StaticTorqueDerivativesInQAreFiniteDifferences) {
 
 // The analytic d tau / d L against central differences of the torques of
 // the robot rebuilt at L +- h, on random designs whose catalogs carry masses
-// (fixed and per metre, so the spread over the links moves with L), with
-// payloads and gravity in random directions.
+// (fixed and per metre, so the spread over the links moves with L; every
+// fourth with random link_com), with payloads and gravity in random
+// directions.
 TEST(Statics, StaticTorqueDerivativesInTheLengthsAreFiniteDifferences) {
   std::mt19937_64 rng(47);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -97,6 +118,7 @@ TEST(Statics, StaticTorqueDerivativesInTheLengthsAreFiniteDifferences) {
       s.mass = trial % 3 == 0 ? 0.0 : 0.3 * (1 + u(rng));
       s.mass_per_metre = trial % 3 == 1 ? 0.0 : 2.0 * (1 + u(rng));
       s.length = {s.length.lower + 1e-3, s.length.upper + 0.1};  // room for L +- h
+      if (trial % 4 == 3) s.link_com = random_link_com(rng, s);
       specs.push_back(std::move(s));
     }
     const auto massive = std::make_shared<const Catalog>(std::move(specs), "massive");

@@ -84,6 +84,15 @@ TEST(CatalogFile, AJointStepsEffortIsItsLimitAndAbsentIsUnlimited) {
   EXPECT_FALSE(parse_catalog(kGood, "cat.yaml")->operator[](*c->find("J")).steps[1].effort.has_value());
 }
 
+// A module's link_com: one fraction per link (J: a joint, two links);
+// absent, the even spread (an empty list).
+TEST(CatalogFile, AModulesLinkComPlacesEachLinksCentreOfMass) {
+  const model::CatalogPtr c =
+      parse_catalog(replace(kGood, "    joint_cost: 2", "    joint_cost: 2\n    link_com: [0.8, 0.25]"), "cat.yaml");
+  EXPECT_EQ((*c)[*c->find("J")].link_com, (std::vector<double>{0.8, 0.25}));
+  EXPECT_TRUE(parse_catalog(kGood, "cat.yaml")->operator[](*c->find("J")).link_com.empty());
+}
+
 TEST(CatalogFile, ThePaperCatalogOnDiskIsTheDefault) {
   const model::CatalogPtr file = load_catalog(kModules + "paper.yaml");
   const model::Catalog& embedded = *paper_catalog();
@@ -148,6 +157,10 @@ TEST(CatalogFile, RejectsBadCatalogsWithFileLineAndReason) {
       {replace(kGood, "    joint_cost: 2", "    joint_cost: -2"),
        "cat.yaml:5: module 'J': joint_cost must not be negative"},
       {replace(kGood, "    joint_cost: 2", "    weight: 2"), "cat.yaml:5: unknown key 'weight' in module 1"},
+      {replace(kGood, "    joint_cost: 2", "    link_com: [0.5]"),
+       "cat.yaml:5: module 'J' link_com (one fraction per link) must be a list of 2 numbers"},
+      {replace(kGood, "    joint_cost: 2", "    link_com: [0.5, 1.5]"),
+       "cat.yaml:5: module 'J': a link_com fraction must lie in [0, 1]"},
       // A mass or cost near the largest double would write inf into an inertia or E_design.
       {replace(kGood, "    joint_cost: 2", "    mass: 1e308"), "cat.yaml:5: module 'J': mass must be at most 1e6 kg"},
       {replace(kGood, "    joint_cost: 2", "    length_cost: 2e6"),
