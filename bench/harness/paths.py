@@ -45,8 +45,13 @@ def open_text(path):
     return gzip.open(path, "rt", newline="") if path.endswith(".gz") else open(path, newline="")
 
 
+# Shipped tasks of problems/ in the suite besides the paper's: the two with
+# payloads and actuator limits (their references are bench/reference/'s).
+LOAD_TASKS = ["servo-pick-load", "shelf-load"]
+
+
 def suite_tasks():
-    """The benchmark suite: the paper's three tasks, then bench/suite/tasks/ by name."""
+    """The benchmark suite: the paper's three tasks, the load tasks, then bench/suite/tasks/ by name."""
     folder = os.path.join(ROOT, "bench", "suite", "tasks")
     names = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")) if os.path.isdir(folder) else []
-    return ["arm", "leg", "wide"] + names
+    return ["arm", "leg", "wide"] + LOAD_TASKS + names
