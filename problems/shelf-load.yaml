@@ -11,6 +11,7 @@ modules: 5
 catalog: modules/actuators.yaml
 payload: {mass: 3.0, offset: [0, 0, 0.08]}
 reference_point: [6, 12]
+reference_front: ../bench/reference/shelf-load.json.gz
 targets:
   - {position: [0.5, 0.15, 0.3], kind: axis, axis: [1, 0, 0], name: low-left}
   - {position: [0.5, -0.15, 0.3], kind: axis, axis: [1, 0, 0], name: low-right}
