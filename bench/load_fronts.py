@@ -83,7 +83,7 @@ def plot(task, limited, twin, loads, path):
     ax.set_title(f"{task}: the front with and without the actuator limits")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, metadata={"Date": None})  # the same file from the same runs
     plt.close(fig)
 
 
@@ -126,6 +126,9 @@ def main():
                     "unconstrained twin (no payload, no efforts); every design of the twin's front loaded as the "
                     "real task loads it (its static torques at its own joint vectors over the catalog's "
                     "efforts).\n\n" + table)
+            for task in a.tasks if a.plots else []:
+                plot_file = os.path.relpath(os.path.join(a.plots, f"{task}-load-fronts.svg"), os.path.dirname(a.out))
+                f.write(f"\n![{task}: the fronts with and without the limits]({plot_file})\n")
 
 
 if __name__ == "__main__":
