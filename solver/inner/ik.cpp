@@ -272,7 +272,9 @@ IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::V
 
 // The pose error under the torque limits. A start whose unconstrained local
 // optimum holds them needs that one solve (the limits then have zero
-// multipliers). Otherwise from that optimum by the augmented Lagrangian:
+// multipliers). Otherwise from the start again by the augmented Lagrangian
+// (from that optimum instead it held the limits on fewer designs and
+// reached less: bench/notebook/experiments.md):
 // Levenberg-Marquardt on 1/2 ||e||^2 + P(q), the multipliers updated after
 // each solve and the penalty raised tenfold while the violation does not
 // fall to a quarter, until the limits hold to 1e-9.
@@ -282,6 +284,7 @@ IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const
   if (r.violation <= kLoadTolerance) return r;
   const int unconstrained_iterations = r.iterations;
   LoadPenalty penalty(*limits_);
+  r.q = q0;
   int iterations = 0;
   double last = std::numeric_limits<double>::infinity();
   for (int round = 0; round < kLoadRounds; ++round) {
