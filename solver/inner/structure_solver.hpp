@@ -70,8 +70,8 @@ class StructureSolver {
   StructureFront run_rigid();
 
   // The building blocks (structure_steps.cpp).
-  /// The sparse minimiser has bounds alone: a structure with torque limits
-  /// takes Ipopt's joint NLP, which holds them.
+  /// The sparse minimiser alone (it has bounds alone: not for a structure
+  /// with torque limits, whose NLP is Ipopt's where a limit breaks).
   bool sparse() const { return jp_.limits == nullptr && sparse_path(); }
   /// With torque limits on the sparse path: each start by the sparse
   /// minimiser first, then by Ipopt's NLP where its optimum breaks a limit.
