@@ -8,13 +8,14 @@ namespace rdopt::model {
 namespace {
 
 // One thread's storage for a walk: the bodies' world frames (R_b, p_b) and
-// per joint at q its world axis a and point p, whether it turns, and what it
-// carries: the distal mass M and r = sum m_b (c_b - p) over the bodies distal
-// of it (its own body included), walking from the tip.
+// per joint at q its world axis a, whether it turns, and what it carries:
+// the distal mass M and r = sum m_b (c_b - p) over the bodies distal of it
+// (its own body included; p its frame's origin, on its axis), walking from
+// the tip.
 struct Walk {
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Vector3d> p, dX;
-  std::vector<Eigen::Vector3d> a, point, r;
+  std::vector<Eigen::Vector3d> a, r;
   std::vector<double> M;
   std::vector<char> revolute;
 };
@@ -25,7 +26,6 @@ Walk& walk_storage(std::size_t bodies, std::size_t joints) {
   w.p.resize(bodies);
   w.dX.resize(bodies);
   w.a.resize(joints);
-  w.point.resize(joints);
   w.r.resize(joints);
   w.M.resize(joints);
   w.revolute.resize(joints);
@@ -78,7 +78,7 @@ void frames(const RobotModel& robot, const Eigen::VectorXd& q, Walk& w) {
 
 Eigen::Vector3d centre(const RobotBody& body, const Walk& w, std::size_t b) { return w.p[b] + w.R[b] * body.com(); }
 
-// The joints' statics from the tip (w.a, w.point, w.r, w.M, w.revolute).
+// The joints' statics from the tip (w.a, w.r, w.M, w.revolute).
 void joint_statics(const RobotModel& robot, Walk& w) {
   double mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of m_b c_b
@@ -89,7 +89,6 @@ void joint_statics(const RobotModel& robot, Walk& w) {
     if (body.joint == RobotBody::Joint::kFixed) continue;
     const auto j = static_cast<std::size_t>(body.q_index);
     w.a[j] = w.R[b] * body.axis;
-    w.point[j] = w.p[b];
     w.r[j] = moment - mass * w.p[b];
     w.M[j] = mass;
     w.revolute[j] = body.joint == RobotBody::Joint::kRevolute;
