@@ -103,4 +103,13 @@ std::string locate_problem_file(const solver::RunResult& run, const fs::path& di
   return run.problem_file;
 }
 
+solver::TwinFront load_twin_front(const problems::Problem& problem, const std::string& folder_or_file) {
+  const Front other = load_front(folder_or_file);
+  try {
+    return solver::twin_front(problem, other.run, folder_or_file);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(std::string("--against ") + e.what());
+  }
+}
+
 }  // namespace rdopt::cli

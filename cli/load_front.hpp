@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/front/twin_front.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 
@@ -40,5 +41,10 @@ Front load_front(const std::string& folder_or_file, const std::string& problem_f
 /// started in, which is not known: it is tried from the current directory, then from the run folder and each folder
 /// above it (so bench/reference/arm.json.gz, or a run under runs/, finds problems/arm.yaml from anywhere).
 std::string locate_problem_file(const solver::RunResult& run, const std::filesystem::path& dir);
+
+/// Another run's front (a folder or front file, read as load_front reads it)
+/// held against `problem` (--against): its designs loaded by `problem`.
+/// Throws UserError naming it if it cannot be read or does not fit.
+solver::TwinFront load_twin_front(const problems::Problem& problem, const std::string& folder_or_file);
 
 }  // namespace rdopt::cli

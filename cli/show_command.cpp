@@ -47,7 +47,7 @@ void run_draw(const DrawArgs& a) {
 }
 
 struct ShowArgs {
-  std::string dir, problem;
+  std::string dir, problem, against;
 };
 
 void run_show(const ShowArgs& a) {
@@ -107,7 +107,11 @@ void run_show(const ShowArgs& a) {
     }
   }
   if (ref) std::printf(", %.2f %% of the reference front's %.4f", 100.0 * run.hypervolume / *ref, *ref);
-  std::printf("\n\n");
+  std::printf("\n");
+  if (!a.against.empty()) {
+    std::printf("against      %s\n", solver::twin_summary(load_twin_front(front.problem, a.against)).c_str());
+  }
+  std::printf("\n");
   const auto reps = solver::representatives(run);
   const bool limited = front.problem.has_torque_limits();
   std::printf("  %-4s %-8s %-8s %-4s %s%-12s %s\n", "", "E_task", "E_design", "DOF", limited ? "load   " : "",
@@ -231,7 +235,10 @@ void add_show_commands(CLI::App& app) {
   CLI::App* s = app.add_subcommand("show", "Summary of a finished or interrupted run");
   s->add_option("dir", show->dir, "Run folder, or a front file (front.json, bench/reference/arm.json.gz)")->required();
   s->add_option("--problem", show->problem, "Problem file (default: the one the run names)");
-  s->footer("Example:\n  rdopt show runs/arm\n");
+  s->add_option("--against", show->against,
+                "Another run on the same targets (e.g. the task without its limits): how many of its front's "
+                "designs this run's problem cannot hold");
+  s->footer("Examples:\n  rdopt show runs/arm\n  rdopt show runs/shelf --against runs/shelf-free\n");
   s->callback([show] { run_show(*show); });
 
   auto ex = std::make_shared<ExportArgs>();

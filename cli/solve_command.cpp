@@ -41,6 +41,7 @@ struct SolveArgs {
   std::string ik_backend = "lm";
   std::string nlp = "auto";
   std::string resume;              // a run folder to continue
+  std::string against;             // another run's front drawn beside this one in the report
   bool mpi = false;                // the workers are the MPI job's other ranks
   std::vector<std::string> given;  // the options given on the command line
 };
@@ -70,11 +71,12 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
   SettingsWriter w;
   solve_settings(w, absolute);
   w.rows["kind"] = "solve";
+  if (!a.against.empty()) w.rows["against"] = std::filesystem::absolute(a.against).string();  // optional
   return w.rows;
 }
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
-                   const solver::RunResult& front, int workers) {
+                   const solver::RunResult& front, int workers, const std::optional<solver::TwinFront>& twin) {
   std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers\n", a.method.c_str(), problem.name.c_str(),
               problem.source.c_str(), static_cast<unsigned long long>(a.seed), workers);
   const double rate = s.wall_time_s > 0 ? static_cast<double>(s.trials.size()) / s.wall_time_s : 0;
@@ -106,6 +108,7 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     std::printf("             %.2f %% of the reference front's %.4f (%s)\n", 100.0 * front.hypervolume / *ref, *ref,
                 problem.reference_front.c_str());
   }
+  if (twin) std::printf("against      %s\n", solver::twin_summary(*twin).c_str());
   std::printf("\n");
   std::printf("representatives: the best E_task per (DOF, prismatic or not) family on the front\n");
   const bool limited = problem.has_torque_limits();
@@ -227,6 +230,7 @@ RunState resume_settings(SolveArgs& a) {
   a.time_given = a.time > 0;
   a.out = a.resume;
   if (run.meta.count("elapsed_s")) read("elapsed_s", run.offset_s);
+  if (run.meta.count("against")) a.against = run.meta["against"];
   run.earlier = solver::read_history(std::filesystem::path(a.out) / "history.csv");
   return run;
 }
@@ -337,7 +341,8 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
 
 // The run's files, its report and the summary; the store says whether the run is complete.
 void finish_run(const problems::Problem& problem, const SolveArgs& a, int workers, RunState& run,
-                solver::SearchResult& s, const SqliteEvaluationStore& evaluations) {
+                solver::SearchResult& s, const SqliteEvaluationStore& evaluations,
+                const std::optional<solver::TwinFront>& twin) {
   // A resumed run keeps its earlier history; the replayed part is not repeated.
   if (!run.earlier.empty()) {
     std::vector<solver::HistoryPoint> merged = run.earlier;
@@ -351,11 +356,12 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
   front.made_by = build_description();
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, resume_hint(a.out), [&] {
     solver::write_run_files(a.out, front, s);
-    solver::write_report(a.out, problem, front, s.trials,
-                         {a.method, budget_text(a), a.seed, solver::reference_hypervolume(problem),
-                          solver::urdf_files_names().at(a.urdf), !s.stopped_early, resume_hint(a.out), rsvg_convert});
+    solver::write_report(
+        a.out, problem, front, s.trials,
+        {a.method, budget_text(a), a.seed, solver::reference_hypervolume(problem),
+         solver::urdf_files_names().at(a.urdf), !s.stopped_early, resume_hint(a.out), rsvg_convert, twin});
   });
-  print_summary(problem, a, s, front, workers);
+  print_summary(problem, a, s, front, workers, twin);
   std::printf("\nwrote        %s\n", solver::written_outputs(a.out).c_str());
 }
 
@@ -402,10 +408,12 @@ void run_solve(SolveArgs a) {
   const problems::Problem problem = a.resume.empty() ? load_problem_or_fail(a.problem) : resumed_problem(a);
   std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, problem, !a.resume.empty());
   const int workers = resolve_workers(a.workers);
+  const std::optional<solver::TwinFront> twin =
+      a.against.empty() ? std::nullopt : std::optional(load_twin_front(problem, a.against));
   open_store(a, problem, run);
   SqliteEvaluationStore evaluations(*run.store, run.offset_s);
   solver::SearchResult s = search(problem, a, settings, workers, run, evaluations, pool.get());
-  finish_run(problem, a, workers, run, s, evaluations);
+  finish_run(problem, a, workers, run, s, evaluations, twin);
   if (pool) {
     print_mpi_stats(*pool, s.wall_time_s);
     run.store->put_meta(mpi_stats_meta(*pool, s.wall_time_s));
@@ -444,6 +452,9 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
       ->capture_default_str();
+  cmd->add_option("--against", args->against,
+                  "Another run (its folder or front file) on the same targets, e.g. the task without its limits: "
+                  "the report draws its front beside this one and counts its designs this problem's limits break");
   cmd->add_flag("--mpi", args->mpi,
                 "Run under mpirun: rank 0 searches, ranks 1..K-1 are its workers (the front of --workers K-1)");
   cmd->add_option("--nlp", args->nlp,
@@ -455,6 +466,7 @@ void add_solve_command(CLI::App& app) {
       "  rdopt solve --problem problems/arm.yaml --time 60 --out runs/arm\n"
       "  rdopt solve --method blackbox --problem problems/arm.yaml --trials 70000 --seed 1 \\\n"
       "              --out runs/arm-bb\n"
+      "  rdopt solve --problem problems/shelf-load.yaml --time 60 --against runs/shelf-free --out runs/shelf\n"
       "  rdopt solve --resume runs/arm\n"
       "  rdopt solve --resume runs/arm-bb --trials 100000\n"
       "  mpirun -np 3 rdopt solve --problem problems/arm.yaml --structures 300 --out runs/arm-mpi --mpi\n");

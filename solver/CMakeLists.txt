@@ -28,7 +28,7 @@ add_library(rdopt_solver
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
   search/search.cpp
-  front/front_file.cpp front/representatives.cpp front/verify.cpp
+  front/front_file.cpp front/representatives.cpp front/twin_front.cpp front/verify.cpp
   run/pictures.cpp run/report.cpp run/report_data.cpp run/run_folder.cpp run/run_inputs.cpp run/svg.cpp
   run/report/assets.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
@@ -56,7 +56,7 @@ rdopt_install_headers(solver
   search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/prescreen.hpp search/progress.hpp search/run_context.hpp
   search/screening.hpp
   search/search.hpp
-  front/front_file.hpp front/representatives.hpp front/verify.hpp
+  front/front_file.hpp front/representatives.hpp front/twin_front.hpp front/verify.hpp
   run/pictures.hpp run/report.hpp run/run_folder.hpp run/run_inputs.hpp)
 
 # The MPI worker pool, apart: only the command line links MPI (the C API,

@@ -70,7 +70,7 @@ add_executable(solver_tests
   solver/support/clock_test.cpp solver/support/random_test.cpp solver/support/thread_pool_test.cpp
   solver/pareto/pareto_test.cpp
   solver/structure/structure_space_test.cpp
-  solver/front/front_file_test.cpp solver/front/verify_test.cpp
+  solver/front/front_file_test.cpp solver/front/twin_front_test.cpp solver/front/verify_test.cpp
   solver/inner/evaluate_test.cpp solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/ceres_sparse_reference.cpp
   solver/inner/structure_front_test.cpp solver/inner/torque_limits_test.cpp solver/inner/joint_limits_test.cpp
   solver/inner/warm_start_test.cpp
@@ -91,7 +91,7 @@ target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOUR
 rdopt_discover_tests(solver_tests slow "${RDOPT_SLOW_SOLVER_TESTS}")
 
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
+add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/loads_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
   cli/hostile_names_test.cpp cli/run_folder_test.cpp cli/store_test.cpp)
 target_include_directories(cli_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(cli_tests PRIVATE rdopt_cli_lib rdopt::solver nlohmann_json::nlohmann_json ${MUJOCO_LIBRARY} PkgConfig::TINYXML

@@ -80,6 +80,12 @@ struct PlotFrame {
     double x = 0.0;
     for (const auto& d : front.designs) x = in_box(d) ? std::max(x, d.e_task) : x;
     for (const PlotMark& m : o.marks) x = std::max(x, m.e_task);
+    const auto in_twin_box = [&](const TwinDesign& d) {
+      return d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1];
+    };
+    if (o.twin) {
+      for (const TwinDesign& d : o.twin->designs) x = in_twin_box(d) ? std::max(x, d.e_task) : x;
+    }
     xmax = o.e_task_max ? *o.e_task_max : std::min(front.reference_point[0], std::max(1.0, 1.25 * x + 0.2));
     // E_design over what is in view.
     double lo = front.reference_point[1], hi = 0.0;
@@ -89,6 +95,11 @@ struct PlotFrame {
       hi = std::max(hi, d.e_design);
     }
     for (const PlotMark& m : o.marks) lo = std::min(lo, m.e_design), hi = std::max(hi, m.e_design);
+    if (o.twin) {
+      for (const TwinDesign& d : o.twin->designs) {
+        if (in_twin_box(d) && d.e_task <= xmax) lo = std::min(lo, d.e_design), hi = std::max(hi, d.e_design);
+      }
+    }
     ymin = std::max(0.0, std::floor(lo - 0.5));
     ymax = std::min(front.reference_point[1], std::ceil(hi + 1.0));
     xmin = -0.05 * xmax;
@@ -167,6 +178,33 @@ void marks(Svg& s, const PlotFrame& f, const std::vector<PlotMark>& marks) {
   }
 }
 
+// The other front: grey dots where this problem's limits hold at its joint
+// vectors, dark crosses where they break; and their key.
+void twin_points(Svg& s, const PlotFrame& f, const TwinFront& twin) {
+  std::vector<std::pair<double, double>> holds;
+  for (const TwinDesign& d : twin.designs) {
+    if (!f.inside(d.e_task, d.e_design)) continue;
+    const double x = f.X(d.e_task), y = f.Y(d.e_design);
+    if (!d.breaks()) {
+      holds.emplace_back(x, y);
+      continue;
+    }
+    s.line(x - 3.5, y - 3.5, x + 3.5, y + 3.5, "#5b2c00", 1.4);
+    s.line(x - 3.5, y + 3.5, x + 3.5, y - 3.5, "#5b2c00", 1.4);
+  }
+  s.dots(holds, 2.4, "#8c8c8c", "stroke-opacity=\"0.8\"");
+  const double kx = f.left + 10, ky = f.top + f.ph - 12;
+  s.rect(kx - 4, ky - 30, 430, 40, "white", "#ccc", 1, "fill-opacity=\"0.9\"");
+  s.circle(kx + 6, ky - 20, 2.4, "#8c8c8c");
+  s.text(kx + 14, ky - 16, twin.label + ": holds this problem's limits", 11, "#444");
+  s.line(kx + 2.5, ky - 3.5, kx + 9.5, ky + 3.5, "#5b2c00", 1.4);
+  s.line(kx + 2.5, ky + 3.5, kx + 9.5, ky - 3.5, "#5b2c00", 1.4);
+  s.text(kx + 14, ky + 4,
+         twin.label + ": breaks them (" + std::to_string(twin.breaking()) + " of " +
+             std::to_string(twin.designs.size()) + ")",
+         11, "#444");
+}
+
 }  // namespace
 
 std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vector<TrialRecord>& trials,
@@ -176,6 +214,7 @@ std::string front_plot_svg(const problems::Problem& /*problem*/, const std::vect
   Svg s(f.W, f.H);
   axes(s, f, title);
   evaluated_points(s, f, trials, options.max_points);
+  if (options.twin) twin_points(s, f, *options.twin);
   front_points(s, f, front);
   // Representatives: a ring on the plot and a label box on the right.
   const double bx = f.left + f.pw + 24, bw = f.W - bx - 10;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/front/twin_front.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 
@@ -28,6 +29,9 @@ struct FrontPlotOptions {
   /// Where the E_task axis ends (none: a little past the front's largest
   /// E_task inside the reference box, and past every mark).
   std::optional<double> e_task_max = std::nullopt;
+  /// Another front drawn beside this one (its designs grey, those breaking
+  /// this problem's limits as crosses), or none.
+  const TwinFront* twin = nullptr;
 };
 
 /// The front plot. `trials` may be empty. Representatives are labelled (A),

@@ -99,7 +99,8 @@ namespace {
 std::string write_front_plot(const fs::path& dir, const problems::Problem& problem, const RunResult& front,
                              const std::vector<TrialRecord>& trials, const std::vector<std::size_t>& reps,
                              const std::string& title, const ReportInfo& info) {
-  const std::string plot = front_plot_svg(problem, trials, front, reps, "Front of " + title);
+  const std::string plot =
+      front_plot_svg(problem, trials, front, reps, "Front of " + title, {.twin = info.twin ? &*info.twin : nullptr});
   write_file_atomic(dir / "front.svg", plot);
   const fs::path png = dir / "front.png", png_tmp = dir / "front.png.tmp";
   std::error_code ec;
@@ -203,6 +204,7 @@ std::string summary_rows(const problems::Problem& problem, const RunResult& fron
                               ? ", " + model::fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
                                     " % of the reference front's " + model::fixed(*info.reference_hypervolume, 4)
                               : ""));
+  if (info.twin) row("against", Svg::escape(twin_summary(*info.twin)));
   return summary;
 }
 
@@ -281,7 +283,11 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const R
       "<h2>Front and every evaluated design</h2>\n" + strip_prolog(plot) +
       "<p class=\"note\">Faint points: every evaluated design, light (early) to dark (late). Red: the front. "
       "(A), (B), ...: the representatives, the best E_task of each family (DOF, with or without a prismatic "
-      "joint) on the front.</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" +
+      "joint) on the front." +
+      (info.twin ? " Grey: the Pareto designs of " + Svg::escape(info.twin->label) +
+                       ", dark crosses where this problem's actuators could not hold them at their joint vectors."
+                 : std::string()) +
+      "</p>\n<h2>Representative designs in every target pose</h2>\n<div class=\"pics\">" +
       pictures_html(pictures, reps, urdfs) +
       "</div>\n<h2>Pareto designs inside the reference box</h2>\n<p class=\"note\">" +
       (listed.size() < inside ? "The " + std::to_string(listed.size()) + " of these " + std::to_string(inside) +

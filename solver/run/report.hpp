@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/front/twin_front.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 
@@ -39,6 +40,8 @@ struct ReportInfo {
   /// write), true if it did; none: no front.png. The command line's runs
   /// rsvg-convert.
   std::function<bool(const std::filesystem::path&, const std::filesystem::path&)> rasterise = nullptr;
+  /// Another front on the same targets drawn beside this one (rdopt solve --against), or none.
+  std::optional<TwinFront> twin = std::nullopt;
 };
 
 /// The designs report.html's table lists (indices into the front, ascending):

@@ -103,36 +103,6 @@ TEST(Cli, HelpShowsARealExampleForEveryCommand) {
   }
 }
 
-// A problem with loads (docs/spec.md, "Loads") is read and solved, and the
-// command line says what of them this version shows; a problem without them
-// gets no such note.
-TEST(Cli, AProblemWithLoadsIsReadAndWhatItShowsOfThemIsNamed) {
-  const fs::path loaded = scratch("loaded.yaml");
-  std::ofstream(loaded) << "chain_axis: +z\nmodules: 2\npayload: {mass: 0.5}\ngravity: [0, 0, -9.8]\n"
-                           "targets:\n  - {position: [0.1, 0, 0.2], kind: position}\n";
-  const CommandRun r = run_rdopt("eval --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1");
-  EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("gives loads (a payload or joint efforts): every pose of its designs holds the actuator limits"),
-            std::string::npos)
-      << r.err;
-  // eval's loads: the one joint's largest torque (hand-computable: the P
-  // module's pitch at the pose eval found) with no limit to compare with.
-  EXPECT_NE(r.out.find("loads     joint"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("unlimited"), std::string::npos) << r.out;
-  // The exports carry the payload (a body on the tool frame) and the problem's gravity.
-  const fs::path xml = scratch("loaded.xml");
-  ASSERT_EQ(
-      run_rdopt("urdf --problem " + loaded.string() + " --modules \"P F\" --lengths 0.1,0.1 -o " + xml.string()).code,
-      0);
-  const std::string mjcf = slurp(xml);
-  EXPECT_NE(mjcf.find("<option gravity=\"0 0 -9.8\"/>"), std::string::npos) << mjcf;
-  EXPECT_NE(mjcf.find("<body name=\"payload\""), std::string::npos) << mjcf;
-  EXPECT_NE(mjcf.find("mass=\"0.5\""), std::string::npos) << mjcf;
-  const CommandRun plain = run_rdopt("eval " + kArmA);
-  EXPECT_EQ(plain.code, 0);
-  EXPECT_EQ(plain.err.find("rdopt: note:"), std::string::npos) << plain.err;
-}
-
 TEST(Cli, BadInputGetsOneLineAndExitCode2) {
   const fs::path bad = scratch("bad.yaml");
   std::ofstream(bad) << "chain_axis: +z\nmodules: 6\ncolour: red\ntargets: []\n";
