@@ -173,6 +173,12 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     throw;
   }
   stop();
+  // Read and checked (docs/spec.md, "Obstacles"), not yet held: no command
+  // hands back a design it has not checked against them.
+  if (!p.workcell.empty()) {
+    throw UserError(path + ": obstacles and self_collision are read and checked, but this version's solvers, " +
+                    "exports and verifier do not hold them yet (docs/spec.md, \"Obstacles\"); remove them to run");
+  }
   if (solver::has_loads(p)) {
     std::fprintf(stderr,
                  "rdopt: note: %s gives loads (a payload or joint efforts): every pose of its designs holds the "

@@ -10,6 +10,6 @@ target_include_directories(rdopt_model PUBLIC
 target_compile_features(rdopt_model PUBLIC cxx_std_20)
 target_link_libraries(rdopt_model PUBLIC Eigen3::Eigen)
 set_target_properties(rdopt_model PROPERTIES EXPORT_NAME model)
-rdopt_install_headers(model catalog.hpp chain.hpp design.hpp format.hpp hash.hpp kinematics.hpp load.hpp module.hpp
+rdopt_install_headers(model catalog.hpp chain.hpp design.hpp format.hpp hash.hpp kinematics.hpp load.hpp module.hpp obstacle.hpp
   robot_model.hpp rotation.hpp statics.hpp target.hpp urdf.hpp)
 install(FILES ${PROJECT_BINARY_DIR}/generated/rdopt/model/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rdopt/model)

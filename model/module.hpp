@@ -63,6 +63,10 @@ struct ModuleSpec {
   /// its proximal end; empty: 0.5 each (the even spread).
   std::vector<double> link_com;
   std::string colour;  ///< "#rrggbb" for pictures; empty: a palette's
+  /// Its links' radius, m: the exported cylinders' and the capsules that
+  /// keep clear of obstacles (docs/spec.md, "Obstacles"); none:
+  /// RobotOptions::link_radius.
+  std::optional<double> radius;
 
   /// Number of joint variables.
   int dof() const { return dof_; }

@@ -197,7 +197,7 @@ class Builder {
   // prismatic joint the sliding rod (reaching back by the joint's range, hidden
   // at q = 0), after a revolute joint a housing sphere, else none.
   void shape_link(RobotBody& b, const Segment& to, const ModuleSpec& spec, int joints_before, double l) const {
-    b.radius = o_.link_radius;
+    b.radius = spec.radius.value_or(o_.link_radius);
     if (to.p.norm() > 0) {
       b.shape = RobotBody::Shape::kCylinder;
       b.segment = to.p;
@@ -208,7 +208,7 @@ class Builder {
       b.shape = RobotBody::Shape::kCylinder;
       b.segment = -spec.joint_range(joints_before - 1, l).upper * a;
       if (joint.proportional) b.d_segment = -joint.range.upper * a;
-      b.radius = 0.7 * o_.link_radius;
+      b.radius = 0.7 * spec.radius.value_or(o_.link_radius);
     } else if (joints_before > 0) {
       b.shape = RobotBody::Shape::kSphere;
     }

@@ -49,7 +49,7 @@ class CatalogParser {
     }
     r_.check_keys(node, where,
                   {"name", "description", "length", "steps", "joint_cost", "length_cost", "mass", "mass_per_metre",
-                   "link_com", "colour"});
+                   "link_com", "colour", "radius"});
     model::ModuleSpec m;
     m.name = r_.text(r_.require(node, "name", where), where + " name");
     where = "module '" + m.name + "'";
@@ -72,6 +72,10 @@ class CatalogParser {
     m.length_cost = non_negative(node, "length_cost", where, 1.0);
     m.mass = non_negative(node, "mass", where, 0.0, "kg");
     m.mass_per_metre = non_negative(node, "mass_per_metre", where, 0.0, "kg per metre");
+    if (auto r = r_.optional(node, "radius"); r.IsDefined()) {
+      m.radius = r_.number(r, where + " radius");
+      if (!(*m.radius > 0 && *m.radius <= 1)) r_.fail(r, where + ": radius must be positive, at most 1 m");
+    }
     if (auto c = r_.optional(node, "colour"); c.IsDefined()) {
       m.colour = r_.text(c, where + " colour");
       const bool hex = m.colour.size() == 7 && m.colour[0] == '#' &&

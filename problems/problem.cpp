@@ -3,6 +3,7 @@
 #include "rdopt/problems/catalog_file.hpp"
 #include "rdopt/problems/targets_csv.hpp"
 #include "rdopt/problems/text_file.hpp"
+#include "rdopt/problems/workcell_file.hpp"
 #include "rdopt/problems/yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -37,7 +38,8 @@ class Parser {
     hash_.update(text);
     r_.check_keys(root, "the problem",
                   {"name", "description", "root", "chain_axis", "modules", "catalog", "types", "angle_weight",
-                   "reference_point", "reference_front", "targets", "targets_csv", "payload", "gravity"});
+                   "reference_point", "reference_front", "targets", "targets_csv", "payload", "gravity", "obstacles",
+                   "clearance", "self_collision", "tool_contact"});
     Problem p;
     p.source = source_;
     p.files.push_back(
@@ -71,6 +73,10 @@ class Parser {
     p.num_modules = static_cast<int>(m);
     catalog(root, p);
     loads(root, p);
+    p.workcell = parse_workcell(r_, root, [&](const YAML::Node& file) {
+      std::string bytes = input(file, "mesh", "mesh", p);
+      return std::pair(std::move(bytes), p.files.back().path);
+    });
 
     if (auto ref = r_.optional(root, "reference_point"); ref.IsDefined()) {
       const Eigen::VectorXd r = r_.vector(ref, 2, "reference_point");

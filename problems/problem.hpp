@@ -15,6 +15,7 @@
 
 #include "rdopt/model/chain.hpp"
 #include "rdopt/model/load.hpp"
+#include "rdopt/model/obstacle.hpp"
 #include "rdopt/model/urdf.hpp"
 #include "rdopt/model/target.hpp"
 #include "rdopt/problems/catalog_file.hpp"
@@ -73,6 +74,10 @@ struct Problem {
   /// efforts they make the actuator limits of the problem.
   std::optional<model::Payload> payload;
   Eigen::Vector3d gravity = model::standard_gravity();
+  /// The solids its designs keep clear of at every target, and whether
+  /// they keep clear of themselves (docs/spec.md, "Obstacles"); its mesh
+  /// files are among `files` (role "mesh").
+  model::Workcell workcell;
   /// (E_task, E_design) reference point of the hypervolume.
   std::array<double, 2> reference_point = {6.0, 8.0};
   std::string source;  ///< file it was read from

@@ -17,6 +17,7 @@ packages=(
   clang libclang-rt-14-dev clang-format faketime
   libopenmpi-dev openmpi-bin
   libmujoco-dev libmujoco-samples libjs-three
+  libfcl-dev
 )
 # Node for the report's browser test: Debian's, unless a node and npm are there already.
 command -v node >/dev/null || packages+=(nodejs)

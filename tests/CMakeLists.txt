@@ -59,6 +59,7 @@ target_compile_definitions(export_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(problems_tests problems/problem_test.cpp problems/catalog_file_test.cpp problems/targets_test.cpp
+  problems/workcell_test.cpp
   problems/text_file_test.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(problems_tests PRIVATE rdopt::problems ZLIB::ZLIB GTest::gtest_main)

@@ -10,10 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-30}
 cmake --preset fuzz >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_problem fuzz_result fuzz_store >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_problem fuzz_mesh fuzz_result fuzz_store >/dev/null
 mkdir -p build-fuzz/findings
 status=0
-for target in problem result store; do
+for target in problem mesh result store; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$target/* "$work"/
   max_len=8192

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "fixtures/designs.hpp"
+#include "rdopt/model/robot_model.hpp"
 #include "rdopt/problems/problem.hpp"
 
 namespace rdopt::problems {
@@ -93,6 +94,26 @@ TEST(CatalogFile, AModulesLinkComPlacesEachLinksCentreOfMass) {
   EXPECT_TRUE(parse_catalog(kGood, "cat.yaml")->operator[](*c->find("J")).link_com.empty());
 }
 
+// A module's radius is its links' (the exported cylinders and the obstacle
+// capsules, docs/spec.md "Obstacles"), a slide's rod 0.7 of it; absent, the
+// default link radius, so the paper's exports are unchanged.
+TEST(CatalogFile, AModulesRadiusIsItsLinksRadius) {
+  const model::CatalogPtr c =
+      parse_catalog(replace(kGood, "    joint_cost: 2", "    joint_cost: 2\n    radius: 0.03"), "cat.yaml");
+  EXPECT_EQ((*c)[*c->find("J")].radius, 0.03);
+  EXPECT_FALSE((*c)[*c->find("L")].radius.has_value());
+  const model::Chain chain(c, model::Design{{*c->find("J"), *c->find("L")}, {0.2, 0.2}}, Eigen::Isometry3d::Identity(),
+                           model::ChainAxis::kPlusZ);
+  const model::RobotModel robot = model::robot_model(chain);
+  int radii = 0;
+  for (const model::RobotBody& b : robot.bodies) {
+    if (b.shape == model::RobotBody::Shape::kNone) continue;
+    EXPECT_EQ(b.radius, b.module == 0 ? 0.03 : model::RobotOptions{}.link_radius) << b.name;
+    ++radii;
+  }
+  EXPECT_EQ(radii, 3);  // J's two links, L's one
+}
+
 TEST(CatalogFile, ThePaperCatalogOnDiskIsTheDefault) {
   const model::CatalogPtr file = load_catalog(kModules + "paper.yaml");
   const model::Catalog& embedded = *paper_catalog();
@@ -148,6 +169,8 @@ TEST(CatalogFile, RejectsBadCatalogsWithFileLineAndReason) {
        "cat.yaml:8: module 'J' step 2: the range is a single value"},
       {replace(kGood, "length: [0.05, 0.3]", "length: [0, 0.3]"),
        "cat.yaml:4: module 'J': a length bound must be positive"},
+      {replace(kGood, "    joint_cost: 2", "    joint_cost: 2\n    radius: 0"),
+       "cat.yaml:6: module 'J': radius must be positive, at most 1 m"},
       {replace(kGood, "length: [0.05, 0.3]", "length: [-0.1, 0.3]"),
        "cat.yaml:4: module 'J': a length bound must be positive"},
       {replace(kGood, "length: [0.05, 0.3]", "length: [0.4, 0.3]"),
