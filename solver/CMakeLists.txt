@@ -9,9 +9,11 @@
 #   search/     the searches over structures: hybrid, black box, enumeration
 #   front/      what a search hands over: front files, their verification, representatives
 #   run/        a run folder: its files, its problem's copy, its report with plots and pictures
-# Ceres and Ipopt stay inside the .cpp files.
+# Ceres, Ipopt and FCL stay inside the .cpp files.
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
+# FCL's CMake target (its fcl.pc carries -std=c++11).
+find_package(fcl 0.7 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # Ipopt's flags from pkg-config (ipopt.pc carries -DHAVE_CSTDDEF).
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -23,7 +25,7 @@ add_library(rdopt_solver
   structure/structure_space.cpp
   inner/evaluate.cpp inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp
   inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_steps.cpp inner/structure_sweeps.cpp
-  inner/joint_limits.cpp inner/torque_limits.cpp inner/warm_start.cpp
+  inner/clearances.cpp inner/joint_limits.cpp inner/torque_limits.cpp inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
@@ -41,7 +43,7 @@ set(report_assets ${RDOPT_THREE_JS} ${RDOPT_ORBIT_CONTROLS_JS} ${CMAKE_CURRENT_S
     ${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.css)
 set_source_files_properties(run/report/assets.cpp PROPERTIES OBJECT_DEPENDS "${report_assets}"
   COMPILE_DEFINITIONS "RDOPT_THREE_JS=\"${RDOPT_THREE_JS}\";RDOPT_ORBIT_CONTROLS_JS=\"${RDOPT_ORBIT_CONTROLS_JS}\";RDOPT_APP_JS=\"${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.js\";RDOPT_APP_CSS=\"${CMAKE_CURRENT_SOURCE_DIR}/run/report/app.css\"")
-target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PkgConfig::IPOPT)
+target_link_libraries(rdopt_solver PUBLIC rdopt::problems Threads::Threads PRIVATE Ceres::ceres fcl nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 set_target_properties(rdopt_solver PROPERTIES EXPORT_NAME solver)
 rdopt_install_headers(solver
   support/clock.hpp support/random.hpp support/require.hpp support/thread_pool.hpp
@@ -49,7 +51,7 @@ rdopt_install_headers(solver
   types/result.hpp types/search_result.hpp
   structure/structure_space.hpp
   inner/evaluate.hpp inner/ik.hpp inner/joint_nlp.hpp inner/joint_sparse.hpp inner/structure_front.hpp
-  inner/torque_limits.hpp inner/warm_start.hpp
+  inner/clearances.hpp inner/torque_limits.hpp inner/warm_start.hpp
   parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
   parallel/process_pool.hpp parallel/worker_pool.hpp
   search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp
