@@ -25,7 +25,7 @@ add_library(rdopt_solver
   structure/structure_space.cpp
   inner/evaluate.cpp inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp
   inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_steps.cpp inner/structure_sweeps.cpp
-  inner/clearances.cpp inner/joint_limits.cpp inner/torque_limits.cpp inner/warm_start.cpp
+  inner/clearances.cpp inner/solid_distances.cpp inner/joint_constraints.cpp inner/pose_constraints.cpp inner/torque_limits.cpp inner/warm_start.cpp
   parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
@@ -51,7 +51,7 @@ rdopt_install_headers(solver
   types/result.hpp types/search_result.hpp
   structure/structure_space.hpp
   inner/evaluate.hpp inner/ik.hpp inner/joint_nlp.hpp inner/joint_sparse.hpp inner/structure_front.hpp
-  inner/clearances.hpp inner/torque_limits.hpp inner/warm_start.hpp
+  inner/clearances.hpp inner/pose_constraints.hpp inner/torque_limits.hpp inner/warm_start.hpp
   parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
   parallel/process_pool.hpp parallel/worker_pool.hpp
   search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp

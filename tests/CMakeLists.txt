@@ -73,7 +73,7 @@ add_executable(solver_tests
   solver/structure/structure_space_test.cpp
   solver/front/front_file_test.cpp solver/front/twin_front_test.cpp solver/front/verify_test.cpp
   solver/inner/evaluate_test.cpp solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/ceres_sparse_reference.cpp
-  solver/inner/structure_front_test.cpp solver/inner/clearances_test.cpp solver/inner/torque_limits_test.cpp solver/inner/joint_limits_test.cpp
+  solver/inner/structure_front_test.cpp solver/inner/clearances_test.cpp solver/inner/torque_limits_test.cpp solver/inner/joint_constraints_test.cpp
   solver/inner/warm_start_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
   solver/parallel/process_pool_test.cpp

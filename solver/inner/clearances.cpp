@@ -1,329 +1,17 @@
 #include "rdopt/solver/inner/clearances.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
-#include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/distance.h>
-
 #include <algorithm>
-#include <array>
-#include <map>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
+#include "rdopt/solver/inner/solid_distances.hpp"
+
 namespace rdopt::solver {
-
-// One obstacle as FCL holds it, with what the exact measures below need: a
-// primitive's dimensions, a plane's normal and offset (FCL 0.7's distance to
-// a half-space crashes), a mesh's triangles and whether they close a solid.
-struct ObstacleShape {
-  std::string name;
-  model::Obstacle::Shape shape = model::Obstacle::Shape::kBox;
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;  // null for a plane
-  fcl::Transform3d X_WO = fcl::Transform3d::Identity();
-  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // its bounding sphere
-  double bound = 0;
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // a box's half edges
-  double radius = 0, half_length = 0;              // a sphere's, cylinder's, capsule's
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // a plane's
-  double offset = 0;
-  std::vector<Eigen::Vector3d> vertices;  // a mesh's, in the world
-  std::vector<std::array<int, 3>> triangles;
-  bool closed = false;  // every edge of the mesh shared by two triangles
-};
-
-class ObstacleGeometry {
- public:
-  std::vector<ObstacleShape> shapes;
-};
 
 namespace {
 
 using Shape = model::Obstacle::Shape;
-
-bool closed_surface(const std::vector<std::array<int, 3>>& triangles) {
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& t : triangles) {
-    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
-  }
-  return std::all_of(edges.begin(), edges.end(), [](const auto& e) { return e.second == 2; });
-}
-
-ObstacleShape shape_of(const model::Obstacle& o) {
-  ObstacleShape s;
-  s.name = o.name;
-  s.shape = o.shape;
-  s.X_WO.matrix() = o.X_WO.matrix();
-  s.X_OW = o.X_WO.inverse();
-  s.centre = o.X_WO.translation();
-  s.half = 0.5 * o.size;
-  s.radius = o.radius;
-  s.half_length = 0.5 * o.length;
-  switch (o.shape) {
-    case Shape::kBox:
-      s.geometry = std::make_shared<fcl::Boxd>(o.size);
-      s.bound = s.half.norm();
-      break;
-    case Shape::kCylinder:
-      s.geometry = std::make_shared<fcl::Cylinderd>(o.radius, o.length);
-      s.bound = std::hypot(o.radius, s.half_length);
-      break;
-    case Shape::kSphere:
-      s.geometry = std::make_shared<fcl::Sphered>(o.radius);
-      s.bound = o.radius;
-      break;
-    case Shape::kCapsule:
-      s.geometry = std::make_shared<fcl::Capsuled>(o.radius, o.length);
-      s.bound = o.radius + s.half_length;
-      break;
-    case Shape::kPlane:
-      s.normal = o.normal;
-      s.offset = o.offset;
-      break;
-    case Shape::kMesh: {
-      auto mesh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Triangle> triangles;
-      for (const auto& t : o.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-      mesh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(o.vertices.size()));
-      mesh->addSubModel(o.vertices, triangles);
-      mesh->endModel();
-      Eigen::AlignedBox3d box;
-      for (const Eigen::Vector3d& v : o.vertices) box.extend(v);
-      s.centre = o.X_WO * box.center();
-      for (const Eigen::Vector3d& v : o.vertices) {
-        s.bound = std::max(s.bound, (v - box.center()).norm());
-        s.vertices.push_back(o.X_WO * v);
-      }
-      s.triangles = o.triangles;
-      s.closed = closed_surface(o.triangles);
-      s.geometry = std::move(mesh);
-      break;
-    }
-  }
-  return s;
-}
-
-// A capsule's segment in the world at the bodies' poses.
-struct WorldSegment {
-  Eigen::Vector3d A, B;
-  double radius;
-  Eigen::Vector3d centre() const { return 0.5 * (A + B); }
-  double bound() const { return 0.5 * (B - A).norm() + radius; }
-  Eigen::Vector3d at(double t) const { return A + t * (B - A); }
-};
-
-// FCL's solid of a segment: a capsule along its z centred on its origin, or
-// a sphere if the segment has no length.
-std::pair<std::shared_ptr<fcl::CollisionGeometryd>, fcl::Transform3d> solid_of(const WorldSegment& s) {
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.translation() = s.centre();
-  const Eigen::Vector3d axis = s.B - s.A;
-  const double length = axis.norm();
-  if (length < 1e-12) return {std::make_shared<fcl::Sphered>(s.radius), X};
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-  return {std::make_shared<fcl::Capsuled>(s.radius, length), X};
-}
-
-// FCL's distance of two solids apart (GJK), with its witness points (on the
-// first, on the second); 0 or less when they overlap. Overlaps are measured
-// below: FCL 0.7's penetration (EPA) aborts on assertions in some aligned
-// cases.
-double fcl_distance(const fcl::CollisionGeometryd& g1, const fcl::Transform3d& X1, const fcl::CollisionGeometryd& g2,
-                    const fcl::Transform3d& X2, Eigen::Vector3d* p1 = nullptr, Eigen::Vector3d* p2 = nullptr) {
-  fcl::DistanceRequestd request(p1 != nullptr, false, 0.0, 0.0, 1e-12);
-  fcl::DistanceResultd result;
-  fcl::distance(&g1, X1, &g2, X2, request, result);
-  if (p1 != nullptr) *p1 = result.nearest_points[0];
-  if (p2 != nullptr) *p2 = result.nearest_points[1];
-  return result.min_distance;
-}
-
-// The witness points with the first on the segment's capsule: FCL 0.7 gives
-// a capsule's and a mesh's in the mesh's order.
-void order_witnesses(const WorldSegment& s, Eigen::Vector3d& p1, Eigen::Vector3d& p2);
-
-// The segment's parameter in [0, 1] of its point nearest p.
-double parameter_of(const WorldSegment& s, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d axis = s.B - s.A;
-  const double n2 = axis.squaredNorm();
-  return n2 < 1e-24 ? 0.5 : std::clamp((p - s.A).dot(axis) / n2, 0.0, 1.0);
-}
-
-void order_witnesses(const WorldSegment& s, Eigen::Vector3d& p1, Eigen::Vector3d& p2) {
-  if ((p2 - s.at(parameter_of(s, p2))).norm() < (p1 - s.at(parameter_of(s, p1))).norm()) std::swap(p1, p2);
-}
-
-// The signed distance of a point (obstacle frame) to a segment from -h to h
-// along z, less r: a capsule's (r > 0) or the segment's own.
-double capsule_point_distance(const Eigen::Vector3d& p, double h, double r) {
-  return (p - Eigen::Vector3d(0, 0, std::clamp(p.z(), -h, h))).norm() - r;
-}
-
-// The signed distance of a world point to a convex primitive (negative
-// inside: minus the depth to its surface). Convex in the point.
-double point_distance(const ObstacleShape& o, const Eigen::Vector3d& p_W) {
-  const Eigen::Vector3d p = o.X_OW * p_W;
-  switch (o.shape) {
-    case Shape::kBox: {
-      const Eigen::Vector3d d = p.cwiseAbs() - o.half;
-      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
-    }
-    case Shape::kSphere:
-      return p.norm() - o.radius;
-    case Shape::kCylinder: {
-      const Eigen::Vector2d d(p.head<2>().norm() - o.radius, std::abs(p.z()) - o.half_length);
-      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
-    }
-    case Shape::kCapsule:
-      return capsule_point_distance(p, o.half_length, o.radius);
-    default:
-      return 0;
-  }
-}
-
-// The least of a convex function over the segment's parameter in [0, 1]
-// (golden-section search to machine precision), and where.
-template <class F>
-double least_on_segment(const F& f, double& t) {
-  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = 0, b = 1, c = b - r * (b - a), d = a + r * (b - a), fc = f(c), fd = f(d);
-  for (int i = 0; i < 80 && b - a > 1e-15; ++i) {
-    if (fc <= fd) {
-      b = d, d = c, fd = fc, c = b - r * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + r * (b - a), fd = f(d);
-    }
-  }
-  const double candidates[] = {0.0, 1.0, 0.5 * (a + b)};
-  double best = std::numeric_limits<double>::infinity();
-  for (double x : candidates) {
-    const double v = f(x);
-    if (v < best) best = v, t = x;
-  }
-  return best;
-}
-
-// The signed distance of a segment's capsule to the obstacle when FCL finds
-// them overlapping: a primitive's by the least point distance along the
-// segment (exact: the capsule is the segment grown by its radius); a mesh's
-// to its surface (FCL's distance to the bare segment), negated with the
-// segment inside a closed mesh.
-double overlap_distance(const WorldSegment& s, const ObstacleShape& o);
-
-// Whether a point is inside a closed mesh: the parity of a ray's crossings.
-bool inside_mesh(const ObstacleShape& o, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.5377, 0.3189, 0.7802).normalized();
-  int crossings = 0;
-  for (const auto& t : o.triangles) {
-    const Eigen::Vector3d &v0 = o.vertices[t[0]], &v1 = o.vertices[t[1]], &v2 = o.vertices[t[2]];
-    const Eigen::Vector3d e1 = v1 - v0, e2 = v2 - v0, h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14) continue;
-    const Eigen::Vector3d w = p - v0;
-    const double u = w.dot(h) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d qv = w.cross(e1);
-    const double v = dir.dot(qv) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (e2.dot(qv) / det > 0) ++crossings;
-  }
-  return crossings % 2 == 1;
-}
-
-double overlap_distance(const WorldSegment& s, const ObstacleShape& o) {
-  if (o.shape != Shape::kMesh) {
-    double t;
-    return least_on_segment([&](double x) { return point_distance(o, s.at(x)); }, t) - s.radius;
-  }
-  const auto [bare, X] = solid_of({s.A, s.B, 0.0});
-  const double surface = std::max(0.0, fcl_distance(*bare, X, *o.geometry, o.X_WO));
-  return (o.closed && inside_mesh(o, s.centre()) ? -surface : surface) - s.radius;
-}
-
-// The distance of a segment's capsule to an obstacle, and its derivatives
-// in the segment's ends (gA, gB).
-double obstacle_distance(const WorldSegment& s, const ObstacleShape& o, Eigen::Vector3d& gA, Eigen::Vector3d& gB) {
-  if (o.shape == Shape::kPlane) {  // min over the ends of n.x - offset, less the radius
-    const double a = o.normal.dot(s.A), b = o.normal.dot(s.B);
-    const double wa = a < b ? 1.0 : a > b ? 0.0 : 0.5;
-    gA = wa * o.normal;
-    gB = (1 - wa) * o.normal;
-    return std::min(a, b) - o.offset - s.radius;
-  }
-  const auto [solid, X] = solid_of(s);
-  Eigen::Vector3d p1, p2;
-  const double apart = fcl_distance(*solid, X, *o.geometry, o.X_WO, &p1, &p2);
-  order_witnesses(s, p1, p2);
-  if (apart > 1e-9) {  // moving the link by h along the witness normal moves d by h
-    const Eigen::Vector3d n = (p1 - p2).normalized();
-    const double t = parameter_of(s, p1);
-    gA = (1 - t) * n;
-    gB = t * n;
-    return apart;
-  }
-  // Touching or overlapping: central differences in the ends.
-  const double d = overlap_distance(s, o), h = 1e-7;
-  for (int end = 0; end < 2; ++end) {
-    Eigen::Vector3d& g = end == 0 ? gA : gB;
-    for (int k = 0; k < 3; ++k) {
-      WorldSegment plus = s, minus = s;
-      (end == 0 ? plus.A : plus.B)[k] += h;
-      (end == 0 ? minus.A : minus.B)[k] -= h;
-      g[k] = (overlap_distance(plus, o) - overlap_distance(minus, o)) / (2 * h);
-    }
-  }
-  return d;
-}
-
-// The signed distance of two segments' capsules when they overlap: the
-// segments' least distance less both radii (exact while the segments do
-// not cross).
-double capsules_overlap(const WorldSegment& s1, const WorldSegment& s2) {
-  const Eigen::Vector3d axis = s2.B - s2.A;
-  const double n2 = std::max(axis.squaredNorm(), 1e-24);
-  double t;
-  const double d = least_on_segment(
-      [&](double x) {
-        const Eigen::Vector3d p = s1.at(x);
-        return (p - s2.at(std::clamp((p - s2.A).dot(axis) / n2, 0.0, 1.0))).norm();
-      },
-      t);
-  return d - s1.radius - s2.radius;
-}
-
-// The distance of two segments' capsules, and its derivatives in the ends
-// of the first (g[0], g[1]) and of the second (g[2], g[3]).
-double link_distance(const WorldSegment& s1, const WorldSegment& s2, Eigen::Vector3d g[4]) {
-  const auto [c1, X1] = solid_of(s1);
-  const auto [c2, X2] = solid_of(s2);
-  Eigen::Vector3d p1, p2;
-  const double apart = fcl_distance(*c1, X1, *c2, X2, &p1, &p2);
-  order_witnesses(s1, p1, p2);
-  if (apart > 1e-9) {
-    const Eigen::Vector3d n = (p1 - p2).normalized();
-    const double t1 = parameter_of(s1, p1), t2 = parameter_of(s2, p2);
-    g[0] = (1 - t1) * n;
-    g[1] = t1 * n;
-    g[2] = -(1 - t2) * n;
-    g[3] = -t2 * n;
-    return apart;
-  }
-  const double d = capsules_overlap(s1, s2), h = 1e-7;
-  for (int e = 0; e < 4; ++e) {
-    for (int k = 0; k < 3; ++k) {
-      WorldSegment a1 = s1, a2 = s2, b1 = s1, b2 = s2;
-      (e == 0 ? a1.A : e == 1 ? a1.B : e == 2 ? a2.A : a2.B)[k] += h;
-      (e == 0 ? b1.A : e == 1 ? b1.B : e == 2 ? b2.A : b2.B)[k] -= h;
-      g[e][k] = (capsules_overlap(a1, a2) - capsules_overlap(b1, b2)) / (2 * h);
-    }
-  }
-  return d;
-}
 
 // The bodies' poses at q with, per body, its frame origin's derivative in
 // the chain's module lengths (3 x modules).
@@ -376,19 +64,21 @@ std::shared_ptr<const ObstacleGeometry> obstacle_geometry(const model::Workcell&
 }
 
 std::optional<Clearances> Clearances::of(const problems::Problem& problem, const model::Chain& chain,
-                                         std::vector<int> run_length, std::shared_ptr<const ObstacleGeometry> geometry) {
+                                         std::vector<int> run_length,
+                                         std::shared_ptr<const ObstacleGeometry> geometry) {
   const model::Workcell& cell = problem.workcell;
   if (cell.empty()) return std::nullopt;
   Clearances c;
   c.robot_ = model::robot_model(chain, problem.robot_options());
   c.geometry_ = geometry ? std::move(geometry) : obstacle_geometry(cell);
   c.clearance_ = cell.clearance;
-  c.run_length_ = run_length.empty() ? std::vector<int>(static_cast<std::size_t>(chain.num_modules()), 1)
-                                     : std::move(run_length);
+  c.run_length_ =
+      run_length.empty() ? std::vector<int>(static_cast<std::size_t>(chain.num_modules()), 1) : std::move(run_length);
   for (std::size_t b = 0; b < c.robot_.bodies.size(); ++b) {
     const model::RobotBody& body = c.robot_.bodies[b];
     if (body.shape == model::RobotBody::Shape::kNone) continue;
-    const Eigen::Vector3d end = body.shape == model::RobotBody::Shape::kCylinder ? body.segment : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d end =
+        body.shape == model::RobotBody::Shape::kCylinder ? body.segment : Eigen::Vector3d::Zero();
     c.capsules_.push_back({static_cast<int>(b), Eigen::Vector3d::Zero(), end, body.radius, false});
   }
   // The last tool_contact metres of links before E may touch obstacles: the
@@ -456,7 +146,8 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
     if (!p.self) {
       if (capsules_[static_cast<std::size_t>(p.link)].exempt_from_obstacles) continue;
       const ObstacleShape& o = geometry_->shapes[static_cast<std::size_t>(p.other)];
-      if (o.shape != Shape::kPlane && (a.centre() - o.centre).norm() - a.bound() - o.bound >= clearance_ + cap) continue;
+      if (o.shape != Shape::kPlane && (a.centre() - o.centre).norm() - a.bound() - o.bound >= clearance_ + cap)
+        continue;
       Eigen::Vector3d gA, gB;
       const double d = obstacle_distance(a, o, gA, gB);
       if (d - clearance_ >= cap) continue;
@@ -478,7 +169,8 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
   d_L->setZero(size(), static_cast<Eigen::Index>(run_length_.size()));
   int m = 0;
   for (std::size_t r = 0; r < run_length_.size(); ++r) {
-    for (int k = 0; k < run_length_[r]; ++k, ++m) d_L->col(static_cast<Eigen::Index>(r)) += dL_modules.col(m) / run_length_[r];
+    for (int k = 0; k < run_length_[r]; ++k, ++m)
+      d_L->col(static_cast<Eigen::Index>(r)) += dL_modules.col(m) / run_length_[r];
   }
 }
 
@@ -518,6 +210,7 @@ ClosestPair Clearances::closest(const Eigen::VectorXd& q) const {
 }
 
 std::optional<Clearances> ClearanceModel::at(const std::vector<double>& L) const {
+  if (problem == nullptr || problem->workcell.empty()) return std::nullopt;
   model::Design d{types, {}};
   for (std::size_t r = 0; r < run_length.size(); ++r) {
     for (int k = 0; k < run_length[r]; ++k) {
@@ -529,10 +222,11 @@ std::optional<Clearances> ClearanceModel::at(const std::vector<double>& L) const
 }
 
 int ClearanceModel::size() const {
-  if (problem->workcell.empty()) return 0;
+  if (problem == nullptr || problem->workcell.empty()) return 0;
   std::vector<double> L;
   for (std::size_t r = 0; r < run_length.size(); ++r) {
-    const model::Interval b = (*problem->catalog)[types[std::accumulate(run_length.begin(), run_length.begin() + r, 0)]].length;
+    const model::Interval b =
+        (*problem->catalog)[types[std::accumulate(run_length.begin(), run_length.begin() + r, 0)]].length;
     L.push_back(run_length[r] * b.lower);
   }
   return at(L)->size();

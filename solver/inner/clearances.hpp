@@ -19,6 +19,7 @@
 #include "rdopt/model/chain.hpp"
 #include "rdopt/model/robot_model.hpp"
 #include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
 
@@ -31,14 +32,6 @@ inline constexpr double kClearanceMargin = 0.05;
 /// once per problem), shared by every design's Clearances.
 class ObstacleGeometry;
 std::shared_ptr<const ObstacleGeometry> obstacle_geometry(const model::Workcell& workcell);
-
-/// The pair of least distance at a q: the link's body name (robot_model.hpp)
-/// and the obstacle's or the other link's name.
-struct ClosestPair {
-  double distance = 0;  ///< m, negative when the two overlap
-  std::string link;
-  std::string other;
-};
 
 class Clearances {
  public:
@@ -62,10 +55,10 @@ class Clearances {
   ClosestPair closest(const Eigen::VectorXd& q) const;
 
   struct Capsule {
-    int body;                     // its body in the robot model
-    Eigen::Vector3d a, b;         // the segment, in the body's frame
+    int body;              // its body in the robot model
+    Eigen::Vector3d a, b;  // the segment, in the body's frame
     double radius;
-    bool exempt_from_obstacles;   // within tool_contact of E
+    bool exempt_from_obstacles;  // within tool_contact of E
   };
   struct Pair {
     int link;   // index into capsules

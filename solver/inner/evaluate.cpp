@@ -9,7 +9,7 @@
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
 #include "rdopt/model/statics.hpp"
-#include "rdopt/solver/inner/torque_limits.hpp"
+#include "rdopt/solver/inner/pose_constraints.hpp"
 
 namespace rdopt::solver {
 
@@ -32,13 +32,19 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
     }
     model::compute_pose_error(chain, q[i], problem.targets[i], kd);
     const model::PoseErrorNorms n = model::norms(kd.e, problem.targets[i].angle_weight);
-    r.targets.push_back({q[i], n.total, n.position, n.angle});
+    r.targets.push_back({q[i], n.total, n.position, n.angle, std::nullopt});
     r.e_task += problem.targets[i].counted(n.total);
   }
   if (has_loads(problem)) r.loads = joint_loads(problem, design, q);
   // A joint vector its actuators cannot hold is no pose of the design.
   if (const std::optional<double> load = max_load(problem, r); load && *load > 1.0 + kLoadTolerance)
     r.e_task = std::numeric_limits<double>::infinity();
+  // Nor is one that passes a link through an obstacle or another link.
+  if (const std::optional<Clearances> c = Clearances::of(problem, chain)) {
+    for (TargetResult& t : r.targets) t.closest = c->closest(t.q);
+    if (*r.clearance() < problem.workcell.clearance - kConstraintTolerance * kClearanceUnit)
+      r.e_task = std::numeric_limits<double>::infinity();
+  }
   return r;
 }
 

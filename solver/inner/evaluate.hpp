@@ -16,8 +16,10 @@ namespace rdopt::solver {
 /// Rebuilds a DesignResult's errors, e_task and e_design by FK from its
 /// design and joint vectors (the verifier's route, and every search's).
 /// E_task is +infinity if a joint vector breaks the design's torque limits
-/// (beyond kLoadTolerance): no archive keeps it. With loads (has_loads) it
-/// also gives every joint's load (joint_loads).
+/// (beyond kLoadTolerance) or its clearances (beyond kConstraintTolerance
+/// gap units): no archive keeps it. With loads (has_loads) it also gives
+/// every joint's load (joint_loads); with a workcell, every target's closest
+/// pair.
 DesignResult recompute(const problems::Problem& problem, const model::Design& design,
                        const std::vector<Eigen::VectorXd>& q);
 

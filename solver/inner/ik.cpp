@@ -37,9 +37,9 @@ struct IkSolverWorkspace {
 namespace {
 
 // A local result (error, load violation) better than another: one that holds
-// the torque limits beats one that does not, then the smaller error.
+// the pose constraints beats one that does not, then the smaller error.
 bool better(double error, double violation, double than_error, double than_violation) {
-  const bool holds = violation <= kLoadTolerance, than_holds = than_violation <= kLoadTolerance;
+  const bool holds = violation <= kConstraintTolerance, than_holds = than_violation <= kConstraintTolerance;
   if (holds != than_holds) return holds;
   return holds ? error < than_error : violation < than_violation || (violation == than_violation && error < than_error);
 }
@@ -59,7 +59,7 @@ void IkOptions::validate() const {
     throw std::invalid_argument("IkOptions: time_budget must not be negative");
 }
 
-IkSolver::IkSolver(const model::Chain& chain, IkOptions options, std::optional<TorqueLimits> limits)
+IkSolver::IkSolver(const model::Chain& chain, IkOptions options, std::optional<PoseConstraints> limits)
     : chain_(chain), options_(options), limits_(std::move(limits)), ws_(std::make_unique<Workspace>(chain_)) {
   options_.validate();
   if (options_.backend == IkBackend::kCeres) ceres_ = std::make_unique<CeresBackend>(chain_);
@@ -101,16 +101,17 @@ enum class StepOutcome { kAccepted, kStalled, kGaveUp };
 
 }  // namespace
 
-// The augmented Lagrangian term of the torque limits (torque_limits.hpp):
-// with c = (rho - 1, -rho - 1) <= 0 per limited joint and multipliers lambda,
+// The augmented Lagrangian term of the pose constraints (pose_constraints.hpp):
+// with c = (v - upper, lower - v) <= 0 per row (an infinite bound: never
+// active) and multipliers lambda,
 // P(q) = mu/2 sum max(0, c + lambda / mu)^2, added to 1/2 ||e||^2 with its
 // gradient and Gauss-Newton Hessian (Nocedal & Wright, 17.4).
-class LoadPenalty {
+class ConstraintPenalty {
  public:
-  explicit LoadPenalty(const TorqueLimits& l) : limits(&l), lambda(Eigen::VectorXd::Zero(2 * l.size())) {}
+  explicit ConstraintPenalty(const PoseConstraints& l) : limits(&l), lambda(Eigen::VectorXd::Zero(2 * l.size())) {}
 
-  const TorqueLimits* limits;
-  Eigen::VectorXd lambda;  // per limited joint: its upper, then its lower limit's
+  const PoseConstraints* limits;
+  Eigen::VectorXd lambda;  // per row: its upper, then its lower bound's
   double mu = 10.0;
 
   double shifted(double c, double l) const { return std::max(0.0, c + l / mu); }
@@ -118,7 +119,8 @@ class LoadPenalty {
     at(q);
     double p = 0;
     for (int i = 0; i < rho_.size(); ++i) {
-      const double up = shifted(rho_[i] - 1, lambda[2 * i]), low = shifted(-rho_[i] - 1, lambda[2 * i + 1]);
+      const double up = shifted(rho_[i] - limits->upper(i), lambda[2 * i]),
+                   low = shifted(limits->lower(i) - rho_[i], lambda[2 * i + 1]);
       p += 0.5 * mu * (up * up + low * low);
     }
     return p;
@@ -126,7 +128,8 @@ class LoadPenalty {
   void add_derivatives(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::MatrixXd& H) const {
     at(q);
     for (int i = 0; i < rho_.size(); ++i) {
-      const double up = shifted(rho_[i] - 1, lambda[2 * i]), low = shifted(-rho_[i] - 1, lambda[2 * i + 1]);
+      const double up = shifted(rho_[i] - limits->upper(i), lambda[2 * i]),
+                   low = shifted(limits->lower(i) - rho_[i], lambda[2 * i + 1]);
       const int active = (up > 0) + (low > 0);
       if (active == 0) continue;
       g.noalias() += mu * (up - low) * D_.row(i).transpose();
@@ -137,13 +140,13 @@ class LoadPenalty {
   void update(const Eigen::VectorXd& q) {
     at(q);
     for (int i = 0; i < rho_.size(); ++i) {
-      lambda[2 * i] = std::max(0.0, lambda[2 * i] + mu * (rho_[i] - 1));
-      lambda[2 * i + 1] = std::max(0.0, lambda[2 * i + 1] + mu * (-rho_[i] - 1));
+      lambda[2 * i] = std::max(0.0, lambda[2 * i] + mu * (rho_[i] - limits->upper(i)));
+      lambda[2 * i + 1] = std::max(0.0, lambda[2 * i + 1] + mu * (limits->lower(i) - rho_[i]));
     }
   }
 
  private:
-  // rho and its Jacobian at the last q asked for: a trial point's, which
+  // The rows and their Jacobian at the last q asked for: a trial point's, which
   // the next iteration's derivatives ask for again once it is accepted.
   void at(const Eigen::VectorXd& q) const {
     if (q_.size() == q.size() && q_ == q) return;
@@ -176,7 +179,7 @@ static std::pair<int, double> free_variables(IkSolverWorkspace& w, const Eigen::
 // after each rejected trial, until one decreases the cost (accepted; stalled
 // if it barely moved) or the damping gives up.
 static StepOutcome lm_step(const model::Chain& chain, const model::Target& X_WT, IkSolverWorkspace& w, int nf,
-                           LmState& st, const LoadPenalty* penalty) {
+                           LmState& st, const ConstraintPenalty* penalty) {
   const Eigen::VectorXd& lo = chain.q_lower();
   const Eigen::VectorXd& hi = chain.q_upper();
   while (true) {
@@ -228,7 +231,7 @@ static StepOutcome lm_step(const model::Chain& chain, const model::Target& X_WT,
 // Derivatives are computed at every trial point, since most trials are
 // accepted and a rejected trial's Jacobian costs little more than its FK.
 IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0,
-                                       const LoadPenalty* penalty) {
+                                       const ConstraintPenalty* penalty) {
   Workspace& w = *ws_;
   const double tol2 = 0.5 * options_.tolerance * options_.tolerance;
   w.q = q0.cwiseMax(chain_.q_lower()).cwiseMin(chain_.q_upper());
@@ -270,7 +273,7 @@ IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::V
   return result;
 }
 
-// The pose error under the torque limits. A start whose unconstrained local
+// The pose error under the pose constraints. A start whose unconstrained local
 // optimum holds them needs that one solve (the limits then have zero
 // multipliers). Otherwise from the start again by the augmented Lagrangian
 // (from that optimum instead it held the limits on fewer designs and
@@ -281,9 +284,9 @@ IkLocalResult IkSolver::solve_local_lm(const model::Target& X_WT, const Eigen::V
 IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const Eigen::VectorXd& q0) {
   IkLocalResult r = solve_local_lm(X_WT, q0, nullptr);
   r.violation = limits_->violation(r.q);
-  if (r.violation <= kLoadTolerance) return r;
+  if (r.violation <= kConstraintTolerance) return r;
   const int unconstrained_iterations = r.iterations;
-  LoadPenalty penalty(*limits_);
+  ConstraintPenalty penalty(*limits_);
   r.q = q0;
   int iterations = 0;
   double last = std::numeric_limits<double>::infinity();
@@ -297,7 +300,7 @@ IkLocalResult IkSolver::solve_local_constrained(const model::Target& X_WT, const
     last = r.violation;
   }
   r.iterations = unconstrained_iterations + iterations;
-  const bool holds = r.violation <= kLoadTolerance;
+  const bool holds = r.violation <= kConstraintTolerance;
   r.status = r.error < options_.tolerance && holds ? IkStatus::kConverged
              : r.status == IkStatus::kConverged    ? IkStatus::kLocalMinimum
                                                    : r.status;
@@ -319,7 +322,7 @@ IkResult IkSolver::solve_pose(const model::Target& X_WT, std::span<const Eigen::
       best.best_start = best.starts;
     }
     ++best.starts;
-    best.converged = best.error < options_.tolerance && best.violation <= kLoadTolerance;
+    best.converged = best.error < options_.tolerance && best.violation <= kConstraintTolerance;
   };
   auto budget_left = [&] {
     if (best.converged || best.starts >= options_.max_starts) return false;
@@ -391,7 +394,7 @@ DesignResult evaluate_design(const problems::Problem& problem, const model::Desi
 TaskSolution solve_task(const problems::Problem& problem, const model::Design& design, const IkOptions& options,
                         std::optional<Clock::time_point> deadline) {
   const model::Chain chain = problem.make_chain(design);
-  IkSolver solver(chain, options, TorqueLimits::of(problem, chain));
+  IkSolver solver(chain, options, PoseConstraints::of(problem, chain));
   return solve_task(solver, problem.target_poses(), deadline);
 }
 

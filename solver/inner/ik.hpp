@@ -33,7 +33,7 @@
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/types/result.hpp"
 #include "rdopt/solver/support/random.hpp"
-#include "rdopt/solver/inner/torque_limits.hpp"
+#include "rdopt/solver/inner/pose_constraints.hpp"
 
 namespace rdopt::solver {
 
@@ -41,8 +41,8 @@ enum class IkBackend { kLevenbergMarquardt, kCeres };
 
 /// The local solver's preallocated matrices (ik.cpp).
 struct IkSolverWorkspace;
-/// The torque limits' term of a constrained local solve (ik.cpp).
-class LoadPenalty;
+/// The pose constraints' term of a constrained local solve (ik.cpp).
+class ConstraintPenalty;
 
 struct IkOptions {
   IkBackend backend = IkBackend::kLevenbergMarquardt;
@@ -81,14 +81,14 @@ struct IkLocalResult {
   double error = 0;  ///< ||e(q)||
   int iterations = 0;
   IkStatus status = IkStatus::kLocalMinimum;
-  double violation = 0;  ///< of the torque limits at q (TorqueLimits::violation); 0 without them
+  double violation = 0;  ///< of the pose constraints at q (PoseConstraints::violation); 0 without them
 };
 
 struct IkResult {
   Eigen::VectorXd q;       ///< best joint vector found (within the limits)
   double error = 0;        ///< ||e(q)||
-  bool converged = false;  ///< ||e|| < tolerance, within the torque limits
-  double violation = 0;    ///< of the torque limits at q; above kLoadTolerance: no start held them
+  bool converged = false;  ///< ||e|| < tolerance, within the pose constraints
+  double violation = 0;    ///< of the pose constraints at q; above kConstraintTolerance: no start held them
   int starts = 0;          ///< local solves run
   int iterations = 0;      ///< over all local solves
   int best_start = 0;      ///< 0-based index of the start that gave q
@@ -96,12 +96,12 @@ struct IkResult {
 
 class IkSolver {
  public:
-  /// With `limits` (the chain's, TorqueLimits::of) every local solve keeps
+  /// With `limits` (the chain's, PoseConstraints::of) every local solve keeps
   /// them (an augmented Lagrangian around the Levenberg-Marquardt solver, whatever
   /// the backend: Ceres's is the unconstrained reference), and a start that
   /// holds them beats one that does not.
   explicit IkSolver(const model::Chain& chain, IkOptions options = {},
-                    std::optional<TorqueLimits> limits = std::nullopt);
+                    std::optional<PoseConstraints> limits = std::nullopt);
   ~IkSolver();
   IkSolver(const IkSolver&) = delete;
   IkSolver& operator=(const IkSolver&) = delete;
@@ -123,14 +123,14 @@ class IkSolver {
   IkResult solve_pose(const model::Target& X_WT, std::span<const Eigen::VectorXd> seeds = {}, std::uint64_t stream = 0);
 
  private:
-  IkLocalResult solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0, const LoadPenalty* penalty);
+  IkLocalResult solve_local_lm(const model::Target& X_WT, const Eigen::VectorXd& q0, const ConstraintPenalty* penalty);
   IkLocalResult solve_local_constrained(const model::Target& X_WT, const Eigen::VectorXd& q0);
   /// Augmented-Lagrangian rounds of a constrained local solve.
   static constexpr int kLoadRounds = 12;
 
   model::Chain chain_;
   IkOptions options_;
-  std::optional<TorqueLimits> limits_;
+  std::optional<PoseConstraints> limits_;
   using Workspace = IkSolverWorkspace;
   std::unique_ptr<Workspace> ws_;
   struct CeresBackend;
@@ -158,7 +158,7 @@ TaskSolution solve_task(const model::Chain& chain, std::span<const model::Target
 TaskSolution solve_task(IkSolver& solver, std::span<const model::Target> targets,
                         std::optional<Clock::time_point> deadline = std::nullopt);
 
-/// Same for a design of a problem, under its torque limits (TorqueLimits::of).
+/// Same for a design of a problem, under its pose constraints (PoseConstraints::of).
 TaskSolution solve_task(const problems::Problem& problem, const model::Design& design, const IkOptions& options,
                         std::optional<Clock::time_point> deadline = std::nullopt);
 

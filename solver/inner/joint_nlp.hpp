@@ -4,8 +4,9 @@
 //   least squares:  min 1/2 sum_t w_t ||e_t(L, q_t)||^2
 //                   s.t. sum c L <= length_budget, L in bounds, q_t in limits,
 //                        q_tj <= L_m for the prismatic joints j of module m,
-//                        -1 <= rho_i(L, q_t) <= 1 for the torque limits i (if
-//                        any; their Hessian term by differences of their
+//                        lower_i <= c_i(L, q_t) <= upper_i for the pose
+//                        constraints i (torque limits, clearances, if any;
+//                        their Hessian term by differences of their
 //                        analytic Jacobian),
 //                   with the exact Gauss-Newton Hessian sum_t w_t J_t^T J_t.
 //   exact reach:    min sum c L  s.t. e_t(L, q_t) = 0 for all t, same bounds,
@@ -33,7 +34,7 @@
 #include "rdopt/solver/support/clock.hpp"
 #include "rdopt/model/chain.hpp"
 #include "rdopt/model/target.hpp"
-#include "rdopt/solver/inner/torque_limits.hpp"
+#include "rdopt/solver/inner/pose_constraints.hpp"
 
 namespace rdopt::solver {
 
@@ -42,9 +43,9 @@ struct JointProblem {
   std::span<const model::Target> targets;
   std::vector<model::Interval> length_bounds;  ///< per module of the chain
   std::vector<double> length_costs = {};       ///< c_m per module of the chain; empty: all 1
-  /// The torque limits of the structure's designs, if any: then every pose
-  /// also keeps -1 <= rho_i(L, q_t) <= 1 (torque_limits.hpp).
-  const TorqueLimitModel* limits = nullptr;
+  /// The pose constraints of the structure's designs, if any: then every
+  /// pose also keeps lower_i <= c_i(L, q_t) <= upper_i (pose_constraints.hpp).
+  const PoseConstraintModel* limits = nullptr;
 };
 
 enum class JointObjective { kLeastSquares, kExactReach };

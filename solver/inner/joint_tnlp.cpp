@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "rdopt/model/kinematics.hpp"
-#include "rdopt/solver/inner/joint_limits.hpp"
+#include "rdopt/solver/inner/joint_constraints.hpp"
 
 namespace rdopt::solver {
 
@@ -121,8 +121,8 @@ class JointTnlp final : public Ipopt::TNLP {
         g_u[k] = 0.0;
       }
       for (int c = 0; c < T_ * lim_.size(); ++c, ++k) {
-        g_l[k] = -1.0;
-        g_u[k] = 1.0;
+        g_l[k] = lim_.lower(c % lim_.size());
+        g_u[k] = std::isfinite(lim_.upper(c % lim_.size())) ? lim_.upper(c % lim_.size()) : kInf;
       }
     }
     return true;
@@ -152,7 +152,7 @@ class JointTnlp final : public Ipopt::TNLP {
     have_ = true;
   }
 
-  // The torque limits of every block at its lengths in x, cached per x.
+  // The pose constraints of every block at its lengths in x, cached per x.
   void update_limits(const Number* x) {
     if (lim_.size() == 0 || (have_limits_ && std::equal(x, x + n(), x_limits_.begin()))) return;
     x_limits_.assign(x, x + n());
@@ -210,7 +210,7 @@ class JointTnlp final : public Ipopt::TNLP {
       }
       update_limits(x);
       for (int t = 0; t < T_ && lim_.size() > 0; ++t) {
-        const Eigen::VectorXd rho = lim_.ratios(b, pose(x, b, t));
+        const Eigen::VectorXd rho = lim_.values(b, pose(x, b, t));
         for (int i = 0; i < lim_.size(); ++i) g[k++] = rho[i];
       }
     }
@@ -445,7 +445,7 @@ class JointTnlp final : public Ipopt::TNLP {
   };
   std::vector<LengthLinkedLimit> slides_;
   model::KinematicsData kd_;
-  JointLimitTerms lim_;
+  JointConstraintTerms lim_;
   bool have_limits_ = false;
   std::vector<double> x_limits_;
   std::vector<model::Vector6d> e_;

@@ -111,7 +111,7 @@ class StructureSolver {
   std::uint64_t seed_;  // the solve's (SolveRun::seed)
   model::Chain chain_;  // the reduced structure's (its lengths are unused: the NLP passes its own)
   std::vector<model::Target> targets_;
-  TorqueLimitModel limit_model_;  // the structure's torque limits (jp_.limits, if any)
+  PoseConstraintModel limit_model_;  // the structure's pose constraints (jp_.limits, if any)
   JointProblem jp_;
   Rng rng_;
   std::unique_ptr<ThreadPool> pool_;  // the refinement's chunks, the sparse solves

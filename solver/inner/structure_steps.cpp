@@ -51,7 +51,7 @@ StructureSolver::StructureSolver(const problems::Problem& problem, const Canonic
   jp_.targets = targets_;
   jp_.length_bounds = s.reduced_bounds;
   jp_.length_costs = s.reduced_length_costs;
-  limit_model_ = TorqueLimitModel{&problem, s.types, s.run_length};
+  limit_model_ = PoseConstraintModel::of(problem, s.types, s.run_length);
   if (limit_model_.size() > 0) jp_.limits = &limit_model_;
   if (run.time_budget) deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(*run.time_budget);
   out_.structure = s;
@@ -87,7 +87,8 @@ StructureSolver::State StructureSolver::refine_impl(const std::vector<double>& L
   // starts from the chunk's earlier solutions), the chunks on the pool's
   // threads: the result does not depend on the number of threads.
   const std::size_t chunks = (targets_.size() + kRefineChunk - 1) / kRefineChunk;
-  const std::optional<TorqueLimits> limits = TorqueLimits::of(problem_, chain);
+  const std::optional<PoseConstraints> limits =
+      PoseConstraints::of(problem_, chain, {}, limit_model_.clearances.geometry);
   pool_->run(chunks, [&](std::size_t c, int) {
     IkSolver solver(chain, ik, limits);
     std::vector<Eigen::VectorXd> found;
@@ -223,12 +224,12 @@ std::vector<JointSolution> StructureSolver::solve_starts(const std::vector<Joint
   return sol;
 }
 
-// Whether every pose of a solution holds the structure's torque limits.
+// Whether every pose of a solution holds the structure's pose constraints.
 bool StructureSolver::holds_limits(const JointSolution& sol) const {
-  const std::optional<TorqueLimits> limits = limit_model_.at(sol.lengths);
+  const std::optional<PoseConstraints> limits = limit_model_.at(sol.lengths);
   if (!limits) return true;
   for (const Eigen::VectorXd& q : sol.q) {
-    if (limits->violation(q) > kLoadTolerance) return false;
+    if (limits->violation(q) > kConstraintTolerance) return false;
   }
   return true;
 }
@@ -329,7 +330,7 @@ StructureSolver::State StructureSolver::switch_branches(State cur, double eps) {
     const model::Chain chain = problem_.make_chain(model::Design{s_.types, expand_lengths(s_, cur.L)});
     IkOptions ik = o_.ik;
     ik.seed = mix_seed(rng_seed(), kBranchIk + round);
-    IkSolver solver(chain, ik, TorqueLimits::of(problem_, chain));
+    IkSolver solver(chain, ik, PoseConstraints::of(problem_, chain, {}, limit_model_.clearances.geometry));
     std::vector<std::size_t> order(targets_.size());
     for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
     std::stable_sort(order.begin(), order.end(),

@@ -163,8 +163,9 @@ CanonicalStructure StructureSpace::canonicalize(const model::Structure& genome) 
 }
 
 StructureSpace StructureSpace::of(const problems::Problem& problem) {
-  return StructureSpace(problem.catalog, problem.types,
-                        problem.has_torque_limits() ? Equivalence::kPhysical : Equivalence::kKinematic);
+  return StructureSpace(
+      problem.catalog, problem.types,
+      problem.has_torque_limits() || !problem.workcell.empty() ? Equivalence::kPhysical : Equivalence::kKinematic);
 }
 
 CanonicalStructure StructureSpace::parse(std::string_view names) const { return canonicalize(catalog_->parse(names)); }

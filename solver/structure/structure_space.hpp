@@ -72,7 +72,8 @@ class StructureSpace {
  public:
   /// `types`: the catalog's types a search may use (non-empty, catalog order).
   StructureSpace(model::CatalogPtr catalog, model::Structure types, Equivalence equivalence = Equivalence::kKinematic);
-  /// A problem's: kPhysical when it has torque limits, else kKinematic.
+  /// A problem's: kPhysical when it has torque limits or a workcell (a
+  /// link's volume is where it is), else kKinematic.
   static StructureSpace of(const problems::Problem& problem);
 
   const model::Catalog& catalog() const { return *catalog_; }

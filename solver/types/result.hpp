@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -14,11 +15,22 @@
 
 namespace rdopt::solver {
 
+/// The pair of least distance at a pose (docs/spec.md, "Obstacles"): a
+/// link's body name (model/robot_model.hpp) and an obstacle's or another
+/// link's name, their distance in m (negative when they overlap).
+struct ClosestPair {
+  double distance = 0;
+  std::string link;
+  std::string other;
+};
+
 struct TargetResult {
   Eigen::VectorXd q;          ///< joint vector used at the target (module order, O gives two)
   double error = 0;           ///< ||e||
   double position_error = 0;  ///< ||dp||, m
   double angle_error = 0;     ///< rad
+  /// Where the problem has a workcell: the pose's closest pair.
+  std::optional<ClosestPair> closest;
 };
 
 /// A joint's load over a design's poses (docs/spec.md, "Loads"): its
@@ -40,6 +52,15 @@ struct DesignResult {
   double e_task = 0;    ///< sum of the target errors
   double e_design = 0;  ///< joint and length costs (the paper's: E_joint + E_length)
   bool pareto = true;
+  /// Where the problem has a workcell: the least distance of a closest pair
+  /// over the targets, m (at least the problem's clearance when it holds).
+  std::optional<double> clearance() const {
+    std::optional<double> least;
+    for (const TargetResult& t : targets) {
+      if (t.closest) least = std::min(least.value_or(t.closest->distance), t.closest->distance);
+    }
+    return least;
+  }
 };
 
 struct RunResult {

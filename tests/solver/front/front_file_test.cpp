@@ -70,7 +70,8 @@ TEST(RunResultFromJson, ATargetsFileReadsBackAsTheInlineFront) {
     d.design = model::make_design(*arm.catalog, modules, std::vector<double>(6, 0.15));
     const int J = arm.catalog->joint_count(d.design.types);
     for (std::size_t t = 0; t < arm.targets.size(); ++t) {
-      d.targets.push_back({Eigen::VectorXd::LinSpaced(J, -1.0 / (t + 3), 1.0 / 7), 0.1 / (t + 1), 0.05, 0.02});
+      d.targets.push_back(
+          {Eigen::VectorXd::LinSpaced(J, -1.0 / (t + 3), 1.0 / 7), 0.1 / (t + 1), 0.05, 0.02, std::nullopt});
     }
     d.e_task = 1.5;
     d.e_design = 4.2;

@@ -23,7 +23,7 @@ namespace {
 DesignResult at_angle(double length, double theta, bool pareto = true) {
   DesignResult d;
   d.design = {{model::ModuleType{0}}, {length}};
-  d.targets = {{Eigen::VectorXd::Constant(1, theta), 0.1, 0.1, 0}};
+  d.targets = {{Eigen::VectorXd::Constant(1, theta), 0.1, 0.1, 0, std::nullopt}};
   d.e_task = theta;
   d.e_design = 1 + length;
   d.pareto = pareto;
@@ -90,7 +90,8 @@ TEST(TwinFront, WhatBreaksAgreesWithTheVerifierOnAShippedLoadTask) {
       d.design.lengths.push_back(std::uniform_real_distribution<double>(b.lower, b.upper)(rng));
     }
     const model::Chain chain = p.make_chain(d.design);
-    for (std::size_t t = 0; t < p.targets.size(); ++t) d.targets.push_back({testing::random_q(rng, chain), 0, 0, 0});
+    for (std::size_t t = 0; t < p.targets.size(); ++t)
+      d.targets.push_back({testing::random_q(rng, chain), 0, 0, 0, std::nullopt});
     other.designs.push_back(d);
   }
   const TwinFront twin = twin_front(p, other, "random");

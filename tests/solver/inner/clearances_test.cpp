@@ -11,6 +11,11 @@
 #include <random>
 
 #include "fixtures/designs.hpp"
+#include "rdopt/model/kinematics.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
+#include "rdopt/solver/inner/ik.hpp"
+#include "rdopt/solver/inner/joint_nlp.hpp"
+#include "rdopt/solver/inner/pose_constraints.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -78,8 +83,8 @@ TEST(Clearances, AOneJointArmsDistancesAreWorkedOutByHand) {
   // A block right of the base, x in [0.05, 0.5], z in [-0.1, 0.1]: the
   // proximal link (x = 0, z up to 0.2) is 0.05 - 0.015 from its side; the
   // distal link pointing along x at z = 0.2 is 0.1 - 0.015 above its top.
-  for (const Obstacle& block : {box("block", {0.45, 0.4, 0.2}, {0.275, 0, 0}),
-                                box_mesh("block", {0.45, 0.4, 0.2}, {0.275, 0, 0})}) {
+  for (const Obstacle& block :
+       {box("block", {0.45, 0.4, 0.2}, {0.275, 0, 0}), box_mesh("block", {0.45, 0.4, 0.2}, {0.275, 0, 0})}) {
     const problems::Problem p = one_pitch({block});
     const auto c = Clearances::of(p, p.make_chain(arm));
     ASSERT_TRUE(c.has_value());
@@ -153,8 +158,11 @@ TEST(Clearances, TheToolsLastLengthMayTouchAndSelfCollisionSkipsNeighbours) {
   const ClosestPair closest = s->closest(q);
   EXPECT_LT(closest.distance, 0);
   EXPECT_GT(s->violation(q), 0);
-  const std::vector<std::string> links{"m1_proximal", "m1_distal", "m2_proximal", "m2_distal", "m3_proximal", "m3_distal"};
-  const auto index = [&](const std::string& name) { return std::find(links.begin(), links.end(), name) - links.begin(); };
+  const std::vector<std::string> links{"m1_proximal", "m1_distal",   "m2_proximal",
+                                       "m2_distal",   "m3_proximal", "m3_distal"};
+  const auto index = [&](const std::string& name) {
+    return std::find(links.begin(), links.end(), name) - links.begin();
+  };
   EXPECT_GE(index(closest.other) - index(closest.link), 2) << closest.link << " / " << closest.other;
   EXPECT_LT(index(closest.other), 6);
   three.workcell.self_collision = false;
@@ -167,9 +175,8 @@ TEST(Clearances, TheToolsLastLengthMayTouchAndSelfCollisionSkipsNeighbours) {
 TEST(Clearances, DerivativesInQAndInReducedLengthsAreFiniteDifferences) {
   problems::Problem p;
   p.num_modules = 4;
-  p.workcell.obstacles = {box("table", {0.6, 0.6, 0.05}, {0.2, 0.1, -0.05}),
-                          sphere("ball", 0.06, {0.1, -0.15, 0.25}), plane("wall", {0, -1, 0}, -0.2),
-                          box_mesh("crate", {0.1, 0.2, 0.15}, {-0.15, 0.05, 0.2})};
+  p.workcell.obstacles = {box("table", {0.6, 0.6, 0.05}, {0.2, 0.1, -0.05}), sphere("ball", 0.06, {0.1, -0.15, 0.25}),
+                          plane("wall", {0, -1, 0}, -0.2), box_mesh("crate", {0.1, 0.2, 0.15}, {-0.15, 0.05, 0.2})};
   Obstacle post;
   post.name = "post";
   post.shape = Obstacle::Shape::kCylinder;
@@ -227,6 +234,81 @@ TEST(Clearances, DerivativesInQAndInReducedLengthsAreFiniteDifferences) {
     }
   }
   EXPECT_GT(checked, 40) << "the poses should bring pairs within the margin";
+}
+
+}  // namespace
+}  // namespace rdopt::solver
+
+namespace rdopt::solver {
+namespace {
+
+// A 0.4 m link turning about y at its base: at theta its tip is at
+// 0.4 (sin theta, 0, cos theta). Its target (0.4, 0, 0) lies behind a block
+// across the ray, x in [0.2, 0.3], z in [-0.05, 0.05]. Clear of it, the link
+// passes the block's near top (or bottom) edge (0.2, +-0.05) at its radius
+// 0.015: with delta = pi/2 - theta, 0.2 sin delta - 0.05 cos delta = 0.015,
+// and the tip misses by the chord 0.8 sin(delta / 2).
+problems::Problem blocked_reach() {
+  using model::Step;
+  std::vector<model::ModuleSpec> specs(1);
+  specs[0].name = "A";
+  specs[0].length = {0.4, 0.4};
+  specs[0].steps = {Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-3, 3}},
+                    Step{.kind = Step::Kind::kTranslate, .fraction = 1.0}};
+  problems::Problem p;
+  p.catalog = std::make_shared<const model::Catalog>(specs, "reach");
+  p.types = p.catalog->types();
+  p.num_modules = 1;
+  problems::Target t;
+  t.name = "behind the block";
+  t.kind = model::TargetKind::kPosition;
+  t.X_WT.translation() = Eigen::Vector3d(0.4, 0, 0);
+  p.targets = {t};
+  p.workcell.obstacles = {box("block", {0.1, 0.4, 0.1}, {0.25, 0, 0})};
+  return p;
+}
+
+double blocked_miss() {
+  const double phi = std::atan2(0.05, 0.2), delta = phi + std::asin(0.015 / std::hypot(0.2, 0.05));
+  return 0.8 * std::sin(delta / 2);
+}
+
+TEST(Clearances, TheIkStopsAtTheBlocksEdgeAndMissesByTheWorkedOutChord) {
+  const problems::Problem p = blocked_reach();
+  const model::Design d{p.types, {0.4}};
+  problems::Problem open = p;
+  open.workcell = {};
+  const TaskSolution free = solve_task(open, d, {});
+  EXPECT_LT(free.errors[0], 1e-9) << "without the block the target is reached";
+  const TaskSolution held = solve_task(p, d, {});
+  EXPECT_NEAR(held.errors[0], blocked_miss(), 1e-6);
+  const auto c = Clearances::of(p, p.make_chain(d));
+  EXPECT_LE(c->violation(held.q[0]), kConstraintTolerance);
+  EXPECT_NEAR(c->closest(held.q[0]).distance, 0, 1e-7) << "it touches the edge";
+  const DesignResult r = recompute(p, d, held.q);
+  EXPECT_NEAR(r.e_task, blocked_miss(), 1e-6);
+  ASSERT_TRUE(r.clearance().has_value());
+  EXPECT_EQ(r.targets[0].closest->other, "block");
+  // The unconstrained pose passes through the block: no pose of the design.
+  EXPECT_EQ(recompute(p, d, free.q).e_task, std::numeric_limits<double>::infinity());
+}
+
+TEST(Clearances, TheJointNlpStopsAtTheBlocksEdgeToo) {
+  const problems::Problem p = blocked_reach();
+  const model::Chain chain = p.make_chain({p.types, {0.4}});
+  const PoseConstraintModel limits = PoseConstraintModel::of(p, p.types, {1});
+  ASSERT_EQ(limits.size(), 1);
+  const std::vector<model::Target> targets = p.target_poses();
+  JointProblem jp{&chain, targets, {{0.4, 0.4}}};
+  jp.limits = &limits;
+  JointNlpOptions o;
+  o.max_iterations = 300;
+  const JointSolution s = solve_joint_nlp(jp, {0.4}, {Eigen::VectorXd::Constant(1, 0.3)}, o);
+  const double error =
+      (model::end_effector_pose(chain.with_lengths(s.lengths), s.q[0]).translation() - targets[0].X_WT.translation())
+          .norm();
+  EXPECT_NEAR(error, blocked_miss(), 1e-6);
+  EXPECT_LE(limits.at(s.lengths)->violation(s.q[0]), 1e-6);
 }
 
 }  // namespace

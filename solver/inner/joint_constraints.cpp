@@ -1,4 +1,4 @@
-#include "rdopt/solver/inner/joint_limits.hpp"
+#include "rdopt/solver/inner/joint_constraints.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@ namespace rdopt::solver {
 
 namespace {
 
-Eigen::MatrixXd jacobian_of(const TorqueLimits& limits, const Eigen::VectorXd& q) {
+Eigen::MatrixXd jacobian_of(const PoseConstraints& limits, const Eigen::VectorXd& q) {
   Eigen::VectorXd rho;
   Eigen::MatrixXd DL, Dq;
   limits.evaluate(q, rho, &Dq, &DL);
@@ -18,24 +18,28 @@ Eigen::MatrixXd jacobian_of(const TorqueLimits& limits, const Eigen::VectorXd& q
 
 }  // namespace
 
-JointLimitTerms::JointLimitTerms(const TorqueLimitModel* model, int blocks, std::vector<model::Interval> bounds)
+JointConstraintTerms::JointConstraintTerms(const PoseConstraintModel* model, int blocks,
+                                           std::vector<model::Interval> bounds)
     : model_(model),
       bounds_(std::move(bounds)),
       lengths_(static_cast<int>(bounds_.size())),
       size_(model == nullptr ? 0 : model->size()),
+      torque_rows_(model == nullptr ? 0 : model->torques.size()),
       at_(static_cast<std::size_t>(blocks)) {}
 
-void JointLimitTerms::set_lengths(int b, const std::vector<double>& L) { at_[b] = model_->at(L); }
+void JointConstraintTerms::set_lengths(int b, const std::vector<double>& L) { at_[b] = model_->at(L); }
 
-Eigen::MatrixXd JointLimitTerms::jacobian(int b, const Eigen::VectorXd& q) const { return jacobian_of(*at_[b], q); }
+Eigen::MatrixXd JointConstraintTerms::jacobian(int b, const Eigen::VectorXd& q) const {
+  return jacobian_of(*at_[b], q);
+}
 
-std::vector<Eigen::MatrixXd> JointLimitTerms::weighted_hessians(int b, const std::vector<double>& L,
-                                                                const std::vector<Eigen::VectorXd>& q,
-                                                                const double* lambda) const {
+std::vector<Eigen::MatrixXd> JointConstraintTerms::weighted_hessians(int b, const std::vector<double>& L,
+                                                                     const std::vector<Eigen::VectorXd>& q,
+                                                                     const double* lambda) const {
   const int nq = q.empty() ? 0 : static_cast<int>(q.front().size()), d = lengths_ + nq;
   std::vector<Eigen::MatrixXd> H(q.size(), Eigen::MatrixXd::Zero(d, d));
   const auto weights = [&](std::size_t t) { return Eigen::Map<const Eigen::VectorXd>(lambda + t * size_, size_); };
-  // A pose whose limits are all inactive has multipliers near 0 (the
+  // A pose whose constraints are all inactive has multipliers near 0 (the
   // barrier's mu / slack): its term is negligible and is not differenced.
   std::vector<std::size_t> held;
   for (std::size_t t = 0; t < q.size(); ++t) {
@@ -47,7 +51,7 @@ std::vector<Eigen::MatrixXd> JointLimitTerms::weighted_hessians(int b, const std
     const double v = L[c], h = 1e-6 * std::max(1.0, std::abs(v));
     if (v + h <= bounds_[c].upper) Lp[c] = v + h;  // a length at its bound: differenced on the inside only
     if (v - h >= bounds_[c].lower) Lm[c] = v - h;
-    const std::optional<TorqueLimits> plus = model_->at(Lp), minus = model_->at(Lm);
+    const std::optional<PoseConstraints> plus = model_->at(Lp), minus = model_->at(Lm);
     for (std::size_t t : held) {
       H[t].col(c) = (jacobian_of(*plus, q[t]) - jacobian_of(*minus, q[t])).transpose() * weights(t) / (Lp[c] - Lm[c]);
     }

@@ -1,6 +1,6 @@
-// The joint NLP under torque limits (joint_limits.hpp): its optimum against
+// The joint NLP under torque limits (joint_constraints.hpp): its optimum against
 // one worked out independently, and its Hessian term against differences.
-#include "rdopt/solver/inner/joint_limits.hpp"
+#include "rdopt/solver/inner/joint_constraints.hpp"
 
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ struct Solved {
 
 Solved solve(const problems::Problem& p, bool with_limits) {
   const model::Chain chain = p.make_chain({p.types, {0.5}});
-  const TorqueLimitModel limits{&p, p.types, {1}};
+  const PoseConstraintModel limits = PoseConstraintModel::of(p, p.types, {1});
   const std::vector<model::Target> targets = p.target_poses();
   JointProblem jp{&chain, targets, {{0.2, 0.8}}};
   if (with_limits) jp.limits = &limits;
@@ -88,14 +88,14 @@ TEST(JointLimits, TheJointNlpHoldsTheLimitAtTheWorkedOutOptimum) {
 // ratios themselves (not of the Jacobian it differences).
 TEST(JointLimits, TheHessianTermIsSecondDifferencesOfTheRatios) {
   const problems::Problem p = pitch_problem(2.0, {0.3, 0, 0.45});
-  const TorqueLimitModel model{&p, p.types, {1}};
-  JointLimitTerms terms(&model, 1, {{0.2, 0.8}});
+  const PoseConstraintModel model = PoseConstraintModel::of(p, p.types, {1});
+  JointConstraintTerms terms(&model, 1, {{0.2, 0.8}});
   ASSERT_EQ(terms.size(), 1);
   const std::vector<double> L = {0.5};
   terms.set_lengths(0, L);
   const double lambda = 0.8;
   const Eigen::MatrixXd H = terms.weighted_hessians(0, L, {Eigen::VectorXd::Constant(1, 0.7)}, &lambda).front();
-  const auto rho = [&](double l, double th) { return model.at({l})->ratios(Eigen::VectorXd::Constant(1, th))[0]; };
+  const auto rho = [&](double l, double th) { return model.at({l})->values(Eigen::VectorXd::Constant(1, th))[0]; };
   const double h = 1e-4;
   const double dLL = (rho(0.5 + h, 0.7) - 2 * rho(0.5, 0.7) + rho(0.5 - h, 0.7)) / (h * h);
   const double dqq = (rho(0.5, 0.7 + h) - 2 * rho(0.5, 0.7) + rho(0.5, 0.7 - h)) / (h * h);

@@ -1,0 +1,69 @@
+// Internal to the clearances (clearances.cpp): the workcell's solids as FCL
+// holds them and the signed distance of a link capsule to one of them or to
+// another link, with its derivatives in the capsules' segment ends. FCL's
+// GJK measures solids apart; overlaps are measured exactly here: FCL 0.7's
+// penetration (EPA) aborts on an assertion in aligned capsule-box cases and
+// its distance to a half-space crashes.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rdopt/model/obstacle.hpp"
+
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+}  // namespace fcl
+
+namespace rdopt::solver {
+
+// One obstacle as FCL holds it, with what the exact measures need: a
+// primitive's dimensions, a plane's normal and offset (FCL 0.7's distance to
+// a half-space crashes), a mesh's triangles and whether they close a solid.
+struct ObstacleShape {
+  std::string name;
+  model::Obstacle::Shape shape = model::Obstacle::Shape::kBox;
+  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;  // null for a plane
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // its bounding sphere
+  double bound = 0;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();     // a box's half edges
+  double radius = 0, half_length = 0;                 // a sphere's, cylinder's, capsule's
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // a plane's
+  double offset = 0;
+  std::vector<Eigen::Vector3d> vertices;  // a mesh's, in the world
+  std::vector<std::array<int, 3>> triangles;
+  bool closed = false;  // every edge of the mesh shared by two triangles
+};
+
+class ObstacleGeometry {
+ public:
+  std::vector<ObstacleShape> shapes;
+};
+
+/// A link capsule: its segment in the world and its radius.
+struct WorldSegment {
+  Eigen::Vector3d A, B;
+  double radius;
+  Eigen::Vector3d centre() const { return 0.5 * (A + B); }
+  double bound() const { return 0.5 * (B - A).norm() + radius; }
+  Eigen::Vector3d at(double t) const { return A + t * (B - A); }
+};
+
+ObstacleShape shape_of(const model::Obstacle& o);
+
+/// The signed distance of a capsule to an obstacle, and its derivatives in
+/// the segment's ends (gA, gB).
+double obstacle_distance(const WorldSegment& s, const ObstacleShape& o, Eigen::Vector3d& gA, Eigen::Vector3d& gB);
+
+/// The signed distance of two capsules, and its derivatives in the ends of
+/// the first (g[0], g[1]) and of the second (g[2], g[3]).
+double link_distance(const WorldSegment& s1, const WorldSegment& s2, Eigen::Vector3d g[4]);
+
+}  // namespace rdopt::solver
