@@ -251,11 +251,46 @@ std::string format_vector(const Eigen::VectorXd& v, int digits) {
   return s + "]";
 }
 
-std::string load_cell(const problems::Problem& problem, const solver::DesignResult& design) {
-  const std::optional<double> load = solver::max_load(problem, design);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%-7s", load ? model::fixed(*load, 3).c_str() : "-");
-  return buf;
+std::string constraint_heading(const problems::Problem& problem) {
+  return std::string(problem.has_torque_limits() ? "load   " : "") + (problem.workcell.empty() ? "" : "clear.  ");
+}
+
+std::string constraint_cells(const problems::Problem& problem, const solver::DesignResult& design) {
+  char buf[64] = "";
+  if (problem.has_torque_limits()) {
+    const std::optional<double> load = solver::max_load(problem, design);
+    std::snprintf(buf, sizeof buf, "%-7s", load ? model::fixed(*load, 3).c_str() : "-");
+  }
+  std::string out = buf;
+  if (!problem.workcell.empty()) {
+    std::optional<double> least = design.clearance();
+    if (!least) {  // a front read back from its file: measured at its joint vectors
+      std::vector<Eigen::VectorXd> q;
+      for (const solver::TargetResult& t : design.targets) q.push_back(t.q);
+      for (const solver::ClosestPair& c : solver::closest_pairs(problem, design.design, q))
+        least = std::min(least.value_or(c.distance), c.distance);
+    }
+    std::snprintf(buf, sizeof buf, "%-8s", least ? model::fixed(*least, 4).c_str() : "-");
+    out += buf;
+  }
+  return out;
+}
+
+void print_closest(const problems::Problem& problem, const solver::DesignResult& r) {
+  std::vector<Eigen::VectorXd> q;
+  for (const solver::TargetResult& t : r.targets) q.push_back(t.q);
+  const std::vector<solver::ClosestPair> closest = solver::closest_pairs(problem, r.design, q);
+  if (closest.empty()) return;
+  std::printf("\nclosest   %-12s  %10s  %-14s  %s\n", "target", "distance", "link", "obstacle or link");
+  double least = closest.front().distance;
+  for (std::size_t t = 0; t < closest.size(); ++t) {
+    const solver::ClosestPair& c = closest[t];
+    least = std::min(least, c.distance);
+    std::printf("          %-12s  %8s m  %-14s  %s\n", problem.targets[t].name.c_str(),
+                model::fixed(c.distance, 4).c_str(), c.link.c_str(), c.other.c_str());
+  }
+  std::printf("          least %s m, clearance %s m asked\n", model::fixed(least, 4).c_str(),
+              model::format_number(problem.workcell.clearance).c_str());
 }
 
 }  // namespace rdopt::cli

@@ -87,9 +87,14 @@ std::string command_line(const std::vector<std::string>& words);
 /// "[0.1, -0.2]" with `digits` decimals.
 std::string format_vector(const Eigen::VectorXd& v, int digits);
 
-/// A design's largest load (solver::max_load) as a 7-character table cell,
-/// "-" padded where no joint of it is limited.
-std::string load_cell(const problems::Problem& problem, const solver::DesignResult& design);
+/// The table columns a problem's constraints add, padded: a design's largest
+/// load (solver::max_load, "-" where no joint of it is limited) where it
+/// has torque limits, its least clearance in m where it has a workcell.
+std::string constraint_heading(const problems::Problem& problem);
+std::string constraint_cells(const problems::Problem& problem, const solver::DesignResult& design);
+/// Each target's closest pair of a design (docs/spec.md, "Obstacles"), as a
+/// table; nothing where the problem has no workcell.
+void print_closest(const problems::Problem& problem, const solver::DesignResult& r);
 
 /// Runs a program (looked up on PATH) with `args`, no shell involved, its
 /// stdout and stderr discarded; its exit status, or -1 if it could not be

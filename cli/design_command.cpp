@@ -133,13 +133,13 @@ void run_design(const DesignArgs& a) {
   }
   std::printf("IK refinement %.1f ms, %.1f ms in all%s\n\n", sum.ik_time_s * 1e3, sum.wall_time_s * 1e3,
               sum.timed_out ? ", time limit" : "");
-  const bool limited = problem.has_torque_limits();
-  std::printf("  %-9s %-9s %-9s  %s%s\n", "E_length", "E_task", "E_design", limited ? "load   " : "", "lengths [m]");
+  std::printf("  %-9s %-9s %-9s  %s%s\n", "E_length", "E_task", "E_design", constraint_heading(problem).c_str(),
+              "lengths [m]");
   for (const auto& p : f.points) {
     std::string lengths;
     for (double l : p.design.lengths) lengths += model::fixed(l, 4) + " ";
     std::printf("  %-9.4f %-9.6f %-9.4f  %s%s\n", model::length_cost(*problem.catalog, p.design), p.e_task, p.e_design,
-                limited ? load_cell(problem, p).c_str() : "", lengths.c_str());
+                constraint_cells(problem, p).c_str(), lengths.c_str());
   }
   if (!a.json.empty()) write_design_json(a, problem, f);
 }

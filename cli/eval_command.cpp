@@ -93,6 +93,7 @@ void run_eval(const EvalArgs& a) {
   std::printf("IK        %d starts per target at most, seed %llu, %.2f ms\n", a.starts,
               static_cast<unsigned long long>(a.seed), seconds * 1e3);
   if (solver::has_loads(problem)) print_loads(problem, r);
+  print_closest(problem, r);
 
   if (!a.json.empty()) {
     solver::RunResult run = solver::run_result_of(problem, "eval", a.seed);

@@ -113,16 +113,15 @@ void run_show(const ShowArgs& a) {
   }
   std::printf("\n");
   const auto reps = solver::representatives(run);
-  const bool limited = front.problem.has_torque_limits();
-  std::printf("  %-4s %-8s %-8s %-4s %s%-12s %s\n", "", "E_task", "E_design", "DOF", limited ? "load   " : "",
-              "modules", "lengths [m]");
+  std::printf("  %-4s %-8s %-8s %-4s %s%-12s %s\n", "", "E_task", "E_design", "DOF",
+              constraint_heading(front.problem).c_str(), "modules", "lengths [m]");
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const auto& d = run.designs[reps[k]];
     std::string lengths;
     for (double l : d.design.lengths) lengths += model::fixed(l, 3) + " ";
     std::printf("  %-4s %-8.4f %-8.4f %-4d %s%-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(),
                 d.e_task, d.e_design, front.run.catalog->joint_count(d.design.types),
-                limited ? load_cell(front.problem, d).c_str() : "", front.run.catalog->format(d.design.types).c_str(),
+                constraint_cells(front.problem, d).c_str(), front.run.catalog->format(d.design.types).c_str(),
                 lengths.c_str());
   }
   if (fs::exists(dir / "report.html")) std::printf("\nreport       %s\n", (dir / "report.html").c_str());

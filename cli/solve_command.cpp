@@ -111,9 +111,8 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   if (twin) std::printf("against      %s\n", solver::twin_summary(*twin).c_str());
   std::printf("\n");
   std::printf("representatives: the best E_task per (DOF, prismatic or not) family on the front\n");
-  const bool limited = problem.has_torque_limits();
-  std::printf("  %-3s %-8s %-8s %-4s %s%-12s %s\n", "", "E_task", "E_design", "DOF", limited ? "load   " : "",
-              "modules", "lengths [m]");
+  std::printf("  %-3s %-8s %-8s %-4s %s%-12s %s\n", "", "E_task", "E_design", "DOF",
+              constraint_heading(problem).c_str(), "modules", "lengths [m]");
   const auto reps = solver::representatives(front);
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const auto& d = front.designs[reps[k]];
@@ -121,7 +120,7 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
     for (double l : d.design.lengths) lengths += model::fixed(l, 3) + " ";
     std::printf("  %-3s %-8.4f %-8.4f %-4d %s%-12s %s\n", ("(" + solver::representative_label(k) + ")").c_str(),
                 d.e_task, d.e_design, problem.catalog->joint_count(d.design.types),
-                limited ? load_cell(problem, d).c_str() : "", problem.format(d.design.types).c_str(), lengths.c_str());
+                constraint_cells(problem, d).c_str(), problem.format(d.design.types).c_str(), lengths.c_str());
   }
 }
 

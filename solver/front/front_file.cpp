@@ -93,6 +93,18 @@ void put_loads(const std::vector<JointLoad>& loads, json& jd) {
   jd["max_load"] = largest ? json(*largest) : json(nullptr);
 }
 
+// A design's clearance (docs/spec.md, "Obstacles"): per target (0-based) its
+// closest pair, and the least distance over them.
+void put_clearance(const DesignResult& d, json& jd) {
+  json out = json::array();
+  for (std::size_t t = 0; t < d.targets.size(); ++t) {
+    const ClosestPair& c = *d.targets[t].closest;
+    out.push_back({{"target", t}, {"distance", c.distance}, {"link", c.link}, {"other", c.other}});
+  }
+  jd["closest"] = std::move(out);
+  jd["clearance"] = *d.clearance();
+}
+
 }  // namespace
 
 std::string to_json(const RunResult& run, TargetsFile* targets) {
@@ -130,6 +142,7 @@ std::string to_json(const RunResult& run, TargetsFile* targets) {
     jd["e_length"] = model::length_cost(*run.catalog, d.design);  // E_design's length term (docs/spec.md)
     jd["pareto"] = d.pareto;
     if (!d.loads.empty()) put_loads(d.loads, jd);
+    if (d.clearance()) put_clearance(d, jd);
     if (targets != nullptr) {
       jd["targets_at"] = targets->bytes.size() / 8;
       for (const TargetResult& t : d.targets) {

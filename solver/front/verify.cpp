@@ -1,6 +1,16 @@
 #include "rdopt/solver/front/verify.hpp"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/halfspace.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -104,6 +114,123 @@ void verify_loads(const model::Chain& chain, const DesignResult& d, const proble
   }
 }
 
+// The clearance a check allows below the problem's, m.
+constexpr double kClearanceSlack = 1e-7;
+
+using Solid = std::shared_ptr<fcl::CollisionGeometryd>;
+
+Solid obstacle_solid(const model::Obstacle& o) {
+  using Shape = model::Obstacle::Shape;
+  switch (o.shape) {
+    case Shape::kBox:
+      return std::make_shared<fcl::Boxd>(o.size);
+    case Shape::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(o.radius, o.length);
+    case Shape::kSphere:
+      return std::make_shared<fcl::Sphered>(o.radius);
+    case Shape::kCapsule:
+      return std::make_shared<fcl::Capsuled>(o.radius, o.length);
+    case Shape::kPlane:
+      return std::make_shared<fcl::Halfspaced>(o.normal, o.offset);
+    case Shape::kMesh: {
+      auto mesh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Triangle> triangles;
+      for (const auto& t : o.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+      mesh->beginModel();
+      mesh->addSubModel(o.vertices, triangles);
+      mesh->endModel();
+      return mesh;
+    }
+  }
+  return nullptr;
+}
+
+// A link of the mass model as the check sees it: its body, its segment in
+// the body's frame, and how much of it (from its start) obstacles must clear.
+struct CheckedLink {
+  int body;
+  Eigen::Vector3d end;  // from the body's origin; zero for a joint housing
+  double radius;
+  double obstacle_part;  // 1: all of it; 0: none (within tool_contact of E)
+};
+
+// A capsule (a sphere for no length) of `radius` over the body's segment
+// from 0 to `end`, at the body's pose.
+std::pair<Solid, fcl::Transform3d> capsule_at(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& end,
+                                              double radius) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.translation() = X_WB * (0.5 * end);
+  if (end.norm() < 1e-12) return {std::make_shared<fcl::Sphered>(radius), X};
+  X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), X_WB.linear() * end).toRotationMatrix();
+  return {std::make_shared<fcl::Capsuled>(radius, end.norm()), X};
+}
+
+bool touch(const Solid& a, const fcl::Transform3d& Xa, const Solid& b, const fcl::Transform3d& Xb) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a.get(), Xa, b.get(), Xb, request, result);
+  return result.isCollision();
+}
+
+// Every target's pose against the workcell by FCL's collision test, apart
+// from the solver's distances (docs/spec.md, "Obstacles"): each link grown
+// by the clearance (less kClearanceSlack) touches no obstacle, but over the
+// last tool_contact metres before E; with self_collision, two links that
+// are not neighbours (consecutive, or joined through a joint housing), each
+// grown by half the clearance, do not touch.
+void verify_clearances(const model::Chain& chain, const DesignResult& d, const problems::Problem& problem,
+                       const std::string& where, VerifyReport& rep) {
+  const model::Workcell& cell = problem.workcell;
+  const model::RobotModel robot = model::robot_model(chain, problem.robot_options());
+  std::vector<CheckedLink> links;
+  for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+    const model::RobotBody& body = robot.bodies[b];
+    if (body.shape == model::RobotBody::Shape::kNone) continue;
+    const Eigen::Vector3d end =
+        body.shape == model::RobotBody::Shape::kCylinder ? body.segment : Eigen::Vector3d::Zero();
+    links.push_back({static_cast<int>(b), end, body.radius, 1.0});
+  }
+  double exempt = cell.tool_contact;
+  for (auto it = links.rbegin(); it != links.rend() && exempt > 0; ++it) {
+    const double length = it->end.norm();
+    it->obstacle_part = length <= exempt ? 0.0 : (length - exempt) / length;
+    exempt -= length;
+  }
+  std::vector<std::pair<Solid, fcl::Transform3d>> obstacles;
+  for (const model::Obstacle& o : cell.obstacles) {
+    fcl::Transform3d X = fcl::Transform3d::Identity();
+    if (o.shape != model::Obstacle::Shape::kPlane) X.matrix() = o.X_WO.matrix();
+    obstacles.emplace_back(obstacle_solid(o), X);
+  }
+  const double grow = std::max(0.0, cell.clearance - kClearanceSlack);
+  for (std::size_t t = 0; t < d.targets.size(); ++t) {
+    const std::vector<Eigen::Isometry3d> X = robot.body_poses(d.targets[t].q);
+    const std::string tw = where + " target " + std::to_string(t + 1) + ": ";
+    for (const CheckedLink& l : links) {
+      if (l.obstacle_part <= 0) continue;
+      const auto [link, X_link] = capsule_at(X[l.body], l.obstacle_part * l.end, l.radius + grow);
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        if (touch(link, X_link, obstacles[o].first, obstacles[o].second)) {
+          rep.problems.push_back(tw + robot.bodies[l.body].name + " comes within the clearance " + num(cell.clearance) +
+                                 " of obstacle \"" + cell.obstacles[o].name + "\"");
+        }
+      }
+    }
+    if (!cell.self_collision) continue;
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      for (std::size_t j = i + 2; j < links.size(); ++j) {
+        if (j == i + 2 && robot.bodies[links[i + 1].body].shape == model::RobotBody::Shape::kSphere) continue;
+        const auto [a, Xa] = capsule_at(X[links[i].body], links[i].end, links[i].radius + 0.5 * grow);
+        const auto [b, Xb] = capsule_at(X[links[j].body], links[j].end, links[j].radius + 0.5 * grow);
+        if (touch(a, Xa, b, Xb)) {
+          rep.problems.push_back(tw + robot.bodies[links[i].body].name + " comes within the clearance of " +
+                                 robot.bodies[links[j].body].name);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 VerifyReport verify(const RunResult& run, const problems::Problem& problem, double tolerance) {
@@ -136,6 +263,7 @@ VerifyReport verify(const RunResult& run, const problems::Problem& problem, doub
     }
     const std::optional<double> e_task = verify_targets(*chain, d, problem, tolerance, where, rep);
     if (problem.has_torque_limits()) verify_loads(*chain, d, problem, where, rep);
+    if (!problem.workcell.empty() && e_task) verify_clearances(*chain, d, problem, where, rep);
     if (e_task && !(std::abs(*e_task - d.e_task) <= tolerance)) {
       fail(where + ": e_task " + num(d.e_task) + " reported, sum of errors by FK " + num(*e_task));
     }

@@ -25,7 +25,11 @@ struct VerifyReport {
 /// twice, that the designs marked pareto do not dominate one another, and the
 /// hypervolume of those designs; with torque limits, that every limited
 /// joint holds its torque within its effort at every target (to 1e-6
-/// relative; the torque by virtual work, apart from the solver's).
+/// relative; the torque by virtual work, apart from the solver's); with a
+/// workcell, that every link keeps the clearance from every obstacle (and
+/// from its non-neighbours with self_collision) at every target, by FCL's
+/// collision test of the links grown by it, apart from the solver's
+/// distances.
 VerifyReport verify(const RunResult& run, const problems::Problem& problem, double tolerance = 1e-9);
 
 }  // namespace rdopt::solver

@@ -40,11 +40,10 @@ DesignResult recompute(const problems::Problem& problem, const model::Design& de
   if (const std::optional<double> load = max_load(problem, r); load && *load > 1.0 + kLoadTolerance)
     r.e_task = std::numeric_limits<double>::infinity();
   // Nor is one that passes a link through an obstacle or another link.
-  if (const std::optional<Clearances> c = Clearances::of(problem, chain)) {
-    for (TargetResult& t : r.targets) t.closest = c->closest(t.q);
-    if (*r.clearance() < problem.workcell.clearance - kConstraintTolerance * kClearanceUnit)
-      r.e_task = std::numeric_limits<double>::infinity();
-  }
+  const std::vector<ClosestPair> closest = closest_pairs(problem, design, q);
+  for (std::size_t t = 0; t < closest.size(); ++t) r.targets[t].closest = closest[t];
+  if (r.clearance() && *r.clearance() < problem.workcell.clearance - kConstraintTolerance * kClearanceUnit)
+    r.e_task = std::numeric_limits<double>::infinity();
   return r;
 }
 
@@ -82,6 +81,15 @@ std::optional<double> max_load(const problems::Problem& problem, const DesignRes
     if (l.effort) largest = std::max(largest.value_or(0.0), l.load);
   }
   return largest;
+}
+
+std::vector<ClosestPair> closest_pairs(const problems::Problem& problem, const model::Design& design,
+                                       const std::vector<Eigen::VectorXd>& q) {
+  std::vector<ClosestPair> out;
+  if (const std::optional<Clearances> c = Clearances::of(problem, problem.make_chain(design))) {
+    for (const Eigen::VectorXd& qt : q) out.push_back(c->closest(qt));
+  }
+  return out;
 }
 
 bool has_loads(const problems::Problem& problem) { return problem.payload || problem.has_torque_limits(); }

@@ -33,6 +33,11 @@ std::vector<JointLoad> joint_loads(const problems::Problem& problem, const model
 /// when it carries none; nullopt when no joint of it is limited.
 std::optional<double> max_load(const problems::Problem& problem, const DesignResult& design);
 
+/// Each target's closest pair at the joint vectors q (docs/spec.md,
+/// "Obstacles"); empty where the problem has no workcell.
+std::vector<ClosestPair> closest_pairs(const problems::Problem& problem, const model::Design& design,
+                                       const std::vector<Eigen::VectorXd>& q);
+
 /// Whether the problem gives loads: a payload, or an effort on a joint of a
 /// type its searches use.
 bool has_loads(const problems::Problem& problem);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "fixtures/designs.hpp"
@@ -80,6 +81,99 @@ TEST(Verify, RecomputesTheTorquesAndNamesAJointBeyondItsEffort) {
   EXPECT_NE(broken.problems[0].find("target 1: m1_joint holds -2.12"), std::string::npos) << broken.problems[0];
   EXPECT_NE(broken.problems[0].find("beyond its effort 1.22625"), std::string::npos) << broken.problems[0];
   EXPECT_NEAR(broken.max_load, std::sqrt(3.0), 1e-8);
+}
+
+// With a workcell verify re-checks every pose by FCL's collision test of the
+// links grown by the clearance: the blocked reach (fixtures/problems.hpp)
+// upright clears the block; pointed at its target it passes through it; 1 cm
+// of clearance asked, the pose 5 mm from the block's top breaks it, and the
+// last 0.3 m of the link exempt, the same pose holds again.
+TEST(Verify, RechecksTheClearancesByFclAndNamesALinkInAnObstacle) {
+  problems::Problem p = testing::blocked_reach_problem();
+  const model::Design d{p.types, {0.4}};
+  const auto front_at = [&](double theta) {
+    RunResult run = run_result_of(p, "hybrid", 1);
+    DesignResult r = recompute(p, d, {Eigen::VectorXd::Constant(1, theta)});
+    r.e_task = r.targets[0].error;  // as a solver that ignored the block would report it
+    run.designs = {r};
+    run.hypervolume = hypervolume({{r.e_task, r.e_design}}, p.reference_point);
+    return run;
+  };
+  const VerifyReport upright = verify(front_at(0), p);
+  EXPECT_TRUE(upright.ok()) << upright.problems.front();
+  const VerifyReport through = verify(front_at(std::numbers::pi / 2), p);
+  ASSERT_EQ(through.problems.size(), 1u);
+  EXPECT_NE(through.problems[0].find("target 1: m1_distal comes within the clearance 0 of obstacle \"block\""),
+            std::string::npos)
+      << through.problems[0];
+  // Tilted up by delta from its target, the link's axis passes 0.02 from
+  // the block's near top edge (0.2, 0.05): 0.2 sin delta - 0.05 cos delta =
+  // 0.02, the capsule 5 mm from the block.
+  p.workcell.clearance = 0.01;
+  const double delta = std::atan2(0.05, 0.2) + std::asin(0.02 / std::hypot(0.2, 0.05));
+  const double theta = std::numbers::pi / 2 - delta;
+  EXPECT_FALSE(verify(front_at(theta), p).ok());
+  p.workcell.tool_contact = 0.3;
+  EXPECT_TRUE(verify(front_at(theta), p).ok());
+}
+
+// The verifier's FCL collision test and the solver's distances
+// (solver/inner/clearances.hpp) agree on random poses of a P P O S arm
+// among a box, a ball, a wall, a post and a box given as a mesh, with
+// self-collision: a pose is flagged exactly when its closest pair is nearer
+// than the clearance.
+TEST(Verify, AgreesWithTheSolversDistancesOnRandomPoses) {
+  problems::Problem p;
+  p.num_modules = 4;
+  const auto solid = [](const std::string& name, model::Obstacle::Shape shape, const Eigen::Vector3d& at) {
+    model::Obstacle o;
+    o.name = name;
+    o.shape = shape;
+    o.X_WO.translation() = at;
+    return o;
+  };
+  model::Obstacle table = solid("table", model::Obstacle::Shape::kBox, {0.2, 0.1, -0.1});
+  table.size = {0.6, 0.6, 0.05};
+  model::Obstacle ball = solid("ball", model::Obstacle::Shape::kSphere, {0.1, -0.15, 0.25});
+  ball.radius = 0.06;
+  model::Obstacle wall = solid("wall", model::Obstacle::Shape::kPlane, {0, 0, 0});
+  wall.normal = {0, -1, 0};
+  wall.offset = -0.2;
+  model::Obstacle post = solid("post", model::Obstacle::Shape::kCylinder, {0.15, 0.15, 0.2});
+  post.radius = 0.03;
+  post.length = 0.5;
+  model::Obstacle crate = solid("crate", model::Obstacle::Shape::kMesh, {-0.15, 0.05, 0.2});
+  for (int i = 0; i < 8; ++i)
+    crate.vertices.emplace_back(i & 1 ? 0.05 : -0.05, i & 2 ? 0.1 : -0.1, i & 4 ? 0.07 : -0.07);
+  crate.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                     {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  p.workcell.obstacles = {table, ball, wall, post, crate};
+  p.targets = {problems::Target{}};
+  p.targets[0].name = "anywhere";
+  p.workcell.clearance = 0.01;
+  p.workcell.self_collision = true;
+  const model::Design d = testing::make_design("P P O S", {0.225, 0.225, 0.15, 0.2});
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  int flagged = 0, clear = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd q(5);
+    for (int j = 0; j < 4; ++j) q[j] = u(rng);
+    q[4] = 0.1 + 0.06 * u(rng);
+    RunResult run = run_result_of(p, "hybrid", 1);
+    DesignResult r = recompute(p, d, {q});
+    const double least = *r.clearance();
+    if (std::abs(least - p.workcell.clearance) < 1e-6) continue;  // too close to call
+    r.e_task = r.targets[0].error;
+    run.designs = {r};
+    run.hypervolume = hypervolume({{r.e_task, r.e_design}}, p.reference_point);
+    const bool ok = verify(run, p).ok();
+    EXPECT_EQ(ok, least > p.workcell.clearance) << trial << ": least " << least << " (" << r.targets[0].closest->link
+                                                << ", " << r.targets[0].closest->other << ")";
+    (ok ? clear : flagged) += 1;
+  }
+  EXPECT_GT(flagged, 20);
+  EXPECT_GT(clear, 20);
 }
 
 TEST(Verify, CatchesEveryPlantedFault) {

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "fixtures/designs.hpp"
+#include "fixtures/problems.hpp"
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
 #include "rdopt/solver/inner/ik.hpp"
@@ -242,39 +243,17 @@ TEST(Clearances, DerivativesInQAndInReducedLengthsAreFiniteDifferences) {
 namespace rdopt::solver {
 namespace {
 
-// A 0.4 m link turning about y at its base: at theta its tip is at
-// 0.4 (sin theta, 0, cos theta). Its target (0.4, 0, 0) lies behind a block
-// across the ray, x in [0.2, 0.3], z in [-0.05, 0.05]. Clear of it, the link
-// passes the block's near top (or bottom) edge (0.2, +-0.05) at its radius
-// 0.015: with delta = pi/2 - theta, 0.2 sin delta - 0.05 cos delta = 0.015,
-// and the tip misses by the chord 0.8 sin(delta / 2).
-problems::Problem blocked_reach() {
-  using model::Step;
-  std::vector<model::ModuleSpec> specs(1);
-  specs[0].name = "A";
-  specs[0].length = {0.4, 0.4};
-  specs[0].steps = {Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-3, 3}},
-                    Step{.kind = Step::Kind::kTranslate, .fraction = 1.0}};
-  problems::Problem p;
-  p.catalog = std::make_shared<const model::Catalog>(specs, "reach");
-  p.types = p.catalog->types();
-  p.num_modules = 1;
-  problems::Target t;
-  t.name = "behind the block";
-  t.kind = model::TargetKind::kPosition;
-  t.X_WT.translation() = Eigen::Vector3d(0.4, 0, 0);
-  p.targets = {t};
-  p.workcell.obstacles = {box("block", {0.1, 0.4, 0.1}, {0.25, 0, 0})};
-  return p;
-}
-
+// The blocked reach's least miss (fixtures/problems.hpp): clear of the block
+// the link passes its near edge (0.2, +-0.05) at its radius 0.015, with
+// delta = pi/2 - theta, 0.2 sin delta - 0.05 cos delta = 0.015, and the tip
+// misses by the chord 0.8 sin(delta / 2).
 double blocked_miss() {
   const double phi = std::atan2(0.05, 0.2), delta = phi + std::asin(0.015 / std::hypot(0.2, 0.05));
   return 0.8 * std::sin(delta / 2);
 }
 
 TEST(Clearances, TheIkStopsAtTheBlocksEdgeAndMissesByTheWorkedOutChord) {
-  const problems::Problem p = blocked_reach();
+  const problems::Problem p = testing::blocked_reach_problem();
   const model::Design d{p.types, {0.4}};
   problems::Problem open = p;
   open.workcell = {};
@@ -294,7 +273,7 @@ TEST(Clearances, TheIkStopsAtTheBlocksEdgeAndMissesByTheWorkedOutChord) {
 }
 
 TEST(Clearances, TheJointNlpStopsAtTheBlocksEdgeToo) {
-  const problems::Problem p = blocked_reach();
+  const problems::Problem p = testing::blocked_reach_problem();
   const model::Chain chain = p.make_chain({p.types, {0.4}});
   const PoseConstraintModel limits = PoseConstraintModel::of(p, p.types, {1});
   ASSERT_EQ(limits.size(), 1);
