@@ -255,6 +255,32 @@ RobotModel robot_model(const Chain& chain, const RobotOptions& options) {
   return Builder(chain, options).build();
 }
 
+std::vector<LinkCapsule> link_capsules(const RobotModel& robot, double tool_contact) {
+  std::vector<LinkCapsule> links;
+  for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+    const RobotBody& body = robot.bodies[b];
+    if (body.shape == RobotBody::Shape::kNone) continue;
+    links.push_back({static_cast<int>(b),
+                     body.shape == RobotBody::Shape::kCylinder ? body.segment : Eigen::Vector3d::Zero(), body.radius,
+                     1.0});
+  }
+  double exempt = tool_contact;  // from E back along the segments
+  for (auto it = links.rbegin(); it != links.rend() && exempt > 0; ++it) {
+    const double length = it->end.norm();
+    it->obstacle_part = length <= exempt ? 0.0 : (length - exempt) / length;
+    exempt -= length;
+  }
+  return links;
+}
+
+bool neighbour_links(const RobotModel& robot, const std::vector<LinkCapsule>& links, std::size_t i, std::size_t j) {
+  if (j == i + 2 && robot.bodies[links[i + 1].body].shape == RobotBody::Shape::kSphere) return true;
+  int joints = 0;  // between the two along the chain
+  for (int b = links[j].body; b > links[i].body; b = robot.bodies[b].parent)
+    joints += robot.bodies[b].joint != RobotBody::Joint::kFixed;
+  return joints <= 1;
+}
+
 std::string module_colour(const Catalog& catalog, ModuleType type) {
   const ModuleSpec& m = catalog[type];
   if (!m.colour.empty()) return m.colour;

@@ -119,6 +119,28 @@ struct RobotModel {
 /// Throws std::invalid_argument for invalid options.
 RobotModel robot_model(const Chain& chain, const RobotOptions& options = {});
 
+/// A link of the mass model as a collision capsule (docs/spec.md,
+/// "Obstacles"): a cylinder body's segment from its frame to `end` grown by
+/// its radius, a joint housing a sphere (end zero). Obstacles must clear its
+/// first `obstacle_part` of the segment (1: all; less within tool_contact
+/// metres of E, 0: none); other links all of it.
+struct LinkCapsule {
+  int body = 0;  ///< index into RobotModel::bodies
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  double radius = 0;
+  double obstacle_part = 1;
+};
+
+/// The robot's links with a shape, in chain order, the last tool_contact
+/// metres of segment before E exempt from obstacles.
+std::vector<LinkCapsule> link_capsules(const RobotModel& robot, double tool_contact = 0);
+
+/// Whether links i < j of link_capsules are neighbours, which need not clear
+/// each other: at most one joint between them along the chain (rigidly
+/// joined, or across one joint; a slide's rod telescopes into the links
+/// before it), or joined through a joint housing.
+bool neighbour_links(const RobotModel& robot, const std::vector<LinkCapsule>& links, std::size_t i, std::size_t j);
+
 /// The colour of a module type in pictures and exports: the catalog's, or a
 /// palette's by type index ("#888888" for modules without joints).
 std::string module_colour(const Catalog& catalog, ModuleType type);

@@ -16,7 +16,9 @@ std::string origin(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   return "<origin xyz=\"" + format_vector(p) + "\" rpy=\"" + format_vector(rpy) + "\"/>";
 }
 
-void write_link(std::ostream& os, const RobotModel& robot, const RobotBody& b) {
+// capsules: a cylinder's collision is its capsule (docs/spec.md,
+// "Obstacles"), the cylinder and a sphere at either end.
+void write_link(std::ostream& os, const RobotModel& robot, const RobotBody& b, bool capsules) {
   if (b.shape == RobotBody::Shape::kNone) {
     os << "  <link name=\"" << b.name << "\"/>\n";
     return;
@@ -30,8 +32,14 @@ void write_link(std::ostream& os, const RobotModel& robot, const RobotBody& b) {
   os << "  <link name=\"" << b.name << "\">\n"
      << "    <visual>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n"
      << "      <material name=\"" << xml_escape(robot.materials[b.material].name) << "\"/>\n    </visual>\n"
-     << "    <collision>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n    </collision>\n"
-     << "    <inertial>\n      " << at << "\n      <mass value=\"" << num(b.mass) << "\"/>\n"
+     << "    <collision>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n    </collision>\n";
+  if (capsules && b.shape == RobotBody::Shape::kCylinder) {
+    for (const Eigen::Vector3d& end : {Eigen::Vector3d(Eigen::Vector3d::Zero()), b.segment}) {
+      os << "    <collision>\n      " << origin(end, Eigen::Matrix3d::Identity())
+         << "\n      <geometry><sphere radius=\"" << num(b.radius) << "\"/></geometry>\n    </collision>\n";
+    }
+  }
+  os << "    <inertial>\n      " << at << "\n      <mass value=\"" << num(b.mass) << "\"/>\n"
      << "      <inertia ixx=\"" << num(I.x()) << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << num(I.y()) << "\" iyz=\"0\" izz=\""
      << num(I.z()) << "\"/>\n    </inertial>\n"
      << "  </link>\n";
@@ -70,7 +78,7 @@ std::string to_urdf(const Chain& chain, const ExportOptions& options) {
        << "\"/></material>\n";
   }
   for (const RobotBody& b : robot.bodies) {
-    write_link(os, robot, b);
+    write_link(os, robot, b, !options.workcell.empty());
     if (b.parent >= 0) write_joint(os, robot.bodies[b.parent], b, options.robot);
   }
   os << "</robot>\n";

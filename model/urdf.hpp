@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rdopt/model/chain.hpp"
+#include "rdopt/model/obstacle.hpp"
 #include "rdopt/model/robot_model.hpp"
 
 namespace rdopt::model {
@@ -22,6 +23,10 @@ struct ExportOptions {
   RobotOptions robot;
   /// The MJCF's gravity (world frame, m/s^2): the problem's.
   Eigen::Vector3d gravity = standard_gravity();
+  /// The problem's workcell: with one, the MJCF has the obstacles as static
+  /// geoms and the links as collision capsules, the URDF capsules as
+  /// collision (docs/spec.md, "Obstacles").
+  Workcell workcell;
 };
 
 /// A joint vector with a name, e.g. the one that reaches a target.

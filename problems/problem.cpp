@@ -263,6 +263,7 @@ void unique_names(const std::vector<Target>& targets,
 
 model::ExportOptions Problem::export_options(std::string robot_name) const {
   model::ExportOptions o;
+  o.workcell = workcell;
   o.robot_name = std::move(robot_name);
   o.robot = robot_options();
   o.gravity = gravity;

@@ -51,7 +51,8 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
-add_executable(export_tests model/mjcf_test.cpp model/srdf_test.cpp solver/inner/torque_hold_test.cpp)
+add_executable(export_tests model/mjcf_test.cpp model/srdf_test.cpp solver/inner/torque_hold_test.cpp
+  solver/inner/clearance_contacts_test.cpp)
 target_include_directories(export_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(export_tests PRIVATE rdopt::model rdopt::problems rdopt::solver ${MUJOCO_LIBRARY} PkgConfig::URDFDOM
                                            PkgConfig::TINYXML GTest::gtest_main)

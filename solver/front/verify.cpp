@@ -176,8 +176,8 @@ bool touch(const Solid& a, const fcl::Transform3d& Xa, const Solid& b, const fcl
 // from the solver's distances (docs/spec.md, "Obstacles"): each link grown
 // by the clearance (less kClearanceSlack) touches no obstacle, but over the
 // last tool_contact metres before E; with self_collision, two links that
-// are not neighbours (consecutive, or joined through a joint housing), each
-// grown by half the clearance, do not touch.
+// are not neighbours (at most one joint between them, or joined through a
+// joint housing), each grown by half the clearance, do not touch.
 void verify_clearances(const model::Chain& chain, const DesignResult& d, const problems::Problem& problem,
                        const std::string& where, VerifyReport& rep) {
   const model::Workcell& cell = problem.workcell;
@@ -218,8 +218,12 @@ void verify_clearances(const model::Chain& chain, const DesignResult& d, const p
     }
     if (!cell.self_collision) continue;
     for (std::size_t i = 0; i < links.size(); ++i) {
-      for (std::size_t j = i + 2; j < links.size(); ++j) {
+      for (std::size_t j = i + 1; j < links.size(); ++j) {
         if (j == i + 2 && robot.bodies[links[i + 1].body].shape == model::RobotBody::Shape::kSphere) continue;
+        int joints = 0;
+        for (int b = links[j].body; b > links[i].body; b = robot.bodies[b].parent)
+          joints += robot.bodies[b].joint != model::RobotBody::Joint::kFixed;
+        if (joints <= 1) continue;
         const auto [a, Xa] = capsule_at(X[links[i].body], links[i].end, links[i].radius + 0.5 * grow);
         const auto [b, Xb] = capsule_at(X[links[j].body], links[j].end, links[j].radius + 0.5 * grow);
         if (touch(a, Xa, b, Xb)) {

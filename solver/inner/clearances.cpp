@@ -48,11 +48,10 @@ Eigen::Matrix3Xd point_jacobian(const model::RobotModel& robot, const BodyState&
   return J;
 }
 
-// Neighbours (docs/spec.md, "Obstacles"): consecutive links of the chain,
-// and two links joined through a joint housing.
-bool neighbours(const std::vector<Clearances::Capsule>& capsules, const model::RobotModel& robot, int i, int j) {
-  if (j - i == 1) return true;
-  return j - i == 2 && robot.bodies[capsules[i + 1].body].shape == model::RobotBody::Shape::kSphere;
+// A link's segment at its body's pose X: all of it, or the part obstacles
+// must clear.
+WorldSegment segment_of(const model::LinkCapsule& c, const Eigen::Isometry3d& X, bool whole) {
+  return {X.translation(), X * ((whole ? 1.0 : c.obstacle_part) * c.end), c.radius};
 }
 
 }  // namespace
@@ -74,26 +73,7 @@ std::optional<Clearances> Clearances::of(const problems::Problem& problem, const
   c.clearance_ = cell.clearance;
   c.run_length_ =
       run_length.empty() ? std::vector<int>(static_cast<std::size_t>(chain.num_modules()), 1) : std::move(run_length);
-  for (std::size_t b = 0; b < c.robot_.bodies.size(); ++b) {
-    const model::RobotBody& body = c.robot_.bodies[b];
-    if (body.shape == model::RobotBody::Shape::kNone) continue;
-    const Eigen::Vector3d end =
-        body.shape == model::RobotBody::Shape::kCylinder ? body.segment : Eigen::Vector3d::Zero();
-    c.capsules_.push_back({static_cast<int>(b), Eigen::Vector3d::Zero(), end, body.radius, false});
-  }
-  // The last tool_contact metres of links before E may touch obstacles: the
-  // capsules from the chain's end back, shortened or left out.
-  double rest = cell.tool_contact;
-  for (auto it = c.capsules_.rbegin(); it != c.capsules_.rend() && rest > 0; ++it) {
-    const double length = (it->b - it->a).norm();
-    if (length <= rest) {
-      it->exempt_from_obstacles = true;
-      rest -= length;
-    } else {
-      it->b = it->a + (it->b - it->a) * ((length - rest) / length);
-      rest = 0;
-    }
-  }
+  c.capsules_ = model::link_capsules(c.robot_, cell.tool_contact);
   const int n = static_cast<int>(c.capsules_.size());
   for (int i = 0; i < n; ++i) {
     for (int o = 0; o < static_cast<int>(c.geometry_->shapes.size()); ++o) c.pairs_.push_back({i, o, false});
@@ -101,7 +81,7 @@ std::optional<Clearances> Clearances::of(const problems::Problem& problem, const
   if (cell.self_collision) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
-        if (!neighbours(c.capsules_, c.robot_, i, j)) c.pairs_.push_back({i, j, true});
+        if (!model::neighbour_links(c.robot_, c.capsules_, i, j)) c.pairs_.push_back({i, j, true});
       }
     }
   }
@@ -112,10 +92,10 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
                           Eigen::MatrixXd* d_L) const {
   const int modules = std::accumulate(run_length_.begin(), run_length_.end(), 0);
   const BodyState s = body_state(robot_, q, modules, d_L != nullptr);
-  std::vector<WorldSegment> world;
-  for (const Capsule& c : capsules_) {
-    const Eigen::Isometry3d& X = s.X[c.body];
-    world.push_back({X * c.a, X * c.b, c.radius});
+  std::vector<WorldSegment> whole, cleared;  // for links, for obstacles
+  for (const model::LinkCapsule& c : capsules_) {
+    whole.push_back(segment_of(c, s.X[c.body], true));
+    cleared.push_back(segment_of(c, s.X[c.body], false));
   }
   const double cap = kClearanceMargin;
   g = Eigen::VectorXd::Constant(size(), cap / kClearanceUnit);
@@ -123,10 +103,12 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
   Eigen::MatrixXd dL_modules;
   if (d_L != nullptr) dL_modules.setZero(size(), modules);
 
-  // The row k of the derivatives from those of the distance in a capsule's ends.
-  const auto add_end_terms = [&](int k, int capsule, const Eigen::Vector3d& gA, const Eigen::Vector3d& gB) {
-    const Capsule& c = capsules_[static_cast<std::size_t>(capsule)];
-    const WorldSegment& w = world[static_cast<std::size_t>(capsule)];
+  // The row k of the derivatives from those of the distance in the ends of
+  // a capsule's segment w. Its far end moves with its module's length as the
+  // whole segment's does (a cut is a fixed length from E).
+  const auto add_end_terms = [&](int k, int capsule, const WorldSegment& w, const Eigen::Vector3d& gA,
+                                 const Eigen::Vector3d& gB) {
+    const model::LinkCapsule& c = capsules_[static_cast<std::size_t>(capsule)];
     if (d_q != nullptr) {
       d_q->row(k) += (gA.transpose() * point_jacobian(robot_, s, c.body, w.A, static_cast<int>(q.size())) +
                       gB.transpose() * point_jacobian(robot_, s, c.body, w.B, static_cast<int>(q.size()))) /
@@ -135,16 +117,18 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
     if (d_L != nullptr) {  // both ends move with the body's origin; the far end also with its own module's length
       const model::RobotBody& body = robot_.bodies[c.body];
       Eigen::RowVectorXd row = (gA + gB).transpose() * s.dO_dL[c.body];
-      if (body.module >= 0 && c.b != c.a) row[body.module] += gB.dot(s.X[c.body].linear() * body.d_segment);
+      if (body.module >= 0 && body.shape == model::RobotBody::Shape::kCylinder)
+        row[body.module] += gB.dot(s.X[c.body].linear() * body.d_segment);
       dL_modules.row(k) += row / kClearanceUnit;
     }
   };
 
   for (int k = 0; k < size(); ++k) {
     const Pair& p = pairs_[static_cast<std::size_t>(k)];
-    const WorldSegment& a = world[static_cast<std::size_t>(p.link)];
+    const std::size_t i = static_cast<std::size_t>(p.link);
     if (!p.self) {
-      if (capsules_[static_cast<std::size_t>(p.link)].exempt_from_obstacles) continue;
+      if (capsules_[i].obstacle_part <= 0) continue;
+      const WorldSegment& a = cleared[i];
       const ObstacleShape& o = geometry_->shapes[static_cast<std::size_t>(p.other)];
       if (o.shape != Shape::kPlane && (a.centre() - o.centre).norm() - a.bound() - o.bound >= clearance_ + cap)
         continue;
@@ -152,16 +136,16 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
       const double d = obstacle_distance(a, o, gA, gB);
       if (d - clearance_ >= cap) continue;
       g[k] = (d - clearance_) / kClearanceUnit;
-      add_end_terms(k, p.link, gA, gB);
+      add_end_terms(k, p.link, a, gA, gB);
     } else {
-      const WorldSegment& b = world[static_cast<std::size_t>(p.other)];
+      const WorldSegment &a = whole[i], &b = whole[static_cast<std::size_t>(p.other)];
       if ((a.centre() - b.centre()).norm() - a.bound() - b.bound() >= clearance_ + cap) continue;
       Eigen::Vector3d e[4];
       const double d = link_distance(a, b, e);
       if (d - clearance_ >= cap) continue;
       g[k] = (d - clearance_) / kClearanceUnit;
-      add_end_terms(k, p.link, e[0], e[1]);
-      add_end_terms(k, p.other, e[2], e[3]);
+      add_end_terms(k, p.link, a, e[0], e[1]);
+      add_end_terms(k, p.other, b, e[2], e[3]);
     }
   }
   if (d_L == nullptr) return;
@@ -189,15 +173,15 @@ ClosestPair Clearances::closest(const Eigen::VectorXd& q) const {
   const std::vector<Eigen::Isometry3d> X = robot_.body_poses(q);
   ClosestPair best{std::numeric_limits<double>::infinity(), "", ""};
   for (const Pair& p : pairs_) {
-    const Capsule& c = capsules_[static_cast<std::size_t>(p.link)];
-    if (!p.self && c.exempt_from_obstacles) continue;
-    const WorldSegment a{X[c.body] * c.a, X[c.body] * c.b, c.radius};
+    const model::LinkCapsule& c = capsules_[static_cast<std::size_t>(p.link)];
+    if (!p.self && c.obstacle_part <= 0) continue;
+    const WorldSegment a = segment_of(c, X[c.body], p.self);
     Eigen::Vector3d gA, gB, e[4];
     double d;
     std::string other;
     if (p.self) {
-      const Capsule& c2 = capsules_[static_cast<std::size_t>(p.other)];
-      d = link_distance(a, {X[c2.body] * c2.a, X[c2.body] * c2.b, c2.radius}, e);
+      const model::LinkCapsule& c2 = capsules_[static_cast<std::size_t>(p.other)];
+      d = link_distance(a, segment_of(c2, X[c2.body], true), e);
       other = robot_.bodies[c2.body].name;
     } else {
       const ObstacleShape& o = geometry_->shapes[static_cast<std::size_t>(p.other)];

@@ -54,14 +54,8 @@ class Clearances {
   /// The pair of least signed distance at q (every pair, none capped).
   ClosestPair closest(const Eigen::VectorXd& q) const;
 
-  struct Capsule {
-    int body;              // its body in the robot model
-    Eigen::Vector3d a, b;  // the segment, in the body's frame
-    double radius;
-    bool exempt_from_obstacles;  // within tool_contact of E
-  };
   struct Pair {
-    int link;   // index into capsules
+    int link;   // index into capsules_
     int other;  // an obstacle's index, or a capsule's (self)
     bool self;
   };
@@ -72,7 +66,7 @@ class Clearances {
   model::RobotModel robot_;
   std::shared_ptr<const ObstacleGeometry> geometry_;
   double clearance_ = 0;
-  std::vector<Capsule> capsules_;
+  std::vector<model::LinkCapsule> capsules_;
   std::vector<Pair> pairs_;
   std::vector<int> run_length_;
 };

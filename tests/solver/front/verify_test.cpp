@@ -118,40 +118,11 @@ TEST(Verify, RechecksTheClearancesByFclAndNamesALinkInAnObstacle) {
 }
 
 // The verifier's FCL collision test and the solver's distances
-// (solver/inner/clearances.hpp) agree on random poses of a P P O S arm
-// among a box, a ball, a wall, a post and a box given as a mesh, with
-// self-collision: a pose is flagged exactly when its closest pair is nearer
-// than the clearance.
+// (solver/inner/clearances.hpp) agree on random poses of a P P O S arm in
+// the cluttered cell (fixtures/problems.hpp), with self-collision: a pose is
+// flagged exactly when its closest pair is nearer than the clearance.
 TEST(Verify, AgreesWithTheSolversDistancesOnRandomPoses) {
-  problems::Problem p;
-  p.num_modules = 4;
-  const auto solid = [](const std::string& name, model::Obstacle::Shape shape, const Eigen::Vector3d& at) {
-    model::Obstacle o;
-    o.name = name;
-    o.shape = shape;
-    o.X_WO.translation() = at;
-    return o;
-  };
-  model::Obstacle table = solid("table", model::Obstacle::Shape::kBox, {0.2, 0.1, -0.1});
-  table.size = {0.6, 0.6, 0.05};
-  model::Obstacle ball = solid("ball", model::Obstacle::Shape::kSphere, {0.1, -0.15, 0.25});
-  ball.radius = 0.06;
-  model::Obstacle wall = solid("wall", model::Obstacle::Shape::kPlane, {0, 0, 0});
-  wall.normal = {0, -1, 0};
-  wall.offset = -0.2;
-  model::Obstacle post = solid("post", model::Obstacle::Shape::kCylinder, {0.15, 0.15, 0.2});
-  post.radius = 0.03;
-  post.length = 0.5;
-  model::Obstacle crate = solid("crate", model::Obstacle::Shape::kMesh, {-0.15, 0.05, 0.2});
-  for (int i = 0; i < 8; ++i)
-    crate.vertices.emplace_back(i & 1 ? 0.05 : -0.05, i & 2 ? 0.1 : -0.1, i & 4 ? 0.07 : -0.07);
-  crate.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
-                     {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
-  p.workcell.obstacles = {table, ball, wall, post, crate};
-  p.targets = {problems::Target{}};
-  p.targets[0].name = "anywhere";
-  p.workcell.clearance = 0.01;
-  p.workcell.self_collision = true;
+  const problems::Problem p = testing::cluttered_problem();
   const model::Design d = testing::make_design("P P O S", {0.225, 0.225, 0.15, 0.2});
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.5, 1.5);

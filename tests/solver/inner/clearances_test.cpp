@@ -145,13 +145,15 @@ TEST(Clearances, TheToolsLastLengthMayTouchAndSelfCollisionSkipsNeighbours) {
   c = Clearances::of(p, p.make_chain(arm));
   EXPECT_NEAR(c->gaps(at(std::numbers::pi / 2))[1], 0, 1e-7);
 
-  // Three P modules: six links, five consecutive pairs; every other pair is checked.
+  // Three P modules: six links p1 d1 p2 d2 p3 d3, joints between d_i and
+  // p_i; pairs with two joints or more between them are checked: (p1, d2),
+  // (p1, p3), (p1, d3), (d1, d3), (p2, d3).
   problems::Problem three;
   three.num_modules = 3;
   three.workcell.self_collision = true;
   const auto s = Clearances::of(three, three.make_chain(testing::make_design("P P P", {0.2, 0.2, 0.2})));
   ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->size(), 6 * 5 / 2 - 5);
+  EXPECT_EQ(s->size(), 5);
   // Folded back at the second joint by 3 rad the third module lies along the
   // first: the closest pair is two links that are not neighbours.
   Eigen::VectorXd q(3);
