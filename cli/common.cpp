@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include "rdopt/model/format.hpp"
+#include "rdopt/solver/inner/clearances.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
 
 #include <fcntl.h>
@@ -173,11 +174,20 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     throw;
   }
   stop();
-  // Read and checked (docs/spec.md, "Obstacles"), not yet held: no command
-  // hands back a design it has not checked against them.
   if (!p.workcell.empty()) {
-    throw UserError(path + ": obstacles and self_collision are read and checked, but this version's solvers, " +
-                    "exports and verifier do not hold them yet (docs/spec.md, \"Obstacles\"); remove them to run");
+    std::fprintf(stderr,
+                 "rdopt: note: %s gives a workcell (%zu obstacles%s): every pose of its designs keeps its links "
+                 "%s m clear; front.json, eval, show and design give each design's closest pairs, verify re-checks "
+                 "them by FCL, the MJCF and URDF carry them (docs/spec.md, \"Obstacles\"); the report's pictures "
+                 "do not draw the obstacles yet\n",
+                 path.c_str(), p.workcell.obstacles.size(), p.workcell.self_collision ? ", self-collision" : "",
+                 model::format_number(p.workcell.clearance).c_str());
+    for (std::size_t t = 0; t < p.targets.size(); ++t) {
+      for (const std::string& o : solver::obstacles_at(p.workcell, p.targets[t].X_WT.translation())) {
+        std::fprintf(stderr, "rdopt: warning: %s: target %zu (%s) is inside obstacle \"%s\"\n", path.c_str(), t + 1,
+                     p.targets[t].name.c_str(), o.c_str());
+      }
+    }
   }
   if (solver::has_loads(p)) {
     std::fprintf(stderr,

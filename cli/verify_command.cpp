@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/load_front.hpp"
+#include "rdopt/model/format.hpp"
 #include "rdopt/solver/run/run_folder.hpp"
 #include "rdopt/solver/front/verify.hpp"
 
@@ -38,6 +39,11 @@ void run_verify(const VerifyArgs& a) {
     if (problem.has_torque_limits()) {
       std::printf("every limited joint holds its torque (by virtual work) within its effort; largest load %.6f\n",
                   rep.max_load);
+    }
+    if (!problem.workcell.empty()) {
+      std::printf("every link keeps %s m from every obstacle%s at every target (FCL's collision test)\n",
+                  model::format_number(problem.workcell.clearance).c_str(),
+                  problem.workcell.self_collision ? " and from its non-neighbours" : "");
     }
     return;
   }

@@ -5,11 +5,11 @@
 
 #include "rdopt/model/format.hpp"
 #include "rdopt/solver/inner/evaluate.hpp"
-#include "rdopt/solver/inner/torque_limits.hpp"
+#include "rdopt/solver/inner/pose_constraints.hpp"
 
 namespace rdopt::solver {
 
-bool TwinDesign::breaks() const { return load && *load > 1.0 + kLoadTolerance; }
+bool TwinDesign::breaks() const { return (load && *load > 1.0 + kLoadTolerance) || collides; }
 
 std::size_t TwinFront::breaking() const {
   return static_cast<std::size_t>(std::count_if(designs.begin(), designs.end(), [](auto& d) { return d.breaks(); }));
@@ -23,13 +23,35 @@ std::optional<double> TwinFront::largest_load() const {
   return largest;
 }
 
+std::size_t TwinFront::colliding() const {
+  return static_cast<std::size_t>(std::count_if(designs.begin(), designs.end(), [](auto& d) { return d.collides; }));
+}
+
+std::optional<double> TwinFront::least_clearance() const {
+  std::optional<double> least;
+  for (const TwinDesign& d : designs) {
+    if (d.clearance) least = std::min(least.value_or(*d.clearance), *d.clearance);
+  }
+  return least;
+}
+
 std::string twin_summary(const TwinFront& twin) {
-  const std::optional<double> largest = twin.largest_load();
-  return twin.label + "'s front: " + std::to_string(twin.designs.size()) + " designs, hypervolume " +
-         model::fixed(twin.hypervolume, 4) +
-         (largest ? "; " + std::to_string(twin.breaking()) + " of them break this problem's limits (largest load " +
-                        model::fixed(*largest, 3) + ")"
-                  : "; no joint of them is limited here");
+  const std::optional<double> largest = twin.largest_load(), least = twin.least_clearance();
+  std::string out = twin.label + "'s front: " + std::to_string(twin.designs.size()) + " designs, hypervolume " +
+                    model::fixed(twin.hypervolume, 4);
+  if (largest) {
+    std::size_t overloaded = 0;
+    for (const TwinDesign& d : twin.designs) overloaded += d.load && *d.load > 1.0 + kLoadTolerance;
+    out += "; " + std::to_string(overloaded) + " of them break this problem's limits (largest load " +
+           model::fixed(*largest, 3) + ")";
+  } else if (!least) {
+    out += "; no joint of them is limited here";
+  }
+  if (least) {
+    out += "; " + std::to_string(twin.colliding()) + " of them come nearer an obstacle or themselves than the " +
+           "clearance (least clearance " + model::fixed(*least, 4) + " m)";
+  }
+  return out;
 }
 
 namespace {
@@ -64,7 +86,13 @@ TwinFront twin_front(const problems::Problem& problem, const RunResult& other, s
     DesignResult here;
     here.design = {translated(*problem.catalog, *other.catalog, d.design.types, twin.label), d.design.lengths};
     here.targets = d.targets;
-    twin.designs.push_back({d.e_task, d.e_design, max_load(problem, here)});
+    std::vector<Eigen::VectorXd> q;
+    for (const TargetResult& t : d.targets) q.push_back(t.q);
+    std::optional<double> least;
+    for (const ClosestPair& c : closest_pairs(problem, here.design, q))
+      least = std::min(least.value_or(c.distance), c.distance);
+    const bool collides = least && *least < problem.workcell.clearance - kConstraintTolerance * kClearanceUnit;
+    twin.designs.push_back({d.e_task, d.e_design, max_load(problem, here), least, collides});
   }
   return twin;
 }

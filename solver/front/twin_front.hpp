@@ -14,12 +14,16 @@
 
 namespace rdopt::solver {
 
-/// One design of the other front: its objectives as its own run found them
-/// and its largest load under this problem (nullopt: no limited joint).
+/// One design of the other front: its objectives as its own run found them,
+/// its largest load under this problem (nullopt: no limited joint) and its
+/// least clearance in this problem's workcell (nullopt: none).
 struct TwinDesign {
   double e_task = 0, e_design = 0;
   std::optional<double> load;
-  /// Whether this problem's limits are broken at its joint vectors (beyond kLoadTolerance).
+  std::optional<double> clearance;
+  bool collides = false;  ///< a pose nearer an obstacle (or itself) than this problem's clearance
+  /// Whether this problem's limits or clearances are broken at its joint
+  /// vectors (beyond kLoadTolerance, kConstraintTolerance).
   bool breaks() const;
 };
 
@@ -31,6 +35,9 @@ struct TwinFront {
   std::size_t breaking() const;
   /// The largest load over its designs (nullopt: none has a limited joint).
   std::optional<double> largest_load() const;
+  /// How many collide, and the least clearance over them (nullopt: no workcell).
+  std::size_t colliding() const;
+  std::optional<double> least_clearance() const;
 };
 
 /// One line: its label, size, hypervolume, and how many break this problem's limits.

@@ -62,6 +62,14 @@ std::shared_ptr<const ObstacleGeometry> obstacle_geometry(const model::Workcell&
   return g;
 }
 
+std::vector<std::string> obstacles_at(const model::Workcell& workcell, const Eigen::Vector3d& p) {
+  std::vector<std::string> out;
+  for (const model::Obstacle& o : workcell.obstacles) {
+    if (holds_point(shape_of(o), p)) out.push_back(o.name);
+  }
+  return out;
+}
+
 std::optional<Clearances> Clearances::of(const problems::Problem& problem, const model::Chain& chain,
                                          std::vector<int> run_length,
                                          std::shared_ptr<const ObstacleGeometry> geometry) {
@@ -130,8 +138,7 @@ void Clearances::evaluate(const Eigen::VectorXd& q, Eigen::VectorXd& g, Eigen::M
       if (capsules_[i].obstacle_part <= 0) continue;
       const WorldSegment& a = cleared[i];
       const ObstacleShape& o = geometry_->shapes[static_cast<std::size_t>(p.other)];
-      if (o.shape != Shape::kPlane && (a.centre() - o.centre).norm() - a.bound() - o.bound >= clearance_ + cap)
-        continue;
+      if (distance_bound(a, o) >= clearance_ + cap) continue;
       Eigen::Vector3d gA, gB;
       const double d = obstacle_distance(a, o, gA, gB);
       if (d - clearance_ >= cap) continue;

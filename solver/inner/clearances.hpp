@@ -33,6 +33,10 @@ inline constexpr double kClearanceMargin = 0.05;
 class ObstacleGeometry;
 std::shared_ptr<const ObstacleGeometry> obstacle_geometry(const model::Workcell& workcell);
 
+/// The names of the workcell's obstacles that hold point p (world frame):
+/// inside a solid, below a plane, inside a closed mesh.
+std::vector<std::string> obstacles_at(const model::Workcell& workcell, const Eigen::Vector3d& p);
+
 class Clearances {
  public:
   /// The constraints of `chain` (a design of `problem`, at its lengths), or

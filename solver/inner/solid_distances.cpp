@@ -299,4 +299,26 @@ double link_distance(const WorldSegment& s1, const WorldSegment& s2, Eigen::Vect
   return d;
 }
 
+bool holds_point(const ObstacleShape& o, const Eigen::Vector3d& p) {
+  switch (o.shape) {
+    case Shape::kPlane:
+      return o.normal.dot(p) <= o.offset;
+    case Shape::kMesh:
+      return o.closed && inside_mesh(o, p);
+    default:
+      return point_distance(o, p) <= 0;
+  }
+}
+
+double distance_bound(const WorldSegment& s, const ObstacleShape& o) {
+  switch (o.shape) {
+    case Shape::kPlane:
+      return std::min(o.normal.dot(s.A), o.normal.dot(s.B)) - o.offset - s.radius;
+    case Shape::kMesh:
+      return (s.centre() - o.centre).norm() - o.bound - s.bound();
+    default:
+      return point_distance(o, s.centre()) - s.bound();
+  }
+}
+
 }  // namespace rdopt::solver

@@ -58,6 +58,15 @@ struct WorldSegment {
 
 ObstacleShape shape_of(const model::Obstacle& o);
 
+/// A lower bound on the capsule's distance to the obstacle, cheap: a
+/// primitive's distance to the segment's middle less half the segment and
+/// the radius; a mesh's bounding sphere's.
+double distance_bound(const WorldSegment& s, const ObstacleShape& o);
+
+/// Whether the obstacle holds world point p: inside its solid, below its
+/// plane, inside its mesh if closed (a mesh that closes no solid holds none).
+bool holds_point(const ObstacleShape& o, const Eigen::Vector3d& p);
+
 /// The signed distance of a capsule to an obstacle, and its derivatives in
 /// the segment's ends (gA, gB).
 double obstacle_distance(const WorldSegment& s, const ObstacleShape& o, Eigen::Vector3d& gA, Eigen::Vector3d& gB);

@@ -110,9 +110,6 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
   std::ofstream(control)
       << "name: \"a\\x1b[31mred\"\nchain_axis: \"\\x07z\"\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
   std::ofstream(key) << "modules: 2\n[a, b]: 1\ntargets:\n  - {position: [0.1, 0, 0.2]}\n";
-  const fs::path walled = scratch("walled.yaml");
-  std::ofstream(walled) << "chain_axis: +z\nmodules: 2\ntargets:\n  - {position: [0.1, 0, 0.2], kind: position}\n"
-                           "obstacles:\n  - {shape: sphere, radius: 0.05, position: [0.3, 0, 0.3]}\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"", "subcommand"},
       {"frobnicate", "frobnicate"},
@@ -141,9 +138,6 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
        control.string() + ":1: name must not hold control characters"},
       {"eval --problem " + key.string() + " --modules \"P F\" --lengths 0.1,0.1",
        key.string() + ":2: a key in the problem is not a name"},
-      // Read, not yet held: refused rather than ignored (docs/spec.md, "Obstacles").
-      {"eval --problem " + walled.string() + " --modules \"P F\" --lengths 0.1,0.1",
-       walled.string() + ": obstacles and self_collision are read and checked, but this version's solvers"},
       {"verify bench/reference/arm.json.gz --tolerance -1", "--tolerance: must be a finite number > 0"},
       {"verify bench/reference/arm.json.gz --tolerance nan", "--tolerance: must be a finite number > 0"},
       {"urdf --modules \"P F\" --lengths 0.1,0.1 --axis y -o x.urdf", "--axis"},
