@@ -71,8 +71,8 @@ std::vector<std::string> obstacles_at(const model::Workcell& workcell, const Eig
 }
 
 std::optional<Clearances> Clearances::of(const problems::Problem& problem, const model::Chain& chain,
-                                         std::vector<int> run_length,
-                                         std::shared_ptr<const ObstacleGeometry> geometry) {
+                                         std::vector<int> run_length, std::shared_ptr<const ObstacleGeometry> geometry,
+                                         const std::optional<std::vector<int>>& pairs) {
   const model::Workcell& cell = problem.workcell;
   if (cell.empty()) return std::nullopt;
   Clearances c;
@@ -92,6 +92,11 @@ std::optional<Clearances> Clearances::of(const problems::Problem& problem, const
         if (!model::neighbour_links(c.robot_, c.capsules_, i, j)) c.pairs_.push_back({i, j, true});
       }
     }
+  }
+  if (pairs) {
+    std::vector<Pair> kept;
+    for (int k : *pairs) kept.push_back(c.pairs_[static_cast<std::size_t>(k)]);
+    c.pairs_ = std::move(kept);
   }
   return c;
 }
@@ -209,7 +214,25 @@ std::optional<Clearances> ClearanceModel::at(const std::vector<double>& L) const
       d.lengths.push_back(std::clamp(L[r] / run_length[r], b.lower, b.upper));
     }
   }
-  return Clearances::of(*problem, problem->make_chain(d), run_length, geometry);
+  return Clearances::of(*problem, problem->make_chain(d), run_length, geometry, pairs);
+}
+
+std::vector<int> ClearanceModel::near_pairs(const std::vector<double>& L, const std::vector<Eigen::VectorXd>& q,
+                                            double below) const {
+  ClearanceModel all = *this;
+  all.pairs.reset();
+  const std::optional<Clearances> c = all.at(L);
+  if (!c) return {};
+  std::vector<char> near(static_cast<std::size_t>(c->size()), 0);
+  for (const Eigen::VectorXd& qt : q) {
+    const Eigen::VectorXd g = c->gaps(qt);
+    for (int k = 0; k < g.size(); ++k) near[static_cast<std::size_t>(k)] |= g[k] < below;
+  }
+  std::vector<int> out;
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    if (near[k]) out.push_back(static_cast<int>(k));
+  }
+  return out;
 }
 
 int ClearanceModel::size() const {

@@ -42,9 +42,11 @@ class Clearances {
   /// The constraints of `chain` (a design of `problem`, at its lengths), or
   /// nullopt if its workcell is empty. run_length as for TorqueLimits::of.
   /// geometry: the problem's obstacles (built here if null).
+  /// pairs: the rows kept, indices into the whole list (nullopt: all).
   static std::optional<Clearances> of(const problems::Problem& problem, const model::Chain& chain,
                                       std::vector<int> run_length = {},
-                                      std::shared_ptr<const ObstacleGeometry> geometry = nullptr);
+                                      std::shared_ptr<const ObstacleGeometry> geometry = nullptr,
+                                      const std::optional<std::vector<int>>& pairs = std::nullopt);
 
   /// Number of pairs (link-obstacle, then link-link).
   int size() const { return static_cast<int>(pairs_.size()); }
@@ -82,12 +84,19 @@ struct ClearanceModel {
   model::Structure types;
   std::vector<int> run_length;
   std::shared_ptr<const ObstacleGeometry> geometry;
+  /// A working set: the pairs the NLP holds as rows (indices into the
+  /// whole list); nullopt: all of them.
+  std::optional<std::vector<int>> pairs;
 
   /// The constraints at reduced lengths L (each module's share clamped into
   /// its catalog bounds); nullopt if the workcell is empty.
   std::optional<Clearances> at(const std::vector<double>& L) const;
-  /// The number of pairs of the structure (the same at every L).
+  /// The number of rows of the structure (the same at every L).
   int size() const;
+  /// Of the whole list, the pairs whose gap is below `below` at any of the
+  /// poses q at lengths L (the default: within the margin).
+  std::vector<int> near_pairs(const std::vector<double>& L, const std::vector<Eigen::VectorXd>& q,
+                              double below = kClearanceMargin / kClearanceUnit) const;
 };
 
 }  // namespace rdopt::solver

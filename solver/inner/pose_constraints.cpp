@@ -51,7 +51,8 @@ PoseConstraintModel PoseConstraintModel::of(const problems::Problem& problem, co
                                             std::vector<int> run_length,
                                             std::shared_ptr<const ObstacleGeometry> geometry) {
   if (!geometry && !problem.workcell.empty()) geometry = obstacle_geometry(problem.workcell);
-  return {TorqueLimitModel{&problem, types, run_length}, ClearanceModel{&problem, types, run_length, geometry}};
+  return {TorqueLimitModel{&problem, types, run_length},
+          ClearanceModel{&problem, types, run_length, geometry, std::nullopt}};
 }
 
 std::optional<PoseConstraints> PoseConstraintModel::at(const std::vector<double>& L) const {

@@ -81,6 +81,10 @@ class StructureSolver {
            (o_.nlp == NlpPath::kAuto && static_cast<int>(targets_.size()) >= o_.sparse_from_targets);
   }
   std::vector<JointSolution> solve_starts(const std::vector<JointStart>& starts, const JointNlpOptions& no);
+  std::vector<JointSolution> solve_nlp(const std::vector<JointStart>& starts, const std::vector<JointStart>& hints,
+                                       const JointNlpOptions& no);
+  /// NLP rounds of a workcell's working set of pairs (solve_nlp).
+  static constexpr int kWorkingSetRounds = 3;
   bool holds_limits(const JointSolution& sol) const;
   bool out_of_time() const { return deadline_ && Clock::now() > *deadline_; }
   double lower_cost() const { return s_.min_length_cost(); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 #include "rdopt/solver/pareto/pareto.hpp"
@@ -214,13 +215,69 @@ std::vector<JointSolution> StructureSolver::solve_starts(const std::vector<Joint
   }
   if (by_nlp.empty()) return sol;
   std::vector<JointStart> again;
-  for (std::size_t i : by_nlp) again.push_back(starts[i]);
-  const auto t0 = Clock::now();
-  std::vector<JointSolution> nlp = solve_joint_nlp_batch(jp_, again, no);
-  out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  ++out_.summary.nlp_solves;  // one NLP for the batch
-  out_.summary.nlp_iterations += nlp.empty() ? 0 : nlp.front().iterations;
+  std::vector<JointStart> hints;  // where the sparse minimiser took them
+  for (std::size_t i : by_nlp) {
+    again.push_back(starts[i]);
+    if (sparse_first()) {
+      JointStart at;
+      at.lengths = sol[i].lengths;
+      at.q = sol[i].q;
+      hints.push_back(std::move(at));
+    }
+  }
+  std::vector<JointSolution> nlp = solve_nlp(again, hints, no);
   for (std::size_t i = 0; i < by_nlp.size(); ++i) sol[by_nlp[i]] = std::move(nlp[i]);
+  return sol;
+}
+
+// One batched Ipopt NLP of the starts. With a workcell its pairs are a
+// working set: the NLP holds as rows the pairs within the margin at the
+// starts (or where the sparse minimiser took them: hints); a start whose
+// optimum breaks a pair left out is solved again with the pairs within the
+// margin there added, at most kWorkingSetRounds times (what still breaks
+// one is no pose of the design: recompute rejects it).
+std::vector<JointSolution> StructureSolver::solve_nlp(const std::vector<JointStart>& starts,
+                                                      const std::vector<JointStart>& hints, const JointNlpOptions& no) {
+  const auto batch = [&](const JointProblem& jp, const std::vector<JointStart>& s) {
+    const auto t0 = Clock::now();
+    std::vector<JointSolution> out = solve_joint_nlp_batch(jp, s, no);
+    out_.summary.nlp_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++out_.summary.nlp_solves;  // one NLP for the batch
+    out_.summary.nlp_iterations += out.empty() ? 0 : out.front().iterations;
+    return out;
+  };
+  const ClearanceModel& all = limit_model_.clearances;
+  if (problem_.workcell.empty()) return batch(jp_, starts);
+  std::set<int> held;
+  for (const auto* set : {&starts, &hints}) {
+    for (const JointStart& s : *set) {
+      for (int k : all.near_pairs(s.lengths, s.q)) held.insert(k);
+    }
+  }
+  std::vector<JointSolution> sol(starts.size());
+  std::vector<std::size_t> open(starts.size());
+  std::iota(open.begin(), open.end(), std::size_t{0});
+  for (int round = 0; round < kWorkingSetRounds && !open.empty(); ++round) {
+    PoseConstraintModel model = limit_model_;
+    model.clearances.pairs = std::vector<int>(held.begin(), held.end());
+    JointProblem jp = jp_;
+    jp.limits = &model;
+    std::vector<JointStart> again;
+    for (std::size_t i : open) again.push_back(starts[i]);
+    std::vector<JointSolution> got = batch(jp, again);
+    std::vector<std::size_t> broken;
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      const std::vector<int> breaks = all.near_pairs(got[k].lengths, got[k].q, -kConstraintTolerance);
+      bool new_pair = false;
+      for (int p : breaks) new_pair |= !held.count(p);
+      if (new_pair && round + 1 < kWorkingSetRounds) {
+        for (int p : all.near_pairs(got[k].lengths, got[k].q)) held.insert(p);
+        broken.push_back(open[k]);
+      }
+      sol[open[k]] = std::move(got[k]);
+    }
+    open = std::move(broken);
+  }
   return sol;
 }
 

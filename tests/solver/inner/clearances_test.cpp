@@ -197,7 +197,7 @@ TEST(Clearances, DerivativesInQAndInReducedLengthsAreFiniteDifferences) {
   p.workcell.clearance = 0.005;
   p.workcell.self_collision = true;
   const model::Design d = testing::make_design("P P O S", {0.225, 0.225, 0.15, 0.2});
-  const ClearanceModel m{&p, d.types, {2, 1, 1}, obstacle_geometry(p.workcell)};
+  const ClearanceModel m{&p, d.types, {2, 1, 1}, obstacle_geometry(p.workcell), std::nullopt};
   const std::vector<double> L{0.45, 0.15, 0.2};  // inside the bounds [0.1, 0.5]: differenced both ways
   const auto c = m.at(L);
   ASSERT_TRUE(c.has_value());
