@@ -43,6 +43,22 @@ py::object max_load_of(const PyDesign& d) {
   return largest ? py::object(py::float_(*largest)) : py::object(py::none());
 }
 
+// A design's closest pairs as Python sees them (DesignResult.closest, .clearance).
+py::list closest_of(const PyDesign& d) {
+  py::list out;
+  for (std::size_t t = 0; t < d.result.targets.size(); ++t) {
+    const std::optional<solver::ClosestPair>& c = d.result.targets[t].closest;
+    if (!c) continue;
+    py::dict e;
+    e["target"] = t;
+    e["distance"] = c->distance;
+    e["link"] = c->link;
+    e["other"] = c->other;
+    out.append(std::move(e));
+  }
+  return out;
+}
+
 std::vector<PyDesign> with_catalog(std::vector<solver::DesignResult> results, const model::CatalogPtr& catalog) {
   std::vector<PyDesign> out;
   for (auto& r : results) out.push_back({std::move(r), catalog});
@@ -174,6 +190,19 @@ void bind_design_results(py::module_& m) {
       .def_property_readonly(
           "max_load", &max_load_of,
           "The largest load over the limited joints (at most 1: within the limits); None if none is limited.")
+      .def_property_readonly(
+          "closest", &closest_of,
+          "Per target, where the problem has a workcell: a dict of its closest pair, the target (0-based), their "
+          "distance (m, negative when they overlap), the link's body name and the obstacle's or other link's name; "
+          "empty without a workcell (docs/spec.md, \"Obstacles\").")
+      .def_property_readonly(
+          "clearance",
+          [](const PyDesign& d) {
+            const std::optional<double> c = d.result.clearance();
+            return c ? py::object(py::float_(*c)) : py::object(py::none());
+          },
+          "The least distance of a closest pair over the targets, m (at least the problem's clearance when it "
+          "holds); None without a workcell.")
       .def("__repr__", [](const PyDesign& d) {
         return "<rdopt.DesignResult " + d.catalog->format(d.result.design.types) + ": E_task " +
                model::format_number(d.result.e_task) + ", E_design " + model::format_number(d.result.e_design) + ">";

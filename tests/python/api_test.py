@@ -171,6 +171,22 @@ class Loads(unittest.TestCase):
         self.assertEqual(d.max_load, max(l["load"] for l in d.loads))
         self.assertEqual(rdopt.evaluate(rdopt.load_problem(ARM), "P F O F O F", [0.1] * 6).max_load, None)
 
+    def test_a_design_of_a_task_with_a_workcell_names_its_closest_pairs(self):
+        # bookshelf: every pose keeps its links 1 cm from the boards and from themselves; each target's
+        # closest pair names a link and an obstacle of the file (or another link), the least of them the
+        # design's clearance.
+        p = rdopt.load_problem(os.path.join(ROOT, "problems", "bookshelf.yaml"))
+        d = rdopt.evaluate(p, "F R F P F", [0.1392, 0.1034, 0.0118, 0.2679, 0.3555], seed=1)
+        self.assertEqual([c["target"] for c in d.closest], [0, 1, 2, 3])
+        obstacles = {"bottom-board", "middle-board", "top-board", "left-side", "right-side", "back", "floor"}
+        for c in d.closest:
+            self.assertRegex(c["link"], r"^m[1-5]_")
+            self.assertTrue(c["other"] in obstacles or c["other"].startswith("m"), c)
+        self.assertEqual(d.clearance, min(c["distance"] for c in d.closest))
+        self.assertGreaterEqual(d.clearance, 0.01 - 1e-9)
+        free = rdopt.evaluate(rdopt.load_problem(ARM), "P F O F O F", [0.1] * 6)
+        self.assertEqual((free.closest, free.clearance), ([], None))
+
 
 class RunFolder(unittest.TestCase):
     """Front.write_run_folder: the run folder rdopt solve writes, from Python;
