@@ -23,16 +23,21 @@ void write_link(std::ostream& os, const RobotModel& robot, const RobotBody& b, b
     os << "  <link name=\"" << b.name << "\"/>\n";
     return;
   }
+  // The shape about its middle, the inertia about the centre of mass (where
+  // the module's link_com puts it along the link).
   const std::string at = origin(b.com(), b.principal_axes());
+  const std::string middle =
+      origin(b.shape == RobotBody::Shape::kCylinder ? Eigen::Vector3d(0.5 * b.segment) : Eigen::Vector3d::Zero(),
+             b.principal_axes());
   const std::string geometry =
       b.shape == RobotBody::Shape::kCylinder
           ? "<cylinder radius=\"" + num(b.radius) + "\" length=\"" + num(b.segment.norm()) + "\"/>"
           : "<sphere radius=\"" + num(b.radius) + "\"/>";
   const Eigen::Vector3d I = b.principal_inertia();
   os << "  <link name=\"" << b.name << "\">\n"
-     << "    <visual>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n"
+     << "    <visual>\n      " << middle << "\n      <geometry>" << geometry << "</geometry>\n"
      << "      <material name=\"" << xml_escape(robot.materials[b.material].name) << "\"/>\n    </visual>\n"
-     << "    <collision>\n      " << at << "\n      <geometry>" << geometry << "</geometry>\n    </collision>\n";
+     << "    <collision>\n      " << middle << "\n      <geometry>" << geometry << "</geometry>\n    </collision>\n";
   if (capsules && b.shape == RobotBody::Shape::kCylinder) {
     for (const Eigen::Vector3d& end : {Eigen::Vector3d(Eigen::Vector3d::Zero()), b.segment}) {
       os << "    <collision>\n      " << origin(end, Eigen::Matrix3d::Identity())

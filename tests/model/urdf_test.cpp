@@ -131,6 +131,28 @@ TEST(Urdf, ACatalogsModuleMassIsSpreadOverItsLinks) {
   EXPECT_NEAR(model->getLink("m1_proximal")->inertial->mass, 0.25 * 0.5, 1e-12);
 }
 
+// A link's shape sits about its middle and its inertia about its centre of
+// mass: with link_com 0.9 the distal link's (0.1 m from its joint) inertial
+// origin is 0.09 m along it, its visual and collision cylinder's 0.05 m.
+TEST(Urdf, ALinksShapeIsAboutItsMiddleAndItsInertiaAboutItsCentreOfMass) {
+  std::vector<ModuleSpec> specs(1);
+  specs[0].name = "A";
+  specs[0].length = {0.2, 0.2};
+  specs[0].mass = 0.3;
+  specs[0].steps = {Step{.kind = Step::Kind::kTranslate, .fraction = 0.5},
+                    Step{.kind = Step::Kind::kRevolute, .vector = Eigen::Vector3d::UnitY(), .range = {-1, 1}},
+                    Step{.kind = Step::Kind::kTranslate, .fraction = 0.5}};
+  specs[0].link_com = {0.5, 0.9};
+  const auto c = std::make_shared<const Catalog>(specs, "com");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(Chain(c, Design{c->parse("A"), {0.2}})));
+  ASSERT_TRUE(model);
+  const urdf::LinkConstSharedPtr distal = model->getLink("m1_distal");
+  EXPECT_NEAR(distal->inertial->origin.position.z, 0.09, 1e-12);
+  EXPECT_NEAR(distal->visual->origin.position.z, 0.05, 1e-12);
+  EXPECT_NEAR(distal->collision->origin.position.z, 0.05, 1e-12);
+  EXPECT_NEAR(model->getLink("m1_proximal")->visual->origin.position.z, 0.05, 1e-12);
+}
+
 // A joint step's effort is its URDF limit (N m about a hinge, N along a
 // slide); a joint whose step gives none gets RobotOptions::joint_effort.
 TEST(Urdf, AJointsEffortIsItsStepsAndTheDefaultWhereItGivesNone) {
