@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "rdopt/solver/inner/solid_distances.hpp"
+#include "rdopt/solver/inner/torque_limits.hpp"
 
 namespace rdopt::solver {
 
@@ -207,14 +208,8 @@ ClosestPair Clearances::closest(const Eigen::VectorXd& q) const {
 
 std::optional<Clearances> ClearanceModel::at(const std::vector<double>& L) const {
   if (problem == nullptr || problem->workcell.empty()) return std::nullopt;
-  model::Design d{types, {}};
-  for (std::size_t r = 0; r < run_length.size(); ++r) {
-    for (int k = 0; k < run_length[r]; ++k) {
-      const model::Interval b = (*problem->catalog)[types[d.lengths.size()]].length;
-      d.lengths.push_back(std::clamp(L[r] / run_length[r], b.lower, b.upper));
-    }
-  }
-  return Clearances::of(*problem, problem->make_chain(d), run_length, geometry, pairs);
+  return Clearances::of(*problem, problem->make_chain(design_at(*problem, types, run_length, L)), run_length, geometry,
+                        pairs);
 }
 
 std::vector<int> ClearanceModel::near_pairs(const std::vector<double>& L, const std::vector<Eigen::VectorXd>& q,

@@ -60,13 +60,12 @@ class Clearances {
   /// The pair of least signed distance at q (every pair, none capped).
   ClosestPair closest(const Eigen::VectorXd& q) const;
 
+ private:
   struct Pair {
     int link;   // index into capsules_
     int other;  // an obstacle's index, or a capsule's (self)
     bool self;
   };
-
- private:
   Clearances() = default;
 
   model::RobotModel robot_;
@@ -88,8 +87,8 @@ struct ClearanceModel {
   /// whole list); nullopt: all of them.
   std::optional<std::vector<int>> pairs;
 
-  /// The constraints at reduced lengths L (each module's share clamped into
-  /// its catalog bounds); nullopt if the workcell is empty.
+  /// The constraints at reduced lengths L (design_at, torque_limits.hpp);
+  /// nullopt if the workcell is empty.
   std::optional<Clearances> at(const std::vector<double>& L) const;
   /// The number of rows of the structure (the same at every L).
   int size() const;

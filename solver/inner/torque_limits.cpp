@@ -74,15 +74,20 @@ double TorqueLimits::violation(const Eigen::VectorXd& q) const {
   return size() == 0 ? 0.0 : std::max(0.0, rho.cwiseAbs().maxCoeff() - 1.0);
 }
 
-std::optional<TorqueLimits> TorqueLimitModel::at(const std::vector<double>& L) const {
+model::Design design_at(const problems::Problem& problem, const model::Structure& types,
+                        const std::vector<int>& run_length, const std::vector<double>& L) {
   model::Design d{types, {}};
   for (std::size_t r = 0; r < run_length.size(); ++r) {
     for (int k = 0; k < run_length[r]; ++k) {
-      const model::Interval b = (*problem->catalog)[types[d.lengths.size()]].length;
+      const model::Interval b = (*problem.catalog)[types[d.lengths.size()]].length;
       d.lengths.push_back(std::clamp(L[r] / run_length[r], b.lower, b.upper));
     }
   }
-  return TorqueLimits::of(*problem, problem->make_chain(d), run_length);
+  return d;
+}
+
+std::optional<TorqueLimits> TorqueLimitModel::at(const std::vector<double>& L) const {
+  return TorqueLimits::of(*problem, problem->make_chain(design_at(*problem, types, run_length, L)), run_length);
 }
 
 int TorqueLimitModel::size() const {

@@ -58,6 +58,13 @@ class TorqueLimits {
   std::vector<int> run_length_;
 };
 
+/// The design of `types` at reduced lengths L, each run of run_length[r]
+/// modules sharing L_r evenly (expand_lengths), each module's share clamped
+/// into its catalog bounds (Ipopt may step outside them by its bound
+/// relaxation).
+model::Design design_at(const problems::Problem& problem, const model::Structure& types,
+                        const std::vector<int>& run_length, const std::vector<double>& L);
+
 /// The limits of one structure's designs as its lengths move (the joint
 /// NLP's view): at reduced lengths L, the design of `types` with each run of
 /// run_length[r] modules sharing L_r evenly (expand_lengths).
@@ -66,9 +73,8 @@ struct TorqueLimitModel {
   model::Structure types;
   std::vector<int> run_length;
 
-  /// The limits at L (reduced lengths, each module's share clamped into its
-  /// catalog bounds: Ipopt may step outside them by its bound relaxation);
-  /// nullopt if no joint is limited.
+  /// The limits at reduced lengths L (design_at); nullopt if no joint is
+  /// limited.
   std::optional<TorqueLimits> at(const std::vector<double>& L) const;
   /// The number of limited joints of the structure.
   int size() const;

@@ -46,6 +46,18 @@ void caught(const std::function<void(RunResult&)>& fault, const std::string& exp
   EXPECT_TRUE(named) << "'" << expected << "' not in: " << rep.problems.front();
 }
 
+// A one-design front of `d` at joint vectors q as a solver that ignored the
+// problem's limits and obstacles would report it: E_task the sum of errors.
+RunResult claimed_front(const problems::Problem& p, const model::Design& d, const std::vector<Eigen::VectorXd>& q) {
+  RunResult run = run_result_of(p, "hybrid", 1);
+  DesignResult r = recompute(p, d, q);
+  r.e_task = 0;
+  for (std::size_t t = 0; t < r.targets.size(); ++t) r.e_task += p.targets[t].counted(r.targets[t].error);
+  run.designs = {r};
+  run.hypervolume = hypervolume({{r.e_task, r.e_design}}, p.reference_point);
+  return run;
+}
+
 TEST(Verify, AnHonestFrontPasses) {
   const RunResult run = honest_front();
   // The two are a front: the jointed one more accurate, the rigid one cheaper.
@@ -65,14 +77,7 @@ TEST(Verify, AnHonestFrontPasses) {
 TEST(Verify, RecomputesTheTorquesAndNamesAJointBeyondItsEffort) {
   const problems::Problem p = testing::pitch_payload_problem(2.4525 / 2);
   const model::Design arm{{model::ModuleType{0}}, {0.4}};
-  const auto front_at = [&](double theta) {
-    RunResult run = run_result_of(p, "hybrid", 1);
-    DesignResult d = recompute(p, arm, {Eigen::VectorXd::Constant(1, theta)});
-    d.e_task = d.targets[0].error;  // as a solver that ignored the limit would report it
-    run.designs = {d};
-    run.hypervolume = hypervolume({{d.e_task, d.e_design}}, p.reference_point);
-    return run;
-  };
+  const auto front_at = [&](double theta) { return claimed_front(p, arm, {Eigen::VectorXd::Constant(1, theta)}); };
   const VerifyReport held = verify(front_at(std::numbers::pi / 6), p);
   EXPECT_TRUE(held.ok()) << held.problems.front();
   EXPECT_NEAR(held.max_load, 1.0, 1e-8);
@@ -91,14 +96,7 @@ TEST(Verify, RecomputesTheTorquesAndNamesAJointBeyondItsEffort) {
 TEST(Verify, RechecksTheClearancesByFclAndNamesALinkInAnObstacle) {
   problems::Problem p = testing::blocked_reach_problem();
   const model::Design d{p.types, {0.4}};
-  const auto front_at = [&](double theta) {
-    RunResult run = run_result_of(p, "hybrid", 1);
-    DesignResult r = recompute(p, d, {Eigen::VectorXd::Constant(1, theta)});
-    r.e_task = r.targets[0].error;  // as a solver that ignored the block would report it
-    run.designs = {r};
-    run.hypervolume = hypervolume({{r.e_task, r.e_design}}, p.reference_point);
-    return run;
-  };
+  const auto front_at = [&](double theta) { return claimed_front(p, d, {Eigen::VectorXd::Constant(1, theta)}); };
   const VerifyReport upright = verify(front_at(0), p);
   EXPECT_TRUE(upright.ok()) << upright.problems.front();
   const VerifyReport through = verify(front_at(std::numbers::pi / 2), p);
@@ -131,13 +129,10 @@ TEST(Verify, AgreesWithTheSolversDistancesOnRandomPoses) {
     Eigen::VectorXd q(5);
     for (int j = 0; j < 4; ++j) q[j] = u(rng);
     q[4] = 0.1 + 0.06 * u(rng);
-    RunResult run = run_result_of(p, "hybrid", 1);
-    DesignResult r = recompute(p, d, {q});
+    const RunResult run = claimed_front(p, d, {q});
+    const DesignResult& r = run.designs.front();
     const double least = *r.clearance();
     if (std::abs(least - p.workcell.clearance) < 1e-6) continue;  // too close to call
-    r.e_task = r.targets[0].error;
-    run.designs = {r};
-    run.hypervolume = hypervolume({{r.e_task, r.e_design}}, p.reference_point);
     const bool ok = verify(run, p).ok();
     EXPECT_EQ(ok, least > p.workcell.clearance) << trial << ": least " << least << " (" << r.targets[0].closest->link
                                                 << ", " << r.targets[0].closest->other << ")";
