@@ -1,7 +1,7 @@
 # rdopt::model - modules, designs, chains, kinematics, URDF, MJCF and SRDF text. Eigen only.
 configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/rdopt/model/version.hpp @ONLY)
 add_library(rdopt_model
-  module.cpp catalog.cpp design.cpp chain.cpp hash.cpp kinematics.cpp rotation.cpp robot_model.cpp statics.cpp urdf.cpp mjcf.cpp
+  module.cpp catalog.cpp design.cpp chain.cpp hash.cpp kinematics.cpp rotation.cpp robot_model.cpp statics.cpp urdf.cpp mjcf.cpp obstacle.cpp
   srdf.cpp)
 add_library(rdopt::model ALIAS rdopt_model)
 target_include_directories(rdopt_model PUBLIC

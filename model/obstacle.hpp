@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,5 +54,18 @@ struct Workcell {
   /// No obstacle and no self-collision: the kinematic problem.
   bool empty() const { return obstacles.empty() && !self_collision; }
 };
+
+/// An obstacle's surface as world-frame triangles, for drawing (the
+/// report's 3-D view, the pictures): counter-clockwise seen from outside.
+/// Curved shapes are faceted, `segments` facets around; a plane is the
+/// square of half-size `plane_half` about the point of it nearest
+/// `plane_centre` (a drawing shows the part of the half-space in view).
+struct SurfaceMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  bool closed = true;  ///< false: a plane's square or a mesh (drawn from both sides)
+};
+SurfaceMesh surface_mesh(const Obstacle& obstacle, const Eigen::Vector3d& plane_centre = Eigen::Vector3d::Zero(),
+                         double plane_half = 1.0, int segments = 24);
 
 }  // namespace rdopt::model

@@ -31,7 +31,7 @@ add_library(rdopt_solver
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
   search/search.cpp
   front/front_file.cpp front/representatives.cpp front/twin_front.cpp front/verify.cpp
-  run/pictures.cpp run/report.cpp run/report_data.cpp run/run_folder.cpp run/run_inputs.cpp run/svg.cpp
+  run/pictures.cpp run/robot_picture.cpp run/report.cpp run/report_data.cpp run/run_folder.cpp run/run_inputs.cpp run/svg.cpp
   run/report/assets.cpp)
 add_library(rdopt::solver ALIAS rdopt_solver)
 # report.html inlines three.js from Debian's libjs-three and the explorer's own

@@ -41,7 +41,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_executable(model_tests
   model/design_test.cpp model/catalog_test.cpp model/hash_test.cpp model/kinematics_test.cpp model/jacobian_test.cpp
-  model/target_test.cpp
+  model/target_test.cpp model/obstacle_test.cpp
   model/robot_model_test.cpp model/statics_test.cpp model/urdf_test.cpp)
 target_link_libraries(model_tests PRIVATE rdopt::model rdopt::problems PkgConfig::URDFDOM GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
-// The robot pictures (solver/run/pictures.cpp) through `rdopt draw`: at most 16
-// panels on many targets, and a legend the picture holds on few.
+// The robot pictures (solver/run/robot_picture.cpp) through `rdopt draw`: at
+// most 16 panels on many targets, a legend the picture holds on few, and a
+// workcell's obstacles behind the robot.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -84,6 +85,50 @@ TEST(Cli, DrawOnFewTargetsHoldsTheWholeLegend) {
   ASSERT_NE(x, std::string::npos);
   const double note_x = std::stod(s.substr(x + 9));
   EXPECT_LE(note_x + 0.6 * 11 * static_cast<double>(note.size()), width) << "the legend runs off the picture";
+}
+
+// A box seen from the pictures' camera (from the front-left, above) turns
+// three faces to it: 6 triangles a panel. Its 12 edges are its feature
+// edges (its faces' two triangles meet flat, across a diagonal). The panel
+// names its closest pair's distance; without obstacles nothing of this.
+TEST(Cli, DrawShowsAWorkcellsObstaclesBehindTheRobot) {
+  const std::string head =
+      "name: boxed\nroot:\n  position: [0, 0, 0]\n  rpy: [0, 0, 0]\nchain_axis: -z\nmodules: 6\n"
+      "targets:\n"
+      "  - {position: [0.3, 0.0, -0.1], rpy: [0, -pi/2, 0]}\n"
+      "  - {position: [0.35, 0.1, -0.1], rpy: [0, -pi/2, 0]}\n";
+  const fs::path boxed = scratch("boxed.yaml"), open = scratch("open.yaml");
+  std::ofstream(boxed) << head
+                       << "obstacles:\n  - {name: crate, shape: box, size: [0.2, 0.3, 0.1], position: [0.6, "
+                          "-0.4, -0.3]}\nclearance: 0.005\n";
+  std::ofstream(open) << head;
+  const std::string design = " --modules \"P F O F O F\" --lengths 0.1,0.05,0.2,0.1,0.15,0.045 -o ";
+  const fs::path svg = scratch("boxed.svg");
+  ASSERT_EQ(run_rdopt("draw --problem " + boxed.string() + design + svg.string()).code, 0);
+  const std::string s = slurp(svg);
+  std::size_t at = 0;
+  int groups = 0;
+  while ((at = s.find("<g class=\"obstacles\"", at)) != std::string::npos) {
+    const std::size_t end = s.find("</g>", at);
+    const std::string group = s.substr(at, end - at);
+    int faces = 0, edges = 0;
+    for (std::size_t f = 0; (f = group.find("fill-opacity=", f)) != std::string::npos; ++f) ++faces;
+    const std::size_t e = group.find("fill=\"none\"");
+    ASSERT_NE(e, std::string::npos) << "no edges";
+    const std::string edge_path = group.substr(group.rfind("d=\"", e), e - group.rfind("d=\"", e));
+    for (char c : edge_path) edges += c == 'M';
+    EXPECT_EQ(faces, 6);
+    EXPECT_EQ(edges, 12);
+    ++groups;
+    at = end;
+  }
+  EXPECT_EQ(groups, 2);  // a panel each
+  EXPECT_NE(s.find(">closest "), std::string::npos);
+  EXPECT_NE(s.find(">obstacle<"), std::string::npos);  // the legend
+  ASSERT_EQ(run_rdopt("draw --problem " + open.string() + design + svg.string()).code, 0);
+  const std::string plain = slurp(svg);
+  EXPECT_EQ(plain.find("obstacle"), std::string::npos);
+  EXPECT_EQ(plain.find(">closest "), std::string::npos);
 }
 
 }  // namespace
