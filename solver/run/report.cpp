@@ -156,6 +156,15 @@ std::string load_cell(const problems::Problem& problem, const DesignResult& d) {
          (load ? model::fixed(*load, 3) : std::string("-"));
 }
 
+// A design's least clearance (its closest pairs' least distance) in mm as a
+// cell after the load, where the problem has a workcell; else nothing.
+std::string clearance_cell(const problems::Problem& problem, const DesignResult& d) {
+  if (problem.workcell.empty()) return "";
+  const std::optional<double> c = d.clearance();
+  return "</td><td data-v=\"" + (c ? model::format_number(*c) : std::string("0")) + "\">" +
+         (c ? model::fixed(1000 * *c, 1) : std::string("-"));
+}
+
 std::string design_rows(const problems::Problem& problem, const RunResult& front,
                         const std::vector<std::size_t>& listed, const std::vector<int>& rep_of,
                         const std::set<std::string>& urdfs) {
@@ -172,12 +181,22 @@ std::string design_rows(const problems::Problem& problem, const RunResult& front
             "</td><td>" + std::to_string(problem.catalog->joint_count(d.design.types)) + "</td><td class=\"l\">" +
             lengths + "</td><td data-v=\"" + model::format_number(d.e_task) + "\">" + model::fixed(d.e_task, 4) +
             "</td><td data-v=\"" + model::format_number(d.e_design) + "\">" + model::fixed(d.e_design, 4) +
-            load_cell(problem, d) + "</td><td class=\"l\">" + errors + "</td><td class=\"l\">" +
+            load_cell(problem, d) + clearance_cell(problem, d) + "</td><td class=\"l\">" + errors +
+            "</td><td class=\"l\">" +
             (urdf ? "<a href=\"urdf/" + urdf_name(i) + "\">" + urdf_name(i) + "</a>"
                   : "<code>rdopt export . --index " + std::to_string(i) + " -o " + urdf_name(i) + "</code>") +
             "</td></tr>\n";
   }
   return rows;
+}
+
+// "3 obstacles (shelf, back, floor), clearance 0.01 m, self-collision on".
+std::string workcell_summary(const model::Workcell& w) {
+  std::string names;
+  for (const model::Obstacle& o : w.obstacles) names += (names.empty() ? "" : ", ") + o.name;
+  const std::size_t n = w.obstacles.size();
+  return std::to_string(n) + (n == 1 ? " obstacle" : " obstacles") + (n ? " (" + names + ")" : "") + ", clearance " +
+         model::format_number(w.clearance) + " m, self-collision " + (w.self_collision ? "on" : "off");
 }
 
 // The run's summary table.
@@ -204,6 +223,7 @@ std::string summary_rows(const problems::Problem& problem, const RunResult& fron
                               ? ", " + model::fixed(100.0 * front.hypervolume / *info.reference_hypervolume, 2) +
                                     " % of the reference front's " + model::fixed(*info.reference_hypervolume, 4)
                               : ""));
+  if (!problem.workcell.empty()) row("workcell", Svg::escape(workcell_summary(problem.workcell)));
   if (info.twin) row("against", Svg::escape(twin_summary(*info.twin)));
   return summary;
 }
@@ -237,6 +257,8 @@ constexpr const char* kExplorer =
     "<tr><td>lengths [m]</td><td class=\"l\" id=\"detail-lengths\"></td></tr>"
     "<tr id=\"detail-load-row\" style=\"display:none\"><td>largest load</td><td class=\"l\" "
     "id=\"detail-load\"></td></tr>"
+    "<tr id=\"detail-clear-row\" style=\"display:none\"><td>least clearance</td><td class=\"l\" "
+    "id=\"detail-clear\"></td></tr>"
     "<tr><td>error per target</td><td class=\"l\" id=\"detail-errors\"></td></tr>"
     "<tr><td>URDF</td><td class=\"l\" id=\"detail-urdf\"></td></tr></table>\n"
     "<div id=\"detail-targets\"></div><div id=\"detail-3d\"></div><p class=\"small\" id=\"detail-3d-note\"></p>"
@@ -299,7 +321,7 @@ void write_report(const fs::path& dir, const problems::Problem& problem, const R
       "id=\"designs\"><thead><tr><th>#</th><th "
       "class=\"l\">label</th><th class=\"l\">modules</th><th>DOF</th><th class=\"l\">lengths [m]</th><th>E_task</th>"
       "<th>E_design</th>" +
-      (problem.has_torque_limits() ? "<th>load</th>" : "") +
+      (problem.has_torque_limits() ? "<th>load</th>" : "") + (problem.workcell.empty() ? "" : "<th>clear. [mm]</th>") +
       "<th class=\"l\">errors per target</th><th class=\"l\">URDF</th></tr></thead><tbody>\n" +
       design_rows(problem, front, listed, rep_of, urdfs) + "</tbody></table>\n" + kScript + "\n" + scripts +
       "</body></html>\n";

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rdopt/model/kinematics.hpp"
+#include "rdopt/model/obstacle.hpp"
 #include "rdopt/model/robot_model.hpp"
 #include "rdopt/solver/types/search_result.hpp"
 #include "rdopt/solver/front/representatives.hpp"
@@ -76,6 +77,31 @@ json problem_json(const problems::Problem& problem, const std::vector<std::size_
           {"targets", targets}};
 }
 
+// The workcell as the 3-D view draws it: each obstacle's surface
+// (model::surface_mesh; a plane as the square of it under the targets and
+// the root), its vertices 3 values each and its triangles 3 indices each;
+// the clearance and whether links keep it from each other.
+json workcell_json(const problems::Problem& problem) {
+  Eigen::AlignedBox3d box(problem.X_WB.translation());
+  for (const problems::Target& t : problem.targets) box.extend(t.X_WT.translation());
+  const double half = std::max(0.3, 0.75 * box.diagonal().norm());
+  json obstacles = json::array();
+  for (const model::Obstacle& o : problem.workcell.obstacles) {
+    const model::SurfaceMesh m = model::surface_mesh(o, box.center(), half);
+    json v = json::array(), f = json::array();
+    for (const Eigen::Vector3d& p : m.vertices) {
+      for (int k = 0; k < 3; ++k) v.push_back(rounded(p[k]));
+    }
+    for (const auto& t : m.triangles) {
+      for (int k : t) f.push_back(k);
+    }
+    obstacles.push_back({{"name", o.name}, {"shape", model::shape_name(o.shape)}, {"v", v}, {"f", f}});
+  }
+  return {{"obstacles", obstacles},
+          {"clearance", problem.workcell.clearance},
+          {"self_collision", problem.workcell.self_collision}};
+}
+
 // Each module type's name, colour and how the 3-D view marks its joint: "R"
 // (a ball at the joint), "P" (its last joint slides: a block, the sliding
 // part thinner) or "" (no joint).
@@ -120,6 +146,7 @@ json design_json(const problems::Problem& problem, const DesignResult& d, const 
                  bool full_errors, bool full_poses, const std::vector<bool>& posed) {
   const model::Catalog& catalog = *problem.catalog;
   json types = json::array(), lengths = json::array(), errors = json::array(), poses = json::array();
+  json closest = json::array();  // at the posed targets: [distance, link, other], or null
   bool prismatic = false;
   for (std::size_t m = 0; m < d.design.types.size(); ++m) {
     const model::ModuleSpec& spec = catalog[d.design.types[m]];
@@ -131,6 +158,8 @@ json design_json(const problems::Problem& problem, const DesignResult& d, const 
   for (std::size_t k = 0; k < carried.size() && carried[k] < d.targets.size(); ++k) {
     if (full_errors) errors.push_back(rounded(d.targets[carried[k]].error));
     if (full_poses) poses.push_back(posed[k] ? pose_points(chain, d.targets[carried[k]].q) : json(nullptr));
+    const std::optional<ClosestPair>& c = d.targets[carried[k]].closest;
+    if (full_poses) closest.push_back(posed[k] && c ? json::array({rounded(c->distance), c->link, c->other}) : json());
   }
   return {{"t", types},
           {"L", lengths},
@@ -139,7 +168,8 @@ json design_json(const problems::Problem& problem, const DesignResult& d, const 
           {"dof", catalog.joint_count(d.design.types)},
           {"prismatic", prismatic},
           {"err", full_errors ? errors : json(nullptr)},
-          {"x", full_poses ? poses : json(nullptr)}};
+          {"x", full_poses ? poses : json(nullptr)},
+          {"cp", full_poses && !problem.workcell.empty() ? closest : json(nullptr)}};
 }
 
 }  // namespace
@@ -179,6 +209,10 @@ std::string report_data_json(const problems::Problem& problem, const RunResult& 
       const std::optional<double> load = max_load(problem, front.designs[i]);
       entry["load"] = load ? json(rounded(*load)) : json(nullptr);
     }
+    if (!problem.workcell.empty()) {  // its least distance of a closest pair (null: no pair was measured)
+      const std::optional<double> clearance = front.designs[i].clearance();
+      entry["cl"] = clearance ? json(rounded(*clearance)) : json(nullptr);
+    }
     designs.push_back(std::move(entry));
   }
   json data = {{"problem", problem_json(problem, carried)},
@@ -187,6 +221,7 @@ std::string report_data_json(const problems::Problem& problem, const RunResult& 
                {"listed_poses", listed_poses},
                {"designs", designs}};
   if (problem.has_torque_limits()) data["loads"] = true;  // the points' colours by load (app.js)
+  if (!problem.workcell.empty()) data["workcell"] = workcell_json(problem);
   // In a <script> element no "</script" or "<!--" may appear: '<', '>' and
   // '&' (in JSON only inside strings) are written as \u escapes.
   const std::string raw = data.dump();

@@ -23,6 +23,7 @@ const std::string kProblem = std::string(RDOPT_SOURCE_DIR) + "/tests/fixtures/ho
 const std::vector<std::string> kModules = {"<img/src=x/onerror=alert(1)>", "--><x/><!--", "L&amp;'\"-"};
 const std::vector<std::string> kTargets = {"<svg/onload=alert(2)>", "a</script><script>alert(3)</script>",
                                            "<!--<script>", "t&3 \"q\" 'r'"};
+const std::string kObstacle = "<img src=x onerror=alert(4)>&amp;";
 
 // The shell's own reading of `word`, quoted as POSIX sh does it ('...', a
 // quote as '"'"'), unlike rdopt's '\'' - two spellings, one meaning.
@@ -58,7 +59,7 @@ class HostileNames : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(run());
     const CommandRun r =
-        run_rdopt("solve --problem " + kProblem + " --structures 8 --workers 1 --seed 1 --out " + run().string());
+        run_rdopt("solve --problem " + kProblem + " --structures 12 --workers 1 --seed 1 --out " + run().string());
     ASSERT_EQ(r.code, 0) << r.err;
   }
   static fs::path run() { return scratch("hostile-run"); }
@@ -68,11 +69,12 @@ class HostileNames : public ::testing::Test {
 // and its JSON data has no "</script" or "<!--" to end or confuse its element.
 TEST_F(HostileNames, ReachTheReportAsTextOnly) {
   const std::string html = slurp(run() / "report.html");
-  for (const std::string& raw : {std::string("<img/src=x"), std::string("<svg/onload"), std::string("<x/>"),
-                                 std::string("<script>alert"), std::string("<!--<script")}) {
+  for (const std::string& raw : {std::string("<img/src=x"), std::string("<img src=x"), std::string("<svg/onload"),
+                                 std::string("<x/>"), std::string("<script>alert"), std::string("<!--<script")}) {
     EXPECT_EQ(html.find(raw), std::string::npos) << raw;
   }
-  EXPECT_NE(html.find("&lt;img/src=x/onerror=alert(1)&gt;"), std::string::npos);  // the design table
+  EXPECT_NE(html.find("&lt;img/src=x/onerror=alert(1)&gt;"), std::string::npos);           // the design table
+  EXPECT_NE(html.find("&lt;img src=x onerror=alert(4)&gt;&amp;amp;"), std::string::npos);  // the workcell's row
   const std::size_t data = html.find("id=\"rdopt-data\">"), end = html.find("</script>", data);
   ASSERT_NE(data, std::string::npos);
   const std::string json = html.substr(data, end - data);
@@ -114,6 +116,7 @@ TEST_F(HostileNames, ReachEveryExportAsText) {
     const std::string& name = kTargets[static_cast<std::size_t>(k)];  // prefixed where it starts with no letter
     EXPECT_EQ(std::string(mj_id2name(&m.model(), mjOBJ_KEY, k)), std::isalpha(name[0]) ? name : "target_" + name);
   }
+  EXPECT_GE(mj_name2id(&m.model(), mjOBJ_GEOM, kObstacle.c_str()), 0) << "the obstacle keeps its name";
   MujocoModel u(slurp(urdf), ".urdf");
   EXPECT_TRUE(u.ok()) << u.error();
   const std::string states = slurp(srdf);

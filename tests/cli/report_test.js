@@ -3,7 +3,8 @@
 // it shows that design's numbers (checked against front.json), its 3-D view
 // renders and the page's forward kinematics puts the end effector where
 // front.json's position errors say; the filters hide points, the wheel zooms,
-// a table row selects its design; an interrupted run's report says so; names
+// a table row selects its design; a workcell's obstacles and clearances are
+// shown; an interrupted run's report says so; names
 // written as an attacker would (tests/fixtures/hostile/) are shown as text and
 // run no script.
 //   node tests/cli/report_test.js RDOPT SOURCE_DIR   (NODE_PATH: puppeteer-core)
@@ -86,6 +87,9 @@ async function hostileNames(browser, run) {
   const cells = await page.$$eval('#designs tbody tr td:nth-child(3)', (tds) => tds.map((td) => td.textContent));
   assert.deepStrictEqual(new Set(cells), new Set(front.designs.filter((d) => d.e_task < 6 && d.e_design < 8)
                                                                .map((d) => d.modules)));
+  const obstacle = '<img src=x onerror=alert(4)>&amp;';
+  assert.ok((await page.$eval('table.summary', (e) => e.innerText)).includes('1 obstacle (' + obstacle + ')'));
+  assert.deepStrictEqual(await page.evaluate(() => window.rdoptReport.obstacles()), [obstacle]);
   assert.strictEqual(await page.evaluate(() => document.querySelectorAll('img, x, #front-tip *:not(br)').length), 0,
                      'no element made of a name');
   assert.deepStrictEqual(dialogs, [], 'no name ran as script');
@@ -151,12 +155,44 @@ async function loadColours(browser) {
   await page.close();
 }
 
+// A task with a workcell (bookshelf): the 3-D view holds every obstacle of
+// the problem, the tooltip, the detail panel and the table's column give
+// front.json's least clearance, each target's error names its closest pair.
+async function workcell(browser) {
+  const run = path.join(scratch, 'shelf');
+  child.execFileSync(rdopt, ['solve', '--problem', path.join(root, 'problems', 'bookshelf.yaml'), '--out', run,
+                             '--structures', '12', '--seed', '1', '--workers', '1'], {stdio: 'ignore'});
+  const front = JSON.parse(fs.readFileSync(path.join(run, 'front.json'), 'utf8'));
+  const names = fs.readFileSync(path.join(root, 'problems', 'bookshelf.yaml'), 'utf8')
+                    .split('\n').map((l) => /^\s*- \{name: ([a-z-]+), shape:/.exec(l)).filter((m) => m).map((m) => m[1]);
+  assert.ok(names.length >= 7, names.join(' '));
+  const page = await open(browser, path.join(run, 'report.html'));
+  const {k, at} = await clickable(page, front);
+  const d = front.designs[k], mm = (m) => (1000 * m).toFixed(1) + ' mm';
+  await page.mouse.move(at.x, at.y);
+  const tip = await page.$eval('#front-tip', (e) => e.textContent);
+  assert.ok(tip.includes('least clearance ' + mm(d.clearance)), tip);
+  await page.mouse.click(at.x, at.y);
+  assert.ok((await page.$eval('#detail-clear', (e) => e.textContent)).startsWith(mm(d.clearance)));
+  assert.deepStrictEqual(await page.evaluate(() => window.rdoptReport.obstacles()), names);
+  // A representative's poses are carried, with their closest pairs.
+  const rep = await page.evaluate(() => window.rdoptReport.data.designs.find((x) => x.rep).i);
+  await page.evaluate((i) => window.rdoptReport.select(i), rep);
+  const errors = await page.$eval('#detail-errors', (e) => e.innerText.trim().split('\n'));
+  front.designs[rep].closest.forEach((c, t) => assert.ok(
+      errors[t].includes(`(closest: ${c.link} - ${c.other} ${mm(c.distance)})`), errors[t] + ' vs ' + JSON.stringify(c)));
+  assert.ok((await page.$$eval('#designs thead th', (t) => t.map((e) => e.textContent))).includes('clear. [mm]'));
+  const summary = await page.$eval('table.summary', (e) => e.innerText);
+  assert.ok(summary.includes(names.length + ' obstacles (' + names.join(', ') + '), clearance 0.01 m'), summary);
+  await page.close();
+}
+
 async function main() {
   const run = path.join(scratch, 'run'), stopped = path.join(scratch, 'stopped');
   const hostile = path.join(scratch, 'hostile');
   solve(run, ['--structures', '12', '--workers', '2', '--seed', '3']);
   child.execFileSync(rdopt, ['solve', '--problem', path.join(root, 'tests', 'fixtures', 'hostile', 'problem.yaml'),
-                             '--out', hostile, '--structures', '8', '--workers', '1'], {stdio: 'ignore'});
+                             '--out', hostile, '--structures', '12', '--workers', '1'], {stdio: 'ignore'});
   await interruptedRun(stopped);
   const front = JSON.parse(fs.readFileSync(path.join(run, 'front.json'), 'utf8'));
   const browser = await puppeteer.launch({
@@ -228,6 +264,7 @@ async function main() {
     await hostileNames(browser, hostile);
     await largeTargetSet(browser);
     await loadColours(browser);
+    await workcell(browser);
 
     const interrupted = await open(browser, path.join(stopped, 'report.html'));
     const banner = await interrupted.$eval('#interrupted', (e) => e.textContent);
@@ -236,7 +273,7 @@ async function main() {
     await browser.close();
   }
   fs.rmSync(scratch, {recursive: true, force: true});
-  console.log('report: hover, click, 3-D view, filters, zoom, table, load colours and the interrupted banner checked');
+  console.log('report: hover, click, 3-D view, filters, zoom, table, load colours, workcell and the interrupted banner checked');
 }
 
 main().catch((e) => {

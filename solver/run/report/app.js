@@ -1,6 +1,7 @@
 // report.html's front explorer: the front plot (hover for a design's numbers,
 // click to select it, wheel to zoom, drag to pan, filters by DOF and family),
-// the selected design's numbers and a 3-D view of it in every target pose.
+// the selected design's numbers and a 3-D view of it in every target pose
+// (in its workcell, if the problem has one).
 // Reads the JSON in #rdopt-data (solver/run/report_data.cpp); draws with three.js
 // (THREE, THREE.OrbitControls), inlined before this script. No network.
 // Every point drawn is one rdopt computed; the page has no kinematics.
@@ -15,6 +16,7 @@
   const names = D.catalog.map((m) => m.name);
   const modules = (d) => d.t.map((t) => names[t]).join(' ');
   const fmt = (x, n) => Number(x).toFixed(n);
+  const mm = (m) => (m === null || m === undefined ? '-' : fmt(1000 * m, 1) + ' mm');
   // Names come from the user's catalog and problem: they reach the page as text, never as markup.
   const lines = (parent, texts) => {
     parent.replaceChildren();
@@ -156,7 +158,8 @@
     const d = D.designs[+i];
     lines(tip, [`#${d.i}${d.rep ? ' (' + d.rep + ')' : ''} ${modules(d)}`, `E_task ${fmt(d.et, 6)}`,
                 `E_design ${fmt(d.ed, 6)}`, `${d.dof} DOF`]
-        .concat(D.loads ? [`largest load ${d.load === null ? '-' : fmt(d.load, 3)}`] : []));
+        .concat(D.loads ? [`largest load ${d.load === null ? '-' : fmt(d.load, 3)}`] : [])
+        .concat(D.workcell ? [`least clearance ${mm(d.cl)}`] : []));
     tip.style.display = 'block';
     tip.style.left = (e.pageX + 12) + 'px';
     tip.style.top = (e.pageY + 12) + 'px';
@@ -191,6 +194,11 @@
   $('front-reset').addEventListener('click', () => { view = Object.assign({}, full); draw(); });
 
   // ---- the selected design ------------------------------------------------
+  // A pose's closest pair (where the report carries it): "link_3 - shelf 12.4 mm".
+  const closestText = (d, t) => {
+    const c = d.cp && d.cp[t];
+    return c ? `   (closest: ${c[1]} - ${c[2]} ${mm(c[0])})` : '';
+  };
   let target = -1;  // -1: every target pose at once
   function select(i) {
     selected = i;
@@ -203,11 +211,13 @@
     $('detail-lengths').textContent = d.L.map((l) => fmt(l, 4)).join(' ');
     $('detail-load-row').style.display = D.loads ? '' : 'none';
     $('detail-load').textContent = d.load === null || d.load === undefined ? '-' : fmt(d.load, 3);
+    $('detail-clear-row').style.display = D.workcell ? '' : 'none';
+    $('detail-clear').textContent = D.workcell ? mm(d.cl) + ' (the problem asks ' + mm(D.workcell.clearance) + ')' : '';
     // A large target set: the first of its errors, and where the rest are.
     // D.problem.targets are the ones the report carries (each's index .i).
     const T = D.problem.target_count, listed = Math.min(D.problem.targets.length, MAX_LISTED);
     lines($('detail-errors'), !d.err ? ['in front.json (this report holds the representatives\' per-target errors)']
-        : d.err.slice(0, listed).map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}`)
+        : d.err.slice(0, listed).map((e, t) => `${D.problem.targets[t].name}: ${fmt(e, 6)}` + closestText(d, t))
             .concat(T > listed ? [`... and ${T - listed} more targets (front.json has them all)`] : []));
     const dir = 'rdopt export . --index ' + d.i + ' -o robot.urdf   (or robot.xml for MuJoCo, robot.srdf for MoveIt)';
     const link = document.createElement(d.urdf ? 'a' : 'code');
@@ -261,12 +271,33 @@
       const sun = new THREE.DirectionalLight(0xffffff, 0.6);
       sun.position.set(1, -1, 2);
       scene.add(sun);
-      three = {renderer: renderer, camera: camera, controls: controls, scene: scene, robot: null, frames: 0};
+      three = {renderer: renderer, camera: camera, controls: controls, scene: scene, robot: null, frames: 0,
+               obstacles: workcell(scene)};
       controls.addEventListener('change', render);
     } catch (err) {
       host.textContent = '3-D view unavailable: ' + err.message;
       three = {failed: true};
     }
+  }
+  // The workcell's obstacles, as rdopt faceted them: translucent slate
+  // faces and their feature edges (faces meeting at more than 25 degrees).
+  function workcell(scene) {
+    const group = new THREE.Group();
+    for (const o of (D.workcell ? D.workcell.obstacles : [])) {
+      const positions = new Float32Array(3 * o.f.length);
+      o.f.forEach((v, k) => { positions.set(o.v.slice(3 * v, 3 * v + 3), 3 * k); });
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+      geometry.computeVertexNormals();
+      const faces = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial(
+          {color: 0x7080a0, transparent: true, opacity: 0.28, side: THREE.DoubleSide, depthWrite: false}));
+      faces.name = o.name;
+      group.add(faces);
+      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 25),
+                                       new THREE.LineBasicMaterial({color: 0x46506a, transparent: true, opacity: 0.6})));
+    }
+    scene.add(group);
+    return group;
   }
   function render() {
     three.renderer.render(three.scene, three.camera);
@@ -304,7 +335,8 @@
                          ': "rdopt export . --index ' + d.i + ' -o robot.xml" gives this design with its target poses.';
     } else {
       note.textContent = 'Drag to turn, wheel to zoom, right-drag to pan. Links in their module type\'s colour; ' +
-                         'target frames (x red, y green, z blue) where the end effector should be.';
+                         'target frames (x red, y green, z blue) where the end effector should be.' +
+                         (D.workcell && D.workcell.obstacles.length ? ' Translucent slate: the obstacles.' : '');
       for (const t of ts) {
         const c = chain(d, d.x[t]);
         for (const s of c.segments) { rod(s.a, s.b, s.slider ? 0.007 : 0.011, s.colour, group); pts.push(s.a, s.b); }
@@ -341,6 +373,7 @@
   const m = /^#design-(\d+)$/.exec(location.hash);
   if (m && +m[1] < D.designs.length) select(+m[1]);
   window.rdoptReport = {data: D, select: select, chain: chain, view: () => Object.assign({}, view),
-                        frames: () => (three && !three.failed ? three.frames : 0)};
+                        frames: () => (three && !three.failed ? three.frames : 0),
+                        obstacles: () => (three && !three.failed ? three.obstacles.children.filter((c) => c.isMesh).map((c) => c.name) : [])};
   document.body.setAttribute('data-app-ready', '1');
 })();
