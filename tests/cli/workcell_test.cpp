@@ -1,6 +1,8 @@
 // Problems with a workcell through the command line (docs/spec.md,
 // "Obstacles"): what the commands say of them, a target inside an obstacle
-// named as a warning, and a solved front that verify re-checks.
+// named as a warning, a solved front that verify re-checks, and MuJoCo's
+// collision detection over every exported design of a front and of the
+// obstacle-free front of the same targets.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "fixtures/mujoco.hpp"
+#include "cli/load_front.hpp"
+#include "rdopt/model/urdf.hpp"
+#include "rdopt/solver/inner/evaluate.hpp"
 
 namespace {
 
@@ -68,6 +74,85 @@ TEST(Cli, ABookshelfFrontKeepsItsClearanceAndVerifies) {
     EXPECT_GE(d["clearance"].get<double>(), 0.01 - 1e-9) << d["modules"];
     ASSERT_EQ(d["closest"].size(), 4u);
   }
+}
+
+// The bookshelf's front, each design exported as MJCF by `rdopt export`
+// and loaded in MuJoCo: at every keyframe (target) MuJoCo's collision
+// detection, the clearance as every geom's margin, finds no link nearer an
+// obstacle or a non-neighbour link than the clearance (less 1e-4 m:
+// libccd's convex tests are looser than FCL's).
+//
+// The front of the same targets without the shelf, exported into the
+// shelf: MuJoCo finds contacts on some of its designs, at exactly the poses
+// where the solver's closest pair is nearer than the clearance (skipping,
+// as tests/solver/inner/clearance_contacts_test.cpp does, poses within
+// 1e-4 m of it, and the two kinds MuJoCo does not test: a first link, welded
+// to the world, against world geoms, and a link whose axis is inside a box).
+TEST(Cli, MujocoFindsNoContactOnABookshelfFrontAndFindsTheFreeFrontsOnes) {
+  const std::string shelf_file = std::string(RDOPT_SOURCE_DIR) + "/problems/bookshelf.yaml";
+  const fs::path held = scratch("shelf-held"), free = scratch("shelf-free"), free_file = scratch("shelf-free.yaml");
+  {
+    std::ifstream in(shelf_file);
+    std::ofstream out(free_file);
+    for (std::string line; std::getline(in, line);) {
+      const bool workcell = line.starts_with("clearance:") || line.starts_with("self_collision:") ||
+                            line.starts_with("obstacles:") || line.find("shape:") != std::string::npos;
+      if (!workcell) out << line << "\n";
+    }
+  }
+  for (const auto& [dir, file] : {std::pair{held, fs::path(shelf_file)}, std::pair{free, free_file}}) {
+    fs::remove_all(dir);
+    const CommandRun r = run_rdopt("solve --problem " + file.string() +
+                                   " --structures 12 --seed 1 --workers 2 --urdf none --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const rdopt::problems::Problem shelf = rdopt::problems::load_problem(shelf_file);
+  const double clearance = shelf.workcell.clearance;
+  const rdopt::cli::Front front = rdopt::cli::load_front(held.string());
+  ASSERT_GT(front.run.designs.size(), 50u);
+  const fs::path xml = scratch("shelf-design.xml");
+  for (std::size_t i = 0; i < front.run.designs.size(); ++i) {
+    const CommandRun r = run_rdopt("export " + held.string() + " --index " + std::to_string(i) + " -o " + xml.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    rdopt::testing::MujocoModel mj(slurp(xml));
+    ASSERT_TRUE(mj.ok()) << mj.error();
+    ASSERT_EQ(mj.model().nkey, mj.model().nq > 0 ? 4 : 0);  // a design without joints: one pose
+    for (int k = mj.model().nkey > 0 ? 0 : -1; k < mj.model().nkey; ++k) {
+      const std::vector<std::string> near = mj.contacts_at_key(k, clearance - 1e-4);
+      EXPECT_TRUE(near.empty()) << "design " << i << " at target " << k + 1 << ": " << near.front();
+    }
+  }
+  const rdopt::cli::Front open = rdopt::cli::load_front(free.string());
+  std::size_t colliding = 0, poses = 0;
+  for (const rdopt::solver::DesignResult& d : open.run.designs) {
+    std::vector<rdopt::model::NamedState> keys;
+    std::vector<Eigen::VectorXd> q;
+    for (std::size_t t = 0; t < d.targets.size(); ++t) {
+      keys.push_back({"t" + std::to_string(t), d.targets[t].q});
+      q.push_back(d.targets[t].q);
+    }
+    const std::vector<rdopt::solver::ClosestPair> pairs = rdopt::solver::closest_pairs(shelf, d.design, q);
+    rdopt::testing::MujocoModel mj(rdopt::model::to_mjcf(shelf.make_chain(d.design), keys, shelf.export_options("f")));
+    ASSERT_TRUE(mj.ok()) << mj.error();
+    bool collides = false;
+    for (std::size_t t = 0; t < keys.size(); ++t) {
+      const int key = mj.model().nkey > 0 ? static_cast<int>(t) : -1;  // a design without joints: qpos0
+      const rdopt::solver::ClosestPair& c = pairs[t];
+      const bool too_near = c.distance < clearance;
+      collides = collides || (too_near && !mj.contacts_at_key(key, clearance).empty());
+      if (std::abs(c.distance - clearance) < 1e-4 || c.link == "m1_proximal" || c.distance < -0.015) continue;
+      const std::vector<std::string> near = mj.contacts_at_key(key, clearance);
+      EXPECT_EQ(!near.empty(), too_near) << shelf.format(d.design.types) << " at target " << t + 1 << ": solver's "
+                                         << c.link << " / " << c.other << " " << c.distance << ", MuJoCo "
+                                         << (near.empty() ? "none" : near.front());
+      ++poses;
+    }
+    colliding += collides;
+  }
+  EXPECT_GT(colliding, 10u) << "of " << open.run.designs.size();
+  EXPECT_GT(poses, 2 * open.run.designs.size());
+  std::printf("MuJoCo: 0 of %zu held designs touch; %zu of %zu obstacle-free designs do (%zu poses compared)\n",
+              front.run.designs.size(), colliding, open.run.designs.size(), poses);
 }
 
 }  // namespace

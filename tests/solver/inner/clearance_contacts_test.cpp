@@ -20,27 +20,6 @@
 namespace rdopt::solver {
 namespace {
 
-// MuJoCo's contacts at keyframe k nearer than `clearance` (less 1e-6):
-// each as "link body / obstacle geom or link body".
-std::vector<std::string> near_contacts(testing::MujocoModel& mj, int k, double clearance) {
-  const mjModel& m = mj.model();
-  mjData& d = mj.data();
-  mj_resetDataKeyframe(&m, &d, k);
-  mj_forward(&m, &d);
-  std::vector<std::string> out;
-  for (int c = 0; c < d.ncon; ++c) {
-    const mjContact& con = d.contact[c];
-    if (con.dist >= clearance - 1e-6) continue;
-    const auto name = [&](int geom) {
-      const int body = m.geom_bodyid[geom];
-      const char* n = body == 0 ? mj_id2name(&m, mjOBJ_GEOM, geom) : mj_id2name(&m, mjOBJ_BODY, body);
-      return std::string(n ? n : "?");
-    };
-    out.push_back(name(con.geom1) + " / " + name(con.geom2));
-  }
-  return out;
-}
-
 TEST(ClearanceContacts, MujocoFindsAContactExactlyWhereTheSolverFindsAPairTooNear) {
   const problems::Problem p = testing::cluttered_problem();
   const model::Design d = testing::make_design("P P O S", {0.225, 0.225, 0.15, 0.2});
@@ -67,7 +46,7 @@ TEST(ClearanceContacts, MujocoFindsAContactExactlyWhereTheSolverFindsAPairTooNea
   ASSERT_TRUE(mj.ok()) << mj.error();
   int touching = 0;
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    const std::vector<std::string> near = near_contacts(mj, static_cast<int>(k), p.workcell.clearance);
+    const std::vector<std::string> near = mj.contacts_at_key(static_cast<int>(k), p.workcell.clearance);
     const bool too_near = least[k] < p.workcell.clearance;
     EXPECT_EQ(!near.empty(), too_near) << keys[k].name << ": solver's least " << least[k] << ", MuJoCo "
                                        << (near.empty() ? "none" : near.front());
@@ -88,8 +67,8 @@ TEST(ClearanceContacts, AHeldPoseHasNoContactAndTheUnconstrainedOneHitsTheBlock)
                                             {"free", solve_task(open, d, {}).q[0]}};
   testing::MujocoModel mj(model::to_mjcf(p.make_chain(d), keys, p.export_options("reach")));
   ASSERT_TRUE(mj.ok()) << mj.error();
-  EXPECT_TRUE(near_contacts(mj, 0, 0.0).empty());
-  const std::vector<std::string> hit = near_contacts(mj, 1, 0.0);
+  EXPECT_TRUE(mj.contacts_at_key(0, 0.0).empty());
+  const std::vector<std::string> hit = mj.contacts_at_key(1, 0.0);
   ASSERT_FALSE(hit.empty());
   EXPECT_NE(hit.front().find("block"), std::string::npos) << hit.front();
 }
