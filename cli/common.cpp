@@ -178,8 +178,7 @@ problems::Problem load_problem_or_fail(const std::string& path, const problems::
     std::fprintf(stderr,
                  "rdopt: note: %s gives a workcell (%zu obstacles%s): every pose of its designs keeps its links "
                  "%s m clear; front.json, eval, show and design give each design's closest pairs, verify re-checks "
-                 "them by FCL, the MJCF and URDF carry them (docs/spec.md, \"Obstacles\"); the report's pictures "
-                 "do not draw the obstacles yet\n",
+                 "them by FCL, the MJCF and URDF carry them, the report draws them (docs/spec.md, \"Obstacles\")\n",
                  path.c_str(), p.workcell.obstacles.size(), p.workcell.self_collision ? ", self-collision" : "",
                  model::format_number(p.workcell.clearance).c_str());
     for (std::size_t t = 0; t < p.targets.size(); ++t) {

@@ -1,4 +1,5 @@
-// rdopt urdf: the URDF (or MJCF) of a design given by its modules and lengths.
+// rdopt urdf: the URDF (or MJCF) of a design given by its modules and lengths;
+// rdopt workcell: a problem's obstacles as a URDF world.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -57,9 +58,35 @@ void run_urdf(const UrdfArgs& a) {
               model::to_string(axis).c_str());
 }
 
+struct WorkcellArgs {
+  std::string problem;
+  std::string output;
+};
+
+void run_workcell(const WorkcellArgs& a) {
+  const problems::Problem p = load_problem_or_fail(a.problem);
+  if (p.workcell.obstacles.empty()) throw UserError(a.problem + ": the problem gives no obstacles");
+  const std::vector<std::filesystem::path> files =
+      solver::write_workcell_urdf(a.output, p.workcell, "rdopt_" + p.name + "_workcell");
+  std::printf("wrote %s: %zu obstacles as links fixed to world", a.output.c_str(), p.workcell.obstacles.size());
+  for (std::size_t k = 1; k < files.size(); ++k) std::printf("%s %s", k == 1 ? ", meshes" : ",", files[k].c_str());
+  std::printf("\n");
+}
+
 }  // namespace
 
 void add_urdf_command(CLI::App& app) {
+  auto cell = std::make_shared<WorkcellArgs>();
+  CLI::App* w = app.add_subcommand("workcell", "Write a problem's obstacles as a URDF world (for ROS tools)");
+  w->add_option("--problem", cell->problem, "Problem file (YAML) with obstacles")->required();
+  w->add_option("-o,--output", cell->output, "Output URDF; a mesh obstacle's STL is written beside it")->required();
+  w->footer(
+      "Example:\n  rdopt workcell --problem problems/bookshelf.yaml -o bookshelf-cell.urdf\n"
+      "Each obstacle is a link named as it is, fixed to the link world at its pose; a capsule is a cylinder and two "
+      "spheres, a plane a 10 m x 10 m x 1 m box under it. A run's report folder holds the same file as "
+      "urdf/workcell.urdf.\n");
+  w->callback([cell] { run_workcell(*cell); });
+
   auto args = std::make_shared<UrdfArgs>();
   CLI::App* cmd = app.add_subcommand("urdf", "Write the URDF (or MuJoCo's MJCF) of a design");
   cmd->add_option("--modules", args->modules, "Module types root to tip, e.g. \"P F O F O F\"")->required();

@@ -37,6 +37,19 @@ struct NamedState {
 
 std::string to_urdf(const Chain& chain, const ExportOptions& options = {});
 
+/// The workcell's obstacles as a URDF world for ROS tools (docs/spec.md,
+/// "Obstacles"): a link `world` and a link per obstacle, named as it is,
+/// fixed to it at the obstacle's pose, its shape as visual and collision.
+/// URDF has no capsule and no half-space: a capsule is its cylinder and a
+/// sphere at either end, a plane a box 10 m square and 1 m deep under it.
+/// A mesh obstacle i refers to mesh_files[i] (its file, written by to_stl).
+std::string to_workcell_urdf(const Workcell& workcell, const std::string& name,
+                             const std::vector<std::string>& mesh_files);
+
+/// A mesh obstacle's triangles as ASCII STL, in its own frame (the frame the
+/// workcell URDF places it at).
+std::string to_stl(const Obstacle& mesh);
+
 /// The MJCF of the chain; every state becomes a keyframe (its q must have
 /// num_joints() entries; a chain without joints has none). Robot geoms collide with the user's objects, not
 /// with each other.

@@ -143,6 +143,10 @@ std::set<std::string> write_urdfs(const fs::path& dir, const problems::Problem& 
   for (const auto& entry : fs::directory_iterator(dir / "urdf")) {
     if (entry.path().extension() == ".urdf" && !urdfs.count(entry.path().filename().string())) fs::remove(entry.path());
   }
+  // The obstacles for ROS tools, beside the robots (docs/spec.md, "Obstacles").
+  if (!problem.workcell.obstacles.empty()) {
+    write_workcell_urdf(dir / "urdf" / "workcell.urdf", problem.workcell, "rdopt_" + problem.name + "_workcell");
+  }
   return urdfs;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "rdopt/model/format.hpp"
+#include "rdopt/model/urdf.hpp"
 #include "rdopt/problems/text_file.hpp"
 #include "rdopt/solver/front/front_file.hpp"
 
@@ -158,6 +159,20 @@ std::vector<HistoryPoint> read_history(const std::filesystem::path& file) {
     out.push_back(h);
   }
   return out;
+}
+
+std::vector<std::filesystem::path> write_workcell_urdf(const std::filesystem::path& file,
+                                                       const model::Workcell& workcell, const std::string& name) {
+  std::vector<std::filesystem::path> written{file};
+  std::vector<std::string> meshes(workcell.obstacles.size());
+  for (std::size_t i = 0; i < workcell.obstacles.size(); ++i) {
+    if (workcell.obstacles[i].shape != model::Obstacle::Shape::kMesh) continue;
+    meshes[i] = file.stem().string() + "-mesh" + std::to_string(i + 1) + ".stl";
+    written.push_back(file.parent_path() / meshes[i]);
+    write_file_atomic(written.back(), model::to_stl(workcell.obstacles[i]), Durability::kUnsynced);
+  }
+  write_file_atomic(file, model::to_workcell_urdf(workcell, name, meshes), Durability::kUnsynced);
+  return written;
 }
 
 }  // namespace rdopt::solver

@@ -1,6 +1,6 @@
 // A run folder's files: front.json (and front.targets.f64 for a large front),
 // trials.csv, history.csv, structures.csv, written atomically (and the
-// atomic write the report beside them uses).
+// atomic write the report beside them uses, and the workcell's URDF).
 // Any program that holds a front writes a run folder through these: the
 // command line, the Python module.
 #pragma once
@@ -52,6 +52,12 @@ std::string structures_csv(const std::vector<StructureRecord>& structures);
 /// search solved structures) atomically; front.json names front.made_by,
 /// the program that writes it.
 void write_run_files(const std::filesystem::path& dir, const RunResult& front, const SearchResult& search);
+
+/// A workcell as a URDF world at `file` (model::to_workcell_urdf), each mesh
+/// obstacle an ASCII STL beside it, "STEM-mesh<k>.stl" (k its obstacle's
+/// number from 1); the files written, the URDF first. Throws RunFolderError.
+std::vector<std::filesystem::path> write_workcell_urdf(const std::filesystem::path& file,
+                                                       const model::Workcell& workcell, const std::string& name);
 
 /// "DIR/{front.json,trials.csv,...}": the outputs of a run that `dir` holds
 /// (files, and folders with a trailing /), for the "wrote" line.

@@ -70,6 +70,15 @@ TEST(Cli, ABookshelfFrontKeepsItsClearanceAndVerifies) {
       << v.out;
   const nlohmann::json front = nlohmann::json::parse(slurp(dir / "front.json"));
   ASSERT_FALSE(front["designs"].empty());
+  // The obstacles for ROS tools beside the robots, as `rdopt workcell` writes them.
+  const fs::path cell = scratch("bookshelf-cell.urdf");
+  const CommandRun w = run_rdopt("workcell --problem problems/bookshelf.yaml -o " + cell.string());
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_EQ(w.out, "wrote " + cell.string() + ": 7 obstacles as links fixed to world\n");
+  EXPECT_EQ(slurp(dir / "urdf" / "workcell.urdf"), slurp(cell));
+  const CommandRun none = run_rdopt("workcell --problem problems/arm.yaml -o " + cell.string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.err, "rdopt: error: problems/arm.yaml: the problem gives no obstacles\n");
   for (const auto& d : front["designs"]) {
     EXPECT_GE(d["clearance"].get<double>(), 0.01 - 1e-9) << d["modules"];
     ASSERT_EQ(d["closest"].size(), 4u);

@@ -8,6 +8,7 @@
 
 #include "rdopt/model/kinematics.hpp"
 #include "rdopt/model/robot_model.hpp"
+#include "rdopt/problems/mesh_file.hpp"
 #include "fixtures/catalogs.hpp"
 #include "fixtures/designs.hpp"
 
@@ -215,6 +216,106 @@ TEST(Urdf, TheRobotNameIsEscaped) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(to_urdf(chain, o));
   ASSERT_TRUE(model);
   EXPECT_EQ(model->getName(), o.robot_name);
+}
+
+// The workcell URDF parsed back by urdfdom: one link per obstacle under
+// world, fixed at the obstacle's pose, its shape's sizes as given (a
+// capsule as a cylinder and two end spheres, a plane as a box whose top face
+// lies on it); a name as markup comes back as the same text; a mesh's STL,
+// read back by the problems' mesh reader, holds its triangles.
+TEST(WorkcellUrdf, ParsesBackToTheObstaclesPosesAndShapes) {
+  std::vector<Obstacle> obstacles(6);
+  const Obstacle::Shape shapes[] = {Obstacle::Shape::kBox,     Obstacle::Shape::kCylinder, Obstacle::Shape::kSphere,
+                                    Obstacle::Shape::kCapsule, Obstacle::Shape::kPlane,    Obstacle::Shape::kMesh};
+  for (int i = 0; i < 6; ++i) {
+    Obstacle& o = obstacles[i];
+    o.shape = shapes[i];
+    o.name = std::string(shape_name(o.shape)) + "_" + std::to_string(i);
+    o.X_WO.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(0.3 + 0.2 * i, Eigen::Vector3d(1, -1, 2).normalized()));
+    o.X_WO.translation() = Eigen::Vector3d(0.1 * i, -0.05 * i, 0.2);
+  }
+  obstacles[0].name = "<b>&\"shelf\"";
+  obstacles[0].size = {0.3, 0.8, 0.02};
+  obstacles[1].radius = 0.05, obstacles[1].length = 0.6;
+  obstacles[2].radius = 0.1;
+  obstacles[3].radius = 0.02, obstacles[3].length = 0.8;
+  obstacles[4].normal = Eigen::Vector3d(0, 0.6, 0.8), obstacles[4].offset = -0.1;
+  obstacles[5].vertices = {{0, 0, 0}, {0.2, 0, 0}, {0, 0.3, 0}, {0, 0, 0.1}};
+  obstacles[5].triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  Workcell cell{obstacles, 0.01, false, 0.0};
+  const std::string text = to_workcell_urdf(cell, "cell", {"", "", "", "", "", "cell-mesh6.stl"});
+  const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
+  ASSERT_TRUE(m) << text;
+  EXPECT_EQ(m->getRoot()->name, "world");
+  ASSERT_EQ(m->getRoot()->child_links.size(), 6u);
+  for (const Obstacle& o : obstacles) {
+    const urdf::LinkConstSharedPtr link = m->getLink(o.name);
+    ASSERT_TRUE(link) << o.name;
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    EXPECT_EQ(joint->type, urdf::Joint::FIXED);
+    const Eigen::Isometry3d X = to_eigen(joint->parent_to_joint_origin_transform);
+    std::vector<urdf::GeometrySharedPtr> g;
+    for (const auto& c : link->collision_array) g.push_back(c->geometry);
+    EXPECT_EQ(link->visual_array.size(), g.size());
+    const auto as = [](const urdf::GeometrySharedPtr& p, auto* type) {
+      return std::dynamic_pointer_cast<std::remove_pointer_t<decltype(type)>>(p);
+    };
+    if (o.shape == Obstacle::Shape::kPlane) {  // z along the normal, the box's top face on the plane
+      EXPECT_NEAR((X.linear().col(2) - o.normal).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(o.normal.dot(X * Eigen::Vector3d(0.3, -0.2, 0.0)), o.offset, 1e-12);
+      ASSERT_EQ(g.size(), 1u);
+      const auto box = as(g[0], static_cast<urdf::Box*>(nullptr));
+      ASSERT_TRUE(box);
+      EXPECT_EQ(box->dim.z, 1.0);
+      EXPECT_NEAR(link->collision_array[0]->origin.position.z + 0.5 * box->dim.z, 0.0, 1e-15);
+      continue;
+    }
+    EXPECT_NEAR((X.matrix() - o.X_WO.matrix()).norm(), 0.0, 1e-12) << o.name;
+    switch (o.shape) {
+      case Obstacle::Shape::kBox: {
+        const auto box = as(g.at(0), static_cast<urdf::Box*>(nullptr));
+        ASSERT_TRUE(box);
+        EXPECT_EQ(Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z), o.size);
+        break;
+      }
+      case Obstacle::Shape::kCylinder: {
+        const auto c = as(g.at(0), static_cast<urdf::Cylinder*>(nullptr));
+        ASSERT_TRUE(c);
+        EXPECT_EQ(c->radius, o.radius);
+        EXPECT_EQ(c->length, o.length);
+        break;
+      }
+      case Obstacle::Shape::kSphere:
+        ASSERT_TRUE(as(g.at(0), static_cast<urdf::Sphere*>(nullptr)));
+        EXPECT_EQ(as(g.at(0), static_cast<urdf::Sphere*>(nullptr))->radius, o.radius);
+        break;
+      case Obstacle::Shape::kCapsule: {
+        ASSERT_EQ(g.size(), 3u);
+        EXPECT_TRUE(as(g[0], static_cast<urdf::Cylinder*>(nullptr)));
+        for (int end : {1, 2}) {
+          ASSERT_TRUE(as(g[end], static_cast<urdf::Sphere*>(nullptr)));
+          EXPECT_EQ(std::abs(link->collision_array[end]->origin.position.z), 0.5 * o.length);
+        }
+        break;
+      }
+      case Obstacle::Shape::kMesh: {
+        const auto mesh = as(g.at(0), static_cast<urdf::Mesh*>(nullptr));
+        ASSERT_TRUE(mesh);
+        EXPECT_EQ(mesh->filename, "cell-mesh6.stl");
+        Obstacle back;
+        problems::parse_mesh(to_stl(o), "cell-mesh6.stl", back);
+        ASSERT_EQ(back.triangles.size(), o.triangles.size());
+        for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+          for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(back.vertices[back.triangles[t][k]], o.vertices[o.triangles[t][k]]);
+          }
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
 }
 
 }  // namespace
