@@ -59,14 +59,18 @@ WorldSegment segment_of(const model::LinkCapsule& c, const Eigen::Isometry3d& X,
 
 std::shared_ptr<const ObstacleGeometry> obstacle_geometry(const model::Workcell& workcell) {
   auto g = std::make_shared<ObstacleGeometry>();
-  for (const model::Obstacle& o : workcell.obstacles) g->shapes.push_back(shape_of(o));
+  for (const model::Obstacle& o : workcell.obstacles) {
+    for (ObstacleShape& part : shapes_of(o)) g->shapes.push_back(std::move(part));
+  }
   return g;
 }
 
 std::vector<std::string> obstacles_at(const model::Workcell& workcell, const Eigen::Vector3d& p) {
   std::vector<std::string> out;
   for (const model::Obstacle& o : workcell.obstacles) {
-    if (holds_point(shape_of(o), p)) out.push_back(o.name);
+    const std::vector<ObstacleShape> parts = shapes_of(o);
+    if (std::any_of(parts.begin(), parts.end(), [&](const ObstacleShape& s) { return holds_point(s, p); }))
+      out.push_back(o.name);
   }
   return out;
 }

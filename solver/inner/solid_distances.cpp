@@ -27,7 +27,62 @@ bool closed_surface(const std::vector<std::array<int, 3>>& triangles) {
   return std::all_of(edges.begin(), edges.end(), [](const auto& e) { return e.second == 2; });
 }
 
-}  // namespace
+// A mesh's parts (shapes_of): its vertices merged by position, a face two
+// solids share dropped (both its triangles), the others joined across
+// edges of exactly two triangles.
+std::vector<model::Obstacle> mesh_parts(const model::Obstacle& o) {
+  std::map<std::array<double, 3>, int> id;
+  std::vector<int> merged(o.vertices.size());
+  for (std::size_t v = 0; v < o.vertices.size(); ++v) {
+    const Eigen::Vector3d& p = o.vertices[v];
+    merged[v] = id.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(id.size())).first->second;
+  }
+  std::vector<std::array<int, 3>> tri(o.triangles.size());
+  std::map<std::array<int, 3>, std::vector<int>> faces;  // by their sorted vertices
+  for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) tri[t][k] = merged[o.triangles[t][k]];
+    std::array<int, 3> key = tri[t];
+    std::sort(key.begin(), key.end());
+    faces[key].push_back(static_cast<int>(t));
+  }
+  // Two solids sharing a face: its two triangles are inside their union, dropped.
+  std::vector<bool> kept(tri.size(), true);
+  for (const auto& [key, at] : faces) {
+    if (at.size() == 2) kept[at[0]] = kept[at[1]] = false;
+  }
+  std::map<std::pair<int, int>, std::vector<int>> edges;
+  for (std::size_t t = 0; t < tri.size(); ++t) {
+    if (!kept[t]) continue;
+    for (int k = 0; k < 3; ++k) edges[std::minmax(tri[t][k], tri[t][(k + 1) % 3])].push_back(static_cast<int>(t));
+  }
+  std::vector<int> root(tri.size());
+  for (std::size_t t = 0; t < tri.size(); ++t) root[t] = static_cast<int>(t);
+  const auto find = [&](int t) {
+    while (root[t] != t) t = root[t] = root[root[t]];
+    return t;
+  };
+  for (const auto& [edge, at] : edges) {
+    if (at.size() == 2) root[find(at[0])] = find(at[1]);
+  }
+  std::map<int, model::Obstacle> parts;  // by their first triangle's root, in the file's order
+  std::map<int, std::map<int, int>> local;
+  for (std::size_t t = 0; t < tri.size(); ++t) {
+    if (!kept[t]) continue;
+    const int r = find(static_cast<int>(t));
+    model::Obstacle& part = parts.try_emplace(r, model::Obstacle{}).first->second;
+    if (part.triangles.empty()) part.name = o.name, part.shape = o.shape, part.X_WO = o.X_WO, part.file = o.file;
+    std::array<int, 3> out;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, fresh] = local[r].emplace(tri[t][k], static_cast<int>(part.vertices.size()));
+      if (fresh) part.vertices.push_back(o.vertices[o.triangles[t][k]]);
+      out[k] = it->second;
+    }
+    part.triangles.push_back(out);
+  }
+  std::vector<model::Obstacle> out;
+  for (auto& [r, part] : parts) out.push_back(std::move(part));
+  return out;
+}
 
 ObstacleShape shape_of(const model::Obstacle& o) {
   ObstacleShape s;
@@ -67,7 +122,7 @@ ObstacleShape shape_of(const model::Obstacle& o) {
       mesh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(o.vertices.size()));
       mesh->addSubModel(o.vertices, triangles);
       mesh->endModel();
-      Eigen::AlignedBox3d box;
+      Eigen::AlignedBox3d& box = s.box;
       for (const Eigen::Vector3d& v : o.vertices) box.extend(v);
       s.centre = o.X_WO * box.center();
       for (const Eigen::Vector3d& v : o.vertices) {
@@ -82,6 +137,8 @@ ObstacleShape shape_of(const model::Obstacle& o) {
   }
   return s;
 }
+
+}  // namespace
 
 namespace {
 
@@ -299,6 +356,13 @@ double link_distance(const WorldSegment& s1, const WorldSegment& s2, Eigen::Vect
   return d;
 }
 
+std::vector<ObstacleShape> shapes_of(const model::Obstacle& o) {
+  if (o.shape != Shape::kMesh) return {shape_of(o)};
+  std::vector<ObstacleShape> out;
+  for (const model::Obstacle& part : mesh_parts(o)) out.push_back(shape_of(part));
+  return out;
+}
+
 bool holds_point(const ObstacleShape& o, const Eigen::Vector3d& p) {
   switch (o.shape) {
     case Shape::kPlane:
@@ -314,8 +378,11 @@ double distance_bound(const WorldSegment& s, const ObstacleShape& o) {
   switch (o.shape) {
     case Shape::kPlane:
       return std::min(o.normal.dot(s.A), o.normal.dot(s.B)) - o.offset - s.radius;
-    case Shape::kMesh:
-      return (s.centre() - o.centre).norm() - o.bound - s.bound();
+    case Shape::kMesh: {  // between the boxes of the part and of the capsule, in the mesh's frame
+      const Eigen::Vector3d a = o.X_OW * s.A, b = o.X_OW * s.B;
+      const Eigen::Vector3d lo = a.cwiseMin(b).array() - s.radius, hi = a.cwiseMax(b).array() + s.radius;
+      return (o.box.min() - hi).cwiseMax(lo - o.box.max()).cwiseMax(0.0).norm();
+    }
     default:
       return point_distance(o, s.centre()) - s.bound();
   }

@@ -39,7 +39,8 @@ struct ObstacleShape {
   double offset = 0;
   std::vector<Eigen::Vector3d> vertices;  // a mesh's, in the world
   std::vector<std::array<int, 3>> triangles;
-  bool closed = false;  // every edge of the mesh shared by two triangles
+  bool closed = false;      // every edge of the mesh shared by two triangles
+  Eigen::AlignedBox3d box;  // a mesh's, in its frame
 };
 
 class ObstacleGeometry {
@@ -56,11 +57,19 @@ struct WorldSegment {
   Eigen::Vector3d at(double t) const { return A + t * (B - A); }
 };
 
-ObstacleShape shape_of(const model::Obstacle& o);
+/// The obstacle as the distances take it: a primitive as one shape; a mesh
+/// as one shape per part, its vertices one where their positions are, a
+/// face that two solids share dropped (inside their union), its triangles
+/// joined across the edges that two triangles share (an edge of four, where
+/// two solids touch along it, joins none): a box of a cell's walls is its
+/// own closed solid with its own bounding box, and a link far from it costs
+/// no distance query.
+std::vector<ObstacleShape> shapes_of(const model::Obstacle& o);
 
 /// A lower bound on the capsule's distance to the obstacle, cheap: a
 /// primitive's distance to the segment's middle less half the segment and
-/// the radius; a mesh's bounding sphere's.
+/// the radius; a mesh part's, the distance between its bounding box and the
+/// capsule's (in the mesh's frame).
 double distance_bound(const WorldSegment& s, const ObstacleShape& o);
 
 /// Whether the obstacle holds world point p: inside its solid, below its

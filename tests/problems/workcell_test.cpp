@@ -4,10 +4,12 @@
 // each kind of bad input.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -151,6 +153,49 @@ TEST(Workcell, BadInputGetsFileLineAndWhatIsWrong) {
     EXPECT_EQ(e.rfind(expected, 0), 0u) << "got: " << e << "\nexpected: " << expected;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
+}
+
+// The shipped workcell tasks load; machine-tend's enclosure mesh
+// (scripts/workcell_meshes.py) is its eight wall boxes, 12 triangles each,
+// each box closed and consistently oriented, enclosing by the divergence
+// theorem the walls' volume summed by hand.
+TEST(Workcell, TheShippedTasksLoadAndTheEnclosureMeshIsItsWalls) {
+  for (const char* task : {"bookshelf", "wall-bin", "machine-tend"}) {
+    const Problem p = load_problem(fs::path(RDOPT_SOURCE_DIR) / "problems" / (std::string(task) + ".yaml"));
+    EXPECT_FALSE(p.workcell.obstacles.empty()) << task;
+    EXPECT_EQ(p.workcell.clearance, 0.01) << task;
+    EXPECT_TRUE(p.workcell.self_collision) << task;
+  }
+  const Problem p = load_problem(fs::path(RDOPT_SOURCE_DIR) / "problems/machine-tend.yaml");
+  const model::Obstacle& cell = p.workcell.obstacles.at(0);
+  ASSERT_EQ(cell.shape, Shape::kMesh);
+  ASSERT_EQ(cell.triangles.size(), 96u);
+  // Each box's 12 triangles (in the file's order) closed: every edge, by
+  // its vertices' positions (STL repeats them), once each way.
+  std::map<std::array<double, 3>, long> id;
+  const auto key = [&](const Eigen::Vector3d& v) {
+    return id.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<long>(id.size())).first->second;
+  };
+  double volume = 0;
+  for (std::size_t box = 0; box < 8; ++box) {
+    std::map<std::pair<long, long>, int> edges;
+    for (std::size_t i = 12 * box; i < 12 * box + 12; ++i) {
+      const auto& t = cell.triangles[i];
+      const Eigen::Vector3d &a = cell.vertices[t[0]], &b = cell.vertices[t[1]], &c = cell.vertices[t[2]];
+      volume += a.dot(b.cross(c)) / 6.0;
+      const long k[3] = {key(a), key(b), key(c)};
+      for (int e = 0; e < 3; ++e) ++edges[{k[e], k[(e + 1) % 3]}];
+    }
+    EXPECT_EQ(edges.size(), 36u) << "box " << box;
+    for (const auto& [e, n] : edges) {
+      EXPECT_EQ(n, 1) << "box " << box;
+      EXPECT_EQ(edges.count({e.second, e.first}), 1u) << "box " << box;
+    }
+  }
+  // Roof, back, two sides; the front wall (0.64 x 0.55) less its window (0.24 x 0.2); 2 cm thick.
+  const double walls =
+      0.44 * 0.64 * 0.02 + 0.64 * 0.55 * 0.02 + 2 * 0.40 * 0.55 * 0.02 + (0.64 * 0.55 - 0.24 * 0.2) * 0.02;
+  EXPECT_NEAR(volume, walls, 1e-12);
 }
 
 }  // namespace

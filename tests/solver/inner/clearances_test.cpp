@@ -79,6 +79,41 @@ problems::Problem one_pitch(std::vector<Obstacle> obstacles, double clearance = 
 
 Eigen::VectorXd at(double theta) { return Eigen::VectorXd::Constant(1, theta); }
 
+// Meshes of two boxes, one stacked on the other, as a cell's walls are
+// built (tests/problems/workcell_test.cpp's enclosure): sharing a whole
+// face (its two triangles dropped, inside their union) they are one closed
+// solid; touching along part of a face and one edge (the four triangles
+// at that edge join neither) two closed parts. Either way a point inside
+// either box is inside the mesh, one above is not, and every distance of
+// the one-joint arm is the two primitive boxes' least (to 1e-7 m, FCL's GJK
+// on triangles against on boxes).
+Obstacle stacked(const Eigen::Vector3d& upper_size, const Eigen::Vector3d& upper_centre) {
+  Obstacle pair = box_mesh("pair", {0.1, 0.2, 0.1}, {0.3, 0, 0.05});
+  const Obstacle upper = box_mesh("pair", upper_size, upper_centre);
+  for (const auto& t : upper.triangles) pair.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  for (const Eigen::Vector3d& v : upper.vertices) pair.vertices.push_back(v + upper_centre - pair.X_WO.translation());
+  return pair;
+}
+
+TEST(Clearances, AMeshOfTwoTouchingBoxesHoldsTheirInsidesAndMeasuresAsThem) {
+  const model::Design arm = testing::make_design("P", {0.4});
+  for (const auto& [size, centre] : {std::pair{Eigen::Vector3d(0.1, 0.2, 0.1), Eigen::Vector3d(0.3, 0, 0.15)},
+                                     std::pair{Eigen::Vector3d(0.1, 0.1, 0.1), Eigen::Vector3d(0.3, 0.05, 0.15)}}) {
+    model::Workcell cell;
+    cell.obstacles = {stacked(size, centre)};
+    EXPECT_EQ(obstacles_at(cell, {0.3, -0.05, 0.04}), std::vector<std::string>{"pair"});
+    EXPECT_EQ(obstacles_at(cell, {0.32, 0.02, 0.17}), std::vector<std::string>{"pair"});
+    EXPECT_TRUE(obstacles_at(cell, {0.3, 0.05, 0.25}).empty());
+    const problems::Problem meshed = one_pitch(cell.obstacles);
+    const problems::Problem boxes = one_pitch({box("low", {0.1, 0.2, 0.1}, {0.3, 0, 0.05}), box("high", size, centre)});
+    for (double theta : {0.0, 0.4, 0.9, 1.3, 1.7, 2.2}) {
+      const double d = Clearances::of(meshed, meshed.make_chain(arm))->closest(at(theta)).distance;
+      EXPECT_NEAR(d, Clearances::of(boxes, boxes.make_chain(arm))->closest(at(theta)).distance, 1e-7)
+          << theta;  // GJK's tolerance
+    }
+  }
+}
+
 TEST(Clearances, AOneJointArmsDistancesAreWorkedOutByHand) {
   const model::Design arm = testing::make_design("P", {0.4});
   // A block right of the base, x in [0.05, 0.5], z in [-0.1, 0.1]: the
