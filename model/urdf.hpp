@@ -46,8 +46,9 @@ std::string to_urdf(const Chain& chain, const ExportOptions& options = {});
 std::string to_workcell_urdf(const Workcell& workcell, const std::string& name,
                              const std::vector<std::string>& mesh_files);
 
-/// A mesh obstacle's triangles as ASCII STL, in its own frame (the frame the
-/// workcell URDF places it at).
+/// A mesh obstacle's triangles as binary STL (float32, as MuJoCo and ROS's
+/// mesh loaders read it), in its own frame (the frame the workcell URDF
+/// places it at).
 std::string to_stl(const Obstacle& mesh);
 
 /// The MJCF of the chain; every state becomes a keyframe (its q must have

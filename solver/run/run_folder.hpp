@@ -54,7 +54,7 @@ std::string structures_csv(const std::vector<StructureRecord>& structures);
 void write_run_files(const std::filesystem::path& dir, const RunResult& front, const SearchResult& search);
 
 /// A workcell as a URDF world at `file` (model::to_workcell_urdf), each mesh
-/// obstacle an ASCII STL beside it, "STEM-mesh<k>.stl" (k its obstacle's
+/// obstacle a binary STL beside it, "STEM-mesh<k>.stl" (k its obstacle's
 /// number from 1); the files written, the URDF first. Throws RunFolderError.
 std::vector<std::filesystem::path> write_workcell_urdf(const std::filesystem::path& file,
                                                        const model::Workcell& workcell, const std::string& name);

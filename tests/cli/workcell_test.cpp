@@ -85,6 +85,30 @@ TEST(Cli, ABookshelfFrontKeepsItsClearanceAndVerifies) {
   }
 }
 
+// machine-tend's workcell as `rdopt workcell` writes it: MuJoCo loads the
+// URDF world with its enclosure mesh (a binary STL beside it, 96 faces)
+// and places the chuck where the problem does.
+TEST(Cli, TheWorkcellUrdfLoadsInMujocoWithItsMesh) {
+  const fs::path dir = scratch("machine-cell");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path urdf = dir / "cell.urdf";
+  const CommandRun r = run_rdopt("workcell --problem problems/machine-tend.yaml -o " + urdf.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + urdf.string() + ": 3 obstacles as links fixed to world, meshes " +
+                       (dir / "cell-mesh1.stl").string() + "\n");
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(urdf.c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->nmesh, 1);
+  EXPECT_EQ(m->mesh_facenum[0], 96);
+  const int chuck = mj_name2id(m, mjOBJ_BODY, "chuck");
+  ASSERT_GE(chuck, 0);
+  EXPECT_NEAR(m->body_pos[3 * chuck], 0.7, 1e-12);
+  EXPECT_NEAR(m->body_pos[3 * chuck + 2], 0.22, 1e-12);
+  mj_deleteModel(m);
+}
+
 // The bookshelf's front, each design exported as MJCF by `rdopt export`
 // and loaded in MuJoCo: at every keyframe (target) MuJoCo's collision
 // detection, the clearance as every geom's margin, finds no link nearer an

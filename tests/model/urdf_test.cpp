@@ -222,7 +222,7 @@ TEST(Urdf, TheRobotNameIsEscaped) {
 // world, fixed at the obstacle's pose, its shape's sizes as given (a
 // capsule as a cylinder and two end spheres, a plane as a box whose top face
 // lies on it); a name as markup comes back as the same text; a mesh's STL,
-// read back by the problems' mesh reader, holds its triangles.
+// read back by the problems' mesh reader, holds its triangles (to float32).
 TEST(WorkcellUrdf, ParsesBackToTheObstaclesPosesAndShapes) {
   std::vector<Obstacle> obstacles(6);
   const Obstacle::Shape shapes[] = {Obstacle::Shape::kBox,     Obstacle::Shape::kCylinder, Obstacle::Shape::kSphere,
@@ -307,7 +307,7 @@ TEST(WorkcellUrdf, ParsesBackToTheObstaclesPosesAndShapes) {
         ASSERT_EQ(back.triangles.size(), o.triangles.size());
         for (std::size_t t = 0; t < o.triangles.size(); ++t) {
           for (int k = 0; k < 3; ++k) {
-            EXPECT_EQ(back.vertices[back.triangles[t][k]], o.vertices[o.triangles[t][k]]);
+            EXPECT_NEAR((back.vertices[back.triangles[t][k]] - o.vertices[o.triangles[t][k]]).norm(), 0.0, 1e-7);
           }
         }
         break;
