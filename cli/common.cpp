@@ -233,6 +233,12 @@ solver::IkBackend parse_ik_backend(const std::string& text) {
   throw UserError("--ik-backend must be lm or ceres, got '" + text + "'");
 }
 
+void check_ik_backend(solver::IkBackend backend, const problems::Problem& problem, const std::string& file) {
+  if (backend != solver::IkBackend::kCeres || (!problem.has_torque_limits() && problem.workcell.empty())) return;
+  throw UserError(file + ": --ik-backend ceres holds no torque limits and no clearances, and the problem gives " +
+                  (problem.has_torque_limits() ? "torque limits" : "a workcell") + "; use --ik-backend lm");
+}
+
 ProgressPrinter::ProgressPrinter(double tty_interval_s, double log_interval_s)
     : tty_(::isatty(STDERR_FILENO) != 0), interval_s_(tty_ ? tty_interval_s : log_interval_s) {}
 

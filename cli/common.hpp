@@ -35,6 +35,10 @@ int resolve_workers(int requested, const std::string& option = "--workers");
 
 /// "lm" or "ceres" (the per-pose IK's local solver); throws UserError.
 solver::IkBackend parse_ik_backend(const std::string& text);
+/// Throws UserError naming `file` where the Ceres backend is asked for a
+/// problem with pose constraints: it holds neither torque limits nor
+/// clearances.
+void check_ik_backend(solver::IkBackend backend, const problems::Problem& problem, const std::string& file);
 /// --nlp: auto, ipopt or sparse.
 solver::NlpPath parse_nlp_path(const std::string& text);
 

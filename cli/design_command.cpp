@@ -83,6 +83,7 @@ void write_design_json(const DesignArgs& a, const problems::Problem& problem, co
 
 void run_design(const DesignArgs& a) {
   const problems::Problem problem = load_problem_or_fail(a.problem);
+  check_ik_backend(parse_ik_backend(a.ik_backend), problem, a.problem);
   model::Structure types;
   try {
     types = problem.catalog->parse(a.modules);

@@ -405,6 +405,7 @@ void run_solve(SolveArgs a) {
   RunState run = a.resume.empty() ? RunState{} : resume_settings(a);
   const solver::SearchOptions settings = search_settings(a);
   const problems::Problem problem = a.resume.empty() ? load_problem_or_fail(a.problem) : resumed_problem(a);
+  check_ik_backend(settings.ik_backend, problem, problem.source);
   std::unique_ptr<solver::mpi::MpiPool> pool = mpi_workers(a, problem, !a.resume.empty());
   const int workers = resolve_workers(a.workers);
   const std::optional<solver::TwinFront> twin =

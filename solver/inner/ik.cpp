@@ -62,7 +62,10 @@ void IkOptions::validate() const {
 IkSolver::IkSolver(const model::Chain& chain, IkOptions options, std::optional<PoseConstraints> limits)
     : chain_(chain), options_(options), limits_(std::move(limits)), ws_(std::make_unique<Workspace>(chain_)) {
   options_.validate();
-  if (options_.backend == IkBackend::kCeres) ceres_ = std::make_unique<CeresBackend>(chain_);
+  if (options_.backend == IkBackend::kCeres) {
+    if (limits_) throw std::invalid_argument("IkSolver: the Ceres backend holds no torque limits and no clearances");
+    ceres_ = std::make_unique<CeresBackend>(chain_);
+  }
 }
 
 IkSolver::~IkSolver() = default;

@@ -85,6 +85,30 @@ TEST(Cli, ABookshelfFrontKeepsItsClearanceAndVerifies) {
   }
 }
 
+// The Ceres IK backend holds no pose constraints: solve and design refuse it
+// for a problem with a workcell or torque limits (one line, exit 2, no run
+// folder), and take it for one without.
+TEST(Cli, TheCeresBackendIsRefusedWhereThePosesAreConstrained) {
+  const fs::path out = scratch("ceres-shelf");
+  fs::remove_all(out);
+  const CommandRun shelf = run_rdopt(
+      "solve --problem problems/bookshelf.yaml --ik-backend ceres --method blackbox "
+      "--trials 50 --out " +
+      out.string());
+  EXPECT_EQ(shelf.code, 2);
+  EXPECT_NE(shelf.err.find("rdopt: error: problems/bookshelf.yaml: --ik-backend ceres holds no torque limits and no "
+                           "clearances, and the problem gives a workcell; use --ik-backend lm\n"),
+            std::string::npos)
+      << shelf.err;
+  EXPECT_FALSE(fs::exists(out));
+  const CommandRun loaded =
+      run_rdopt("design --problem problems/servo-pick-load.yaml --modules \"TwL HyL K Hy K\" --ik-backend ceres");
+  EXPECT_EQ(loaded.code, 2);
+  EXPECT_NE(loaded.err.find("the problem gives torque limits; use --ik-backend lm"), std::string::npos) << loaded.err;
+  const CommandRun free = run_rdopt("design --problem problems/arm.yaml --modules \"P F O F O F\" --ik-backend ceres");
+  EXPECT_EQ(free.code, 0) << free.err;
+}
+
 // machine-tend's workcell as `rdopt workcell` writes it: MuJoCo loads the
 // URDF world with its enclosure mesh (a binary STL beside it, 96 faces)
 // and places the chuck where the problem does.
