@@ -201,7 +201,8 @@ void add_design_command(CLI::App& app) {
   cmd->add_flag("--thorough", args->thorough,
                 "The reference fronts' settings (rdopt enumerate): more starts and sweep points; "
                 "overrides the tuning options below");
-  cmd->add_option("--ik-backend", args->ik_backend, "Per-pose refinement: lm (rdopt's) or ceres (the reference)")
+  cmd->add_option("--ik-backend", args->ik_backend,
+                  "Per-pose refinement: lm (rdopt's) or ceres (the reference; it holds no torque limits or clearances)")
       ->capture_default_str();
   add_sweep_options(cmd, args->solve);
   cmd->add_option("--ipopt-print-level", args->solve.ipopt_print_level, "Ipopt's print_level (5: its iteration log)")

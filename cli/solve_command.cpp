@@ -450,7 +450,8 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
-  cmd->add_option("--ik-backend", args->ik_backend, "Per-pose IK: lm (rdopt's) or ceres (the reference)")
+  cmd->add_option("--ik-backend", args->ik_backend,
+                  "Per-pose IK: lm (rdopt's) or ceres (the reference; it holds no torque limits or clearances)")
       ->capture_default_str();
   cmd->add_option("--against", args->against,
                   "Another run (its folder or front file) on the same targets, e.g. the task without its limits: "
