@@ -62,15 +62,20 @@ Framing frame(const View& view, const model::Chain& chain, const problems::Probl
 }
 
 // A surface's edges where its faces meet at more than `degrees`, and its
-// border (an edge of one face): each as (from, to), once.
+// border (an edge of one face), its vertices one where their positions are
+// (an STL repeats them): each as (from, to), once.
 std::vector<std::pair<int, int>> feature_edges(const model::SurfaceMesh& m, double degrees) {
+  std::map<std::array<double, 3>, int> id;
+  std::vector<int> same(m.vertices.size());
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    const Eigen::Vector3d& p = m.vertices[v];
+    same[v] = id.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(v)).first->second;
+  }
   std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> normals;
   for (const auto& t : m.triangles) {
     const Eigen::Vector3d n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
     if (n.norm() < 1e-15) continue;
-    for (int k = 0; k < 3; ++k) {
-      normals[std::minmax(t[k], t[(k + 1) % 3])].push_back(n.normalized());
-    }
+    for (int k = 0; k < 3; ++k) normals[std::minmax(same[t[k]], same[t[(k + 1) % 3]])].push_back(n.normalized());
   }
   const double cos_limit = std::cos(degrees * M_PI / 180.0);
   std::vector<std::pair<int, int>> out;
