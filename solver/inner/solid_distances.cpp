@@ -64,26 +64,30 @@ std::vector<model::Obstacle> mesh_parts(const model::Obstacle& o) {
   for (const auto& [edge, at] : edges) {
     if (at.size() == 2) root[find(at[0])] = find(at[1]);
   }
-  std::map<int, model::Obstacle> parts;  // by their first triangle's root, in the file's order
-  std::map<int, std::map<int, int>> local;
+  std::vector<model::Obstacle> out;       // in the order of their first triangles
+  std::map<int, std::size_t> slot;        // a root's part
+  std::vector<std::map<int, int>> local;  // a part's vertex of each merged one
   for (std::size_t t = 0; t < tri.size(); ++t) {
     if (!kept[t]) continue;
-    const int r = find(static_cast<int>(t));
-    model::Obstacle& part = parts.try_emplace(r, model::Obstacle{}).first->second;
-    if (part.triangles.empty()) part.name = o.name, part.shape = o.shape, part.X_WO = o.X_WO, part.file = o.file;
-    std::array<int, 3> out;
-    for (int k = 0; k < 3; ++k) {
-      const auto [it, fresh] = local[r].emplace(tri[t][k], static_cast<int>(part.vertices.size()));
-      if (fresh) part.vertices.push_back(o.vertices[o.triangles[t][k]]);
-      out[k] = it->second;
+    const auto [at, fresh] = slot.emplace(find(static_cast<int>(t)), out.size());
+    if (fresh) {
+      out.emplace_back();
+      out.back().name = o.name, out.back().shape = o.shape, out.back().X_WO = o.X_WO, out.back().file = o.file;
+      local.emplace_back();
     }
-    part.triangles.push_back(out);
+    model::Obstacle& part = out[at->second];
+    std::array<int, 3> face;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, added] = local[at->second].emplace(tri[t][k], static_cast<int>(part.vertices.size()));
+      if (added) part.vertices.push_back(o.vertices[o.triangles[t][k]]);
+      face[k] = it->second;
+    }
+    part.triangles.push_back(face);
   }
-  std::vector<model::Obstacle> out;
-  for (auto& [r, part] : parts) out.push_back(std::move(part));
   return out;
 }
 
+// A primitive or one mesh part as FCL and the exact measures hold it.
 ObstacleShape shape_of(const model::Obstacle& o) {
   ObstacleShape s;
   s.name = o.name;
