@@ -12,6 +12,7 @@ description: four targets inside a bookshelf's two compartments, its boards as o
 chain_axis: +z
 modules: 5
 reference_point: [6, 8]
+reference_front: ../bench/reference/bookshelf.csv.gz
 clearance: 0.01
 self_collision: true
 obstacles:
