@@ -1,6 +1,7 @@
 #include "rdopt/model/obstacle.hpp"
 
 #include <cmath>
+#include <map>
 
 namespace rdopt::model {
 
@@ -103,6 +104,16 @@ SurfaceMesh mesh(const Obstacle& o) {
 }
 
 }  // namespace
+
+std::vector<int> same_position(const std::vector<Eigen::Vector3d>& vertices) {
+  std::map<std::array<double, 3>, int> first;
+  std::vector<int> out(vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    const Eigen::Vector3d& p = vertices[v];
+    out[v] = first.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(v)).first->second;
+  }
+  return out;
+}
 
 SurfaceMesh surface_mesh(const Obstacle& o, const Eigen::Vector3d& plane_centre, double plane_half, int segments) {
   const int n = std::max(8, segments);

@@ -55,6 +55,10 @@ struct Workcell {
   bool empty() const { return obstacles.empty() && !self_collision; }
 };
 
+/// For each vertex, the first vertex at the same position (an STL repeats
+/// a vertex in every triangle that has it): one index per point.
+std::vector<int> same_position(const std::vector<Eigen::Vector3d>& vertices);
+
 /// An obstacle's surface as world-frame triangles, for drawing (the
 /// report's 3-D view, the pictures): counter-clockwise seen from outside.
 /// Curved shapes are faceted, `segments` facets around; a plane is the

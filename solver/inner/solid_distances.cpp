@@ -31,12 +31,7 @@ bool closed_surface(const std::vector<std::array<int, 3>>& triangles) {
 // solids share dropped (both its triangles), the others joined across
 // edges of exactly two triangles.
 std::vector<model::Obstacle> mesh_parts(const model::Obstacle& o) {
-  std::map<std::array<double, 3>, int> id;
-  std::vector<int> merged(o.vertices.size());
-  for (std::size_t v = 0; v < o.vertices.size(); ++v) {
-    const Eigen::Vector3d& p = o.vertices[v];
-    merged[v] = id.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(id.size())).first->second;
-  }
+  const std::vector<int> merged = model::same_position(o.vertices);
   std::vector<std::array<int, 3>> tri(o.triangles.size());
   std::map<std::array<int, 3>, std::vector<int>> faces;  // by their sorted vertices
   for (std::size_t t = 0; t < o.triangles.size(); ++t) {

@@ -17,17 +17,10 @@ namespace rdopt::solver {
 
 namespace {
 
-std::string rgb(double r, double g, double b) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::clamp(r, 0.0, 255.0)),
-                static_cast<int>(std::clamp(g, 0.0, 255.0)), static_cast<int>(std::clamp(b, 0.0, 255.0)));
-  return buf;
-}
-
 // Light to dark blue as t goes 0 -> 1 (early trials light, late dark).
 std::string blues(double t) {
   t = std::clamp(t, 0.0, 1.0);
-  return rgb(222 + (8 - 222) * t, 235 + (48 - 235) * t, 247 + (107 - 247) * t);
+  return Svg::rgb(222 + (8 - 222) * t, 235 + (48 - 235) * t, 247 + (107 - 247) * t);
 }
 
 double nice_step(double range, int ticks) {

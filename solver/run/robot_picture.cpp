@@ -18,13 +18,6 @@ namespace rdopt::solver {
 
 namespace {
 
-std::string rgb(double r, double g, double b) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::clamp(r, 0.0, 255.0)),
-                static_cast<int>(std::clamp(g, 0.0, 255.0)), static_cast<int>(std::clamp(b, 0.0, 255.0)));
-  return buf;
-}
-
 struct View {
   // Camera from the front-left, above: screen axes in world coordinates.
   Eigen::Vector3d right, up;
@@ -65,12 +58,7 @@ Framing frame(const View& view, const model::Chain& chain, const problems::Probl
 // border (an edge of one face), its vertices one where their positions are
 // (an STL repeats them): each as (from, to), once.
 std::vector<std::pair<int, int>> feature_edges(const model::SurfaceMesh& m, double degrees) {
-  std::map<std::array<double, 3>, int> id;
-  std::vector<int> same(m.vertices.size());
-  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
-    const Eigen::Vector3d& p = m.vertices[v];
-    same[v] = id.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(v)).first->second;
-  }
+  const std::vector<int> same = model::same_position(m.vertices);
   std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> normals;
   for (const auto& t : m.triangles) {
     const Eigen::Vector3d n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
@@ -198,7 +186,7 @@ class Panel {
     for (const Face& f : faces) {
       const Eigen::Vector3d &a = f.mesh->vertices[f.t[0]], &b = f.mesh->vertices[f.t[1]], &c = f.mesh->vertices[f.t[2]];
       const double g = 0.6 + 0.4 * f.shade;
-      s_.raw("<path d=\"" + segment(a, b) + "L" + point(c) + "Z\" fill=\"" + rgb(112 * g, 128 * g, 150 * g) +
+      s_.raw("<path d=\"" + segment(a, b) + "L" + point(c) + "Z\" fill=\"" + Svg::rgb(112 * g, 128 * g, 150 * g) +
              "\" fill-opacity=\"0.22\"/>\n");
     }
     if (!edges.empty())

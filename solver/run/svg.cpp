@@ -1,5 +1,6 @@
 #include "rdopt/solver/run/svg.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "rdopt/model/format.hpp"
@@ -15,6 +16,13 @@ std::string Svg::num(double x) {
 }
 
 std::string Svg::escape(const std::string& s) { return model::xml_escape(s); }
+
+std::string Svg::rgb(double r, double g, double b) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::clamp(r, 0.0, 255.0)),
+                static_cast<int>(std::clamp(g, 0.0, 255.0)), static_cast<int>(std::clamp(b, 0.0, 255.0)));
+  return buf;
+}
 
 std::string Svg::str(bool standalone) const {
   std::string head = standalone ? "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" : "";

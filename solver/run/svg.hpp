@@ -30,6 +30,8 @@ class Svg {
   void raw(const std::string& s) { body_ += s; }
 
   static std::string escape(const std::string& s);
+  /// "#rrggbb" of components 0-255 (clamped).
+  static std::string rgb(double r, double g, double b);
   static std::string num(double x);
 
  private:

@@ -147,5 +147,11 @@ TEST(SurfaceMesh, MeshIsItsTrianglesPlacedInTheWorld) {
   EXPECT_EQ(m.triangles[0], (std::array<int, 3>{0, 1, 2}));
 }
 
+// An STL's repeated vertices: each names the first at its position.
+TEST(SamePosition, NamesTheFirstVertexAtEachPoint) {
+  const std::vector<Eigen::Vector3d> v = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 0, 1e-12}};
+  EXPECT_EQ(same_position(v), (std::vector<int>{0, 1, 0, 3, 1, 5}));
+}
+
 }  // namespace
 }  // namespace rdopt::model
