@@ -75,7 +75,7 @@ add_executable(solver_tests
   solver/front/front_file_test.cpp solver/front/twin_front_test.cpp solver/front/verify_test.cpp
   solver/inner/evaluate_test.cpp solver/inner/ik_test.cpp solver/inner/joint_nlp_test.cpp solver/inner/joint_sparse_test.cpp solver/inner/ceres_sparse_reference.cpp
   solver/inner/structure_front_test.cpp solver/inner/clearances_test.cpp solver/inner/torque_limits_test.cpp solver/inner/joint_constraints_test.cpp
-  solver/inner/warm_start_test.cpp
+  solver/inner/warm_start_test.cpp solver/inner/solid_distances_test.cpp
   solver/parallel/byte_codec_test.cpp solver/parallel/jobs_test.cpp solver/parallel/job_runner_test.cpp
   solver/parallel/process_pool_test.cpp
   solver/search/blackbox_test.cpp solver/search/breeding_test.cpp solver/search/enumerate_test.cpp
@@ -87,8 +87,10 @@ add_executable(solver_tests
   solver/run/report_test.cpp)
 # Ceres for the sparse joint least squares' reference (solver/inner/ceres_sparse_reference.hpp).
 find_package(Ceres REQUIRED)
+# FCL: the oracle of the exact distances (solver/inner/solid_distances_test.cpp).
+find_package(fcl 0.7 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(solver_tests PRIVATE rdopt::solver Ceres::ceres fcl nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rdopt_discover_tests(solver_tests slow "${RDOPT_SLOW_SOLVER_TESTS}")
 

@@ -210,6 +210,25 @@ double point_distance(const ObstacleShape& o, const Eigen::Vector3d& p_W) {
   }
 }
 
+// The gradient of point_distance at a point p (obstacle frame) outside the
+// primitive: the unit vector from its nearest surface point to p.
+Eigen::Vector3d point_gradient(const ObstacleShape& o, const Eigen::Vector3d& p) {
+  switch (o.shape) {
+    case Shape::kBox:
+      return (p - p.cwiseMax(-o.half).cwiseMin(o.half)).normalized();
+    case Shape::kSphere:
+      return p.normalized();
+    case Shape::kCylinder: {
+      const double rho = p.head<2>().norm(), s = std::min(1.0, o.radius / std::max(rho, 1e-300));
+      return (p - Eigen::Vector3d(s * p.x(), s * p.y(), std::clamp(p.z(), -o.half_length, o.half_length))).normalized();
+    }
+    case Shape::kCapsule:
+      return (p - Eigen::Vector3d(0, 0, std::clamp(p.z(), -o.half_length, o.half_length))).normalized();
+    default:
+      return Eigen::Vector3d::UnitZ();
+  }
+}
+
 // The least of a convex function over the segment's parameter in [0, 1]
 // (golden-section search to machine precision), and where.
 template <class F>
@@ -232,11 +251,11 @@ double least_on_segment(const F& f, double& t) {
   return best;
 }
 
-// The signed distance of a segment's capsule to the obstacle when FCL finds
-// them overlapping: a primitive's by the least point distance along the
-// segment (exact: the capsule is the segment grown by its radius); a mesh's
-// to its surface (FCL's distance to the bare segment), negated with the
-// segment inside a closed mesh.
+// The signed distance of a segment's capsule to the obstacle where they
+// touch or overlap: a primitive's by the least point distance along the
+// segment (exact: the capsule is the segment grown by its radius); a mesh
+// part's to its surface (FCL's distance to the bare segment), negated with
+// the segment inside a closed mesh.
 double overlap_distance(const WorldSegment& s, const ObstacleShape& o);
 
 // Whether a point is inside a closed mesh: the parity of a ray's crossings.
@@ -281,18 +300,32 @@ double obstacle_distance(const WorldSegment& s, const ObstacleShape& o, Eigen::V
     gB = (1 - wa) * o.normal;
     return std::min(a, b) - o.offset - s.radius;
   }
-  const auto [solid, X] = solid_of(s);
-  Eigen::Vector3d p1, p2;
-  const double apart = fcl_distance(*solid, X, *o.geometry, o.X_WO, &p1, &p2);
-  order_witnesses(s, p1, p2);
-  if (apart > 1e-9) {  // moving the link by h along the witness normal moves d by h
-    const Eigen::Vector3d n = (p1 - p2).normalized();
-    const double t = parameter_of(s, p1);
-    gA = (1 - t) * n;
-    gB = t * n;
-    return apart;
+  if (o.shape != Shape::kMesh) {
+    // The segment's least point distance, smooth outside the solid: the
+    // envelope (the nearest point moves with the segment) gives its gradient.
+    double t;
+    const double apart = least_on_segment([&](double x) { return point_distance(o, s.at(x)); }, t);
+    if (apart > 1e-9) {
+      const Eigen::Vector3d n = o.X_WO.linear() * point_gradient(o, o.X_OW * s.at(t));
+      gA = (1 - t) * n;
+      gB = t * n;
+      return apart - s.radius;
+    }
+  } else {
+    const auto [solid, X] = solid_of(s);
+    Eigen::Vector3d p1, p2;
+    const double apart = fcl_distance(*solid, X, *o.geometry, o.X_WO, &p1, &p2);
+    order_witnesses(s, p1, p2);
+    if (apart > 1e-9) {  // moving the link by h along the witness normal moves d by h
+      const Eigen::Vector3d n = (p1 - p2).normalized();
+      const double t = parameter_of(s, p1);
+      gA = (1 - t) * n;
+      gB = t * n;
+      return apart;
+    }
   }
-  // Touching or overlapping: central differences in the ends.
+  // Touching or overlapping (inside, the point distance has kinks at the
+  // solid's medial planes): central differences in the ends.
   const double d = overlap_distance(s, o), h = 1e-7;
   for (int end = 0; end < 2; ++end) {
     Eigen::Vector3d& g = end == 0 ? gA : gB;
@@ -311,16 +344,15 @@ namespace {
 // The signed distance of two segments' capsules when they overlap: the
 // segments' least distance less both radii (exact while the segments do
 // not cross).
-double capsules_overlap(const WorldSegment& s1, const WorldSegment& s2) {
-  const Eigen::Vector3d axis = s2.B - s2.A;
-  const double n2 = std::max(axis.squaredNorm(), 1e-24);
+double capsules_overlap(const WorldSegment& s1, const WorldSegment& s2, double* t1 = nullptr) {
   double t;
   const double d = least_on_segment(
       [&](double x) {
         const Eigen::Vector3d p = s1.at(x);
-        return (p - s2.at(std::clamp((p - s2.A).dot(axis) / n2, 0.0, 1.0))).norm();
+        return (p - s2.at(parameter_of(s2, p))).norm();
       },
       t);
+  if (t1 != nullptr) *t1 = t;
   return d - s1.radius - s2.radius;
 }
 
@@ -329,21 +361,20 @@ double capsules_overlap(const WorldSegment& s1, const WorldSegment& s2) {
 // The distance of two segments' capsules, and its derivatives in the ends
 // of the first (g[0], g[1]) and of the second (g[2], g[3]).
 double link_distance(const WorldSegment& s1, const WorldSegment& s2, Eigen::Vector3d g[4]) {
-  const auto [c1, X1] = solid_of(s1);
-  const auto [c2, X2] = solid_of(s2);
-  Eigen::Vector3d p1, p2;
-  const double apart = fcl_distance(*c1, X1, *c2, X2, &p1, &p2);
-  order_witnesses(s1, p1, p2);
-  if (apart > 1e-9) {
+  double t1;
+  const double d = capsules_overlap(s1, s2, &t1);
+  const Eigen::Vector3d p1 = s1.at(t1);
+  const double t2 = parameter_of(s2, p1);
+  const Eigen::Vector3d p2 = s2.at(t2);
+  if ((p1 - p2).norm() > 1e-9) {  // the segments apart: the envelope along their common normal
     const Eigen::Vector3d n = (p1 - p2).normalized();
-    const double t1 = parameter_of(s1, p1), t2 = parameter_of(s2, p2);
     g[0] = (1 - t1) * n;
     g[1] = t1 * n;
     g[2] = -(1 - t2) * n;
     g[3] = -t2 * n;
-    return apart;
+    return d;
   }
-  const double d = capsules_overlap(s1, s2), h = 1e-7;
+  const double h = 1e-7;  // crossing segments: central differences
   for (int e = 0; e < 4; ++e) {
     for (int k = 0; k < 3; ++k) {
       WorldSegment a1 = s1, a2 = s2, b1 = s1, b2 = s2;

@@ -1,9 +1,15 @@
 // Internal to the clearances (clearances.cpp): the workcell's solids as FCL
 // holds them and the signed distance of a link capsule to one of them or to
-// another link, with its derivatives in the capsules' segment ends. FCL's
-// GJK measures solids apart; overlaps are measured exactly here: FCL 0.7's
-// penetration (EPA) aborts on an assertion in aligned capsule-box cases and
-// its distance to a half-space crashes.
+// another link, with its derivatives in the capsules' segment ends. A
+// convex primitive or another link is measured exactly here, apart or
+// overlapping: the least of the point's signed distance along the segment
+// (convex in the point), by golden section, its gradient from the nearest
+// point by the envelope theorem. FCL's GJK measures a capsule's distance to
+// a mesh part. FCL 0.7's penetration (EPA) aborts on an assertion in aligned
+// capsule-box cases and its distance to a half-space crashes; its GJK to a
+// box took a third of a workcell solve (bench/notebook/experiments.md), and
+// verify (solver/front/verify.cpp) checks every design with FCL apart from
+// this code.
 #pragma once
 
 #include <Eigen/Core>

@@ -247,7 +247,7 @@ TEST(Clearances, DerivativesInQAndInReducedLengthsAreFiniteDifferences) {
     Eigen::VectorXd g;
     Eigen::MatrixXd Dq, DL;
     c->evaluate(q, g, &Dq, &DL);
-    // FCL's GJK meets a cylinder to ~2e-9 m: a step of 2e-5 keeps that noise
+    // FCL's GJK meets the crate (a mesh) to ~2e-9 m: a step of 2e-5 keeps that noise
     // under 1e-4 of a gap unit per unit of q.
     const double h = 2e-5;
     Eigen::MatrixXd Nq(g.size(), q.size()), NL(g.size(), 3);
