@@ -199,12 +199,16 @@ class HybridSearch {
   }
 
   // Every structure with at most one joint variable (cheap, and their curves
-  // hold the low bands of every front), then random and bred ones.
+  // hold the low bands of every front), then random and bred ones. In the
+  // physical space (loads or a workcell) that level holds every joint type
+  // at every position, as many as a generation: only its cheapest half is
+  // taken, or a task that needs several joints starts with none of them.
   std::vector<Candidate> first_generation(std::size_t count) {
     std::vector<Candidate> children;
     std::set<std::string> taken;
+    const std::size_t low = space_.equivalence() == Equivalence::kPhysical ? count / 2 : count;
     for (const CanonicalStructure& c : space_.canonical_structures(problem_.num_modules, 1)) {
-      if (children.size() >= count) break;
+      if (children.size() >= low) break;
       taken.insert(c.key());
       children.push_back({c.types, c});
     }

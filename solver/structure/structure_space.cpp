@@ -57,7 +57,7 @@ std::optional<double> plain_fraction(const model::ModuleSpec& m) {
 }  // namespace
 
 StructureSpace::StructureSpace(model::CatalogPtr catalog, model::Structure types, Equivalence equivalence)
-    : catalog_(std::move(catalog)), types_(std::move(types)) {
+    : catalog_(std::move(catalog)), equivalence_(equivalence), types_(std::move(types)) {
   if (!catalog_) throw std::invalid_argument("StructureSpace: no catalog");
   if (types_.empty()) throw std::invalid_argument("StructureSpace: no module types");
   for (std::size_t i = 0; i < types_.size(); ++i) {

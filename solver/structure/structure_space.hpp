@@ -77,6 +77,7 @@ class StructureSpace {
   static StructureSpace of(const problems::Problem& problem);
 
   const model::Catalog& catalog() const { return *catalog_; }
+  Equivalence equivalence() const { return equivalence_; }
   const model::CatalogPtr& catalog_ptr() const { return catalog_; }
   /// The types a search may use, catalog order.
   const model::Structure& types() const { return types_; }
@@ -119,6 +120,7 @@ class StructureSpace {
   bool may_follow(model::ModuleType last, model::ModuleType t) const;
 
   model::CatalogPtr catalog_;
+  Equivalence equivalence_;
   model::Structure types_, jointed_;
   model::ModuleType filler_{};
   std::vector<Role> roles_;
