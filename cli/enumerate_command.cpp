@@ -33,6 +33,7 @@ struct EnumerateArgs {
   bool fast = false;
   int batch = 32;
   bool no_spares = false;
+  bool no_relaxation = false;
   int fill_rounds = 50;
   bool mpi = false;  // the workers are the MPI job's other ranks
   std::string part;  // "K/N": part K (1-based) of N; empty: the whole enumeration
@@ -137,6 +138,7 @@ solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
   o.parts = a.parts;
   o.batch = a.batch;
   o.spares = !a.no_spares;
+  o.relaxation_bound = !a.no_relaxation;
   o.fill_rounds = a.fill_rounds;
   if (a.fast) {
     o.solve = solver::HybridOptions{}.solve;
@@ -199,6 +201,10 @@ void print_summary(const EnumerateArgs& a, const problems::Problem& problem, con
       "structures   %zu %s: %zu solved now, %zu from the store, %zu pruned (best conceivable point dominated or "
       "outside the reference box)\n",
       r.in_part, a.parts > 1 ? "in the part" : "canonical", r.solved, r.resumed, r.pruned);
+  if (o.relaxation_bound && !problem.workcell.empty()) {
+    std::printf("relaxation   %zu more pruned: solved without the workcell, the front dominates them\n",
+                r.pruned_by_relaxation);
+  }
   if (r.spares_run > 0) {
     std::printf("spares       %lld structures solved ahead by otherwise idle workers, %lld of them used\n",
                 r.spares_run, r.spares_used);
@@ -292,6 +298,9 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag(
       "--no-spares", args->no_spares,
       "Idle workers wait for a batch's slowest structure instead of solving the next batch's ahead (same front)");
+  cmd->add_flag("--no-relaxation", args->no_relaxation,
+                "With a workcell, solve every structure the bound leaves with its obstacles, instead of pruning "
+                "those whose front without the workcell the front dominates");
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"

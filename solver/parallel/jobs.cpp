@@ -68,11 +68,12 @@ std::string run_structure(const problems::Problem& problem, StructureJob job) {
     const std::chrono::duration<double> left = std::max(*job.deadline - Clock::now(), Clock::duration::zero());
     job.run.time_budget = std::min(job.run.time_budget.value_or(left), left);
   }
-  const CanonicalStructure s = StructureSpace::of(problem).parse(job.canonical);
+  const CanonicalStructure s = StructureSpace::of(problem).parse(job.canonical);  // the held problem's structure
+  const problems::Problem solved = job.relaxed ? relaxed(problem) : problem;
   if (!job.length_sums.empty()) {
-    return encode(solve_structure_at_lengths(problem, s, job.length_sums, job.warm, job.options, job.run));
+    return encode(solve_structure_at_lengths(solved, s, job.length_sums, job.warm, job.options, job.run));
   }
-  return encode(solve_structure(problem, s, job.options, job.warm, job.run));
+  return encode(solve_structure(solved, s, job.options, job.warm, job.run));
 }
 
 }  // namespace
@@ -104,6 +105,12 @@ std::string encode(const StructureFront& front) {
     reply.points.push_back(std::move(s));
   }
   return encode_record(reply);
+}
+
+problems::Problem relaxed(const problems::Problem& problem) {
+  problems::Problem p = problem;
+  p.workcell = {};
+  return p;
 }
 
 StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s) {

@@ -29,6 +29,11 @@ struct StructureJob {
   StructureSolveOptions options;
   /// Its seed (part of the store key) and its own wall-clock limit (not).
   SolveRun run;
+  /// Solved without the problem's workcell (no obstacles, no self-collision):
+  /// the relaxation whose front weakly dominates the held one, a bound
+  /// (KnownStructures::dominated_by_relaxation). Its reply is decoded against
+  /// relaxed(problem); the structure is the problem's own canonical one.
+  bool relaxed = false;
   /// The run's end (steady clock, the same in every worker process): a job
   /// that waited in the pool's queue gets at most what is left of the run,
   /// whatever its run.time_budget. Not part of the job's store key.
@@ -36,7 +41,7 @@ struct StructureJob {
 };
 template <class V, class T>
 requires std::same_as<std::remove_const_t<T>, StructureJob>
-void fields(V& v, T& j) { v(j.canonical, j.warm, j.length_sums, j.options, j.run, j.deadline); }
+void fields(V& v, T& j) { v(j.canonical, j.warm, j.length_sums, j.options, j.run, j.relaxed, j.deadline); }
 
 /// Screening: designs evaluated by per-pose IK only (no NLP) - cheap, to rank
 /// candidate structures before spending structure solves on them.
@@ -97,6 +102,9 @@ TrialsJob decode_trials_job(const std::string& bytes);
 
 std::string encode(const StructureFront& front);
 /// The reply of a job on structure s; every point's errors are recomputed by FK.
+/// The problem without its workcell (a relaxed StructureJob's).
+problems::Problem relaxed(const problems::Problem& problem);
+
 StructureFront decode_front(const std::string& bytes, const problems::Problem& problem, const CanonicalStructure& s);
 /// The designs of a screen job's reply: each design with its E_task and
 /// E_design, no per-target results.

@@ -53,7 +53,9 @@ class Enumeration {
         o_(o),
         all_(StructureSpace::of(problem).all_canonical_structures(problem.num_modules)),
         runner_(problem, o.run.workers, o.run.store, o.run.worker_silence_limit_s, o.run.pool),
-        known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point) {
+        known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point),
+        relax_(o.relaxation_bound && !problem.workcell.empty()),
+        relaxed_(relaxed(problem)) {
     out_.total = all_.size();
     keep_part(all_, o);
     out_.in_part = all_.size();
@@ -74,22 +76,29 @@ class Enumeration {
   }
 
  private:
-  // The next `batch` structures the front's bound does not rule out, solved.
+  // The next `batch` structures the front's bounds do not rule out, solved.
   bool solve_batch() {
     std::vector<const CanonicalStructure*> batch;
-    std::vector<std::string> jobs;
     while (next_ < all_.size() && batch.size() < static_cast<std::size_t>(o_.batch)) {
-      const CanonicalStructure& s = all_[next_++];
-      if (known_.dominated_by_bound(s)) {
-        ++out_.pruned;
-        continue;
+      std::vector<const CanonicalStructure*> more;
+      while (next_ < all_.size() && batch.size() + more.size() < static_cast<std::size_t>(o_.batch)) {
+        const CanonicalStructure& s = all_[next_++];
+        if (known_.dominated_by_bound(s)) {
+          ++out_.pruned;
+        } else {
+          more.push_back(&s);
+        }
       }
-      batch.push_back(&s);
-      jobs.push_back(structure_job(s));
+      for (const CanonicalStructure* s : relax_ ? not_ruled_out_by_relaxation(more) : more) batch.push_back(s);
     }
     if (batch.empty()) return true;
+    std::vector<std::string> jobs;
+    for (const CanonicalStructure* s : batch) jobs.push_back(structure_job(*s));
     const long long stored_before = runner_.from_store();
-    const std::vector<std::string> replies = runner_.run(jobs, std::nullopt, likely_next_batch());
+    // Spares are the next batch's likely jobs; with the relaxation that batch
+    // is known only once its relaxed fronts are in.
+    const std::vector<std::string> replies =
+        runner_.run(jobs, std::nullopt, relax_ ? std::vector<std::string>{} : likely_next_batch());
     const auto resumed = static_cast<std::size_t>(runner_.from_store() - stored_before);
     out_.resumed += resumed;
     out_.solved += batch.size() - resumed;
@@ -100,10 +109,32 @@ class Enumeration {
     return finish_batch();
   }
 
-  std::string structure_job(const CanonicalStructure& s) const {
-    StructureJob job{
-        s.key(), known_.warm_starts(s, false), {}, o_.solve, {.seed = mix_seed(o_.run.seed, stable_hash(s.key()))}};
+  std::string structure_job(const CanonicalStructure& s, bool without_workcell = false) const {
+    StructureJob job{s.key(),
+                     known_.warm_starts(s, false),
+                     {},
+                     o_.solve,
+                     {.seed = mix_seed(o_.run.seed, stable_hash(s.key()))},
+                     without_workcell};
     return encode(job);
+  }
+
+  // The structures whose front without the workcell (solved first, far
+  // cheaper) leaves a point the held front could add: the others are pruned.
+  std::vector<const CanonicalStructure*> not_ruled_out_by_relaxation(
+      const std::vector<const CanonicalStructure*>& structures) {
+    std::vector<std::string> jobs;
+    for (const CanonicalStructure* s : structures) jobs.push_back(structure_job(*s, true));
+    const std::vector<std::string> replies = runner_.run(jobs);
+    std::vector<const CanonicalStructure*> kept;
+    for (std::size_t k = 0; k < structures.size(); ++k) {
+      if (known_.dominated_by_relaxation(*structures[k], decode_front(replies[k], relaxed_, *structures[k]))) {
+        ++out_.pruned_by_relaxation;
+      } else {
+        kept.push_back(structures[k]);
+      }
+    }
+    return kept;
   }
 
   // The next batch as the front before this one's results would make it: its
@@ -153,7 +184,7 @@ class Enumeration {
     sync();
     const SearchProgress p{s.wall_time_s,
                            0.0,
-                           static_cast<long long>(s.structures.size() + out_.pruned),
+                           static_cast<long long>(s.structures.size() + out_.pruned + out_.pruned_by_relaxation),
                            static_cast<long long>(all_.size()),
                            s.evaluations,
                            known_.archive().size(),
@@ -188,6 +219,8 @@ class Enumeration {
   std::vector<CanonicalStructure> all_;  // this part's (set once, in the constructor)
   JobRunner runner_;
   KnownStructures known_;
+  const bool relax_;                 // structures are first solved without the workcell
+  const problems::Problem relaxed_;  // the problem without it
   FillMemory memory_;
   EnumerationResult out_;
   std::size_t next_ = 0;  // the next structure of all_ to solve

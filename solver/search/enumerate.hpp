@@ -48,24 +48,31 @@ struct EnumerateOptions {
   /// and fills its own gaps; the parts' union covers every structure once.
   int part = 0;
   int parts = 1;
+  /// With a workcell, each structure the bound leaves is first solved
+  /// without it (no obstacles, no self-collision: tens of times cheaper)
+  /// and pruned when the front dominates that relaxed front's staircase
+  /// (KnownStructures::dominated_by_relaxation): the held solve could add
+  /// nothing. The bound is as good as the relaxed solve (both local).
+  bool relaxation_bound = true;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
 
 struct EnumerationResult {
-  SearchResult search;            ///< archive, structures (one record each), history
-  std::size_t total = 0;          ///< canonical structures (of every part)
-  std::size_t in_part = 0;        ///< canonical structures of this part (total when there is one part)
-  std::size_t solved = 0;         ///< structures solved in this run
-  std::size_t resumed = 0;        ///< structures whose front came from the store
-  std::size_t fills_resumed = 0;  ///< gap-filling jobs taken from the store
-  std::size_t pruned = 0;         ///< dominated by the bound, not solved
-  std::size_t polished = 0;       ///< front structures re-solved at unlimited length (plan_polish)
-  long long spares_run = 0;       ///< structure jobs solved ahead by idle workers
-  long long spares_used = 0;      ///< of them, those a later batch held
-  int fill_rounds = 0;            ///< gap-filling rounds run
-  bool complete = false;          ///< every structure solved or pruned, gaps filled
+  SearchResult search;                   ///< archive, structures (one record each), history
+  std::size_t total = 0;                 ///< canonical structures (of every part)
+  std::size_t in_part = 0;               ///< canonical structures of this part (total when there is one part)
+  std::size_t solved = 0;                ///< structures solved in this run
+  std::size_t resumed = 0;               ///< structures whose front came from the store
+  std::size_t fills_resumed = 0;         ///< gap-filling jobs taken from the store
+  std::size_t pruned = 0;                ///< dominated by the bound, not solved
+  std::size_t pruned_by_relaxation = 0;  ///< solved without the workcell only: the front dominates that
+  std::size_t polished = 0;              ///< front structures re-solved at unlimited length (plan_polish)
+  long long spares_run = 0;              ///< structure jobs solved ahead by idle workers
+  long long spares_used = 0;             ///< of them, those a later batch held
+  int fill_rounds = 0;                   ///< gap-filling rounds run
+  bool complete = false;                 ///< every structure solved or pruned, gaps filled
 };
 
 /// Throws std::invalid_argument for invalid options.

@@ -1,6 +1,7 @@
 #include "rdopt/solver/search/known_structures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "rdopt/model/design.hpp"
@@ -84,8 +85,30 @@ std::optional<std::size_t> KnownStructures::find(const std::string& key) const {
 bool KnownStructures::dominated_by_bound(const CanonicalStructure& s) const {
   const Point2 bound = {0.0, s.min_design_cost()};
   if (!(bound[1] < reference_[1])) return true;
+  return covered(bound);
+}
+
+bool KnownStructures::dominated_by_relaxation(const CanonicalStructure& s, const StructureFront& relaxed) const {
+  std::vector<Point2> points;  // (E_task, E_design)
+  for (const DesignResult& r : relaxed.points) {
+    if (std::isfinite(r.e_task) && std::isfinite(r.e_design)) points.push_back({r.e_task, r.e_design});
+  }
+  if (points.empty()) return false;
+  std::sort(points.begin(), points.end(), [](const Point2& a, const Point2& b) { return a[1] < b[1]; });
+  double d = s.min_design_cost(), t = std::numeric_limits<double>::infinity();
+  for (const Point2& p : points) {
+    if (p[0] >= t) continue;  // not on the staircase
+    t = p[0];
+    const Point2 corner = {t, std::min(d, p[1])};
+    if (corner[0] < reference_[0] && corner[1] < reference_[1] && !covered(corner)) return false;
+    d = p[1];
+  }
+  return true;
+}
+
+bool KnownStructures::covered(const Point2& p) const {
   for (const auto& e : archive_.entries()) {
-    if (dominates(e.point, bound, archive_.tolerance()) || ties(e.point, bound, archive_.tolerance())) return true;
+    if (dominates(e.point, p, archive_.tolerance()) || ties(e.point, p, archive_.tolerance())) return true;
   }
   return false;
 }

@@ -59,6 +59,14 @@ class KnownStructures {
   /// the reference point's E_design: solving it cannot add to the front's
   /// hypervolume.
   bool dominated_by_bound(const CanonicalStructure& s) const;
+  /// Whether the front dominates (or ties) every point the held structure
+  /// front of s could have, given `relaxed`, its front without the workcell
+  /// (a relaxed StructureJob's): the held front is no better at any length
+  /// (each held design is a relaxed one), and either front's E_task falls as
+  /// E_design grows, so every held point is dominated by one of the relaxed
+  /// staircase's lower corners, (s's least E_design, t_0) and (d_i, t_i+1)
+  /// over the points (d_i, t_i) by E_design. False for a front of no points.
+  bool dominated_by_relaxation(const CanonicalStructure& s, const StructureFront& relaxed) const;
   /// The solutions of s's nearest solved relative (fewest differing modules,
   /// the first solved on ties) mapped onto s: its most accurate point and,
   /// with `with_middle`, its middle one. Empty while nothing is solved.
@@ -77,6 +85,8 @@ class KnownStructures {
   model::CatalogPtr catalog_;
   StructureArchive archive_;
   Point2 reference_;
+  // Whether an archive point dominates or ties p.
+  bool covered(const Point2& p) const;
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 };
 

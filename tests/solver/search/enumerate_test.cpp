@@ -221,5 +221,39 @@ TEST(Enumerate, PrunesTheStructuresWhoseBestPointLiesOutsideTheReferenceBox) {
                    whole.search.archive.hypervolume(p.reference_point));
 }
 
+// With a workcell, a structure whose front without it the front already
+// dominates (its staircase's lower corners) is pruned after that cheap
+// solve: the two-module problem behind a ball and above a floor,
+// enumerated both ways. The relaxation prunes structures
+// the plain enumeration solves held and finds dominated, and the front is
+// the same: every pruned structure's held front adds nothing to it.
+TEST(Enumerate, TheRelaxationPrunesStructuresWhoseObstacleFreeFrontTheFrontDominates) {
+  problems::Problem p = testing::two_module_problem();
+  model::Obstacle ball;
+  ball.name = "ball";
+  ball.shape = model::Obstacle::Shape::kSphere;
+  ball.radius = 0.05;
+  ball.X_WO.translation() = Eigen::Vector3d(-0.12, 0, 0.1);
+  model::Obstacle floor;
+  floor.name = "floor";
+  floor.shape = model::Obstacle::Shape::kPlane;
+  floor.normal = Eigen::Vector3d::UnitZ();
+  floor.offset = -0.02;
+  p.workcell.obstacles = {ball, floor};
+  EnumerateOptions o;
+  o.run.workers = 2;
+  o.fill_rounds = 0;
+  o.relaxation_bound = false;
+  const EnumerationResult held = enumerate_structures(p, o);
+  o.relaxation_bound = true;
+  const EnumerationResult relaxed = enumerate_structures(p, o);
+  EXPECT_EQ(held.pruned_by_relaxation, 0u);
+  EXPECT_GT(relaxed.pruned_by_relaxation, 0u);
+  EXPECT_EQ(relaxed.solved + relaxed.pruned + relaxed.pruned_by_relaxation, held.solved + held.pruned);
+  EXPECT_LT(relaxed.solved, held.solved);
+  EXPECT_NEAR(relaxed.search.archive.hypervolume(p.reference_point), held.search.archive.hypervolume(p.reference_point),
+              1e-9);
+}
+
 }  // namespace
 }  // namespace rdopt::solver

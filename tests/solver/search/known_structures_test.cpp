@@ -120,5 +120,36 @@ TEST(KnownStructures, AStructureTheFrontDominatesAtItsBestIsNotWorthSolving) {
   EXPECT_TRUE(t.known.dominated_by_bound(structure("O O O O F F")));  // eight: beyond the reference's 8
 }
 
+// The front's staircase: (3, 1), (2, 1.5), (1, 2) as (E_task, E_design). A
+// structure's held front is no better than its relaxed one at any E_design,
+// and falls as E_design grows: each held point lies above and right of a
+// lower corner of the relaxed staircase, (t_0, least E_design) and
+// (t_i+1, d_i). Where the front covers every corner, solving it held cannot
+// add; covering the relaxed points alone is not enough.
+TEST(KnownStructures, ARelaxedFrontRulesAStructureOutWhereTheFrontCoversItsLowerCorners) {
+  ThreeStructures t;
+  const CanonicalStructure s = structure("F P F F F F");
+  const double least = s.min_design_cost();
+  ASSERT_GT(least, 1.0);
+  ASSERT_LT(least, 1.5);
+  const auto relaxed = [&](std::vector<std::pair<double, double>> points) {
+    std::vector<DesignResult> r;
+    for (const auto& [e_task, e_design] : points) r.push_back(point(s, e_task, e_design));
+    return front_of(s, r);
+  };
+  // Corners (3.5, least) under (3, 1), (2.5, 1.6) under (2, 1.5): ruled out.
+  EXPECT_TRUE(t.known.dominated_by_relaxation(s, relaxed({{2.5, 2.2}, {3.5, 1.6}})));
+  // A third point reaching 0.5: its corner (0.5, 2.2) is under nothing.
+  EXPECT_FALSE(t.known.dominated_by_relaxation(s, relaxed({{3.5, 1.6}, {2.5, 2.2}, {0.5, 3.0}})));
+  // Both points covered, (2.5, 1.6) by (2, 1.5) and (1.5, 2.5) by (1, 2), but
+  // not the corner (2.5, least): a held point may lie there.
+  EXPECT_FALSE(t.known.dominated_by_relaxation(s, relaxed({{2.5, 1.6}, {1.5, 2.5}})));
+  // A point off the staircase, (3, 2.4) behind (2.5, 1.6), changes nothing.
+  EXPECT_TRUE(t.known.dominated_by_relaxation(s, relaxed({{3.5, 1.6}, {2.5, 2.2}, {3.0, 2.4}})));
+  // Beyond the reference's E_task 6 nothing counts; no points bound nothing.
+  EXPECT_TRUE(t.known.dominated_by_relaxation(s, relaxed({{7.0, 1.2}})));
+  EXPECT_FALSE(t.known.dominated_by_relaxation(s, relaxed({})));
+}
+
 }  // namespace
 }  // namespace rdopt::solver
