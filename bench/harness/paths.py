@@ -48,10 +48,13 @@ def open_text(path):
 # Shipped tasks of problems/ in the suite besides the paper's: the two with
 # payloads and actuator limits (their references are bench/reference/'s).
 LOAD_TASKS = ["servo-pick-load", "shelf-load"]
+# The workcell tasks (obstacles and self-collision; wall-bin with loads too).
+# A task without a reference front yet is listed under the table, not in it.
+WORKCELL_TASKS = ["bookshelf", "wall-bin", "machine-tend"]
 
 
 def suite_tasks():
-    """The benchmark suite: the paper's three tasks, the load tasks, then bench/suite/tasks/ by name."""
+    """The benchmark suite: the paper's three tasks, the load and workcell tasks, then bench/suite/tasks/ by name."""
     folder = os.path.join(ROOT, "bench", "suite", "tasks")
     names = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")) if os.path.isdir(folder) else []
-    return ["arm", "leg", "wide"] + LOAD_TASKS + names
+    return ["arm", "leg", "wide"] + LOAD_TASKS + WORKCELL_TASKS + names
