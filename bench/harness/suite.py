@@ -28,7 +28,13 @@ def targets_of(task):
         text = f.read()
     if "targets_csv:" in text:
         return None
-    return sum(1 for line in text.splitlines() if line.lstrip().startswith("- ") and "position" in line)
+    count, in_targets = 0, False
+    for line in text.splitlines():
+        if line and not line[0].isspace() and not line.startswith("#"):
+            in_targets = line.startswith("targets:")  # a top-level key: the targets' list or another (obstacles)
+        elif in_targets and line.lstrip().startswith("- "):
+            count += 1
+    return count
 
 
 def measure(task, method, seeds, horizon, runs_dir, start, archive=None):
