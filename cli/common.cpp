@@ -47,9 +47,14 @@ StopOnSignal::StopOnSignal() {
   std::signal(SIGTERM, request_stop);
 }
 
+// Once exit_at_once armed its line it stays armed for the whole command: an
+// MPI launcher's SIGTERM while the run's files are written (a worker rank
+// killed after the last reply) still says where the replies are, where the
+// default action ended rank 0 without a word.
 StopOnSignal::~StopOnSignal() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  const auto after = g_exit_line_size > 0 ? request_stop : SIG_DFL;
+  std::signal(SIGINT, after);
+  std::signal(SIGTERM, after);
 }
 
 void StopOnSignal::exit_at_once(const std::string& line) {
@@ -67,6 +72,13 @@ bool StopOnSignal::requested() { return g_stop_signal.load() != 0; }
 int StopOnSignal::exit_code() {
   const int sig = g_stop_signal.load();
   return sig == 0 ? 0 : 128 + sig;
+}
+
+void announce_mpi_resume(const std::string& out, const std::string& resume) {
+  std::fprintf(stderr,
+               "rdopt: note: mpirun ends the whole job when a rank dies; every reply is stored in %s/run.sqlite as it "
+               "arrives, so a run ended so continues with: %s\n",
+               out.c_str(), resume.c_str());
 }
 
 std::string shell_quote(const std::string& word) {

@@ -74,11 +74,18 @@ class StopOnSignal {
   /// The shell's code for the signal that stopped the run (130: SIGINT, 143:
   /// SIGTERM), 0 if none did: rdopt exits with it, its results written.
   static int exit_code();
-  /// From now on a signal prints `line` and exits at once with that code: an
-  /// MPI launcher kills rank 0 a moment after its SIGTERM (when a rank dies,
-  /// say), too soon for a clean stop; the store has every reply already.
+  /// From now on (to the command's end) a signal prints `line` and exits at
+  /// once with that code: an MPI launcher kills rank 0 a moment after its
+  /// SIGTERM (when a rank dies, say), too soon for a clean stop; the store
+  /// has every reply already.
   static void exit_at_once(const std::string& line);
 };
+
+/// Says at an MPI run's start how to go on if a rank dies: Open MPI 4.1 ends
+/// the job with SIGKILL, mostly without a SIGTERM rank 0 could answer
+/// first (exit_at_once's line is best effort), and every reply is stored as
+/// it arrives. `resume`: the command that continues the run in `out`.
+void announce_mpi_resume(const std::string& out, const std::string& resume);
 
 /// `word` as the shell reads it back unchanged: as it is when it holds only
 /// characters no shell treats specially (letters, digits, `_-./+:=@%,`),

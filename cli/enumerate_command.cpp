@@ -150,11 +150,13 @@ solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
 // The MPI job's other ranks as the workers; a signal to rank 0 ends at once.
 std::unique_ptr<solver::mpi::MpiPool> mpi_workers(const EnumerateArgs& a, const problems::Problem& problem,
                                                   solver::EnumerateOptions& o) {
+  const std::string resume =
+      "mpirun ... " + command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume", "--mpi"});
+  announce_mpi_resume(a.out, resume);
   StopOnSignal::exit_at_once(
       "rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
       "every reply received is in " +
-      a.out + "/run.sqlite; continue it with: mpirun ... " +
-      command_line({"rdopt", "enumerate", "--problem", a.problem, "--out", a.out, "--resume", "--mpi"}));
+      a.out + "/run.sqlite; continue it with: " + resume);
   auto pool = make_mpi_pool(problem, "", o.run.worker_silence_limit_s);
   o.run.workers = pool->size();
   o.run.pool = pool.get();

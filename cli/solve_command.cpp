@@ -392,12 +392,14 @@ std::unique_ptr<solver::mpi::MpiPool> mpi_workers(SolveArgs& a, const problems::
     throw UserError("--workers: under --mpi the workers are the MPI job's ranks 1..K-1; give mpirun -np K instead");
   }
   a.workers = ranks;
+  const std::string resume =
+      command_line({"mpirun", "-np", std::to_string(ranks + 1), "rdopt", "solve", "--resume", a.out, "--mpi"}) +
+      " (or on local workers: " + resume_hint(a.out) + ")";
+  announce_mpi_resume(a.out, resume);
   StopOnSignal::exit_at_once(
       "rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
       "every reply received is in " +
-      a.out + "/run.sqlite; continue it with: " +
-      command_line({"mpirun", "-np", std::to_string(ranks + 1), "rdopt", "solve", "--resume", a.out, "--mpi"}) +
-      " (or on local workers: " + resume_hint(a.out) + ")");
+      a.out + "/run.sqlite; continue it with: " + resume);
   return make_mpi_pool(problem, resumed ? a.resume : "", solver::ProcessPool::kDefaultSilenceLimitS);
 }
 

@@ -95,7 +95,7 @@ target_compile_definitions(solver_tests PRIVATE RDOPT_SOURCE_DIR="${PROJECT_SOUR
 rdopt_discover_tests(solver_tests slow "${RDOPT_SLOW_SOLVER_TESTS}")
 
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(cli_tests cli/commands_test.cpp cli/enumerate_test.cpp cli/loads_test.cpp cli/workcell_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
+add_executable(cli_tests cli/commands_test.cpp cli/common_test.cpp cli/enumerate_test.cpp cli/loads_test.cpp cli/workcell_test.cpp cli/export_test.cpp cli/mpi_test.cpp cli/pictures_test.cpp cli/runs_test.cpp
   cli/hostile_names_test.cpp cli/run_folder_test.cpp cli/store_test.cpp)
 target_include_directories(cli_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(cli_tests PRIVATE rdopt_cli_lib rdopt::solver nlohmann_json::nlohmann_json ${MUJOCO_LIBRARY} PkgConfig::TINYXML

@@ -81,8 +81,8 @@ TEST(Mpi, TheEnumerationsFrontIsTheLocalPoolsByteForByte) {
   same_front_as_local("en", "enumerate --problem " + small_problem("mpi-two", 2).string() + " --fast");
 }
 
-// kill -9 of worker rank 1 mid-run: mpirun ends the job, rank 0 says in one
-// line where the replies are and how to go on; resumed (here on local
+// kill -9 of worker rank 1 mid-run: mpirun ends the job, whose log says
+// from its start where the replies are and how to go on; resumed (here on local
 // workers, as many as the MPI job had), the run reaches the designs of an
 // uninterrupted one (its front.json names the problem by its absolute path).
 TEST(Mpi, AKilledWorkerRankEndsTheRunAndItResumesToTheUninterruptedFront) {
@@ -99,13 +99,16 @@ TEST(Mpi, AKilledWorkerRankEndsTheRunAndItResumesToTheUninterruptedFront) {
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Rank 1 by its environment, once some replies are stored.
+  // Rank 1 by its environment, found as soon as it runs; killed once some
+  // replies are stored (the WAL passes 100 kB in the run's first 0.1 s, its
+  // search ends near 1.8 s; a kill while rank 0 writes the run's files must
+  // get the same line, cli/common_test.cpp).
   pid_t rank1 = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  while (rank1 == 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const auto waited = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  while (rank1 == 0 && waited() < 60) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::error_code ec;
-    if (!fs::exists(cut / "run.sqlite-wal", ec) || fs::file_size(cut / "run.sqlite-wal", ec) < 100000) continue;
     for (const auto& p : fs::directory_iterator("/proc", ec)) {
       const std::string env = slurp(p.path() / "environ"), cmdline = slurp(p.path() / "cmdline");
       if (cmdline.find(cut.string()) != std::string::npos && cmdline.rfind("mpirun", 0) != 0 &&
@@ -115,15 +118,23 @@ TEST(Mpi, AKilledWorkerRankEndsTheRunAndItResumesToTheUninterruptedFront) {
     }
   }
   ASSERT_NE(rank1, 0) << "no worker rank 1 found: " << slurp(log);
+  for (std::error_code ec; waited() < 60; std::this_thread::sleep_for(std::chrono::milliseconds(5))) {
+    if (fs::exists(cut / "run.sqlite-wal", ec) && fs::file_size(cut / "run.sqlite-wal", ec) >= 100000) break;
+  }
   ::kill(rank1, SIGKILL);
   const std::optional<int> ended = wait_for_exit(launcher, 60);
   ASSERT_TRUE(ended) << "mpirun still going 60 s after a rank died";
   EXPECT_NE(*ended, 0);
+  // Open MPI 4.1 ends the job by SIGKILL, mostly with no SIGTERM before it
+  // that rank 0 could answer (its line then is best effort): the run's first
+  // lines say how to go on.
   const std::string said = slurp(log);
-  EXPECT_NE(said.find("rdopt: error: rank 0 was stopped by a signal (mpirun ends every rank when one dies); "
-                      "every reply received is in " +
-                      cut.string() + "/run.sqlite"),
-            std::string::npos)
+  EXPECT_NE(
+      said.find("rdopt: note: mpirun ends the whole job when a rank dies; every reply is stored in " + cut.string() +
+                "/run.sqlite as it arrives, so a run ended so continues with: mpirun -np 3 "
+                "rdopt solve --resume " +
+                cut.string() + " --mpi"),
+      std::string::npos)
       << said;
   const CommandRun again = run_rdopt("solve --resume " + cut.string());
   ASSERT_EQ(again.code, 0) << again.err;
