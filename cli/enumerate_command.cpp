@@ -18,6 +18,8 @@
 #include "rdopt/solver/parallel/process_pool.hpp"
 #include "rdopt/solver/search/enumerate.hpp"
 #include "rdopt/solver/search/hybrid.hpp"
+#include "rdopt/problems/text_file.hpp"
+#include "rdopt/solver/front/front_file.hpp"
 
 namespace rdopt::cli {
 
@@ -34,6 +36,7 @@ struct EnumerateArgs {
   int batch = 32;
   bool no_spares = false;
   bool no_relaxation = false;
+  std::vector<std::string> bound_fronts;  // CSV fronts whose points prune as the run's front does
   int fill_rounds = 50;
   bool mpi = false;  // the workers are the MPI job's other ranks
   std::string part;  // "K/N": part K (1-based) of N; empty: the whole enumeration
@@ -130,6 +133,27 @@ double elapsed_before(const RunStore& store, const std::string& dir) {
   }
 }
 
+// The points of the --bound-front files (CSV fronts, bench/merge_fronts.py).
+std::vector<solver::Point2> bound_points(const EnumerateArgs& a) {
+  std::vector<solver::Point2> points;
+  for (const std::string& file : a.bound_fronts) {
+    std::string text;
+    try {
+      text = problems::read_result_file(file, problems::kMaxResultBytes);
+    } catch (const problems::FileError& e) {
+      throw UserError(std::string("--bound-front: ") + e.what());
+    }
+    const std::optional<std::vector<solver::Point2>> front = solver::csv_front_points(text);
+    if (!front) {
+      throw UserError("--bound-front: " + file +
+                      " is not a front of points (a CSV header naming e_task and e_design, then one row of finite "
+                      "numbers per design, as bench/merge_fronts.py writes)");
+    }
+    points.insert(points.end(), front->begin(), front->end());
+  }
+  return points;
+}
+
 solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
   solver::EnumerateOptions o;
   o.run.workers = resolve_workers(a.workers);
@@ -139,6 +163,7 @@ solver::EnumerateOptions enumerate_options(const EnumerateArgs& a) {
   o.batch = a.batch;
   o.spares = !a.no_spares;
   o.relaxation_bound = !a.no_relaxation;
+  o.bound_front = bound_points(a);
   o.fill_rounds = a.fill_rounds;
   if (a.fast) {
     o.solve = solver::HybridOptions{}.solve;
@@ -228,6 +253,7 @@ void run_enumerate(const EnumerateArgs& a) {
                     " modules; enumerate lists all 6^N genomes, for problems of at most 10 modules (solve takes any)");
   }
   const std::filesystem::path dir = a.out;
+  solver::EnumerateOptions o = enumerate_options(a);  // its --bound-front files read before any folder is made
   check_resume_or_prepare(a, problem);
   RunStore store(dir);
   if (a.resume) store.check_integrity();
@@ -239,7 +265,6 @@ void run_enumerate(const EnumerateArgs& a) {
                  {"problem_hash", problem.content_hash}});
     store.put_meta(meta);
   }
-  solver::EnumerateOptions o = enumerate_options(a);
   std::unique_ptr<solver::mpi::MpiPool> pool = a.mpi ? mpi_workers(a, problem, o) : nullptr;
   const double before = elapsed_before(store, dir.string());
   SqliteEvaluationStore evaluations(store, before);  // a resumed run takes every stored reply
@@ -303,6 +328,10 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag("--no-relaxation", args->no_relaxation,
                 "With a workcell, solve every structure the bound leaves with its obstacles, instead of pruning "
                 "those whose front without the workcell the front dominates");
+  cmd->add_option("--bound-front", args->bound_fronts,
+                  "CSV fronts of this problem's designs found elsewhere (other parts' kept fronts): the bounds prune "
+                  "by their points as by the run's own front, so the union of the fronts is the same; give the same "
+                  "files when resuming");
   cmd->add_option("--fill-rounds", args->fill_rounds, "Gap-filling rounds at the end, at most")->capture_default_str();
   cmd->footer(
       "Examples:\n"

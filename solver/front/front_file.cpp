@@ -317,11 +317,7 @@ RunResult run_result_from_json(std::string_view text, const model::CatalogPtr& c
   return r;
 }
 
-namespace {
-
-// The hypervolume of a front given as CSV (bench/merge_fronts.py: a header
-// row naming e_task and e_design, then one row per design), from its points.
-std::optional<double> csv_front_hypervolume(const std::string& text, const Point2& reference) {
+std::optional<std::vector<Point2>> csv_front_points(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   const auto split = [](const std::string& row) {
@@ -352,7 +348,16 @@ std::optional<double> csv_front_hypervolume(const std::string& text, const Point
       return std::nullopt;
     }
   }
-  const double hv = hypervolume(points, reference);
+  return points;
+}
+
+namespace {
+
+// The hypervolume of a front given as CSV, from its points.
+std::optional<double> csv_front_hypervolume(const std::string& text, const Point2& reference) {
+  const std::optional<std::vector<Point2>> points = csv_front_points(text);
+  if (!points) return std::nullopt;
+  const double hv = hypervolume(*points, reference);
   return hv > 0 ? std::optional<double>(hv) : std::nullopt;
 }
 

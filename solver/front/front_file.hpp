@@ -14,6 +14,7 @@
 
 #include "rdopt/model/design.hpp"
 #include "rdopt/problems/problem.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 #include "rdopt/solver/types/result.hpp"
 
 namespace rdopt::solver {
@@ -50,6 +51,11 @@ struct ProblemReference {
   std::string hash;
 };
 ProblemReference result_problem(std::string_view text);
+
+/// The points (E_task, E_design) of a front given as CSV (bench/merge_fronts.py:
+/// a header row naming e_task and e_design, then one row of as many cells per
+/// design, those two finite numbers); nullopt if it is not one.
+std::optional<std::vector<Point2>> csv_front_points(const std::string& text);
 
 /// The hypervolume of the problem's reference front (its `reference_front`
 /// file), if it names one that exists, parses, and uses the same reference

@@ -1,6 +1,8 @@
 #include "rdopt/solver/search/enumerate.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +42,9 @@ void EnumerateOptions::validate() const {
   require(parts >= 1 && part >= 0 && part < parts, "part must be from 0 to parts - 1");
   require(fill_rounds >= 0, "fill_rounds must not be negative");
   require(fill_jobs >= 1, "fill_jobs must be at least 1");
+  require(std::all_of(bound_front.begin(), bound_front.end(),
+                      [](const Point2& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); }),
+          "bound_front's points must be finite");
   solve.validate();
   polish.validate();
 }
@@ -56,6 +61,7 @@ class Enumeration {
         known_(problem.catalog, task_tolerance(problem, o.solve.ik.tolerance), problem.reference_point),
         relax_(o.relaxation_bound && !problem.workcell.empty()),
         relaxed_(relaxed(problem)) {
+    known_.add_bound_points(o.bound_front);
     out_.total = all_.size();
     keep_part(all_, o);
     out_.in_part = all_.size();

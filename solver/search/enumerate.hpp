@@ -16,6 +16,7 @@
 
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/pareto/pareto.hpp"
 #include "rdopt/solver/search/run_context.hpp"
 
 namespace rdopt::solver {
@@ -54,6 +55,12 @@ struct EnumerateOptions {
   /// (KnownStructures::dominated_by_relaxation): the held solve could add
   /// nothing. The bound is as good as the relaxed solve (both local).
   bool relaxation_bound = true;
+  /// Points (E_task, E_design) of designs of this problem found elsewhere,
+  /// e.g. the fronts of other parts: the bounds prune by them as by the
+  /// run's own front (a structure they dominate at its best cannot add to
+  /// the union), and they are not in this run's front. A resumed run needs
+  /// the same points to plan the same batches.
+  std::vector<Point2> bound_front;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -107,10 +107,13 @@ bool KnownStructures::dominated_by_relaxation(const CanonicalStructure& s, const
 }
 
 bool KnownStructures::covered(const Point2& p) const {
+  const auto covers = [&](const Point2& q) {
+    return dominates(q, p, archive_.tolerance()) || ties(q, p, archive_.tolerance());
+  };
   for (const auto& e : archive_.entries()) {
-    if (dominates(e.point, p, archive_.tolerance()) || ties(e.point, p, archive_.tolerance())) return true;
+    if (covers(e.point)) return true;
   }
-  return false;
+  return std::any_of(bound_points_.begin(), bound_points_.end(), covers);
 }
 
 std::vector<Solution> KnownStructures::warm_starts(const CanonicalStructure& s, bool with_middle) const {

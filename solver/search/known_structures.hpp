@@ -67,6 +67,12 @@ class KnownStructures {
   /// staircase's lower corners, (s's least E_design, t_0) and (d_i, t_i+1)
   /// over the points (d_i, t_i) by E_design. False for a front of no points.
   bool dominated_by_relaxation(const CanonicalStructure& s, const StructureFront& relaxed) const;
+  /// Points (E_task, E_design) of designs found elsewhere (another part of
+  /// an enumeration, say) that bound as the front does: both tests above
+  /// prune by them too. They are not on the front.
+  void add_bound_points(const std::vector<Point2>& points) {
+    bound_points_.insert(bound_points_.end(), points.begin(), points.end());
+  }
   /// The solutions of s's nearest solved relative (fewest differing modules,
   /// the first solved on ties) mapped onto s: its most accurate point and,
   /// with `with_middle`, its middle one. Empty while nothing is solved.
@@ -85,6 +91,7 @@ class KnownStructures {
   model::CatalogPtr catalog_;
   StructureArchive archive_;
   Point2 reference_;
+  std::vector<Point2> bound_points_;
   // Whether an archive point dominates or ties p.
   bool covered(const Point2& p) const;
   static constexpr double kInf = std::numeric_limits<double>::infinity();

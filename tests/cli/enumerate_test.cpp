@@ -3,6 +3,8 @@
 // structures once and refuses what is not K/N.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -83,6 +85,29 @@ TEST(Cli, AnEnumerationPartSaysWhichPartAndResumesAsThatPart) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("--part: '" + std::string(bad) + "' is not K/N"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(scratch("enum-part-bad"))) << bad;
+  }
+}
+
+// --bound-front: a CSV front's points prune as the run's own front would (a
+// point at (0, 0) dominates every structure's best: none is solved); a file
+// that is not a front, or none, is one line and exit 2, with no run folder.
+TEST(Cli, AnEnumerationPrunesByABoundFrontsPointsAndRefusesABadOne) {
+  const fs::path problem = small_problem("bound-front", 2), out = scratch("enum-bound");
+  const fs::path corner = scratch("bound-corner.csv"), bad = scratch("bound-bad.csv");
+  std::ofstream(corner) << "modules,dof,e_task,e_design\nP F,1,0,0\n";
+  std::ofstream(bad) << "modules,dof,e_task\nP F,1,0\n";
+  const std::string args = "enumerate --problem " + problem.string() + " --workers 2 --fast --fill-rounds 0 ";
+  fs::remove_all(out);
+  const CommandRun pruned = run_rdopt(args + "--bound-front " + corner.string() + " --out " + out.string());
+  ASSERT_EQ(pruned.code, 0) << pruned.err;
+  EXPECT_NE(pruned.out.find(": 0 solved now, 0 from the store, "), std::string::npos) << pruned.out;
+  for (const fs::path& file : {bad, scratch("bound-missing.csv")}) {
+    fs::remove_all(out);
+    const CommandRun r = run_rdopt(args + "--bound-front " + file.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << file;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--bound-front: " + file.string()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << file;
   }
 }
 

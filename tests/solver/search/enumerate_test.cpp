@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -221,13 +222,8 @@ TEST(Enumerate, PrunesTheStructuresWhoseBestPointLiesOutsideTheReferenceBox) {
                    whole.search.archive.hypervolume(p.reference_point));
 }
 
-// With a workcell, a structure whose front without it the front already
-// dominates (its staircase's lower corners) is pruned after that cheap
-// solve: the two-module problem behind a ball and above a floor,
-// enumerated both ways. The relaxation prunes structures
-// the plain enumeration solves held and finds dominated, and the front is
-// the same: every pruned structure's held front adds nothing to it.
-TEST(Enumerate, TheRelaxationPrunesStructuresWhoseObstacleFreeFrontTheFrontDominates) {
+// The two-module problem behind a ball and above a floor (see below).
+problems::Problem behind_a_ball() {
   problems::Problem p = testing::two_module_problem();
   model::Obstacle ball;
   ball.name = "ball";
@@ -240,6 +236,41 @@ TEST(Enumerate, TheRelaxationPrunesStructuresWhoseObstacleFreeFrontTheFrontDomin
   floor.normal = Eigen::Vector3d::UnitZ();
   floor.offset = -0.02;
   p.workcell.obstacles = {ball, floor};
+  return p;
+}
+
+// Points found elsewhere bound as the run's own front: given the whole
+// enumeration's front, a second enumeration prunes more structures, and the
+// union of the two fronts is the first; a point that is not finite is refused.
+TEST(Enumerate, ABoundFrontPrunesAsTheRunsOwnFrontAndTheUnionIsUnchanged) {
+  const problems::Problem p = behind_a_ball();
+  EnumerateOptions o;
+  o.run.workers = 2;
+  o.fill_rounds = 0;
+  const EnumerationResult whole = enumerate_structures(p, o);
+  o.bound_front = whole.search.archive.points();
+  const EnumerationResult bounded = enumerate_structures(p, o);
+  EXPECT_GT(bounded.pruned + bounded.pruned_by_relaxation, whole.pruned + whole.pruned_by_relaxation);
+  EXPECT_LT(bounded.solved, whole.solved);
+  std::vector<Point2> both = whole.search.archive.points();
+  for (const Point2& q : bounded.search.archive.points()) both.push_back(q);
+  // The union is the whole front's hypervolume (a structure solved from other
+  // warm starts comes out at most a hair better: 5.5e-10 here).
+  const double whole_hv = whole.search.archive.hypervolume(p.reference_point);
+  EXPECT_GE(hypervolume(both, p.reference_point), whole_hv);
+  EXPECT_NEAR(hypervolume(both, p.reference_point), whole_hv, 1e-8);
+  o.bound_front = {{0.1, std::numeric_limits<double>::infinity()}};
+  EXPECT_THROW(enumerate_structures(p, o), std::invalid_argument);
+}
+
+// With a workcell, a structure whose front without it the front already
+// dominates (its staircase's lower corners) is pruned after that cheap
+// solve: the two-module problem behind a ball and above a floor,
+// enumerated both ways. The relaxation prunes structures
+// the plain enumeration solves held and finds dominated, and the front is
+// the same: every pruned structure's held front adds nothing to it.
+TEST(Enumerate, TheRelaxationPrunesStructuresWhoseObstacleFreeFrontTheFrontDominates) {
+  const problems::Problem p = behind_a_ball();
   EnumerateOptions o;
   o.run.workers = 2;
   o.fill_rounds = 0;
