@@ -1,6 +1,7 @@
 #include "rdopt/solver/parallel/jobs.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "rdopt/solver/parallel/byte_codec.hpp"
@@ -69,7 +70,9 @@ std::string run_structure(const problems::Problem& problem, StructureJob job) {
     job.run.time_budget = std::min(job.run.time_budget.value_or(left), left);
   }
   const CanonicalStructure s = StructureSpace::of(problem).parse(job.canonical);  // the held problem's structure
-  const problems::Problem solved = job.relaxed ? relaxed(problem) : problem;
+  const std::optional<problems::Problem> relaxed_copy =
+      job.relaxed ? std::optional<problems::Problem>(relaxed(problem)) : std::nullopt;  // no copy otherwise
+  const problems::Problem& solved = relaxed_copy ? *relaxed_copy : problem;
   if (!job.length_sums.empty()) {
     return encode(solve_structure_at_lengths(solved, s, job.length_sums, job.warm, job.options, job.run));
   }
