@@ -41,6 +41,6 @@ int main(int argc, char** argv) {
   std::printf(
       "ranks %d, jobs %ld of %ld bytes in batches of %ld: %.3f s, %.0f jobs/s, %.1f us per job, rank 0 waited %.1f "
       "%%\n",
-      session.size(), done, bytes, batch, s, done / s, 1e6 * s / done, 100.0 * pool.stats().wait_s / s);
+      session.size(), done, bytes, batch, s, done / s, 1e6 * s / done, 100.0 * pool.usage().wait_s / s);
   return 0;
 }

@@ -81,6 +81,25 @@ void announce_mpi_resume(const std::string& out, const std::string& resume) {
                out.c_str(), resume.c_str());
 }
 
+namespace {
+
+double busy_percent(double busy_s, double of_s) { return of_s > 0 ? 100.0 * std::clamp(busy_s / of_s, 0.0, 1.0) : 0.0; }
+
+}  // namespace
+
+void print_worker_usage(const solver::SearchResult& s) {
+  if (s.workers <= 0) return;
+  std::printf("workers      %d, busy %.1f %% of %.1f s; the search process busy %.1f %%\n", s.workers,
+              busy_percent(s.worker_busy_s, s.workers * s.wall_time_s), s.wall_time_s,
+              busy_percent(s.wall_time_s - s.reply_wait_s, s.wall_time_s));
+}
+
+std::map<std::string, std::string> worker_usage_meta(const solver::SearchResult& s) {
+  if (s.workers <= 0) return {};
+  return {{"worker_busy_percent", model::fixed(busy_percent(s.worker_busy_s, s.workers * s.wall_time_s), 1)},
+          {"search_busy_percent", model::fixed(busy_percent(s.wall_time_s - s.reply_wait_s, s.wall_time_s), 1)}};
+}
+
 std::string shell_quote(const std::string& word) {
   const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) {
     return std::isalnum(c) || std::strchr("_-./+:=@%,", c) != nullptr;

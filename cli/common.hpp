@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include "rdopt/problems/problem.hpp"
 #include "rdopt/solver/inner/ik.hpp"
 #include "rdopt/solver/inner/structure_front.hpp"
+#include "rdopt/solver/types/search_result.hpp"
 
 namespace rdopt::cli {
 
@@ -86,6 +88,14 @@ class StopOnSignal {
 /// first (exit_at_once's line is best effort), and every reply is stored as
 /// it arrives. `resume`: the command that continues the run in `out`.
 void announce_mpi_resume(const std::string& out, const std::string& resume);
+
+/// The end-of-run line on the pool's use: the workers' busy share of the
+/// search's wall time and the search process's own (the time it did not wait
+/// for a reply), e.g. "workers      2, busy 91.2 % of 60.0 s (1,204 jobs);
+/// the search process busy 31.0 %". Nothing for a search without a pool.
+void print_worker_usage(const solver::SearchResult& s);
+/// The same as run.sqlite meta rows (worker_busy_percent, search_busy_percent).
+std::map<std::string, std::string> worker_usage_meta(const solver::SearchResult& s);
 
 /// `word` as the shell reads it back unchanged: as it is when it holds only
 /// characters no shell treats specially (letters, digits, `_-./+:=@%,`),

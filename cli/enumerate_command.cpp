@@ -293,6 +293,8 @@ void run_enumerate(const EnumerateArgs& a) {
                           RunStore::resume_command(dir), rsvg_convert});
   });
   print_summary(a, problem, o, r, front);
+  print_worker_usage(r.search);
+  store.put_meta(worker_usage_meta(r.search));
   if (pool) {
     print_mpi_stats(*pool, r.search.wall_time_s);
     store.put_meta(mpi_stats_meta(*pool, r.search.wall_time_s));

@@ -102,7 +102,7 @@ namespace {
 
 // Rank 0's busy share of wall_s: the time it did not wait for a reply.
 double rank0_busy_percent(const solver::mpi::MpiPool& pool, double wall_s) {
-  return wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - pool.stats().wait_s / wall_s) : 0.0;
+  return wall_s > 0 ? 100.0 * std::max(0.0, 1.0 - pool.usage().wait_s / wall_s) : 0.0;
 }
 
 }  // namespace

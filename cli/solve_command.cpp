@@ -18,6 +18,7 @@
 #include "cli/run_store.hpp"
 #include "rdopt/model/format.hpp"
 #include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/search/hybrid.hpp"
 #include "rdopt/solver/search/search.hpp"
 #include "rdopt/solver/front/representatives.hpp"
 #include "rdopt/solver/front/front_file.hpp"
@@ -37,6 +38,7 @@ struct SolveArgs {
   bool trials_given = false, time_given = false, structures_given = false;
   std::uint64_t seed = 1;
   int workers = 0;
+  int batch = 0;  // 0: the hybrid's default, max(8, 4 x workers)
   int starts = solver::IkOptions{}.max_starts;
   std::string ik_backend = "lm";
   std::string nlp = "auto";
@@ -60,6 +62,7 @@ void solve_settings(V& v, A& a) {
   v("time", a.time);
   v("seed", a.seed);
   v("workers", a.workers);
+  v("batch", a.batch);
   v("starts", a.starts);
   v("ik_backend", a.ik_backend);
   v("nlp", a.nlp);
@@ -77,8 +80,10 @@ std::map<std::string, std::string> settings_of(const SolveArgs& a) {
 
 void print_summary(const problems::Problem& problem, const SolveArgs& a, const solver::SearchResult& s,
                    const solver::RunResult& front, int workers, const std::optional<solver::TwinFront>& twin) {
-  std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers\n", a.method.c_str(), problem.name.c_str(),
-              problem.source.c_str(), static_cast<unsigned long long>(a.seed), workers);
+  const int batch = a.batch > 0 ? a.batch : solver::HybridOptions::default_batch(workers);
+  std::printf("rdopt solve: %s on %s (%s), seed %llu, %d workers%s\n", a.method.c_str(), problem.name.c_str(),
+              problem.source.c_str(), static_cast<unsigned long long>(a.seed), workers,
+              s.structures.empty() ? "" : (", batch " + std::to_string(batch)).c_str());
   const double rate = s.wall_time_s > 0 ? static_cast<double>(s.trials.size()) / s.wall_time_s : 0;
   if (s.structures.empty()) {
     std::printf("trials       %zu (%lld distinct designs evaluated) in %.1f s, %.0f trials/s%s\n", s.trials.size(),
@@ -95,6 +100,7 @@ void print_summary(const problems::Problem& problem, const SolveArgs& a, const s
   }
   std::printf("time split   sampling %.2f s, evaluation %.2f s (%.1f%% of the wall time)\n", s.sampling_time_s,
               s.evaluation_time_s, s.wall_time_s > 0 ? 100.0 * s.evaluation_time_s / s.wall_time_s : 0.0);
+  print_worker_usage(s);
   std::size_t inside = 0;
   for (const auto& d : front.designs) {
     inside += d.e_task < front.reference_point[0] && d.e_design < front.reference_point[1];
@@ -173,10 +179,8 @@ std::string progress_line(const SolveArgs& a, const solver::SearchProgress& p) {
 std::string budget_text(const SolveArgs& a) {
   const solver::Budget b = budget_of(a);
   std::string text = b.seconds ? model::fixed(*b.seconds, 0) + " s" : "";
-  if (b.count > 0) {
-    text += (text.empty() ? "" : ", ") + std::to_string(b.count) +
-            (method_of(a) == solver::Method::kBlackBox ? " trials" : " structures");
-  }
+  const char* unit = method_of(a) == solver::Method::kBlackBox ? " trials" : " structures";
+  if (b.count > 0) text += (text.empty() ? "" : ", ") + std::to_string(b.count) + unit;
   return text;
 }
 
@@ -208,6 +212,7 @@ RunState resume_settings(SolveArgs& a) {
   run.meta = *meta;
   if (run.meta["kind"] != "solve") throw UserError("--resume: " + a.resume + " is not a solve run");
   const SolveArgs asked = a;
+  run.meta.try_emplace("batch", "0");  // a run from before --batch ran the default
   SettingsReader read(run.meta, a.resume);
   solve_settings(read, a);
   const solver::Budget in_force = budget_of(a);  // the stored budget, defaults applied
@@ -257,6 +262,7 @@ solver::SearchOptions search_settings(const SolveArgs& a) {
                     (m == solver::Method::kBlackBox ? "trials" : "structures") + " as well (or a finite --time)");
   }
   if (a.starts < 1) throw UserError("--starts must be at least 1");
+  if (a.batch != 0 && m != solver::Method::kHybrid) throw UserError("--batch is the hybrid's; this is a blackbox run");
   solver::SearchOptions o;
   o.method = m;
   o.budget = budget_of(a);
@@ -264,6 +270,7 @@ solver::SearchOptions search_settings(const SolveArgs& a) {
   o.ik_starts = a.starts;
   o.ik_backend = parse_ik_backend(a.ik_backend);
   o.nlp = parse_nlp_path(a.nlp);
+  o.batch = a.batch;
   return o;
 }
 
@@ -350,7 +357,9 @@ void finish_run(const problems::Problem& problem, const SolveArgs& a, int worker
     }
     s.history = std::move(merged);
   }
-  run.store->put_meta({{"elapsed_s", model::fixed(evaluations.elapsed(), 3)}});
+  std::map<std::string, std::string> meta = worker_usage_meta(s);
+  meta["elapsed_s"] = model::fixed(evaluations.elapsed(), 3);
+  run.store->put_meta(meta);
   solver::RunResult front = s.to_run_result(problem, a.method, a.seed);
   front.made_by = build_description();
   write_outputs_then_mark_complete(*run.store, a.out, !s.stopped_early, resume_hint(a.out), [&] {
@@ -449,6 +458,9 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--workers", args->workers,
                   "Workers, 1-256: processes for the hybrid, threads for the black box (default: one per core)");
+  cmd->add_option("--batch", args->batch,
+                  "Hybrid: structures per generation (default: 4 per worker, >= 8); fixes the front for any --workers")
+      ->check(kCount);
   cmd->add_option("--starts", args->starts, "Most IK starts per target (1-10000)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

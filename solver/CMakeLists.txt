@@ -26,7 +26,7 @@ add_library(rdopt_solver
   inner/evaluate.cpp inner/ik.cpp inner/ik_ceres.cpp inner/joint_nlp.cpp inner/joint_sparse.cpp inner/joint_tnlp.cpp
   inner/projected_lm.cpp inner/sparse_variables.cpp inner/structure_steps.cpp inner/structure_sweeps.cpp
   inner/clearances.cpp inner/solid_distances.cpp inner/joint_constraints.cpp inner/pose_constraints.cpp inner/torque_limits.cpp inner/warm_start.cpp
-  parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp
+  parallel/byte_codec.cpp parallel/job_runner.cpp parallel/jobs.cpp parallel/process_pool.cpp parallel/worker_slots.cpp
   search/blackbox.cpp search/enumerate.cpp search/hybrid.cpp search/nsga2.cpp search/planning.cpp
   search/breeding.cpp search/budget.cpp search/known_structures.cpp search/prescreen.cpp search/run_context.cpp search/screening.cpp
   search/search.cpp
@@ -53,7 +53,7 @@ rdopt_install_headers(solver
   inner/evaluate.hpp inner/ik.hpp inner/joint_nlp.hpp inner/joint_sparse.hpp inner/structure_front.hpp
   inner/clearances.hpp inner/pose_constraints.hpp inner/torque_limits.hpp inner/warm_start.hpp
   parallel/byte_codec.hpp parallel/evaluation_store.hpp parallel/job_runner.hpp parallel/jobs.hpp
-  parallel/process_pool.hpp parallel/worker_pool.hpp
+  parallel/process_pool.hpp parallel/worker_pool.hpp parallel/worker_slots.hpp
   search/blackbox.hpp search/breeding.hpp search/budget.hpp search/enumerate.hpp search/hybrid.hpp
   search/known_structures.hpp search/nsga2.hpp search/planning.hpp search/prescreen.hpp search/progress.hpp search/run_context.hpp
   search/screening.hpp

@@ -24,8 +24,9 @@ std::vector<std::string> JobRunner::run(const std::vector<std::string>& jobs, st
   return replies;
 }
 
-JobRunner::Batch JobRunner::run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at) {
-  return run_batch(jobs, stop_at, {});
+JobRunner::Batch JobRunner::run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                                      const std::vector<std::string>& spares) {
+  return run_batch(jobs, stop_at, spares);
 }
 
 JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
@@ -35,12 +36,11 @@ JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std:
   std::vector<std::string> todo, keys;  // keys: of todo's jobs
   auto& replies = out.replies;
   std::vector<std::size_t> where;
-  const std::map<std::string, std::string> ahead = std::move(ahead_);  // only the last batch's spares are kept
-  ahead_.clear();
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     std::string key = job_key(jobs[i]);
-    if (const auto a = ahead.find(key); a != ahead.end()) {
-      replies[i] = a->second;
+    if (const auto a = ahead_.find(key); a != ahead_.end()) {
+      replies[i] = std::move(a->second);
+      ahead_.erase(a);
       if (store_ != nullptr) store_->store({{key, *replies[i]}});
       ++spares_used_;
     } else if (auto stored = store_ != nullptr ? store_->find(key) : std::nullopt) {
@@ -57,7 +57,9 @@ JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std:
   if (clock_ != nullptr && required > 0) clock_->computing();
   for (const std::string& job : spares) {
     std::string key = job_key(job);
-    if (std::find(keys.begin(), keys.end(), key) != keys.end() || (store_ != nullptr && store_->find(key))) continue;
+    if (ahead_.count(key) || std::find(keys.begin(), keys.end(), key) != keys.end() ||
+        (store_ != nullptr && store_->find(key)))
+      continue;
     todo.push_back(job);
     keys.push_back(std::move(key));
   }
@@ -76,6 +78,12 @@ JobRunner::Batch JobRunner::run_batch(const std::vector<std::string>& jobs, std:
   } catch (const PoolStopped&) {
     out.stopped = true;
   }
+  for (auto& [job, reply] : pool_->take_late_spares()) {
+    ahead_[job_key(job)] = std::move(reply);
+    ++spares_run_;
+  }
+  // Spares a later batch never held (mispredicted) are dropped now and then.
+  if (ahead_.size() > kMaxAhead) ahead_.clear();
   return out;
 }
 

@@ -6,10 +6,11 @@
 // with a dead rank) keeps every reply it received.
 //
 // Spares: a batch may name the jobs the next batch will probably hold; the
-// workers that would wait for the batch's last long job run them instead
-// (WorkerPool::run), and the next batch takes their replies for the jobs it
-// does hold (a job's reply depends on the job alone, so the results are
-// those of a run without spares; mispredicted spares are wasted work only).
+// workers that would wait for the batch's last long job run them instead,
+// and go on with them while the caller works between batches
+// (WorkerPool::run). A later batch takes their replies for the jobs it does
+// hold (a job's reply depends on the job alone, so the results are those of
+// a run without spares; mispredicted spares are wasted work only).
 #pragma once
 
 #include <map>
@@ -35,6 +36,8 @@ class JobRunner {
             double silence_limit_s = ProcessPool::kDefaultSilenceLimitS, WorkerPool* pool = nullptr);
 
   int workers() const { return pool_->size(); }
+  /// What the pool's workers did so far (WorkerPool::Usage).
+  const WorkerPool::Usage& usage() const { return pool_->usage(); }
   /// The replies, in job order. Past `stop_at` the running jobs are abandoned
   /// and PoolStopped is thrown (the replies received so far are stored).
   /// `spares`: the next batch's likely jobs, run by otherwise idle workers.
@@ -50,7 +53,8 @@ class JobRunner {
   };
   /// As run(), but past `stop_at` it returns what came back (stopped) instead
   /// of throwing: a timed search keeps every reply it received.
-  Batch run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at);
+  Batch run_until(const std::vector<std::string>& jobs, std::optional<Clock::time_point> stop_at,
+                  const std::vector<std::string>& spares = {});
   /// Replies taken from the store so far.
   long long from_store() const { return from_store_; }
   /// The run's clock, told of every reply taken from the store and of the
@@ -71,7 +75,8 @@ class JobRunner {
   long long from_store_ = 0;
   long long spares_run_ = 0;
   long long spares_used_ = 0;
-  std::map<std::string, std::string> ahead_;  // the last batch's spares' replies, by job key
+  static constexpr std::size_t kMaxAhead = 4096;
+  std::map<std::string, std::string> ahead_;  // spares' replies no batch has taken yet, by job key
 };
 
 }  // namespace rdopt::solver

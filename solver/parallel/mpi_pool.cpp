@@ -81,7 +81,10 @@ Session::~Session() {
 }
 
 MpiPool::MpiPool(Session& session, double silence_limit_s)
-    : session_(session), silence_limit_s_(silence_limit_s), busy_(static_cast<std::size_t>(session.size() - 1), false) {
+    : session_(session),
+      silence_limit_s_(silence_limit_s),
+      busy_(static_cast<std::size_t>(session.size() - 1), false),
+      carried_(busy_.size()) {
   if (session.rank() != 0) throw std::logic_error("MpiPool: only rank 0 hands out jobs");
   if (session.size() < 2) throw std::runtime_error("MpiPool: an MPI job of one rank has no workers");
 }
@@ -118,73 +121,86 @@ std::vector<std::string> MpiPool::run(const std::vector<std::string>& jobs, std:
   if (closed_) throw std::runtime_error("MpiPool: stopped; it takes no more jobs");
   required = std::min(required, jobs.size());
   std::vector<std::string> results(jobs.size());
-  std::vector<std::size_t> running(busy_.size(), 0);
-  std::vector<Clock::time_point> since(busy_.size());
-  const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
-  std::size_t next = 0, required_done = 0, active = 0;
+  WorkerSlots slots(jobs, carried_);
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size() || (next >= required && required_done == required))
-      return;  // spares only beside a required job
-    send(jobs[next], static_cast<int>(w) + 1, kJob);
+    const std::optional<std::size_t> next = slots.start_next(w);
+    if (!next) return;
+    send(jobs[*next], static_cast<int>(w) + 1, kJob);
     ++stats_.messages;
-    stats_.bytes += static_cast<long long>(jobs[next].size());
+    stats_.bytes += static_cast<long long>(jobs[*next].size());
     busy_[w] = true;
-    running[w] = next++;
-    since[w] = Clock::now();
-    ++active;
   };
-  for (std::size_t w = 0; w < busy_.size(); ++w) dispatch(w);
+  for (std::size_t w = 0; w < busy_.size(); ++w) {
+    if (!busy_[w]) dispatch(w);
+  }
   std::string error;
-  while (required_done < required || active > 0) {
-    // Wait at most until the stop time or the first worker's silence limit.
-    Clock::time_point wake = Clock::now() + std::chrono::hours(1);
-    if (stop_at) wake = std::min(wake, *stop_at);
-    for (std::size_t w = 0; w < busy_.size(); ++w) {
-      if (busy_[w]) wake = std::min(wake, since[w] + silence);
-    }
-    const std::optional<MPI_Status> status = wait_for(MPI_ANY_SOURCE, kReply, wake, &stats_.wait_s);
-    if (!status) {
-      const Clock::time_point now = Clock::now();
-      if (stop_at && now >= *stop_at) {
-        closed_ = true;
-        throw PoolStopped("MpiPool: stopped at its stop time");
-      }
-      for (std::size_t w = 0; w < busy_.size(); ++w) {
-        if (busy_[w] && now - since[w] >= silence) {
-          closed_ = true;
-          session_.abort_at_exit();
-          throw WorkerHung("rank " + std::to_string(w + 1) + " was silent for " +
-                           std::to_string(static_cast<long long>(silence_limit_s_)) + " s on one job");
-        }
-      }
+  for (std::size_t required_done = 0; required_done < required;) {
+    const auto [w, reply] = next_reply(slots, stop_at);
+    count_job(std::chrono::duration<double>(Clock::now() - slots.since(w)).count());
+    const bool ok = !reply.empty() && reply[0] == '\1';
+    if (slots.late(w)) {
+      if (ok) late_spares_.emplace_back(*slots.finish(w), reply.substr(1));
+      dispatch(w);
       continue;
     }
-    const std::string reply = receive(*status);
-    const auto w = static_cast<std::size_t>(status->MPI_SOURCE - 1);
-    ++stats_.messages;
-    stats_.bytes += static_cast<long long>(reply.size());
-    busy_[w] = false;
-    --active;
-    const std::size_t job = running[w];
-    if (job < required) ++required_done;
+    const std::size_t job = slots.job(w);
     if (trace_) {
       const auto at = [&](Clock::time_point t) { return std::chrono::duration<double>(t - started_).count(); };
       std::fprintf(trace_, "%lld,%zu,%d,%zu,%.6f,%.6f,%zu,%zu\n", batches_, job,
                    jobs[job].empty() ? -1 : static_cast<int>(static_cast<unsigned char>(jobs[job][0])), w + 1,
-                   at(since[w]), at(Clock::now()), jobs[job].size(), reply.size());
+                   at(slots.since(w)), at(Clock::now()), jobs[job].size(), reply.size());
     }
+    (void)slots.finish(w);
     results[job] = reply.empty() ? std::string() : reply.substr(1);
-    if (reply.empty() || reply[0] != '\1') {
-      if (job < required && error.empty()) error = reply.empty() ? std::string("an empty reply") : results[job];
-      if (job >= required) results[job].clear();
-    } else if (on_reply) {
-      on_reply(job, results[job]);
-    }
+    if (!ok && job < required && error.empty()) error = reply.empty() ? std::string("an empty reply") : results[job];
+    if (!ok && job >= required) results[job].clear();
+    if (ok && on_reply) on_reply(job, results[job]);
+    required_done += job < required;
     dispatch(w);
   }
+  // Every free worker takes a spare; what still runs goes on, and the next run takes it back.
+  for (std::size_t w = 0; w < busy_.size(); ++w) {
+    if (!busy_[w]) dispatch(w);
+  }
+  slots.carry_out(carried_);
   ++batches_;
   if (!error.empty()) throw std::runtime_error("worker: " + error);
   return results;
+}
+
+std::pair<std::size_t, std::string> MpiPool::next_reply(const WorkerSlots& slots,
+                                                        std::optional<Clock::time_point> stop_at) {
+  const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
+  while (true) {
+    // Wait at most until the stop time or the first worker's silence limit.
+    Clock::time_point wake = Clock::now() + std::chrono::hours(1);
+    if (stop_at) wake = std::min(wake, *stop_at);
+    for (std::size_t w = 0; w < busy_.size(); ++w) {
+      if (busy_[w]) wake = std::min(wake, slots.since(w) + silence);
+    }
+    const std::optional<MPI_Status> status = wait_for(MPI_ANY_SOURCE, kReply, wake, &usage_.wait_s);
+    if (status) {
+      std::string reply = receive(*status);
+      const auto w = static_cast<std::size_t>(status->MPI_SOURCE - 1);
+      ++stats_.messages;
+      stats_.bytes += static_cast<long long>(reply.size());
+      busy_[w] = false;
+      return {w, std::move(reply)};
+    }
+    const Clock::time_point now = Clock::now();
+    if (stop_at && now >= *stop_at) {
+      closed_ = true;
+      throw PoolStopped("MpiPool: stopped at its stop time");
+    }
+    for (std::size_t w = 0; w < busy_.size(); ++w) {
+      if (busy_[w] && now - slots.since(w) >= silence) {
+        closed_ = true;
+        session_.abort_at_exit();
+        throw WorkerHung("rank " + std::to_string(w + 1) + " was silent for " +
+                         std::to_string(static_cast<long long>(silence_limit_s_)) + " s on one job");
+      }
+    }
+  }
 }
 
 void serve(const std::function<ProcessPool::Work(const std::string& setup)>& prepare) {

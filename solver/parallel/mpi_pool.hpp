@@ -17,6 +17,7 @@
 
 #include "rdopt/solver/parallel/process_pool.hpp"
 #include "rdopt/solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/parallel/worker_slots.hpp"
 
 namespace rdopt::solver::mpi {
 
@@ -45,18 +46,18 @@ class Session {
 /// Rank 0's side: the other ranks of the session as workers.
 class MpiPool final : public WorkerPool {
  public:
-  /// What the pool did: messages (jobs and replies), their bytes, and the
-  /// seconds rank 0 spent waiting for a reply with every worker busy.
+  /// What the pool sent and received: messages (jobs and replies) and their
+  /// bytes (rank 0's waiting is in usage()).
   struct Stats {
     long long messages = 0;
     long long bytes = 0;
-    double wait_s = 0;
   };
 
   /// Rank 0 of a session of 2 ranks or more; `silence_limit_s` as ProcessPool's.
   explicit MpiPool(Session& session, double silence_limit_s = ProcessPool::kDefaultSilenceLimitS);
-  /// Waits for the replies of jobs abandoned at a stop (each is bounded by
-  /// its deadline), so that every worker is free to take its quit message.
+  /// Waits for the replies of jobs abandoned at a stop and of spares still
+  /// running (each is bounded by its deadline), so that every worker is free
+  /// to take its quit message.
   ~MpiPool() override;
   MpiPool(const MpiPool&) = delete;
   MpiPool& operator=(const MpiPool&) = delete;
@@ -77,10 +78,14 @@ class MpiPool final : public WorkerPool {
   void trace_to(std::FILE* file) { trace_ = file; }
 
  private:
+  // The next reply and its worker; throws at the stop time or a silence limit.
+  std::pair<std::size_t, std::string> next_reply(const WorkerSlots& slots, std::optional<Clock::time_point> stop_at);
+
   Session& session_;
   double silence_limit_s_;
-  bool closed_ = false;     // stopped or hung: takes no more jobs
-  std::vector<bool> busy_;  // per worker (rank - 1): a job is out
+  bool closed_ = false;                               // stopped or hung: takes no more jobs
+  std::vector<bool> busy_;                            // per worker (rank - 1): a job is out
+  std::vector<std::optional<CarriedSpare>> carried_;  // per worker
   Stats stats_;
   std::FILE* trace_ = nullptr;
   long long batches_ = 0;

@@ -122,6 +122,7 @@ ProcessPool::ProcessPool(int workers, Work work, double silence_limit_s)
     ::fcntl(up[0], F_SETFL, ::fcntl(up[0], F_GETFL) | O_NONBLOCK);
     children_.push_back({pid, down[1], up[0]});
   }
+  carried_.resize(children_.size());
 }
 
 ProcessPool::~ProcessPool() { release(); }
@@ -132,6 +133,11 @@ void ProcessPool::kill_all() {
 }
 
 void ProcessPool::release() {
+  // A spare still running is not waited for.
+  for (std::size_t w = 0; w < children_.size() && w < carried_.size(); ++w) {
+    if (carried_[w]) ::kill(children_[w].pid, SIGKILL);
+  }
+  carried_.assign(carried_.size(), std::nullopt);
   for (Worker& w : children_) {
     ::close(w.to_child);  // EOF: the worker leaves its loop
     ::close(w.from_child);
@@ -148,7 +154,9 @@ std::vector<std::string> ProcessPool::run_here(const std::vector<std::string>& j
                                                std::size_t required) {
   std::vector<std::string> results(jobs.size());
   for (std::size_t i = 0; i < std::min(required, jobs.size()); ++i) {  // one worker never waits: no spares
+    const Clock::time_point start = Clock::now();
     results[i] = work_(jobs[i]);
+    count_job(std::chrono::duration<double>(Clock::now() - start).count());
     if (on_reply) on_reply(i, results[i]);
   }
   return results;
@@ -168,77 +176,91 @@ std::vector<std::string> ProcessPool::run(const std::vector<std::string>& jobs,
   required = std::min(required, jobs.size());
   std::vector<std::string> results(jobs.size());
   if (children_.empty()) throw std::runtime_error("ProcessPool: its workers were killed");
-  std::vector<long long> running(children_.size(), -1);
-  std::vector<Clock::time_point> since(children_.size());
+  WorkerSlots slots(jobs, carried_);
   const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
   // A transfer waits until the worker's silence limit or the stop time,
   // whichever is first (a stopped worker's pipe fills up on a large job).
   auto until = [&](Clock::time_point limit) { return stop_at ? std::min(limit, *stop_at) : limit; };
-  auto stop = [&] {
-    kill_all();
-    return PoolStopped("ProcessPool: stopped at its stop time");
-  };
   auto timed_out = [&](std::size_t w) {
-    if (stop_at && Clock::now() >= *stop_at) throw stop();
+    if (stop_at && Clock::now() >= *stop_at) throw stopped();
     throw hung_worker(w);
   };
-  std::size_t next = 0, required_done = 0, active = 0;
   auto dispatch = [&](std::size_t w) {
-    if (next >= jobs.size() || (next >= required && required_done == required))
-      return;  // spares only beside a required job
-    since[w] = Clock::now();
-    const Io sent = send(children_[w].to_child, jobs[next], until(since[w] + silence));
+    const std::optional<std::size_t> next = slots.start_next(w);
+    if (!next) return;
+    const Io sent = send(children_[w].to_child, jobs[*next], until(slots.since(w) + silence));
     if (sent == Io::kTimedOut) timed_out(w);
     if (sent == Io::kClosed) throw std::runtime_error("ProcessPool: a worker died");
-    running[w] = static_cast<long long>(next++);
-    ++active;
   };
-  for (std::size_t w = 0; w < children_.size(); ++w) dispatch(w);
+  for (std::size_t w = 0; w < children_.size(); ++w) {
+    if (!slots.busy(w)) dispatch(w);
+  }
   std::string error;
-  while (required_done < required || active > 0) {
+  for (std::size_t required_done = 0; required_done < required;) {
+    for (const std::size_t w : wait_for_replies(slots, stop_at)) {
+      std::string reply;
+      const Io got = receive(children_[w].from_child, reply, until(Clock::now() + silence));
+      if (got == Io::kTimedOut) timed_out(w);
+      if (got == Io::kClosed || reply.empty()) throw std::runtime_error("ProcessPool: a worker died");
+      count_job(std::chrono::duration<double>(Clock::now() - slots.since(w)).count());
+      const bool ok = reply[0] == '\1';
+      if (slots.late(w)) {
+        if (ok) late_spares_.emplace_back(*slots.finish(w), reply.substr(1));
+      } else {
+        const std::size_t job = slots.job(w);
+        (void)slots.finish(w);
+        results[job] = reply.substr(1);
+        if (!ok && job < required && error.empty()) error = results[job];
+        if (!ok && job >= required) results[job].clear();
+        if (ok && on_reply) on_reply(job, results[job]);
+        required_done += job < required;
+      }
+      dispatch(w);
+    }
+  }
+  // Every free worker takes a spare; what still runs goes on, and the next run takes it back.
+  for (std::size_t w = 0; w < children_.size(); ++w) {
+    if (!slots.busy(w)) dispatch(w);
+  }
+  slots.carry_out(carried_);
+  if (!error.empty()) throw std::runtime_error("worker: " + error);
+  return results;
+}
+
+std::vector<std::size_t> ProcessPool::wait_for_replies(const WorkerSlots& slots,
+                                                       std::optional<Clock::time_point> stop_at) {
+  const auto silence = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(silence_limit_s_));
+  while (true) {
     // Wait at most until the stop time or the first worker's silence limit.
     const Clock::time_point now = Clock::now();
-    if (stop_at && now >= *stop_at) throw stop();
+    if (stop_at && now >= *stop_at) throw stopped();
     Clock::time_point wake = stop_at.value_or(now + std::chrono::hours(1));
     for (std::size_t w = 0; w < children_.size(); ++w) {
-      if (running[w] < 0) continue;
-      if (now - since[w] >= silence) throw hung_worker(w);
-      wake = std::min(wake, since[w] + silence);
+      if (!slots.busy(w)) continue;
+      if (now - slots.since(w) >= silence) throw hung_worker(w);
+      wake = std::min(wake, slots.since(w) + silence);
     }
     const double wait_ms = std::chrono::duration<double, std::milli>(wake - now).count();
     const int timeout = static_cast<int>(std::ceil(std::clamp(wait_ms, 0.0, 3.6e6)));
     std::vector<pollfd> fds;
     for (std::size_t w = 0; w < children_.size(); ++w) {
-      fds.push_back({children_[w].from_child, static_cast<short>(running[w] >= 0 ? POLLIN : 0), 0});
+      fds.push_back({children_[w].from_child, static_cast<short>(slots.busy(w) ? POLLIN : 0), 0});
     }
-    if (::poll(fds.data(), fds.size(), timeout) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("ProcessPool: poll failed");
+    const Clock::time_point waiting = Clock::now();
+    const int polled = ::poll(fds.data(), fds.size(), timeout);
+    usage_.wait_s += std::chrono::duration<double>(Clock::now() - waiting).count();
+    if (polled < 0 && errno != EINTR) throw std::runtime_error("ProcessPool: poll failed");
+    std::vector<std::size_t> ready;
+    for (std::size_t w = 0; polled > 0 && w < children_.size(); ++w) {
+      if (slots.busy(w) && (fds[w].revents & (POLLIN | POLLHUP | POLLERR)) != 0) ready.push_back(w);
     }
-    for (std::size_t w = 0; w < children_.size(); ++w) {
-      if (running[w] < 0 || (fds[w].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      std::string reply;
-      const Io got = receive(children_[w].from_child, reply, until(Clock::now() + silence));
-      if (got == Io::kTimedOut) timed_out(w);
-      if (got == Io::kClosed || reply.empty()) {
-        throw std::runtime_error("ProcessPool: a worker died (job " + std::to_string(running[w]) + ")");
-      }
-      const auto job = static_cast<std::size_t>(running[w]);
-      results[job] = reply.substr(1);
-      if (reply[0] != '\1') {
-        if (job < required && error.empty()) error = results[job];
-        if (job >= required) results[job].clear();
-      } else if (on_reply) {
-        on_reply(job, results[job]);
-      }
-      running[w] = -1;
-      --active;
-      if (job < required) ++required_done;
-      dispatch(w);
-    }
+    if (!ready.empty()) return ready;
   }
-  if (!error.empty()) throw std::runtime_error("worker: " + error);
-  return results;
+}
+
+PoolStopped ProcessPool::stopped() {
+  kill_all();
+  return PoolStopped("ProcessPool: stopped at its stop time");
 }
 
 }  // namespace rdopt::solver

@@ -19,6 +19,7 @@
 
 #include "rdopt/solver/support/clock.hpp"
 #include "rdopt/solver/parallel/worker_pool.hpp"
+#include "rdopt/solver/parallel/worker_slots.hpp"
 
 namespace rdopt::solver {
 
@@ -55,10 +56,15 @@ class ProcessPool final : public WorkerPool {
   void release();                                           // EOF to every worker, then reap them
   void kill_all();                                          // SIGKILL to every worker, then reap them
   WorkerHung hung_worker(std::size_t w);                    // kills every worker: worker w was silent too long
+  // The workers whose reply is ready (waiting for one); throws at the stop
+  // time or a silence limit.
+  std::vector<std::size_t> wait_for_replies(const WorkerSlots& slots, std::optional<Clock::time_point> stop_at);
+  PoolStopped stopped();  // kills every worker: the stop time passed
   int workers_;
   double silence_limit_s_;
   Work work_;
   std::vector<Worker> children_;
+  std::vector<std::optional<CarriedSpare>> carried_;  // per worker
 };
 
 }  // namespace rdopt::solver

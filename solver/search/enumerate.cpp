@@ -203,6 +203,9 @@ class Enumeration {
     out_.search.archive = known_.front();
     out_.search.evaluations = static_cast<long long>(out_.search.structures.size());
     out_.search.from_store = runner_.from_store();
+    out_.search.workers = runner_.workers();
+    out_.search.worker_busy_s = runner_.usage().busy_s;
+    out_.search.reply_wait_s = runner_.usage().wait_s;
     out_.spares_run = runner_.spares_run();
     out_.spares_used = runner_.spares_used();
     out_.search.wall_time_s = elapsed();

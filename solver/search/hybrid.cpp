@@ -36,13 +36,12 @@ struct Candidate {
   CanonicalStructure structure;
 };
 
-/// What one generation solves: new structures, then re-solves of solved ones
-/// (gap fills, then polishes).
-/// A generation's jobs, run (and replied to) in this order: the new
-/// structures' solves, then the densifying round's fills and polishes.
+/// What one generation solves, its jobs run (and replied to) in this order:
+/// the new structures' solves, then the densifying round's fills and polishes.
 struct GenerationPlan {
   std::vector<Candidate> children;
   DensifyRound densify;
+  std::vector<std::string> jobs;  // encoded once: a spare and the job it runs ahead for are the same bytes
   bool empty() const { return children.empty() && densify.fills.empty() && densify.polishes.empty(); }
 };
 
@@ -104,45 +103,62 @@ class HybridSearch {
         breeder_(space_, problem.num_modules, o.crossover_prob, mix_seed(o.run.seed, streams::kHybridBreeding)),
         screening_(problem, screening_ik(problem, o_), o.run.seed),
         prescreen_(problem, space_, prescreen_policy(o_)),
-        batch_(o.batch > 0 ? static_cast<std::size_t>(o.batch)
-                           : static_cast<std::size_t>(std::max(8, 4 * o.run.workers))) {
+        batch_(static_cast<std::size_t>(o.batch_in_force())) {
     runner_.set_clock(&budget_.clock());
   }
   HybridSearch(const HybridSearch&) = delete;  // the runner holds its budget's clock
   HybridSearch& operator=(const HybridSearch&) = delete;
 
+  // Generation g + 1 is planned while generation g runs, from the replies of
+  // generations 0..g-1 only (taken whole, in job order), so no worker waits
+  // for g's last job or for the bookkeeping between generations: g + 1's
+  // jobs are g's spares (JobRunner), run by workers g leaves free and left
+  // running while g's replies are taken. What a plan sees never depends on
+  // when a reply arrived: the same seed and work budget give the same front
+  // on any number of workers. Generation 1 alone waits for generation 0 (the
+  // low-DOF front its screening ranks against).
   SearchResult run() {
     SearchResult out;
-    int final_rounds = 0;
-    for (int generation = 0; !budget_.out_of_time(); ++generation) {
-      // Past the structure budget (or with every structure solved), only gap filling.
-      const bool fill_only = budget_.out_of_structures(known_.size()) || exhausted_;
-      if (fill_only && final_rounds++ >= o_.final_fill_rounds) break;
-      try {
-        if (!run_generation(generation, fill_only, out)) break;
-      } catch (const PoolStopped&) {
-        break;  // the time is up: the replies received were taken, the jobs still running abandoned
+    try {
+      std::optional<GenerationPlan> now = plan_next(0, out);
+      for (int generation = 0; now && !budget_.out_of_time(); ++generation) {
+        std::optional<GenerationPlan> next = generation >= 1 ? plan_next(generation + 1, out) : std::nullopt;
+        run_generation(*now, next ? next->jobs : std::vector<std::string>{}, generation, out);
+        if (!report_progress(out)) {
+          out.stopped_early = true;
+          break;
+        }
+        now = generation >= 1 ? std::move(next) : plan_next(1, out);
       }
-      if (!report_progress(out)) {
-        out.stopped_early = true;
-        break;
-      }
+    } catch (const PoolStopped&) {
+      // The time is up (in a generation or a screening): the replies received were taken, the jobs running abandoned.
     }
     sync(out);
     return out;
   }
 
  private:
-  // Plans a generation, runs its jobs and takes their replies; false if it has
-  // nothing to do (every structure solved, no gap left).
-  bool run_generation(int generation, bool fill_only, SearchResult& out) {
+  // The plan of `generation` from what is known now, beside the structures
+  // still in flight; nullopt once there is nothing left to do (past the
+  // structure budget or with every structure solved only gap filling, for
+  // final_fill_rounds generations).
+  std::optional<GenerationPlan> plan_next(int generation, SearchResult& out) {
     const auto t_plan = Clock::now();
+    const bool fill_only = budget_.out_of_structures(known_.size() + in_flight_.size()) || exhausted_;
+    if (fill_only && final_rounds_++ >= o_.final_fill_rounds) return std::nullopt;
     GenerationPlan plan = plan_generation(generation, fill_only, out);
-    if (plan.empty()) return false;
-    const std::vector<std::string> jobs = encode_jobs(plan);
+    if (plan.empty()) return std::nullopt;
+    for (const Candidate& c : plan.children) in_flight_.insert(c.structure.key());
+    plan.jobs = encode_jobs(plan);
     out.sampling_time_s += seconds_since(t_plan);
+    return plan;
+  }
+
+  // Runs a generation's jobs (`spares`: the next one's) and takes their replies.
+  void run_generation(const GenerationPlan& plan, const std::vector<std::string>& spares, int generation,
+                      SearchResult& out) {
     const auto t_eval = Clock::now();
-    const JobRunner::Batch batch = runner_.run_until(jobs, budget_.stop_at());  // stopped: what came back counts
+    const JobRunner::Batch batch = runner_.run_until(plan.jobs, budget_.stop_at(), spares);  // stopped: what came back
     out.evaluation_time_s += seconds_since(t_eval);
     const auto t_take = Clock::now();
     take(plan, batch.replies, generation, budget_.elapsed(), out);
@@ -150,7 +166,6 @@ class HybridSearch {
     record_history(out);
     out.sampling_time_s += seconds_since(t_take);
     if (batch.stopped) throw PoolStopped("the run's time is up");
-    return true;
   }
 
   static PrescreenPolicy prescreen_policy(const HybridOptions& o) {
@@ -187,7 +202,7 @@ class HybridSearch {
   GenerationPlan plan_generation(int generation, bool fill_only, SearchResult& out) {
     GenerationPlan plan;
     const std::size_t wanted = generation == 0 ? std::max<std::size_t>(batch_, o_.population) : batch_;
-    const std::size_t count = fill_only ? 0 : budget_.structures_left(known_.size(), wanted);
+    const std::size_t count = fill_only ? 0 : budget_.structures_left(known_.size() + in_flight_.size(), wanted);
     if (generation == 0) {
       plan.children = first_generation(count);
     } else if (count > 0) {
@@ -216,8 +231,8 @@ class HybridSearch {
     return children;
   }
 
-  // Structures not solved, ruled out or `taken` yet; ruled out when the front
-  // dominates their best conceivable point.
+  // Structures not solved, in flight, ruled out or `taken` yet; ruled out when
+  // the front dominates their best conceivable point.
   std::vector<Candidate> breed(std::size_t count, std::set<std::string> taken = {}) {
     std::vector<Candidate> out;
     for (std::size_t attempt = 0; out.size() < count && attempt < 200 * count; ++attempt) {
@@ -225,7 +240,8 @@ class HybridSearch {
       model::Structure g = random ? breeder_.random_genome() : breeder_.child(ranking_, known_);
       CanonicalStructure c = space_.canonicalize(g);
       const std::string key = c.key();
-      if (known_.contains(key) || ruled_out_.count(key) != 0 || !taken.insert(key).second) continue;
+      if (known_.contains(key) || in_flight_.count(key) != 0 || ruled_out_.count(key) != 0 || !taken.insert(key).second)
+        continue;
       if (known_.dominated_by_bound(c)) {
         ruled_out_.insert(key);
         continue;
@@ -253,7 +269,8 @@ class HybridSearch {
     std::set<std::string> bred;
     for (const Candidate& c : candidates) bred.insert(c.structure.key());
     std::vector<CanonicalStructure>& prescreened = prescreen_.pending();
-    std::erase_if(prescreened, [&](const CanonicalStructure& c) { return known_.contains(c.key()); });
+    std::erase_if(prescreened,
+                  [&](const CanonicalStructure& c) { return known_.contains(c.key()) || in_flight_.count(c.key()); });
     for (const CanonicalStructure& c : prescreened) {
       if (!bred.count(c.key())) candidates.push_back({c.types, c});
     }
@@ -339,6 +356,7 @@ class HybridSearch {
   void take(const GenerationPlan& plan, const std::vector<std::optional<std::string>>& replies, int generation,
             double done_at, SearchResult& out) {
     for (std::size_t k = 0; k < plan.children.size(); ++k) {
+      in_flight_.erase(plan.children[k].structure.key());
       if (!replies[k]) continue;
       const Candidate& c = plan.children[k];
       known_.add_structure(problem_.format(c.genome), decode_front(*replies[k], problem_, c.structure), generation,
@@ -380,6 +398,12 @@ class HybridSearch {
   // The front, the structures' contributions and the clock into the result.
   void sync(SearchResult& out) const {
     out.from_store = runner_.from_store();
+    out.workers = runner_.workers();
+    out.worker_busy_s = runner_.usage().busy_s;
+    out.reply_wait_s = runner_.usage().wait_s;
+    out.workers = runner_.workers();
+    out.worker_busy_s = runner_.usage().busy_s;
+    out.reply_wait_s = runner_.usage().wait_s;
     out.archive = known_.front();
     for (std::size_t s = 0; s < out.structures.size(); ++s)
       out.structures[s].contribution = ranking_.fitness[s].contribution;
@@ -399,7 +423,9 @@ class HybridSearch {
   Prescreen prescreen_;
   FillMemory fills_;
   std::size_t batch_;
-  bool exhausted_ = false;  // breeding finds no unsolved structure any more
+  std::set<std::string> in_flight_;  // structures of a generation planned whose replies are not taken yet
+  int final_rounds_ = 0;             // generations planned past the structure budget
+  bool exhausted_ = false;           // breeding finds no unsolved structure any more
 };
 
 }  // namespace

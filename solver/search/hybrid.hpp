@@ -38,6 +38,7 @@
 //    seed, not on the number of workers (given a structure budget).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "rdopt/problems/problem.hpp"
@@ -54,7 +55,7 @@ struct HybridOptions {
   /// Workers, seed, pool, store, progress, a resumed run's elapsed time.
   RunContext run = {};
   int population = 24;  ///< structures kept as parents
-  int batch = 0;        ///< structures per generation (0: 4 per worker, at least 8)
+  int batch = 0;        ///< structures per generation (0: default_batch(run.workers))
   double crossover_prob = 0.5;
   /// Children bred per solved structure: all are screened (per-pose IK at
   /// their relative's lengths and at lengths scaled to the targets), the
@@ -126,6 +127,11 @@ struct HybridOptions {
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+  /// 4 structures per worker, at least 8: enough that a worker rarely waits
+  /// for a generation's last job, not so many that the breeding lags.
+  static int default_batch(int workers) { return std::max(8, 4 * workers); }
+  /// The batch in force.
+  int batch_in_force() const { return batch > 0 ? batch : default_batch(run.workers); }
 };
 
 /// Runs the search. Throws std::invalid_argument for invalid options.

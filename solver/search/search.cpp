@@ -12,7 +12,9 @@ namespace rdopt::solver {
 void SearchOptions::validate() const {
   budget_or_default(method, budget).validate();
   run.validate();
-  Require("SearchOptions")(ik_starts >= 1, "ik_starts must be at least 1");
+  const Require require("SearchOptions");
+  require(ik_starts >= 1, "ik_starts must be at least 1");
+  require(batch >= 0, "batch must not be negative");
 }
 
 SearchResult run_search(const problems::Problem& problem, const SearchOptions& o) {
@@ -32,6 +34,7 @@ SearchResult run_search(const problems::Problem& problem, const SearchOptions& o
   h.ik.max_starts = std::min(o.ik_starts, h.ik.max_starts);
   h.ik.backend = o.ik_backend;
   h.nlp = o.nlp;
+  h.batch = o.batch;
   return run_hybrid(problem, h);
 }
 

@@ -24,6 +24,10 @@ struct SearchOptions {
   int ik_starts = IkOptions{}.max_starts;
   IkBackend ik_backend = IkBackend::kLevenbergMarquardt;
   NlpPath nlp = NlpPath::kAuto;  ///< the hybrid's structure solves (structure_front.hpp)
+  /// The hybrid's structure solves per generation (HybridOptions::batch; 0:
+  /// 4 per worker, at least 8). The same batch gives the same front on any
+  /// number of workers.
+  int batch = 0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

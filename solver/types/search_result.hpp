@@ -83,6 +83,11 @@ struct SearchResult {
   double sampling_time_s = 0;    ///< the search's own bookkeeping
   double evaluation_time_s = 0;  ///< wall time spent evaluating designs
   bool stopped_early = false;    ///< the callback asked to stop
+  /// Hybrid and enumeration: the pool's workers, their seconds on jobs, and
+  /// the search process's seconds waiting for a reply (WorkerPool::Usage).
+  int workers = 0;
+  double worker_busy_s = 0;
+  double reply_wait_s = 0;
 
   /// The archive as a RunResult (designs sorted by E_task, all pareto = true).
   RunResult to_run_result(const problems::Problem& problem, const std::string& method, std::uint64_t seed) const;

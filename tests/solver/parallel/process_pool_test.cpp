@@ -224,8 +224,7 @@ TEST(ProcessPool, WorkersDieWithTheirParent) {
 // while a required job still runs. The required job here waits until a
 // flag file exists, which on_reply creates once every spare has replied:
 // it returns "1" only if all spares ran beside it. A failed spare is no
-// error; spares never start without a required job running; one worker
-// (in process) runs none.
+// error; one worker (in process) runs none.
 TEST(ProcessPool, SparesRunOnlyBesideARequiredJobAndTheirFailuresAreNoErrors) {
   const std::string flag = ::testing::TempDir() + "rdopt_spares_flag_" + std::to_string(::getpid());
   std::remove(flag.c_str());
@@ -256,15 +255,58 @@ TEST(ProcessPool, SparesRunOnlyBesideARequiredJobAndTheirFailuresAreNoErrors) {
   EXPECT_EQ(ByteReader(r[3]).f64(), 9.0);
   EXPECT_EQ(ByteReader(r[4]).f64(), 16.0);
 
-  replied.clear();
-  const std::vector<std::string> none = pool.run({job_of(2), job_of(3)}, std::nullopt, on_reply, 0);
-  EXPECT_TRUE(none[0].empty() && none[1].empty());
-  EXPECT_TRUE(replied.empty());
-
   ProcessPool inline_pool(1, square);
   const std::vector<std::string> one = inline_pool.run({job_of(2), job_of(3)}, std::nullopt, nullptr, 1);
   EXPECT_EQ(ByteReader(one[0]).f64(), 4.0);
   EXPECT_TRUE(one[1].empty());
+}
+
+// A spare still running when its batch is done goes on while the caller
+// works: the next run takes it as its own job of the same bytes (it is not
+// run again), and hands out the reply of one it does not hold as a late
+// spare. The spares here wait for a flag file, so they are surely still
+// running when the first run returns; every job run is logged once.
+TEST(ProcessPool, SparesStillRunningGoOnAndALaterRunTakesThemBack) {
+  const std::string dir = ::testing::TempDir() + "rdopt_carried_" + std::to_string(::getpid());
+  const std::string flag = dir + ".flag", log = dir + ".log";
+  std::remove(flag.c_str());
+  std::remove(log.c_str());
+  auto work = [flag, log](const std::string& job) {
+    const double x = ByteReader(job).f64();
+    std::ofstream(log, std::ios::app) << x << "\n";
+    for (int i = 0; x >= 100 && i < 2000 && !std::ifstream(flag).good(); ++i)  // at most 20 s
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return square(job);
+  };
+  ProcessPool pool(2, work);
+  const std::vector<std::string> first = pool.run({job_of(1), job_of(100), job_of(200)}, std::nullopt, nullptr, 1);
+  EXPECT_EQ(ByteReader(first[0]).f64(), 1.0);
+  EXPECT_TRUE(first[1].empty() && first[2].empty());  // both spares still wait for the flag
+  EXPECT_TRUE(pool.take_late_spares().empty());
+
+  std::ofstream(flag) << "go";
+  const std::vector<std::string> second = pool.run({job_of(200), job_of(3)});
+  EXPECT_EQ(ByteReader(second[0]).f64(), 40000.0);
+  EXPECT_EQ(ByteReader(second[1]).f64(), 9.0);
+  std::vector<std::pair<std::string, std::string>> late = pool.take_late_spares();
+  for (int k = 0; late.empty() && k < 100; ++k) {  // the spare 100 comes back during one of these runs
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    (void)pool.run({job_of(10 + k)});
+    late = pool.take_late_spares();
+  }
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_EQ(late[0].first, job_of(100));
+  EXPECT_EQ(ByteReader(late[0].second).f64(), 10000.0);
+  EXPECT_TRUE(pool.take_late_spares().empty());  // handed out once
+
+  std::map<double, int> runs;
+  std::ifstream in(log);
+  for (double x; in >> x;) ++runs[x];
+  for (double x : {1.0, 100.0, 200.0, 3.0}) EXPECT_EQ(runs[x], 1) << x;
+  EXPECT_GE(pool.usage().jobs, 4);
+  EXPECT_GT(pool.usage().busy_s, 0.0);
+  std::remove(flag.c_str());
+  std::remove(log.c_str());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 #include <set>
+#include <thread>
 #include <unistd.h>
 
 #include "fixtures/problems.hpp"
@@ -15,6 +16,9 @@
 #include "rdopt/solver/front/verify.hpp"
 #include "rdopt/solver/inner/ik.hpp"
 #include "rdopt/solver/front/front_file.hpp"
+#include "rdopt/solver/parallel/jobs.hpp"
+#include "rdopt/solver/parallel/process_pool.hpp"
+#include "rdopt/solver/support/random.hpp"
 
 namespace rdopt::solver {
 namespace {
@@ -79,6 +83,45 @@ TEST(Hybrid, SameSeedSameFrontWithOneOrTwoWorkers) {
   const std::string a = run(1, 4);
   EXPECT_EQ(a, run(2, 4));
   EXPECT_NE(a, run(2, 5));
+}
+
+// The front depends on the batch (structures per generation), not on the
+// workers: by default the batch is 4 per worker (at least 8), so 1 and 3
+// workers differ; given the same batch they agree.
+TEST(Hybrid, TheSameBatchGivesTheSameFrontOnAnyNumberOfWorkers) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  auto run = [&](int workers, int batch) {
+    HybridOptions o{.budget = {.count = 36}, .run = {.workers = workers, .seed = 6}};
+    o.batch = batch;
+    RunResult r = run_hybrid(arm, o).to_run_result(arm, "hybrid", 6);
+    r.wall_time_s = 0;
+    return to_json(r);
+  };
+  EXPECT_EQ(run(1, 12), run(3, 12));
+  EXPECT_NE(run(1, 0), run(3, 0));  // batches 8 and 12
+}
+
+// Whenever the replies arrive, the front is the same: two workers that
+// each take an arbitrary extra 0-24 ms per job (a loaded machine: replies
+// come back out of job order, and generation g + 1's jobs run ahead of g's
+// last ones) end with the front of one worker in this process.
+TEST(Hybrid, TheFrontDoesNotDependOnWhenTheRepliesArrive) {
+  const problems::Problem& arm = testing::shipped_problem("arm");
+  auto run = [&](WorkerPool* pool) {
+    const int workers = pool ? pool->size() : 1;
+    SearchResult h = run_hybrid(arm, {.budget = {.count = 48}, .run = {.workers = workers, .seed = 3, .pool = pool}});
+    RunResult r = h.to_run_result(arm, "hybrid", 3);
+    r.wall_time_s = 0;
+    return std::make_pair(to_json(r), h.worker_busy_s);
+  };
+  ProcessPool loaded(2, [&arm](const std::string& job) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(stable_hash(job) % 25));
+    return run_job(arm, job);
+  });
+  const auto [alone, alone_busy] = run(nullptr);
+  const auto [jittered, jittered_busy] = run(&loaded);
+  EXPECT_EQ(alone, jittered);
+  EXPECT_GT(jittered_busy, alone_busy);  // the delays were taken
 }
 
 // The pre-screen's starts on a DOF level above prescreen_relative_max_dof
