@@ -55,8 +55,10 @@ def measure(batches, latency_s):
             if kind == 3:
                 screen_work += max(replied - sent - latency_s, 0.0)
         if i + 1 < len(batches):
-            gap = min(s for _, s, _ in batches[i + 1]) - max(r for _, _, r in jobs)
-            serial += max(gap, 0.0)
+            # The next batch's first job sent after this batch's last reply: a
+            # spare it takes over was sent before (the hybrid that plans ahead).
+            last = max(r for _, _, r in jobs)
+            serial += min((s for _, s, _ in batches[i + 1] if s >= last), default=last) - last
     return durations, serial / max(structures, 1), screen_work / max(structures, 1), structures
 
 
@@ -85,6 +87,55 @@ def simulate(k, durations, serial_per_structure, screen_per_structure, message_s
     return wall, solved, busy
 
 
+def dispatch(jobs, free, clock, message_s, latency_s, until=None):
+    """Rank 0 hands `jobs` (durations) out one message at a time, each to the
+    worker free first; with `until`, only while a worker frees by then (the
+    spares: a worker takes one when no required job is left, up to the
+    batch's last reply). Returns rank 0's clock, the jobs not started, the
+    worker time they take, the last one's end and how many were sent."""
+    left, work, last, sent = list(jobs), 0.0, clock, 0
+    while left:
+        w = min(range(len(free)), key=free.__getitem__)
+        if until is not None and free[w] > until:
+            break
+        clock = max(clock, free[w]) + message_s
+        d = left.pop(0)
+        free[w] = clock + latency_s + d
+        work, last, sent = work + d, max(last, free[w]), sent + 1
+    return clock, left, work, last, sent
+
+
+def simulate_ahead(k, durations, serial_per_structure, screen_per_structure, message_s, latency_s,
+                   generations, rng):
+    """The hybrid that plans a generation ahead (solver/search/hybrid.cpp): per
+    generation g, rank 0's serial work (taking g - 1's replies, breeding),
+    then the screening of g + 1 (its 2k chunks on the workers free first,
+    rank 0 waiting for the last chunk), then g's solves not started yet, with
+    g + 1's as spares: a worker free before g's last reply takes one, and so
+    does every worker free at that reply; a spare started is not run again.
+    Workers go on while rank 0 works; one that finishes then waits.
+    Returns the wall time, structures, rank 0 busy time and worker time."""
+    batch = max(8, 4 * k)
+    structure_jobs = durations.get(1) or [0.0]
+    chunk = screen_per_structure * batch / (2 * k)
+    free, clock, busy, work, solved = [0.0] * k, 0.0, 0.0, 0.0, 0
+    now = [rng.choice(structure_jobs) for _ in range(batch)]
+    ahead_end = 0.0  # when the last of g's solves started ahead (as g - 1's spares) ends
+    for _ in range(generations):
+        serial = serial_per_structure * batch
+        clock, busy = clock + serial, busy + serial
+        clock, _, used, last, sent = dispatch([chunk] * (2 * k), free, clock, message_s, latency_s)
+        clock, work, busy = max(clock, last), work + used, busy + sent * message_s
+        clock, _, used, end, sent = dispatch(now, free, clock, message_s, latency_s)
+        work, busy = work + used, busy + sent * message_s
+        end = max(end, ahead_end)  # g's last reply
+        nxt = [rng.choice(structure_jobs) for _ in range(batch)]
+        clock, now, used, ahead_end, sent = dispatch(nxt, free, clock, message_s, latency_s, until=end)
+        clock, work, busy = max(clock, end) + message_s, work + used, busy + sent * message_s
+        solved += batch
+    return max(clock, max(free)), solved, busy, work
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("trace")
@@ -92,6 +143,7 @@ def main():
     ap.add_argument("--latency-us", type=float, default=200.0, help="a job's round trip through an idle pool")
     ap.add_argument("--generations", type=int, default=40)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--serial-ms", type=float, help="rank 0's serial time per structure, instead of the trace's")
     a = ap.parse_args()
     batches = read_trace(a.trace)
     if not batches:
@@ -104,21 +156,33 @@ def main():
     print(f"rank 0 serial {1e3 * serial:.2f} ms per structure solved; screening {1e3 * screens:.2f} ms of "
           f"worker time per structure solved; {a.message_us:.0f} us per message, {a.latency_us:.0f} us latency")
     print()
-    print("| workers | structure jobs/s | speed-up | efficiency | rank 0 busy |")
-    print("|---:|---:|---:|---:|---:|")
-    base = None
-    bend = None
-    for k in (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256):
-        wall, solved, busy = simulate(k, durations, serial, screens, a.message_us * 1e-6, latency,
-                                      a.generations, random.Random(a.seed))
-        rate = solved / wall
-        base = base or rate
-        eff = rate / base / k
-        if bend is None and eff < 0.5:
-            bend = k
-        print(f"| {k} | {rate:.1f} | {rate / base:.2f} | {100 * eff:.0f} % | {100 * busy / wall:.0f} % |")
+    if a.serial_ms is not None:
+        serial = a.serial_ms * 1e-3
+        print(f"rank 0 serial taken as {a.serial_ms:.2f} ms per structure (--serial-ms)")
     print()
-    print(f"efficiency falls below 50 % at {bend} workers" if bend else "efficiency stays above 50 % to 256 workers")
+    print("| workers | generational: jobs/s | efficiency | rank 0 busy | ahead: jobs/s | efficiency | rank 0 busy "
+          "| workers busy |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    base = {}
+    bend = {}
+    for k in (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256):
+        cells = [str(k)]
+        for name, model in (("generational", simulate), ("ahead", simulate_ahead)):
+            wall, solved, busy, *work = model(k, durations, serial, screens, a.message_us * 1e-6, latency,
+                                              a.generations, random.Random(a.seed))
+            rate = solved / wall
+            base.setdefault(name, rate)
+            eff = rate / base[name] / k
+            if eff < 0.5:
+                bend.setdefault(name, k)
+            cells += [f"{rate:.1f}", f"{100 * eff:.0f} %", f"{100 * busy / wall:.0f} %"]
+            if work:
+                cells.append(f"{100 * work[0] / (k * wall):.0f} %")
+        print("| " + " | ".join(cells) + " |")
+    print()
+    for name in ("generational", "ahead"):
+        print(f"{name}: efficiency falls below 50 % at {bend[name]} workers" if name in bend
+              else f"{name}: efficiency stays above 50 % to 256 workers")
 
 
 if __name__ == "__main__":

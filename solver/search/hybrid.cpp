@@ -109,26 +109,26 @@ class HybridSearch {
   HybridSearch(const HybridSearch&) = delete;  // the runner holds its budget's clock
   HybridSearch& operator=(const HybridSearch&) = delete;
 
-  // Generation g + 1 is planned while generation g runs, from the replies of
-  // generations 0..g-1 only (taken whole, in job order), so no worker waits
-  // for g's last job or for the bookkeeping between generations: g + 1's
-  // jobs are g's spares (JobRunner), run by workers g leaves free and left
-  // running while g's replies are taken. What a plan sees never depends on
-  // when a reply arrived: the same seed and work budget give the same front
-  // on any number of workers. Generation 1 alone waits for generation 0 (the
-  // low-DOF front its screening ranks against).
+  // From generation plan_ahead_from on, generation g + 1 is planned while g
+  // runs, from the replies of generations 0..g-1 only (taken whole, in job
+  // order), so no worker waits for g's last job or for the bookkeeping
+  // between generations: g + 1's jobs are g's spares (JobRunner), run by
+  // workers g leaves free and left running while g's replies are taken.
+  // What a plan sees never depends on when a reply arrived: the same seed,
+  // work budget and batch give the same front on any number of workers.
   SearchResult run() {
     SearchResult out;
     try {
       std::optional<GenerationPlan> now = plan_next(0, out);
       for (int generation = 0; now && !budget_.out_of_time(); ++generation) {
-        std::optional<GenerationPlan> next = generation >= 1 ? plan_next(generation + 1, out) : std::nullopt;
+        const bool ahead = generation >= o_.plan_ahead_from;
+        std::optional<GenerationPlan> next = ahead ? plan_next(generation + 1, out) : std::nullopt;
         run_generation(*now, next ? next->jobs : std::vector<std::string>{}, generation, out);
         if (!report_progress(out)) {
           out.stopped_early = true;
           break;
         }
-        now = generation >= 1 ? std::move(next) : plan_next(1, out);
+        now = ahead ? std::move(next) : plan_next(generation + 1, out);
       }
     } catch (const PoolStopped&) {
       // The time is up (in a generation or a screening): the replies received were taken, the jobs running abandoned.
@@ -441,6 +441,7 @@ void HybridOptions::validate() const {
   require(large_task_screen_starts >= 1, "large_task_screen_starts must be at least 1");
   require(prescreen_max_dof >= 0, "prescreen_max_dof must not be negative");
   require(prescreen_generation >= 1, "prescreen_generation must be at least 1");
+  require(plan_ahead_from >= 1, "plan_ahead_from must be at least 1");
   require(prescreen_starts >= 0, "prescreen_starts must not be negative");
   require(prescreen_rescreen >= 0, "prescreen_rescreen must not be negative");
   require(prescreen_level_pose_solves >= 0, "prescreen_level_pose_solves must not be negative");

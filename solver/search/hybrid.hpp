@@ -56,6 +56,13 @@ struct HybridOptions {
   RunContext run = {};
   int population = 24;  ///< structures kept as parents
   int batch = 0;        ///< structures per generation (0: default_batch(run.workers))
+  /// From this generation on, the next one is planned while it runs (from
+  /// the generations before it) and its jobs are its spares, so no worker
+  /// waits. The first ones are planned from every reply before them: they
+  /// carry the pre-screen's DOF levels, each ranked against the front the
+  /// level before left (planned ahead from generation 1, fk-hang5's median
+  /// share at 2 s fell from 90.9 to 74.1 %; from 4 it stays 90.9 %).
+  int plan_ahead_from = 4;
   double crossover_prob = 0.5;
   /// Children bred per solved structure: all are screened (per-pose IK at
   /// their relative's lengths and at lengths scaled to the targets), the

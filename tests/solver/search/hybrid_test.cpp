@@ -93,6 +93,7 @@ TEST(Hybrid, TheSameBatchGivesTheSameFrontOnAnyNumberOfWorkers) {
   auto run = [&](int workers, int batch) {
     HybridOptions o{.budget = {.count = 36}, .run = {.workers = workers, .seed = 6}};
     o.batch = batch;
+    o.plan_ahead_from = 1;
     RunResult r = run_hybrid(arm, o).to_run_result(arm, "hybrid", 6);
     r.wall_time_s = 0;
     return to_json(r);
@@ -109,7 +110,9 @@ TEST(Hybrid, TheFrontDoesNotDependOnWhenTheRepliesArrive) {
   const problems::Problem& arm = testing::shipped_problem("arm");
   auto run = [&](WorkerPool* pool) {
     const int workers = pool ? pool->size() : 1;
-    SearchResult h = run_hybrid(arm, {.budget = {.count = 48}, .run = {.workers = workers, .seed = 3, .pool = pool}});
+    HybridOptions o{.budget = {.count = 48}, .run = {.workers = workers, .seed = 3, .pool = pool}};
+    o.plan_ahead_from = 1;  // every generation but the first planned ahead
+    SearchResult h = run_hybrid(arm, o);
     RunResult r = h.to_run_result(arm, "hybrid", 3);
     r.wall_time_s = 0;
     return std::make_pair(to_json(r), h.worker_busy_s);
