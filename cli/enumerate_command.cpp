@@ -195,7 +195,7 @@ solver::EnumerationResult enumerate(const problems::Problem& problem, solver::En
   ProgressPrinter progress(0.5, 30.0);
   o.run.on_progress = [&](const solver::SearchProgress& p) {
     // A resumed run replays its stored structures first: say so, or a slow log looks like a run solving anew.
-    const long long stored = p.state != nullptr ? p.state->from_store : 0;
+    const long long stored = p.from_store;
     const std::string from_store = stored > 0 ? " (" + std::to_string(stored) + " from the store)" : "";
     char line[200];
     std::snprintf(line, sizeof line, "  %7.1f s  structures %lld/%lld%s  front %zu  HV %.4f", p.elapsed_s, p.trials,

@@ -309,8 +309,7 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
                             RunState& run, solver::EvaluationStore& evaluations, solver::WorkerPool* pool) {
   ProgressPrinter progress(0.2, 30.0);
   double last_snapshot = 0, snapshot_interval = 10.0;
-  // --time is the whole command's: the search leaves time for writing the
-  // run's files and report after it (~1 % of the budget and half a second).
+  // --time is the whole command's: the search leaves time for its files and report (~1 % and half a second).
   if (o.budget.seconds) *o.budget.seconds -= std::min(0.5 + 0.01 * *o.budget.seconds, 0.05 * *o.budget.seconds);
   o.run.workers = workers;
   o.run.store = &evaluations;
@@ -321,9 +320,10 @@ solver::SearchResult search(const problems::Problem& problem, const SolveArgs& a
     // Snapshots take at most ~10% of the time (a long black-box run's trials.csv grows large).
     if (p.elapsed_s - last_snapshot >= snapshot_interval) {
       const auto t0 = std::chrono::steady_clock::now();
-      solver::RunResult snapshot = p.state->to_run_result(problem, a.method, a.seed);
+      const solver::SearchResult& state = p.state();
+      solver::RunResult snapshot = state.to_run_result(problem, a.method, a.seed);
       snapshot.made_by = build_description();
-      solver::write_run_files(a.out, snapshot, *p.state);
+      solver::write_run_files(a.out, snapshot, state);
       const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       last_snapshot = p.elapsed_s + took;
       snapshot_interval = std::max(10.0, 10.0 * took);

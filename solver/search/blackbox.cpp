@@ -314,9 +314,15 @@ class BlackBoxSearch {
   bool report_progress() {
     if (!o_.run.on_progress) return true;
     out_.wall_time_s = elapsed();
-    const SearchProgress p{
-        out_.wall_time_s,    o_.budget.seconds.value_or(0.0), trials_, o_.budget.count, out_.evaluations,
-        out_.archive.size(), out_.history.back().hypervolume, &out_};
+    const SearchProgress p{out_.wall_time_s,
+                           o_.budget.seconds.value_or(0.0),
+                           trials_,
+                           o_.budget.count,
+                           out_.evaluations,
+                           out_.archive.size(),
+                           out_.history.back().hypervolume,
+                           out_.from_store,
+                           [this]() -> const SearchResult& { return out_; }};
     return o_.run.on_progress(p);
   }
 

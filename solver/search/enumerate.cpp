@@ -187,15 +187,18 @@ class Enumeration {
                          known_.archive().hypervolume(problem_.reference_point)});
     ++batch_no_;
     if (!o_.run.on_progress) return true;
-    sync();
-    const SearchProgress p{s.wall_time_s,
+    const SearchProgress p{elapsed(),
                            0.0,
                            static_cast<long long>(s.structures.size() + out_.pruned + out_.pruned_by_relaxation),
                            static_cast<long long>(all_.size()),
-                           s.evaluations,
+                           static_cast<long long>(s.structures.size()),
                            known_.archive().size(),
                            s.history.back().hypervolume,
-                           &s};
+                           runner_.from_store(),
+                           [this]() -> const SearchResult& {
+                             sync();
+                             return out_.search;
+                           }};
     return o_.run.on_progress(p);
   }
 

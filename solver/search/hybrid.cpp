@@ -383,7 +383,7 @@ class HybridSearch {
 
   bool report_progress(SearchResult& out) const {
     if (!o_.run.on_progress) return true;
-    sync(out);
+    out.wall_time_s = budget_.elapsed();
     const SearchProgress p{out.wall_time_s,
                            budget_.seconds(),
                            out.evaluations,
@@ -391,7 +391,11 @@ class HybridSearch {
                            out.evaluations,
                            known_.archive().size(),
                            out.history.back().hypervolume,
-                           &out};
+                           runner_.from_store(),
+                           [this, &out]() -> const SearchResult& {
+                             sync(out);
+                             return out;
+                           }};
     return o_.run.on_progress(p);
   }
 

@@ -17,7 +17,12 @@ struct SearchProgress {
   long long evaluations = 0;
   std::size_t front_size = 0;
   double hypervolume = 0;
-  const SearchResult* state = nullptr;  ///< everything so far (valid during the call)
+  long long from_store = 0;  ///< evaluations (or jobs) a resumed run took from its store so far
+  /// Everything so far, made when called (during the callback only): the
+  /// hybrid and the enumeration copy their whole archive for it, which
+  /// grows with the run (55 % of a 40-s ARM run's own time, every
+  /// generation), so call it only when it is used (a snapshot).
+  std::function<const SearchResult&()> state;
 };
 
 /// Called after every generation; return false to stop the search there.

@@ -129,7 +129,7 @@ TEST(BlackBox, StopsWhenTheCallbackSaysSo) {
   int calls = 0;
   const SearchResult s = run_blackbox(
       arm(), {.budget = {.count = 10000}, .run = {.workers = 2, .seed = 1, .on_progress = [&](const SearchProgress& p) {
-                                                    EXPECT_EQ(p.state->trials.size(),
+                                                    EXPECT_EQ(p.state().trials.size(),
                                                               static_cast<std::size_t>(p.trials));
                                                     return ++calls < 3;
                                                   }}});
