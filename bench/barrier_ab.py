@@ -51,11 +51,13 @@ def main():
                 paths.RDOPT = os.path.abspath(binary)
                 d = runs.run("hybrid", task, seed, budget_s=a.horizon, runs=os.path.join(a.runs, name))
                 found.setdefault((task, name), []).append((seed, d))
+    times = [2, 10] + ([a.horizon] if a.horizon > 10 else [])
     print(f"Median of seeds {' '.join(map(str, a.seeds))}, {a.horizon:g}-s runs, --workers 2, the builds "
-          "alternating run by run: % of the reference front's hypervolume at 2 and 10 s, the time to 99 % and "
-          "99.9 % of it, and the busy shares of the two workers and of the search process.\n")
-    print("| task | build | 2 s | 10 s | to 99 % | to 99.9 % | workers busy | search busy |")
-    print("|---|---|---|---|---|---|---|---|")
+          f"alternating run by run: % of the reference front's hypervolume at {', '.join(f'{t:g}' for t in times)} "
+          "s, the time to 99 % and 99.9 % of it, and the busy shares of the two workers and of the search process.\n")
+    print("| task | build | " + " | ".join(f"{t:g} s" for t in times) + " | to 99 % | to 99.9 % | workers busy "
+          "| search busy |")
+    print("|---|---|" + "---|" * len(times) + "---|---|---|---|")
     for task in a.tasks:
         ref = runs.reference_hv(task)
         for name, _ in builds:
@@ -64,10 +66,10 @@ def main():
             busy = [usage(d) for _, d in got]
             cells = [task, name]
             if ref:
-                cells += [suite.fmt_share(suite.median_share(hs, t, ref)) for t in (2, 10)]
+                cells += [suite.fmt_share(suite.median_share(hs, t, ref)) for t in times]
                 cells += [suite.fmt_time(suite.median_time(hs, s, ref, a.horizon), a.horizon) for s in (0.99, 0.999)]
             else:
-                cells += [f"HV {median([stats.hv_by(h, t) for _, h in hs]):.4f}" for t in (2, 10)] + ["-", "-"]
+                cells += [f"HV {median([stats.hv_by(h, t) for _, h in hs]):.4f}" for t in times] + ["-", "-"]
             for k in range(2):
                 v = median([b[k] for b in busy])
                 cells.append("-" if v is None else f"{v:.1f} %")
