@@ -33,7 +33,7 @@ endfunction()
 # assert a release build's wall time (a stopped worker does not hold a 5-s run
 # past 9 s; a 1,200-target black box ends near its 3 s), which one sanitized
 # evaluation can exceed.
-set(RDOPT_SLOW_SOLVER_TESTS "Hybrid.SameSeed*:Hybrid.AHungWorker*:Hybrid.AStructureBudgets*:Enumerate.AResumed*:Enumerate.TheFirstFill*:Enumerate.TheRelax*:Enumerate.ABound*")
+set(RDOPT_SLOW_SOLVER_TESTS "Hybrid.SameSeed*:Hybrid.TheFrontDoesNot*:Hybrid.TheSameBatch*:Hybrid.AHungWorker*:Hybrid.AStructureBudgets*:Enumerate.AResumed*:Enumerate.TheFirstFill*:Enumerate.TheRelax*:Enumerate.ABound*")
 set(RDOPT_SLOW_CLI_TESTS "Cli.AnInfiniteTime*:Cli.AKilled*:Cli.AComplete*:Store.ADamaged*:Cli.ACatalogsTask*:CliExport.MujocoLoads*:Mpi.TheBlackBox*:Mpi.TheEnumeration*:Mpi.AKilled*")
 set(RDOPT_TIMING_CLI_TESTS "Cli.AStoppedWorker*:Cli.ATimedBlackbox*")
 
