@@ -85,19 +85,25 @@ namespace {
 
 double busy_percent(double busy_s, double of_s) { return of_s > 0 ? 100.0 * std::clamp(busy_s / of_s, 0.0, 1.0) : 0.0; }
 
+// The workers' and the search process's busy shares of the search's wall time, in %.
+std::pair<double, double> busy_shares(const solver::SearchResult& s) {
+  return {busy_percent(s.worker_busy_s, s.workers * s.wall_time_s),
+          busy_percent(s.wall_time_s - s.reply_wait_s, s.wall_time_s)};
+}
+
 }  // namespace
 
 void print_worker_usage(const solver::SearchResult& s) {
   if (s.workers <= 0) return;
-  std::printf("workers      %d, busy %.1f %% of %.1f s; the search process busy %.1f %%\n", s.workers,
-              busy_percent(s.worker_busy_s, s.workers * s.wall_time_s), s.wall_time_s,
-              busy_percent(s.wall_time_s - s.reply_wait_s, s.wall_time_s));
+  const auto [workers, search] = busy_shares(s);
+  std::printf("workers      %d, busy %.1f %% of %.1f s; the search process busy %.1f %%\n", s.workers, workers,
+              s.wall_time_s, search);
 }
 
 std::map<std::string, std::string> worker_usage_meta(const solver::SearchResult& s) {
   if (s.workers <= 0) return {};
-  return {{"worker_busy_percent", model::fixed(busy_percent(s.worker_busy_s, s.workers * s.wall_time_s), 1)},
-          {"search_busy_percent", model::fixed(busy_percent(s.wall_time_s - s.reply_wait_s, s.wall_time_s), 1)}};
+  const auto [workers, search] = busy_shares(s);
+  return {{"worker_busy_percent", model::fixed(workers, 1)}, {"search_busy_percent", model::fixed(search, 1)}};
 }
 
 std::string shell_quote(const std::string& word) {
